@@ -1,0 +1,159 @@
+//! Several environments stepped together, writing into caller-owned buffers.
+
+use std::sync::Arc;
+
+use crate::{Action, Env, EnvError, N_ACTIONS, World};
+
+/// Flat buffers for a whole batch, owned by the caller and reused every step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BatchBuffers {
+    /// `n_envs × n_agents × obs_len` observations.
+    pub obs: Vec<f32>,
+    /// `n_envs × state_len` global states.
+    pub state: Vec<f32>,
+    /// `n_envs × n_agents × 9` action availability (1 or 0).
+    pub avail: Vec<u8>,
+    /// `n_envs` team rewards of the last step.
+    pub team_rewards: Vec<f32>,
+    /// `n_envs × n_agents` agent rewards of the last step.
+    pub agent_rewards: Vec<f32>,
+}
+
+/// `n_envs` environments on one world with the same number of agents.
+///
+/// All episodes have the same horizon, so the batch is reset and ends as one.
+#[derive(Debug)]
+pub struct EnvBatch {
+    envs: Vec<Env>,
+    actions: Vec<Action>,
+}
+
+impl EnvBatch {
+    pub fn new(world: Arc<World>, n_agents: usize, n_envs: usize) -> Result<EnvBatch, EnvError> {
+        if n_envs == 0 {
+            return Err(EnvError::Config("an environment batch needs at least one environment".into()));
+        }
+        let envs =
+            (0..n_envs).map(|_| Env::new(Arc::clone(&world), n_agents)).collect::<Result<Vec<_>, _>>()?;
+        Ok(EnvBatch { envs, actions: Vec::with_capacity(n_agents) })
+    }
+
+    pub fn n_envs(&self) -> usize {
+        self.envs.len()
+    }
+
+    pub fn n_agents(&self) -> usize {
+        self.envs[0].n_agents()
+    }
+
+    pub fn obs_len(&self) -> usize {
+        self.envs[0].obs_len()
+    }
+
+    pub fn state_len(&self) -> usize {
+        self.envs[0].state_len()
+    }
+
+    pub fn envs(&self) -> &[Env] {
+        &self.envs
+    }
+
+    /// Buffers of the right sizes for this batch.
+    pub fn buffers(&self) -> BatchBuffers {
+        let (n_envs, n_agents) = (self.n_envs(), self.n_agents());
+        BatchBuffers {
+            obs: vec![0.0; n_envs * n_agents * self.obs_len()],
+            state: vec![0.0; n_envs * self.state_len()],
+            avail: vec![0; n_envs * n_agents * N_ACTIONS],
+            team_rewards: vec![0.0; n_envs],
+            agent_rewards: vec![0.0; n_envs * n_agents],
+        }
+    }
+
+    /// Resets environment k with `seeds[k]` and writes the first observations.
+    pub fn reset(&mut self, seeds: &[u64], out: &mut BatchBuffers) -> Result<(), EnvError> {
+        if seeds.len() != self.n_envs() {
+            return Err(EnvError::BufferSize { what: "seeds", expected: self.n_envs(), found: seeds.len() });
+        }
+        self.check(out)?;
+        for (env, &seed) in self.envs.iter_mut().zip(seeds) {
+            env.reset(seed);
+        }
+        out.team_rewards.fill(0.0);
+        out.agent_rewards.fill(0.0);
+        self.write(out)
+    }
+
+    /// Steps every environment with its agents' action indices
+    /// (`n_envs × n_agents`) and writes observations, states, masks and
+    /// rewards. Returns whether the episodes reached their horizon.
+    ///
+    /// An error names the first failing environment's problem; environments
+    /// before it have stepped.
+    pub fn step(&mut self, actions: &[u8], out: &mut BatchBuffers) -> Result<bool, EnvError> {
+        let n_agents = self.n_agents();
+        if actions.len() != self.n_envs() * n_agents {
+            return Err(EnvError::ActionCount { expected: self.n_envs() * n_agents, found: actions.len() });
+        }
+        self.check(out)?;
+        let mut done = true;
+        for (k, (env, env_actions)) in self.envs.iter_mut().zip(actions.chunks_exact(n_agents)).enumerate() {
+            self.actions.clear();
+            for &a in env_actions {
+                self.actions.push(Action::try_from(a)?);
+            }
+            let outcome = env.step(&self.actions)?;
+            out.team_rewards[k] = outcome.team_reward as f32;
+            for (slot, &r) in
+                out.agent_rewards[k * n_agents..(k + 1) * n_agents].iter_mut().zip(env.agent_rewards())
+            {
+                *slot = r as f32;
+            }
+            done &= outcome.done;
+        }
+        self.write(out)?;
+        Ok(done)
+    }
+
+    fn check(&self, out: &BatchBuffers) -> Result<(), EnvError> {
+        let expected = self.buffers_shape();
+        let found = (
+            out.obs.len(),
+            out.state.len(),
+            out.avail.len(),
+            out.team_rewards.len(),
+            out.agent_rewards.len(),
+        );
+        if expected != found {
+            return Err(EnvError::BufferSize {
+                what: "batch",
+                expected: expected.0 + expected.1 + expected.2 + expected.3 + expected.4,
+                found: found.0 + found.1 + found.2 + found.3 + found.4,
+            });
+        }
+        Ok(())
+    }
+
+    fn buffers_shape(&self) -> (usize, usize, usize, usize, usize) {
+        let (n_envs, n_agents) = (self.n_envs(), self.n_agents());
+        (
+            n_envs * n_agents * self.obs_len(),
+            n_envs * self.state_len(),
+            n_envs * n_agents * N_ACTIONS,
+            n_envs,
+            n_envs * n_agents,
+        )
+    }
+
+    fn write(&self, out: &mut BatchBuffers) -> Result<(), EnvError> {
+        let n_agents = self.n_agents();
+        let obs_chunk = n_agents * self.obs_len();
+        let state_chunk = self.state_len();
+        for (k, env) in self.envs.iter().enumerate() {
+            env.write_observations(&mut out.obs[k * obs_chunk..(k + 1) * obs_chunk])?;
+            env.write_state(&mut out.state[k * state_chunk..(k + 1) * state_chunk])?;
+            env.write_available(&mut out.avail[k * n_agents * N_ACTIONS..(k + 1) * n_agents * N_ACTIONS])?;
+        }
+        Ok(())
+    }
+}

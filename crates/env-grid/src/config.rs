@@ -1,0 +1,130 @@
+//! The environment's configuration, as read from `configs/*.toml`.
+
+use entropy_reward::{Entropy, RewardKind};
+use serde::{Deserialize, Serialize};
+
+use crate::{EnvError, IntruderConfig, ObsConfig};
+
+/// Everything that defines an environment besides its map and agent count.
+///
+/// Unknown keys are rejected by name. Defaults are the SPEC's, except the
+/// horizon, which is per map and so lives in `configs/maps.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvConfig {
+    /// Episode length T; λ grows by 1/T per unseen step.
+    pub horizon: u32,
+    /// Cap of the existence probability λ (paper: 0.5).
+    #[serde(default = "default_lambda_max")]
+    pub lambda_max: f64,
+    /// Entropy of a cell: the paper's single term or Bernoulli.
+    #[serde(default)]
+    pub entropy: Entropy,
+    /// Reward: entropy (type 1) or coverage (type 2).
+    #[serde(default)]
+    pub reward: RewardKind,
+    /// Sensor footprint: the (2r+1)×(2r+1) block around the agent.
+    #[serde(default = "default_sensor_radius")]
+    pub sensor_radius: u32,
+    /// For r > 1: drop cells whose line of sight crosses an obstacle.
+    #[serde(default)]
+    pub occlusion: bool,
+    #[serde(default)]
+    pub intruders: IntruderConfig,
+    #[serde(default)]
+    pub observation: ObsConfig,
+    #[serde(default)]
+    pub state: StateConfig,
+}
+
+/// The global state handed to a mixer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StateConfig {
+    /// Average-pool k×k blocks of S_c and λ; 1 gives the full 2·H·W state.
+    /// Default 5: on 50×50 maps a 212-float state instead of 5012, which keeps
+    /// the mixer's hypernetworks small and the replay buffer compact.
+    pub pool: u32,
+}
+
+impl Default for StateConfig {
+    fn default() -> Self {
+        StateConfig { pool: 5 }
+    }
+}
+
+fn default_lambda_max() -> f64 {
+    0.5
+}
+
+fn default_sensor_radius() -> u32 {
+    1
+}
+
+/// Radii above this make footprints and windows larger than any map they serve.
+pub const MAX_RADIUS: u32 = 64;
+
+impl EnvConfig {
+    /// The SPEC's defaults with episode length `horizon`.
+    pub fn new(horizon: u32) -> Self {
+        EnvConfig {
+            horizon,
+            lambda_max: default_lambda_max(),
+            entropy: Entropy::default(),
+            reward: RewardKind::default(),
+            sensor_radius: default_sensor_radius(),
+            occlusion: false,
+            intruders: IntruderConfig::default(),
+            observation: ObsConfig::default(),
+            state: StateConfig::default(),
+        }
+    }
+
+    /// Checks every value's range; the message names the key.
+    pub fn validate(&self) -> Result<(), EnvError> {
+        let fail = |msg: String| Err(EnvError::Config(msg));
+        entropy_reward::InfoParams::new(self.horizon, self.lambda_max)
+            .map_err(|e| EnvError::Config(e.to_string()))?;
+        if self.sensor_radius > MAX_RADIUS {
+            return fail(format!("sensor_radius must be at most {MAX_RADIUS}, got {}", self.sensor_radius));
+        }
+        let p = self.intruders.spawn_prob;
+        if !(0.0..=1.0).contains(&p) {
+            return fail(format!("intruders.spawn_prob must lie in [0, 1], got {p}"));
+        }
+        if self.intruders.lifetime == Some(0) {
+            return fail("intruders.lifetime must be at least 1 step".into());
+        }
+        if self.observation.window_radius > MAX_RADIUS {
+            return fail(format!(
+                "observation.window_radius must be at most {MAX_RADIUS}, got {}",
+                self.observation.window_radius
+            ));
+        }
+        if self.observation.global_pool == 0 {
+            return fail("observation.global_pool must be at least 1".into());
+        }
+        if self.state.pool == 0 {
+            return fail("state.pool must be at least 1".into());
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn validation_names_the_key() {
+        let mut config = EnvConfig::new(100);
+        config.validate().unwrap();
+        config.intruders.spawn_prob = 1.5;
+        assert!(config.validate().unwrap_err().to_string().contains("intruders.spawn_prob"));
+        let mut config = EnvConfig::new(0);
+        assert!(config.validate().unwrap_err().to_string().contains("horizon"));
+        config.horizon = 5;
+        config.state.pool = 0;
+        assert!(config.validate().unwrap_err().to_string().contains("state.pool"));
+    }
+}

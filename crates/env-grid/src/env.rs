@@ -1,0 +1,611 @@
+//! The world shared by environments, and one environment stepping through an episode.
+
+use std::sync::Arc;
+
+use entropy_reward::{CellKind, Footprints, InfoMap, InfoParams, RewardModel};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::intruder::Intruder;
+use crate::metrics::Totals;
+use crate::observation::{BlockLayout, PooledMeans};
+use crate::seeding::{Stream, indexed_rng, stream_rng};
+use crate::sensor::FootprintTable;
+use crate::{Action, ActionMask, EnvConfig, EnvError, EpisodeMetrics, Grid, N_ACTIONS, ObsLayout};
+
+/// A map with its configuration and everything derived from them once:
+/// sensor footprints from every cell and the padded cell layout. Shared,
+/// read-only, by every environment on that map.
+#[derive(Debug)]
+pub struct World {
+    grid: Grid,
+    config: EnvConfig,
+    /// Padding around the map in the information map's layout, so that an
+    /// observation window never needs bounds checks.
+    pad: usize,
+    stride: usize,
+    info_kinds: Vec<CellKind>,
+    footprints: FootprintTable,
+    /// `pooling[0]` at the state's block size; `pooling[obs_pool]` for the
+    /// observation's global map (the same entry when the sizes agree).
+    pooling: Vec<BlockLayout>,
+    obs_pool: usize,
+}
+
+impl World {
+    pub fn new(grid: Grid, config: EnvConfig) -> Result<World, EnvError> {
+        config.validate()?;
+        let pad = if config.observation.window { config.observation.window_radius as usize } else { 0 };
+        let stride = grid.width() + 2 * pad;
+        let padded_h = grid.height() + 2 * pad;
+        let mut info_kinds = vec![CellKind::Outside; stride * padded_h];
+        for row in 0..grid.height() {
+            for col in 0..grid.width() {
+                info_kinds[(row + pad) * stride + col + pad] =
+                    if grid.is_free(row, col) { CellKind::Free } else { CellKind::Obstacle };
+            }
+        }
+        let footprints = FootprintTable::new(&grid, config.sensor_radius, config.occlusion, |r, c| {
+            ((r + pad) * stride + c + pad) as u32
+        });
+        let n_info = info_kinds.len();
+        let index = |r: usize, c: usize| (r + pad) * stride + c + pad;
+        let (h, w) = (grid.height(), grid.width());
+        let state_pool = config.state.pool as usize;
+        let global_pool = config.observation.global_pool as usize;
+        let mut pooling = vec![BlockLayout::new(state_pool, h, w, n_info, index)];
+        let obs_pool = if global_pool == state_pool {
+            0
+        } else {
+            pooling.push(BlockLayout::new(global_pool, h, w, n_info, index));
+            1
+        };
+        Ok(World { grid, config, pad, stride, info_kinds, footprints, pooling, obs_pool })
+    }
+
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    pub fn config(&self) -> &EnvConfig {
+        &self.config
+    }
+
+    /// The cells an agent at (row, col) sees, as (row, col), in row-major order.
+    pub fn footprint(&self, row: usize, col: usize) -> Vec<(usize, usize)> {
+        let cell = (row * self.grid.width() + col) as u32;
+        self.footprints.get(cell).iter().map(|&i| self.map_position(i as usize)).collect()
+    }
+
+    #[inline]
+    fn info_index(&self, cell: u32) -> usize {
+        let (row, col) = self.grid.position(cell);
+        (row + self.pad) * self.stride + col + self.pad
+    }
+
+    fn map_position(&self, info_index: usize) -> (usize, usize) {
+        (info_index / self.stride - self.pad, info_index % self.stride - self.pad)
+    }
+
+    /// Bytes of the derived tables (footprints, layout), shared by all environments.
+    pub fn heap_bytes(&self) -> usize {
+        self.footprints.heap_bytes()
+            + self.info_kinds.capacity() * size_of::<CellKind>()
+            + self.pooling.iter().map(|p| p.n_blocks() * 8 + self.info_kinds.len() * 4).sum::<usize>()
+    }
+}
+
+/// What one step returned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepOutcome {
+    /// R_t, the sum of the agents' rewards.
+    pub team_reward: f64,
+    /// The episode reached its horizon (a time limit, not a terminal state).
+    pub done: bool,
+}
+
+/// An intruder that appeared in the last step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SpawnEvent {
+    pub id: u32,
+    pub row: usize,
+    pub col: usize,
+}
+
+/// The intruder events of the last step.
+#[derive(Debug, Clone, Default)]
+pub struct StepEvents {
+    pub spawned: Vec<SpawnEvent>,
+    pub caught: Vec<u32>,
+    /// Intruders that left uncaught after their lifetime.
+    pub left: Vec<u32>,
+}
+
+impl StepEvents {
+    fn clear(&mut self) {
+        self.spawned.clear();
+        self.caught.clear();
+        self.left.clear();
+    }
+}
+
+/// One MVPM environment: N agents on a shared [`World`], stepped through
+/// episodes of T steps in the order of SPEC §4.
+///
+/// After construction the environment is reset with seed 0; stepping never
+/// allocates once the intruder lists have grown to their working size.
+pub struct Env {
+    world: Arc<World>,
+    n_agents: usize,
+    obs_layout: ObsLayout,
+    info: InfoMap,
+    reward: Box<dyn RewardModel + Send + Sync>,
+    /// Map cell of each agent.
+    agents: Vec<u32>,
+    last_actions: Vec<Option<Action>>,
+    agent_rewards: Vec<f64>,
+    footprints: Footprints,
+    intruders: Vec<Intruder>,
+    n_spawn_draws: u64,
+    spawn_rng: ChaCha8Rng,
+    seed: u64,
+    events: StepEvents,
+    /// Block means for each of the world's pooling layouts, in the same order.
+    pools: Vec<PooledMeans>,
+    /// Agent cells of the last `saturation_age` steps, a ring indexed by t,
+    /// so the information map can settle saturation without scanning the map.
+    history: Vec<u32>,
+    expiring: Footprints,
+    totals: Totals,
+}
+
+impl std::fmt::Debug for Env {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Env")
+            .field("n_agents", &self.n_agents)
+            .field("t", &self.info.t())
+            .field("seed", &self.seed)
+            .field("agents", &self.agents)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Env {
+    /// An environment with `n_agents` agents, reset with seed 0.
+    pub fn new(world: Arc<World>, n_agents: usize) -> Result<Env, EnvError> {
+        if n_agents == 0 {
+            return Err(EnvError::NoAgents);
+        }
+        let n_free = world.grid.n_free();
+        if n_agents > n_free {
+            return Err(EnvError::TooManyAgents { n_agents, n_free });
+        }
+        let config = &world.config;
+        let grid = &world.grid;
+        let params = InfoParams::new(config.horizon, config.lambda_max)?;
+        let (h, w) = (grid.height(), grid.width());
+        let mut info = InfoMap::new(world.info_kinds.clone(), params);
+        for (k, layout) in world.pooling.iter().enumerate() {
+            let partition = info.add_blocks(layout.blocks.clone());
+            debug_assert_eq!(partition, k);
+        }
+        let history = vec![0; info.saturation_age() as usize * n_agents];
+        let mut env = Env {
+            obs_layout: ObsLayout::new(&config.observation, h, w, n_agents),
+            pools: world.pooling.iter().map(|p| PooledMeans::new(p.n_blocks())).collect(),
+            history,
+            expiring: Footprints::with_capacity(n_agents, world.footprints.max_len()),
+            info,
+            reward: config.reward.model(config.entropy),
+            agents: vec![0; n_agents],
+            last_actions: vec![None; n_agents],
+            agent_rewards: vec![0.0; n_agents],
+            footprints: Footprints::with_capacity(n_agents, world.footprints.max_len()),
+            intruders: Vec::new(),
+            n_spawn_draws: 0,
+            spawn_rng: stream_rng(0, Stream::IntruderSpawn),
+            seed: 0,
+            events: StepEvents::default(),
+            totals: Totals::default(),
+            n_agents,
+            world,
+        };
+        env.reset(0);
+        Ok(env)
+    }
+
+    /// Starts a new episode (SPEC §4 `reset`): t = 0, agents placed from the
+    /// seed's env stream, λ = λ_max everywhere, the initial footprints seen
+    /// without reward, no intruders.
+    pub fn reset(&mut self, seed: u64) {
+        let grid = &self.world.grid;
+        let mut rng = stream_rng(seed, Stream::Env);
+        let candidates =
+            if grid.start_cells().len() >= self.n_agents { grid.start_cells() } else { grid.free_cells() };
+        let picked = rand::seq::index::sample(&mut rng, candidates.len(), self.n_agents);
+        for (agent, k) in self.agents.iter_mut().zip(picked) {
+            *agent = candidates[k];
+        }
+        self.seed = seed;
+        self.last_actions.fill(None);
+        self.agent_rewards.fill(0.0);
+        self.intruders.clear();
+        self.n_spawn_draws = 0;
+        self.spawn_rng = stream_rng(seed, Stream::IntruderSpawn);
+        self.events.clear();
+        self.totals = Totals::default();
+        self.info.reset();
+        self.collect_footprints();
+        // The footprint table only holds valid indices, so this cannot fail.
+        let _ = self.info.observe_initial(&self.footprints);
+        self.settle_saturation();
+        self.refresh_pools();
+    }
+
+    /// One step with one action per agent (SPEC §4). An unavailable action,
+    /// a wrong number of actions or a step past the horizon is an error and
+    /// leaves the environment unchanged.
+    pub fn step(&mut self, actions: &[Action]) -> Result<StepOutcome, EnvError> {
+        let horizon = self.world.config.horizon;
+        if self.info.t() >= horizon {
+            return Err(EnvError::EpisodeOver { horizon });
+        }
+        if actions.len() != self.n_agents {
+            return Err(EnvError::ActionCount { expected: self.n_agents, found: actions.len() });
+        }
+        let grid = &self.world.grid;
+        for (agent_idx, (&cell, &action)) in self.agents.iter().zip(actions).enumerate() {
+            let (row, col) = grid.position(cell);
+            if !grid.available(row, col).contains(action) {
+                return Err(EnvError::UnavailableAction { agent_idx, action, row, col });
+            }
+        }
+
+        // 2. Move the agents.
+        for ((cell, &action), last) in self.agents.iter_mut().zip(actions).zip(&mut self.last_actions) {
+            *cell = grid.apply(*cell, action).unwrap_or(*cell);
+            *last = Some(action);
+        }
+        // 3. Move the intruders.
+        let intruders = self.world.config.intruders;
+        for intruder in &mut self.intruders {
+            intruder.advance(grid, intruders.model, intruders.sight, &self.agents);
+        }
+        // 4–5. Footprints, reward from λ(t−1), λ and coverage update (t ← t + 1).
+        self.collect_footprints();
+        let gain = self.info.step(&self.footprints, self.reward.as_ref(), &mut self.agent_rewards)?;
+        let t = self.info.t();
+        self.events.clear();
+        // 6. Catch intruders standing in U(t); then those past their lifetime leave.
+        let world = &*self.world;
+        let (info, events, totals) = (&self.info, &mut self.events, &mut self.totals);
+        self.intruders.retain(|intruder| {
+            if info.last_seen(world.info_index(intruder.cell)) == Some(t) {
+                events.caught.push(intruder.id);
+                totals.caught += 1;
+                totals.sum_catch_steps += u64::from(t - intruder.spawned_at);
+                false
+            } else if intruders.lifetime.is_some_and(|life| t - intruder.spawned_at >= life) {
+                events.left.push(intruder.id);
+                totals.missed += 1;
+                false
+            } else {
+                true
+            }
+        });
+        // 7. Spawn.
+        if intruders.spawn_prob > 0.0 && self.spawn_rng.random_bool(intruders.spawn_prob) {
+            self.spawn(t);
+        }
+
+        self.settle_saturation();
+        self.refresh_pools();
+        let n_free = f64::from(self.info.n_free());
+        self.totals.total_reward += gain.team_reward;
+        self.totals.sum_mean_idleness += self.info.mean_idleness();
+        self.totals.sum_mean_lambda += self.info.lambda_total() / n_free;
+        Ok(StepOutcome { team_reward: gain.team_reward, done: t >= horizon })
+    }
+
+    /// Intruder k spawns at a cell drawn uniformly from the free cells outside
+    /// U(t), from its own stream: rejection first, an exact count when the
+    /// team sees most of the map.
+    fn spawn(&mut self, t: u32) {
+        let id = self.n_spawn_draws;
+        self.n_spawn_draws += 1;
+        let mut rng = indexed_rng(self.seed, Stream::Intruder, id);
+        let world = &*self.world;
+        let free = world.grid.free_cells();
+        let outside_view = |cell: u32| self.info.last_seen(world.info_index(cell)) != Some(t);
+        let mut chosen = None;
+        for _ in 0..64 {
+            let cell = free[rng.random_range(0..free.len())];
+            if outside_view(cell) {
+                chosen = Some(cell);
+                break;
+            }
+        }
+        if chosen.is_none() {
+            let n_outside = free.iter().filter(|&&c| outside_view(c)).count();
+            if n_outside > 0 {
+                let k = rng.random_range(0..n_outside);
+                chosen = free.iter().copied().filter(|&c| outside_view(c)).nth(k);
+            }
+        }
+        let Some(cell) = chosen else { return };
+        let (row, col) = world.grid.position(cell);
+        let id = id as u32;
+        self.events.spawned.push(SpawnEvent { id, row, col });
+        self.totals.spawned += 1;
+        self.intruders.push(Intruder { id, cell, spawned_at: t, rng });
+    }
+
+    fn collect_footprints(&mut self) {
+        self.footprints.clear();
+        for &cell in &self.agents {
+            self.footprints.push_agent(self.world.footprints.get(cell));
+        }
+    }
+
+    /// Hands the information map the footprints of t − saturation_age (from
+    /// the ring of past agent cells), then records this step's agent cells.
+    fn settle_saturation(&mut self) {
+        let t = self.info.t() as usize;
+        let age = self.info.saturation_age() as usize;
+        let n = self.n_agents;
+        let slot = (t % age) * n;
+        if t >= age {
+            self.expiring.clear();
+            for &cell in &self.history[slot..slot + n] {
+                self.expiring.push_agent(self.world.footprints.get(cell));
+            }
+            // Footprint-table indices are always in range.
+            let _ = self.info.expire(&self.expiring);
+        }
+        self.history[slot..slot + n].copy_from_slice(&self.agents);
+    }
+
+    fn refresh_pools(&mut self) {
+        for (partition, (means, layout)) in self.pools.iter_mut().zip(&self.world.pooling).enumerate() {
+            means.refresh(&self.info, partition, layout);
+        }
+    }
+
+    pub fn world(&self) -> &Arc<World> {
+        &self.world
+    }
+
+    pub fn n_agents(&self) -> usize {
+        self.n_agents
+    }
+
+    /// The current step t (0 right after reset).
+    pub fn t(&self) -> u32 {
+        self.info.t()
+    }
+
+    pub fn horizon(&self) -> u32 {
+        self.world.config.horizon
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.info.t() >= self.world.config.horizon
+    }
+
+    /// The seed of the current episode.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// (row, col) of every agent.
+    pub fn positions(&self) -> impl ExactSizeIterator<Item = (usize, usize)> + '_ {
+        self.agents.iter().map(|&c| self.world.grid.position(c))
+    }
+
+    /// The map cell (`row * width + col`) of every agent.
+    pub fn agent_cells(&self) -> &[u32] {
+        &self.agents
+    }
+
+    /// The agents' rewards of the last step (zeros after reset).
+    pub fn agent_rewards(&self) -> &[f64] {
+        &self.agent_rewards
+    }
+
+    /// The last action of every agent (`None` after reset).
+    pub fn last_actions(&self) -> &[Option<Action>] {
+        &self.last_actions
+    }
+
+    /// The actions agent `agent_idx` may take now.
+    pub fn available_actions(&self, agent_idx: usize) -> ActionMask {
+        let (row, col) = self.world.grid.position(self.agents[agent_idx]);
+        self.world.grid.available(row, col)
+    }
+
+    /// Availability of every action of every agent, 1 or 0, `n_agents × 9`.
+    pub fn write_available(&self, out: &mut [u8]) -> Result<(), EnvError> {
+        check_len("available-actions", self.n_agents * N_ACTIONS, out.len())?;
+        for (agent_idx, chunk) in out.chunks_exact_mut(N_ACTIONS).enumerate() {
+            self.available_actions(agent_idx).write_u8(chunk);
+        }
+        Ok(())
+    }
+
+    /// The live intruders after the last step.
+    pub fn intruders(&self) -> &[Intruder] {
+        &self.intruders
+    }
+
+    /// Intruder events of the last step.
+    pub fn events(&self) -> &StepEvents {
+        &self.events
+    }
+
+    /// λ of the cell at (row, col).
+    pub fn lambda(&self, row: usize, col: usize) -> f64 {
+        self.info.lambda(self.world.info_index((row * self.world.grid.width() + col) as u32))
+    }
+
+    /// Coverage state S_c of (row, col): 0 unseen, 0.5 seen free, 1 seen obstacle.
+    pub fn coverage_state(&self, row: usize, col: usize) -> f32 {
+        self.info.coverage_state()[self.world.info_index((row * self.world.grid.width() + col) as u32)]
+    }
+
+    /// Mean λ over free cells now, in f64. O(cells).
+    pub fn lambda_mean(&self) -> f64 {
+        self.info.lambda_total() / f64::from(self.info.n_free())
+    }
+
+    /// Σ e(λ) over free cells now, with the configured entropy. O(cells).
+    pub fn entropy_total(&self) -> f64 {
+        self.info.entropy_total(self.world.config.entropy)
+    }
+
+    /// The row-major map of e(λ) of every cell now (0 on obstacles), H×W.
+    pub fn entropy_map(&self) -> Vec<f64> {
+        let grid = &self.world.grid;
+        let entropy = self.world.config.entropy;
+        (0..grid.n_cells() as u32)
+            .map(|cell| entropy.value(self.info.lambda(self.world.info_index(cell))))
+            .collect()
+    }
+
+    /// The information map itself, for callers that need more than the accessors.
+    pub fn info(&self) -> &InfoMap {
+        &self.info
+    }
+
+    /// Metrics of the episode so far.
+    pub fn metrics(&self) -> EpisodeMetrics {
+        self.totals.metrics(self.info.t(), self.info.coverage_rate(), self.info.max_idleness())
+    }
+
+    /// Where each part of an agent's observation lies.
+    pub fn obs_layout(&self) -> &ObsLayout {
+        &self.obs_layout
+    }
+
+    /// Floats per agent observation.
+    pub fn obs_len(&self) -> usize {
+        self.obs_layout.len()
+    }
+
+    /// Floats in the global state.
+    pub fn state_len(&self) -> usize {
+        2 * self.world.pooling[0].n_blocks() + 2 * self.n_agents
+    }
+
+    /// Writes agent `agent_idx`'s observation (layout in [`crate::observation`]).
+    pub fn write_observation(&self, agent_idx: usize, out: &mut [f32]) -> Result<(), EnvError> {
+        if agent_idx >= self.n_agents {
+            return Err(EnvError::AgentIndex { agent_idx, n_agents: self.n_agents });
+        }
+        check_len("observation", self.obs_len(), out.len())?;
+        self.fill_observation(agent_idx, out);
+        Ok(())
+    }
+
+    /// Writes every agent's observation, agent after agent: `n_agents × obs_len`.
+    pub fn write_observations(&self, out: &mut [f32]) -> Result<(), EnvError> {
+        let len = self.obs_len();
+        check_len("observations", self.n_agents * len, out.len())?;
+        if len > 0 {
+            for (agent_idx, chunk) in out.chunks_exact_mut(len).enumerate() {
+                self.fill_observation(agent_idx, chunk);
+            }
+        }
+        Ok(())
+    }
+
+    fn fill_observation(&self, agent_idx: usize, out: &mut [f32]) {
+        let world = &*self.world;
+        let layout = &self.obs_layout;
+        let grid = &world.grid;
+        let (h, w) = (grid.height() as f32, grid.width() as f32);
+        let cell = self.agents[agent_idx];
+        let (row, col) = grid.position(cell);
+
+        if !layout.window_coverage.is_empty() {
+            let side = layout.window_side;
+            let radius = side / 2;
+            // pad >= radius, so the window's top-left corner is inside the padded map.
+            let top_left = world.info_index(cell) - radius * world.stride - radius;
+            // The λ window follows the S_c window directly.
+            let (head, tail) = out.split_at_mut(layout.window_lambda.start);
+            let cov_out = &mut head[layout.window_coverage.clone()];
+            let lam_out = &mut tail[..layout.window_lambda.len()];
+            for (dr, (cov_row, lam_row)) in
+                cov_out.chunks_exact_mut(side).zip(lam_out.chunks_exact_mut(side)).enumerate()
+            {
+                self.info.fill_window_row(top_left + dr * world.stride, cov_row, lam_row);
+            }
+        }
+        if !layout.global_lambda.is_empty() {
+            out[layout.global_lambda.clone()].copy_from_slice(&self.pools[world.obs_pool].lambda);
+        }
+        if !layout.own_position.is_empty() {
+            out[layout.own_position.start] = row as f32 / h;
+            out[layout.own_position.start + 1] = col as f32 / w;
+        }
+        if !layout.other_positions.is_empty() {
+            let mut at = layout.other_positions.start;
+            for (other_idx, &other) in self.agents.iter().enumerate() {
+                if other_idx == agent_idx {
+                    continue;
+                }
+                let (orow, ocol) = grid.position(other);
+                out[at] = (orow as f32 - row as f32) / h;
+                out[at + 1] = (ocol as f32 - col as f32) / w;
+                at += 2;
+            }
+        }
+        if !layout.last_action.is_empty() {
+            let part = &mut out[layout.last_action.clone()];
+            part.fill(0.0);
+            if let Some(action) = self.last_actions[agent_idx] {
+                part[usize::from(action.index())] = 1.0;
+            }
+        }
+        if !layout.agent_id.is_empty() {
+            let part = &mut out[layout.agent_id.clone()];
+            part.fill(0.0);
+            part[agent_idx] = 1.0;
+        }
+    }
+
+    /// Writes the global state for the mixer (layout in [`crate::observation`]).
+    pub fn write_state(&self, out: &mut [f32]) -> Result<(), EnvError> {
+        check_len("state", self.state_len(), out.len())?;
+        let pooled = &self.pools[0];
+        let n = pooled.lambda.len();
+        out[..n].copy_from_slice(&pooled.coverage);
+        out[n..2 * n].copy_from_slice(&pooled.lambda);
+        let grid = &self.world.grid;
+        let (h, w) = (grid.height() as f32, grid.width() as f32);
+        for (slot, (row, col)) in out[2 * n..].chunks_exact_mut(2).zip(self.positions()) {
+            slot[0] = row as f32 / h;
+            slot[1] = col as f32 / w;
+        }
+        Ok(())
+    }
+
+    /// Heap bytes this environment holds beyond the shared [`World`].
+    pub fn heap_bytes(&self) -> usize {
+        self.info.heap_bytes()
+            + self.agents.capacity() * size_of::<u32>()
+            + self.last_actions.capacity() * size_of::<Option<Action>>()
+            + self.agent_rewards.capacity() * size_of::<f64>()
+            + self.footprints.all_cells().len() * size_of::<u32>()
+            + self.intruders.capacity() * size_of::<Intruder>()
+            + self.pools.iter().map(PooledMeans::heap_bytes).sum::<usize>()
+            + self.history.capacity() * size_of::<u32>()
+            + self.expiring.all_cells().len() * size_of::<u32>()
+            + self.events.spawned.capacity() * size_of::<SpawnEvent>()
+            + (self.events.caught.capacity() + self.events.left.capacity()) * size_of::<u32>()
+    }
+}
+
+fn check_len(what: &'static str, expected: usize, found: usize) -> Result<(), EnvError> {
+    if expected == found { Ok(()) } else { Err(EnvError::BufferSize { what, expected, found }) }
+}

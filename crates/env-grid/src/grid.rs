@@ -1,0 +1,336 @@
+//! The occupancy grid and its text format (SPEC §1).
+
+use crate::{Action, ActionMask, MapError};
+
+/// Maps larger than this are refused: cell indices are `u32` and the
+/// per-environment state grows with the map.
+pub const MAX_CELLS: usize = 1 << 24;
+
+/// An H×W occupancy grid with its preferred start cells.
+///
+/// Immutable once built; environments share it. Cells are addressed by
+/// `row * width + col` (0-indexed from the top-left).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Grid {
+    height: usize,
+    width: usize,
+    obstacle: Vec<bool>,
+    start_cells: Vec<u32>,
+    free_cells: Vec<u32>,
+    action_masks: Vec<ActionMask>,
+}
+
+impl Grid {
+    /// Parses the map text format: one line per row, `.` free, `#` obstacle,
+    /// `S` preferred start cell (free). Lines starting with `;` are comments,
+    /// blank lines are skipped, trailing whitespace is ignored. `origin` (a file
+    /// name) prefixes every error message.
+    pub fn parse(text: &str, origin: &str) -> Result<Grid, MapError> {
+        let origin = origin.to_string();
+        let mut obstacle = Vec::new();
+        let mut start_cells = Vec::new();
+        let mut row_lines = Vec::new();
+        let mut width = 0;
+        let mut last_line = 0;
+        for (line_idx, raw) in text.lines().enumerate() {
+            let line = line_idx + 1;
+            last_line = line;
+            let row = raw.trim_end();
+            if row.is_empty() || row.starts_with(';') {
+                continue;
+            }
+            let row_idx = row_lines.len();
+            let mut n_cells = 0;
+            for (col, ch) in row.chars().enumerate() {
+                let blocked = match ch {
+                    '.' => false,
+                    '#' => true,
+                    'S' => {
+                        start_cells.push((row_idx, col));
+                        false
+                    }
+                    found => {
+                        return Err(MapError::UnknownChar { origin, line, column: col + 1, found });
+                    }
+                };
+                obstacle.push(blocked);
+                n_cells += 1;
+            }
+            if row_idx == 0 {
+                width = n_cells;
+            } else if n_cells != width {
+                return Err(MapError::RaggedRow {
+                    origin,
+                    line,
+                    column: n_cells.min(width) + 1,
+                    found: n_cells,
+                    expected: width,
+                    first_line: row_lines[0],
+                });
+            }
+            row_lines.push(line);
+            if obstacle.len() > MAX_CELLS {
+                return Err(MapError::TooLarge { origin, height: row_lines.len(), width, max: MAX_CELLS });
+            }
+        }
+        if row_lines.is_empty() {
+            return Err(MapError::Empty { origin, line: last_line.max(1) });
+        }
+        let height = row_lines.len();
+        let start_cells = start_cells.iter().map(|&(r, c)| (r * width + c) as u32).collect();
+        Grid::build(height, width, obstacle, start_cells, &origin, |row| row_lines[row])
+    }
+
+    /// A grid from an obstacle mask (row-major, `height * width` long) and
+    /// start cells given as (row, col), validated like a parsed map.
+    pub fn from_obstacles(
+        height: usize,
+        width: usize,
+        obstacle: Vec<bool>,
+        start_cells: &[(usize, usize)],
+    ) -> Result<Grid, MapError> {
+        let origin = "<grid>";
+        if height == 0 || width == 0 || obstacle.len() != height * width {
+            return Err(MapError::Empty { origin: origin.into(), line: 1 });
+        }
+        if obstacle.len() > MAX_CELLS {
+            return Err(MapError::TooLarge { origin: origin.into(), height, width, max: MAX_CELLS });
+        }
+        let starts = start_cells.iter().map(|&(r, c)| (r * width + c) as u32).collect();
+        Grid::build(height, width, obstacle, starts, origin, |row| row + 1)
+    }
+
+    fn build(
+        height: usize,
+        width: usize,
+        obstacle: Vec<bool>,
+        mut start_cells: Vec<u32>,
+        origin: &str,
+        line_of_row: impl Fn(usize) -> usize,
+    ) -> Result<Grid, MapError> {
+        let free_cells: Vec<u32> = (0..obstacle.len()).filter(|&i| !obstacle[i]).map(|i| i as u32).collect();
+        if free_cells.is_empty() {
+            return Err(MapError::NoFreeCell { origin: origin.into(), line: line_of_row(0), column: 1 });
+        }
+        start_cells.retain(|&s| (s as usize) < obstacle.len() && !obstacle[s as usize]);
+        start_cells.sort_unstable();
+        start_cells.dedup();
+
+        let components = components(height, width, &obstacle);
+        if components.len() > 1 {
+            // Point at the first cell of the largest component but one, so the
+            // message names a cell that cannot be reached from the bulk of the map.
+            let mut sizes: Vec<usize> = components.iter().map(|c| c.1).collect();
+            sizes.sort_unstable_by(|a, b| b.cmp(a));
+            let mut by_size: Vec<&(u32, usize)> = components.iter().collect();
+            by_size.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+            let (first_cell, size) = *by_size[1];
+            let (row, col) = (first_cell as usize / width, first_cell as usize % width);
+            return Err(MapError::Disconnected {
+                origin: origin.into(),
+                line: line_of_row(row),
+                column: col + 1,
+                sizes,
+                size,
+            });
+        }
+
+        let mut grid = Grid { height, width, obstacle, start_cells, free_cells, action_masks: Vec::new() };
+        grid.action_masks = (0..grid.n_cells()).map(|i| grid.compute_mask(i / width, i % width)).collect();
+        Ok(grid)
+    }
+
+    fn compute_mask(&self, row: usize, col: usize) -> ActionMask {
+        let mut mask = ActionMask::STAY_ONLY;
+        if self.obstacle[row * self.width + col] {
+            return mask;
+        }
+        for action in &Action::ALL[1..] {
+            let (dr, dc) = action.delta();
+            let target = self.offset(row, col, dr, dc);
+            let sides_free = !action.is_diagonal()
+                || (self.offset(row, col, dr, 0).is_some() && self.offset(row, col, 0, dc).is_some());
+            if target.is_some() && sides_free {
+                mask.insert(*action);
+            }
+        }
+        mask
+    }
+
+    /// The free cell at (row + dr, col + dc), if it is inside and free.
+    fn offset(&self, row: usize, col: usize, dr: i32, dc: i32) -> Option<(usize, usize)> {
+        let r = row as i64 + i64::from(dr);
+        let c = col as i64 + i64::from(dc);
+        if r < 0 || c < 0 || r >= self.height as i64 || c >= self.width as i64 {
+            return None;
+        }
+        let (r, c) = (r as usize, c as usize);
+        (!self.obstacle[r * self.width + c]).then_some((r, c))
+    }
+
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    pub fn n_cells(&self) -> usize {
+        self.height * self.width
+    }
+
+    pub fn n_free(&self) -> usize {
+        self.free_cells.len()
+    }
+
+    /// Whether (row, col) is inside the map and free.
+    pub fn is_free(&self, row: usize, col: usize) -> bool {
+        row < self.height && col < self.width && !self.obstacle[row * self.width + col]
+    }
+
+    /// Free cells in reading order, as `row * width + col`.
+    pub fn free_cells(&self) -> &[u32] {
+        &self.free_cells
+    }
+
+    /// The free `S` cells, in reading order.
+    pub fn start_cells(&self) -> &[u32] {
+        &self.start_cells
+    }
+
+    /// Row-major obstacle mask.
+    pub fn obstacles(&self) -> &[bool] {
+        &self.obstacle
+    }
+
+    /// The moves available from (row, col) (SPEC §2); only `Stay` on an obstacle.
+    pub fn available(&self, row: usize, col: usize) -> ActionMask {
+        self.action_masks[row * self.width + col]
+    }
+
+    /// The cell index an action leads to from `cell`; `None` if it is not available.
+    pub fn apply(&self, cell: u32, action: Action) -> Option<u32> {
+        let (row, col) = self.position(cell);
+        if !self.available(row, col).contains(action) {
+            return None;
+        }
+        let (dr, dc) = action.delta();
+        Some(
+            ((row as i64 + i64::from(dr)) as usize * self.width + (col as i64 + i64::from(dc)) as usize)
+                as u32,
+        )
+    }
+
+    /// (row, col) of a cell index.
+    pub fn position(&self, cell: u32) -> (usize, usize) {
+        (cell as usize / self.width, cell as usize % self.width)
+    }
+
+    /// The map in its text format, without comments.
+    pub fn to_text(&self) -> String {
+        let mut text = String::with_capacity(self.height * (self.width + 1));
+        for row in 0..self.height {
+            for col in 0..self.width {
+                let i = row * self.width + col;
+                text.push(if self.obstacle[i] {
+                    '#'
+                } else if self.start_cells.binary_search(&(i as u32)).is_ok() {
+                    'S'
+                } else {
+                    '.'
+                });
+            }
+            text.push('\n');
+        }
+        text
+    }
+}
+
+/// The 4-connected components of the free cells, each as (first cell in
+/// reading order, size), in order of first cell.
+fn components(height: usize, width: usize, obstacle: &[bool]) -> Vec<(u32, usize)> {
+    let mut label = vec![false; obstacle.len()];
+    let mut stack = Vec::new();
+    let mut found = Vec::new();
+    for start in 0..obstacle.len() {
+        if obstacle[start] || label[start] {
+            continue;
+        }
+        label[start] = true;
+        stack.push(start);
+        let mut size = 0;
+        while let Some(i) = stack.pop() {
+            size += 1;
+            let (r, c) = (i / width, i % width);
+            let mut visit = |j: usize| {
+                if !obstacle[j] && !label[j] {
+                    label[j] = true;
+                    stack.push(j);
+                }
+            };
+            if r > 0 {
+                visit(i - width);
+            }
+            if r + 1 < height {
+                visit(i + width);
+            }
+            if c > 0 {
+                visit(i - 1);
+            }
+            if c + 1 < width {
+                visit(i + 1);
+            }
+        }
+        found.push((start as u32, size));
+    }
+    found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_comments_starts_and_trailing_space() {
+        let grid = Grid::parse("; a comment\n.S.  \n#..\n\n", "t.txt").unwrap();
+        assert_eq!((grid.height(), grid.width()), (2, 3));
+        assert_eq!(grid.start_cells(), &[1]);
+        assert!(!grid.is_free(1, 0));
+        assert_eq!(grid.n_free(), 5);
+        assert_eq!(grid.to_text(), ".S.\n#..\n");
+    }
+
+    #[test]
+    fn start_cells_on_later_rows_are_indexed_by_row() {
+        let grid = Grid::parse("...\n..S\nS..\n", "t").unwrap();
+        assert_eq!(grid.start_cells(), &[5, 6]);
+    }
+
+    #[test]
+    fn errors_name_file_line_and_column() {
+        let err = |text: &str| Grid::parse(text, "m.txt").unwrap_err().to_string();
+        assert_eq!(err("...\n.x.\n"), "m.txt:2:2: unknown character 'x' (expected '.', '#' or 'S')");
+        assert_eq!(err("; c\n...\n..\n"), "m.txt:3:3: row has 2 cells but the first row (line 2) has 3");
+        assert_eq!(err("; only a comment\n"), "m.txt:1:1: empty map: no rows");
+        assert_eq!(err(""), "m.txt:1:1: empty map: no rows");
+        assert_eq!(err("##\n##\n"), "m.txt:1:1: map has no free cell");
+        assert_eq!(
+            err("..#.\n..#.\n###.\n"),
+            "m.txt:1:4: free cells are not 4-connected: 2 components of sizes 4, 3 (this cell is in the one of 3)"
+        );
+    }
+
+    #[test]
+    fn diagonal_moves_need_both_sides_free() {
+        let grid = Grid::parse("..\n#.\n", "t").unwrap();
+        let mask = grid.available(0, 0);
+        assert!(mask.contains(Action::Right));
+        assert!(!mask.contains(Action::DownRight));
+        assert!(!mask.contains(Action::Down));
+        assert!(!mask.contains(Action::Up));
+        assert!(mask.contains(Action::Stay));
+        assert_eq!(grid.apply(0, Action::Right), Some(1));
+        assert_eq!(grid.apply(0, Action::DownRight), None);
+    }
+}

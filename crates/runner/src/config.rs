@@ -1,0 +1,132 @@
+//! Loading maps and environment configs from files.
+//!
+//! Per-map defaults live in `configs/maps.toml` (compiled in, so the binary
+//! works from any directory); a `--config FILE` [env] table and the flags
+//! override them, in that order.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use env_grid::{EnvConfig, Grid};
+use serde::Deserialize;
+use toml::{Table, Value};
+
+use crate::cli::EnvArgs;
+
+/// The per-map defaults shipped in `configs/maps.toml`.
+const MAP_DEFAULTS: &str = include_str!("../../../configs/maps.toml");
+
+/// Reads and validates a map file; errors name the file, line and column.
+pub fn load_grid(path: &Path) -> Result<Grid> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read map file {}", path.display()))?;
+    Ok(Grid::parse(&text, &path.display().to_string())?)
+}
+
+/// The environment config for a map: the map's defaults, then the [env]
+/// table of `config_file`, then the flags.
+pub fn env_config(args: &EnvArgs) -> Result<EnvConfig> {
+    let mut env = map_defaults(&args.map)?;
+    if let Some(file) = &args.config {
+        let mut table = read_toml(file)?;
+        let keys: Vec<String> = table.keys().filter(|k| *k != "env").cloned().collect();
+        if let Some(key) = keys.first() {
+            bail!("{}: unknown table or key `{key}` (expected [env])", file.display());
+        }
+        if let Some(value) = table.remove("env") {
+            let Value::Table(overrides) = value else {
+                bail!("{}: `env` must be a table", file.display());
+            };
+            merge(&mut env, overrides);
+        }
+    }
+    let origin =
+        args.config.as_ref().map_or_else(|| "configs/maps.toml".to_string(), |f| f.display().to_string());
+    let mut config = EnvConfig::deserialize(Value::Table(env))
+        .map_err(|e| anyhow::anyhow!("{origin}: [env]: {}", one_line(e.message())))?;
+    if let Some(reward) = args.reward {
+        config.reward = reward.into();
+    }
+    if let Some(model) = args.intruders {
+        config.intruders.model = model.into();
+    }
+    config.validate().with_context(|| format!("{origin}: [env]"))?;
+    Ok(config)
+}
+
+/// [default] overlaid with [map.<stem>] of `configs/maps.toml`.
+fn map_defaults(map: &Path) -> Result<Table> {
+    let all: Table = toml::from_str(MAP_DEFAULTS).context("configs/maps.toml (compiled in) is malformed")?;
+    let mut env = match all.get("default") {
+        Some(Value::Table(t)) => t.clone(),
+        _ => Table::new(),
+    };
+    let stem = map.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
+    if let Some(Value::Table(maps)) = all.get("map") {
+        if let Some(Value::Table(specific)) = maps.get(stem) {
+            merge(&mut env, specific.clone());
+        }
+    }
+    Ok(env)
+}
+
+/// Parses a TOML file; a syntax error becomes one line with its position.
+pub fn read_toml(path: &Path) -> Result<Table> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read config file {}", path.display()))?;
+    text.parse::<Table>().map_err(|e| {
+        let (line, column) = e.span().map_or((1, 1), |span| line_column(&text, span.start));
+        anyhow::anyhow!("{}:{line}:{column}: {}", path.display(), one_line(e.message()))
+    })
+}
+
+/// Deep merge: tables merge key by key, anything else is replaced.
+fn merge(base: &mut Table, overrides: Table) {
+    for (key, value) in overrides {
+        match (base.get_mut(&key), value) {
+            (Some(Value::Table(b)), Value::Table(o)) => merge(b, o),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, column)
+}
+
+fn one_line(message: &str) -> String {
+    message.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn map_defaults_follow_the_file_stem() {
+        let horizon = |name: &str| map_defaults(Path::new(name)).unwrap()["horizon"].as_integer();
+        assert_eq!(horizon("maps/map3.txt"), Some(400));
+        assert_eq!(horizon("elsewhere/map1.txt"), Some(1000));
+        assert_eq!(horizon("custom.txt"), Some(1000));
+    }
+
+    #[test]
+    fn merge_is_deep() {
+        let mut base: Table = toml::from_str("a = 1\n[t]\nx = 1\ny = 2\n").unwrap();
+        merge(&mut base, toml::from_str("[t]\ny = 3\n").unwrap());
+        assert_eq!(base["t"]["x"].as_integer(), Some(1));
+        assert_eq!(base["t"]["y"].as_integer(), Some(3));
+        assert_eq!(base["a"].as_integer(), Some(1));
+    }
+
+    #[test]
+    fn positions_are_one_based() {
+        assert_eq!(line_column("ab\ncd", 4), (2, 2));
+        assert_eq!(line_column("ab", 0), (1, 1));
+    }
+}

@@ -1,0 +1,66 @@
+//! `mvpm`: the command-line runner of the workspace.
+//!
+//! Every subcommand parses its flags, loads maps and configs (the only place
+//! besides `xtask` that touches the filesystem), drives the library crates and
+//! prints its results. Errors end the process with one line on stderr and a
+//! non-zero exit code, never a panic.
+
+mod bench;
+mod cli;
+mod config;
+mod rollout;
+
+use std::io::Write;
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    pin_rayon_threads();
+    let cli = match cli::Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(err) => {
+            use clap::error::ErrorKind;
+            if matches!(err.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                // Help and version go to stdout with exit 0, as clap prints them.
+                let _ = err.print();
+                return ExitCode::SUCCESS;
+            }
+            if err.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                let _ = err.print();
+                return ExitCode::from(2);
+            }
+            let rendered = err.to_string();
+            let first = rendered.lines().next().unwrap_or("invalid arguments");
+            eprintln!("mvpm: {}", first.trim_start_matches("error: "));
+            return ExitCode::from(2);
+        }
+    };
+    match cli::run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) if is_broken_pipe(&err) => ExitCode::SUCCESS,
+        Err(err) => {
+            let message = format!("{err:#}").replace('\n', " ");
+            let _ = writeln!(std::io::stderr(), "mvpm: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// candle's CPU backend re-counts the CPUs on every matmul when
+/// `RAYON_NUM_THREADS` is unset (about 29 µs a call), so it is set once here,
+/// before any thread exists, unless the user chose a value.
+fn pin_rayon_threads() {
+    if std::env::var_os("RAYON_NUM_THREADS").is_none() {
+        let n = std::thread::available_parallelism().map_or(1, |n| n.get());
+        // SAFETY: called first thing in `main`, while the process has one thread.
+        unsafe { std::env::set_var("RAYON_NUM_THREADS", n.to_string()) };
+    }
+}
+
+/// A reader that closed our stdout early (`mvpm rollout ... | head`) is not an error.
+fn is_broken_pipe(err: &anyhow::Error) -> bool {
+    err.chain().any(|cause| {
+        cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}

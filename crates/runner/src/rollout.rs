@@ -1,0 +1,158 @@
+//! `mvpm rollout`: one episode as JSON Lines (SPEC §12).
+
+use std::io::{BufWriter, Write};
+use std::sync::Arc;
+
+use anyhow::{Context, Result, bail};
+use env_grid::seeding::{Stream, stream_rng};
+use env_grid::{Action, Env, World};
+use serde::Serialize;
+
+use crate::cli::{PolicyArg, RolloutArgs};
+use crate::config::{env_config, load_grid};
+
+#[derive(Serialize)]
+struct ResetRecord<'a> {
+    event: &'static str,
+    height: usize,
+    width: usize,
+    n_agents: usize,
+    horizon: u32,
+    seed: u64,
+    reward: &'a str,
+    positions: Vec<[usize; 2]>,
+}
+
+#[derive(Serialize)]
+struct StepRecord<'a> {
+    event: &'static str,
+    t: u32,
+    actions: Vec<u8>,
+    positions: Vec<[usize; 2]>,
+    team_reward: f64,
+    agent_rewards: &'a [f64],
+    coverage: f64,
+    lambda_mean: f64,
+    entropy_total: f64,
+    spawned: Vec<[u64; 3]>,
+    caught: &'a [u32],
+    intruders: Vec<[u64; 3]>,
+}
+
+#[derive(Serialize)]
+struct SummaryRecord {
+    event: &'static str,
+    total_reward: f64,
+    coverage_rate: f64,
+    spawned: u32,
+    caught: u32,
+    catch_rate: Option<f64>,
+    mean_catch_step: Option<f64>,
+    mean_idleness: f64,
+    max_idleness: u32,
+}
+
+pub fn run(args: &RolloutArgs) -> Result<()> {
+    let map = args.env.map.display().to_string();
+    let grid = load_grid(&args.env.map)?;
+    let config = env_config(&args.env)?;
+    let horizon = config.horizon;
+    let steps = args.steps.unwrap_or(horizon);
+    if steps == 0 {
+        bail!("--steps must be at least 1");
+    }
+    if steps > horizon {
+        bail!("--steps {steps} exceeds the horizon T = {horizon} of {map}");
+    }
+    let reward_name = config.reward.name();
+    let world = Arc::new(World::new(grid, config).with_context(|| map.clone())?);
+    let mut env =
+        Env::new(world, args.env.agents).with_context(|| format!("--agents {} on {map}", args.env.agents))?;
+    env.reset(args.seed);
+
+    let mut out = BufWriter::new(std::io::stdout().lock());
+    let grid = env.world().grid().clone();
+    write_line(
+        &mut out,
+        &ResetRecord {
+            event: "reset",
+            height: grid.height(),
+            width: grid.width(),
+            n_agents: env.n_agents(),
+            horizon,
+            seed: args.seed,
+            reward: reward_name,
+            positions: positions(&env),
+        },
+    )?;
+
+    let mut policy_rng = stream_rng(args.seed, Stream::Exploration);
+    let mut actions = vec![Action::Stay; env.n_agents()];
+    for _ in 0..steps {
+        match args.policy {
+            PolicyArg::Random => {
+                for (agent_idx, action) in actions.iter_mut().enumerate() {
+                    *action = env.available_actions(agent_idx).sample(&mut policy_rng);
+                }
+            }
+        }
+        let outcome = env.step(&actions)?;
+        let events = env.events();
+        write_line(
+            &mut out,
+            &StepRecord {
+                event: "step",
+                t: env.t(),
+                actions: actions.iter().map(|a| a.index()).collect(),
+                positions: positions(&env),
+                team_reward: outcome.team_reward,
+                agent_rewards: env.agent_rewards(),
+                coverage: env.info().coverage_rate(),
+                lambda_mean: env.lambda_mean(),
+                entropy_total: env.entropy_total(),
+                spawned: events
+                    .spawned
+                    .iter()
+                    .map(|s| [u64::from(s.id), s.row as u64, s.col as u64])
+                    .collect(),
+                caught: &events.caught,
+                intruders: env
+                    .intruders()
+                    .iter()
+                    .map(|i| {
+                        let (row, col) = grid.position(i.cell);
+                        [u64::from(i.id), row as u64, col as u64]
+                    })
+                    .collect(),
+            },
+        )?;
+    }
+
+    let metrics = env.metrics();
+    write_line(
+        &mut out,
+        &SummaryRecord {
+            event: "summary",
+            total_reward: metrics.total_reward,
+            coverage_rate: metrics.coverage_rate,
+            spawned: metrics.spawned,
+            caught: metrics.caught,
+            catch_rate: metrics.catch_rate,
+            mean_catch_step: metrics.mean_catch_step,
+            mean_idleness: metrics.mean_idleness,
+            max_idleness: metrics.max_idleness,
+        },
+    )?;
+    out.flush().context("writing the trace to stdout")?;
+    Ok(())
+}
+
+fn positions(env: &Env) -> Vec<[usize; 2]> {
+    env.positions().map(|(r, c)| [r, c]).collect()
+}
+
+fn write_line(out: &mut impl Write, record: &impl Serialize) -> Result<()> {
+    serde_json::to_writer(&mut *out, record).context("writing the trace to stdout")?;
+    out.write_all(b"\n").context("writing the trace to stdout")?;
+    Ok(())
+}
