@@ -205,7 +205,7 @@ struct TotalSums {
 /// What one step of observation produced.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepGain {
-    /// R_t, the sum of the agents' rewards (added in agent order).
+    /// R_t = Σ g_c over the union of the footprints, each cell once.
     pub team_reward: f64,
     /// Free cells in the union of the footprints.
     pub n_seen: u32,
@@ -415,7 +415,8 @@ impl InfoMap {
         self.gains.resize(self.seen.len(), 0.0);
         model.gains(&self.seen, &mut self.gains);
 
-        let mut team_reward = 0.0;
+        // R_t = Σ_c g_c over the union; the agents' shares add up to it up to rounding.
+        let team_reward = self.gains.iter().sum();
         for (agent_idx, reward) in agent_rewards.iter_mut().enumerate() {
             let mut sum = 0.0;
             for &cell in footprints.agent(agent_idx) {
@@ -429,7 +430,6 @@ impl InfoMap {
                 }
             }
             *reward = sum;
-            team_reward += sum;
         }
 
         let t = self.t;
@@ -748,7 +748,8 @@ mod tests {
         let e = Entropy::SingleTerm.value(0.5);
         assert_eq!(r[0], e + e / 2.0);
         assert_eq!(r[1], e / 2.0 + e);
-        assert_eq!(gain.team_reward, r[0] + r[1]);
+        assert_eq!(gain.team_reward, 3.0 * e);
+        assert!((r[0] + r[1] - gain.team_reward).abs() < 1e-15);
         assert_eq!(gain.n_seen, 3);
         assert_eq!(gain.newly_covered, 3);
     }

@@ -82,9 +82,9 @@ proptest! {
             let mut rewards = vec![f64::NAN; agents.len()];
             let gain = map.step(&f, model, &mut rewards).unwrap();
 
-            // Σ_i r_i is R_t, added in agent order.
+            // Σ_i r_i is R_t: nothing lost or counted twice by the split.
             let sum: f64 = rewards.iter().sum();
-            prop_assert_eq!(sum, gain.team_reward);
+            prop_assert!((sum - gain.team_reward).abs() <= 1e-12 * (1.0 + gain.team_reward.abs()));
 
             for c in 0..kinds.len() {
                 let l = map.lambda(c);

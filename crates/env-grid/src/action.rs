@@ -140,7 +140,7 @@ mod tests {
     fn nth_walks_set_bits_in_order() {
         let mask = ActionMask::from_bits(0b1_0010_1001);
         let all: Vec<_> = (0..mask.count()).map(|k| mask.nth(k).unwrap()).collect();
-        assert_eq!(all, vec![Action::Stay, Action::Right, Action::DownLeft, Action::UpLeft]);
+        assert_eq!(all, vec![Action::Stay, Action::Right, Action::Down, Action::UpLeft]);
         assert_eq!(mask.nth(4), None);
         assert_eq!(mask.iter().collect::<Vec<_>>(), all);
     }

@@ -98,7 +98,7 @@ impl World {
 /// What one step returned.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepOutcome {
-    /// R_t, the sum of the agents' rewards.
+    /// R_t, the gain of the union of the footprints (the agents' rewards add up to it).
     pub team_reward: f64,
     /// The episode reached its horizon (a time limit, not a terminal state).
     pub done: bool,

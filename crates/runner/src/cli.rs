@@ -30,12 +30,14 @@ enum BenchCommand {
 
 /// Which map and environment: shared by every subcommand that builds one.
 #[derive(Debug, Clone, Args)]
+// Numeric flags accept a leading '-' so that `--agents -3` is reported as a
+// bad value of --agents rather than as an unknown flag.
 pub struct EnvArgs {
     /// Map file (`.` free, `#` obstacle, `S` start cell).
     #[arg(long, value_name = "PATH")]
     pub map: PathBuf,
     /// Number of agents.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub agents: usize,
     /// TOML file whose [env] table overrides the map's defaults.
     #[arg(long, value_name = "FILE")]
@@ -53,10 +55,10 @@ pub struct RolloutArgs {
     #[command(flatten)]
     pub env: EnvArgs,
     /// Episode seed.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub seed: u64,
     /// Steps to run (default: the horizon T).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub steps: Option<u32>,
     /// The policy that picks the actions.
     #[arg(long, value_enum, default_value_t = PolicyArg::Random)]
@@ -68,10 +70,10 @@ pub struct BenchEnvArgs {
     #[command(flatten)]
     pub env: EnvArgs,
     /// Steps to time (episodes restart at the horizon).
-    #[arg(long, value_name = "K", default_value_t = 200_000)]
+    #[arg(long, value_name = "K", allow_negative_numbers = true, default_value_t = 200_000)]
     pub steps: u64,
     /// Seed of the first episode and of the random actions.
-    #[arg(long, value_name = "S", default_value_t = 0)]
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
     pub seed: u64,
 }
 

@@ -30,9 +30,12 @@ fn main() -> ExitCode {
                 let _ = err.print();
                 return ExitCode::from(2);
             }
+            // clap's first paragraph says what is wrong (a list of missing
+            // flags follows on indented lines); usage and tips come after it.
             let rendered = err.to_string();
-            let first = rendered.lines().next().unwrap_or("invalid arguments");
-            eprintln!("mvpm: {}", first.trim_start_matches("error: "));
+            let paragraph: Vec<&str> =
+                rendered.lines().take_while(|l| !l.trim().is_empty()).map(str::trim).collect();
+            eprintln!("mvpm: {}", paragraph.join(" ").trim_start_matches("error: "));
             return ExitCode::from(2);
         }
     };

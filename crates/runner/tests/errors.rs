@@ -1,0 +1,136 @@
+//! Bad input: one line on stderr naming what and where, a non-zero exit, no panic.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Runs mvpm, asserts it failed cleanly, and returns its one stderr line.
+fn fails(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_mvpm"))
+        .args(args)
+        .current_dir(workspace())
+        .env("RUST_BACKTRACE", "1")
+        .output()
+        .expect("mvpm runs");
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(!out.status.success(), "mvpm {args:?} succeeded");
+    assert_ne!(out.status.code(), Some(101), "mvpm {args:?} panicked: {stderr}");
+    assert!(!stderr.contains("panicked") && !stderr.contains("backtrace"), "{stderr}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "mvpm {args:?} printed {} lines: {stderr}", lines.len());
+    assert!(out.stdout.is_empty(), "no trace on error");
+    lines[0].to_string()
+}
+
+fn rollout_on(map: &Path, agents: &str) -> String {
+    fails(&["rollout", "--map", map.to_str().unwrap(), "--agents", agents, "--seed", "1"])
+}
+
+fn map_file(dir: &tempfile::TempDir, name: &str, text: &str) -> PathBuf {
+    let path = dir.path().join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn bad_maps_name_file_line_and_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        ("char.txt", "...\n.x.\n", "char.txt:2:2: unknown character 'x'"),
+        ("ragged.txt", "; c\n....\n..\n", "ragged.txt:3:3: row has 2 cells but the first row (line 2) has 4"),
+        ("empty.txt", "; nothing\n\n", "empty.txt:2:1: empty map: no rows"),
+        ("blocked.txt", "###\n###\n", "blocked.txt:1:1: map has no free cell"),
+        (
+            "split.txt",
+            "..#..\n..#..\n",
+            "split.txt:1:4: free cells are not 4-connected: 2 components of sizes 4, 4",
+        ),
+    ];
+    for (name, text, expected) in cases {
+        let path = map_file(&dir, name, text);
+        let line = rollout_on(&path, "1");
+        assert!(line.contains(expected), "{name}: {line}");
+        assert!(line.contains(path.to_str().unwrap()), "{name}: names the file: {line}");
+    }
+}
+
+#[test]
+fn missing_map_file() {
+    let line = fails(&["rollout", "--map", "maps/nope.txt", "--agents", "3", "--seed", "1"]);
+    assert!(line.contains("cannot read map file maps/nope.txt"), "{line}");
+}
+
+#[test]
+fn agent_counts_out_of_range() {
+    let zero = fails(&["rollout", "--map", "maps/map2.txt", "--agents", "0", "--seed", "1"]);
+    assert!(zero.contains("--agents 0") && zero.contains("at least one agent"), "{zero}");
+    let many = fails(&["rollout", "--map", "maps/map2.txt", "--agents", "2000", "--seed", "1"]);
+    assert!(many.contains("only 1933 free cells"), "{many}");
+    let text = fails(&["rollout", "--map", "maps/map2.txt", "--agents", "six", "--seed", "1"]);
+    assert!(text.contains("invalid value 'six' for '--agents <N>'"), "{text}");
+    let negative = fails(&["bench", "env", "--map", "maps/map2.txt", "--agents", "-3"]);
+    assert!(negative.contains("--agents"), "{negative}");
+}
+
+#[test]
+fn unknown_flags_and_values() {
+    let base = ["rollout", "--map", "maps/map2.txt", "--agents", "3", "--seed", "1"];
+    let with = |extra: &[&str]| fails(&[&base[..], extra].concat());
+    assert!(with(&["--frobnicate"]).contains("unexpected argument '--frobnicate'"));
+    assert!(with(&["--reward", "money"]).contains("invalid value 'money' for '--reward"));
+    assert!(with(&["--intruders", "ninja"]).contains("invalid value 'ninja' for '--intruders"));
+    assert!(with(&["--policy", "oracle"]).contains("invalid value 'oracle' for '--policy"));
+    assert!(with(&["--steps", "0"]).contains("--steps must be at least 1"));
+    assert!(
+        with(&["--steps", "1001"]).contains("--steps 1001 exceeds the horizon T = 1000 of maps/map2.txt")
+    );
+    let bad_seed = fails(&["rollout", "--map", "maps/map2.txt", "--agents", "3", "--seed", "x"]);
+    assert!(bad_seed.contains("invalid value 'x' for '--seed"), "{bad_seed}");
+    let no_seed = fails(&["rollout", "--map", "maps/map2.txt", "--agents", "3"]);
+    assert!(no_seed.contains("--seed"), "{no_seed}");
+    assert!(fails(&["teleport"]).contains("unrecognized subcommand 'teleport'"));
+}
+
+#[test]
+fn bad_configs_name_the_key_or_position() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |name: &str, text: &str| {
+        let path = map_file(&dir, name, text);
+        fails(&[
+            "rollout",
+            "--map",
+            "maps/map2.txt",
+            "--agents",
+            "3",
+            "--seed",
+            "1",
+            "--config",
+            path.to_str().unwrap(),
+        ])
+    };
+    let unknown = run("unknown.toml", "[env]\nhorizn = 5\n");
+    assert!(unknown.contains("unknown.toml") && unknown.contains("horizn"), "{unknown}");
+    let nested = run("nested.toml", "[env.intruders]\nspawn_prob = 2.0\n");
+    assert!(nested.contains("intruders.spawn_prob must lie in [0, 1]"), "{nested}");
+    let syntax = run("syntax.toml", "[env]\nhorizon = = 3\n");
+    assert!(syntax.contains("syntax.toml:2:"), "{syntax}");
+    let table = run("table.toml", "[train]\nx = 1\n");
+    assert!(table.contains("unknown table or key `train`"), "{table}");
+    let wrong_type = run("type.toml", "[env]\nhorizon = \"long\"\n");
+    assert!(wrong_type.contains("type.toml: [env]: invalid type"), "{wrong_type}");
+    let missing = fails(&[
+        "rollout",
+        "--map",
+        "maps/map2.txt",
+        "--agents",
+        "3",
+        "--seed",
+        "1",
+        "--config",
+        "nope.toml",
+    ]);
+    assert!(missing.contains("cannot read config file nope.toml"), "{missing}");
+}

@@ -1,0 +1,375 @@
+//! `mvpm rollout` traces checked against SPEC §12 by an independent, naive
+//! re-implementation of the world (λ by its recursion, footprints by brute
+//! force), so the trace is verified rather than compared with itself.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use serde_json::Value;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn mvpm(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_mvpm")).args(args).current_dir(workspace()).output().expect("mvpm runs")
+}
+
+fn rollout(args: &[&str]) -> String {
+    let out = mvpm(args);
+    assert!(out.status.success(), "mvpm {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).expect("utf-8 trace")
+}
+
+/// The naive world: obstacle mask from the map text.
+struct NaiveMap {
+    height: usize,
+    width: usize,
+    blocked: Vec<bool>,
+}
+
+impl NaiveMap {
+    fn read(path: &Path) -> NaiveMap {
+        let text = std::fs::read_to_string(path).expect("map readable");
+        let rows: Vec<&str> =
+            text.lines().map(str::trim_end).filter(|l| !l.is_empty() && !l.starts_with(';')).collect();
+        let width = rows[0].len();
+        let blocked = rows.iter().flat_map(|r| r.chars().map(|c| c == '#')).collect();
+        NaiveMap { height: rows.len(), width, blocked }
+    }
+
+    fn free(&self, r: i64, c: i64) -> bool {
+        r >= 0
+            && c >= 0
+            && (r as usize) < self.height
+            && (c as usize) < self.width
+            && !self.blocked[r as usize * self.width + c as usize]
+    }
+
+    fn footprint(&self, r: i64, c: i64) -> Vec<usize> {
+        let mut cells = Vec::new();
+        for dr in -1..=1 {
+            for dc in -1..=1 {
+                if self.free(r + dr, c + dc) {
+                    cells.push((r + dr) as usize * self.width + (c + dc) as usize);
+                }
+            }
+        }
+        cells
+    }
+
+    fn available(&self, r: i64, c: i64, action: i64) -> Option<(i64, i64)> {
+        let deltas = [(0, 0), (-1, 0), (-1, 1), (0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1)];
+        let (dr, dc) = deltas[action as usize];
+        let ok = self.free(r + dr, c + dc)
+            && (dr == 0 || dc == 0 || (self.free(r + dr, c) && self.free(r, c + dc)));
+        ok.then_some((r + dr, c + dc))
+    }
+}
+
+fn e(lambda: f64) -> f64 {
+    if lambda <= 0.0 { 0.0 } else { -lambda * lambda.ln() }
+}
+
+fn pairs(v: &Value) -> Vec<(i64, i64)> {
+    v.as_array().unwrap().iter().map(|p| (p[0].as_i64().unwrap(), p[1].as_i64().unwrap())).collect()
+}
+
+fn triples(v: &Value) -> Vec<(i64, i64, i64)> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_i64().unwrap(), p[1].as_i64().unwrap(), p[2].as_i64().unwrap()))
+        .collect()
+}
+
+fn close(a: f64, b: f64, what: &str, t: i64) {
+    assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "{what} at t = {t}: trace {a}, naive {b}");
+}
+
+/// The keys of a JSON object line, in the order they appear.
+fn assert_key_order(line: &str, keys: &[&str]) {
+    let value: Value = serde_json::from_str(line).unwrap();
+    let object = value.as_object().unwrap();
+    assert_eq!(object.len(), keys.len(), "fields of {line}");
+    let mut at = 0;
+    for key in keys {
+        let needle = format!("\"{key}\":");
+        let found =
+            line[at..].find(&needle).unwrap_or_else(|| panic!("{key} missing or out of order in {line}"));
+        at += found + needle.len();
+    }
+}
+
+/// Checks a whole trace of `map_path` with `n_agents` agents and horizon `horizon`.
+fn check_trace(trace: &str, map_path: &Path, n_agents: usize, horizon: usize, seed: u64, steps: usize) {
+    let map = NaiveMap::read(map_path);
+    let lines: Vec<&str> = trace.lines().collect();
+    assert_eq!(lines.len(), steps + 2, "reset, {steps} steps, summary");
+
+    assert_key_order(
+        lines[0],
+        &["event", "height", "width", "n_agents", "horizon", "seed", "reward", "positions"],
+    );
+    let reset: Value = serde_json::from_str(lines[0]).unwrap();
+    assert_eq!(reset["event"], "reset");
+    assert_eq!(reset["height"], map.height);
+    assert_eq!(reset["width"], map.width);
+    assert_eq!(reset["n_agents"], n_agents);
+    assert_eq!(reset["horizon"], horizon);
+    assert_eq!(reset["seed"], seed);
+    assert_eq!(reset["reward"], "entropy");
+    let mut positions = pairs(&reset["positions"]);
+    assert_eq!(positions.len(), n_agents);
+    let distinct: BTreeSet<_> = positions.iter().collect();
+    assert_eq!(distinct.len(), n_agents, "start cells are distinct");
+
+    let n_cells = map.height * map.width;
+    let free: Vec<bool> = map.blocked.iter().map(|b| !b).collect();
+    let n_free = free.iter().filter(|f| **f).count() as f64;
+    let mut lambda: Vec<f64> = free.iter().map(|&f| if f { 0.5 } else { 0.0 }).collect();
+    let mut covered = vec![false; n_cells];
+    let mut last_seen = vec![0usize; n_cells];
+    let see = |positions: &[(i64, i64)],
+               lambda: &mut Vec<f64>,
+               covered: &mut Vec<bool>,
+               last: &mut Vec<usize>,
+               t| {
+        for &(r, c) in positions {
+            for cell in map.footprint(r, c) {
+                lambda[cell] = 0.0;
+                covered[cell] = true;
+                last[cell] = t;
+            }
+        }
+    };
+    see(&positions, &mut lambda, &mut covered, &mut last_seen, 0);
+
+    let mut live: BTreeMap<i64, (i64, i64, usize)> = BTreeMap::new();
+    let (mut total_reward, mut sum_idleness, mut max_idleness) = (0.0, 0.0, 0usize);
+    let (mut spawned, mut caught, mut catch_steps) = (0usize, 0usize, 0usize);
+    let mut previous_coverage = 0.0;
+    let step_keys = [
+        "event",
+        "t",
+        "actions",
+        "positions",
+        "team_reward",
+        "agent_rewards",
+        "coverage",
+        "lambda_mean",
+        "entropy_total",
+        "spawned",
+        "caught",
+        "intruders",
+    ];
+    for (k, line) in lines[1..=steps].iter().enumerate() {
+        let t = k + 1;
+        assert_key_order(line, &step_keys);
+        let step: Value = serde_json::from_str(line).unwrap();
+        assert_eq!(step["event"], "step");
+        assert_eq!(step["t"], t);
+        let actions: Vec<i64> =
+            step["actions"].as_array().unwrap().iter().map(|a| a.as_i64().unwrap()).collect();
+        let new_positions = pairs(&step["positions"]);
+        for ((&(r, c), &a), &new) in positions.iter().zip(&actions).zip(&new_positions) {
+            assert_eq!(map.available(r, c, a), Some(new), "t = {t}: action {a} from ({r}, {c})");
+        }
+        positions = new_positions;
+
+        // Reward from λ(t−1), split between observers.
+        let footprints: Vec<Vec<usize>> = positions.iter().map(|&(r, c)| map.footprint(r, c)).collect();
+        let mut observers = vec![0u32; n_cells];
+        for cell in footprints.iter().flatten() {
+            observers[*cell] += 1;
+        }
+        let rewards: Vec<f64> = footprints
+            .iter()
+            .map(|fp| fp.iter().map(|&c| e(lambda[c]) / f64::from(observers[c])).sum())
+            .collect();
+        let traced: Vec<f64> =
+            step["agent_rewards"].as_array().unwrap().iter().map(|r| r.as_f64().unwrap()).collect();
+        for (a, b) in traced.iter().zip(&rewards) {
+            close(*a, *b, "agent reward", t as i64);
+        }
+        let team = step["team_reward"].as_f64().unwrap();
+        close(traced.iter().sum::<f64>(), team, "Σ agent rewards against the team reward", t as i64);
+        let union_gain: f64 = (0..n_cells).filter(|&c| observers[c] > 0).map(|c| e(lambda[c])).sum();
+        close(team, union_gain, "team reward", t as i64);
+        total_reward += team;
+
+        // λ recursion, coverage, idleness.
+        for cell in 0..n_cells {
+            if free[cell] {
+                lambda[cell] = (lambda[cell] + 1.0 / horizon as f64).min(0.5);
+            }
+        }
+        for cell in 0..n_cells {
+            if free[cell] && observers[cell] == 0 {
+                let idle = t - last_seen[cell];
+                max_idleness = max_idleness.max(idle);
+            }
+        }
+        see(&positions, &mut lambda, &mut covered, &mut last_seen, t);
+        let in_view = |r: i64, c: i64| observers[r as usize * map.width + c as usize] > 0;
+        let coverage = (0..n_cells).filter(|&c| free[c] && covered[c]).count() as f64 / n_free;
+        close(step["coverage"].as_f64().unwrap(), coverage, "coverage", t as i64);
+        assert!(coverage >= previous_coverage);
+        previous_coverage = coverage;
+        let lambda_mean = (0..n_cells).filter(|&c| free[c]).map(|c| lambda[c]).sum::<f64>() / n_free;
+        close(step["lambda_mean"].as_f64().unwrap(), lambda_mean, "lambda_mean", t as i64);
+        let entropy_total: f64 = (0..n_cells).filter(|&c| free[c]).map(|c| e(lambda[c])).sum();
+        close(step["entropy_total"].as_f64().unwrap(), entropy_total, "entropy_total", t as i64);
+        sum_idleness +=
+            (0..n_cells).filter(|&c| free[c]).map(|c| (t - last_seen[c]) as f64).sum::<f64>() / n_free;
+
+        // Intruders: legal moves, caught exactly when in view, spawned outside it.
+        let caught_now: BTreeSet<i64> =
+            step["caught"].as_array().unwrap().iter().map(|c| c.as_i64().unwrap()).collect();
+        let after: BTreeMap<i64, (i64, i64)> =
+            triples(&step["intruders"]).into_iter().map(|(id, r, c)| (id, (r, c))).collect();
+        let spawned_now = triples(&step["spawned"]);
+        assert!(spawned_now.len() <= 1, "at most one intruder spawns per step");
+        for &(id, r, c) in &spawned_now {
+            assert!(map.free(r, c) && !in_view(r, c), "t = {t}: spawn in view or on an obstacle");
+            assert_eq!(after.get(&id), Some(&(r, c)));
+        }
+        for id in &caught_now {
+            let (_, _, born) =
+                live.remove(id).unwrap_or_else(|| panic!("t = {t}: caught unknown intruder {id}"));
+            catch_steps += t - born;
+            caught += 1;
+        }
+        for (id, &(r, c, _)) in &live {
+            let &(nr, nc) = after.get(id).unwrap_or_else(|| panic!("t = {t}: intruder {id} vanished"));
+            assert!((nr - r).abs() <= 1 && (nc - c).abs() <= 1 && map.free(nr, nc));
+            assert!(!in_view(nr, nc), "t = {t}: intruder {id} in view but not caught");
+        }
+        for &(id, r, c) in &spawned_now {
+            live.insert(id, (r, c, t));
+            spawned += 1;
+        }
+        for (id, &(r, c)) in &after {
+            let entry = live.get_mut(id).expect("every live intruder spawned earlier");
+            (entry.0, entry.1) = (r, c);
+        }
+    }
+    for cell in 0..n_cells {
+        if free[cell] {
+            max_idleness = max_idleness.max(steps - last_seen[cell]);
+        }
+    }
+
+    let summary_line = lines[steps + 1];
+    assert_key_order(
+        summary_line,
+        &[
+            "event",
+            "total_reward",
+            "coverage_rate",
+            "spawned",
+            "caught",
+            "catch_rate",
+            "mean_catch_step",
+            "mean_idleness",
+            "max_idleness",
+        ],
+    );
+    let summary: Value = serde_json::from_str(summary_line).unwrap();
+    assert_eq!(summary["event"], "summary");
+    close(summary["total_reward"].as_f64().unwrap(), total_reward, "total_reward", steps as i64);
+    close(summary["coverage_rate"].as_f64().unwrap(), previous_coverage, "coverage_rate", steps as i64);
+    assert_eq!(summary["spawned"], spawned);
+    assert_eq!(summary["caught"], caught);
+    if spawned == 0 {
+        assert!(summary["catch_rate"].is_null());
+    } else {
+        close(summary["catch_rate"].as_f64().unwrap(), caught as f64 / spawned as f64, "catch_rate", 0);
+    }
+    if caught == 0 {
+        assert!(summary["mean_catch_step"].is_null());
+    } else {
+        close(
+            summary["mean_catch_step"].as_f64().unwrap(),
+            catch_steps as f64 / caught as f64,
+            "catch step",
+            0,
+        );
+    }
+    close(summary["mean_idleness"].as_f64().unwrap(), sum_idleness / steps as f64, "mean_idleness", 0);
+    assert_eq!(summary["max_idleness"], max_idleness);
+}
+
+#[test]
+fn map2_trace_satisfies_the_spec() {
+    let trace = rollout(&["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "3"]);
+    check_trace(&trace, &workspace().join("maps/map2.txt"), 6, 1000, 3, 1000);
+}
+
+#[test]
+fn map3_trace_uses_its_horizon() {
+    let trace = rollout(&["rollout", "--map", "maps/map3.txt", "--agents", "9", "--seed", "11"]);
+    check_trace(&trace, &workspace().join("maps/map3.txt"), 9, 400, 11, 400);
+}
+
+#[test]
+fn any_valid_map_file_works() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("corridor.txt");
+    // Non-square, one-cell corridors, start cells, comments and trailing spaces.
+    std::fs::write(&path, "; a test map\n.S.#......   \n.#.#.####.\n...#......\n##.....#S.\n").unwrap();
+    let map = path.to_str().unwrap();
+    let trace = rollout(&["rollout", "--map", map, "--agents", "2", "--seed", "5", "--steps", "300"]);
+    check_trace(&trace, &path, 2, 1000, 5, 300);
+    // Two S cells for two agents: they start there.
+    let reset: Value = serde_json::from_str(trace.lines().next().unwrap()).unwrap();
+    let starts: BTreeSet<_> = pairs(&reset["positions"]).into_iter().collect();
+    assert_eq!(starts, BTreeSet::from([(0, 1), (3, 8)]));
+}
+
+#[test]
+fn same_arguments_same_bytes() {
+    let args = ["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "42", "--steps", "200"];
+    assert_eq!(rollout(&args), rollout(&args));
+    let other = ["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "43", "--steps", "200"];
+    assert_ne!(rollout(&args), rollout(&other));
+}
+
+#[test]
+fn flags_change_reward_and_intruders() {
+    let trace = rollout(&[
+        "rollout",
+        "--map",
+        "maps/map1.txt",
+        "--agents",
+        "3",
+        "--seed",
+        "1",
+        "--steps",
+        "50",
+        "--reward",
+        "coverage",
+        "--intruders",
+        "static",
+    ]);
+    let reset: Value = serde_json::from_str(trace.lines().next().unwrap()).unwrap();
+    assert_eq!(reset["reward"], "coverage");
+    // With the coverage reward a step's team reward counts newly covered cells.
+    for line in trace.lines().skip(1).take(50) {
+        let step: Value = serde_json::from_str(line).unwrap();
+        let r = step["team_reward"].as_f64().unwrap();
+        assert_eq!(r, r.round(), "coverage rewards are whole cells");
+    }
+}
+
+#[test]
+fn bench_env_prints_one_json_line() {
+    let out = rollout(&["bench", "env", "--map", "maps/map2.txt", "--agents", "6", "--steps", "2000"]);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 1);
+    let record: Value = serde_json::from_str(lines[0]).unwrap();
+    assert!(record["env_steps_per_s"].as_f64().unwrap() > 0.0);
+    assert_eq!(record["obs_len"], 369);
+    assert_eq!(record["n_agents"], 6);
+}
