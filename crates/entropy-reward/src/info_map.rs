@@ -316,9 +316,6 @@ impl InfoMap {
             sums.coverage.fill(0.0);
         }
         for c in 0..self.kinds.len() {
-            if self.kinds[c] == CellKind::Outside {
-                continue;
-            }
             let covered = self.coverage_state[c] != 0.0;
             let free = self.kinds[c] == CellKind::Free;
             let growing = free && covered && self.t - self.seen_at[c] < self.saturation_age;

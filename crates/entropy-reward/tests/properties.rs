@@ -127,3 +127,50 @@ proptest! {
         prop_assert_eq!(map.n_covered() as usize, ever.len());
     }
 }
+
+proptest! {
+    /// The O(1) totals and block sums, kept by `expire` with the footprints of
+    /// t − saturation_age, equal a brute-force sum over cells at every step.
+    #[test]
+    fn running_sums_match_brute_force(
+        (kinds, steps, horizon) in map_and_episode(),
+        lambda_max in 0.05f64..=1.0,
+        n_blocks in 1usize..5,
+    ) {
+        use std::sync::Arc;
+        use entropy_reward::Blocks;
+
+        let n = kinds.len();
+        let block_of: Arc<[u32]> = (0..n)
+            .map(|c| if c % 7 == 6 { Blocks::NONE } else { (c % n_blocks) as u32 })
+            .collect();
+        let mut map = InfoMap::new(kinds.clone(), InfoParams::new(horizon, lambda_max).unwrap());
+        let partition = map.add_blocks(Blocks::new(Arc::clone(&block_of), n_blocks).unwrap());
+        let age = map.saturation_age() as usize;
+        let mut history: Vec<Footprints> = Vec::new();
+        let mut initial = Footprints::default();
+        initial.push_agent(&[0]);
+        map.observe_initial(&initial).unwrap();
+        history.push(initial);
+        for (k, agents) in steps.iter().enumerate() {
+            let t = k + 1;
+            let f = footprints(agents);
+            let mut rewards = vec![0.0; agents.len()];
+            map.step(&f, &CoverageReward, &mut rewards).unwrap();
+            if t >= age {
+                map.expire(&history[t - age]).unwrap();
+            }
+            history.push(f);
+
+            let brute: f64 = (0..n).map(|c| map.lambda(c)).sum();
+            prop_assert!((map.lambda_total() - brute).abs() < 1e-9, "t = {}: {} vs {}", t, map.lambda_total(), brute);
+            for b in 0..n_blocks {
+                let cells = (0..n).filter(|&c| block_of[c] == b as u32);
+                let lambda: f64 = cells.clone().map(|c| map.lambda(c)).sum();
+                let coverage: f64 = cells.map(|c| f64::from(map.coverage_state()[c])).sum();
+                prop_assert!((map.lambda_block_sum(partition, b) - lambda).abs() < 1e-9);
+                prop_assert!((map.coverage_block_sum(partition, b) - coverage).abs() < 1e-9);
+            }
+        }
+    }
+}
