@@ -11,6 +11,9 @@ pub const MAX_HORIZON: u32 = 1 << 28;
 /// λ = clamp((t − seen_at)/T, 0, λ_max) is always 0.
 const NEVER_GROWS: i32 = i32::MAX / 2;
 
+/// The union slot of a footprint entry that is not a free cell.
+const NO_SLOT: u32 = u32::MAX;
+
 /// What a cell of the information map is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CellKind {
@@ -247,6 +250,7 @@ pub struct InfoMap {
     stamp_now: u32,
     seen: Vec<SeenCell>,
     seen_cells: Vec<u32>,
+    entry_slot: Vec<u32>,
     gains: Vec<f64>,
 }
 
@@ -275,6 +279,7 @@ impl InfoMap {
             stamp_now: 0,
             seen: Vec::new(),
             seen_cells: Vec::new(),
+            entry_slot: Vec::new(),
             gains: Vec::new(),
         };
         map.reset();
@@ -380,55 +385,76 @@ impl InfoMap {
             });
         }
         let n_cells = self.kinds.len();
+        let cells = footprints.all_cells();
+        if let Some(&cell) = cells.iter().max().filter(|&&c| c as usize >= n_cells) {
+            return Err(InfoError::CellOutOfRange { cell, n_cells });
+        }
         self.next_stamp();
 
-        // The union of the footprints, each free cell once with its observer
-        // count. This pass only touches scratch, so an error leaves the state as it was.
+        // Pass 1: the union of the footprints, each free cell once with its
+        // observer count, and the union slot of every footprint entry.
+        // Obstacles seen for the first time are marked on the way.
         self.seen.clear();
         self.seen_cells.clear();
+        self.entry_slot.clear();
         let before = self.t - 1;
-        for &cell in footprints.all_cells() {
+        for &cell in cells {
             let c = cell as usize;
-            match self.kinds.get(c) {
-                Some(CellKind::Free) => {}
-                Some(_) => continue,
-                None => return Err(InfoError::CellOutOfRange { cell, n_cells }),
+            let slot = match self.kinds[c] {
+                CellKind::Free if self.stamp[c] == self.stamp_now => self.slot[c],
+                CellKind::Free => {
+                    let slot = self.seen.len() as u32;
+                    self.stamp[c] = self.stamp_now;
+                    self.slot[c] = slot;
+                    self.seen.push(SeenCell {
+                        lambda_before: self.lambda_at(c, before),
+                        first_visit: self.coverage_state[c] == 0.0,
+                        n_observers: 0,
+                    });
+                    self.seen_cells.push(cell);
+                    slot
+                }
+                CellKind::Obstacle => {
+                    if self.coverage_state[c] == 0.0 {
+                        self.coverage_state[c] = 1.0;
+                        for sums in &mut self.partitions {
+                            sums.covered(c, 1.0);
+                        }
+                    }
+                    NO_SLOT
+                }
+                CellKind::Outside => NO_SLOT,
+            };
+            if slot != NO_SLOT {
+                self.seen[slot as usize].n_observers += 1;
             }
-            if self.stamp[c] == self.stamp_now {
-                self.seen[self.slot[c] as usize].n_observers += 1;
-            } else {
-                self.stamp[c] = self.stamp_now;
-                self.slot[c] = self.seen.len() as u32;
-                self.seen.push(SeenCell {
-                    lambda_before: self.lambda_at(c, before),
-                    first_visit: self.coverage_state[c] == 0.0,
-                    n_observers: 1,
-                });
-                self.seen_cells.push(cell);
-            }
+            self.entry_slot.push(slot);
         }
 
+        // Pass 2: gains, and each observer's share of them.
+        let n_seen = self.seen.len();
         self.gains.clear();
-        self.gains.resize(self.seen.len(), 0.0);
+        self.gains.resize(n_seen, 0.0);
         model.gains(&self.seen, &mut self.gains);
-
         // R_t = Σ_c g_c over the union; the agents' shares add up to it up to rounding.
         let team_reward = self.gains.iter().sum();
-        for (agent_idx, reward) in agent_rewards.iter_mut().enumerate() {
-            let mut sum = 0.0;
-            for &cell in footprints.agent(agent_idx) {
-                let c = cell as usize;
-                if self.kinds[c] == CellKind::Free {
-                    let slot = self.slot[c] as usize;
-                    sum += match self.seen[slot].n_observers {
-                        1 => self.gains[slot],
-                        n => self.gains[slot] / f64::from(n),
-                    };
-                }
+        for (gain, cell) in self.gains.iter_mut().zip(&self.seen) {
+            if cell.n_observers > 1 {
+                *gain /= f64::from(cell.n_observers);
             }
-            *reward = sum;
+        }
+        let mut start = 0;
+        for (agent_idx, reward) in agent_rewards.iter_mut().enumerate() {
+            let end = start + footprints.agent(agent_idx).len();
+            *reward = self.entry_slot[start..end]
+                .iter()
+                .filter(|&&slot| slot != NO_SLOT)
+                .map(|&slot| self.gains[slot as usize])
+                .sum();
+            start = end;
         }
 
+        // Pass 3: λ, coverage, idleness and block sums of the union.
         let t = self.t;
         let mut newly_covered = 0;
         for &cell in &self.seen_cells {
@@ -464,17 +490,7 @@ impl InfoMap {
             }
         }
         self.n_covered += newly_covered;
-        for &cell in footprints.all_cells() {
-            let c = cell as usize;
-            if self.kinds[c] == CellKind::Obstacle && self.coverage_state[c] == 0.0 {
-                self.coverage_state[c] = 1.0;
-                for sums in &mut self.partitions {
-                    sums.covered(c, 1.0);
-                }
-            }
-        }
-
-        Ok(StepGain { team_reward, n_seen: self.seen_cells.len() as u32, newly_covered })
+        Ok(StepGain { team_reward, n_seen: n_seen as u32, newly_covered })
     }
 
     /// Settles saturation at the end of step t: `long_ago` must hold the
@@ -534,11 +550,14 @@ impl InfoMap {
         let sums = &self.partitions[partition];
         let t = f64::from(self.t);
         let growth = self.params.inv_horizon / self.params.lambda_max;
-        let n = inv_count.len().min(lambda_out.len()).min(coverage_out.len()).min(sums.n_growing.len());
-        for b in 0..n {
-            let lambda = (sums.n_growing[b] * t - sums.sum_seen_at[b]) * growth + sums.n_saturated[b];
-            lambda_out[b] = lambda as f32 * inv_count[b];
-            coverage_out[b] = sums.coverage[b] as f32 * inv_count[b];
+        let growing = sums.n_growing.iter().zip(&sums.sum_seen_at).zip(&sums.n_saturated);
+        for ((lambda, inv), ((&n_growing, &sum_seen_at), &n_saturated)) in
+            lambda_out.iter_mut().zip(inv_count).zip(growing)
+        {
+            *lambda = ((n_growing * t - sum_seen_at) * growth + n_saturated) as f32 * inv;
+        }
+        for ((coverage, inv), &sum) in coverage_out.iter_mut().zip(inv_count).zip(&sums.coverage) {
+            *coverage = sum as f32 * inv;
         }
     }
 
@@ -597,18 +616,35 @@ impl InfoMap {
         }
     }
 
-    /// Writes one observation-window row: S_c of cells `start..start + n`
-    /// into `coverage_out` and their λ/λ_max into `lambda_out` (both n long).
+    /// Writes a square observation window: for each of its `side` rows, the
+    /// cells `top_left + row·stride ..+ side`, S_c into `coverage_out` and
+    /// λ/λ_max into `lambda_out` (each `side²` long, row-major).
+    ///
+    /// Panics if the window reaches past the map; callers pad the map.
     #[inline]
-    pub fn fill_window_row(&self, start: usize, coverage_out: &mut [f32], lambda_out: &mut [f32]) {
-        let n = coverage_out.len().min(lambda_out.len());
+    pub fn fill_window(
+        &self,
+        top_left: usize,
+        stride: usize,
+        side: usize,
+        coverage_out: &mut [f32],
+        lambda_out: &mut [f32],
+    ) {
         let per_step = (self.params.inv_horizon / self.params.lambda_max) as f32;
         let t = self.t;
-        let seen_at = &self.seen_at[start..start + n];
-        let coverage = &self.coverage_state[start..start + n];
-        for k in 0..n {
-            coverage_out[k] = coverage[k];
-            lambda_out[k] = ((t - seen_at[k]) as f32 * per_step).clamp(0.0, 1.0);
+        let rows = coverage_out.chunks_exact_mut(side).zip(lambda_out.chunks_exact_mut(side));
+        for (row, (coverage_row, lambda_row)) in rows.enumerate() {
+            let start = top_left + row * stride;
+            // Equal-length slices let the compiler drop bounds checks and vectorise.
+            let coverage_in = &self.coverage_state[start..start + side];
+            let seen_at = &self.seen_at[start..start + side];
+            let lambda_row = &mut lambda_row[..side];
+            let coverage_row = &mut coverage_row[..side];
+            for k in 0..side {
+                coverage_row[k] = coverage_in[k];
+                // max/min rather than clamp: no NaN can arise, and this form vectorises.
+                lambda_row[k] = ((t - seen_at[k]) as f32 * per_step).max(0.0).min(1.0);
+            }
         }
     }
 
@@ -696,7 +732,7 @@ impl InfoMap {
             + self.stamp.capacity() * size_of::<u32>()
             + self.slot.capacity() * size_of::<u32>()
             + self.seen.capacity() * size_of::<SeenCell>()
-            + self.seen_cells.capacity() * size_of::<u32>()
+            + (self.seen_cells.capacity() + self.entry_slot.capacity()) * size_of::<u32>()
             + self.gains.capacity() * size_of::<f64>()
             + self.partitions.iter().map(|p| p.n_growing.capacity() * 4 * size_of::<f64>()).sum::<usize>()
     }

@@ -30,6 +30,8 @@ pub struct World {
     /// observation's global map (the same entry when the sizes agree).
     pooling: Vec<BlockLayout>,
     obs_pool: usize,
+    /// Information-map index of every map cell (saves a division per lookup).
+    info_of_cell: Vec<u32>,
 }
 
 impl World {
@@ -60,7 +62,13 @@ impl World {
             pooling.push(BlockLayout::new(global_pool, h, w, n_info, index));
             1
         };
-        Ok(World { grid, config, pad, stride, info_kinds, footprints, pooling, obs_pool })
+        let info_of_cell = (0..grid.n_cells() as u32)
+            .map(|cell| {
+                let (r, c) = grid.position(cell);
+                index(r, c) as u32
+            })
+            .collect();
+        Ok(World { grid, config, pad, stride, info_kinds, footprints, pooling, obs_pool, info_of_cell })
     }
 
     pub fn grid(&self) -> &Grid {
@@ -79,8 +87,7 @@ impl World {
 
     #[inline]
     fn info_index(&self, cell: u32) -> usize {
-        let (row, col) = self.grid.position(cell);
-        (row + self.pad) * self.stride + col + self.pad
+        self.info_of_cell[cell as usize] as usize
     }
 
     fn map_position(&self, info_index: usize) -> (usize, usize) {
@@ -92,6 +99,7 @@ impl World {
         self.footprints.heap_bytes()
             + self.info_kinds.capacity() * size_of::<CellKind>()
             + self.pooling.iter().map(|p| p.n_blocks() * 8 + self.info_kinds.len() * 4).sum::<usize>()
+            + self.info_of_cell.capacity() * size_of::<u32>()
     }
 }
 
@@ -142,6 +150,8 @@ pub struct Env {
     reward: Box<dyn RewardModel + Send + Sync>,
     /// Map cell of each agent.
     agents: Vec<u32>,
+    /// (row, col) of each agent, kept beside `agents` for the observations.
+    agent_positions: Vec<(usize, usize)>,
     last_actions: Vec<Option<Action>>,
     agent_rewards: Vec<f64>,
     footprints: Footprints,
@@ -198,6 +208,7 @@ impl Env {
             info,
             reward: config.reward.model(config.entropy),
             agents: vec![0; n_agents],
+            agent_positions: vec![(0, 0); n_agents],
             last_actions: vec![None; n_agents],
             agent_rewards: vec![0.0; n_agents],
             footprints: Footprints::with_capacity(n_agents, world.footprints.max_len()),
@@ -223,8 +234,9 @@ impl Env {
         let candidates =
             if grid.start_cells().len() >= self.n_agents { grid.start_cells() } else { grid.free_cells() };
         let picked = rand::seq::index::sample(&mut rng, candidates.len(), self.n_agents);
-        for (agent, k) in self.agents.iter_mut().zip(picked) {
+        for ((agent, position), k) in self.agents.iter_mut().zip(&mut self.agent_positions).zip(picked) {
             *agent = candidates[k];
+            *position = grid.position(*agent);
         }
         self.seed = seed;
         self.last_actions.fill(None);
@@ -254,16 +266,18 @@ impl Env {
             return Err(EnvError::ActionCount { expected: self.n_agents, found: actions.len() });
         }
         let grid = &self.world.grid;
-        for (agent_idx, (&cell, &action)) in self.agents.iter().zip(actions).enumerate() {
-            let (row, col) = grid.position(cell);
+        for (agent_idx, (&(row, col), &action)) in self.agent_positions.iter().zip(actions).enumerate() {
             if !grid.available(row, col).contains(action) {
                 return Err(EnvError::UnavailableAction { agent_idx, action, row, col });
             }
         }
 
         // 2. Move the agents.
-        for ((cell, &action), last) in self.agents.iter_mut().zip(actions).zip(&mut self.last_actions) {
+        for (((cell, position), &action), last) in
+            self.agents.iter_mut().zip(&mut self.agent_positions).zip(actions).zip(&mut self.last_actions)
+        {
             *cell = grid.apply(*cell, action).unwrap_or(*cell);
+            *position = grid.position(*cell);
             *last = Some(action);
         }
         // 3. Move the intruders.
@@ -399,7 +413,7 @@ impl Env {
 
     /// (row, col) of every agent.
     pub fn positions(&self) -> impl ExactSizeIterator<Item = (usize, usize)> + '_ {
-        self.agents.iter().map(|&c| self.world.grid.position(c))
+        self.agent_positions.iter().copied()
     }
 
     /// The map cell (`row * width + col`) of every agent.
@@ -419,7 +433,7 @@ impl Env {
 
     /// The actions agent `agent_idx` may take now.
     pub fn available_actions(&self, agent_idx: usize) -> ActionMask {
-        let (row, col) = self.world.grid.position(self.agents[agent_idx]);
+        let (row, col) = self.agent_positions[agent_idx];
         self.world.grid.available(row, col)
     }
 
@@ -524,7 +538,7 @@ impl Env {
         let grid = &world.grid;
         let (h, w) = (grid.height() as f32, grid.width() as f32);
         let cell = self.agents[agent_idx];
-        let (row, col) = grid.position(cell);
+        let (row, col) = self.agent_positions[agent_idx];
 
         if !layout.window_coverage.is_empty() {
             let side = layout.window_side;
@@ -533,13 +547,9 @@ impl Env {
             let top_left = world.info_index(cell) - radius * world.stride - radius;
             // The λ window follows the S_c window directly.
             let (head, tail) = out.split_at_mut(layout.window_lambda.start);
-            let cov_out = &mut head[layout.window_coverage.clone()];
-            let lam_out = &mut tail[..layout.window_lambda.len()];
-            for (dr, (cov_row, lam_row)) in
-                cov_out.chunks_exact_mut(side).zip(lam_out.chunks_exact_mut(side)).enumerate()
-            {
-                self.info.fill_window_row(top_left + dr * world.stride, cov_row, lam_row);
-            }
+            let coverage_out = &mut head[layout.window_coverage.clone()];
+            let lambda_out = &mut tail[..layout.window_lambda.len()];
+            self.info.fill_window(top_left, world.stride, side, coverage_out, lambda_out);
         }
         if !layout.global_lambda.is_empty() {
             out[layout.global_lambda.clone()].copy_from_slice(&self.pools[world.obs_pool].lambda);
@@ -550,11 +560,10 @@ impl Env {
         }
         if !layout.other_positions.is_empty() {
             let mut at = layout.other_positions.start;
-            for (other_idx, &other) in self.agents.iter().enumerate() {
+            for (other_idx, &(orow, ocol)) in self.agent_positions.iter().enumerate() {
                 if other_idx == agent_idx {
                     continue;
                 }
-                let (orow, ocol) = grid.position(other);
                 out[at] = (orow as f32 - row as f32) / h;
                 out[at + 1] = (ocol as f32 - col as f32) / w;
                 at += 2;
@@ -594,6 +603,7 @@ impl Env {
     pub fn heap_bytes(&self) -> usize {
         self.info.heap_bytes()
             + self.agents.capacity() * size_of::<u32>()
+            + self.agent_positions.capacity() * size_of::<(usize, usize)>()
             + self.last_actions.capacity() * size_of::<Option<Action>>()
             + self.agent_rewards.capacity() * size_of::<f64>()
             + self.footprints.all_cells().len() * size_of::<u32>()

@@ -73,7 +73,8 @@ fn pooled_state_and_global_map_match_brute_force() {
             for bc in 0..10 {
                 let cells: Vec<(usize, usize)> =
                     (0..5).flat_map(|r| (0..5).map(move |c| (br * 5 + r, bc * 5 + c))).collect();
-                let coverage = cells.iter().map(|&(r, c)| f64::from(env.coverage_state(r, c))).sum::<f64>() / 25.0;
+                let coverage =
+                    cells.iter().map(|&(r, c)| f64::from(env.coverage_state(r, c))).sum::<f64>() / 25.0;
                 let lambda = cells.iter().map(|&(r, c)| env.lambda(r, c)).sum::<f64>() / 25.0 / 0.5;
                 let b = br * 10 + bc;
                 assert!((f64::from(state[b]) - coverage).abs() < 1e-5, "S_c block {b}");
@@ -84,8 +85,9 @@ fn pooled_state_and_global_map_match_brute_force() {
         let (row, col) = env.positions().last().unwrap();
         assert_eq!(state[200 + 6], row as f32 / 50.0);
         assert_eq!(state[200 + 7], col as f32 / 50.0);
-        let brute_mean = (0..50).flat_map(|r| (0..50).map(move |c| (r, c))).map(|(r, c)| env.lambda(r, c)).sum::<f64>()
-            / 1933.0;
+        let brute_mean =
+            (0..50).flat_map(|r| (0..50).map(move |c| (r, c))).map(|(r, c)| env.lambda(r, c)).sum::<f64>()
+                / 1933.0;
         assert!((env.lambda_mean() - brute_mean).abs() < 1e-12);
     }
 }

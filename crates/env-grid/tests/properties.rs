@@ -37,20 +37,28 @@ fn case() -> impl Strategy<Value = Case> {
         any::<u64>(),
         1usize..4,
     )
-        .prop_flat_map(|(grid, horizon, lambda_max, radius, occlusion, window, global_pool, pool, seed, n)| {
-            let n_agents = n.min(grid.n_free());
-            let mut config = EnvConfig::new(horizon);
-            config.lambda_max = lambda_max;
-            config.sensor_radius = radius;
-            config.occlusion = occlusion;
-            config.intruders.spawn_prob = 0.3;
-            config.observation = ObsConfig { window_radius: window, global_pool, ..ObsConfig::default() };
-            config.state.pool = pool;
-            let steps = horizon as usize;
-            let choices = prop::collection::vec(prop::collection::vec(any::<u8>(), n_agents), steps);
-            (Just(grid), Just(config), Just(n_agents), Just(seed), choices)
+        .prop_flat_map(
+            |(grid, horizon, lambda_max, radius, occlusion, window, global_pool, pool, seed, n)| {
+                let n_agents = n.min(grid.n_free());
+                let mut config = EnvConfig::new(horizon);
+                config.lambda_max = lambda_max;
+                config.sensor_radius = radius;
+                config.occlusion = occlusion;
+                config.intruders.spawn_prob = 0.3;
+                config.observation = ObsConfig { window_radius: window, global_pool, ..ObsConfig::default() };
+                config.state.pool = pool;
+                let steps = horizon as usize;
+                let choices = prop::collection::vec(prop::collection::vec(any::<u8>(), n_agents), steps);
+                (Just(grid), Just(config), Just(n_agents), Just(seed), choices)
+            },
+        )
+        .prop_map(|(grid, config, n_agents, seed, choices)| Case {
+            grid,
+            config,
+            n_agents,
+            seed,
+            choices,
         })
-        .prop_map(|(grid, config, n_agents, seed, choices)| Case { grid, config, n_agents, seed, choices })
 }
 
 /// The SPEC's available actions, computed independently of the crate.
