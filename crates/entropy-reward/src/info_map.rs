@@ -32,6 +32,8 @@ pub struct InfoParams {
     lambda_max: f64,
     /// 1/T, so that λ costs a multiplication.
     inv_horizon: f64,
+    /// ⌈λ_max·T⌉, the age at which λ reaches λ_max.
+    saturation_age: u32,
 }
 
 impl InfoParams {
@@ -47,11 +49,28 @@ impl InfoParams {
         if !(lambda_max > 0.0 && lambda_max <= 1.0) {
             return Err(InfoError::LambdaMaxOutOfRange(lambda_max));
         }
-        Ok(InfoParams { horizon, lambda_max, inv_horizon: 1.0 / f64::from(horizon) })
+        let saturation_age = (lambda_max * f64::from(horizon)).ceil() as u32;
+        Ok(InfoParams { horizon, lambda_max, inv_horizon: 1.0 / f64::from(horizon), saturation_age })
     }
 
     pub fn horizon(&self) -> u32 {
         self.horizon
+    }
+
+    /// Steps after which an unseen cell's λ reaches λ_max: ⌈λ_max·T⌉.
+    pub fn saturation_age(&self) -> u32 {
+        self.saturation_age
+    }
+
+    /// λ of a free cell last seen `age` steps ago: min(λ_max, age/T). Every
+    /// λ of the map is computed here, so tables built from it agree bit for bit.
+    #[inline]
+    pub fn lambda_of_age(&self, age: u32) -> f64 {
+        if age >= self.saturation_age {
+            self.lambda_max
+        } else {
+            (f64::from(age) * self.inv_horizon).min(self.lambda_max)
+        }
     }
 
     pub fn lambda_max(&self) -> f64 {
@@ -259,7 +278,7 @@ impl InfoMap {
     pub fn new(kinds: Vec<CellKind>, params: InfoParams) -> Self {
         let n = kinds.len();
         let n_free = kinds.iter().filter(|&&k| k == CellKind::Free).count() as u32;
-        let never_seen_at = -((params.lambda_max * params.horizon as f64).ceil() as i32);
+        let never_seen_at = -(params.saturation_age() as i32);
         let mut map = InfoMap {
             params,
             kinds,
@@ -396,9 +415,14 @@ impl InfoMap {
         // Obstacles seen for the first time are marked on the way.
         self.seen.clear();
         self.seen_cells.clear();
-        self.entry_slot.clear();
+        self.seen.reserve(cells.len());
+        self.seen_cells.reserve(cells.len());
+        // Taken out for the loop so that `self` stays borrowable; put back below.
+        let mut entry_slots = std::mem::take(&mut self.entry_slot);
+        entry_slots.clear();
+        entry_slots.resize(cells.len(), NO_SLOT);
         let before = self.t - 1;
-        for &cell in cells {
+        for (&cell, entry_slot) in cells.iter().zip(&mut entry_slots) {
             let c = cell as usize;
             let slot = match self.kinds[c] {
                 CellKind::Free if self.stamp[c] == self.stamp_now => self.slot[c],
@@ -406,8 +430,10 @@ impl InfoMap {
                     let slot = self.seen.len() as u32;
                     self.stamp[c] = self.stamp_now;
                     self.slot[c] = slot;
+                    let age_before = self.age_at(c, before);
                     self.seen.push(SeenCell {
-                        lambda_before: self.lambda_at(c, before),
+                        lambda_before: self.params.lambda_of_age(age_before),
+                        age_before,
                         first_visit: self.coverage_state[c] == 0.0,
                         n_observers: 0,
                     });
@@ -428,8 +454,9 @@ impl InfoMap {
             if slot != NO_SLOT {
                 self.seen[slot as usize].n_observers += 1;
             }
-            self.entry_slot.push(slot);
+            *entry_slot = slot;
         }
+        self.entry_slot = entry_slots;
 
         // Pass 2: gains, and each observer's share of them.
         let n_seen = self.seen.len();
@@ -575,9 +602,16 @@ impl InfoMap {
         }
     }
 
+    /// Steps since `c` was seen, as of step `t`, capped at the saturation age
+    /// (0 for cells that never hold an intruder).
+    #[inline]
+    fn age_at(&self, c: usize, t: i32) -> u32 {
+        (t - self.seen_at[c]).clamp(0, self.saturation_age) as u32
+    }
+
     #[inline]
     fn lambda_at(&self, c: usize, t: i32) -> f64 {
-        (f64::from(t - self.seen_at[c]) * self.params.inv_horizon).clamp(0.0, self.params.lambda_max)
+        if self.kinds[c] == CellKind::Free { self.params.lambda_of_age(self.age_at(c, t)) } else { 0.0 }
     }
 
     /// The current step t (0 after reset).

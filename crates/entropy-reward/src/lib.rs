@@ -32,4 +32,4 @@ mod reward;
 pub use entropy::Entropy;
 pub use error::InfoError;
 pub use info_map::{Blocks, CellKind, Footprints, InfoMap, InfoParams, StepGain};
-pub use reward::{CoverageReward, EntropyReward, RewardKind, RewardModel, SeenCell};
+pub use reward::{CoverageReward, EntropyReward, RewardKind, RewardModel, SeenCell, TabulatedEntropyReward};

@@ -1,12 +1,15 @@
 use serde::{Deserialize, Serialize};
 
-use crate::Entropy;
+use crate::{Entropy, InfoParams};
 
 /// A free cell seen in the current step, as a reward model sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeenCell {
     /// λ of the cell at the end of the previous step, before this look.
     pub lambda_before: f64,
+    /// Steps since the cell was last seen, as of the previous step, capped at
+    /// the saturation age ⌈λ_max·T⌉: `lambda_before` is a function of it.
+    pub age_before: u32,
     /// Whether no agent had seen the cell before in this episode.
     pub first_visit: bool,
     /// How many agents see the cell in this step (at least one).
@@ -45,6 +48,35 @@ impl RewardModel for EntropyReward {
     }
 }
 
+/// [`EntropyReward`] read from a table indexed by the cell's age: λ takes only
+/// ⌈λ_max·T⌉ + 1 values, so the logarithms are computed once per episode
+/// length instead of once per seen cell. Gains are bit-identical.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TabulatedEntropyReward {
+    table: Vec<f64>,
+}
+
+impl TabulatedEntropyReward {
+    pub fn new(entropy: Entropy, params: InfoParams) -> Self {
+        let table =
+            (0..=params.saturation_age()).map(|age| entropy.value(params.lambda_of_age(age))).collect();
+        TabulatedEntropyReward { table }
+    }
+}
+
+impl RewardModel for TabulatedEntropyReward {
+    fn gains(&self, cells: &[SeenCell], gains: &mut [f64]) {
+        let last = self.table.len() - 1;
+        for (cell, gain) in cells.iter().zip(gains) {
+            *gain = self.table[(cell.age_before as usize).min(last)];
+        }
+    }
+
+    fn name(&self) -> &'static str {
+        "entropy"
+    }
+}
+
 /// The paper's type-2 reward (Table 5 ablation): one for each free cell seen for
 /// the first time in the episode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -73,9 +105,9 @@ pub enum RewardKind {
 
 impl RewardKind {
     /// The model for this kind, measuring entropy with `entropy` where it matters.
-    pub fn model(self, entropy: Entropy) -> Box<dyn RewardModel + Send + Sync> {
+    pub fn model(self, entropy: Entropy, params: InfoParams) -> Box<dyn RewardModel + Send + Sync> {
         match self {
-            RewardKind::Entropy => Box::new(EntropyReward { entropy }),
+            RewardKind::Entropy => Box::new(TabulatedEntropyReward::new(entropy, params)),
             RewardKind::Coverage => Box::new(CoverageReward),
         }
     }
@@ -95,8 +127,8 @@ mod tests {
     #[test]
     fn coverage_rewards_first_visits_only() {
         let cells = [
-            SeenCell { lambda_before: 0.5, first_visit: true, n_observers: 1 },
-            SeenCell { lambda_before: 0.5, first_visit: false, n_observers: 2 },
+            SeenCell { lambda_before: 0.5, age_before: 5, first_visit: true, n_observers: 1 },
+            SeenCell { lambda_before: 0.5, age_before: 5, first_visit: false, n_observers: 2 },
         ];
         let mut gains = [f64::NAN; 2];
         CoverageReward.gains(&cells, &mut gains);
@@ -105,9 +137,35 @@ mod tests {
 
     #[test]
     fn entropy_reward_is_entropy_before() {
-        let cells = [SeenCell { lambda_before: 0.25, first_visit: false, n_observers: 1 }];
+        let cells = [SeenCell { lambda_before: 0.25, age_before: 1, first_visit: false, n_observers: 1 }];
         let mut gains = [0.0];
         EntropyReward { entropy: Entropy::Bernoulli }.gains(&cells, &mut gains);
         assert_eq!(gains[0], Entropy::Bernoulli.value(0.25));
+    }
+
+    #[test]
+    fn table_matches_the_formula_bit_for_bit() {
+        for (horizon, lambda_max) in [(1000, 0.5), (333, 0.5), (7, 1.0), (400, 0.3)] {
+            let params = InfoParams::new(horizon, lambda_max).unwrap();
+            for entropy in [Entropy::SingleTerm, Entropy::Bernoulli] {
+                let direct = EntropyReward { entropy };
+                let table = TabulatedEntropyReward::new(entropy, params);
+                let cells: Vec<SeenCell> = (0..=params.saturation_age() + 3)
+                    .map(|age| {
+                        let capped = age.min(params.saturation_age());
+                        SeenCell {
+                            lambda_before: params.lambda_of_age(capped),
+                            age_before: capped,
+                            first_visit: false,
+                            n_observers: 1,
+                        }
+                    })
+                    .collect();
+                let (mut a, mut b) = (vec![0.0; cells.len()], vec![0.0; cells.len()]);
+                direct.gains(&cells, &mut a);
+                table.gains(&cells, &mut b);
+                assert_eq!(a, b);
+            }
+        }
     }
 }

@@ -206,7 +206,7 @@ impl Env {
             history,
             expiring: Footprints::with_capacity(n_agents, world.footprints.max_len()),
             info,
-            reward: config.reward.model(config.entropy),
+            reward: config.reward.model(config.entropy, params),
             agents: vec![0; n_agents],
             agent_positions: vec![(0, 0); n_agents],
             last_actions: vec![None; n_agents],
