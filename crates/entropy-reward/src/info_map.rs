@@ -676,8 +676,7 @@ impl InfoMap {
             let coverage_row = &mut coverage_row[..side];
             for k in 0..side {
                 coverage_row[k] = coverage_in[k];
-                // max/min rather than clamp: no NaN can arise, and this form vectorises.
-                lambda_row[k] = ((t - seen_at[k]) as f32 * per_step).max(0.0).min(1.0);
+                lambda_row[k] = ((t - seen_at[k]) as f32 * per_step).clamp(0.0, 1.0);
             }
         }
     }

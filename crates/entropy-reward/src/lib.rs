@@ -24,6 +24,9 @@
 //!
 //! This crate does no IO and depends on no tensor library.
 
+// Library code reports failures as errors; unwrap stays in tests.
+#![cfg_attr(not(test), warn(clippy::unwrap_used))]
+
 mod entropy;
 mod error;
 mod info_map;

@@ -86,10 +86,10 @@ proptest! {
             let sum: f64 = rewards.iter().sum();
             prop_assert!((sum - gain.team_reward).abs() <= 1e-12 * (1.0 + gain.team_reward.abs()));
 
-            for c in 0..kinds.len() {
+            for (c, kind) in kinds.iter().enumerate() {
                 let l = map.lambda(c);
                 prop_assert!((0.0..=lambda_max).contains(&l));
-                if kinds[c] != CellKind::Free {
+                if *kind != CellKind::Free {
                     prop_assert_eq!(l, 0.0);
                 }
             }

@@ -606,11 +606,11 @@ impl Env {
             + self.agent_positions.capacity() * size_of::<(usize, usize)>()
             + self.last_actions.capacity() * size_of::<Option<Action>>()
             + self.agent_rewards.capacity() * size_of::<f64>()
-            + self.footprints.all_cells().len() * size_of::<u32>()
+            + size_of_val(self.footprints.all_cells())
             + self.intruders.capacity() * size_of::<Intruder>()
             + self.pools.iter().map(PooledMeans::heap_bytes).sum::<usize>()
             + self.history.capacity() * size_of::<u32>()
-            + self.expiring.all_cells().len() * size_of::<u32>()
+            + size_of_val(self.expiring.all_cells())
             + self.events.spawned.capacity() * size_of::<SpawnEvent>()
             + (self.events.caught.capacity() + self.events.left.capacity()) * size_of::<u32>()
     }

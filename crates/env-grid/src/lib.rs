@@ -26,6 +26,9 @@
 //!
 //! This crate does no IO: maps are parsed from text the caller has read.
 
+// Library code reports failures as errors; unwrap stays in tests.
+#![cfg_attr(not(test), warn(clippy::unwrap_used))]
+
 mod action;
 mod batch;
 mod config;
