@@ -264,8 +264,10 @@ pub struct InfoMap {
     totals: TotalSums,
     partitions: Vec<BlockSums>,
     // Scratch reused every step so that stepping never allocates.
-    stamp: Vec<u32>,
-    slot: Vec<u32>,
+    /// Per cell: the stamp of the last pass that touched it (high 32 bits)
+    /// and its union slot in that pass (low 32 bits). One word, one cache
+    /// access per footprint cell.
+    scratch: Vec<u64>,
     stamp_now: u32,
     seen: Vec<SeenCell>,
     seen_cells: Vec<u32>,
@@ -293,8 +295,7 @@ impl InfoMap {
             saturation_age: -never_seen_at,
             totals: TotalSums::default(),
             partitions: Vec::new(),
-            stamp: vec![0; n],
-            slot: vec![0; n],
+            scratch: vec![0; n],
             stamp_now: 0,
             seen: Vec::new(),
             seen_cells: Vec::new(),
@@ -424,13 +425,16 @@ impl InfoMap {
         let before = self.t - 1;
         for (&cell, entry_slot) in cells.iter().zip(&mut entry_slots) {
             let c = cell as usize;
-            let slot = match self.kinds[c] {
-                CellKind::Free if self.stamp[c] == self.stamp_now => self.slot[c],
-                CellKind::Free => {
+            // seen_at tells the kind: only free cells are ever stamped with a step.
+            let seen_at = self.seen_at[c];
+            let slot = if seen_at != NEVER_GROWS {
+                let scratch = self.scratch[c];
+                if (scratch >> 32) as u32 == self.stamp_now {
+                    scratch as u32
+                } else {
                     let slot = self.seen.len() as u32;
-                    self.stamp[c] = self.stamp_now;
-                    self.slot[c] = slot;
-                    let age_before = self.age_at(c, before);
+                    self.scratch[c] = (u64::from(self.stamp_now) << 32) | u64::from(slot);
+                    let age_before = (before - seen_at).clamp(0, self.saturation_age) as u32;
                     self.seen.push(SeenCell {
                         lambda_before: self.params.lambda_of_age(age_before),
                         age_before,
@@ -440,16 +444,15 @@ impl InfoMap {
                     self.seen_cells.push(cell);
                     slot
                 }
-                CellKind::Obstacle => {
-                    if self.coverage_state[c] == 0.0 {
-                        self.coverage_state[c] = 1.0;
-                        for sums in &mut self.partitions {
-                            sums.covered(c, 1.0);
-                        }
+            } else {
+                // Padding reads S_c = 1 from the start, so this is an obstacle seen first now.
+                if self.coverage_state[c] == 0.0 {
+                    self.coverage_state[c] = 1.0;
+                    for sums in &mut self.partitions {
+                        sums.covered(c, 1.0);
                     }
-                    NO_SLOT
                 }
-                CellKind::Outside => NO_SLOT,
+                NO_SLOT
             };
             if slot != NO_SLOT {
                 self.seen[slot as usize].n_observers += 1;
@@ -539,10 +542,10 @@ impl InfoMap {
         self.next_stamp();
         for &cell in long_ago.all_cells() {
             let c = cell as usize;
-            if self.kinds[c] != CellKind::Free || self.seen_at[c] != then || self.stamp[c] == self.stamp_now {
+            if self.seen_at[c] != then || (self.scratch[c] >> 32) as u32 == self.stamp_now {
                 continue;
             }
-            self.stamp[c] = self.stamp_now;
+            self.scratch[c] = u64::from(self.stamp_now) << 32;
             self.totals.n_growing -= 1;
             self.totals.sum_seen_at -= i64::from(then);
             self.totals.n_saturated += 1;
@@ -597,7 +600,7 @@ impl InfoMap {
     fn next_stamp(&mut self) {
         self.stamp_now = self.stamp_now.wrapping_add(1);
         if self.stamp_now == 0 {
-            self.stamp.fill(0);
+            self.scratch.fill(0);
             self.stamp_now = 1;
         }
     }
@@ -762,8 +765,7 @@ impl InfoMap {
         self.kinds.capacity() * size_of::<CellKind>()
             + self.seen_at.capacity() * size_of::<i32>()
             + self.coverage_state.capacity() * size_of::<f32>()
-            + self.stamp.capacity() * size_of::<u32>()
-            + self.slot.capacity() * size_of::<u32>()
+            + self.scratch.capacity() * size_of::<u64>()
             + self.seen.capacity() * size_of::<SeenCell>()
             + (self.seen_cells.capacity() + self.entry_slot.capacity()) * size_of::<u32>()
             + self.gains.capacity() * size_of::<f64>()
