@@ -27,6 +27,34 @@ pub(crate) fn nonzero_bases(
     values: &mut [f64; MAX_NONZERO],
     derivs: Option<&mut [f64; MAX_NONZERO]>,
 ) -> Option<isize> {
+    let inv = reciprocal_widths(knots, order);
+    nonzero_bases_with(x, knots, &inv, order, values, derivs)
+}
+
+/// 1/(t_{i+d} − t_i) for d = 1..=k, laid out [d − 1][i] over the knots (0 for
+/// a zero-width interval), so that evaluating bases needs no division.
+pub(crate) fn reciprocal_widths(knots: &[f64], order: usize) -> Vec<f64> {
+    let n = knots.len();
+    let mut inv = vec![0.0; order * n];
+    for d in 1..=order {
+        for i in 0..n.saturating_sub(d) {
+            let width = knots[i + d] - knots[i];
+            inv[(d - 1) * n + i] = if width != 0.0 { 1.0 / width } else { 0.0 };
+        }
+    }
+    inv
+}
+
+/// [`nonzero_bases`] with the reciprocal widths of [`reciprocal_widths`].
+#[inline]
+pub(crate) fn nonzero_bases_with(
+    x: f64,
+    knots: &[f64],
+    inv: &[f64],
+    order: usize,
+    values: &mut [f64; MAX_NONZERO],
+    derivs: Option<&mut [f64; MAX_NONZERO]>,
+) -> Option<isize> {
     let n_knots = knots.len();
     let upper = knots.partition_point(|&t| t <= x);
     if upper == 0 || upper >= n_knots || !x.is_finite() {
@@ -38,7 +66,7 @@ pub(crate) fn nonzero_bases(
     let mut previous = [0.0f64; MAX_NONZERO];
     level[0] = 1.0;
     for d in 1..=order {
-        previous[..d].copy_from_slice(&level[..d]);
+        previous = level;
         for m in 0..=d {
             let i = span as isize - d as isize + m as isize;
             if i < 0 || i as usize + d + 1 >= n_knots {
@@ -46,23 +74,18 @@ pub(crate) fn nonzero_bases(
                 continue;
             }
             let i = i as usize;
+            let row = &inv[(d - 1) * n_knots..d * n_knots];
             let mut value = 0.0;
             if m >= 1 {
-                let width = knots[i + d] - knots[i];
-                if width != 0.0 {
-                    value += (x - knots[i]) / width * previous[m - 1];
-                }
+                value += (x - knots[i]) * row[i] * previous[m - 1];
             }
             if m < d {
-                let width = knots[i + d + 1] - knots[i + 1];
-                if width != 0.0 {
-                    value += (knots[i + d + 1] - x) / width * previous[m];
-                }
+                value += (knots[i + d + 1] - x) * row[i + 1] * previous[m];
             }
             level[m] = value;
         }
     }
-    values[..=order].copy_from_slice(&level[..=order]);
+    *values = level;
     if let Some(derivs) = derivs {
         // B'_{i,k} = k·(B_{i,k−1}/(t_{i+k} − t_i) − B_{i+1,k−1}/(t_{i+k+1} − t_{i+1})),
         // with `previous` holding level k − 1 (B_{i,k−1} at index m − 1).
@@ -74,92 +97,200 @@ pub(crate) fn nonzero_bases(
             }
             let i = i as usize;
             let k = order as f64;
+            let row = &inv[(order - 1) * n_knots..order * n_knots];
             if m >= 1 {
-                let width = knots[i + order] - knots[i];
-                if width != 0.0 {
-                    derivs[m] += k * previous[m - 1] / width;
-                }
+                derivs[m] += k * previous[m - 1] * row[i];
             }
             if m < order {
-                let width = knots[i + order + 1] - knots[i + 1];
-                if width != 0.0 {
-                    derivs[m] -= k * previous[m] / width;
-                }
+                derivs[m] -= k * previous[m] * row[i + 1];
             }
         }
     }
     Some(span as isize - order as isize)
 }
 
+/// The knots of every input of a layer, with what evaluating them needs:
+/// reciprocal knot widths, and for inputs whose knots are uniform (every grid
+/// before its first update) the origin and 1/h of the closed-form recursion.
+#[derive(Debug, Clone)]
+pub(crate) struct LayerKnots {
+    n_in: usize,
+    n_knots: usize,
+    order: usize,
+    knots: Arc<[f64]>,
+    inv_widths: Arc<[f64]>,
+    uniform: Arc<[Option<(f64, f64)>]>,
+}
+
+impl LayerKnots {
+    /// `knots` is [in, G+2k+1] row-major.
+    pub(crate) fn new(knots: Arc<[f64]>, n_in: usize, order: usize) -> Self {
+        let n_knots = knots.len() / n_in.max(1);
+        let inv_widths: Arc<[f64]> =
+            knots.chunks(n_knots.max(1)).flat_map(|k| reciprocal_widths(k, order)).collect::<Vec<_>>().into();
+        let uniform = knots
+            .chunks(n_knots.max(1))
+            .map(|k| {
+                let h = (k[k.len() - 1] - k[0]) / (k.len() - 1) as f64;
+                // 1e-5·h admits a uniform grid stored in f32 (its knots are off by
+                // ~1e-7 relative); the closed form then differs by the same amount.
+                let even = h > 0.0 && k.windows(2).all(|w| ((w[1] - w[0]) - h).abs() <= 1e-5 * h);
+                even.then(|| (k[0], 1.0 / h))
+            })
+            .collect::<Vec<_>>()
+            .into();
+        LayerKnots { n_in, n_knots, order, knots, inv_widths, uniform }
+    }
+
+    fn n_bases(&self) -> usize {
+        self.n_knots - self.order - 1
+    }
+
+    /// The nonzero bases (and derivatives) of input `input` at `x`; see [`nonzero_bases`].
+    #[inline]
+    fn eval(
+        &self,
+        input: usize,
+        x: f64,
+        values: &mut [f64; MAX_NONZERO],
+        mut derivs: Option<&mut [f64; MAX_NONZERO]>,
+    ) -> Option<isize> {
+        let order = self.order;
+        if let Some((t0, inv_h)) = self.uniform[input] {
+            let position = (x - t0) * inv_h;
+            // Truncation is floor here since position ≥ 0; NaN fails the test too.
+            if !(position >= 0.0 && position < (self.n_knots - 1) as f64) {
+                return None;
+            }
+            let span = position as usize as f64;
+            let u = position - span;
+            if order == 3 {
+                // Cubic cardinal B-splines in closed form (the default order).
+                let (v, w) = (1.0 - u, u * u);
+                values[0] = v * v * v / 6.0;
+                values[1] = (3.0 * w * u - 6.0 * w + 4.0) / 6.0;
+                values[2] = (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) / 6.0;
+                values[3] = w * u / 6.0;
+                if let Some(derivs) = derivs {
+                    derivs[0] = -0.5 * v * v * inv_h;
+                    derivs[1] = (1.5 * w - 2.0 * u) * inv_h;
+                    derivs[2] = (-1.5 * w + u + 0.5) * inv_h;
+                    derivs[3] = 0.5 * w * inv_h;
+                }
+                return Some(span as isize - 3);
+            }
+            // Uniform knots: B_{i,d} = ((u + d − m)·B_{i,d−1} + (m + 1 − u)·B_{i+1,d−1}) / d,
+            // updated in place from the top so each old value is read before it is overwritten.
+            values.fill(0.0);
+            values[0] = 1.0;
+            for d in 1..=order {
+                if d == order {
+                    if let Some(derivs) = derivs.as_deref_mut() {
+                        for m in 0..=order {
+                            let left = if m >= 1 { values[m - 1] } else { 0.0 };
+                            derivs[m] = (left - values[m]) * inv_h;
+                        }
+                    }
+                }
+                let inv_d = 1.0 / d as f64;
+                for m in (0..=d).rev() {
+                    let left = if m >= 1 { (u + (d - m) as f64) * values[m - 1] } else { 0.0 };
+                    values[m] = (left + ((m + 1) as f64 - u) * values[m]) * inv_d;
+                }
+            }
+            if order == 0 {
+                if let Some(derivs) = derivs {
+                    derivs[0] = 0.0;
+                }
+            }
+            return Some(span as isize - order as isize);
+        }
+        let knots = &self.knots[input * self.n_knots..(input + 1) * self.n_knots];
+        let inv_len = order * self.n_knots;
+        let inv = &self.inv_widths[input * inv_len..(input + 1) * inv_len];
+        nonzero_bases_with(x, knots, inv, order, values, derivs)
+    }
+}
+
+/// Runs `work(first_row, xs, out)` over row blocks of `xs` ([rows, n_in]) and
+/// `out` ([rows, out_width]), on several threads when the batch is large
+/// enough to pay for them; a single decision stays on the calling thread.
+fn for_row_blocks<T: Sync, U: Send>(
+    xs: &[T],
+    out: &mut [U],
+    n_in: usize,
+    out_width: usize,
+    work: impl Fn(&[T], &mut [U]) + Sync,
+) {
+    let rows = xs.len() / n_in.max(1);
+    let n_threads =
+        if xs.len() >= 16_384 { candle_core::utils::get_num_threads().clamp(1, rows.max(1)) } else { 1 };
+    if n_threads == 1 {
+        work(xs, out);
+        return;
+    }
+    let rows_per_thread = rows.div_ceil(n_threads);
+    std::thread::scope(|scope| {
+        let blocks = xs.chunks(rows_per_thread * n_in).zip(out.chunks_mut(rows_per_thread * out_width));
+        for (x_block, out_block) in blocks {
+            let work = &work;
+            scope.spawn(move || work(x_block, out_block));
+        }
+    });
+}
+
 /// The fused feature op: x [batch, in] → [batch, in, G+k+1], per input the
 /// base activation followed by the G+k B-spline bases, of which at most k+1
-/// are nonzero. Its backward pass applies the same op in derivative mode, so
-/// no recursion intermediates are kept between forward and backward.
+/// are nonzero and only those are computed. Its backward pass is
+/// [`KanFeaturesGrad`], which recomputes the k+1 derivatives from x, so no
+/// recursion intermediates are kept between forward and backward.
 #[derive(Debug, Clone)]
 pub(crate) struct KanFeatures {
-    /// Knots of every input, row-major [in, G+2k+1], in f64.
-    pub(crate) knots: Arc<[f64]>,
-    pub(crate) n_in: usize,
-    pub(crate) order: usize,
+    pub(crate) knots: LayerKnots,
     pub(crate) activation: BaseActivation,
-    /// Write d(feature)/dx instead of the feature.
-    pub(crate) derivative: bool,
 }
 
 impl KanFeatures {
-    fn n_knots(&self) -> usize {
-        self.knots.len() / self.n_in
-    }
-
-    fn n_features(&self) -> usize {
-        self.n_knots() - self.order
-    }
-
-    fn fill<T: Copy + Default>(
+    fn fill<T: Copy + Default + Send + Sync>(
         &self,
         xs: &[T],
-        to_f64: impl Fn(T) -> f64,
-        from_f64: impl Fn(f64) -> T,
+        to_f64: impl Fn(T) -> f64 + Sync,
+        from_f64: impl Fn(f64) -> T + Sync,
     ) -> Vec<T> {
-        let n_knots = self.n_knots();
-        let n_bases = n_knots - self.order - 1;
+        let knots = &self.knots;
+        let (n_in, n_bases) = (knots.n_in, knots.n_bases());
         let width = n_bases + 1;
         let mut out = vec![T::default(); xs.len() * width];
-        let mut values = [0.0; MAX_NONZERO];
-        let mut derivs = [0.0; MAX_NONZERO];
-        for (k, (&x, slot)) in xs.iter().zip(out.chunks_exact_mut(width)).enumerate() {
-            let input = k % self.n_in;
-            let knots = &self.knots[input * n_knots..(input + 1) * n_knots];
-            let x = to_f64(x);
-            slot[0] = from_f64(if self.derivative {
-                self.activation.derivative(x)
-            } else {
-                self.activation.value(x)
-            });
-            let wanted = if self.derivative { Some(&mut derivs) } else { None };
-            if let Some(first) = nonzero_bases(x, knots, self.order, &mut values, wanted) {
-                let source = if self.derivative { &derivs } else { &values };
-                for (m, &v) in source[..=self.order].iter().enumerate() {
-                    let index = first + m as isize;
-                    if index >= 0 && (index as usize) < n_bases {
-                        slot[1 + index as usize] = from_f64(v);
+        for_row_blocks(xs, &mut out, n_in, n_in * width, |xs, out| {
+            let mut values = [0.0; MAX_NONZERO];
+            for (x_row, out_row) in xs.chunks_exact(n_in).zip(out.chunks_exact_mut(n_in * width)) {
+                for (input, (&x, slot)) in x_row.iter().zip(out_row.chunks_exact_mut(width)).enumerate() {
+                    let x = to_f64(x);
+                    slot[0] = from_f64(self.activation.value(x));
+                    if let Some(first) = knots.eval(input, x, &mut values, None) {
+                        for (m, &v) in values[..=knots.order].iter().enumerate() {
+                            let index = first + m as isize;
+                            if index >= 0 && (index as usize) < n_bases {
+                                slot[1 + index as usize] = from_f64(v);
+                            }
+                        }
                     }
                 }
             }
-        }
+        });
         out
     }
 }
 
 impl CustomOp1 for KanFeatures {
     fn name(&self) -> &'static str {
-        if self.derivative { "kan-features-grad" } else { "kan-features" }
+        "kan-features"
     }
 
     fn cpu_fwd(&self, storage: &CpuStorage, layout: &Layout) -> Result<(CpuStorage, Shape)> {
         let (batch, n_in) = layout.shape().dims2()?;
-        if n_in != self.n_in {
-            candle_core::bail!("kan-features: expected {} inputs, got {n_in}", self.n_in)
+        if n_in != self.knots.n_in {
+            candle_core::bail!("kan-features: expected {} inputs, got {n_in}", self.knots.n_in)
         }
         let Some((start, end)) = layout.contiguous_offsets() else {
             candle_core::bail!("kan-features: input must be contiguous")
@@ -169,12 +300,84 @@ impl CustomOp1 for KanFeatures {
             CpuStorage::F64(v) => CpuStorage::F64(self.fill(&v[start..end], |x| x, |x| x)),
             other => candle_core::bail!("kan-features: unsupported dtype {:?}", other.dtype()),
         };
-        Ok((out, Shape::from((batch, n_in, self.n_features()))))
+        Ok((out, Shape::from((batch, n_in, self.knots.n_bases() + 1))))
     }
 
     fn bwd(&self, arg: &Tensor, _res: &Tensor, grad_res: &Tensor) -> Result<Option<Tensor>> {
-        let derivs = arg.apply_op1_no_bwd(&KanFeatures { derivative: true, ..self.clone() })?;
-        Ok(Some((grad_res * derivs)?.sum(2)?))
+        let grad_res = if grad_res.is_contiguous() { grad_res.clone() } else { grad_res.contiguous()? };
+        Ok(Some(arg.apply_op2_no_bwd(&grad_res, &KanFeaturesGrad(self.clone()))?))
+    }
+}
+
+/// d loss/dx from x and d loss/d features: Σ_s g[b, i, s]·∂feature_s/∂x, with
+/// the derivatives of the base activation and of the k+1 nonzero bases
+/// (spline-derivative formula) computed on the fly.
+#[derive(Debug, Clone)]
+pub(crate) struct KanFeaturesGrad(KanFeatures);
+
+impl KanFeaturesGrad {
+    fn fill<T: Copy + Default + Send + Sync>(
+        &self,
+        xs: &[T],
+        grads: &[T],
+        to_f64: impl Fn(T) -> f64 + Sync,
+        from_f64: impl Fn(f64) -> T + Sync,
+    ) -> Vec<T> {
+        let knots = &self.0.knots;
+        let (n_in, n_bases) = (knots.n_in, knots.n_bases());
+        let width = n_bases + 1;
+        let mut out = vec![T::default(); xs.len()];
+        // Pair each x with its row of gradients so blocks split both alike.
+        let pairs: Vec<(&[T], &[T])> = xs.chunks_exact(n_in).zip(grads.chunks_exact(n_in * width)).collect();
+        for_row_blocks(&pairs, &mut out, 1, n_in, |pairs, out| {
+            let mut values = [0.0; MAX_NONZERO];
+            let mut derivs = [0.0; MAX_NONZERO];
+            let cells = pairs
+                .iter()
+                .flat_map(|(x_row, g_row)| x_row.iter().zip(g_row.chunks_exact(width)).enumerate());
+            for ((input, (&x, g)), slot) in cells.zip(out.iter_mut()) {
+                let x = to_f64(x);
+                let mut total = self.0.activation.derivative(x) * to_f64(g[0]);
+                if let Some(first) = knots.eval(input, x, &mut values, Some(&mut derivs)) {
+                    for (m, &d) in derivs[..=knots.order].iter().enumerate() {
+                        let index = first + m as isize;
+                        if index >= 0 && (index as usize) < n_bases {
+                            total += d * to_f64(g[1 + index as usize]);
+                        }
+                    }
+                }
+                *slot = from_f64(total);
+            }
+        });
+        out
+    }
+}
+
+impl candle_core::CustomOp2 for KanFeaturesGrad {
+    fn name(&self) -> &'static str {
+        "kan-features-grad"
+    }
+
+    fn cpu_fwd(
+        &self,
+        s1: &CpuStorage,
+        l1: &Layout,
+        s2: &CpuStorage,
+        l2: &Layout,
+    ) -> Result<(CpuStorage, Shape)> {
+        let (Some((a0, a1)), Some((b0, b1))) = (l1.contiguous_offsets(), l2.contiguous_offsets()) else {
+            candle_core::bail!("kan-features-grad: inputs must be contiguous")
+        };
+        let out = match (s1, s2) {
+            (CpuStorage::F32(x), CpuStorage::F32(g)) => {
+                CpuStorage::F32(self.fill(&x[a0..a1], &g[b0..b1], f64::from, |v| v as f32))
+            }
+            (CpuStorage::F64(x), CpuStorage::F64(g)) => {
+                CpuStorage::F64(self.fill(&x[a0..a1], &g[b0..b1], |v| v, |v| v))
+            }
+            _ => candle_core::bail!("kan-features-grad: x and gradient must both be f32 or both f64"),
+        };
+        Ok((out, l1.shape().clone()))
     }
 }
 
@@ -232,5 +435,5 @@ pub(crate) fn fused_features(
 ) -> Result<Tensor> {
     let n_in = x.dim(1)?;
     let x = if x.is_contiguous() { x.clone() } else { x.contiguous()? };
-    x.apply_op1(KanFeatures { knots, n_in, order, activation, derivative: false })
+    x.apply_op1(KanFeatures { knots: LayerKnots::new(knots, n_in, order), activation })
 }

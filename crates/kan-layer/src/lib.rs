@@ -46,4 +46,4 @@ mod linear;
 pub use basis::{features, reference_features};
 pub use config::{BaseActivation, KanConfig};
 pub use error::KanError;
-pub use linear::{Kan, KanLinear};
+pub use linear::{Kan, KanLinear, KanLinearSnapshot, KanSnapshot};

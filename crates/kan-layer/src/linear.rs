@@ -276,6 +276,72 @@ impl KanLinear {
     }
 }
 
+/// A [`KanLinear`] frozen for inference: the fused weight is built once, so a
+/// forward pass is the feature op and one matrix product. Take a new snapshot
+/// after the weights change (say, after each optimiser step of a learner that
+/// acts between updates); building it costs what one training forward spends
+/// on the weight.
+#[derive(Debug, Clone)]
+pub struct KanLinearSnapshot {
+    config: KanConfig,
+    n_in: usize,
+    n_out: usize,
+    knots: crate::basis::LayerKnots,
+    fused_weight: Tensor,
+}
+
+impl KanLinear {
+    /// The layer's current weights, detached and fused for fast inference.
+    pub fn snapshot(&self) -> candle_core::Result<KanLinearSnapshot> {
+        Ok(KanLinearSnapshot {
+            config: self.config,
+            n_in: self.n_in,
+            n_out: self.n_out,
+            knots: crate::basis::LayerKnots::new(
+                Arc::clone(&self.knots),
+                self.n_in,
+                self.config.spline_order,
+            ),
+            fused_weight: self.fused_weight()?.detach(),
+        })
+    }
+}
+
+impl Module for KanLinearSnapshot {
+    fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
+        let dims = x.dims().to_vec();
+        match dims.last() {
+            Some(&n) if n == self.n_in => {}
+            _ => candle_core::bail!("KanLinear: expected last dimension {}, got shape {dims:?}", self.n_in),
+        }
+        let rows = dims[..dims.len() - 1].iter().product::<usize>();
+        let x = x.reshape((rows, self.n_in))?.contiguous()?.detach();
+        let op =
+            crate::basis::KanFeatures { knots: self.knots.clone(), activation: self.config.base_activation };
+        let features = x.apply_op1_no_bwd(&op)?;
+        let y = features.reshape((rows, self.n_in * self.config.n_features()))?.matmul(&self.fused_weight)?;
+        let mut out_dims = dims[..dims.len() - 1].to_vec();
+        out_dims.push(self.n_out);
+        y.reshape(out_dims)
+    }
+}
+
+/// A [`Kan`] frozen for inference; see [`KanLinearSnapshot`].
+#[derive(Debug, Clone)]
+pub struct KanSnapshot {
+    layers: Vec<KanLinearSnapshot>,
+}
+
+impl Module for KanSnapshot {
+    fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
+        let mut x = x.clone();
+        for layer in &self.layers {
+            x = layer.forward(&x)?;
+        }
+        Ok(x)
+    }
+}
+
 impl Module for KanLinear {
     fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
         let (rows, dims) = self.as_rows(x)?;
@@ -341,6 +407,11 @@ impl Kan {
 
     pub fn layers(&self) -> &[KanLinear] {
         &self.layers
+    }
+
+    /// The current weights frozen for fast inference (see [`KanLinearSnapshot`]).
+    pub fn snapshot(&self) -> candle_core::Result<KanSnapshot> {
+        Ok(KanSnapshot { layers: self.layers.iter().map(KanLinear::snapshot).collect::<Result<_, _>>()? })
     }
 
     pub fn n_params(&self) -> usize {

@@ -19,7 +19,8 @@ fn matches_efficient_kan_to_1e_5() {
     let n = |key: &str| fixture[key].as_u64().unwrap() as usize;
     let (n_in, n_out, g, k) = (n("n_in"), n("n_out"), n("grid_size"), n("spline_order"));
     let device = Device::Cpu;
-    let tensor = |key: &str, shape: &[usize]| Tensor::from_vec(floats(&fixture, key), shape, &device).unwrap();
+    let tensor =
+        |key: &str, shape: &[usize]| Tensor::from_vec(floats(&fixture, key), shape, &device).unwrap();
     let tensors = HashMap::from([
         ("grid".to_string(), tensor("grid", &[n_in, g + 2 * k + 1])),
         ("base_weight".to_string(), tensor("base_weight", &[n_out, n_in])),
@@ -27,7 +28,8 @@ fn matches_efficient_kan_to_1e_5() {
         ("spline_scaler".to_string(), tensor("spline_scaler", &[n_out, n_in])),
     ]);
     let config = KanConfig { grid_size: g, spline_order: k, ..KanConfig::default() };
-    let layer = KanLinear::new(config, n_in, n_out, VarBuilder::from_tensors(tensors, DType::F32, &device)).unwrap();
+    let layer =
+        KanLinear::new(config, n_in, n_out, VarBuilder::from_tensors(tensors, DType::F32, &device)).unwrap();
     let input = tensor("input", &[floats(&fixture, "input").len() / n_in, n_in]);
     let expected = floats(&fixture, "output");
     for output in [layer.forward(&input).unwrap(), layer.forward_reference(&input).unwrap()] {

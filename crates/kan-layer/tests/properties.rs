@@ -103,7 +103,7 @@ proptest! {
         let grads = loss(x.as_tensor()).backward().unwrap();
         let analytic = to_vec(grads.get(&scaler).unwrap())[0];
         let original = scaler.as_tensor().copy().unwrap();
-        let mut at = |d: f64| {
+        let at = |d: f64| {
             let mut v = to_vec(&original);
             v[0] += d;
             scaler.set(&Tensor::from_vec(v, original.dims(), &Device::Cpu).unwrap()).unwrap();
@@ -144,6 +144,19 @@ fn save_then_load_gives_identical_outputs() {
     let x = Tensor::rand(-2f32, 2f32, (9, 5), &Device::Cpu).unwrap();
     assert_eq!(to_vec(&kan.forward(&x).unwrap()), to_vec(&loaded.forward(&x).unwrap()));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn snapshot_computes_the_same_function() {
+    let varmap = VarMap::new();
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let kan = Kan::init(KanConfig::default(), &[6, 5, 3], &varmap, "k", DType::F32, &Device::Cpu, &mut rng)
+        .unwrap();
+    let x = Tensor::rand(-1.5f32, 1.5f32, (4, 6), &Device::Cpu).unwrap();
+    let (a, b) = (to_vec(&kan.forward(&x).unwrap()), to_vec(&kan.snapshot().unwrap().forward(&x).unwrap()));
+    for (a, b) in a.iter().zip(&b) {
+        assert!((a - b).abs() < 1e-6, "{a} vs {b}");
+    }
 }
 
 #[test]
