@@ -3,7 +3,9 @@
 //!
 //! - `kan_w64` [369, 64, 64, 9] against `mlp_w64` [369, 64, 64, 9] (equal width);
 //! - `kan_w7` [369, 7, 7, 9], parameter-matched to `mlp_w64` (28.5 k against 28.4 k);
-//! - `kan_1000` / `mlp_1000` [1000, 1000, 1] at batches 1 and 128.
+//! - `kan_1000` / `mlp_1000` [1000, 1000, 1] at batches 1 and 128;
+//! - `fused_vs_dense`: one [369 → 64] KAN layer at batch 768 against a dense
+//!   matmul of the same size (768 × 369·(G+k+1) × 64).
 //!
 //! cargo bench -p kan-layer --bench kan_vs_mlp [-- FILTER]
 
@@ -67,6 +69,22 @@ fn bench_model(c: &mut Criterion, name: &str, model: &dyn Module, n_in: usize, b
     group.finish();
 }
 
+/// One [369 → 64] layer at batch 768 (features + contraction, inference
+/// snapshot) against a dense matmul of the same size, 768 × 369·(G+k+1) × 64.
+fn fused_against_dense(c: &mut Criterion) {
+    let config = KanConfig::default();
+    let (batch, n_in, n_out) = (768, 369, 64);
+    let mut group = c.benchmark_group("fused_vs_dense");
+    group.sample_size(10);
+    let layer = kan(&[n_in, n_out]).snapshot().expect("snapshot");
+    let x = Tensor::rand(-1f32, 1f32, (batch, n_in), &Device::Cpu).expect("input");
+    group.bench_function("kan_layer_369x64", |b| b.iter(|| layer.forward(&x).expect("forward")));
+    let features = Tensor::rand(-1f32, 1f32, (batch, n_in * config.n_features()), &Device::Cpu).expect("features");
+    let weight = Tensor::rand(-1f32, 1f32, (n_in * config.n_features(), n_out), &Device::Cpu).expect("weight");
+    group.bench_function("dense_matmul_768x3321x64", |b| b.iter(|| features.matmul(&weight).expect("matmul")));
+    group.finish();
+}
+
 fn benches(c: &mut Criterion) {
     if std::env::var_os("RAYON_NUM_THREADS").is_none() {
         // SAFETY: set before candle starts its thread pool; criterion runs benches on this thread.
@@ -79,6 +97,7 @@ fn benches(c: &mut Criterion) {
     bench_model(c, "kan_w7", &kan(&[369, 7, 7, 9]), 369, &batches);
     bench_model(c, "kan_1000", &kan(&[1000, 1000, 1]), 1000, &[1, 128]);
     bench_model(c, "mlp_1000", &mlp(&[1000, 1000, 1]), 1000, &[1, 128]);
+    fused_against_dense(c);
 }
 
 criterion_group!(kan_vs_mlp, benches);
