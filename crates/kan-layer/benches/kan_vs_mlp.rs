@@ -79,9 +79,12 @@ fn fused_against_dense(c: &mut Criterion) {
     let layer = kan(&[n_in, n_out]).snapshot().expect("snapshot");
     let x = Tensor::rand(-1f32, 1f32, (batch, n_in), &Device::Cpu).expect("input");
     group.bench_function("kan_layer_369x64", |b| b.iter(|| layer.forward(&x).expect("forward")));
-    let features = Tensor::rand(-1f32, 1f32, (batch, n_in * config.n_features()), &Device::Cpu).expect("features");
-    let weight = Tensor::rand(-1f32, 1f32, (n_in * config.n_features(), n_out), &Device::Cpu).expect("weight");
-    group.bench_function("dense_matmul_768x3321x64", |b| b.iter(|| features.matmul(&weight).expect("matmul")));
+    let features =
+        Tensor::rand(-1f32, 1f32, (batch, n_in * config.n_features()), &Device::Cpu).expect("features");
+    let weight =
+        Tensor::rand(-1f32, 1f32, (n_in * config.n_features(), n_out), &Device::Cpu).expect("weight");
+    group
+        .bench_function("dense_matmul_768x3321x64", |b| b.iter(|| features.matmul(&weight).expect("matmul")));
     group.finish();
 }
 

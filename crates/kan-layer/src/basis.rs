@@ -381,7 +381,7 @@ impl candle_core::CustomOp2 for KanFeaturesGrad {
     }
 }
 
-/// The same features as [`KanFeatures`] with plain tensor ops: efficient-kan's
+/// The same features as [`features`] with plain tensor ops: efficient-kan's
 /// dense Cox–de Boor recursion over every basis, kept as the reference the
 /// fused op is tested against. `grid` is [in, G+2k+1].
 pub fn reference_features(

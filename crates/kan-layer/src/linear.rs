@@ -334,12 +334,17 @@ pub struct KanSnapshot {
 
 impl Module for KanSnapshot {
     fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
-        let mut x = x.clone();
-        for layer in &self.layers {
-            x = layer.forward(&x)?;
-        }
-        Ok(x)
+        chain(&self.layers, x)
     }
+}
+
+/// `x` through `layers` in order.
+fn chain<M: Module>(layers: &[M], x: &Tensor) -> candle_core::Result<Tensor> {
+    let mut x = x.clone();
+    for layer in layers {
+        x = layer.forward(&x)?;
+    }
+    Ok(x)
 }
 
 impl Module for KanLinear {
@@ -444,10 +449,6 @@ impl Kan {
 
 impl Module for Kan {
     fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
-        let mut x = x.clone();
-        for layer in &self.layers {
-            x = layer.forward(&x)?;
-        }
-        Ok(x)
+        chain(&self.layers, x)
     }
 }

@@ -54,7 +54,7 @@ pub fn env_config(args: &EnvArgs) -> Result<EnvConfig> {
     Ok(config)
 }
 
-/// [default] overlaid with [map.<stem>] of `configs/maps.toml`.
+/// `[default]` overlaid with `[map.<stem>]` of `configs/maps.toml`.
 fn map_defaults(map: &Path) -> Result<Table> {
     let all: Table = toml::from_str(MAP_DEFAULTS).context("configs/maps.toml (compiled in) is malformed")?;
     let mut env = match all.get("default") {
