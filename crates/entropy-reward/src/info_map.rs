@@ -410,65 +410,70 @@ impl InfoMap {
             return Err(InfoError::CellOutOfRange { cell, n_cells });
         }
         self.next_stamp();
+        let (t, before, stamp_now, saturation_age) =
+            (self.t, self.t - 1, self.stamp_now, self.saturation_age);
+        // Local slices, so the compiler knows the arrays do not alias each
+        // other and keeps their addresses in registers across the loops.
+        let seen_at = &mut self.seen_at[..];
+        let coverage = &mut self.coverage_state[..];
+        let scratch = &mut self.scratch[..];
+        let seen = &mut self.seen;
+        let seen_cells = &mut self.seen_cells;
+        let entry_slot = &mut self.entry_slot;
+        let partitions = &mut self.partitions[..];
+        seen.clear();
+        seen_cells.clear();
+        seen.reserve(cells.len());
+        seen_cells.reserve(cells.len());
+        entry_slot.clear();
+        entry_slot.resize(cells.len(), NO_SLOT);
 
         // Pass 1: the union of the footprints, each free cell once with its
         // observer count, and the union slot of every footprint entry.
         // Obstacles seen for the first time are marked on the way.
-        self.seen.clear();
-        self.seen_cells.clear();
-        self.seen.reserve(cells.len());
-        self.seen_cells.reserve(cells.len());
-        // Taken out for the loop so that `self` stays borrowable; put back below.
-        let mut entry_slots = std::mem::take(&mut self.entry_slot);
-        entry_slots.clear();
-        entry_slots.resize(cells.len(), NO_SLOT);
-        let before = self.t - 1;
-        for (&cell, entry_slot) in cells.iter().zip(&mut entry_slots) {
+        for (&cell, entry) in cells.iter().zip(entry_slot.iter_mut()) {
             let c = cell as usize;
             // seen_at tells the kind: only free cells are ever stamped with a step.
-            let seen_at = self.seen_at[c];
-            let slot = if seen_at != NEVER_GROWS {
-                let scratch = self.scratch[c];
-                if (scratch >> 32) as u32 == self.stamp_now {
-                    scratch as u32
-                } else {
-                    let slot = self.seen.len() as u32;
-                    self.scratch[c] = (u64::from(self.stamp_now) << 32) | u64::from(slot);
-                    let age_before = (before - seen_at).clamp(0, self.saturation_age) as u32;
-                    self.seen.push(SeenCell {
-                        lambda_before: self.params.lambda_of_age(age_before),
-                        age_before,
-                        first_visit: self.coverage_state[c] == 0.0,
-                        n_observers: 0,
-                    });
-                    self.seen_cells.push(cell);
-                    slot
-                }
-            } else {
+            let cell_seen_at = seen_at[c];
+            if cell_seen_at == NEVER_GROWS {
                 // Padding reads S_c = 1 from the start, so this is an obstacle seen first now.
-                if self.coverage_state[c] == 0.0 {
-                    self.coverage_state[c] = 1.0;
-                    for sums in &mut self.partitions {
+                if coverage[c] == 0.0 {
+                    coverage[c] = 1.0;
+                    for sums in partitions.iter_mut() {
                         sums.covered(c, 1.0);
                     }
                 }
-                NO_SLOT
-            };
-            if slot != NO_SLOT {
-                self.seen[slot as usize].n_observers += 1;
+                continue;
             }
-            *entry_slot = slot;
+            let mark = scratch[c];
+            let slot = if (mark >> 32) as u32 == stamp_now {
+                mark as u32
+            } else {
+                let slot = seen.len() as u32;
+                scratch[c] = (u64::from(stamp_now) << 32) | u64::from(slot);
+                let age_before = (before - cell_seen_at).clamp(0, saturation_age) as u32;
+                seen.push(SeenCell {
+                    lambda_before: self.params.lambda_of_age(age_before),
+                    age_before,
+                    first_visit: coverage[c] == 0.0,
+                    n_observers: 0,
+                });
+                seen_cells.push(cell);
+                slot
+            };
+            seen[slot as usize].n_observers += 1;
+            *entry = slot;
         }
-        self.entry_slot = entry_slots;
 
         // Pass 2: gains, and each observer's share of them.
-        let n_seen = self.seen.len();
-        self.gains.clear();
-        self.gains.resize(n_seen, 0.0);
-        model.gains(&self.seen, &mut self.gains);
+        let n_seen = seen.len();
+        let gains = &mut self.gains;
+        gains.clear();
+        gains.resize(n_seen, 0.0);
+        model.gains(seen, gains);
         // R_t = Σ_c g_c over the union; the agents' shares add up to it up to rounding.
-        let team_reward = self.gains.iter().sum();
-        for (gain, cell) in self.gains.iter_mut().zip(&self.seen) {
+        let team_reward = gains.iter().sum();
+        for (gain, cell) in gains.iter_mut().zip(seen.iter()) {
             if cell.n_observers > 1 {
                 *gain /= f64::from(cell.n_observers);
             }
@@ -476,24 +481,25 @@ impl InfoMap {
         let mut start = 0;
         for (agent_idx, reward) in agent_rewards.iter_mut().enumerate() {
             let end = start + footprints.agent(agent_idx).len();
-            *reward = self.entry_slot[start..end]
-                .iter()
-                .filter(|&&slot| slot != NO_SLOT)
-                .map(|&slot| self.gains[slot as usize])
-                .sum();
+            let mut sum = 0.0;
+            for &slot in &entry_slot[start..end] {
+                if slot != NO_SLOT {
+                    sum += gains[slot as usize];
+                }
+            }
+            *reward = sum;
             start = end;
         }
 
         // Pass 3: λ, coverage, idleness and block sums of the union.
-        let t = self.t;
         let mut newly_covered = 0;
-        for &cell in &self.seen_cells {
+        for (&cell, cell_info) in seen_cells.iter().zip(seen.iter()) {
             let c = cell as usize;
-            let first = self.coverage_state[c] == 0.0;
-            let old_seen_at = self.seen_at[c];
+            let first = cell_info.first_visit;
+            let old_seen_at = seen_at[c];
             // Saturation is settled at the end of each step by `expire`, so a
             // cell of age ⌈λ_max·T⌉ or more at t − 1 was saturated then.
-            let was_saturated = first || t - 1 - old_seen_at >= self.saturation_age;
+            let was_saturated = first || t - 1 - old_seen_at >= saturation_age;
             if was_saturated {
                 self.totals.n_saturated -= 1;
                 self.totals.n_growing += 1;
@@ -501,7 +507,7 @@ impl InfoMap {
             } else {
                 self.totals.sum_seen_at += i64::from(t - old_seen_at);
             }
-            for sums in &mut self.partitions {
+            for sums in partitions.iter_mut() {
                 sums.seen(c, was_saturated, old_seen_at, t);
                 if first {
                     sums.covered(c, 0.5);
@@ -513,9 +519,9 @@ impl InfoMap {
             if t >= 2 {
                 self.max_gap = self.max_gap.max((t - 1 - last_seen) as u32);
             }
-            self.seen_at[c] = t;
+            seen_at[c] = t;
             if first {
-                self.coverage_state[c] = 0.5;
+                coverage[c] = 0.5;
                 newly_covered += 1;
             }
         }
