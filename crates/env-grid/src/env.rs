@@ -85,9 +85,18 @@ impl World {
         self.footprints.get(cell).iter().map(|&i| self.map_position(i as usize)).collect()
     }
 
+    /// The information-map index of map cell `cell` (`row * width + col`),
+    /// for reading λ through [`Env::info`].
     #[inline]
-    fn info_index(&self, cell: u32) -> usize {
+    pub fn info_index(&self, cell: u32) -> usize {
         self.info_of_cell[cell as usize] as usize
+    }
+
+    /// The sensor footprint from map cell `cell`, as information-map indices
+    /// (empty on obstacles). No allocation: planners call it per candidate move.
+    #[inline]
+    pub fn footprint_indices(&self, cell: u32) -> &[u32] {
+        self.footprints.get(cell)
     }
 
     fn map_position(&self, info_index: usize) -> (usize, usize) {

@@ -16,9 +16,29 @@ pub struct Cli {
 enum Command {
     /// Run one episode and print it as JSON Lines.
     Rollout(RolloutArgs),
+    /// Evaluate an algorithm over several episodes (SPEC §8 metrics, mean and 95% CI).
+    Eval(EvalArgs),
     /// Measure throughput.
     #[command(subcommand)]
     Bench(BenchCommand),
+}
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    /// The algorithm to evaluate.
+    #[arg(long, value_enum)]
+    pub algo: PolicyArg,
+    /// Evaluation episodes; their seeds derive from --seed, the same for every algorithm.
+    #[arg(long, value_name = "E", allow_negative_numbers = true, default_value_t = 20)]
+    pub episodes: u32,
+    /// Seed from which the episode seeds derive.
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
+    pub seed: u64,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -110,16 +130,28 @@ impl From<IntruderArg> for IntruderModel {
     }
 }
 
-/// The policies `rollout` can run.
+/// The policies `rollout` and `eval` can run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum PolicyArg {
     /// Uniform over each agent's available actions.
     Random,
+    /// Coordinated greedy information gain.
+    Greedy,
+}
+
+impl From<PolicyArg> for baselines_classic::ClassicAlgorithm {
+    fn from(arg: PolicyArg) -> Self {
+        match arg {
+            PolicyArg::Random => baselines_classic::ClassicAlgorithm::Random,
+            PolicyArg::Greedy => baselines_classic::ClassicAlgorithm::Greedy,
+        }
+    }
 }
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Rollout(args) => crate::rollout::run(&args),
+        Command::Eval(args) => crate::eval::run(&args),
         Command::Bench(BenchCommand::Env(args)) => crate::bench::run_env(&args),
     }
 }

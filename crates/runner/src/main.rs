@@ -8,6 +8,7 @@
 mod bench;
 mod cli;
 mod config;
+mod eval;
 mod rollout;
 
 use std::io::Write;

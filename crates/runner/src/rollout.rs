@@ -4,11 +4,11 @@ use std::io::{BufWriter, Write};
 use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
-use env_grid::seeding::{Stream, stream_rng};
+use baselines_classic::ClassicAlgorithm;
 use env_grid::{Action, Env, World};
 use serde::Serialize;
 
-use crate::cli::{PolicyArg, RolloutArgs};
+use crate::cli::RolloutArgs;
 use crate::config::{env_config, load_grid};
 
 #[derive(Serialize)]
@@ -86,16 +86,11 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
         },
     )?;
 
-    let mut policy_rng = stream_rng(args.seed, Stream::Exploration);
+    let mut policy = ClassicAlgorithm::from(args.policy).policy();
+    policy.reset(&env, args.seed);
     let mut actions = vec![Action::Stay; env.n_agents()];
     for _ in 0..steps {
-        match args.policy {
-            PolicyArg::Random => {
-                for (agent_idx, action) in actions.iter_mut().enumerate() {
-                    *action = env.available_actions(agent_idx).sample(&mut policy_rng);
-                }
-            }
-        }
+        policy.act(&env, &mut actions)?;
         let outcome = env.step(&actions)?;
         let events = env.events();
         write_line(

@@ -329,6 +329,58 @@ fn any_valid_map_file_works() {
 }
 
 #[test]
+fn greedy_trace_satisfies_the_spec() {
+    let trace =
+        rollout(&["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "8", "--policy", "greedy"]);
+    check_trace(&trace, &workspace().join("maps/map2.txt"), 6, 1000, 8, 1000);
+    let summary: Value = serde_json::from_str(trace.lines().last().unwrap()).unwrap();
+    assert_eq!(summary["coverage_rate"], 1.0, "greedy covers map2");
+}
+
+#[test]
+fn eval_json_has_every_metric_with_a_ci() {
+    let out = rollout(&[
+        "eval",
+        "--algo",
+        "greedy",
+        "--map",
+        "maps/map3.txt",
+        "--agents",
+        "3",
+        "--episodes",
+        "4",
+        "--seed",
+        "2",
+        "--json",
+    ]);
+    let record: Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(record["algorithm"], "greedy");
+    for key in ["total_reward", "coverage_rate", "catch_rate", "catch_step", "mean_idleness", "max_idleness"]
+    {
+        let field = &record[key];
+        assert!(field["mean"].is_number() && field["ci95"].as_f64().unwrap() >= 0.0, "{key}: {field}");
+    }
+    // The same seeds for every algorithm: the random policy's episodes start alike.
+    let random = rollout(&[
+        "eval",
+        "--algo",
+        "random",
+        "--map",
+        "maps/map3.txt",
+        "--agents",
+        "3",
+        "--episodes",
+        "4",
+        "--seed",
+        "2",
+        "--json",
+    ]);
+    let random: Value = serde_json::from_str(random.trim()).unwrap();
+    assert_eq!(random["episodes"], 4);
+    assert!(record["coverage_rate"]["mean"].as_f64() > random["coverage_rate"]["mean"].as_f64());
+}
+
+#[test]
 fn same_arguments_same_bytes() {
     let args = ["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "42", "--steps", "200"];
     assert_eq!(rollout(&args), rollout(&args));

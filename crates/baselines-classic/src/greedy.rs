@@ -1,0 +1,182 @@
+use env_grid::seeding::{Stream, stream_rng};
+use env_grid::{Action, Env};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::policy::check_slots;
+use crate::{Policy, PolicyError};
+
+/// Coordinated greedy information gain (beyond the paper; after Machado et
+/// al.'s greedy patrolling agents).
+///
+/// Each step the agents plan one after another. Agent i takes the available
+/// move whose footprint has the largest information gain Σ e(λ) (SPEC §5;
+/// never-seen cells at the maximum entropy, see `gain`),
+/// counting only cells no teammate claimed earlier in the same step; ties go
+/// to a uniform draw. While cells remain unseen, an agent with none in reach
+/// takes the first step of a shortest path to the nearest cell that sees one
+/// (frontier exploration, so the team covers the map); when no move gains
+/// anything it heads for the cell with the best unclaimed footprint gain per
+/// step of distance, so it never stays put while value remains elsewhere.
+#[derive(Debug, Clone)]
+pub struct GreedyPolicy {
+    rng: ChaCha8Rng,
+    /// Per information-map cell: the stamp of the step that claimed it.
+    claimed: Vec<u32>,
+    stamp: u32,
+    // Breadth-first search scratch over map cells.
+    distance: Vec<u32>,
+    first_move: Vec<u8>,
+    queue: Vec<u32>,
+}
+
+impl Default for GreedyPolicy {
+    fn default() -> Self {
+        GreedyPolicy {
+            rng: stream_rng(0, Stream::Exploration),
+            claimed: Vec::new(),
+            stamp: 0,
+            distance: Vec::new(),
+            first_move: Vec::new(),
+            queue: Vec::new(),
+        }
+    }
+}
+
+const UNREACHED: u32 = u32::MAX;
+
+impl GreedyPolicy {
+    /// Unclaimed value of the footprint from `cell`: e(λ) per seen cell, and
+    /// 1 + max e per never-seen cell, so that a first look always outweighs a
+    /// second one. (With the paper's −λ ln λ, which peaks at 1/e, an unseen
+    /// cell at λ = 0.5 would otherwise be worth less than one seen 0.37·T steps
+    /// ago, and a greedy team could leave corners unseen forever.)
+    fn gain(&self, env: &Env, cell: u32) -> f64 {
+        let world = env.world();
+        let entropy = world.config().entropy;
+        let unseen = 1.0 + entropy.max_on(world.config().lambda_max);
+        let info = env.info();
+        world
+            .footprint_indices(cell)
+            .iter()
+            .filter(|&&c| self.claimed[c as usize] != self.stamp)
+            .map(|&c| {
+                let c = c as usize;
+                if info.is_covered(c) { entropy.value(info.lambda(c)) } else { unseen }
+            })
+            .sum()
+    }
+
+    /// Whether the footprint from `cell` holds a never-seen, unclaimed cell.
+    fn sees_new(&self, env: &Env, cell: u32) -> bool {
+        let info = env.info();
+        env.world()
+            .footprint_indices(cell)
+            .iter()
+            .any(|&c| !info.is_covered(c as usize) && self.claimed[c as usize] != self.stamp)
+    }
+
+    /// The first move of a shortest path from `start` to the reachable cell
+    /// with the largest unclaimed footprint gain per step (gain / (1 + d)).
+    fn head_for_value(&mut self, env: &Env, start: u32, frontier: bool) -> Action {
+        let grid = env.world().grid();
+        self.distance.clear();
+        self.distance.resize(grid.n_cells(), UNREACHED);
+        self.first_move.clear();
+        self.first_move.resize(grid.n_cells(), 0);
+        self.queue.clear();
+        self.distance[start as usize] = 0;
+        self.queue.push(start);
+        let mut head = 0;
+        let (mut best_score, mut best_move) = (0.0, Action::Stay);
+        while head < self.queue.len() {
+            let cell = self.queue[head];
+            head += 1;
+            let d = self.distance[cell as usize];
+            if d > 0 && frontier {
+                // While cells remain unseen, the nearest cell that sees one wins.
+                if self.sees_new(env, cell) {
+                    return Action::ALL[usize::from(self.first_move[cell as usize])];
+                }
+            } else if d > 0 {
+                let score = self.gain(env, cell) / f64::from(1 + d);
+                if score > best_score {
+                    best_score = score;
+                    best_move = Action::ALL[usize::from(self.first_move[cell as usize])];
+                }
+            }
+            let (row, col) = grid.position(cell);
+            for action in grid.available(row, col).iter() {
+                let Some(next) = grid.apply(cell, action) else { continue };
+                if self.distance[next as usize] == UNREACHED {
+                    self.distance[next as usize] = d + 1;
+                    self.first_move[next as usize] =
+                        if d == 0 { action.index() } else { self.first_move[cell as usize] };
+                    self.queue.push(next);
+                }
+            }
+        }
+        best_move
+    }
+}
+
+impl Policy for GreedyPolicy {
+    fn name(&self) -> &'static str {
+        "greedy"
+    }
+
+    fn reset(&mut self, env: &Env, seed: u64) {
+        self.rng = stream_rng(seed, Stream::Exploration);
+        self.claimed.clear();
+        self.claimed.resize(env.info().n_cells(), 0);
+        self.stamp = 0;
+    }
+
+    fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
+        check_slots(env, actions)?;
+        if self.claimed.len() != env.info().n_cells() {
+            self.claimed = vec![0; env.info().n_cells()];
+        }
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.claimed.fill(0);
+            self.stamp = 1;
+        }
+        let world = env.world();
+        let grid = world.grid();
+        for (agent_idx, action) in actions.iter_mut().enumerate() {
+            let cell = env.agent_cells()[agent_idx];
+            let (row, col) = grid.position(cell);
+            let (mut best, mut best_gain, mut ties) = (Action::Stay, f64::NEG_INFINITY, 0u32);
+            for candidate in grid.available(row, col).iter() {
+                let Some(target) = grid.apply(cell, candidate) else { continue };
+                let gain = self.gain(env, target);
+                if gain > best_gain + 1e-12 {
+                    (best, best_gain, ties) = (candidate, gain, 1);
+                } else if (gain - best_gain).abs() <= 1e-12 {
+                    ties += 1;
+                    if self.rng.random_range(0..ties) == 0 {
+                        best = candidate;
+                    }
+                }
+            }
+            let unseen_left = env.info().n_covered() < env.info().n_free();
+            let new_nearby = grid
+                .available(row, col)
+                .iter()
+                .filter_map(|a| grid.apply(cell, a))
+                .any(|target| self.sees_new(env, target));
+            if unseen_left && !new_nearby {
+                best = self.head_for_value(env, cell, true);
+            } else if best_gain <= 1e-12 {
+                best = self.head_for_value(env, cell, false);
+            }
+            let target = grid.apply(cell, best).unwrap_or(cell);
+            for &c in world.footprint_indices(target) {
+                self.claimed[c as usize] = self.stamp;
+            }
+            *action = best;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,36 @@
+use env_grid::seeding::{Stream, stream_rng};
+use env_grid::{Action, Env};
+use rand_chacha::ChaCha8Rng;
+
+use crate::policy::check_slots;
+use crate::{Policy, PolicyError};
+
+/// Uniform over each agent's available actions (the paper's Random row).
+#[derive(Debug, Clone)]
+pub struct RandomPolicy {
+    rng: ChaCha8Rng,
+}
+
+impl Default for RandomPolicy {
+    fn default() -> Self {
+        RandomPolicy { rng: stream_rng(0, Stream::Exploration) }
+    }
+}
+
+impl Policy for RandomPolicy {
+    fn name(&self) -> &'static str {
+        "random"
+    }
+
+    fn reset(&mut self, _env: &Env, seed: u64) {
+        self.rng = stream_rng(seed, Stream::Exploration);
+    }
+
+    fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
+        check_slots(env, actions)?;
+        for (agent_idx, action) in actions.iter_mut().enumerate() {
+            *action = env.available_actions(agent_idx).sample(&mut self.rng);
+        }
+        Ok(())
+    }
+}
