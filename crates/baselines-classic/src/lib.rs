@@ -8,6 +8,8 @@
 //! Either way the evaluator drives them identically.
 //!
 //! - [`RandomPolicy`]: uniform over each agent's available actions.
+//! - [`GbnnPolicy`]: the Glasius bio-inspired neural network, with cell
+//!   inputs that grow with λ so the activity field keeps patrolling.
 //! - [`GreedyPolicy`]: agents plan one after another; each takes the move
 //!   whose footprint removes the most entropy, not counting cells a teammate
 //!   already claimed this step, and heads by shortest path for the most
@@ -21,10 +23,12 @@
 // Library code reports failures as errors; unwrap stays in tests.
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 
+mod gbnn;
 mod greedy;
 mod policy;
 mod random;
 
+pub use gbnn::GbnnPolicy;
 pub use greedy::GreedyPolicy;
 pub use policy::{ClassicAlgorithm, Policy, PolicyError};
 pub use random::RandomPolicy;

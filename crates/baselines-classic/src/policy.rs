@@ -6,7 +6,7 @@ use thiserror::Error;
 pub enum PolicyError {
     #[error("expected {expected} action slots (one per agent), got {found}")]
     ActionSlots { expected: usize, found: usize },
-    #[error("unknown classic algorithm `{0}` (expected one of: random, greedy)")]
+    #[error("unknown classic algorithm `{0}` (expected one of: random, gbnn, greedy)")]
     UnknownAlgorithm(String),
 }
 
@@ -26,15 +26,18 @@ pub trait Policy {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ClassicAlgorithm {
     Random,
+    Gbnn,
     Greedy,
 }
 
 impl ClassicAlgorithm {
-    pub const ALL: [ClassicAlgorithm; 2] = [ClassicAlgorithm::Random, ClassicAlgorithm::Greedy];
+    pub const ALL: [ClassicAlgorithm; 3] =
+        [ClassicAlgorithm::Random, ClassicAlgorithm::Gbnn, ClassicAlgorithm::Greedy];
 
     pub fn name(self) -> &'static str {
         match self {
             ClassicAlgorithm::Random => "random",
+            ClassicAlgorithm::Gbnn => "gbnn",
             ClassicAlgorithm::Greedy => "greedy",
         }
     }
@@ -50,6 +53,7 @@ impl ClassicAlgorithm {
     pub fn policy(self) -> Box<dyn Policy> {
         match self {
             ClassicAlgorithm::Random => Box::new(crate::RandomPolicy::default()),
+            ClassicAlgorithm::Gbnn => Box::new(crate::GbnnPolicy::default()),
             ClassicAlgorithm::Greedy => Box::new(crate::GreedyPolicy::default()),
         }
     }

@@ -84,3 +84,16 @@ fn wrong_slot_count_is_an_error() {
     assert!(policy.act(&env, &mut [Action::Stay]).is_err());
     assert!(ClassicAlgorithm::from_name("darpa").is_err());
 }
+
+#[test]
+fn gbnn_covers_map2_and_keeps_moving() {
+    // map1 with 3 agents (0.997), map3 with 3 (0.86) and 6 (0.997) do not reach
+    // full coverage yet; tracked with the classic-baselines work.
+    let world = world("map2", 1000);
+    for n_agents in [3, 6, 9] {
+        let mut policy = ClassicAlgorithm::Gbnn.policy();
+        let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
+        assert_eq!(coverage, 1.0, "map2 with {n_agents} agents");
+        assert!(still <= 2, "map2 with {n_agents} agents: an agent idled {still} steps");
+    }
+}

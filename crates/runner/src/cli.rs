@@ -135,6 +135,8 @@ impl From<IntruderArg> for IntruderModel {
 pub enum PolicyArg {
     /// Uniform over each agent's available actions.
     Random,
+    /// Glasius bio-inspired neural network coverage, persistent.
+    Gbnn,
     /// Coordinated greedy information gain.
     Greedy,
 }
@@ -143,6 +145,7 @@ impl From<PolicyArg> for baselines_classic::ClassicAlgorithm {
     fn from(arg: PolicyArg) -> Self {
         match arg {
             PolicyArg::Random => baselines_classic::ClassicAlgorithm::Random,
+            PolicyArg::Gbnn => baselines_classic::ClassicAlgorithm::Gbnn,
             PolicyArg::Greedy => baselines_classic::ClassicAlgorithm::Greedy,
         }
     }

@@ -1,0 +1,201 @@
+use env_grid::seeding::{Stream, stream_rng};
+use env_grid::{Action, Env};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::policy::check_slots;
+use crate::{Policy, PolicyError};
+
+/// Glasius bio-inspired neural network coverage (Glasius, Komoda & Gielen 1995;
+/// Zhu et al., JIRS 94, 2019), made persistent.
+///
+/// One neuron per map cell with activity x_k, updated once per step:
+/// x_k ← g(Σ_j w_kj·[x_j]⁺ + I_k), w_kj = exp(−γ·|k − j|²) over the 8
+/// neighbours, g(v) = clamp(β·v, −1, 1). Obstacles get I = −E; a free cell's
+/// input grows with its existence probability, I = E·λ/λ_max (never-seen
+/// cells at E), instead of a one-off "uncovered" flag, so the field keeps
+/// pulling agents back to cells that have gone unseen; E·β < 1 keeps g out of
+/// saturation at a single cell. Each agent moves to the available neighbour of
+/// highest activity, scaled by (1 − c·|Δθ|/π) to prefer going straight, with
+/// cells already taken by a teammate this step reserved; when no neighbour is
+/// positive it follows a shortest path to the most active reachable cell.
+#[derive(Debug, Clone)]
+pub struct GbnnPolicy {
+    rng: ChaCha8Rng,
+    activity: Vec<f64>,
+    next: Vec<f64>,
+    headings: Vec<Option<Action>>,
+    reserved: Vec<u32>,
+    // Breadth-first search scratch.
+    distance: Vec<u32>,
+    first_move: Vec<u8>,
+    queue: Vec<u32>,
+}
+
+/// Decay of the lateral weights with squared distance.
+const GAMMA: f64 = 0.7;
+/// Slope of the transfer function g.
+const BETA: f64 = 0.25;
+/// Input strength E (E·β < 1).
+const INPUT: f64 = 2.0;
+/// How much a full reversal costs against going straight.
+const TURN_COST: f64 = 0.5;
+
+impl Default for GbnnPolicy {
+    fn default() -> Self {
+        GbnnPolicy {
+            rng: stream_rng(0, Stream::Exploration),
+            activity: Vec::new(),
+            next: Vec::new(),
+            headings: Vec::new(),
+            reserved: Vec::new(),
+            distance: Vec::new(),
+            first_move: Vec::new(),
+            queue: Vec::new(),
+        }
+    }
+}
+
+impl GbnnPolicy {
+    fn update_activity(&mut self, env: &Env) {
+        let world = env.world();
+        let grid = world.grid();
+        let info = env.info();
+        let (h, w) = (grid.height() as i64, grid.width() as i64);
+        let lambda_max = world.config().lambda_max;
+        let lateral = [(-GAMMA).exp(), (-2.0 * GAMMA).exp()];
+        for cell in 0..grid.n_cells() {
+            let (r, c) = grid.position(cell as u32);
+            let input = if grid.is_free(r, c) {
+                let i = world.info_index(cell as u32);
+                if info.is_covered(i) { INPUT * info.lambda(i) / lambda_max } else { INPUT }
+            } else {
+                -INPUT
+            };
+            let mut sum = input;
+            for dr in -1i64..=1 {
+                for dc in -1i64..=1 {
+                    let (nr, nc) = (r as i64 + dr, c as i64 + dc);
+                    if (dr, dc) == (0, 0) || nr < 0 || nc < 0 || nr >= h || nc >= w {
+                        continue;
+                    }
+                    let x = self.activity[(nr * w + nc) as usize];
+                    if x > 0.0 {
+                        sum += lateral[(dr.abs() + dc.abs() - 1) as usize] * x;
+                    }
+                }
+            }
+            self.next[cell] = (BETA * sum).clamp(-1.0, 1.0);
+        }
+        std::mem::swap(&mut self.activity, &mut self.next);
+    }
+
+    /// First move of a shortest path from `start` to the most active reachable
+    /// unreserved cell (nearest among equals).
+    fn head_for_activity(&mut self, env: &Env, start: u32) -> Action {
+        let grid = env.world().grid();
+        self.distance.clear();
+        self.distance.resize(grid.n_cells(), u32::MAX);
+        self.first_move.clear();
+        self.first_move.resize(grid.n_cells(), 0);
+        self.queue.clear();
+        self.distance[start as usize] = 0;
+        self.queue.push(start);
+        let (mut best, mut best_move) = (f64::NEG_INFINITY, Action::Stay);
+        let mut head = 0;
+        while head < self.queue.len() {
+            let cell = self.queue[head];
+            head += 1;
+            let d = self.distance[cell as usize];
+            if d > 0 && self.activity[cell as usize] > best && self.reserved[cell as usize] == 0 {
+                best = self.activity[cell as usize];
+                best_move = Action::ALL[usize::from(self.first_move[cell as usize])];
+            }
+            let (row, col) = grid.position(cell);
+            for action in grid.available(row, col).iter() {
+                let Some(next) = grid.apply(cell, action) else { continue };
+                if self.distance[next as usize] == u32::MAX {
+                    self.distance[next as usize] = d + 1;
+                    self.first_move[next as usize] =
+                        if d == 0 { action.index() } else { self.first_move[cell as usize] };
+                    self.queue.push(next);
+                }
+            }
+        }
+        best_move
+    }
+}
+
+/// The angle between two moves, in [0, π].
+fn turn_angle(from: Action, to: Action) -> f64 {
+    let angle = |a: Action| {
+        let (dr, dc) = a.delta();
+        f64::from(-dr).atan2(f64::from(dc))
+    };
+    let d = (angle(from) - angle(to)).abs();
+    if d > std::f64::consts::PI { 2.0 * std::f64::consts::PI - d } else { d }
+}
+
+impl Policy for GbnnPolicy {
+    fn name(&self) -> &'static str {
+        "gbnn"
+    }
+
+    fn reset(&mut self, env: &Env, seed: u64) {
+        self.rng = stream_rng(seed, Stream::Exploration);
+        let n = env.world().grid().n_cells();
+        self.activity = vec![0.0; n];
+        self.next = vec![0.0; n];
+        self.headings = vec![None; env.n_agents()];
+        self.reserved = vec![0; n];
+    }
+
+    fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
+        check_slots(env, actions)?;
+        let n_cells = env.world().grid().n_cells();
+        if self.activity.len() != n_cells || self.headings.len() != env.n_agents() {
+            self.reset(env, 0);
+        }
+        self.update_activity(env);
+        let grid = env.world().grid();
+        self.reserved.fill(0);
+        for &cell in env.agent_cells() {
+            self.reserved[cell as usize] = 1;
+        }
+        for (agent_idx, action) in actions.iter_mut().enumerate() {
+            let cell = env.agent_cells()[agent_idx];
+            self.reserved[cell as usize] = 0;
+            let (row, col) = grid.position(cell);
+            let (mut best, mut best_score, mut ties) = (Action::Stay, 0.0, 0u32);
+            for candidate in grid.available(row, col).iter().filter(|a| *a != Action::Stay) {
+                let Some(target) = grid.apply(cell, candidate) else { continue };
+                if self.reserved[target as usize] != 0 {
+                    continue;
+                }
+                let straight = match self.headings[agent_idx] {
+                    Some(heading) => 1.0 - TURN_COST * turn_angle(heading, candidate) / std::f64::consts::PI,
+                    None => 1.0,
+                };
+                let score = self.activity[target as usize] * straight;
+                if score > best_score + 1e-12 {
+                    (best, best_score, ties) = (candidate, score, 1);
+                } else if score > 0.0 && (score - best_score).abs() <= 1e-12 {
+                    ties += 1;
+                    if self.rng.random_range(0..ties) == 0 {
+                        best = candidate;
+                    }
+                }
+            }
+            if best_score <= 0.0 {
+                best = self.head_for_activity(env, cell);
+            }
+            let target = grid.apply(cell, best).unwrap_or(cell);
+            self.reserved[target as usize] = 1;
+            if best != Action::Stay {
+                self.headings[agent_idx] = Some(best);
+            }
+            *action = best;
+        }
+        Ok(())
+    }
+}
