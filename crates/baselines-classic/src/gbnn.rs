@@ -3,6 +3,7 @@ use env_grid::{Action, Env};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
+use crate::paths::FirstMoves;
 use crate::policy::check_slots;
 use crate::{Policy, PolicyError};
 
@@ -26,10 +27,7 @@ pub struct GbnnPolicy {
     next: Vec<f64>,
     headings: Vec<Option<Action>>,
     reserved: Vec<u32>,
-    // Breadth-first search scratch.
-    distance: Vec<u32>,
-    first_move: Vec<u8>,
-    queue: Vec<u32>,
+    paths: FirstMoves,
 }
 
 /// Decay of the lateral weights with squared distance.
@@ -49,9 +47,7 @@ impl Default for GbnnPolicy {
             next: Vec::new(),
             headings: Vec::new(),
             reserved: Vec::new(),
-            distance: Vec::new(),
-            first_move: Vec::new(),
-            queue: Vec::new(),
+            paths: FirstMoves::default(),
         }
     }
 }
@@ -93,35 +89,16 @@ impl GbnnPolicy {
     /// First move of a shortest path from `start` to the most active reachable
     /// unreserved cell (nearest among equals).
     fn head_for_activity(&mut self, env: &Env, start: u32) -> Action {
-        let grid = env.world().grid();
-        self.distance.clear();
-        self.distance.resize(grid.n_cells(), u32::MAX);
-        self.first_move.clear();
-        self.first_move.resize(grid.n_cells(), 0);
-        self.queue.clear();
-        self.distance[start as usize] = 0;
-        self.queue.push(start);
+        let mut paths = std::mem::take(&mut self.paths);
         let (mut best, mut best_move) = (f64::NEG_INFINITY, Action::Stay);
-        let mut head = 0;
-        while head < self.queue.len() {
-            let cell = self.queue[head];
-            head += 1;
-            let d = self.distance[cell as usize];
-            if d > 0 && self.activity[cell as usize] > best && self.reserved[cell as usize] == 0 {
-                best = self.activity[cell as usize];
-                best_move = Action::ALL[usize::from(self.first_move[cell as usize])];
+        paths.search(env.world().grid(), start, |cell, _, first_move| {
+            let c = cell as usize;
+            if self.activity[c] > best && self.reserved[c] == 0 {
+                (best, best_move) = (self.activity[c], first_move);
             }
-            let (row, col) = grid.position(cell);
-            for action in grid.available(row, col).iter() {
-                let Some(next) = grid.apply(cell, action) else { continue };
-                if self.distance[next as usize] == u32::MAX {
-                    self.distance[next as usize] = d + 1;
-                    self.first_move[next as usize] =
-                        if d == 0 { action.index() } else { self.first_move[cell as usize] };
-                    self.queue.push(next);
-                }
-            }
-        }
+            false
+        });
+        self.paths = paths;
         best_move
     }
 }

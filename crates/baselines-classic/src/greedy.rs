@@ -3,6 +3,7 @@ use env_grid::{Action, Env};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
+use crate::paths::FirstMoves;
 use crate::policy::check_slots;
 use crate::{Policy, PolicyError};
 
@@ -24,10 +25,7 @@ pub struct GreedyPolicy {
     /// Per information-map cell: the stamp of the step that claimed it.
     claimed: Vec<u32>,
     stamp: u32,
-    // Breadth-first search scratch over map cells.
-    distance: Vec<u32>,
-    first_move: Vec<u8>,
-    queue: Vec<u32>,
+    paths: FirstMoves,
 }
 
 impl Default for GreedyPolicy {
@@ -36,14 +34,10 @@ impl Default for GreedyPolicy {
             rng: stream_rng(0, Stream::Exploration),
             claimed: Vec::new(),
             stamp: 0,
-            distance: Vec::new(),
-            first_move: Vec::new(),
-            queue: Vec::new(),
+            paths: FirstMoves::default(),
         }
     }
 }
-
-const UNREACHED: u32 = u32::MAX;
 
 impl GreedyPolicy {
     /// Unclaimed value of the footprint from `cell`: e(λ) per seen cell, and
@@ -76,46 +70,28 @@ impl GreedyPolicy {
             .any(|&c| !info.is_covered(c as usize) && self.claimed[c as usize] != self.stamp)
     }
 
-    /// The first move of a shortest path from `start` to the reachable cell
-    /// with the largest unclaimed footprint gain per step (gain / (1 + d)).
+    /// The first move of a shortest path from `start`: while cells remain
+    /// unseen (`frontier`), to the nearest cell that sees one; otherwise to the
+    /// reachable cell with the largest unclaimed footprint gain per step,
+    /// gain / (1 + d).
     fn head_for_value(&mut self, env: &Env, start: u32, frontier: bool) -> Action {
-        let grid = env.world().grid();
-        self.distance.clear();
-        self.distance.resize(grid.n_cells(), UNREACHED);
-        self.first_move.clear();
-        self.first_move.resize(grid.n_cells(), 0);
-        self.queue.clear();
-        self.distance[start as usize] = 0;
-        self.queue.push(start);
-        let mut head = 0;
+        let mut paths = std::mem::take(&mut self.paths);
         let (mut best_score, mut best_move) = (0.0, Action::Stay);
-        while head < self.queue.len() {
-            let cell = self.queue[head];
-            head += 1;
-            let d = self.distance[cell as usize];
-            if d > 0 && frontier {
-                // While cells remain unseen, the nearest cell that sees one wins.
-                if self.sees_new(env, cell) {
-                    return Action::ALL[usize::from(self.first_move[cell as usize])];
+        paths.search(env.world().grid(), start, |cell, d, first_move| {
+            if frontier {
+                let found = self.sees_new(env, cell);
+                if found {
+                    best_move = first_move;
                 }
-            } else if d > 0 {
-                let score = self.gain(env, cell) / f64::from(1 + d);
-                if score > best_score {
-                    best_score = score;
-                    best_move = Action::ALL[usize::from(self.first_move[cell as usize])];
-                }
+                return found;
             }
-            let (row, col) = grid.position(cell);
-            for action in grid.available(row, col).iter() {
-                let Some(next) = grid.apply(cell, action) else { continue };
-                if self.distance[next as usize] == UNREACHED {
-                    self.distance[next as usize] = d + 1;
-                    self.first_move[next as usize] =
-                        if d == 0 { action.index() } else { self.first_move[cell as usize] };
-                    self.queue.push(next);
-                }
+            let score = self.gain(env, cell) / f64::from(1 + d);
+            if score > best_score {
+                (best_score, best_move) = (score, first_move);
             }
-        }
+            false
+        });
+        self.paths = paths;
         best_move
     }
 }

@@ -25,6 +25,7 @@
 
 mod gbnn;
 mod greedy;
+mod paths;
 mod policy;
 mod random;
 
