@@ -645,20 +645,6 @@ impl InfoMap {
         self.lambda_at(cell, self.t)
     }
 
-    /// Writes λ/λ_max of cells `start..start + out.len()` into `out`, in f32.
-    ///
-    /// Used for observation windows and pooling, where f32 is the precision
-    /// that reaches the networks anyway.
-    #[inline]
-    pub fn fill_lambda_normalized(&self, start: usize, out: &mut [f32]) {
-        let per_step = (self.params.inv_horizon / self.params.lambda_max) as f32;
-        let t = self.t;
-        let seen_at = &self.seen_at[start..start + out.len()];
-        for (x, &seen_at) in out.iter_mut().zip(seen_at) {
-            *x = ((t - seen_at) as f32 * per_step).clamp(0.0, 1.0);
-        }
-    }
-
     /// Writes a square observation window: for each of its `side` rows, the
     /// cells `top_left + row·stride ..+ side`, S_c into `coverage_out` and
     /// λ/λ_max into `lambda_out` (each `side²` long, row-major).
