@@ -1,15 +1,14 @@
 //! `mvpm bench env`: environment throughput on one thread.
 
-use std::sync::Arc;
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
-use env_grid::seeding::{Stream, stream_rng};
-use env_grid::{Action, Env, World};
+use anyhow::{Result, bail};
+use baselines_classic::{Policy, RandomPolicy};
+use env_grid::{Action, Env};
 use serde::Serialize;
 
 use crate::cli::BenchEnvArgs;
-use crate::config::{env_config, load_grid};
+use crate::config::build_env;
 
 #[derive(Serialize)]
 struct EnvBenchRecord {
@@ -30,19 +29,16 @@ pub fn run_env(args: &BenchEnvArgs) -> Result<()> {
     if args.steps == 0 {
         bail!("--steps must be at least 1");
     }
-    let map = args.env.map.display().to_string();
-    let grid = load_grid(&args.env.map)?;
-    let config = env_config(&args.env)?;
-    let world = Arc::new(World::new(grid, config).with_context(|| map.clone())?);
-    let mut env = Env::new(Arc::clone(&world), args.env.agents)
-        .with_context(|| format!("--agents {} on {map}", args.env.agents))?;
+    let mut env = build_env(&args.env)?;
     let n_agents = env.n_agents();
-    let mut rng = stream_rng(args.seed, Stream::Exploration);
+    let mut policy = RandomPolicy::default();
     let mut actions = vec![Action::Stay; n_agents];
     let mut obs = vec![0.0f32; n_agents * env.obs_len()];
     let mut state = vec![0.0f32; env.state_len()];
     let mut seed = args.seed;
     env.reset(seed);
+    // One stream of random actions across the episodes the bench runs.
+    policy.reset(&env, seed);
 
     let mut run = |env: &mut Env, steps: u64| -> Result<()> {
         for _ in 0..steps {
@@ -50,9 +46,7 @@ pub fn run_env(args: &BenchEnvArgs) -> Result<()> {
                 seed = seed.wrapping_add(1);
                 env.reset(seed);
             }
-            for (agent_idx, action) in actions.iter_mut().enumerate() {
-                *action = env.available_actions(agent_idx).sample(&mut rng);
-            }
+            policy.act(env, &mut actions)?;
             env.step(&actions)?;
             env.write_observations(&mut obs)?;
             env.write_state(&mut state)?;
@@ -70,12 +64,12 @@ pub fn run_env(args: &BenchEnvArgs) -> Result<()> {
         env_steps_per_s: args.steps as f64 / wall_s,
         steps: args.steps,
         wall_s,
-        map,
+        map: args.env.map.display().to_string(),
         n_agents,
         obs_len: env.obs_len(),
         state_len: env.state_len(),
         env_heap_bytes: env.heap_bytes(),
-        world_heap_bytes: world.heap_bytes(),
+        world_heap_bytes: env.world().heap_bytes(),
     };
     println!("{}", serde_json::to_string(&record)?);
     Ok(())

@@ -5,9 +5,10 @@
 //! override them, in that order.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
-use env_grid::{EnvConfig, Grid};
+use env_grid::{Env, EnvConfig, Grid, World};
 use serde::Deserialize;
 use toml::{Table, Value};
 
@@ -21,6 +22,16 @@ pub fn load_grid(path: &Path) -> Result<Grid> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read map file {}", path.display()))?;
     Ok(Grid::parse(&text, &path.display().to_string())?)
+}
+
+/// The environment the flags describe: map, config and agents, validated,
+/// with errors naming the map file or the flag.
+pub fn build_env(args: &EnvArgs) -> Result<Env> {
+    let map = args.map.display().to_string();
+    let grid = load_grid(&args.map)?;
+    let config = env_config(args)?;
+    let world = Arc::new(World::new(grid, config).with_context(|| map.clone())?);
+    Env::new(world, args.agents).with_context(|| format!("--agents {} on {map}", args.agents))
 }
 
 /// The environment config for a map: the map's defaults, then the [env]

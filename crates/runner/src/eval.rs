@@ -1,16 +1,14 @@
 //! `mvpm eval`: an algorithm over E episodes, SPEC §8 metrics with 95% CIs.
 
-use std::sync::Arc;
-
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use baselines_classic::ClassicAlgorithm;
 use env_grid::seeding::{Stream, stream_rng};
-use env_grid::{Action, Env, EpisodeMetrics, World};
+use env_grid::{Action, EpisodeMetrics};
 use rand::RngCore;
 use serde::Serialize;
 
 use crate::cli::EvalArgs;
-use crate::config::{env_config, load_grid};
+use crate::config::build_env;
 
 /// Mean and half-width of the 95% confidence interval (1.96·s/√n).
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -62,12 +60,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     if args.episodes == 0 {
         bail!("--episodes must be at least 1");
     }
-    let map = args.env.map.display().to_string();
-    let grid = load_grid(&args.env.map)?;
-    let config = env_config(&args.env)?;
-    let world = Arc::new(World::new(grid, config).with_context(|| map.clone())?);
-    let mut env =
-        Env::new(world, args.env.agents).with_context(|| format!("--agents {} on {map}", args.env.agents))?;
+    let mut env = build_env(&args.env)?;
     let algorithm = ClassicAlgorithm::from(args.algo);
     let mut policy = algorithm.policy();
     let mut actions = vec![Action::Stay; env.n_agents()];
@@ -86,7 +79,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     };
     let record = EvalRecord {
         algorithm: algorithm.name(),
-        map,
+        map: args.env.map.display().to_string(),
         n_agents: env.n_agents(),
         episodes: args.episodes,
         seed: args.seed,

@@ -1,15 +1,14 @@
 //! `mvpm rollout`: one episode as JSON Lines (SPEC §12).
 
 use std::io::{BufWriter, Write};
-use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
 use baselines_classic::ClassicAlgorithm;
-use env_grid::{Action, Env, World};
+use env_grid::{Action, Env};
 use serde::Serialize;
 
 use crate::cli::RolloutArgs;
-use crate::config::{env_config, load_grid};
+use crate::config::build_env;
 
 #[derive(Serialize)]
 struct ResetRecord<'a> {
@@ -53,21 +52,16 @@ struct SummaryRecord {
 }
 
 pub fn run(args: &RolloutArgs) -> Result<()> {
-    let map = args.env.map.display().to_string();
-    let grid = load_grid(&args.env.map)?;
-    let config = env_config(&args.env)?;
-    let horizon = config.horizon;
+    let mut env = build_env(&args.env)?;
+    let horizon = env.horizon();
     let steps = args.steps.unwrap_or(horizon);
     if steps == 0 {
         bail!("--steps must be at least 1");
     }
     if steps > horizon {
-        bail!("--steps {steps} exceeds the horizon T = {horizon} of {map}");
+        bail!("--steps {steps} exceeds the horizon T = {horizon} of {}", args.env.map.display());
     }
-    let reward_name = config.reward.name();
-    let world = Arc::new(World::new(grid, config).with_context(|| map.clone())?);
-    let mut env =
-        Env::new(world, args.env.agents).with_context(|| format!("--agents {} on {map}", args.env.agents))?;
+    let reward_name = env.world().config().reward.name();
     env.reset(args.seed);
 
     let mut out = BufWriter::new(std::io::stdout().lock());
