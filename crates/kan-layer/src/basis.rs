@@ -142,6 +142,19 @@ impl LayerKnots {
         LayerKnots { n_in, n_knots, order, knots, inv_widths, uniform }
     }
 
+    /// The knots of a `grid` tensor [in, G+2k+1] for splines of order `order`.
+    pub(crate) fn from_grid(grid: &Tensor, order: usize) -> Result<Self> {
+        let n_in = grid.dim(0)?;
+        let knots: Arc<[f64]> =
+            grid.to_dtype(candle_core::DType::F64)?.flatten_all()?.to_vec1::<f64>()?.into();
+        Ok(LayerKnots::new(knots, n_in, order))
+    }
+
+    /// The knots of input `input`.
+    pub(crate) fn input(&self, input: usize) -> &[f64] {
+        &self.knots[input * self.n_knots..(input + 1) * self.n_knots]
+    }
+
     fn n_bases(&self) -> usize {
         self.n_knots - self.order - 1
     }
@@ -422,18 +435,11 @@ pub fn reference_features(
 /// in `x`. The same values as [`reference_features`], computing only the k+1
 /// nonzero bases.
 pub fn features(x: &Tensor, grid: &Tensor, order: usize, activation: BaseActivation) -> Result<Tensor> {
-    let knots: Arc<[f64]> = grid.to_dtype(candle_core::DType::F64)?.flatten_all()?.to_vec1::<f64>()?.into();
-    fused_features(x, knots, order, activation)
+    fused_features(x, &LayerKnots::from_grid(grid, order)?, activation)
 }
 
-/// [`features`] with the knots already in f64 ([in, G+2k+1] row-major).
-pub(crate) fn fused_features(
-    x: &Tensor,
-    knots: Arc<[f64]>,
-    order: usize,
-    activation: BaseActivation,
-) -> Result<Tensor> {
-    let n_in = x.dim(1)?;
+/// [`features`] on knots already prepared for evaluation.
+pub(crate) fn fused_features(x: &Tensor, knots: &LayerKnots, activation: BaseActivation) -> Result<Tensor> {
     let x = if x.is_contiguous() { x.clone() } else { x.contiguous()? };
-    x.apply_op1(KanFeatures { knots: LayerKnots::new(knots, n_in, order), activation })
+    x.apply_op1(KanFeatures { knots: knots.clone(), activation })
 }

@@ -1,12 +1,10 @@
 //! `KanLinear`, one KAN layer, and `Kan`, a stack of them.
 
-use std::sync::Arc;
-
 use candle_core::{D, DType, Device, Module, Tensor, Var};
 use candle_nn::{VarBuilder, VarMap};
 use rand::Rng;
 
-use crate::basis::{fused_features, reference_features};
+use crate::basis::{LayerKnots, fused_features, reference_features};
 use crate::fit::{curve_to_coeff, dense_bases, kaiming_uniform};
 use crate::{KanConfig, KanError};
 
@@ -30,8 +28,8 @@ pub struct KanLinear {
     spline_weight: Tensor,
     spline_scaler: Option<Tensor>,
     grid: Tensor,
-    /// The grid in f64 for the fused op, copied once per grid change.
-    knots: Arc<[f64]>,
+    /// The grid prepared for the fused op, rebuilt only when the grid changes.
+    knots: LayerKnots,
 }
 
 impl KanLinear {
@@ -44,7 +42,7 @@ impl KanLinear {
         let spline_scaler =
             if config.standalone_scaler { Some(vb.get((n_out, n_in), "spline_scaler")?) } else { None };
         let grid = vb.get((n_in, config.n_knots()), "grid")?;
-        let knots = knots_of(&grid)?;
+        let knots = LayerKnots::from_grid(&grid, config.spline_order)?;
         Ok(KanLinear {
             config,
             n_in,
@@ -226,7 +224,7 @@ impl KanLinear {
         let mut bases = vec![0.0; nb];
         for s in 0..batch {
             for i in 0..n_in {
-                dense_bases(xs[s * n_in + i], &self.knots[i * n_knots..(i + 1) * n_knots], k, nb, &mut bases);
+                dense_bases(xs[s * n_in + i], self.knots.input(i), k, nb, &mut bases);
                 for o in 0..n_out {
                     let w = &weights[(o * n_in + i) * nb..(o * n_in + i + 1) * nb];
                     spline_out[(s * n_in + i) * n_out + o] = w.iter().zip(&bases).map(|(a, b)| a * b).sum();
@@ -271,7 +269,7 @@ impl KanLinear {
                 self.grid = grid;
             }
         }
-        self.knots = knots_of(&self.grid)?;
+        self.knots = LayerKnots::from_grid(&self.grid, k)?;
         Ok(())
     }
 }
@@ -286,7 +284,7 @@ pub struct KanLinearSnapshot {
     config: KanConfig,
     n_in: usize,
     n_out: usize,
-    knots: crate::basis::LayerKnots,
+    knots: LayerKnots,
     fused_weight: Tensor,
 }
 
@@ -297,11 +295,7 @@ impl KanLinear {
             config: self.config,
             n_in: self.n_in,
             n_out: self.n_out,
-            knots: crate::basis::LayerKnots::new(
-                Arc::clone(&self.knots),
-                self.n_in,
-                self.config.spline_order,
-            ),
+            knots: self.knots.clone(),
             fused_weight: self.fused_weight()?.detach(),
         })
     }
@@ -350,18 +344,9 @@ fn chain<M: Module>(layers: &[M], x: &Tensor) -> candle_core::Result<Tensor> {
 impl Module for KanLinear {
     fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
         let (rows, dims) = self.as_rows(x)?;
-        let features = fused_features(
-            &rows,
-            Arc::clone(&self.knots),
-            self.config.spline_order,
-            self.config.base_activation,
-        )?;
+        let features = fused_features(&rows, &self.knots, self.config.base_activation)?;
         self.finish(features, &dims)
     }
-}
-
-fn knots_of(grid: &Tensor) -> candle_core::Result<Arc<[f64]>> {
-    Ok(grid.to_dtype(DType::F64)?.flatten_all()?.to_vec1::<f64>()?.into())
 }
 
 /// A stack of [`KanLinear`] layers, `widths[0] → widths[1] → …`, named
