@@ -10,6 +10,10 @@
 //! - [`RandomPolicy`]: uniform over each agent's available actions.
 //! - [`GbnnPolicy`]: the Glasius bio-inspired neural network, with cell
 //!   inputs that grow with λ so the activity field keeps patrolling.
+//! - [`DarpPolicy`]: DARP divides the map's 2×2 mega cells into one
+//!   connected, balanced region per agent ([`darp`]); each agent loops a
+//!   Spanning Tree Coverage cycle of its region, with detours to the cells
+//!   the coarse graining lost.
 //! - [`GreedyPolicy`]: agents plan one after another; each takes the move
 //!   whose footprint removes the most entropy, not counting cells a teammate
 //!   already claimed this step, and heads by shortest path for the most
@@ -23,12 +27,15 @@
 // Library code reports failures as errors; unwrap stays in tests.
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 
+pub mod darp;
+mod darp_policy;
 mod gbnn;
 mod greedy;
 mod paths;
 mod policy;
 mod random;
 
+pub use darp_policy::{DarpPlan, DarpPolicy, MegaGridSummary};
 pub use gbnn::GbnnPolicy;
 pub use greedy::GreedyPolicy;
 pub use policy::{ClassicAlgorithm, Policy, PolicyError};

@@ -50,3 +50,45 @@ impl FirstMoves {
         }
     }
 }
+
+/// A shortest path of legal moves from `from` to `to`, both included
+/// (`[from]` when they are equal, empty when `to` is unreachable).
+pub(crate) fn shortest_path(grid: &Grid, from: u32, to: u32) -> Vec<u32> {
+    if from == to {
+        return vec![from];
+    }
+    let mut parent = vec![u32::MAX; grid.n_cells()];
+    parent[from as usize] = from;
+    let mut queue = std::collections::VecDeque::from([from]);
+    while let Some(cell) = queue.pop_front() {
+        let (row, col) = grid.position(cell);
+        for action in grid.available(row, col).iter() {
+            let Some(next) = grid.apply(cell, action) else { continue };
+            if parent[next as usize] != u32::MAX {
+                continue;
+            }
+            parent[next as usize] = cell;
+            if next == to {
+                let mut path = vec![to];
+                let mut at = to;
+                while at != from {
+                    at = parent[at as usize];
+                    path.push(at);
+                }
+                path.reverse();
+                return path;
+            }
+            queue.push_back(next);
+        }
+    }
+    Vec::new()
+}
+
+/// The move from `from` to the neighbouring cell `to`, if one is legal.
+pub(crate) fn move_between(grid: &Grid, from: u32, to: u32) -> Option<Action> {
+    if from == to {
+        return Some(Action::Stay);
+    }
+    let (row, col) = grid.position(from);
+    grid.available(row, col).iter().find(|&a| grid.apply(from, a) == Some(to))
+}

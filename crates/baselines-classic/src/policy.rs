@@ -6,8 +6,11 @@ use thiserror::Error;
 pub enum PolicyError {
     #[error("expected {expected} action slots (one per agent), got {found}")]
     ActionSlots { expected: usize, found: usize },
-    #[error("unknown classic algorithm `{0}` (expected one of: random, gbnn, greedy)")]
+    #[error("unknown classic algorithm `{0}` (expected one of: random, gbnn, darp, greedy)")]
     UnknownAlgorithm(String),
+    /// A policy's own machinery failed (a learned policy's network, say).
+    #[error("policy failed: {0}")]
+    Failed(String),
 }
 
 /// Chooses every agent's action, step after step.
@@ -27,17 +30,19 @@ pub trait Policy {
 pub enum ClassicAlgorithm {
     Random,
     Gbnn,
+    Darp,
     Greedy,
 }
 
 impl ClassicAlgorithm {
-    pub const ALL: [ClassicAlgorithm; 3] =
-        [ClassicAlgorithm::Random, ClassicAlgorithm::Gbnn, ClassicAlgorithm::Greedy];
+    pub const ALL: [ClassicAlgorithm; 4] =
+        [ClassicAlgorithm::Random, ClassicAlgorithm::Gbnn, ClassicAlgorithm::Darp, ClassicAlgorithm::Greedy];
 
     pub fn name(self) -> &'static str {
         match self {
             ClassicAlgorithm::Random => "random",
             ClassicAlgorithm::Gbnn => "gbnn",
+            ClassicAlgorithm::Darp => "darp",
             ClassicAlgorithm::Greedy => "greedy",
         }
     }
@@ -54,6 +59,7 @@ impl ClassicAlgorithm {
         match self {
             ClassicAlgorithm::Random => Box::new(crate::RandomPolicy::default()),
             ClassicAlgorithm::Gbnn => Box::new(crate::GbnnPolicy::default()),
+            ClassicAlgorithm::Darp => Box::new(crate::DarpPolicy::default()),
             ClassicAlgorithm::Greedy => Box::new(crate::GreedyPolicy::default()),
         }
     }

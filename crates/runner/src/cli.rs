@@ -18,6 +18,8 @@ enum Command {
     Rollout(RolloutArgs),
     /// Evaluate an algorithm over several episodes (SPEC §8 metrics, mean and 95% CI).
     Eval(EvalArgs),
+    /// Train a learner (iql, vdn, qmix, kan-mix) into a run directory.
+    Train(TrainArgs),
     /// Measure throughput.
     #[command(subcommand)]
     Bench(BenchCommand),
@@ -30,6 +32,9 @@ pub struct EvalArgs {
     /// The algorithm to evaluate.
     #[arg(long, value_enum)]
     pub algo: PolicyArg,
+    /// A learner's run directory (from `mvpm train --out`); its latest checkpoint is evaluated.
+    #[arg(long, value_name = "DIR")]
+    pub checkpoint: Option<PathBuf>,
     /// Evaluation episodes; their seeds derive from --seed, the same for every algorithm.
     #[arg(long, value_name = "E", allow_negative_numbers = true, default_value_t = 20)]
     pub episodes: u32,
@@ -39,6 +44,9 @@ pub struct EvalArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// With --json: add the first episode's final entropy map (for plots).
+    #[arg(long)]
+    pub entropy_map: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -83,6 +91,51 @@ pub struct RolloutArgs {
     /// The policy that picks the actions.
     #[arg(long, value_enum, default_value_t = PolicyArg::Random)]
     pub policy: PolicyArg,
+    /// A learner's run directory, for a learned --policy.
+    #[arg(long, value_name = "DIR")]
+    pub checkpoint: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct TrainArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    /// The learner to train; its defaults are configs/<algo>.toml.
+    #[arg(long, value_enum)]
+    pub algo: LearnerArg,
+    /// Override one config key, e.g. `--set train.env_steps=50000` (repeatable).
+    #[arg(long, value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Seed of weights, exploration, replay sampling and training episodes.
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
+    pub seed: u64,
+    /// Run directory: config.toml, metrics.csv, checkpoints/, DONE.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Continue the run in --out from its latest checkpoint.
+    #[arg(long)]
+    pub resume: bool,
+}
+
+/// The learners `train` can run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LearnerArg {
+    Iql,
+    Vdn,
+    Qmix,
+    #[value(name = "kan-mix")]
+    KanMix,
+}
+
+impl From<LearnerArg> for learner::Algo {
+    fn from(arg: LearnerArg) -> Self {
+        match arg {
+            LearnerArg::Iql => learner::Algo::Iql,
+            LearnerArg::Vdn => learner::Algo::Vdn,
+            LearnerArg::Qmix => learner::Algo::Qmix,
+            LearnerArg::KanMix => learner::Algo::KanMix,
+        }
+    }
 }
 
 #[derive(Debug, Args)]
@@ -137,24 +190,49 @@ pub enum PolicyArg {
     Random,
     /// Glasius bio-inspired neural network coverage, persistent.
     Gbnn,
+    /// DARP area division with one spanning-tree coverage cycle per region.
+    Darp,
     /// Coordinated greedy information gain.
     Greedy,
+    /// A trained IQL agent (needs --checkpoint).
+    Iql,
+    /// A trained VDN agent (needs --checkpoint).
+    Vdn,
+    /// A trained QMIX agent (needs --checkpoint).
+    Qmix,
+    /// A trained KAN-Mix agent (needs --checkpoint).
+    #[value(name = "kan-mix")]
+    KanMix,
 }
 
-impl From<PolicyArg> for baselines_classic::ClassicAlgorithm {
+/// Which kind of algorithm a policy flag names.
+pub enum PolicyChoice {
+    Classic(baselines_classic::ClassicAlgorithm),
+    Learned(learner::Algo),
+}
+
+impl From<PolicyArg> for PolicyChoice {
     fn from(arg: PolicyArg) -> Self {
+        use baselines_classic::ClassicAlgorithm as C;
         match arg {
-            PolicyArg::Random => baselines_classic::ClassicAlgorithm::Random,
-            PolicyArg::Gbnn => baselines_classic::ClassicAlgorithm::Gbnn,
-            PolicyArg::Greedy => baselines_classic::ClassicAlgorithm::Greedy,
+            PolicyArg::Random => PolicyChoice::Classic(C::Random),
+            PolicyArg::Gbnn => PolicyChoice::Classic(C::Gbnn),
+            PolicyArg::Darp => PolicyChoice::Classic(C::Darp),
+            PolicyArg::Greedy => PolicyChoice::Classic(C::Greedy),
+            PolicyArg::Iql => PolicyChoice::Learned(learner::Algo::Iql),
+            PolicyArg::Vdn => PolicyChoice::Learned(learner::Algo::Vdn),
+            PolicyArg::Qmix => PolicyChoice::Learned(learner::Algo::Qmix),
+            PolicyArg::KanMix => PolicyChoice::Learned(learner::Algo::KanMix),
         }
     }
 }
+
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Rollout(args) => crate::rollout::run(&args),
         Command::Eval(args) => crate::eval::run(&args),
+        Command::Train(args) => crate::train::run(&args),
         Command::Bench(BenchCommand::Env(args)) => crate::bench::run_env(&args),
     }
 }

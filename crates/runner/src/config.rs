@@ -37,6 +37,12 @@ pub fn build_env(args: &EnvArgs) -> Result<Env> {
 /// The environment config for a map: the map's defaults, then the [env]
 /// table of `config_file`, then the flags.
 pub fn env_config(args: &EnvArgs) -> Result<EnvConfig> {
+    env_config_with(args, None)
+}
+
+/// [`env_config`] with one more [env] table on top of `--config`'s, and the
+/// name to blame in its errors (a learner config's [env] or `--set env.*`).
+pub fn env_config_with(args: &EnvArgs, extra: Option<(Table, String)>) -> Result<EnvConfig> {
     let mut env = map_defaults(&args.map)?;
     if let Some(file) = &args.config {
         let mut table = read_toml(file)?;
@@ -51,8 +57,12 @@ pub fn env_config(args: &EnvArgs) -> Result<EnvConfig> {
             merge(&mut env, overrides);
         }
     }
-    let origin =
+    let mut origin =
         args.config.as_ref().map_or_else(|| "configs/maps.toml".to_string(), |f| f.display().to_string());
+    if let Some((table, name)) = extra {
+        merge(&mut env, table);
+        origin = name;
+    }
     let mut config = EnvConfig::deserialize(Value::Table(env))
         .map_err(|e| anyhow::anyhow!("{origin}: [env]: {}", one_line(e.message())))?;
     if let Some(reward) = args.reward {
@@ -92,7 +102,7 @@ pub fn read_toml(path: &Path) -> Result<Table> {
 }
 
 /// Deep merge: tables merge key by key, anything else is replaced.
-fn merge(base: &mut Table, overrides: Table) {
+pub fn merge(base: &mut Table, overrides: Table) {
     for (key, value) in overrides {
         match (base.get_mut(&key), value) {
             (Some(Value::Table(b)), Value::Table(o)) => merge(b, o),

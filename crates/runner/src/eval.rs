@@ -1,14 +1,12 @@
 //! `mvpm eval`: an algorithm over E episodes, SPEC §8 metrics with 95% CIs.
 
 use anyhow::{Result, bail};
-use baselines_classic::ClassicAlgorithm;
 use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, EpisodeMetrics};
 use rand::RngCore;
 use serde::Serialize;
 
 use crate::cli::EvalArgs;
-use crate::config::build_env;
 
 /// Mean and half-width of the 95% confidence interval (1.96·s/√n).
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -48,6 +46,16 @@ struct EvalRecord {
     catch_step: Option<Estimate>,
     mean_idleness: Option<Estimate>,
     max_idleness: Option<Estimate>,
+    mean_lambda: Option<Estimate>,
+    /// Mean wall time of one team decision (all agents), microseconds.
+    decision_us: f64,
+    /// Parameters and memory of a learned policy.
+    model: Option<crate::policies::ModelCost>,
+    height: usize,
+    width: usize,
+    /// Final e(λ) per map cell (row-major, 0 on obstacles) of the first episode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    entropy_map: Option<Vec<f64>>,
 }
 
 /// The seeds of evaluation episodes: the same for every algorithm given `seed`.
@@ -60,25 +68,33 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     if args.episodes == 0 {
         bail!("--episodes must be at least 1");
     }
-    let mut env = build_env(&args.env)?;
-    let algorithm = ClassicAlgorithm::from(args.algo);
-    let mut policy = algorithm.policy();
+    let built = crate::policies::build(&args.env, args.algo, args.checkpoint.as_deref())?;
+    let (mut env, mut policy) = (built.env, built.policy);
     let mut actions = vec![Action::Stay; env.n_agents()];
     let mut all: Vec<EpisodeMetrics> = Vec::new();
+    let mut deciding = std::time::Duration::ZERO;
+    let mut decisions = 0u64;
+    let mut final_entropy: Vec<f64> = Vec::new();
     for seed in episode_seeds(args.seed, args.episodes) {
         env.reset(seed);
         policy.reset(&env, seed);
         while !env.is_done() {
+            let start = std::time::Instant::now();
             policy.act(&env, &mut actions)?;
+            deciding += start.elapsed();
+            decisions += 1;
             env.step(&actions)?;
         }
         all.push(env.metrics());
+        if final_entropy.is_empty() {
+            final_entropy = env.entropy_map();
+        }
     }
     let column = |f: &dyn Fn(&EpisodeMetrics) -> Option<f64>| {
         Estimate::of(&all.iter().filter_map(f).collect::<Vec<_>>())
     };
     let record = EvalRecord {
-        algorithm: algorithm.name(),
+        algorithm: policy.name(),
         map: args.env.map.display().to_string(),
         n_agents: env.n_agents(),
         episodes: args.episodes,
@@ -89,6 +105,12 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         catch_step: column(&|m| m.mean_catch_step),
         mean_idleness: column(&|m| Some(m.mean_idleness)),
         max_idleness: column(&|m| Some(f64::from(m.max_idleness))),
+        mean_lambda: column(&|m| Some(m.mean_lambda)),
+        decision_us: deciding.as_secs_f64() * 1e6 / decisions.max(1) as f64,
+        model: built.cost,
+        height: env.world().grid().height(),
+        width: env.world().grid().width(),
+        entropy_map: args.entropy_map.then_some(final_entropy),
     };
     if args.json {
         println!("{}", serde_json::to_string(&record)?);
@@ -104,12 +126,17 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             ("catch step", record.catch_step),
             ("mean idleness", record.mean_idleness),
             ("max idleness", record.max_idleness),
+            ("mean lambda", record.mean_lambda),
         ];
         for (name, estimate) in rows {
             match estimate {
                 Some(e) => println!("  {name:<14} {:>10.4} ± {:.4}", e.mean, e.ci95),
                 None => println!("  {name:<14} {:>10}", "n/a"),
             }
+        }
+        println!("  {:<14} {:>10.1} µs", "decision time", record.decision_us);
+        if let Some(cost) = record.model {
+            println!("  {:<14} {:>10} ({} bytes)", "agent params", cost.agent_params, cost.agent_bytes);
         }
     }
     Ok(())

@@ -9,7 +9,9 @@ mod bench;
 mod cli;
 mod config;
 mod eval;
+mod policies;
 mod rollout;
+mod train;
 
 use std::io::Write;
 use std::process::ExitCode;

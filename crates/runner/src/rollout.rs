@@ -3,12 +3,10 @@
 use std::io::{BufWriter, Write};
 
 use anyhow::{Context, Result, bail};
-use baselines_classic::ClassicAlgorithm;
 use env_grid::{Action, Env};
 use serde::Serialize;
 
 use crate::cli::RolloutArgs;
-use crate::config::build_env;
 
 #[derive(Serialize)]
 struct ResetRecord<'a> {
@@ -52,7 +50,8 @@ struct SummaryRecord {
 }
 
 pub fn run(args: &RolloutArgs) -> Result<()> {
-    let mut env = build_env(&args.env)?;
+    let built = crate::policies::build(&args.env, args.policy, args.checkpoint.as_deref())?;
+    let (mut env, mut policy) = (built.env, built.policy);
     let horizon = env.horizon();
     let steps = args.steps.unwrap_or(horizon);
     if steps == 0 {
@@ -80,7 +79,6 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
         },
     )?;
 
-    let mut policy = ClassicAlgorithm::from(args.policy).policy();
     policy.reset(&env, args.seed);
     let mut actions = vec![Action::Stay; env.n_agents()];
     for _ in 0..steps {

@@ -1,0 +1,303 @@
+//! The `darp` planner: DARP regions, STC cycles, detours for lost cells.
+
+use env_grid::seeding::{Stream, stream_rng};
+use env_grid::{Action, Env, Grid};
+
+use crate::darp::{DarpOutcome, DarpParams, MegaGrid, divide, origins, region_components, stc_cycle};
+use crate::paths::{FirstMoves, move_between, shortest_path};
+use crate::policy::check_slots;
+use crate::{Policy, PolicyError};
+
+/// What the planner decided at reset.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DarpPlan {
+    pub mega: MegaGridSummary,
+    pub outcome: DarpOutcome,
+    /// Per agent: its region's mega cells as 4-connected components.
+    pub regions: Vec<Vec<Vec<usize>>>,
+    /// Per agent: the STC cycle of each component of its region.
+    pub cycles: Vec<Vec<Vec<u32>>>,
+    /// Per agent: the closed walk it follows forever (cycles, joins and detours).
+    pub routes: Vec<Vec<u32>>,
+}
+
+/// Shape of the mega grid a plan was made on.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MegaGridSummary {
+    pub height: usize,
+    pub width: usize,
+    pub usable: Vec<bool>,
+}
+
+/// DARP + STC, persistent (see [`crate::darp`] for the method).
+#[derive(Debug, Clone, Default)]
+pub struct DarpPolicy {
+    params: DarpParams,
+    plan: Option<DarpPlan>,
+    cursors: Vec<Option<usize>>,
+    /// Per agent, per map cell: its first position on the agent's route.
+    position_on_route: Vec<Vec<u32>>,
+    paths: FirstMoves,
+}
+
+impl DarpPolicy {
+    pub fn with_params(params: DarpParams) -> DarpPolicy {
+        DarpPolicy { params, ..DarpPolicy::default() }
+    }
+
+    /// The plan of the current episode (after [`Policy::reset`]).
+    pub fn plan(&self) -> Option<&DarpPlan> {
+        self.plan.as_ref()
+    }
+}
+
+/// Appends `cell` to `route`, inserting a shortest path when it is not a
+/// neighbour of the route's last cell.
+fn push_stitched(grid: &Grid, route: &mut Vec<u32>, cell: u32) {
+    match route.last() {
+        None => route.push(cell),
+        Some(&last) if last == cell => {}
+        Some(&last) if move_between(grid, last, cell).is_some() => route.push(cell),
+        Some(&last) => route.extend(shortest_path(grid, last, cell).into_iter().skip(1)),
+    }
+}
+
+/// Closes a route into a loop: the last cell leads back to the first.
+fn close_loop(grid: &Grid, route: &mut Vec<u32>) {
+    let (Some(&first), Some(&last)) = (route.first(), route.last()) else { return };
+    if route.len() > 1 && move_between(grid, last, first).is_none() {
+        let path = shortest_path(grid, last, first);
+        route.extend(path.iter().skip(1).take(path.len().saturating_sub(2)));
+    }
+}
+
+/// A depth-first walk through every free cell reachable from `start`,
+/// backtracking along the tree, as a closed loop.
+fn depth_first_tour(grid: &Grid, start: u32) -> Vec<u32> {
+    let mut seen = vec![false; grid.n_cells()];
+    let mut tour = vec![start];
+    let mut stack = vec![start];
+    seen[start as usize] = true;
+    while let Some(&cell) = stack.last() {
+        let (row, col) = grid.position(cell);
+        let next = grid
+            .available(row, col)
+            .iter()
+            .filter(|a| !a.is_diagonal())
+            .filter_map(|a| grid.apply(cell, a))
+            .find(|&n| !seen[n as usize]);
+        match next {
+            Some(n) => {
+                seen[n as usize] = true;
+                stack.push(n);
+                tour.push(n);
+            }
+            None => {
+                stack.pop();
+                if let Some(&back) = stack.last() {
+                    tour.push(back);
+                }
+            }
+        }
+    }
+    // The walk ends back at the start; the loop closes there.
+    if tour.len() > 1 && tour.last() == Some(&start) {
+        tour.pop();
+    }
+    tour
+}
+
+fn plan(env: &Env, params: &DarpParams, seed: u64) -> DarpPlan {
+    let world = env.world();
+    let grid = world.grid();
+    let n_agents = env.n_agents();
+    let mega = MegaGrid::new(grid);
+    let agent_origins = origins(env, &mega);
+    let darp_agents: Vec<usize> = (0..n_agents).filter(|&a| agent_origins[a].is_some()).collect();
+    let origin_cells: Vec<usize> = darp_agents.iter().filter_map(|&a| agent_origins[a]).collect();
+    let mut rng = stream_rng(seed, Stream::Exploration);
+    let division = divide(grid, &mega, &origin_cells, params, &mut rng);
+    // Re-index the assignment from DARP's agents to the team's.
+    let assignment: Vec<Option<usize>> = division.assignment.iter().map(|a| a.map(|k| darp_agents[k])).collect();
+    let outcome = DarpOutcome { assignment, ..division };
+
+    let mut regions = Vec::with_capacity(n_agents);
+    let mut cycles = Vec::with_capacity(n_agents);
+    let mut routes = Vec::with_capacity(n_agents);
+    for agent in 0..n_agents {
+        let components = region_components(&mega, &outcome.assignment, agent);
+        let agent_cycles: Vec<Vec<u32>> =
+            components.iter().map(|c| stc_cycle(&mega, c, grid.width())).collect();
+        let mut route = Vec::new();
+        for cycle in &agent_cycles {
+            for &cell in cycle {
+                push_stitched(grid, &mut route, cell);
+            }
+        }
+        if route.is_empty() {
+            route = depth_first_tour(grid, env.agent_cells()[agent]);
+        }
+        close_loop(grid, &mut route);
+        regions.push(components);
+        cycles.push(agent_cycles);
+        routes.push(route);
+    }
+    add_detours(env, &mut routes);
+    DarpPlan {
+        mega: MegaGridSummary { height: mega.height, width: mega.width, usable: mega.usable.clone() },
+        outcome,
+        regions,
+        cycles,
+        routes,
+    }
+}
+
+/// Attaches every free cell no route sees to the nearest route, which then
+/// visits it at the attachment point.
+fn add_detours(env: &Env, routes: &mut [Vec<u32>]) {
+    let world = env.world();
+    let grid = world.grid();
+    let mut seen = vec![false; grid.n_cells()];
+    let mark = |seen: &mut Vec<bool>, cell: u32| {
+        let (row, col) = grid.position(cell);
+        for (r, c) in world.footprint(row, col) {
+            seen[r * grid.width() + c] = true;
+        }
+    };
+    for route in routes.iter() {
+        for &cell in route {
+            mark(&mut seen, cell);
+        }
+    }
+    // Multi-source search from every route cell: nearest (agent, position).
+    let mut owner: Vec<Option<(usize, usize)>> = vec![None; grid.n_cells()];
+    let mut queue = std::collections::VecDeque::new();
+    for (agent, route) in routes.iter().enumerate() {
+        for (p, &cell) in route.iter().enumerate() {
+            if owner[cell as usize].is_none() {
+                owner[cell as usize] = Some((agent, p));
+                queue.push_back(cell);
+            }
+        }
+    }
+    while let Some(cell) = queue.pop_front() {
+        let (row, col) = grid.position(cell);
+        for action in grid.available(row, col).iter() {
+            if let Some(next) = grid.apply(cell, action) {
+                if owner[next as usize].is_none() {
+                    owner[next as usize] = owner[cell as usize];
+                    queue.push_back(next);
+                }
+            }
+        }
+    }
+    let mut attached: Vec<Vec<(usize, u32)>> = vec![Vec::new(); routes.len()];
+    for &cell in grid.free_cells() {
+        if !seen[cell as usize] {
+            if let Some((agent, p)) = owner[cell as usize] {
+                attached[agent].push((p, cell));
+            }
+        }
+    }
+    for (agent, mut targets) in attached.into_iter().enumerate() {
+        if targets.is_empty() {
+            continue;
+        }
+        targets.sort_unstable();
+        let old = std::mem::take(&mut routes[agent]);
+        let mut route = Vec::with_capacity(old.len() + 4 * targets.len());
+        let mut next_target = 0;
+        for (p, &cell) in old.iter().enumerate() {
+            push_stitched(grid, &mut route, cell);
+            while next_target < targets.len() && targets[next_target].0 == p {
+                let target = targets[next_target].1;
+                next_target += 1;
+                if seen[target as usize] {
+                    continue;
+                }
+                let start = route.len();
+                push_stitched(grid, &mut route, target);
+                for &c in &route[start.saturating_sub(1)..] {
+                    mark(&mut seen, c);
+                }
+            }
+        }
+        close_loop(grid, &mut route);
+        routes[agent] = route;
+    }
+}
+
+impl Policy for DarpPolicy {
+    fn name(&self) -> &'static str {
+        "darp"
+    }
+
+    fn reset(&mut self, env: &Env, seed: u64) {
+        let plan = plan(env, &self.params, seed);
+        let n_cells = env.world().grid().n_cells();
+        self.position_on_route = plan
+            .routes
+            .iter()
+            .map(|route| {
+                let mut at = vec![u32::MAX; n_cells];
+                for (p, &cell) in route.iter().enumerate().rev() {
+                    at[cell as usize] = p as u32;
+                }
+                at
+            })
+            .collect();
+        self.cursors = vec![None; env.n_agents()];
+        self.plan = Some(plan);
+    }
+
+    fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
+        check_slots(env, actions)?;
+        if self.plan.is_none() || self.cursors.len() != env.n_agents() {
+            self.reset(env, env.seed());
+        }
+        let Some(plan) = self.plan.as_ref() else { return Ok(()) };
+        let grid = env.world().grid();
+        for (agent, slot) in actions.iter_mut().enumerate() {
+            let cell = env.agent_cells()[agent];
+            let route = &plan.routes[agent];
+            if self.cursors[agent].is_none() {
+                let p = self.position_on_route[agent][cell as usize];
+                if p != u32::MAX {
+                    self.cursors[agent] = Some(p as usize);
+                }
+            }
+            *slot = match self.cursors[agent] {
+                Some(mut p) => {
+                    if route[p] == cell {
+                        p = (p + 1) % route.len();
+                    }
+                    self.cursors[agent] = Some(p);
+                    let target = route[p];
+                    match move_between(grid, cell, target) {
+                        Some(action) => action,
+                        None => {
+                            // Off the route (cannot happen on a stitched route): walk back.
+                            let mut first = Action::Stay;
+                            self.paths.search(grid, cell, |c, _, a| {
+                                first = a;
+                                c == target
+                            });
+                            first
+                        }
+                    }
+                }
+                None => {
+                    // Not on the route yet: a shortest path to its nearest cell.
+                    let on_route = &self.position_on_route[agent];
+                    let mut first = Action::Stay;
+                    self.paths.search(grid, cell, |c, _, a| {
+                        first = a;
+                        on_route[c as usize] != u32::MAX
+                    });
+                    first
+                }
+            };
+        }
+        Ok(())
+    }
+}

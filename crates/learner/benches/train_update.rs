@@ -1,0 +1,56 @@
+//! One training update (batch 128, map2, 6 agents) of QMIX and KAN-Mix, and
+//! one greedy team decision (6 agents, one forward) of each agent network.
+
+use std::sync::Arc;
+
+use baselines_classic::Policy;
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use env_grid::{Action, Env, EnvConfig, Grid, World};
+use learner::{Algo, LearnerConfig, Trainer};
+
+const MAP2: &str = include_str!("../../../maps/map2.txt");
+
+fn world() -> Arc<World> {
+    let grid = Grid::parse(MAP2, "maps/map2.txt").expect("map2 parses");
+    Arc::new(World::new(grid, EnvConfig::new(1000)).expect("valid config"))
+}
+
+fn trainer(algo: Algo) -> Trainer {
+    let mut config = LearnerConfig::new(algo);
+    config.train.n_envs = 1;
+    // Fill the buffer with one episode without learning from it.
+    config.train.learning_starts = usize::MAX;
+    let mut trainer = Trainer::new(config, world(), 6, 0).expect("trainer builds");
+    trainer.train_batch().expect("one episode runs");
+    trainer
+}
+
+fn update(c: &mut Criterion) {
+    let mut group = c.benchmark_group("train_update_map2_a6_b128");
+    group.sample_size(20);
+    for algo in [Algo::Qmix, Algo::KanMix] {
+        let mut trainer = trainer(algo);
+        group.bench_function(BenchmarkId::from_parameter(algo.name()), |b| {
+            b.iter(|| trainer.update().expect("update runs"))
+        });
+    }
+    group.finish();
+}
+
+fn decision(c: &mut Criterion) {
+    let mut group = c.benchmark_group("decision_map2_a6");
+    for algo in [Algo::Qmix, Algo::KanMix] {
+        let trainer = trainer(algo);
+        let mut policy = trainer.policy().expect("policy");
+        let mut env = Env::new(world(), 6).expect("env");
+        env.reset(1);
+        let mut actions = vec![Action::Stay; 6];
+        group.bench_function(BenchmarkId::from_parameter(algo.name()), |b| {
+            b.iter(|| policy.act(&env, &mut actions).expect("act"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, update, decision);
+criterion_main!(benches);

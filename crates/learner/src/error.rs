@@ -1,0 +1,22 @@
+use thiserror::Error;
+
+/// Why training, a checkpoint or a learned policy failed.
+#[derive(Debug, Error)]
+pub enum LearnerError {
+    #[error("unknown algorithm `{0}` (expected one of: iql, vdn, qmix, kan-mix)")]
+    UnknownAlgorithm(String),
+    #[error("config: {0}")]
+    Config(String),
+    #[error("checkpoint: {0}")]
+    Checkpoint(String),
+    #[error(transparent)]
+    Env(#[from] env_grid::EnvError),
+    #[error(transparent)]
+    Kan(#[from] kan_layer::KanError),
+    #[error(transparent)]
+    Mixer(#[from] qmix_mixer::MixerError),
+    #[error(transparent)]
+    Candle(#[from] candle_core::Error),
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+}

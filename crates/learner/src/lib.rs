@@ -1,0 +1,45 @@
+//! Value-decomposition multi-agent Q-learning for persistent monitoring:
+//! IQL, VDN, QMIX and the paper's KAN-Mix (QMIX with a KAN agent network).
+//!
+//! The pieces, each behind a small seam:
+//!
+//! - an [`AgentNetwork`] shared by all agents (their observations carry the
+//!   agent id and last action): [`MlpAgent`] (pymarl's [in, 64, 64, 9]
+//!   ReLU network) or [`KanAgent`] (three efficient-kan layers from
+//!   `kan-layer`, its width chosen so its parameter count matches the MLP's);
+//! - a [`Mixer`](qmix_mixer::Mixer) from `qmix-mixer` (none, VDN, QMIX);
+//! - a preallocated [`ReplayBuffer`] of whole episodes, stored compactly;
+//! - [`Adam`] with global gradient-norm clipping, whose moments a checkpoint
+//!   can hold;
+//! - the [`Trainer`], which rolls ε-greedy episodes over an
+//!   [`EnvBatch`](env_grid::EnvBatch), learns from double-Q targets with
+//!   unavailable actions masked, copies the targets every few updates and
+//!   evaluates greedily on episodes that never enter the buffer;
+//! - [`LearnedPolicy`], a trained agent network behind the
+//!   [`Policy`](baselines_classic::Policy) seam the classic planners use, so
+//!   one evaluator scores every algorithm.
+//!
+//! All randomness (weights, exploration, replay sampling, episode seeds)
+//! derives from one seed through separate ChaCha streams, and a checkpoint
+//! (tensors from [`Trainer::checkpoint_tensors`], counters and generator
+//! positions from [`Trainer::state`], the buffer from
+//! [`ReplayBuffer::write_to`]) resumes to exactly the run that was never
+//! interrupted. This crate does no file IO: the runner decides where bytes go.
+
+#![cfg_attr(not(test), warn(clippy::unwrap_used))]
+
+mod adam;
+mod agent;
+mod config;
+mod error;
+mod policy;
+mod replay;
+mod trainer;
+
+pub use adam::Adam;
+pub use agent::{AgentNetwork, KanAgent, MlpAgent, agent_widths, build_agent, kan_config, kan_params, mlp_params};
+pub use config::{AgentConfig, AgentKind, Algo, LearnerConfig, MixerParams, TrainConfig};
+pub use error::LearnerError;
+pub use policy::{LearnedPolicy, masked_argmax};
+pub use replay::{ReplayBuffer, ReplayShape, Sample};
+pub use trainer::{double_q_values, EpisodeRow, EvalStats, RngState, Trainer, TrainerState, UpdateStats};

@@ -1,0 +1,131 @@
+//! Greedy action selection, and a trained agent network behind the same
+//! [`Policy`] seam the classic planners implement.
+
+use std::collections::HashMap;
+
+use baselines_classic::{Policy, PolicyError};
+use candle_core::{Device, Tensor};
+use candle_nn::VarMap;
+use env_grid::{Action, Env, N_ACTIONS};
+use rand::SeedableRng;
+
+use crate::agent::{AgentNetwork, build_agent};
+use crate::config::LearnerConfig;
+use crate::trainer::load_vars;
+use crate::LearnerError;
+
+/// The available action with the largest value in each row of `q`
+/// (`rows × 9`), masks `avail` (`rows × 9`, 1 = available); ties go to the
+/// lowest index, rows with nothing available to `Stay`.
+pub fn masked_argmax(q: &[f32], avail: &[u8], out: &mut [u32]) {
+    for (row, slot) in out.iter_mut().enumerate() {
+        let mut best = 0u32;
+        let mut best_q = f32::NEG_INFINITY;
+        for a in 0..N_ACTIONS {
+            if avail[row * N_ACTIONS + a] != 0 && q[row * N_ACTIONS + a] > best_q {
+                best_q = q[row * N_ACTIONS + a];
+                best = a as u32;
+            }
+        }
+        *slot = best;
+    }
+}
+
+/// Action values of a batch of observations as a flat `rows × 9` vector.
+pub(crate) fn q_values(agent: &dyn AgentNetwork, obs: &[f32], rows: usize) -> candle_core::Result<Vec<f32>> {
+    let obs_len = obs.len() / rows.max(1);
+    let x = Tensor::from_slice(obs, (rows, obs_len), &Device::Cpu)?;
+    agent.forward(&x)?.flatten_all()?.to_vec1::<f32>()
+}
+
+/// A trained agent acting greedily: each agent from its own observation.
+#[derive(Debug)]
+pub struct LearnedPolicy {
+    name: &'static str,
+    agent: Box<dyn AgentNetwork>,
+    obs: Vec<f32>,
+    avail: Vec<u8>,
+    chosen: Vec<u32>,
+}
+
+impl LearnedPolicy {
+    /// The agent network of `config` for observations of `obs_len`, with the
+    /// weights stored under `prefix` (`online.` in a training checkpoint).
+    pub fn from_tensors(
+        config: &LearnerConfig,
+        obs_len: usize,
+        tensors: &HashMap<String, Tensor>,
+        prefix: &str,
+    ) -> Result<LearnedPolicy, LearnerError> {
+        let varmap = VarMap::new();
+        // The draws are overwritten by the stored weights.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+        let agent = build_agent(
+            config.algo.agent_kind(),
+            &config.agent,
+            obs_len,
+            &varmap,
+            "agent",
+            &Device::Cpu,
+            &mut rng,
+        )?;
+        load_vars(&varmap, tensors, prefix)?;
+        Ok(LearnedPolicy::new(config.algo.name(), agent))
+    }
+
+    pub fn new(name: &'static str, agent: Box<dyn AgentNetwork>) -> LearnedPolicy {
+        LearnedPolicy { name, agent, obs: Vec::new(), avail: Vec::new(), chosen: Vec::new() }
+    }
+
+    pub fn agent(&self) -> &dyn AgentNetwork {
+        self.agent.as_ref()
+    }
+}
+
+impl Policy for LearnedPolicy {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+
+    fn reset(&mut self, _env: &Env, _seed: u64) {}
+
+    fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
+        let n = env.n_agents();
+        if actions.len() != n {
+            return Err(PolicyError::ActionSlots { expected: n, found: actions.len() });
+        }
+        let failed = |e: &dyn std::fmt::Display| PolicyError::Failed(e.to_string());
+        self.obs.resize(n * env.obs_len(), 0.0);
+        self.avail.resize(n * N_ACTIONS, 0);
+        self.chosen.resize(n, 0);
+        env.write_observations(&mut self.obs).map_err(|e| failed(&e))?;
+        env.write_available(&mut self.avail).map_err(|e| failed(&e))?;
+        let q = q_values(self.agent.as_ref(), &self.obs, n).map_err(|e| failed(&e))?;
+        masked_argmax(&q, &self.avail, &mut self.chosen);
+        for (slot, &a) in actions.iter_mut().zip(&self.chosen) {
+            *slot = Action::ALL[a as usize];
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn argmax_skips_unavailable_actions() {
+        let mut q = vec![0f32; 18];
+        q[3] = 5.0;
+        q[4] = 2.0;
+        q[9 + 8] = -1.0;
+        let mut avail = vec![1u8; 18];
+        avail[3] = 0;
+        for a in 9..17 {
+            avail[a] = 0;
+        }
+        let mut out = [0u32; 2];
+        masked_argmax(&q, &avail, &mut out);
+        assert_eq!(out, [4, 8]);
+    }
+}

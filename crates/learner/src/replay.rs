@@ -1,0 +1,352 @@
+//! A preallocated replay buffer of whole episodes.
+//!
+//! Every episode of the environment batch has the same horizon T, so the
+//! buffer is a ring of episode slots, each holding the T + 1 observations,
+//! states and action masks of one episode and its T actions and team
+//! rewards. A transition (slot, t) reads its next observation at t + 1, so
+//! nothing is stored twice.
+//!
+//! Observations and states are stored as f16 (every entry lies in [−1, 1]
+//! and is a multiple of at least 1/T or 1/H, well within f16's 11 bits),
+//! actions and availability as u8. Bytes per transition, with N agents,
+//! observations of L floats and states of S:
+//!
+//! 2·N·L + 2·S + 9·N (masks) + N (actions) + 4 (reward)
+//!
+//! (plus one extra observation, state and mask per episode): 4,916 bytes
+//! for 6 agents on map2 (L = 369, S = 212).
+
+use std::io::{Read, Write};
+
+use env_grid::N_ACTIONS;
+use half::f16;
+use half::slice::HalfFloatSliceExt;
+use rand::Rng;
+
+use crate::LearnerError;
+
+/// The shapes a buffer is built for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReplayShape {
+    pub n_agents: usize,
+    pub obs_len: usize,
+    pub state_len: usize,
+    pub horizon: usize,
+}
+
+impl ReplayShape {
+    /// Bytes stored per transition (see the module docs).
+    pub fn bytes_per_transition(&self) -> usize {
+        2 * self.n_agents * self.obs_len + 2 * self.state_len + (N_ACTIONS + 1) * self.n_agents + 4
+    }
+}
+
+/// A sampled batch, flat and ready to become tensors.
+#[derive(Debug, Clone, Default)]
+pub struct Sample {
+    /// `batch × n_agents × obs_len`.
+    pub obs: Vec<f32>,
+    pub next_obs: Vec<f32>,
+    /// `batch × state_len`.
+    pub state: Vec<f32>,
+    pub next_state: Vec<f32>,
+    /// `batch × n_agents`.
+    pub actions: Vec<u32>,
+    /// `batch × n_agents × 9`, 1 where the action is available after the step.
+    pub next_avail: Vec<u8>,
+    /// `batch` team rewards.
+    pub rewards: Vec<f32>,
+}
+
+#[derive(Debug, Clone)]
+pub struct ReplayBuffer {
+    shape: ReplayShape,
+    n_slots: usize,
+    obs: Vec<f16>,
+    state: Vec<f16>,
+    avail: Vec<u8>,
+    actions: Vec<u8>,
+    rewards: Vec<f32>,
+    /// Transitions written into each slot.
+    lens: Vec<u32>,
+    /// Slots ever used (a prefix of the ring).
+    used_slots: usize,
+    next_slot: usize,
+}
+
+const MAGIC: &[u8; 8] = b"MVPMRPL1";
+
+impl ReplayBuffer {
+    /// Room for `capacity` transitions, rounded up to whole episodes and to at
+    /// least `min_slots` episodes (the environment batch writes that many at once).
+    pub fn new(shape: ReplayShape, capacity: usize, min_slots: usize) -> ReplayBuffer {
+        let n_slots = capacity.div_ceil(shape.horizon.max(1)).max(min_slots).max(1);
+        let steps = shape.horizon + 1;
+        ReplayBuffer {
+            shape,
+            n_slots,
+            obs: vec![f16::ZERO; n_slots * steps * shape.n_agents * shape.obs_len],
+            state: vec![f16::ZERO; n_slots * steps * shape.state_len],
+            avail: vec![0; n_slots * steps * shape.n_agents * N_ACTIONS],
+            actions: vec![0; n_slots * shape.horizon * shape.n_agents],
+            rewards: vec![0.0; n_slots * shape.horizon],
+            lens: vec![0; n_slots],
+            used_slots: 0,
+            next_slot: 0,
+        }
+    }
+
+    pub fn shape(&self) -> ReplayShape {
+        self.shape
+    }
+
+    pub fn n_slots(&self) -> usize {
+        self.n_slots
+    }
+
+    /// Transitions stored.
+    pub fn len(&self) -> usize {
+        self.lens.iter().map(|&l| l as usize).sum()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Bytes of the preallocated storage.
+    pub fn heap_bytes(&self) -> usize {
+        self.obs.len() * 2 + self.state.len() * 2 + self.avail.len() + self.actions.len() + self.rewards.len() * 4
+    }
+
+    /// Claims the next slot of the ring for a new episode, overwriting the oldest.
+    pub fn begin_episode(&mut self) -> usize {
+        let slot = self.next_slot;
+        self.next_slot = (self.next_slot + 1) % self.n_slots;
+        self.used_slots = self.used_slots.max(slot + 1);
+        self.lens[slot] = 0;
+        slot
+    }
+
+    /// Writes the observations, state and masks at step `t` of `slot`
+    /// (t = 0 after reset).
+    pub fn write_step_inputs(&mut self, slot: usize, t: usize, obs: &[f32], state: &[f32], avail: &[u8]) {
+        let s = self.shape;
+        let at = slot * (s.horizon + 1) + t;
+        let obs_len = s.n_agents * s.obs_len;
+        self.obs[at * obs_len..(at + 1) * obs_len].convert_from_f32_slice(obs);
+        self.state[at * s.state_len..(at + 1) * s.state_len].convert_from_f32_slice(state);
+        self.avail[at * s.n_agents * N_ACTIONS..(at + 1) * s.n_agents * N_ACTIONS].copy_from_slice(avail);
+    }
+
+    /// Records the transition from step `t` of `slot`: its actions and team
+    /// reward; the inputs at `t + 1` follow with [`write_step_inputs`](Self::write_step_inputs).
+    pub fn write_transition(&mut self, slot: usize, t: usize, actions: &[u8], reward: f32) {
+        let s = self.shape;
+        let at = slot * s.horizon + t;
+        self.actions[at * s.n_agents..(at + 1) * s.n_agents].copy_from_slice(actions);
+        self.rewards[at] = reward;
+        self.lens[slot] = self.lens[slot].max(t as u32 + 1);
+    }
+
+    /// `batch` transitions drawn uniformly (with replacement) into `out`.
+    pub fn sample(&self, batch: usize, rng: &mut impl Rng, out: &mut Sample) {
+        let s = self.shape;
+        let obs_len = s.n_agents * s.obs_len;
+        let avail_len = s.n_agents * N_ACTIONS;
+        out.obs.resize(batch * obs_len, 0.0);
+        out.next_obs.resize(batch * obs_len, 0.0);
+        out.state.resize(batch * s.state_len, 0.0);
+        out.next_state.resize(batch * s.state_len, 0.0);
+        out.actions.resize(batch * s.n_agents, 0);
+        out.next_avail.resize(batch * avail_len, 0);
+        out.rewards.resize(batch, 0.0);
+        if self.is_empty() {
+            return;
+        }
+        for b in 0..batch {
+            // Slots are equally long once full; rejecting steps a slot has not
+            // reached yet keeps the draw uniform over transitions.
+            let (slot, t) = loop {
+                let slot = rng.random_range(0..self.used_slots);
+                let t = rng.random_range(0..s.horizon);
+                if t < self.lens[slot] as usize {
+                    break (slot, t);
+                }
+            };
+            let at = slot * (s.horizon + 1) + t;
+            self.obs[at * obs_len..(at + 1) * obs_len]
+                .convert_to_f32_slice(&mut out.obs[b * obs_len..(b + 1) * obs_len]);
+            self.obs[(at + 1) * obs_len..(at + 2) * obs_len]
+                .convert_to_f32_slice(&mut out.next_obs[b * obs_len..(b + 1) * obs_len]);
+            self.state[at * s.state_len..(at + 1) * s.state_len]
+                .convert_to_f32_slice(&mut out.state[b * s.state_len..(b + 1) * s.state_len]);
+            self.state[(at + 1) * s.state_len..(at + 2) * s.state_len]
+                .convert_to_f32_slice(&mut out.next_state[b * s.state_len..(b + 1) * s.state_len]);
+            out.next_avail[b * avail_len..(b + 1) * avail_len]
+                .copy_from_slice(&self.avail[(at + 1) * avail_len..(at + 2) * avail_len]);
+            let step = slot * s.horizon + t;
+            for (dst, &a) in out.actions[b * s.n_agents..(b + 1) * s.n_agents]
+                .iter_mut()
+                .zip(&self.actions[step * s.n_agents..(step + 1) * s.n_agents])
+            {
+                *dst = u32::from(a);
+            }
+            out.rewards[b] = self.rewards[step];
+        }
+    }
+
+    /// Writes the used part of the buffer (for a checkpoint).
+    pub fn write_to(&self, w: &mut impl Write) -> Result<(), LearnerError> {
+        let s = self.shape;
+        w.write_all(MAGIC)?;
+        for v in [s.n_agents, s.obs_len, s.state_len, s.horizon, self.n_slots, self.used_slots, self.next_slot] {
+            w.write_all(&(v as u64).to_le_bytes())?;
+        }
+        let used = self.used_slots;
+        let steps = s.horizon + 1;
+        let obs_end = used * steps * s.n_agents * s.obs_len;
+        let mut bytes = Vec::with_capacity(obs_end * 2);
+        for x in &self.obs[..obs_end] {
+            bytes.extend_from_slice(&x.to_bits().to_le_bytes());
+        }
+        for x in &self.state[..used * steps * s.state_len] {
+            bytes.extend_from_slice(&x.to_bits().to_le_bytes());
+        }
+        w.write_all(&bytes)?;
+        w.write_all(&self.avail[..used * steps * s.n_agents * N_ACTIONS])?;
+        w.write_all(&self.actions[..used * s.horizon * s.n_agents])?;
+        let mut rewards = Vec::with_capacity(used * s.horizon * 4);
+        for r in &self.rewards[..used * s.horizon] {
+            rewards.extend_from_slice(&r.to_le_bytes());
+        }
+        w.write_all(&rewards)?;
+        for l in &self.lens {
+            w.write_all(&l.to_le_bytes())?;
+        }
+        Ok(())
+    }
+
+    /// Reads what [`write_to`](Self::write_to) wrote into a buffer of the same shape.
+    pub fn read_from(&mut self, r: &mut impl Read) -> Result<(), LearnerError> {
+        let bad = |what: String| LearnerError::Checkpoint(format!("replay buffer: {what}"));
+        let mut magic = [0u8; 8];
+        r.read_exact(&mut magic)?;
+        if &magic != MAGIC {
+            return Err(bad("not a replay buffer file".into()));
+        }
+        let mut header = [0usize; 7];
+        for h in &mut header {
+            let mut b = [0u8; 8];
+            r.read_exact(&mut b)?;
+            *h = u64::from_le_bytes(b) as usize;
+        }
+        let s = self.shape;
+        let expected = [s.n_agents, s.obs_len, s.state_len, s.horizon, self.n_slots];
+        if header[..5] != expected {
+            return Err(bad(format!("shape {:?} does not match this run's {:?}", &header[..5], expected)));
+        }
+        let (used, next) = (header[5], header[6]);
+        if used > self.n_slots || next >= self.n_slots {
+            return Err(bad("slot counters out of range".into()));
+        }
+        let steps = s.horizon + 1;
+        let read_f16 = |r: &mut dyn Read, dst: &mut [f16]| -> Result<(), LearnerError> {
+            let mut bytes = vec![0u8; dst.len() * 2];
+            r.read_exact(&mut bytes)?;
+            for (x, b) in dst.iter_mut().zip(bytes.chunks_exact(2)) {
+                *x = f16::from_bits(u16::from_le_bytes([b[0], b[1]]));
+            }
+            Ok(())
+        };
+        read_f16(r, &mut self.obs[..used * steps * s.n_agents * s.obs_len])?;
+        read_f16(r, &mut self.state[..used * steps * s.state_len])?;
+        r.read_exact(&mut self.avail[..used * steps * s.n_agents * N_ACTIONS])?;
+        r.read_exact(&mut self.actions[..used * s.horizon * s.n_agents])?;
+        let mut bytes = vec![0u8; used * s.horizon * 4];
+        r.read_exact(&mut bytes)?;
+        for (x, b) in self.rewards.iter_mut().zip(bytes.chunks_exact(4)) {
+            *x = f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+        }
+        for l in &mut self.lens {
+            let mut b = [0u8; 4];
+            r.read_exact(&mut b)?;
+            *l = u32::from_le_bytes(b);
+        }
+        self.used_slots = used;
+        self.next_slot = next;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn shape() -> ReplayShape {
+        ReplayShape { n_agents: 2, obs_len: 3, state_len: 2, horizon: 4 }
+    }
+
+    fn filled() -> ReplayBuffer {
+        let s = shape();
+        let mut buffer = ReplayBuffer::new(s, 8, 1);
+        for episode in 0..3 {
+            let slot = buffer.begin_episode();
+            for t in 0..=s.horizon {
+                let v = (episode * 10 + t) as f32 / 64.0;
+                let obs = vec![v; s.n_agents * s.obs_len];
+                let mut avail = vec![0u8; s.n_agents * N_ACTIONS];
+                avail[t % N_ACTIONS] = 1;
+                buffer.write_step_inputs(slot, t, &obs, &[v, -v], &avail);
+                if t < s.horizon {
+                    buffer.write_transition(slot, t, &[t as u8, 8 - t as u8], v);
+                }
+            }
+        }
+        buffer
+    }
+
+    #[test]
+    fn ring_keeps_the_newest_episodes() {
+        let buffer = filled();
+        assert_eq!(buffer.n_slots(), 2);
+        assert_eq!(buffer.len(), 8);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+        let mut sample = Sample::default();
+        buffer.sample(64, &mut rng, &mut sample);
+        for b in 0..64 {
+            // Episode 0 was overwritten by episode 2.
+            let v = sample.rewards[b];
+            let episode = (v * 64.0).round() as usize / 10;
+            assert!(episode == 1 || episode == 2, "reward {v}");
+            let t = (v * 64.0).round() as usize % 10;
+            assert_eq!(sample.obs[b * 6], v);
+            assert_eq!(sample.next_obs[b * 6], v + 1.0 / 64.0);
+            assert_eq!(sample.state[b * 2 + 1], -v);
+            assert_eq!(sample.actions[b * 2..b * 2 + 2], [t as u32, 8 - t as u32]);
+            assert_eq!(sample.next_avail[b * 18 + (t + 1) % N_ACTIONS], 1);
+        }
+    }
+
+    #[test]
+    fn write_then_read_round_trips() {
+        let buffer = filled();
+        let mut bytes = Vec::new();
+        buffer.write_to(&mut bytes).unwrap();
+        let mut restored = ReplayBuffer::new(shape(), 8, 1);
+        restored.read_from(&mut bytes.as_slice()).unwrap();
+        let (mut a, mut b) = (Sample::default(), Sample::default());
+        buffer.sample(32, &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut a);
+        restored.sample(32, &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut b);
+        assert_eq!((a.obs, a.actions, a.rewards), (b.obs, b.actions, b.rewards));
+        assert_eq!(restored.begin_episode(), buffer.clone().begin_episode());
+        let mut wrong = ReplayBuffer::new(ReplayShape { obs_len: 4, ..shape() }, 8, 1);
+        assert!(wrong.read_from(&mut bytes.as_slice()).is_err());
+    }
+
+    #[test]
+    fn documented_bytes_per_transition() {
+        let s = ReplayShape { n_agents: 6, obs_len: 369, state_len: 212, horizon: 1000 };
+        assert_eq!(s.bytes_per_transition(), 4916);
+    }
+}

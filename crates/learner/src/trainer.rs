@@ -1,0 +1,595 @@
+//! The training loop: ε-greedy rollouts over an environment batch, replay,
+//! double-Q TD updates through the mixer, hard target updates, greedy
+//! evaluations, and checkpoints that resume bit for bit.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use candle_core::{Device, Tensor, Var};
+use candle_nn::VarMap;
+use env_grid::seeding::{Stream, indexed_rng};
+use env_grid::{BatchBuffers, Env, EnvBatch, N_ACTIONS, World};
+use qmix_mixer::Mixer;
+use rand::{Rng, RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::LearnerError;
+use crate::adam::Adam;
+use crate::agent::{AgentNetwork, build_agent};
+use crate::config::LearnerConfig;
+use crate::policy::{LearnedPolicy, masked_argmax, q_values};
+use crate::replay::{ReplayBuffer, ReplayShape, Sample};
+
+/// One finished training episode (a row of `metrics.csv`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EpisodeRow {
+    /// Environment steps of training after this episode's batch.
+    pub env_steps: u64,
+    pub episode: u64,
+    /// Σ_t team reward of the episode.
+    pub episode_return: f64,
+    pub coverage: f64,
+    /// Means over the updates made while this episode's batch ran (`None`: no update yet).
+    pub loss: Option<f64>,
+    pub grad_norm: Option<f64>,
+    pub td_error_abs: Option<f64>,
+    pub q_taken_mean: Option<f64>,
+    /// ε at the end of the episode.
+    pub epsilon: f64,
+    /// A greedy evaluation run after this episode, if one was due.
+    pub eval: Option<EvalStats>,
+}
+
+/// Means over the greedy evaluation episodes of one evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EvalStats {
+    pub episode_return: f64,
+    pub coverage: f64,
+    /// `None` when no intruder spawned in any evaluation episode.
+    pub catch_rate: Option<f64>,
+}
+
+/// Loss and friends of one update.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct UpdateStats {
+    pub loss: f64,
+    pub grad_norm: f64,
+    pub td_error_abs: f64,
+    pub q_taken_mean: f64,
+}
+
+/// A ChaCha generator's position, enough to continue its stream exactly.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RngState {
+    pub seed: Vec<u8>,
+    pub stream: u64,
+    /// The 128-bit word position, in decimal (JSON numbers stop at 64 bits).
+    pub word_pos: String,
+}
+
+impl RngState {
+    fn of(rng: &ChaCha8Rng) -> RngState {
+        RngState { seed: rng.get_seed().to_vec(), stream: rng.get_stream(), word_pos: rng.get_word_pos().to_string() }
+    }
+
+    fn restore(&self) -> Result<ChaCha8Rng, LearnerError> {
+        let bad = || LearnerError::Checkpoint("malformed random-number-generator state".into());
+        let seed: [u8; 32] = self.seed.as_slice().try_into().map_err(|_| bad())?;
+        let mut rng = ChaCha8Rng::from_seed(seed);
+        rng.set_stream(self.stream);
+        rng.set_word_pos(self.word_pos.parse::<u128>().map_err(|_| bad())?);
+        Ok(rng)
+    }
+}
+
+/// Everything a checkpoint holds besides tensors and the replay buffer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainerState {
+    pub algo: String,
+    pub seed: u64,
+    pub env_steps: u64,
+    pub episodes: u64,
+    pub updates: u64,
+    pub evaluations: u64,
+    /// Environment steps not yet turned into updates.
+    pub pending_update_steps: u64,
+    pub next_eval_at: u64,
+    pub adam_steps: u64,
+    pub exploration_rng: RngState,
+    pub replay_rng: RngState,
+}
+
+/// Trains one learner on one world.
+pub struct Trainer {
+    config: LearnerConfig,
+    seed: u64,
+    batch: EnvBatch,
+    buffers: BatchBuffers,
+    eval_env: Env,
+    agent: Box<dyn AgentNetwork>,
+    mixer: Box<dyn Mixer>,
+    target_agent: Box<dyn AgentNetwork>,
+    target_mixer: Box<dyn Mixer>,
+    online_vars: VarMap,
+    target_vars: VarMap,
+    /// (online, target) variable pairs in name order.
+    var_pairs: Vec<(Var, Var)>,
+    adam: Adam,
+    replay: ReplayBuffer,
+    sample: Sample,
+    exploration_rng: ChaCha8Rng,
+    replay_rng: ChaCha8Rng,
+    env_steps: u64,
+    episodes: u64,
+    updates: u64,
+    evaluations: u64,
+    pending_update_steps: u64,
+    next_eval_at: u64,
+    actions: Vec<u8>,
+    slots: Vec<usize>,
+    chosen: Vec<u32>,
+}
+
+impl std::fmt::Debug for Trainer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Trainer")
+            .field("algo", &self.config.algo)
+            .field("seed", &self.seed)
+            .field("env_steps", &self.env_steps)
+            .field("episodes", &self.episodes)
+            .field("updates", &self.updates)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Trainer {
+    /// A fresh learner: weights drawn from the weight-init stream of `seed`.
+    pub fn new(config: LearnerConfig, world: Arc<World>, n_agents: usize, seed: u64) -> Result<Trainer, LearnerError> {
+        config.validate()?;
+        let t = &config.train;
+        let device = Device::Cpu;
+        let batch = EnvBatch::new(Arc::clone(&world), n_agents, t.n_envs)?;
+        let eval_env = Env::new(Arc::clone(&world), n_agents)?;
+        let (obs_len, state_len) = (batch.obs_len(), batch.state_len());
+        let horizon = world.config().horizon as usize;
+        let kind = config.algo.agent_kind();
+        let mixer_config = config.mixer_config();
+
+        let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
+        let online_vars = VarMap::new();
+        let agent = build_agent(kind, &config.agent, obs_len, &online_vars, "agent", &device, &mut init_rng)?;
+        let mixer =
+            qmix_mixer::build(&mixer_config, n_agents, state_len, &online_vars, "mixer", &device, &mut init_rng)?;
+        // The target networks start as copies; their own draws are overwritten.
+        let target_vars = VarMap::new();
+        let mut scratch = ChaCha8Rng::seed_from_u64(0);
+        let target_agent = build_agent(kind, &config.agent, obs_len, &target_vars, "agent", &device, &mut scratch)?;
+        let target_mixer =
+            qmix_mixer::build(&mixer_config, n_agents, state_len, &target_vars, "mixer", &device, &mut scratch)?;
+
+        let online = sorted_vars(&online_vars)?;
+        let target = sorted_vars(&target_vars)?;
+        let var_pairs: Vec<(Var, Var)> = online
+            .iter()
+            .zip(&target)
+            .map(|((a, va), (b, vb))| {
+                debug_assert_eq!(a, b);
+                (va.clone(), vb.clone())
+            })
+            .collect();
+        // The knot grids of KAN layers are buffers, not trained.
+        let trained: Vec<(String, Var)> = online.into_iter().filter(|(name, _)| !name.ends_with(".grid")).collect();
+        let adam = Adam::new(trained, t.lr)?;
+
+        let shape = ReplayShape { n_agents, obs_len, state_len, horizon };
+        let replay = ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs);
+        let buffers = batch.buffers();
+        let mut trainer = Trainer {
+            seed,
+            batch,
+            buffers,
+            eval_env,
+            agent,
+            mixer,
+            target_agent,
+            target_mixer,
+            online_vars,
+            target_vars,
+            var_pairs,
+            adam,
+            replay,
+            sample: Sample::default(),
+            exploration_rng: indexed_rng(seed, Stream::Exploration, 0),
+            replay_rng: indexed_rng(seed, Stream::Replay, 0),
+            env_steps: 0,
+            episodes: 0,
+            updates: 0,
+            evaluations: 0,
+            pending_update_steps: 0,
+            next_eval_at: if config.train.eval_interval == 0 { u64::MAX } else { config.train.eval_interval },
+            actions: vec![0; config.train.n_envs * n_agents],
+            slots: Vec::new(),
+            chosen: vec![0; config.train.n_envs * n_agents],
+            config,
+        };
+        trainer.update_target()?;
+        Ok(trainer)
+    }
+
+    pub fn config(&self) -> &LearnerConfig {
+        &self.config
+    }
+
+    pub fn env_steps(&self) -> u64 {
+        self.env_steps
+    }
+
+    pub fn episodes(&self) -> u64 {
+        self.episodes
+    }
+
+    pub fn updates(&self) -> u64 {
+        self.updates
+    }
+
+    /// Whether the training budget `train.env_steps` is spent.
+    pub fn is_done(&self) -> bool {
+        self.env_steps >= self.config.train.env_steps
+    }
+
+    pub fn agent(&self) -> &dyn AgentNetwork {
+        self.agent.as_ref()
+    }
+
+    pub fn target_agent(&self) -> &dyn AgentNetwork {
+        self.target_agent.as_ref()
+    }
+
+    pub fn mixer(&self) -> &dyn Mixer {
+        self.mixer.as_ref()
+    }
+
+    pub fn replay(&self) -> &ReplayBuffer {
+        &self.replay
+    }
+
+    /// Runs one episode in every environment of the batch, learning as it
+    /// goes, and returns one row per episode; the last row carries a greedy
+    /// evaluation when one was due (every `train.eval_interval` steps and at
+    /// the end of training).
+    pub fn train_batch(&mut self) -> Result<Vec<EpisodeRow>, LearnerError> {
+        let n_envs = self.batch.n_envs();
+        let n_agents = self.batch.n_agents();
+        let (obs_len, state_len) = (self.batch.obs_len() * n_agents, self.batch.state_len());
+        let avail_len = n_agents * N_ACTIONS;
+        let seeds: Vec<u64> =
+            (0..n_envs).map(|k| indexed_rng(self.seed, Stream::Env, 1 + self.episodes + k as u64).next_u64()).collect();
+        self.batch.reset(&seeds, &mut self.buffers)?;
+        self.slots = (0..n_envs).map(|_| self.replay.begin_episode()).collect();
+        self.store_inputs(0, obs_len, state_len, avail_len);
+        let mut returns = vec![0f64; n_envs];
+        let mut stats = StatsMean::default();
+        let t = &self.config.train;
+        let (update_interval, ready) = (t.update_interval, t.learning_starts.max(t.batch_size));
+        let mut step = 0usize;
+        loop {
+            let epsilon = self.config.train.epsilon(self.env_steps);
+            self.choose_actions(epsilon)?;
+            let done = self.batch.step(&self.actions, &mut self.buffers)?;
+            for k in 0..n_envs {
+                let reward = self.buffers.team_rewards[k];
+                returns[k] += f64::from(reward);
+                self.replay.write_transition(self.slots[k], step, &self.actions[k * n_agents..(k + 1) * n_agents], reward);
+            }
+            step += 1;
+            self.store_inputs(step, obs_len, state_len, avail_len);
+            self.env_steps += n_envs as u64;
+            self.pending_update_steps += n_envs as u64;
+            while self.pending_update_steps >= update_interval {
+                self.pending_update_steps -= update_interval;
+                if self.replay.len() >= ready {
+                    stats.add(self.update()?);
+                }
+            }
+            if done {
+                break;
+            }
+        }
+        let epsilon = self.config.train.epsilon(self.env_steps);
+        let mut rows: Vec<EpisodeRow> = (0..n_envs)
+            .map(|k| EpisodeRow {
+                env_steps: self.env_steps,
+                episode: self.episodes + k as u64,
+                episode_return: returns[k],
+                coverage: self.batch.envs()[k].metrics().coverage_rate,
+                loss: stats.mean(|s| s.loss),
+                grad_norm: stats.mean(|s| s.grad_norm),
+                td_error_abs: stats.mean(|s| s.td_error_abs),
+                q_taken_mean: stats.mean(|s| s.q_taken_mean),
+                epsilon,
+                eval: None,
+            })
+            .collect();
+        self.episodes += n_envs as u64;
+        let eval_due = self.env_steps >= self.next_eval_at || self.is_done();
+        if eval_due && self.config.train.eval_episodes > 0 {
+            let eval = self.evaluate()?;
+            if let Some(last) = rows.last_mut() {
+                last.eval = Some(eval);
+            }
+            while self.next_eval_at <= self.env_steps {
+                self.next_eval_at = self.next_eval_at.saturating_add(self.config.train.eval_interval.max(1));
+            }
+        }
+        Ok(rows)
+    }
+
+    fn store_inputs(&mut self, t: usize, obs_len: usize, state_len: usize, avail_len: usize) {
+        for (k, &slot) in self.slots.iter().enumerate() {
+            self.replay.write_step_inputs(
+                slot,
+                t,
+                &self.buffers.obs[k * obs_len..(k + 1) * obs_len],
+                &self.buffers.state[k * state_len..(k + 1) * state_len],
+                &self.buffers.avail[k * avail_len..(k + 1) * avail_len],
+            );
+        }
+    }
+
+    /// ε-greedy over each agent's available actions, all agents of all
+    /// environments in one forward.
+    fn choose_actions(&mut self, epsilon: f64) -> Result<(), LearnerError> {
+        let rows = self.actions.len();
+        if epsilon < 1.0 {
+            let q = q_values(self.agent.as_ref(), &self.buffers.obs, rows)?;
+            masked_argmax(&q, &self.buffers.avail, &mut self.chosen);
+        }
+        for row in 0..rows {
+            let avail = &self.buffers.avail[row * N_ACTIONS..(row + 1) * N_ACTIONS];
+            let explore = self.exploration_rng.random::<f64>() < epsilon;
+            self.actions[row] = if explore {
+                let n = avail.iter().filter(|&&a| a != 0).count();
+                let pick = self.exploration_rng.random_range(0..n.max(1));
+                avail.iter().enumerate().filter(|(_, a)| **a != 0).nth(pick).map_or(0, |(i, _)| i as u8)
+            } else {
+                self.chosen[row] as u8
+            };
+        }
+        Ok(())
+    }
+
+    /// One TD update on a replay batch; returns its statistics.
+    pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
+        let t = &self.config.train;
+        let shape = self.replay.shape();
+        let (batch, n_agents) = (t.batch_size, shape.n_agents);
+        let rows = batch * n_agents;
+        self.replay.sample(batch, &mut self.replay_rng, &mut self.sample);
+        let s = &self.sample;
+        let device = Device::Cpu;
+        let obs = Tensor::from_slice(&s.obs, (rows, shape.obs_len), &device)?;
+        let next_obs = Tensor::from_slice(&s.next_obs, (rows, shape.obs_len), &device)?;
+        let state = Tensor::from_slice(&s.state, (batch, shape.state_len), &device)?;
+        let next_state = Tensor::from_slice(&s.next_state, (batch, shape.state_len), &device)?;
+        let actions = Tensor::from_slice(&s.actions, (rows, 1), &device)?;
+        let rewards = Tensor::from_slice(&s.rewards, (batch, 1), &device)?;
+
+        // Double Q: the online network picks the next action among the
+        // available ones, the target network values it.
+        let next_online = self.agent.forward(&next_obs)?.flatten_all()?.to_vec1::<f32>()?;
+        let next_target = self.target_agent.forward(&next_obs)?.flatten_all()?.to_vec1::<f32>()?;
+        let target_q = Tensor::from_vec(
+            double_q_values(&next_online, &next_target, &s.next_avail),
+            (batch, n_agents),
+            &device,
+        )?;
+        let target_tot = self.target_mixer.mix(&target_q, &next_state)?.detach();
+        // Episodes end only at the time limit, which is not a terminal state
+        // of the task, so every target bootstraps.
+        let targets = rewards.broadcast_add(&(target_tot * t.gamma)?)?.detach();
+
+        let q_taken = self.agent.forward(&obs)?.gather(&actions, 1)?.reshape((batch, n_agents))?;
+        let q_tot = self.mixer.mix(&q_taken, &state)?;
+        let td = (q_tot - targets)?;
+        let loss = td.sqr()?.mean_all()?;
+        let grads = loss.backward()?;
+        let grad_norm = self.adam.clipped_step(&grads, t.grad_norm_clip)?;
+        self.updates += 1;
+        if self.updates % t.target_update_interval == 0 {
+            self.update_target()?;
+        }
+        Ok(UpdateStats {
+            loss: f64::from(loss.to_scalar::<f32>()?),
+            grad_norm,
+            td_error_abs: f64::from(td.abs()?.mean_all()?.to_scalar::<f32>()?),
+            q_taken_mean: f64::from(q_taken.mean_all()?.to_scalar::<f32>()?),
+        })
+    }
+
+    /// Copies the online networks into the targets.
+    pub fn update_target(&mut self) -> Result<(), LearnerError> {
+        for (online, target) in &self.var_pairs {
+            target.set(online.as_tensor())?;
+        }
+        Ok(())
+    }
+
+    /// Greedy episodes on their own environment: they never enter the
+    /// buffer or the step count.
+    fn evaluate(&mut self) -> Result<EvalStats, LearnerError> {
+        let n_episodes = self.config.train.eval_episodes;
+        let mut policy = GreedyBorrow { agent: self.agent.as_ref(), inner: None };
+        let (mut ret, mut cov, mut catches) = (0.0, 0.0, Vec::new());
+        for j in 0..n_episodes {
+            let index = 1 + self.evaluations * u64::from(n_episodes) + u64::from(j);
+            let seed = indexed_rng(self.seed, Stream::Evaluation, index).next_u64();
+            self.eval_env.reset(seed);
+            let mut actions = vec![env_grid::Action::Stay; self.eval_env.n_agents()];
+            while !self.eval_env.is_done() {
+                policy.act(&self.eval_env, &mut actions)?;
+                self.eval_env.step(&actions)?;
+            }
+            let m = self.eval_env.metrics();
+            ret += m.total_reward;
+            cov += m.coverage_rate;
+            catches.extend(m.catch_rate);
+        }
+        self.evaluations += 1;
+        let n = f64::from(n_episodes);
+        Ok(EvalStats {
+            episode_return: ret / n,
+            coverage: cov / n,
+            catch_rate: (!catches.is_empty()).then(|| catches.iter().sum::<f64>() / catches.len() as f64),
+        })
+    }
+
+    /// The current greedy policy, detached from training.
+    pub fn policy(&self) -> Result<LearnedPolicy, LearnerError> {
+        let tensors = self.checkpoint_tensors()?;
+        LearnedPolicy::from_tensors(&self.config, self.batch.obs_len(), &tensors, "online.")
+    }
+
+    /// Networks, targets and optimiser moments, named for a safetensors file.
+    pub fn checkpoint_tensors(&self) -> Result<HashMap<String, Tensor>, LearnerError> {
+        let mut out = HashMap::new();
+        for (prefix, varmap) in [("online", &self.online_vars), ("target", &self.target_vars)] {
+            for (name, var) in sorted_vars(varmap)? {
+                // A copy, so later updates do not show through.
+                out.insert(format!("{prefix}.{name}"), var.as_tensor().copy()?);
+            }
+        }
+        out.extend(self.adam.state_tensors("adam"));
+        Ok(out)
+    }
+
+    /// Counters and generator positions.
+    pub fn state(&self) -> TrainerState {
+        TrainerState {
+            algo: self.config.algo.name().to_string(),
+            seed: self.seed,
+            env_steps: self.env_steps,
+            episodes: self.episodes,
+            updates: self.updates,
+            evaluations: self.evaluations,
+            pending_update_steps: self.pending_update_steps,
+            next_eval_at: self.next_eval_at,
+            adam_steps: self.adam.steps_taken(),
+            exploration_rng: RngState::of(&self.exploration_rng),
+            replay_rng: RngState::of(&self.replay_rng),
+        }
+    }
+
+    /// Continues from a checkpoint of a trainer with the same config, world and seed.
+    pub fn restore(
+        &mut self,
+        state: &TrainerState,
+        tensors: &HashMap<String, Tensor>,
+        replay: &mut impl std::io::Read,
+    ) -> Result<(), LearnerError> {
+        if state.algo != self.config.algo.name() || state.seed != self.seed {
+            return Err(LearnerError::Checkpoint(format!(
+                "checkpoint is of {} seed {}, this run is {} seed {}",
+                state.algo,
+                state.seed,
+                self.config.algo.name(),
+                self.seed
+            )));
+        }
+        load_vars(&self.online_vars, tensors, "online.")?;
+        load_vars(&self.target_vars, tensors, "target.")?;
+        self.adam.restore(tensors, "adam", state.adam_steps)?;
+        self.replay.read_from(replay)?;
+        self.env_steps = state.env_steps;
+        self.episodes = state.episodes;
+        self.updates = state.updates;
+        self.evaluations = state.evaluations;
+        self.pending_update_steps = state.pending_update_steps;
+        self.next_eval_at = state.next_eval_at;
+        self.exploration_rng = state.exploration_rng.restore()?;
+        self.replay_rng = state.replay_rng.restore()?;
+        Ok(())
+    }
+}
+
+/// Double Q-learning's bootstrap values: per row (`rows × 9` inputs), the
+/// target network's value of the action the online network ranks best
+/// among the available ones.
+pub fn double_q_values(next_online: &[f32], next_target: &[f32], next_avail: &[u8]) -> Vec<f32> {
+    let rows = next_online.len() / N_ACTIONS;
+    let mut best = vec![0u32; rows];
+    masked_argmax(next_online, next_avail, &mut best);
+    best.iter().enumerate().map(|(row, &a)| next_target[row * N_ACTIONS + a as usize]).collect()
+}
+
+/// A greedy policy over a borrowed agent network (training-time evaluations).
+struct GreedyBorrow<'a> {
+    agent: &'a dyn AgentNetwork,
+    inner: Option<(Vec<f32>, Vec<u8>, Vec<u32>)>,
+}
+
+impl GreedyBorrow<'_> {
+    fn act(&mut self, env: &Env, actions: &mut [env_grid::Action]) -> Result<(), LearnerError> {
+        let n = env.n_agents();
+        let (obs, avail, chosen) = self
+            .inner
+            .get_or_insert_with(|| (vec![0.0; n * env.obs_len()], vec![0; n * N_ACTIONS], vec![0; n]));
+        env.write_observations(obs)?;
+        env.write_available(avail)?;
+        let q = q_values(self.agent, obs, n)?;
+        masked_argmax(&q, avail, chosen);
+        for (slot, &a) in actions.iter_mut().zip(chosen.iter()) {
+            *slot = env_grid::Action::ALL[a as usize];
+        }
+        Ok(())
+    }
+}
+
+#[derive(Default)]
+struct StatsMean {
+    sum: UpdateStats,
+    n: u64,
+}
+
+impl StatsMean {
+    fn add(&mut self, s: UpdateStats) {
+        self.sum.loss += s.loss;
+        self.sum.grad_norm += s.grad_norm;
+        self.sum.td_error_abs += s.td_error_abs;
+        self.sum.q_taken_mean += s.q_taken_mean;
+        self.n += 1;
+    }
+
+    fn mean(&self, field: impl Fn(&UpdateStats) -> f64) -> Option<f64> {
+        (self.n > 0).then(|| field(&self.sum) / self.n as f64)
+    }
+}
+
+/// The variables of a var map in name order.
+pub(crate) fn sorted_vars(varmap: &VarMap) -> Result<Vec<(String, Var)>, LearnerError> {
+    let data = varmap.data().lock().map_err(|_| LearnerError::Config("var map lock poisoned".into()))?;
+    let mut vars: Vec<(String, Var)> = data.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+    vars.sort_by(|a, b| a.0.cmp(&b.0));
+    Ok(vars)
+}
+
+/// Sets every variable of `varmap` from `tensors[prefix + name]`.
+pub(crate) fn load_vars(
+    varmap: &VarMap,
+    tensors: &HashMap<String, Tensor>,
+    prefix: &str,
+) -> Result<(), LearnerError> {
+    for (name, var) in sorted_vars(varmap)? {
+        let key = format!("{prefix}{name}");
+        let t = tensors.get(&key).ok_or_else(|| LearnerError::Checkpoint(format!("missing tensor `{key}`")))?;
+        if t.dims() != var.dims() {
+            return Err(LearnerError::Checkpoint(format!(
+                "`{key}` has shape {:?}, expected {:?} (was the checkpoint made with another config?)",
+                t.dims(),
+                var.dims()
+            )));
+        }
+        var.set(t)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,151 @@
+//! The learners end to end on a tiny map: the TD target, target copies,
+//! resuming from a checkpoint, and that QMIX and KAN-Mix actually learn.
+
+use std::sync::Arc;
+
+use baselines_classic::{Policy, RandomPolicy};
+use env_grid::{Action, Env, EnvConfig, Grid, N_ACTIONS, World};
+use learner::{Algo, LearnerConfig, Trainer, double_q_values};
+
+/// 10×10 with a wall, two agents, T = 50.
+const TINY: &str = "\
+..........
+..........
+..........
+...####...
+..........
+..........
+......#...
+......#...
+..........
+..........
+";
+
+fn world() -> Arc<World> {
+    let grid = Grid::parse(TINY, "tiny").unwrap();
+    Arc::new(World::new(grid, EnvConfig::new(50)).unwrap())
+}
+
+fn tiny_config(algo: Algo, env_steps: u64) -> LearnerConfig {
+    let mut config = LearnerConfig::new(algo);
+    let t = &mut config.train;
+    t.env_steps = env_steps;
+    t.n_envs = 4;
+    t.buffer_transitions = 5_000;
+    t.learning_starts = 200;
+    t.update_interval = 4;
+    t.epsilon_anneal_steps = env_steps / 2;
+    t.eval_interval = 0;
+    t.eval_episodes = 1;
+    config
+}
+
+fn score(policy: &mut dyn Policy, seeds: &[u64]) -> f64 {
+    let mut env = Env::new(world(), 2).unwrap();
+    let mut actions = vec![Action::Stay; 2];
+    let mut total = 0.0;
+    for &seed in seeds {
+        env.reset(seed);
+        policy.reset(&env, seed);
+        while !env.is_done() {
+            policy.act(&env, &mut actions).unwrap();
+            env.step(&actions).unwrap();
+        }
+        total += env.metrics().total_reward;
+    }
+    total / seeds.len() as f64
+}
+
+#[test]
+fn double_q_takes_the_target_value_of_the_online_choice() {
+    // Row 0: online prefers action 2, but it is unavailable, so action 5
+    // (next best available) is chosen and the target's value of 5 is used.
+    let mut online = vec![0f32; 2 * N_ACTIONS];
+    let mut target = vec![0f32; 2 * N_ACTIONS];
+    let mut avail = vec![1u8; 2 * N_ACTIONS];
+    online[2] = 9.0;
+    online[5] = 3.0;
+    avail[2] = 0;
+    target[5] = -1.5;
+    target[2] = 100.0;
+    // Row 1: online prefers 7; the target's own maximum (action 0) is ignored.
+    online[N_ACTIONS + 7] = 1.0;
+    target[N_ACTIONS + 7] = 0.25;
+    target[N_ACTIONS] = 50.0;
+    assert_eq!(double_q_values(&online, &target, &avail), vec![-1.5, 0.25]);
+}
+
+#[test]
+fn targets_are_copied_every_interval() {
+    let mut config = tiny_config(Algo::Qmix, 200);
+    config.train.target_update_interval = 3;
+    config.train.learning_starts = usize::MAX;
+    let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+    trainer.train_batch().unwrap();
+    let obs = candle_core::Tensor::ones((3, trainer.agent().widths()[0]), candle_core::DType::F32, &candle_core::Device::Cpu).unwrap();
+    let same = |t: &Trainer| {
+        let a = t.agent().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
+        let b = t.target_agent().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
+        a == b
+    };
+    assert!(same(&trainer), "targets start as copies");
+    trainer.update().unwrap();
+    assert!(!same(&trainer), "an update moves the online network only");
+    trainer.update().unwrap();
+    assert!(!same(&trainer));
+    trainer.update().unwrap();
+    assert!(same(&trainer), "the third update copies the online network into the target");
+}
+
+#[test]
+fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
+    for algo in [Algo::Qmix, Algo::KanMix] {
+        let config = tiny_config(algo, 1_200);
+        let mut whole = Trainer::new(config.clone(), world(), 2, 9).unwrap();
+        let mut rows = Vec::new();
+        while !whole.is_done() {
+            rows.extend(whole.train_batch().unwrap());
+        }
+
+        let mut first = Trainer::new(config.clone(), world(), 2, 9).unwrap();
+        let mut resumed_rows = Vec::new();
+        while first.env_steps() < 600 {
+            resumed_rows.extend(first.train_batch().unwrap());
+        }
+        let tensors = first.checkpoint_tensors().unwrap();
+        let state = first.state();
+        let mut replay = Vec::new();
+        first.replay().write_to(&mut replay).unwrap();
+        drop(first);
+
+        let mut second = Trainer::new(config, world(), 2, 9).unwrap();
+        second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
+        while !second.is_done() {
+            resumed_rows.extend(second.train_batch().unwrap());
+        }
+        assert_eq!(rows, resumed_rows, "{}", algo.name());
+        let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
+        for (name, t) in &a {
+            let u = &b[name];
+            let diff = (t - u).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+            assert_eq!(diff, 0.0, "{} tensor {name}", algo.name());
+        }
+    }
+}
+
+#[test]
+fn qmix_and_kan_mix_beat_random_and_their_untrained_selves() {
+    let seeds: Vec<u64> = (100..106).collect();
+    let random = score(&mut RandomPolicy::default(), &seeds);
+    for algo in [Algo::Qmix, Algo::KanMix] {
+        let mut trainer = Trainer::new(tiny_config(algo, 6_000), world(), 2, 1).unwrap();
+        let untrained = score(&mut trainer.policy().unwrap(), &seeds);
+        while !trainer.is_done() {
+            trainer.train_batch().unwrap();
+        }
+        let trained = score(&mut trainer.policy().unwrap(), &seeds);
+        eprintln!("{}: trained {trained:.1}, untrained {untrained:.1}, random {random:.1}", algo.name());
+        assert!(trained > 1.2 * random, "{}: trained {trained} vs random {random}", algo.name());
+        assert!(trained > untrained + 0.1 * random, "{}: trained {trained} vs untrained {untrained}", algo.name());
+    }
+}

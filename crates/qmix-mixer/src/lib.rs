@@ -1,0 +1,30 @@
+//! Value-decomposition mixers: how per-agent action values combine into the
+//! team's value in centralised training with decentralised execution.
+//!
+//! Every learner of the workspace shares one agent network across agents and
+//! differs only in its [`Mixer`]:
+//!
+//! - [`NoMixer`] (IQL): each agent's value is trained on its own against the
+//!   team reward, so the "mixed" output keeps one column per agent.
+//! - [`VdnMixer`] (VDN): Q_tot = Σ_i Q_i.
+//! - [`QmixMixer`] (QMIX, and the KAN-Mix method, which changes only the agent
+//!   network): a two-layer mixing network whose weights are produced by
+//!   hypernetworks from the global state and made non-negative with `abs`,
+//!   so ∂Q_tot/∂Q_i ≥ 0 (the individual-global-max condition), an ELU between
+//!   the layers, and a state-value head V(s) for the bias of the last layer —
+//!   pymarl's `QMixer` with `hypernet_layers = 2`.
+//!
+//! Mixers are batched: one call mixes a whole batch of `(batch, n_agents)`
+//! agent values with their `(batch, state_len)` states.
+//!
+//! Weights are initialised from the caller's random number generator (see
+//! [`init`]) because candle's CPU generator cannot be seeded.
+
+#![cfg_attr(not(test), warn(clippy::unwrap_used))]
+
+mod error;
+pub mod init;
+mod mixer;
+
+pub use error::MixerError;
+pub use mixer::{Mixer, MixerConfig, MixerKind, NoMixer, QmixMixer, VdnMixer, build};

@@ -1,0 +1,246 @@
+use candle_core::{D, Device, Module, Tensor};
+use candle_nn::{Linear, VarMap};
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::MixerError;
+use crate::init::{linear, linear_params};
+
+/// Combines per-agent action values into the value the TD loss is taken on.
+pub trait Mixer: std::fmt::Debug + Send + Sync {
+    /// `agent_qs`: `(batch, n_agents)`, `state`: `(batch, state_len)`;
+    /// returns `(batch, n_outputs)`.
+    fn mix(&self, agent_qs: &Tensor, state: &Tensor) -> candle_core::Result<Tensor>;
+
+    /// Columns of the mixed value: `n_agents` for [`NoMixer`], else 1.
+    fn n_outputs(&self) -> usize;
+
+    /// Trainable parameters.
+    fn n_params(&self) -> usize;
+}
+
+/// Which mixer, as configs spell it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MixerKind {
+    None,
+    Vdn,
+    Qmix,
+}
+
+impl MixerKind {
+    pub fn from_name(name: &str) -> Result<Self, MixerError> {
+        match name {
+            "none" => Ok(MixerKind::None),
+            "vdn" => Ok(MixerKind::Vdn),
+            "qmix" => Ok(MixerKind::Qmix),
+            other => Err(MixerError::UnknownKind(other.into())),
+        }
+    }
+}
+
+/// The mixer's hyper-parameters (the `[mixer]` table of a learner config).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MixerConfig {
+    pub kind: MixerKind,
+    /// Width of QMIX's mixing layer (pymarl `mixing_embed_dim`).
+    #[serde(default = "default_embed")]
+    pub embed: usize,
+    /// Hidden width of QMIX's weight hypernetworks (pymarl `hypernet_embed`).
+    #[serde(default = "default_hypernet_embed")]
+    pub hypernet_embed: usize,
+}
+
+fn default_embed() -> usize {
+    32
+}
+
+fn default_hypernet_embed() -> usize {
+    64
+}
+
+impl Default for MixerConfig {
+    fn default() -> Self {
+        MixerConfig { kind: MixerKind::Qmix, embed: default_embed(), hypernet_embed: default_hypernet_embed() }
+    }
+}
+
+/// Builds the configured mixer; its variables go into `varmap` under `prefix`.
+pub fn build(
+    config: &MixerConfig,
+    n_agents: usize,
+    state_len: usize,
+    varmap: &VarMap,
+    prefix: &str,
+    device: &Device,
+    rng: &mut impl Rng,
+) -> Result<Box<dyn Mixer>, MixerError> {
+    if n_agents == 0 || state_len == 0 {
+        return Err(MixerError::Config(format!(
+            "a mixer needs agents and a state (got {n_agents} agents, state of {state_len})"
+        )));
+    }
+    Ok(match config.kind {
+        MixerKind::None => Box::new(NoMixer { n_agents }),
+        MixerKind::Vdn => Box::new(VdnMixer),
+        MixerKind::Qmix => {
+            if config.embed == 0 || config.hypernet_embed == 0 {
+                return Err(MixerError::Config("mixer.embed and mixer.hypernet_embed must be positive".into()));
+            }
+            Box::new(QmixMixer::init(
+                n_agents,
+                state_len,
+                config.embed,
+                config.hypernet_embed,
+                varmap,
+                prefix,
+                device,
+                rng,
+            )?)
+        }
+    })
+}
+
+/// IQL: no mixing; each agent's value is its own output column.
+#[derive(Debug, Clone, Copy)]
+pub struct NoMixer {
+    pub n_agents: usize,
+}
+
+impl Mixer for NoMixer {
+    fn mix(&self, agent_qs: &Tensor, _state: &Tensor) -> candle_core::Result<Tensor> {
+        Ok(agent_qs.clone())
+    }
+
+    fn n_outputs(&self) -> usize {
+        self.n_agents
+    }
+
+    fn n_params(&self) -> usize {
+        0
+    }
+}
+
+/// VDN: the team's value is the sum of the agents'.
+#[derive(Debug, Clone, Copy)]
+pub struct VdnMixer;
+
+impl Mixer for VdnMixer {
+    fn mix(&self, agent_qs: &Tensor, _state: &Tensor) -> candle_core::Result<Tensor> {
+        agent_qs.sum_keepdim(D::Minus1)
+    }
+
+    fn n_outputs(&self) -> usize {
+        1
+    }
+
+    fn n_params(&self) -> usize {
+        0
+    }
+}
+
+/// QMIX's monotonic mixer (pymarl `QMixer`, two-layer hypernetworks).
+#[derive(Debug, Clone)]
+pub struct QmixMixer {
+    n_agents: usize,
+    embed: usize,
+    hyper_w1: (Linear, Linear),
+    hyper_b1: Linear,
+    hyper_w_final: (Linear, Linear),
+    value: (Linear, Linear),
+    n_params: usize,
+}
+
+impl QmixMixer {
+    /// Variables are named `hyper_w1.{0,2}`, `hyper_b1`, `hyper_w_final.{0,2}`
+    /// and `value.{0,2}` under `prefix`, like pymarl's `nn.Sequential`s.
+    #[allow(clippy::too_many_arguments)]
+    pub fn init(
+        n_agents: usize,
+        state_len: usize,
+        embed: usize,
+        hypernet_embed: usize,
+        varmap: &VarMap,
+        prefix: &str,
+        device: &Device,
+        rng: &mut impl Rng,
+    ) -> candle_core::Result<Self> {
+        let name = |part: &str| if prefix.is_empty() { part.to_string() } else { format!("{prefix}.{part}") };
+        let hyper_w1 = (
+            linear(state_len, hypernet_embed, varmap, &name("hyper_w1.0"), device, rng)?,
+            linear(hypernet_embed, embed * n_agents, varmap, &name("hyper_w1.2"), device, rng)?,
+        );
+        let hyper_b1 = linear(state_len, embed, varmap, &name("hyper_b1"), device, rng)?;
+        let hyper_w_final = (
+            linear(state_len, hypernet_embed, varmap, &name("hyper_w_final.0"), device, rng)?,
+            linear(hypernet_embed, embed, varmap, &name("hyper_w_final.2"), device, rng)?,
+        );
+        let value = (
+            linear(state_len, embed, varmap, &name("value.0"), device, rng)?,
+            linear(embed, 1, varmap, &name("value.2"), device, rng)?,
+        );
+        let n_params = linear_params(state_len, hypernet_embed)
+            + linear_params(hypernet_embed, embed * n_agents)
+            + linear_params(state_len, embed)
+            + linear_params(state_len, hypernet_embed)
+            + linear_params(hypernet_embed, embed)
+            + linear_params(state_len, embed)
+            + linear_params(embed, 1);
+        Ok(QmixMixer { n_agents, embed, hyper_w1, hyper_b1, hyper_w_final, value, n_params })
+    }
+}
+
+fn two_layer(layers: &(Linear, Linear), x: &Tensor) -> candle_core::Result<Tensor> {
+    layers.1.forward(&layers.0.forward(x)?.relu()?)
+}
+
+impl Mixer for QmixMixer {
+    fn mix(&self, agent_qs: &Tensor, state: &Tensor) -> candle_core::Result<Tensor> {
+        let batch = agent_qs.dim(0)?;
+        let qs = agent_qs.reshape((batch, 1, self.n_agents))?;
+        let w1 = two_layer(&self.hyper_w1, state)?.abs()?.reshape((batch, self.n_agents, self.embed))?;
+        let b1 = self.hyper_b1.forward(state)?.reshape((batch, 1, self.embed))?;
+        let hidden = (qs.matmul(&w1)? + b1)?.elu(1.0)?;
+        let w_final = two_layer(&self.hyper_w_final, state)?.abs()?.reshape((batch, self.embed, 1))?;
+        let v = two_layer(&self.value, state)?.reshape((batch, 1, 1))?;
+        (hidden.matmul(&w_final)? + v)?.reshape((batch, 1))
+    }
+
+    fn n_outputs(&self) -> usize {
+        1
+    }
+
+    fn n_params(&self) -> usize {
+        self.n_params
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn vdn_is_the_sum() {
+        let qs = Tensor::new(&[[1f32, 2.0, -4.0], [0.5, 0.0, 0.25]], &Device::Cpu).unwrap();
+        let state = Tensor::zeros((2, 4), candle_core::DType::F32, &Device::Cpu).unwrap();
+        let mixed = VdnMixer.mix(&qs, &state).unwrap().to_vec2::<f32>().unwrap();
+        assert_eq!(mixed, vec![vec![-1.0], vec![0.75]]);
+    }
+
+    #[test]
+    fn qmix_counts_its_parameters() {
+        let varmap = VarMap::new();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let mixer = QmixMixer::init(3, 10, 8, 16, &varmap, "mixer", &Device::Cpu, &mut rng).unwrap();
+        let in_varmap: usize = varmap.all_vars().iter().map(|v| v.elem_count()).sum();
+        assert_eq!(mixer.n_params(), in_varmap);
+    }
+
+    #[test]
+    fn unknown_kind_is_named() {
+        let err = MixerKind::from_name("qtran").unwrap_err().to_string();
+        assert!(err.contains("qtran"), "{err}");
+    }
+}

@@ -1,0 +1,78 @@
+//! One place that turns `--algo`/`--policy` (and `--checkpoint`) into an
+//! environment and a policy, so rollout and eval treat every algorithm alike.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use anyhow::{Context, Result, bail};
+use baselines_classic::Policy;
+use env_grid::{Env, World};
+use learner::LearnedPolicy;
+
+use crate::cli::{EnvArgs, PolicyArg, PolicyChoice};
+use crate::config::{build_env, load_grid};
+use crate::train::{ResolvedRun, latest_checkpoint, load_tensors};
+
+/// Model cost of a learned policy (paper Fig. 13).
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct ModelCost {
+    /// Trained parameters of the agent network (the part that decides).
+    pub agent_params: usize,
+    /// Trained parameters of the mixer (training only).
+    pub mixer_params: usize,
+    /// Bytes of the agent network's f32 parameters.
+    pub agent_bytes: usize,
+}
+
+pub struct Built {
+    pub env: Env,
+    pub policy: Box<dyn Policy>,
+    pub cost: Option<ModelCost>,
+}
+
+/// The environment and policy the flags describe. A learned policy comes
+/// from the latest checkpoint of its run directory and runs on the run's
+/// environment config (map and agents from the flags, `--reward` and
+/// `--intruders` still override).
+pub fn build(env_args: &EnvArgs, arg: PolicyArg, checkpoint: Option<&Path>) -> Result<Built> {
+    match PolicyChoice::from(arg) {
+        PolicyChoice::Classic(algorithm) => {
+            if checkpoint.is_some() {
+                bail!("--checkpoint applies to learned algorithms only, not {}", algorithm.name());
+            }
+            Ok(Built { env: build_env(env_args)?, policy: algorithm.policy(), cost: None })
+        }
+        PolicyChoice::Learned(algo) => {
+            let Some(dir) = checkpoint else {
+                bail!("{} is a learner: pass --checkpoint DIR (a run directory of `mvpm train`)", algo.name());
+            };
+            let run = ResolvedRun::load(dir)?;
+            if run.learner.algo != algo {
+                bail!("{}: the run trained {}, not {}", dir.display(), run.learner.algo.name(), algo.name());
+            }
+            let latest = latest_checkpoint(dir)?
+                .with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
+            let mut env_config = run.env.clone();
+            if let Some(reward) = env_args.reward {
+                env_config.reward = reward.into();
+            }
+            if let Some(model) = env_args.intruders {
+                env_config.intruders.model = model.into();
+            }
+            let map = env_args.map.display().to_string();
+            let world = Arc::new(World::new(load_grid(&env_args.map)?, env_config).with_context(|| map.clone())?);
+            let env = Env::new(world, env_args.agents).with_context(|| format!("--agents {} on {map}", env_args.agents))?;
+            let tensors = load_tensors(&latest)?;
+            let policy = LearnedPolicy::from_tensors(&run.learner, env.obs_len(), &tensors, "online.")
+                .with_context(|| format!("{} (trained on {} with {} agents)", latest.display(), run.run.map, run.run.n_agents))?;
+            let mixer_params = tensors
+                .iter()
+                .filter(|(name, _)| name.starts_with("online.mixer."))
+                .map(|(_, t)| t.elem_count())
+                .sum();
+            let agent_params = policy.agent().n_params();
+            let cost = ModelCost { agent_params, mixer_params, agent_bytes: agent_params * 4 };
+            Ok(Built { env, policy: Box::new(policy), cost: Some(cost) })
+        }
+    }
+}
