@@ -7,6 +7,11 @@
 //! - `cargo xtask mvpm ARGS...` — build `mvpm` in release and run it with ARGS
 //!   (for example `cargo xtask mvpm rollout --map maps/map2.txt --agents 6 --seed 3`).
 //! - `cargo xtask bench-env` — `mvpm bench env` on map2 with 3, 6 and 9 agents.
+//! - `cargo xtask experiment MAP --agents N [--preset smoke|quick|paper]
+//!   [--algos a,b,..] [--seeds K] [--ablation] [--out DIR] [--shard i/n]` —
+//!   `mvpm experiment`: every algorithm trained and evaluated, resumably.
+//! - `cargo xtask report DIR` — `mvpm report`: the summary tables and plots
+//!   rebuilt from an experiment's finished runs (after sharded runs, say).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -16,7 +21,11 @@ use anyhow::{Context, Result, bail};
 const USAGE: &str = "usage: cargo xtask <task> [args...]
 tasks:
   mvpm ARGS...   build the release mvpm binary and run it with ARGS
-  bench-env      mvpm bench env on maps/map2.txt with 3, 6 and 9 agents";
+  bench-env      mvpm bench env on maps/map2.txt with 3, 6 and 9 agents
+  experiment MAP --agents N [--preset smoke|quick|paper] [--algos a,b,..] [--seeds K]
+                 [--ablation] [--out DIR] [--shard i/n] [--jobs J]
+                 train and evaluate every algorithm on MAP (a name in maps/ or a file)
+  report DIR     rebuild an experiment's summary tables and plots";
 
 fn main() -> ExitCode {
     match run() {
@@ -37,6 +46,13 @@ fn run() -> Result<ExitCode> {
     let rest: Vec<String> = args.collect();
     match task.as_str() {
         "mvpm" => spawn_mvpm(&rest),
+        // The orchestration lives in mvpm, so a cluster job can run the
+        // binary without cargo; xtask only builds it and forwards the flags.
+        "experiment" | "report" => {
+            let mut forwarded = vec![task.clone()];
+            forwarded.extend(rest);
+            spawn_mvpm(&forwarded)
+        }
         "bench-env" => {
             if let Some(extra) = rest.first() {
                 bail!("bench-env takes no arguments, got `{extra}`");

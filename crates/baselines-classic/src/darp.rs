@@ -64,7 +64,8 @@ impl MegaGrid {
         let mut all_free = vec![false; height * width];
         for r in 0..height {
             for c in 0..width {
-                all_free[r * width + c] = (0..2).all(|dr| (0..2).all(|dc| grid.is_free(2 * r + dr, 2 * c + dc)));
+                all_free[r * width + c] =
+                    (0..2).all(|dr| (0..2).all(|dc| grid.is_free(2 * r + dr, 2 * c + dc)));
             }
         }
         // Keep the largest 4-connected component (the first one on ties).
@@ -216,7 +217,12 @@ pub fn divide(
     let cells: Vec<usize> = (0..mega.usable.len()).filter(|&m| mega.usable[m]).collect();
     let n_cells = mega.usable.len();
     if n == 0 || cells.is_empty() {
-        return DarpOutcome { assignment: vec![None; n_cells], iterations: 0, threshold: 0, converged: n == 0 };
+        return DarpOutcome {
+            assignment: vec![None; n_cells],
+            iterations: 0,
+            threshold: 0,
+            converged: n == 0,
+        };
     }
     let fair = cells.len() as f64 / n as f64;
     let mut metric: Vec<Vec<f64>> = origins
@@ -263,7 +269,12 @@ pub fn divide(
         for agent in 0..n {
             let balance = 1.0 + params.balance_step * (sizes[agent] as f64 / fair - 1.0);
             let connectivity = (components[agent].len() > 1).then(|| {
-                connectivity_multiplier(mega, &components[agent], origins[agent], params.connectivity_variation)
+                connectivity_multiplier(
+                    mega,
+                    &components[agent],
+                    origins[agent],
+                    params.connectivity_variation,
+                )
             });
             for &m in &cells {
                 let c = connectivity.as_ref().map_or(1.0, |cm| cm[m]);
@@ -286,7 +297,11 @@ pub fn divide(
 
 /// The 4-connected components of `agent`'s region, the one holding its
 /// origin first when it has one.
-pub(crate) fn region_components(mega: &MegaGrid, assignment: &[Option<usize>], agent: usize) -> Vec<Vec<usize>> {
+pub(crate) fn region_components(
+    mega: &MegaGrid,
+    assignment: &[Option<usize>],
+    agent: usize,
+) -> Vec<Vec<usize>> {
     let mut seen = vec![false; assignment.len()];
     let mut out = Vec::new();
     for start in 0..assignment.len() {
@@ -304,7 +319,12 @@ pub(crate) fn region_components(mega: &MegaGrid, assignment: &[Option<usize>], a
 
 /// C_i for a disconnected region: small near the component holding the
 /// origin, large near the others, min-max normalised into [1 − v, 1 + v].
-fn connectivity_multiplier(mega: &MegaGrid, components: &[Vec<usize>], origin: usize, variation: f64) -> Vec<f64> {
+fn connectivity_multiplier(
+    mega: &MegaGrid,
+    components: &[Vec<usize>],
+    origin: usize,
+    variation: f64,
+) -> Vec<f64> {
     let home: Vec<usize> =
         components.iter().find(|c| c.contains(&origin)).cloned().unwrap_or_else(|| components[0].clone());
     let others: Vec<usize> = components.iter().filter(|c| !c.contains(&home[0])).flatten().copied().collect();
@@ -359,7 +379,8 @@ pub fn stc_cycle(mega: &MegaGrid, component: &[usize], map_width: usize) -> Vec<
     };
     // Sub-cell graph on a (2h × 2w) grid; node = 2r·(2w) + 2c style index.
     let sub_w = 2 * mega.width;
-    let node = |m: usize, dr: usize, dc: usize| (2 * (m / mega.width) + dr) * sub_w + 2 * (m % mega.width) + dc;
+    let node =
+        |m: usize, dr: usize, dc: usize| (2 * (m / mega.width) + dr) * sub_w + 2 * (m % mega.width) + dc;
     let mut adjacency: std::collections::HashMap<usize, Vec<usize>> = std::collections::HashMap::new();
     let link = |a: usize, b: usize, adjacency: &mut std::collections::HashMap<usize, Vec<usize>>| {
         adjacency.entry(a).or_default().push(b);

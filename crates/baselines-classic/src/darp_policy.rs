@@ -118,7 +118,8 @@ fn plan(env: &Env, params: &DarpParams, seed: u64) -> DarpPlan {
     let mut rng = stream_rng(seed, Stream::Exploration);
     let division = divide(grid, &mega, &origin_cells, params, &mut rng);
     // Re-index the assignment from DARP's agents to the team's.
-    let assignment: Vec<Option<usize>> = division.assignment.iter().map(|a| a.map(|k| darp_agents[k])).collect();
+    let assignment: Vec<Option<usize>> =
+        division.assignment.iter().map(|a| a.map(|k| darp_agents[k])).collect();
     let outcome = DarpOutcome { assignment, ..division };
 
     let mut regions = Vec::with_capacity(n_agents);

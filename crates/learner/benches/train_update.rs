@@ -25,7 +25,16 @@ fn trainer(algo: Algo) -> Trainer {
     trainer
 }
 
+/// candle re-counts the CPUs on every matmul unless this is set (as `mvpm` does).
+fn pin_threads() {
+    if std::env::var_os("RAYON_NUM_THREADS").is_none() {
+        // SAFETY: set before any benchmark spawns threads.
+        unsafe { std::env::set_var("RAYON_NUM_THREADS", "1") };
+    }
+}
+
 fn update(c: &mut Criterion) {
+    pin_threads();
     let mut group = c.benchmark_group("train_update_map2_a6_b128");
     group.sample_size(20);
     for algo in [Algo::Qmix, Algo::KanMix] {
@@ -38,6 +47,7 @@ fn update(c: &mut Criterion) {
 }
 
 fn decision(c: &mut Criterion) {
+    pin_threads();
     let mut group = c.benchmark_group("decision_map2_a6");
     for algo in [Algo::Qmix, Algo::KanMix] {
         let trainer = trainer(algo);

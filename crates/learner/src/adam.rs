@@ -47,7 +47,7 @@ impl Adam {
         let mut total = 0f64;
         for (_, var) in &self.params {
             if let Some(g) = grads.get(var.as_tensor()) {
-                total += f64::from(g.sqr()?.sum_all()?.to_scalar::<f32>()?);
+                total += f64::from(g.detach().sqr()?.sum_all()?.to_scalar::<f32>()?);
             }
         }
         Ok(total.sqrt())
@@ -64,13 +64,16 @@ impl Adam {
         let bias2 = 1.0 - self.beta2.powi(step);
         for (k, (_, var)) in self.params.iter().enumerate() {
             let Some(g) = grads.get(var.as_tensor()) else { continue };
-            let g = (g * scale)?;
+            // A gradient can still carry its graph (candle detaches only
+            // accumulated ones); the moments must not, or each step would
+            // keep every earlier step's graph alive.
+            let g = (g.detach() * scale)?;
             let m = ((&self.first_moment[k] * self.beta1)? + (&g * (1.0 - self.beta1))?)?;
             let v = ((&self.second_moment[k] * self.beta2)? + (g.sqr()? * (1.0 - self.beta2))?)?;
             let update = ((&m / bias1)? / ((&v / bias2)?.sqrt()? + self.eps)?)?;
-            var.set(&(var.as_tensor() - (update * self.lr)?)?)?;
-            self.first_moment[k] = m;
-            self.second_moment[k] = v;
+            var.set(&(var.as_tensor().detach() - (update * self.lr)?)?)?;
+            self.first_moment[k] = m.detach();
+            self.second_moment[k] = v.detach();
         }
         Ok(norm)
     }
@@ -131,6 +134,23 @@ mod tests {
         assert!((norm - 10f64.sqrt()).abs() < 1e-6);
         let w = var.as_tensor().to_vec1::<f32>().unwrap();
         assert!((w[0] - 0.9).abs() < 1e-5 && (w[1] + 1.9).abs() < 1e-5, "{w:?}");
+    }
+
+    #[test]
+    fn moments_never_hold_a_graph() {
+        // The gradient of `w` through a broadcast product with another
+        // variable carries its graph; keeping it in the moments leaked every
+        // step's graph (about 1 MB per KAN update).
+        let w = Var::new(&[[1.0f32, 2.0, 3.0], [4.0, 5.0, 6.0]], &Device::Cpu).unwrap();
+        let s = Var::new(&[[0.5f32], [2.0]], &Device::Cpu).unwrap();
+        let mut adam = Adam::new(vec![("s".into(), s.clone()), ("w".into(), w.clone())], 0.01).unwrap();
+        for _ in 0..3 {
+            let loss = w.as_tensor().broadcast_mul(s.as_tensor()).unwrap().sqr().unwrap().sum_all().unwrap();
+            adam.clipped_step(&loss.backward().unwrap(), 10.0).unwrap();
+        }
+        for (name, t) in adam.state_tensors("adam") {
+            assert!(!t.track_op(), "{name} keeps a graph");
+        }
     }
 
     #[test]

@@ -7,8 +7,8 @@ use kan_layer::{Kan, KanConfig};
 use qmix_mixer::init::{linear, linear_params};
 use rand::Rng;
 
-use crate::config::{AgentConfig, AgentKind};
 use crate::LearnerError;
+use crate::config::{AgentConfig, AgentKind};
 
 /// Maps a batch of observations `(rows, obs_len)` to action values `(rows, 9)`.
 ///
@@ -23,6 +23,13 @@ pub trait AgentNetwork: std::fmt::Debug + Send + Sync {
 
     /// Layer widths from the observation to the action values.
     fn widths(&self) -> &[usize];
+
+    /// A frozen copy for acting with fixed weights, when that is faster
+    /// than [`forward`](Self::forward) (the KAN precomputes its fused
+    /// weights); `None`: act with `forward`.
+    fn frozen(&self) -> candle_core::Result<Option<Box<dyn Module + Send + Sync>>> {
+        Ok(None)
+    }
 }
 
 /// pymarl's feed-forward agent: Linear-ReLU layers, a linear head.
@@ -91,6 +98,10 @@ impl AgentNetwork for KanAgent {
 
     fn n_params(&self) -> usize {
         self.kan.n_params()
+    }
+
+    fn frozen(&self) -> candle_core::Result<Option<Box<dyn Module + Send + Sync>>> {
+        Ok(Some(Box::new(self.kan.snapshot()?)))
     }
 
     fn widths(&self) -> &[usize] {

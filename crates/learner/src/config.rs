@@ -33,7 +33,10 @@ impl Algo {
     }
 
     pub fn from_name(name: &str) -> Result<Algo, LearnerError> {
-        Algo::ALL.into_iter().find(|a| a.name() == name).ok_or_else(|| LearnerError::UnknownAlgorithm(name.into()))
+        Algo::ALL
+            .into_iter()
+            .find(|a| a.name() == name)
+            .ok_or_else(|| LearnerError::UnknownAlgorithm(name.into()))
     }
 
     /// The agent network the algorithm trains.
@@ -231,7 +234,13 @@ pub struct AgentConfig {
 
 impl Default for AgentConfig {
     fn default() -> Self {
-        AgentConfig { hidden: vec![64, 64], kan_layers: 3, kan_width: None, kan_grid_size: 5, kan_spline_order: 3 }
+        AgentConfig {
+            hidden: vec![64, 64],
+            kan_layers: 3,
+            kan_width: None,
+            kan_grid_size: 5,
+            kan_spline_order: 3,
+        }
     }
 }
 

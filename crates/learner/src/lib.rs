@@ -37,9 +37,11 @@ mod replay;
 mod trainer;
 
 pub use adam::Adam;
-pub use agent::{AgentNetwork, KanAgent, MlpAgent, agent_widths, build_agent, kan_config, kan_params, mlp_params};
+pub use agent::{
+    AgentNetwork, KanAgent, MlpAgent, agent_widths, build_agent, kan_config, kan_params, mlp_params,
+};
 pub use config::{AgentConfig, AgentKind, Algo, LearnerConfig, MixerParams, TrainConfig};
 pub use error::LearnerError;
 pub use policy::{LearnedPolicy, masked_argmax};
 pub use replay::{ReplayBuffer, ReplayShape, Sample};
-pub use trainer::{double_q_values, EpisodeRow, EvalStats, RngState, Trainer, TrainerState, UpdateStats};
+pub use trainer::{EpisodeRow, EvalStats, RngState, Trainer, TrainerState, UpdateStats, double_q_values};

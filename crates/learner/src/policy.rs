@@ -9,10 +9,10 @@ use candle_nn::VarMap;
 use env_grid::{Action, Env, N_ACTIONS};
 use rand::SeedableRng;
 
+use crate::LearnerError;
 use crate::agent::{AgentNetwork, build_agent};
 use crate::config::LearnerConfig;
 use crate::trainer::load_vars;
-use crate::LearnerError;
 
 /// The available action with the largest value in each row of `q`
 /// (`rows × 9`), masks `avail` (`rows × 9`, 1 = available); ties go to the
@@ -39,13 +39,22 @@ pub(crate) fn q_values(agent: &dyn AgentNetwork, obs: &[f32], rows: usize) -> ca
 }
 
 /// A trained agent acting greedily: each agent from its own observation.
-#[derive(Debug)]
 pub struct LearnedPolicy {
     name: &'static str,
     agent: Box<dyn AgentNetwork>,
+    frozen: Option<Box<dyn candle_core::Module + Send + Sync>>,
     obs: Vec<f32>,
     avail: Vec<u8>,
     chosen: Vec<u32>,
+}
+
+impl std::fmt::Debug for LearnedPolicy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LearnedPolicy")
+            .field("name", &self.name)
+            .field("agent", &self.agent)
+            .finish_non_exhaustive()
+    }
 }
 
 impl LearnedPolicy {
@@ -70,11 +79,13 @@ impl LearnedPolicy {
             &mut rng,
         )?;
         load_vars(&varmap, tensors, prefix)?;
-        Ok(LearnedPolicy::new(config.algo.name(), agent))
+        LearnedPolicy::new(config.algo.name(), agent)
     }
 
-    pub fn new(name: &'static str, agent: Box<dyn AgentNetwork>) -> LearnedPolicy {
-        LearnedPolicy { name, agent, obs: Vec::new(), avail: Vec::new(), chosen: Vec::new() }
+    /// Acts with `agent`'s current weights (frozen now, when it has a faster frozen form).
+    pub fn new(name: &'static str, agent: Box<dyn AgentNetwork>) -> Result<LearnedPolicy, LearnerError> {
+        let frozen = agent.frozen()?;
+        Ok(LearnedPolicy { name, agent, frozen, obs: Vec::new(), avail: Vec::new(), chosen: Vec::new() })
     }
 
     pub fn agent(&self) -> &dyn AgentNetwork {
@@ -100,7 +111,14 @@ impl Policy for LearnedPolicy {
         self.chosen.resize(n, 0);
         env.write_observations(&mut self.obs).map_err(|e| failed(&e))?;
         env.write_available(&mut self.avail).map_err(|e| failed(&e))?;
-        let q = q_values(self.agent.as_ref(), &self.obs, n).map_err(|e| failed(&e))?;
+        let q = match &self.frozen {
+            Some(frozen) => Tensor::from_slice(&self.obs, (n, env.obs_len()), &Device::Cpu)
+                .and_then(|x| frozen.forward(&x))
+                .and_then(|q| q.flatten_all())
+                .and_then(|q| q.to_vec1::<f32>()),
+            None => q_values(self.agent.as_ref(), &self.obs, n),
+        }
+        .map_err(|e| failed(&e))?;
         masked_argmax(&q, &self.avail, &mut self.chosen);
         for (slot, &a) in actions.iter_mut().zip(&self.chosen) {
             *slot = Action::ALL[a as usize];

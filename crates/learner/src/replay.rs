@@ -115,7 +115,11 @@ impl ReplayBuffer {
 
     /// Bytes of the preallocated storage.
     pub fn heap_bytes(&self) -> usize {
-        self.obs.len() * 2 + self.state.len() * 2 + self.avail.len() + self.actions.len() + self.rewards.len() * 4
+        self.obs.len() * 2
+            + self.state.len() * 2
+            + self.avail.len()
+            + self.actions.len()
+            + self.rewards.len() * 4
     }
 
     /// Claims the next slot of the ring for a new episode, overwriting the oldest.
@@ -199,7 +203,9 @@ impl ReplayBuffer {
     pub fn write_to(&self, w: &mut impl Write) -> Result<(), LearnerError> {
         let s = self.shape;
         w.write_all(MAGIC)?;
-        for v in [s.n_agents, s.obs_len, s.state_len, s.horizon, self.n_slots, self.used_slots, self.next_slot] {
+        for v in
+            [s.n_agents, s.obs_len, s.state_len, s.horizon, self.n_slots, self.used_slots, self.next_slot]
+        {
             w.write_all(&(v as u64).to_le_bytes())?;
         }
         let used = self.used_slots;

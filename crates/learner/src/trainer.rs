@@ -70,7 +70,11 @@ pub struct RngState {
 
 impl RngState {
     fn of(rng: &ChaCha8Rng) -> RngState {
-        RngState { seed: rng.get_seed().to_vec(), stream: rng.get_stream(), word_pos: rng.get_word_pos().to_string() }
+        RngState {
+            seed: rng.get_seed().to_vec(),
+            stream: rng.get_stream(),
+            word_pos: rng.get_word_pos().to_string(),
+        }
     }
 
     fn restore(&self) -> Result<ChaCha8Rng, LearnerError> {
@@ -145,7 +149,12 @@ impl std::fmt::Debug for Trainer {
 
 impl Trainer {
     /// A fresh learner: weights drawn from the weight-init stream of `seed`.
-    pub fn new(config: LearnerConfig, world: Arc<World>, n_agents: usize, seed: u64) -> Result<Trainer, LearnerError> {
+    pub fn new(
+        config: LearnerConfig,
+        world: Arc<World>,
+        n_agents: usize,
+        seed: u64,
+    ) -> Result<Trainer, LearnerError> {
         config.validate()?;
         let t = &config.train;
         let device = Device::Cpu;
@@ -159,14 +168,29 @@ impl Trainer {
         let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
         let online_vars = VarMap::new();
         let agent = build_agent(kind, &config.agent, obs_len, &online_vars, "agent", &device, &mut init_rng)?;
-        let mixer =
-            qmix_mixer::build(&mixer_config, n_agents, state_len, &online_vars, "mixer", &device, &mut init_rng)?;
+        let mixer = qmix_mixer::build(
+            &mixer_config,
+            n_agents,
+            state_len,
+            &online_vars,
+            "mixer",
+            &device,
+            &mut init_rng,
+        )?;
         // The target networks start as copies; their own draws are overwritten.
         let target_vars = VarMap::new();
         let mut scratch = ChaCha8Rng::seed_from_u64(0);
-        let target_agent = build_agent(kind, &config.agent, obs_len, &target_vars, "agent", &device, &mut scratch)?;
-        let target_mixer =
-            qmix_mixer::build(&mixer_config, n_agents, state_len, &target_vars, "mixer", &device, &mut scratch)?;
+        let target_agent =
+            build_agent(kind, &config.agent, obs_len, &target_vars, "agent", &device, &mut scratch)?;
+        let target_mixer = qmix_mixer::build(
+            &mixer_config,
+            n_agents,
+            state_len,
+            &target_vars,
+            "mixer",
+            &device,
+            &mut scratch,
+        )?;
 
         let online = sorted_vars(&online_vars)?;
         let target = sorted_vars(&target_vars)?;
@@ -179,7 +203,8 @@ impl Trainer {
             })
             .collect();
         // The knot grids of KAN layers are buffers, not trained.
-        let trained: Vec<(String, Var)> = online.into_iter().filter(|(name, _)| !name.ends_with(".grid")).collect();
+        let trained: Vec<(String, Var)> =
+            online.into_iter().filter(|(name, _)| !name.ends_with(".grid")).collect();
         let adam = Adam::new(trained, t.lr)?;
 
         let shape = ReplayShape { n_agents, obs_len, state_len, horizon };
@@ -263,8 +288,9 @@ impl Trainer {
         let n_agents = self.batch.n_agents();
         let (obs_len, state_len) = (self.batch.obs_len() * n_agents, self.batch.state_len());
         let avail_len = n_agents * N_ACTIONS;
-        let seeds: Vec<u64> =
-            (0..n_envs).map(|k| indexed_rng(self.seed, Stream::Env, 1 + self.episodes + k as u64).next_u64()).collect();
+        let seeds: Vec<u64> = (0..n_envs)
+            .map(|k| indexed_rng(self.seed, Stream::Env, 1 + self.episodes + k as u64).next_u64())
+            .collect();
         self.batch.reset(&seeds, &mut self.buffers)?;
         self.slots = (0..n_envs).map(|_| self.replay.begin_episode()).collect();
         self.store_inputs(0, obs_len, state_len, avail_len);
@@ -280,7 +306,12 @@ impl Trainer {
             for k in 0..n_envs {
                 let reward = self.buffers.team_rewards[k];
                 returns[k] += f64::from(reward);
-                self.replay.write_transition(self.slots[k], step, &self.actions[k * n_agents..(k + 1) * n_agents], reward);
+                self.replay.write_transition(
+                    self.slots[k],
+                    step,
+                    &self.actions[k * n_agents..(k + 1) * n_agents],
+                    reward,
+                );
             }
             step += 1;
             self.store_inputs(step, obs_len, state_len, avail_len);
@@ -581,7 +612,8 @@ pub(crate) fn load_vars(
 ) -> Result<(), LearnerError> {
     for (name, var) in sorted_vars(varmap)? {
         let key = format!("{prefix}{name}");
-        let t = tensors.get(&key).ok_or_else(|| LearnerError::Checkpoint(format!("missing tensor `{key}`")))?;
+        let t =
+            tensors.get(&key).ok_or_else(|| LearnerError::Checkpoint(format!("missing tensor `{key}`")))?;
         if t.dims() != var.dims() {
             return Err(LearnerError::Checkpoint(format!(
                 "`{key}` has shape {:?}, expected {:?} (was the checkpoint made with another config?)",

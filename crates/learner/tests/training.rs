@@ -82,7 +82,12 @@ fn targets_are_copied_every_interval() {
     config.train.learning_starts = usize::MAX;
     let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
     trainer.train_batch().unwrap();
-    let obs = candle_core::Tensor::ones((3, trainer.agent().widths()[0]), candle_core::DType::F32, &candle_core::Device::Cpu).unwrap();
+    let obs = candle_core::Tensor::ones(
+        (3, trainer.agent().widths()[0]),
+        candle_core::DType::F32,
+        &candle_core::Device::Cpu,
+    )
+    .unwrap();
     let same = |t: &Trainer| {
         let a = t.agent().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
         let b = t.target_agent().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
@@ -146,6 +151,10 @@ fn qmix_and_kan_mix_beat_random_and_their_untrained_selves() {
         let trained = score(&mut trainer.policy().unwrap(), &seeds);
         eprintln!("{}: trained {trained:.1}, untrained {untrained:.1}, random {random:.1}", algo.name());
         assert!(trained > 1.2 * random, "{}: trained {trained} vs random {random}", algo.name());
-        assert!(trained > untrained + 0.1 * random, "{}: trained {trained} vs untrained {untrained}", algo.name());
+        assert!(
+            trained > untrained + 0.1 * random,
+            "{}: trained {trained} vs untrained {untrained}",
+            algo.name()
+        );
     }
 }

@@ -24,10 +24,8 @@ pub fn linear(
     let weight = Tensor::from_vec(draw(n_out * n_in), (n_out, n_in), device)?;
     let bias = Tensor::from_vec(draw(n_out), n_out, device)?;
     {
-        let mut data = varmap
-            .data()
-            .lock()
-            .map_err(|_| candle_core::Error::Msg("var map lock poisoned".into()))?;
+        let mut data =
+            varmap.data().lock().map_err(|_| candle_core::Error::Msg("var map lock poisoned".into()))?;
         data.insert(format!("{prefix}.weight"), Var::from_tensor(&weight)?);
         data.insert(format!("{prefix}.bias"), Var::from_tensor(&bias)?);
     }

@@ -62,7 +62,11 @@ fn default_hypernet_embed() -> usize {
 
 impl Default for MixerConfig {
     fn default() -> Self {
-        MixerConfig { kind: MixerKind::Qmix, embed: default_embed(), hypernet_embed: default_hypernet_embed() }
+        MixerConfig {
+            kind: MixerKind::Qmix,
+            embed: default_embed(),
+            hypernet_embed: default_hypernet_embed(),
+        }
     }
 }
 
@@ -86,7 +90,9 @@ pub fn build(
         MixerKind::Vdn => Box::new(VdnMixer),
         MixerKind::Qmix => {
             if config.embed == 0 || config.hypernet_embed == 0 {
-                return Err(MixerError::Config("mixer.embed and mixer.hypernet_embed must be positive".into()));
+                return Err(MixerError::Config(
+                    "mixer.embed and mixer.hypernet_embed must be positive".into(),
+                ));
             }
             Box::new(QmixMixer::init(
                 n_agents,

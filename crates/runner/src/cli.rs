@@ -20,6 +20,12 @@ enum Command {
     Eval(EvalArgs),
     /// Train a learner (iql, vdn, qmix, kan-mix) into a run directory.
     Train(TrainArgs),
+    /// Draw one episode: trajectories and the final entropy map as PNGs.
+    Render(RenderArgs),
+    /// Train and evaluate every algorithm on one map (SPEC §11), resumably.
+    Experiment(crate::experiment::ExperimentArgs),
+    /// Rebuild an experiment's summary tables and plots from its finished runs.
+    Report(crate::experiment::ReportArgs),
     /// Measure throughput.
     #[command(subcommand)]
     Bench(BenchCommand),
@@ -94,6 +100,24 @@ pub struct RolloutArgs {
     /// A learner's run directory, for a learned --policy.
     #[arg(long, value_name = "DIR")]
     pub checkpoint: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    /// The algorithm to draw.
+    #[arg(long, value_enum)]
+    pub algo: PolicyArg,
+    /// A learner's run directory (for learned algorithms).
+    #[arg(long, value_name = "DIR")]
+    pub checkpoint: Option<PathBuf>,
+    /// Episode seed.
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
+    pub seed: u64,
+    /// Directory the PNGs go to.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -227,12 +251,14 @@ impl From<PolicyArg> for PolicyChoice {
     }
 }
 
-
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Rollout(args) => crate::rollout::run(&args),
         Command::Eval(args) => crate::eval::run(&args),
         Command::Train(args) => crate::train::run(&args),
+        Command::Render(args) => crate::render::run(&args),
+        Command::Experiment(args) => crate::experiment::run(&args),
+        Command::Report(args) => crate::experiment::report(&args),
         Command::Bench(BenchCommand::Env(args)) => crate::bench::run_env(&args),
     }
 }

@@ -10,14 +10,14 @@ use crate::cli::EvalArgs;
 
 /// Mean and half-width of the 95% confidence interval (1.96·s/√n).
 #[derive(Debug, Clone, Copy, Serialize)]
-struct Estimate {
-    mean: f64,
-    ci95: f64,
+pub struct Estimate {
+    pub mean: f64,
+    pub ci95: f64,
 }
 
 impl Estimate {
     /// `None` when no episode defined the value (no intruder spawned or was caught).
-    fn of(values: &[f64]) -> Option<Estimate> {
+    pub fn of(values: &[f64]) -> Option<Estimate> {
         let n = values.len();
         if n == 0 {
             return None;
@@ -53,9 +53,22 @@ struct EvalRecord {
     model: Option<crate::policies::ModelCost>,
     height: usize,
     width: usize,
+    /// Every episode's metrics, in seed order (for pooling over seeds).
+    per_episode: Vec<EpisodeSummary>,
     /// Final e(λ) per map cell (row-major, 0 on obstacles) of the first episode.
     #[serde(skip_serializing_if = "Option::is_none")]
     entropy_map: Option<Vec<f64>>,
+}
+
+/// One evaluation episode's SPEC §8 metrics.
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
+pub struct EpisodeSummary {
+    pub total_reward: f64,
+    pub coverage_rate: f64,
+    pub catch_rate: Option<f64>,
+    pub catch_step: Option<f64>,
+    pub mean_idleness: f64,
+    pub max_idleness: u32,
 }
 
 /// The seeds of evaluation episodes: the same for every algorithm given `seed`.
@@ -111,6 +124,17 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         height: env.world().grid().height(),
         width: env.world().grid().width(),
         entropy_map: args.entropy_map.then_some(final_entropy),
+        per_episode: all
+            .iter()
+            .map(|m| EpisodeSummary {
+                total_reward: m.total_reward,
+                coverage_rate: m.coverage_rate,
+                catch_rate: m.catch_rate,
+                catch_step: m.mean_catch_step,
+                mean_idleness: m.mean_idleness,
+                max_idleness: m.max_idleness,
+            })
+            .collect(),
     };
     if args.json {
         println!("{}", serde_json::to_string(&record)?);

@@ -9,7 +9,10 @@ mod bench;
 mod cli;
 mod config;
 mod eval;
+mod experiment;
+mod plots;
 mod policies;
+mod render;
 mod rollout;
 mod train;
 

@@ -44,14 +44,17 @@ pub fn build(env_args: &EnvArgs, arg: PolicyArg, checkpoint: Option<&Path>) -> R
         }
         PolicyChoice::Learned(algo) => {
             let Some(dir) = checkpoint else {
-                bail!("{} is a learner: pass --checkpoint DIR (a run directory of `mvpm train`)", algo.name());
+                bail!(
+                    "{} is a learner: pass --checkpoint DIR (a run directory of `mvpm train`)",
+                    algo.name()
+                );
             };
             let run = ResolvedRun::load(dir)?;
             if run.learner.algo != algo {
                 bail!("{}: the run trained {}, not {}", dir.display(), run.learner.algo.name(), algo.name());
             }
-            let latest = latest_checkpoint(dir)?
-                .with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
+            let latest =
+                latest_checkpoint(dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
             let mut env_config = run.env.clone();
             if let Some(reward) = env_args.reward {
                 env_config.reward = reward.into();
@@ -60,11 +63,20 @@ pub fn build(env_args: &EnvArgs, arg: PolicyArg, checkpoint: Option<&Path>) -> R
                 env_config.intruders.model = model.into();
             }
             let map = env_args.map.display().to_string();
-            let world = Arc::new(World::new(load_grid(&env_args.map)?, env_config).with_context(|| map.clone())?);
-            let env = Env::new(world, env_args.agents).with_context(|| format!("--agents {} on {map}", env_args.agents))?;
+            let world =
+                Arc::new(World::new(load_grid(&env_args.map)?, env_config).with_context(|| map.clone())?);
+            let env = Env::new(world, env_args.agents)
+                .with_context(|| format!("--agents {} on {map}", env_args.agents))?;
             let tensors = load_tensors(&latest)?;
             let policy = LearnedPolicy::from_tensors(&run.learner, env.obs_len(), &tensors, "online.")
-                .with_context(|| format!("{} (trained on {} with {} agents)", latest.display(), run.run.map, run.run.n_agents))?;
+                .with_context(|| {
+                    format!(
+                        "{} (trained on {} with {} agents)",
+                        latest.display(),
+                        run.run.map,
+                        run.run.n_agents
+                    )
+                })?;
             let mixer_params = tensors
                 .iter()
                 .filter(|(name, _)| name.starts_with("online.mixer."))

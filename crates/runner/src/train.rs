@@ -20,7 +20,10 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use candle_core::{Device, Tensor};
 use env_grid::{EnvConfig, World};
-use learner::{Algo, EpisodeRow, LearnerConfig, Trainer, TrainerState, agent_widths, kan_config, kan_params, mlp_params, AgentKind};
+use learner::{
+    AgentKind, Algo, EpisodeRow, LearnerConfig, Trainer, TrainerState, agent_widths, kan_config, kan_params,
+    mlp_params,
+};
 use serde::{Deserialize, Serialize};
 use toml::{Table, Value};
 
@@ -70,8 +73,10 @@ impl ResolvedRun {
         let run = table.remove("run").with_context(|| format!("{}: no [run] table", path.display()))?;
         let learner = LearnerConfig::deserialize(Value::Table(table))
             .map_err(|e| anyhow::anyhow!("{}: {}", path.display(), e.message().trim()))?;
-        let env = EnvConfig::deserialize(env).map_err(|e| anyhow::anyhow!("{}: [env]: {}", path.display(), e.message().trim()))?;
-        let run = RunInfo::deserialize(run).map_err(|e| anyhow::anyhow!("{}: [run]: {}", path.display(), e.message().trim()))?;
+        let env = EnvConfig::deserialize(env)
+            .map_err(|e| anyhow::anyhow!("{}: [env]: {}", path.display(), e.message().trim()))?;
+        let run = RunInfo::deserialize(run)
+            .map_err(|e| anyhow::anyhow!("{}: [run]: {}", path.display(), e.message().trim()))?;
         Ok(ResolvedRun { learner, env, run })
     }
 }
@@ -126,8 +131,9 @@ pub fn resolve(args: &TrainArgs) -> Result<ResolvedRun> {
         Some(_) => bail!("{origin}: `env` must be a table"),
         None => None,
     };
-    let learner = LearnerConfig::deserialize(Value::Table(table))
-        .map_err(|e| anyhow::anyhow!("{origin}: {}", e.message().split_whitespace().collect::<Vec<_>>().join(" ")))?;
+    let learner = LearnerConfig::deserialize(Value::Table(table)).map_err(|e| {
+        anyhow::anyhow!("{origin}: {}", e.message().split_whitespace().collect::<Vec<_>>().join(" "))
+    })?;
     learner.validate().with_context(|| origin.clone())?;
     // The --config file was merged above, [env] included.
     let env_args = crate::cli::EnvArgs { config: None, ..args.env.clone() };
@@ -162,11 +168,17 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let text = resolved.to_toml()?;
     if config_path.exists() {
         if !args.resume {
-            bail!("{} already holds a run (pass --resume to continue it, or choose another --out)", out.display());
+            bail!(
+                "{} already holds a run (pass --resume to continue it, or choose another --out)",
+                out.display()
+            );
         }
         let stored = ResolvedRun::load(out)?;
         if stored != resolved {
-            bail!("{}: the stored config differs from this command's; refusing to resume", config_path.display());
+            bail!(
+                "{}: the stored config differs from this command's; refusing to resume",
+                config_path.display()
+            );
         }
     } else {
         fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
@@ -185,7 +197,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         let state = restore(&mut trainer, &latest)?;
         wall_offset = state.wall_s;
         // Rows written after the checkpoint are produced again.
-        let file = fs::OpenOptions::new().write(true).open(&metrics_path).with_context(|| metrics_path.display().to_string())?;
+        let file = fs::OpenOptions::new()
+            .write(true)
+            .open(&metrics_path)
+            .with_context(|| metrics_path.display().to_string())?;
         file.set_len(state.metrics_bytes)?;
         eprintln!("resumed {} at {} env steps", out.display(), trainer.env_steps());
     } else {
@@ -194,7 +209,11 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let mut metrics = fs::OpenOptions::new().append(true).open(&metrics_path)?;
 
     let budget = resolved.learner.train.env_steps;
-    let progress = Progress::new(budget, trainer.env_steps(), format!("{} seed {}", resolved.learner.algo.name(), args.seed));
+    let progress = Progress::new(
+        budget,
+        trainer.env_steps(),
+        format!("{} seed {}", resolved.learner.algo.name(), args.seed),
+    );
     let start = Instant::now();
     let mut last_checkpoint = trainer.env_steps();
     while !trainer.is_done() {
@@ -216,6 +235,14 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     }
     progress.finish();
     write_atomic(&out.join("DONE"), format!("env_steps = {}\n", trainer.env_steps()).as_bytes())?;
+    // A finished run is never resumed, so its replay buffer (the bulk of a
+    // checkpoint) is dropped; networks, targets and optimiser state stay.
+    if let Some(latest) = latest_checkpoint(out)? {
+        let replay = latest.join("replay.bin");
+        if replay.exists() {
+            fs::remove_file(&replay).with_context(|| format!("cannot remove {}", replay.display()))?;
+        }
+    }
     Ok(())
 }
 
@@ -323,7 +350,8 @@ fn save_checkpoint(trainer: &Trainer, dir: &Path, metrics_bytes: u64, wall_s: f6
 /// The agent weights of a checkpoint (for evaluation).
 pub fn load_tensors(checkpoint: &Path) -> Result<HashMap<String, Tensor>> {
     let path = checkpoint.join("model.safetensors");
-    candle_core::safetensors::load(&path, &Device::Cpu).with_context(|| format!("cannot read {}", path.display()))
+    candle_core::safetensors::load(&path, &Device::Cpu)
+        .with_context(|| format!("cannot read {}", path.display()))
 }
 
 fn restore(trainer: &mut Trainer, checkpoint: &Path) -> Result<CheckpointState> {
@@ -332,8 +360,11 @@ fn restore(trainer: &mut Trainer, checkpoint: &Path) -> Result<CheckpointState> 
         .with_context(|| format!("{} is malformed", state_path.display()))?;
     let tensors = load_tensors(checkpoint)?;
     let replay_path = checkpoint.join("replay.bin");
-    let mut replay = BufReader::new(fs::File::open(&replay_path).with_context(|| replay_path.display().to_string())?);
-    trainer.restore(&state.trainer, &tensors, &mut replay).with_context(|| checkpoint.display().to_string())?;
+    let mut replay =
+        BufReader::new(fs::File::open(&replay_path).with_context(|| replay_path.display().to_string())?);
+    trainer
+        .restore(&state.trainer, &tensors, &mut replay)
+        .with_context(|| checkpoint.display().to_string())?;
     Ok(state)
 }
 
@@ -349,9 +380,11 @@ impl Progress {
         let bar = std::io::stderr().is_terminal().then(|| {
             let bar = indicatif::ProgressBar::new(budget);
             bar.set_style(
-                indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} steps {msg} ({eta})")
-                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-                    .progress_chars("=> "),
+                indicatif::ProgressStyle::with_template(
+                    "{prefix} [{bar:30}] {pos}/{len} steps {msg} ({eta})",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+                .progress_chars("=> "),
             );
             bar.set_prefix(label.clone());
             bar.set_position(done);
@@ -362,8 +395,13 @@ impl Progress {
 
     fn update(&self, env_steps: u64, last: Option<&EpisodeRow>) {
         let message = last.map_or_else(String::new, |row| {
-            let eval = row.eval.map_or_else(String::new, |e| format!(" eval return {:.0} coverage {:.3}", e.episode_return, e.coverage));
-            format!("return {:.0} coverage {:.3} eps {:.2}{eval}", row.episode_return, row.coverage, row.epsilon)
+            let eval = row.eval.map_or_else(String::new, |e| {
+                format!(" eval return {:.0} coverage {:.3}", e.episode_return, e.coverage)
+            });
+            format!(
+                "return {:.0} coverage {:.3} eps {:.2}{eval}",
+                row.episode_return, row.coverage, row.epsilon
+            )
         });
         match &self.bar {
             Some(bar) => {
@@ -403,7 +441,12 @@ mod tests {
         for algo in Algo::ALL {
             let config: LearnerConfig = toml::from_str(default_config(algo)).unwrap();
             assert_eq!(config.algo, algo);
-            assert_eq!(config, LearnerConfig::new(algo), "configs/{}.toml drifted from the defaults", algo.name());
+            assert_eq!(
+                config,
+                LearnerConfig::new(algo),
+                "configs/{}.toml drifted from the defaults",
+                algo.name()
+            );
         }
     }
 }

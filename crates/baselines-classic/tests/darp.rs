@@ -1,0 +1,170 @@
+//! DARP's division and STC's cycles on the paper maps, and the planner on
+//! maps DARP cannot divide well.
+
+use std::collections::HashSet;
+use std::sync::Arc;
+
+use baselines_classic::{DarpPolicy, Policy};
+use env_grid::{Action, Env, EnvConfig, Grid, World};
+
+fn paper_world(name: &str, horizon: u32) -> Arc<World> {
+    let path = format!("{}/../../maps/{name}.txt", env!("CARGO_MANIFEST_DIR"));
+    let grid = Grid::parse(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
+    Arc::new(World::new(grid, EnvConfig::new(horizon)).unwrap())
+}
+
+fn text_world(text: &str, horizon: u32) -> Arc<World> {
+    Arc::new(World::new(Grid::parse(text, "test").unwrap(), EnvConfig::new(horizon)).unwrap())
+}
+
+const PAPER: [(&str, u32); 3] = [("map1", 1000), ("map2", 1000), ("map3", 400)];
+
+fn legal(grid: &Grid, from: u32, to: u32) -> bool {
+    let (row, col) = grid.position(from);
+    grid.available(row, col).iter().any(|a| grid.apply(from, a) == Some(to))
+}
+
+#[test]
+fn regions_partition_the_mega_cells_connected_and_balanced() {
+    for (map, horizon) in PAPER {
+        let world = paper_world(map, horizon);
+        for n_agents in [3, 6, 9] {
+            let mut env = Env::new(Arc::clone(&world), n_agents).unwrap();
+            env.reset(11);
+            let mut darp = DarpPolicy::default();
+            darp.reset(&env, 11);
+            let plan = darp.plan().unwrap();
+            let outcome = &plan.outcome;
+            for (m, owner) in outcome.assignment.iter().enumerate() {
+                assert_eq!(owner.is_some(), plan.mega.usable[m], "{map}/{n_agents}: mega cell {m}");
+            }
+            let sizes = outcome.sizes(n_agents);
+            let spread = sizes.iter().max().unwrap() - sizes.iter().min().unwrap();
+            assert!(
+                outcome.converged,
+                "{map}/{n_agents}: no convergence in {} iterations",
+                outcome.iterations
+            );
+            assert!(
+                spread <= outcome.threshold,
+                "{map}/{n_agents}: sizes {sizes:?}, threshold {}",
+                outcome.threshold
+            );
+            // The threshold starts at 1% of the cells and was relaxed at most a few cells.
+            let usable = plan.mega.usable.iter().filter(|&&u| u).count();
+            assert!(
+                outcome.threshold <= usable / 100 + 8,
+                "{map}/{n_agents}: threshold {}",
+                outcome.threshold
+            );
+            for (agent, components) in plan.regions.iter().enumerate() {
+                assert_eq!(components.len(), 1, "{map}/{n_agents}: region {agent} is not connected");
+            }
+        }
+    }
+}
+
+#[test]
+fn each_stc_cycle_is_a_closed_loop_through_its_region() {
+    for (map, horizon) in PAPER {
+        let world = paper_world(map, horizon);
+        let grid = world.grid();
+        for n_agents in [3, 6, 9] {
+            let mut env = Env::new(Arc::clone(&world), n_agents).unwrap();
+            env.reset(5);
+            let mut darp = DarpPolicy::default();
+            darp.reset(&env, 5);
+            let plan = darp.plan().unwrap();
+            for (agent, (components, cycles)) in plan.regions.iter().zip(&plan.cycles).enumerate() {
+                for (component, cycle) in components.iter().zip(cycles) {
+                    let expected: HashSet<u32> = component
+                        .iter()
+                        .flat_map(|&m| {
+                            let (r, c) = (2 * (m / plan.mega.width), 2 * (m % plan.mega.width));
+                            [(r, c), (r, c + 1), (r + 1, c), (r + 1, c + 1)]
+                        })
+                        .map(|(r, c)| (r * grid.width() + c) as u32)
+                        .collect();
+                    let visited: HashSet<u32> = cycle.iter().copied().collect();
+                    assert_eq!(visited.len(), cycle.len(), "{map}/{n_agents}/{agent}: a sub-cell twice");
+                    assert_eq!(visited, expected, "{map}/{n_agents}/{agent}: not every sub-cell");
+                    for k in 0..cycle.len() {
+                        let (a, b) = (cycle[k], cycle[(k + 1) % cycle.len()]);
+                        let ((ra, ca), (rb, cb)) = (grid.position(a), grid.position(b));
+                        assert_eq!(
+                            ra.abs_diff(rb) + ca.abs_diff(cb),
+                            1,
+                            "{map}/{n_agents}/{agent}: not orthogonal"
+                        );
+                        assert!(legal(grid, a, b), "{map}/{n_agents}/{agent}: illegal move");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Runs an episode; returns coverage and the longest stay while unseen cells remained.
+fn episode(world: &Arc<World>, n_agents: usize, seed: u64) -> (f64, u32) {
+    let mut env = Env::new(Arc::clone(world), n_agents).unwrap();
+    env.reset(seed);
+    let mut policy = DarpPolicy::default();
+    policy.reset(&env, seed);
+    let plan = policy.plan().unwrap().clone();
+    let grid = world.grid();
+    for route in &plan.routes {
+        for k in 0..route.len() {
+            let (a, b) = (route[k], route[(k + 1) % route.len()]);
+            assert!(a == b || legal(grid, a, b), "a route's consecutive cells must be one legal move apart");
+        }
+    }
+    let mut actions = vec![Action::Stay; n_agents];
+    let (mut still, mut longest) = (vec![0u32; n_agents], 0);
+    while !env.is_done() {
+        policy.act(&env, &mut actions).unwrap();
+        for (agent_idx, &a) in actions.iter().enumerate() {
+            assert!(env.available_actions(agent_idx).contains(a), "unavailable action");
+        }
+        let unseen_left = env.info().n_covered() < env.info().n_free();
+        env.step(&actions).unwrap();
+        for (s, &a) in still.iter_mut().zip(&actions) {
+            *s = if a == Action::Stay && unseen_left { *s + 1 } else { 0 };
+            longest = longest.max(*s);
+        }
+    }
+    (env.metrics().coverage_rate, longest)
+}
+
+#[test]
+fn darp_covers_the_paper_maps_and_keeps_moving() {
+    for (map, horizon) in PAPER {
+        let world = paper_world(map, horizon);
+        for n_agents in [3, 6, 9] {
+            let (coverage, still) = episode(&world, n_agents, 3);
+            assert!(still <= 1, "{map}/{n_agents}: an agent idled {still} steps");
+            if map == "map3" && n_agents == 3 {
+                // Each region's STC loop visits every sub-cell: ~790 steps
+                // for a third of map3, longer than its T = 400.
+                assert!(coverage > 0.6, "{map}/{n_agents}: coverage {coverage}");
+            } else {
+                assert_eq!(coverage, 1.0, "{map}/{n_agents}");
+            }
+        }
+    }
+}
+
+#[test]
+fn darp_survives_maps_it_cannot_divide() {
+    // One-cell corridors: every 2×2 block holds an obstacle.
+    let corridors = ".#.#.#.#.\n.........\n.#.#.#.#.\n.........\n.#.#.#.#.\n";
+    // Non-square, with a pocket only reachable through a one-cell door.
+    let rooms = "............##....\n............##....\n..................\n.....####.....#...\n.....#..#.....#...\n.....#........#...\n";
+    // Four mega cells for six agents.
+    let small = "....\n....\n....\n....\n";
+    for (text, n_agents, horizon) in [(corridors, 3, 200), (rooms, 1, 400), (rooms, 4, 200), (small, 6, 50)] {
+        let world = text_world(text, horizon);
+        let (coverage, still) = episode(&world, n_agents, 1);
+        assert_eq!(coverage, 1.0, "{n_agents} agents on\n{text}");
+        assert!(still <= 1, "{n_agents} agents idled {still} steps on\n{text}");
+    }
+}

@@ -1,0 +1,263 @@
+//! PNG figures with plotters' bitmap backend and a bundled font
+//! (DejaVu Sans, `assets/`), so no system fonts are needed.
+
+use std::path::Path;
+use std::sync::Once;
+
+use anyhow::{Result, anyhow};
+use env_grid::Grid;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The bytes are a valid TrueType font, checked by a unit test.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+fn err(e: impl std::fmt::Display) -> anyhow::Error {
+    anyhow!("plotting: {e}")
+}
+
+/// Agent colours, distinguishable on white.
+const PALETTE: [RGBColor; 9] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(23, 190, 207),
+];
+
+pub fn color(i: usize) -> RGBColor {
+    PALETTE[i % PALETTE.len()]
+}
+
+/// Agents' paths over the map (paper Fig. 10): obstacles black, one colour per
+/// agent, a circle at each start and a square at each end.
+pub fn trajectories(path: &Path, grid: &Grid, paths: &[Vec<(usize, usize)>], title: &str) -> Result<()> {
+    register_font();
+    let (h, w) = (grid.height() as f64, grid.width() as f64);
+    let scale = (600.0 / w.max(h)).max(4.0);
+    let size = ((w * scale) as u32 + 60, (h * scale) as u32 + 70);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(20)
+        .y_label_area_size(30)
+        .build_cartesian_2d(0f64..w, h..0f64)
+        .map_err(err)?;
+    chart.configure_mesh().disable_mesh().x_labels(6).y_labels(6).draw().map_err(err)?;
+    obstacles(&mut chart, grid)?;
+    for (agent_idx, agent_path) in paths.iter().enumerate() {
+        let c = color(agent_idx);
+        let points: Vec<(f64, f64)> =
+            agent_path.iter().map(|&(r, col)| (col as f64 + 0.5, r as f64 + 0.5)).collect();
+        chart.draw_series(LineSeries::new(points.clone(), c.stroke_width(2))).map_err(err)?;
+        if let (Some(&first), Some(&last)) = (points.first(), points.last()) {
+            chart.draw_series(std::iter::once(Circle::new(first, 5, c.filled()))).map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(last.0 - 0.6, last.1 - 0.6), (last.0 + 0.6, last.1 + 0.6)],
+                    BLACK.filled(),
+                )))
+                .map_err(err)?;
+        }
+    }
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+fn obstacles(chart: &mut Chart<'_, '_>, grid: &Grid) -> Result<()> {
+    let mut cells = Vec::new();
+    for r in 0..grid.height() {
+        for c in 0..grid.width() {
+            if !grid.is_free(r, c) {
+                cells.push(Rectangle::new(
+                    [(c as f64, r as f64), (c as f64 + 1.0, r as f64 + 1.0)],
+                    BLACK.filled(),
+                ));
+            }
+        }
+    }
+    chart.draw_series(cells).map_err(err)?;
+    Ok(())
+}
+
+/// The final entropy map (paper Fig. 12): e(λ) per free cell from white (0)
+/// through yellow to dark red (`max`), obstacles black.
+pub fn entropy_map(path: &Path, grid: &Grid, entropy: &[f64], max: f64, title: &str) -> Result<()> {
+    register_font();
+    let (h, w) = (grid.height() as f64, grid.width() as f64);
+    let scale = (600.0 / w.max(h)).max(4.0);
+    let size = ((w * scale) as u32 + 60, (h * scale) as u32 + 70);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(20)
+        .y_label_area_size(30)
+        .build_cartesian_2d(0f64..w, h..0f64)
+        .map_err(err)?;
+    chart.configure_mesh().disable_mesh().x_labels(6).y_labels(6).draw().map_err(err)?;
+    let mut cells = Vec::new();
+    for r in 0..grid.height() {
+        for c in 0..grid.width() {
+            if grid.is_free(r, c) {
+                let v = (entropy[r * grid.width() + c] / max.max(1e-12)).clamp(0.0, 1.0);
+                cells.push(Rectangle::new(
+                    [(c as f64, r as f64), (c as f64 + 1.0, r as f64 + 1.0)],
+                    heat(v).filled(),
+                ));
+            }
+        }
+    }
+    chart.draw_series(cells).map_err(err)?;
+    obstacles(&mut chart, grid)?;
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+/// White → yellow → red → dark red.
+fn heat(v: f64) -> RGBColor {
+    let lerp = |a: f64, b: f64, t: f64| (a + (b - a) * t).round() as u8;
+    if v < 0.5 {
+        let t = v / 0.5;
+        RGBColor(255, 255, lerp(255.0, 0.0, t))
+    } else {
+        let t = (v - 0.5) / 0.5;
+        RGBColor(lerp(255.0, 140.0, t), lerp(255.0, 0.0, t), 0)
+    }
+}
+
+/// Named series of (x, y) points on shared axes (training curves, Fig. 11).
+pub fn curves(
+    path: &Path,
+    series: &[(String, Vec<(f64, f64)>)],
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+) -> Result<()> {
+    register_font();
+    let points = series.iter().flat_map(|(_, p)| p.iter());
+    let (mut x_max, mut y_min, mut y_max) = (1f64, f64::INFINITY, f64::NEG_INFINITY);
+    for &(x, y) in points {
+        x_max = x_max.max(x);
+        y_min = y_min.min(y);
+        y_max = y_max.max(y);
+    }
+    if !y_min.is_finite() {
+        (y_min, y_max) = (0.0, 1.0);
+    }
+    let pad = ((y_max - y_min) * 0.05).max(1e-6);
+    let root = BitMapBackend::new(path, (800, 500)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0f64..x_max, (y_min - pad)..(y_max + pad))
+        .map_err(err)?;
+    chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(err)?;
+    for (i, (name, pts)) in series.iter().enumerate() {
+        let c = color(i);
+        chart
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
+            .map_err(err)?
+            .label(name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+/// Side-by-side bar panels, one per measure, one bar per model (Fig. 13).
+pub fn bars(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title: &str) -> Result<()> {
+    register_font();
+    let width = 300 * panels.len().max(1) as u32;
+    let root = BitMapBackend::new(path, (width, 420)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let (top, rest) = root.split_vertically(40);
+    top.titled(title, ("sans-serif", 20)).map_err(err)?;
+    let areas = rest.split_evenly((1, panels.len().max(1)));
+    for (area, (measure, values)) in areas.iter().zip(panels) {
+        let max = values.iter().copied().fold(0.0, f64::max).max(1e-12) * 1.15;
+        let mut chart = ChartBuilder::on(area)
+            .caption(measure, ("sans-serif", 15))
+            .margin(12)
+            .x_label_area_size(30)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0f64..models.len() as f64, 0f64..max)
+            .map_err(err)?;
+        let names = models.to_vec();
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(models.len() * 2 + 1)
+            .x_label_formatter(&move |x| {
+                let i = x.floor() as usize;
+                if (x - i as f64 - 0.5).abs() < 0.26 {
+                    names.get(i).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(values.iter().enumerate().map(|(i, &v)| {
+                Rectangle::new([(i as f64 + 0.2, 0.0), (i as f64 + 0.8, v)], color(i).filled())
+            }))
+            .map_err(err)?;
+    }
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bundled_font_is_valid_and_pictures_are_written() {
+        assert!(plotters::style::register_font("check", FontStyle::Normal, FONT).is_ok());
+        let grid = Grid::parse("....\n.#..\n....\n", "t").unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let traj = dir.path().join("t.png");
+        trajectories(&traj, &grid, &[vec![(0, 0), (0, 1), (0, 2)], vec![(2, 3), (2, 2)]], "paths").unwrap();
+        let ent = dir.path().join("e.png");
+        entropy_map(&ent, &grid, &[0.1; 12], 0.35, "entropy").unwrap();
+        let cur = dir.path().join("c.png");
+        curves(&cur, &[("a".into(), vec![(0.0, 1.0), (10.0, 2.0)])], "curves", "steps", "return").unwrap();
+        let bar = dir.path().join("b.png");
+        bars(&bar, &["qmix".into(), "kan-mix".into()], &[("params".into(), vec![1.0, 2.0])], "cost").unwrap();
+        for p in [traj, ent, cur, bar] {
+            let bytes = std::fs::read(&p).unwrap();
+            assert_eq!(&bytes[1..4], b"PNG", "{}", p.display());
+        }
+    }
+}

@@ -1,0 +1,81 @@
+//! `mvpm render`: one episode as pictures — the agents' trajectories
+//! (paper Fig. 10) and the final entropy map (Fig. 12).
+
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use baselines_classic::Policy;
+use env_grid::{Action, Env};
+
+use crate::cli::RenderArgs;
+use crate::plots;
+
+/// What one episode leaves for the pictures.
+pub struct EpisodeRecord {
+    /// Per agent: its cell after reset and after every step.
+    pub paths: Vec<Vec<(usize, usize)>>,
+    /// Final e(λ) per map cell.
+    pub entropy: Vec<f64>,
+    pub coverage: f64,
+    pub total_reward: f64,
+}
+
+pub fn record_episode(env: &mut Env, policy: &mut dyn Policy, seed: u64) -> Result<EpisodeRecord> {
+    env.reset(seed);
+    policy.reset(env, seed);
+    let mut paths: Vec<Vec<(usize, usize)>> = env.positions().map(|p| vec![p]).collect();
+    let mut actions = vec![Action::Stay; env.n_agents()];
+    while !env.is_done() {
+        policy.act(env, &mut actions)?;
+        env.step(&actions)?;
+        for (path, p) in paths.iter_mut().zip(env.positions()) {
+            path.push(p);
+        }
+    }
+    let metrics = env.metrics();
+    Ok(EpisodeRecord {
+        paths,
+        entropy: env.entropy_map(),
+        coverage: metrics.coverage_rate,
+        total_reward: metrics.total_reward,
+    })
+}
+
+/// Writes `trajectories_<name>.png` and `entropy_<name>.png` into `dir`.
+pub fn write_pictures(dir: &Path, name: &str, env: &Env, record: &EpisodeRecord) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let grid = env.world().grid();
+    let config = env.world().config();
+    let max = config.entropy.max_on(config.lambda_max);
+    let caption = format!(
+        "{name}: {} agents, T = {}, coverage {:.3}, reward {:.0}",
+        env.n_agents(),
+        env.horizon(),
+        record.coverage,
+        record.total_reward
+    );
+    plots::trajectories(&dir.join(format!("trajectories_{name}.png")), grid, &record.paths, &caption)?;
+    plots::entropy_map(
+        &dir.join(format!("entropy_{name}.png")),
+        grid,
+        &record.entropy,
+        max,
+        &format!("{name}: final entropy e(λ) (white 0, dark red {max:.3})"),
+    )?;
+    Ok(())
+}
+
+pub fn run(args: &RenderArgs) -> Result<()> {
+    let built = crate::policies::build(&args.env, args.algo, args.checkpoint.as_deref())?;
+    let (mut env, mut policy) = (built.env, built.policy);
+    let record = record_episode(&mut env, policy.as_mut(), args.seed)?;
+    let name = policy.name();
+    write_pictures(&args.out, name, &env, &record)?;
+    println!(
+        "{}: wrote trajectories_{name}.png and entropy_{name}.png (coverage {:.3}, reward {:.1})",
+        args.out.display(),
+        record.coverage,
+        record.total_reward
+    );
+    Ok(())
+}
