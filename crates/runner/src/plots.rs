@@ -43,6 +43,19 @@ pub fn color(i: usize) -> RGBColor {
 /// Agents' paths over the map (paper Fig. 10): obstacles black, one colour per
 /// agent, a circle at each start and a square at each end.
 pub fn trajectories(path: &Path, grid: &Grid, paths: &[Vec<(usize, usize)>], title: &str) -> Result<()> {
+    on_map(path, grid, title, |chart| {
+        obstacles(chart, grid)?;
+        agent_paths(chart, paths)
+    })
+}
+
+/// A PNG whose plot area is the map, row 0 at the top, one unit per cell.
+fn on_map(
+    path: &Path,
+    grid: &Grid,
+    title: &str,
+    draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<()>,
+) -> Result<()> {
     register_font();
     let (h, w) = (grid.height() as f64, grid.width() as f64);
     let scale = (600.0 / w.max(h)).max(4.0);
@@ -57,7 +70,12 @@ pub fn trajectories(path: &Path, grid: &Grid, paths: &[Vec<(usize, usize)>], tit
         .build_cartesian_2d(0f64..w, h..0f64)
         .map_err(err)?;
     chart.configure_mesh().disable_mesh().x_labels(6).y_labels(6).draw().map_err(err)?;
-    obstacles(&mut chart, grid)?;
+    draw(&mut chart)?;
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+fn agent_paths(chart: &mut Chart<'_, '_>, paths: &[Vec<(usize, usize)>]) -> Result<()> {
     for (agent_idx, agent_path) in paths.iter().enumerate() {
         let c = color(agent_idx);
         let points: Vec<(f64, f64)> =
@@ -73,7 +91,6 @@ pub fn trajectories(path: &Path, grid: &Grid, paths: &[Vec<(usize, usize)>], tit
                 .map_err(err)?;
         }
     }
-    root.present().map_err(err)?;
     Ok(())
 }
 
@@ -102,20 +119,13 @@ fn obstacles(chart: &mut Chart<'_, '_>, grid: &Grid) -> Result<()> {
 /// The final entropy map (paper Fig. 12): e(λ) per free cell from white (0)
 /// through yellow to dark red (`max`), obstacles black.
 pub fn entropy_map(path: &Path, grid: &Grid, entropy: &[f64], max: f64, title: &str) -> Result<()> {
-    register_font();
-    let (h, w) = (grid.height() as f64, grid.width() as f64);
-    let scale = (600.0 / w.max(h)).max(4.0);
-    let size = ((w * scale) as u32 + 60, (h * scale) as u32 + 70);
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
-        .margin(10)
-        .x_label_area_size(20)
-        .y_label_area_size(30)
-        .build_cartesian_2d(0f64..w, h..0f64)
-        .map_err(err)?;
-    chart.configure_mesh().disable_mesh().x_labels(6).y_labels(6).draw().map_err(err)?;
+    on_map(path, grid, title, |chart| {
+        heat_cells(chart, grid, entropy, max)?;
+        obstacles(chart, grid)
+    })
+}
+
+fn heat_cells(chart: &mut Chart<'_, '_>, grid: &Grid, entropy: &[f64], max: f64) -> Result<()> {
     let mut cells = Vec::new();
     for r in 0..grid.height() {
         for c in 0..grid.width() {
@@ -129,8 +139,6 @@ pub fn entropy_map(path: &Path, grid: &Grid, entropy: &[f64], max: f64, title: &
         }
     }
     chart.draw_series(cells).map_err(err)?;
-    obstacles(&mut chart, grid)?;
-    root.present().map_err(err)?;
     Ok(())
 }
 
