@@ -252,6 +252,11 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         }
         args.algos.clone()
     };
+    // Every flag is checked before anything is written.
+    let (shard_i, shard_n) = match &args.shard {
+        Some(s) => parse_shard(s)?,
+        None => (0, 1),
+    };
     let seeds = args.seeds.unwrap_or(default_seeds);
     if seeds == 0 {
         bail!("--seeds must be at least 1");
@@ -293,10 +298,6 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
     write_atomic(&dir.join("env.toml"), env_toml.as_bytes())?;
 
     let all = grid_of(&spec)?;
-    let (shard_i, shard_n) = match &args.shard {
-        Some(s) => parse_shard(s)?,
-        None => (0, 1),
-    };
     let mine: Vec<Run> =
         all.iter().enumerate().filter(|(k, _)| k % shard_n == shard_i).map(|(_, r)| r.clone()).collect();
     let pending: Vec<Run> = mine.iter().filter(|r| !eval_path(&dir, r).exists()).cloned().collect();

@@ -134,3 +134,22 @@ fn bad_configs_name_the_key_or_position() {
     ]);
     assert!(missing.contains("cannot read config file nope.toml"), "{missing}");
 }
+
+#[test]
+fn experiment_and_report_errors_are_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let out = out.to_str().unwrap();
+    let cases: [(&[&str], &str); 6] = [
+        (&["experiment", "nosuchmap", "--agents", "6", "--out", out], "nosuchmap"),
+        (&["experiment", "map2", "--agents", "0", "--out", out], "--agents"),
+        (&["experiment", "map2", "--agents", "6", "--shard", "2/2", "--out", out], "--shard"),
+        (&["experiment", "map2", "--agents", "6", "--algos", "random,qtran", "--out", out], "qtran"),
+        (&["experiment", "map2", "--agents", "6", "--preset", "huge", "--out", out], "huge"),
+        (&["report", out], "experiment.toml"),
+    ];
+    for (args, needle) in cases {
+        let line = fails(args);
+        assert!(line.contains(needle), "mvpm {args:?}: {line}");
+    }
+}
