@@ -116,7 +116,7 @@ impl LearnerConfig {
         if t.target_update_interval == 0 {
             return bad("train.target_update_interval must be at least 1");
         }
-        if !(t.grad_norm_clip > 0.0) {
+        if t.grad_norm_clip.is_nan() || t.grad_norm_clip <= 0.0 {
             return bad("train.grad_norm_clip must be positive");
         }
         if t.update_interval == 0 {

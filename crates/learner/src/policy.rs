@@ -139,9 +139,7 @@ mod tests {
         q[9 + 8] = -1.0;
         let mut avail = vec![1u8; 18];
         avail[3] = 0;
-        for a in 9..17 {
-            avail[a] = 0;
-        }
+        avail[9..17].fill(0);
         let mut out = [0u32; 2];
         masked_argmax(&q, &avail, &mut out);
         assert_eq!(out, [4, 8]);

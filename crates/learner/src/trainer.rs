@@ -303,9 +303,9 @@ impl Trainer {
             let epsilon = self.config.train.epsilon(self.env_steps);
             self.choose_actions(epsilon)?;
             let done = self.batch.step(&self.actions, &mut self.buffers)?;
-            for k in 0..n_envs {
+            for (k, episode_return) in returns.iter_mut().enumerate() {
                 let reward = self.buffers.team_rewards[k];
-                returns[k] += f64::from(reward);
+                *episode_return += f64::from(reward);
                 self.replay.write_transition(
                     self.slots[k],
                     step,
