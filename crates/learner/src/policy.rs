@@ -38,14 +38,47 @@ pub(crate) fn q_values(agent: &dyn AgentNetwork, obs: &[f32], rows: usize) -> ca
     agent.forward(&x)?.flatten_all()?.to_vec1::<f32>()
 }
 
+/// The buffers of greedy team decisions: each agent's observation, mask and
+/// choice. Learned policies and the trainer's evaluations both act through it.
+#[derive(Debug, Default)]
+pub(crate) struct GreedyActor {
+    obs: Vec<f32>,
+    avail: Vec<u8>,
+    chosen: Vec<u32>,
+}
+
+impl GreedyActor {
+    /// Writes each agent's available action of highest value into `actions`;
+    /// `forward` maps the team's observations `(n_agents, obs_len)` to their
+    /// action values `(n_agents, 9)` in one call.
+    pub(crate) fn act(
+        &mut self,
+        env: &Env,
+        forward: impl FnOnce(&Tensor) -> candle_core::Result<Tensor>,
+        actions: &mut [Action],
+    ) -> Result<(), LearnerError> {
+        let n = env.n_agents();
+        self.obs.resize(n * env.obs_len(), 0.0);
+        self.avail.resize(n * N_ACTIONS, 0);
+        self.chosen.resize(n, 0);
+        env.write_observations(&mut self.obs)?;
+        env.write_available(&mut self.avail)?;
+        let x = Tensor::from_slice(&self.obs, (n, env.obs_len()), &Device::Cpu)?;
+        let q = forward(&x)?.flatten_all()?.to_vec1::<f32>()?;
+        masked_argmax(&q, &self.avail, &mut self.chosen);
+        for (slot, &a) in actions.iter_mut().zip(&self.chosen) {
+            *slot = Action::ALL[a as usize];
+        }
+        Ok(())
+    }
+}
+
 /// A trained agent acting greedily: each agent from its own observation.
 pub struct LearnedPolicy {
     name: &'static str,
     agent: Box<dyn AgentNetwork>,
     frozen: Option<Box<dyn candle_core::Module + Send + Sync>>,
-    obs: Vec<f32>,
-    avail: Vec<u8>,
-    chosen: Vec<u32>,
+    actor: GreedyActor,
 }
 
 impl std::fmt::Debug for LearnedPolicy {
@@ -85,7 +118,7 @@ impl LearnedPolicy {
     /// Acts with `agent`'s current weights (frozen now, when it has a faster frozen form).
     pub fn new(name: &'static str, agent: Box<dyn AgentNetwork>) -> Result<LearnedPolicy, LearnerError> {
         let frozen = agent.frozen()?;
-        Ok(LearnedPolicy { name, agent, frozen, obs: Vec::new(), avail: Vec::new(), chosen: Vec::new() })
+        Ok(LearnedPolicy { name, agent, frozen, actor: GreedyActor::default() })
     }
 
     pub fn agent(&self) -> &dyn AgentNetwork {
@@ -105,25 +138,17 @@ impl Policy for LearnedPolicy {
         if actions.len() != n {
             return Err(PolicyError::ActionSlots { expected: n, found: actions.len() });
         }
-        let failed = |e: &dyn std::fmt::Display| PolicyError::Failed(e.to_string());
-        self.obs.resize(n * env.obs_len(), 0.0);
-        self.avail.resize(n * N_ACTIONS, 0);
-        self.chosen.resize(n, 0);
-        env.write_observations(&mut self.obs).map_err(|e| failed(&e))?;
-        env.write_available(&mut self.avail).map_err(|e| failed(&e))?;
-        let q = match &self.frozen {
-            Some(frozen) => Tensor::from_slice(&self.obs, (n, env.obs_len()), &Device::Cpu)
-                .and_then(|x| frozen.forward(&x))
-                .and_then(|q| q.flatten_all())
-                .and_then(|q| q.to_vec1::<f32>()),
-            None => q_values(self.agent.as_ref(), &self.obs, n),
-        }
-        .map_err(|e| failed(&e))?;
-        masked_argmax(&q, &self.avail, &mut self.chosen);
-        for (slot, &a) in actions.iter_mut().zip(&self.chosen) {
-            *slot = Action::ALL[a as usize];
-        }
-        Ok(())
+        let (agent, frozen) = (&self.agent, &self.frozen);
+        self.actor
+            .act(
+                env,
+                |x| match frozen {
+                    Some(frozen) => frozen.forward(x),
+                    None => agent.forward(x),
+                },
+                actions,
+            )
+            .map_err(|e| PolicyError::Failed(e.to_string()))
     }
 }
 

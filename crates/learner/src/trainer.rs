@@ -18,7 +18,7 @@ use crate::LearnerError;
 use crate::adam::Adam;
 use crate::agent::{AgentNetwork, build_agent};
 use crate::config::LearnerConfig;
-use crate::policy::{LearnedPolicy, masked_argmax, q_values};
+use crate::policy::{GreedyActor, LearnedPolicy, masked_argmax, q_values};
 use crate::replay::{ReplayBuffer, ReplayShape, Sample};
 
 /// One finished training episode (a row of `metrics.csv`).
@@ -450,7 +450,8 @@ impl Trainer {
     /// buffer or the step count.
     fn evaluate(&mut self) -> Result<EvalStats, LearnerError> {
         let n_episodes = self.config.train.eval_episodes;
-        let mut policy = GreedyBorrow { agent: self.agent.as_ref(), inner: None };
+        let mut actor = GreedyActor::default();
+        let agent = self.agent.as_ref();
         let (mut ret, mut cov, mut catches) = (0.0, 0.0, Vec::new());
         for j in 0..n_episodes {
             let index = 1 + self.evaluations * u64::from(n_episodes) + u64::from(j);
@@ -458,7 +459,7 @@ impl Trainer {
             self.eval_env.reset(seed);
             let mut actions = vec![env_grid::Action::Stay; self.eval_env.n_agents()];
             while !self.eval_env.is_done() {
-                policy.act(&self.eval_env, &mut actions)?;
+                actor.act(&self.eval_env, |x| agent.forward(x), &mut actions)?;
                 self.eval_env.step(&actions)?;
             }
             let m = self.eval_env.metrics();
@@ -551,29 +552,6 @@ pub fn double_q_values(next_online: &[f32], next_target: &[f32], next_avail: &[u
     let mut best = vec![0u32; rows];
     masked_argmax(next_online, next_avail, &mut best);
     best.iter().enumerate().map(|(row, &a)| next_target[row * N_ACTIONS + a as usize]).collect()
-}
-
-/// A greedy policy over a borrowed agent network (training-time evaluations).
-struct GreedyBorrow<'a> {
-    agent: &'a dyn AgentNetwork,
-    inner: Option<(Vec<f32>, Vec<u8>, Vec<u32>)>,
-}
-
-impl GreedyBorrow<'_> {
-    fn act(&mut self, env: &Env, actions: &mut [env_grid::Action]) -> Result<(), LearnerError> {
-        let n = env.n_agents();
-        let (obs, avail, chosen) = self
-            .inner
-            .get_or_insert_with(|| (vec![0.0; n * env.obs_len()], vec![0; n * N_ACTIONS], vec![0; n]));
-        env.write_observations(obs)?;
-        env.write_available(avail)?;
-        let q = q_values(self.agent, obs, n)?;
-        masked_argmax(&q, avail, chosen);
-        for (slot, &a) in actions.iter_mut().zip(chosen.iter()) {
-            *slot = env_grid::Action::ALL[a as usize];
-        }
-        Ok(())
-    }
 }
 
 #[derive(Default)]
