@@ -384,7 +384,7 @@ impl KanFeatures {
     /// computed in f32 throughout: the single-decision path of a KAN agent,
     /// where the generic f64 evaluation dominated the time. `None` when the
     /// layer's knots are not all uniform or the order is not 3.
-    pub(crate) fn fill_f32_uniform_cubic(&self, xs: &[f32]) -> Option<Vec<f32>> {
+    fn fill_f32_uniform_cubic(&self, xs: &[f32]) -> Option<Vec<f32>> {
         let knots = &self.knots;
         if knots.order != 3 {
             return None;

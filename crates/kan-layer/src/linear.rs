@@ -286,94 +286,17 @@ pub struct KanLinearSnapshot {
     n_out: usize,
     knots: LayerKnots,
     fused_weight: Tensor,
-    /// The fused weight row-major per output ([out, in·(G+k+1)]), for the
-    /// small-batch f32 path.
-    weight_rows: std::sync::Arc<[f32]>,
-}
-
-/// Batches up to this many rows skip candle's matmul in a snapshot: for a
-/// single decision the dispatch costs more than the arithmetic.
-const SMALL_BATCH: usize = 64;
-
-/// Σ a·b with 32 running sums: four independent vector accumulators, so the
-/// loop is bound by throughput rather than by the latency of one chain of
-/// additions; the same result on every call.
-#[inline(always)]
-fn dot(a: &[f32], b: &[f32]) -> f32 {
-    const LANES: usize = 32;
-    let n = a.len().min(b.len());
-    let (a, b) = (&a[..n], &b[..n]);
-    let mut acc = [0f32; LANES];
-    let whole = n / LANES * LANES;
-    for (ca, cb) in a[..whole].chunks_exact(LANES).zip(b[..whole].chunks_exact(LANES)) {
-        for j in 0..LANES {
-            acc[j] += ca[j] * cb[j];
-        }
-    }
-    let mut total: f32 = acc.iter().sum();
-    for (x, y) in a[whole..].iter().zip(&b[whole..]) {
-        total += x * y;
-    }
-    total
-}
-
-/// `out[r·n_out + o] = features[r]·weight[o]`.
-#[inline(always)]
-fn small_matmul(features: &[f32], weight: &[f32], width: usize, n_out: usize, out: &mut [f32]) {
-    for (row, out_row) in features.chunks_exact(width).zip(out.chunks_exact_mut(n_out)) {
-        for (slot, w) in out_row.iter_mut().zip(weight.chunks_exact(width)) {
-            *slot = dot(row, w);
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn small_matmul_avx2(features: &[f32], weight: &[f32], width: usize, n_out: usize, out: &mut [f32]) {
-    small_matmul(features, weight, width, n_out, out);
-}
-
-impl KanLinearSnapshot {
-    /// The forward of a few f32 rows without candle's matmul; `None` when
-    /// the layer is not on the f32 cubic uniform-knot path.
-    fn forward_small(&self, x: &Tensor, rows: usize) -> candle_core::Result<Option<Tensor>> {
-        if rows > SMALL_BATCH || x.dtype() != DType::F32 {
-            return Ok(None);
-        }
-        let xs = x.flatten_all()?.to_vec1::<f32>()?;
-        let op =
-            crate::basis::KanFeatures { knots: self.knots.clone(), activation: self.config.base_activation };
-        let Some(features) = op.fill_f32_uniform_cubic(&xs) else { return Ok(None) };
-        let width = self.n_in * self.config.n_features();
-        let mut out = vec![0f32; rows * self.n_out];
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                // SAFETY: the CPU has AVX2 and FMA, checked just above.
-                unsafe { small_matmul_avx2(&features, &self.weight_rows, width, self.n_out, &mut out) };
-            } else {
-                small_matmul(&features, &self.weight_rows, width, self.n_out, &mut out);
-            }
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        small_matmul(&features, &self.weight_rows, width, self.n_out, &mut out);
-        Ok(Some(Tensor::from_vec(out, (rows, self.n_out), x.device())?))
-    }
 }
 
 impl KanLinear {
     /// The layer's current weights, detached and fused for fast inference.
     pub fn snapshot(&self) -> candle_core::Result<KanLinearSnapshot> {
-        let fused_weight = self.fused_weight()?.detach();
-        let weight_rows: std::sync::Arc<[f32]> =
-            fused_weight.t()?.contiguous()?.to_dtype(DType::F32)?.flatten_all()?.to_vec1::<f32>()?.into();
         Ok(KanLinearSnapshot {
             config: self.config,
             n_in: self.n_in,
             n_out: self.n_out,
             knots: self.knots.clone(),
-            fused_weight,
-            weight_rows,
+            fused_weight: self.fused_weight()?.detach(),
         })
     }
 }
@@ -387,17 +310,10 @@ impl Module for KanLinearSnapshot {
         }
         let rows = dims[..dims.len() - 1].iter().product::<usize>();
         let x = x.reshape((rows, self.n_in))?.contiguous()?.detach();
-        let y = match self.forward_small(&x, rows)? {
-            Some(y) => y,
-            None => {
-                let op = crate::basis::KanFeatures {
-                    knots: self.knots.clone(),
-                    activation: self.config.base_activation,
-                };
-                let features = x.apply_op1_no_bwd(&op)?;
-                features.reshape((rows, self.n_in * self.config.n_features()))?.matmul(&self.fused_weight)?
-            }
-        };
+        let op =
+            crate::basis::KanFeatures { knots: self.knots.clone(), activation: self.config.base_activation };
+        let features = x.apply_op1_no_bwd(&op)?;
+        let y = features.reshape((rows, self.n_in * self.config.n_features()))?.matmul(&self.fused_weight)?;
         let mut out_dims = dims[..dims.len() - 1].to_vec();
         out_dims.push(self.n_out);
         y.reshape(out_dims)
