@@ -120,6 +120,9 @@ pub(crate) struct LayerKnots {
     knots: Arc<[f64]>,
     inv_widths: Arc<[f64]>,
     uniform: Arc<[Option<(f64, f64)>]>,
+    /// Origins and 1/h of every input in f32, when all inputs are uniform
+    /// (the f32 cubic path reads these on every forward).
+    uniform_f32: Option<(Arc<[f32]>, Arc<[f32]>)>,
 }
 
 impl LayerKnots {
@@ -128,7 +131,7 @@ impl LayerKnots {
         let n_knots = knots.len() / n_in.max(1);
         let inv_widths: Arc<[f64]> =
             knots.chunks(n_knots.max(1)).flat_map(|k| reciprocal_widths(k, order)).collect::<Vec<_>>().into();
-        let uniform = knots
+        let uniform: Arc<[Option<(f64, f64)>]> = knots
             .chunks(n_knots.max(1))
             .map(|k| {
                 let h = (k[k.len() - 1] - k[0]) / (k.len() - 1) as f64;
@@ -139,7 +142,12 @@ impl LayerKnots {
             })
             .collect::<Vec<_>>()
             .into();
-        LayerKnots { n_in, n_knots, order, knots, inv_widths, uniform }
+        let uniform_f32 = uniform.iter().copied().collect::<Option<Vec<(f64, f64)>>>().map(|all| {
+            let origin: Arc<[f32]> = all.iter().map(|&(t0, _)| t0 as f32).collect();
+            let inv_h: Arc<[f32]> = all.iter().map(|&(_, ih)| ih as f32).collect();
+            (origin, inv_h)
+        });
+        LayerKnots { n_in, n_knots, order, knots, inv_widths, uniform, uniform_f32 }
     }
 
     /// The knots of a `grid` tensor [in, G+2k+1] for splines of order `order`.
@@ -380,41 +388,38 @@ impl CubicScratch {
 }
 
 impl KanFeatures {
-    /// The f32 forward of the default layer (cubic splines on uniform knots),
-    /// computed in f32 throughout: the single-decision path of a KAN agent,
-    /// where the generic f64 evaluation dominated the time. `None` when the
-    /// layer's knots are not all uniform or the order is not 3.
+    /// The f32 features of the default layer (cubic splines on uniform
+    /// knots), computed in f32 throughout: every f32 forward of such a layer,
+    /// training and decisions alike, where the generic f64 evaluation
+    /// dominated the time. `None` when the layer's knots are not all uniform
+    /// or the order is not 3.
     fn fill_f32_uniform_cubic(&self, xs: &[f32]) -> Option<Vec<f32>> {
         let knots = &self.knots;
         if knots.order != 3 {
             return None;
         }
-        let mut origin = Vec::with_capacity(knots.n_in);
-        let mut inv_h = Vec::with_capacity(knots.n_in);
-        for u in knots.uniform.iter() {
-            let (t0, ih) = (*u)?;
-            origin.push(t0 as f32);
-            inv_h.push(ih as f32);
-        }
+        let (origin, inv_h) = knots.uniform_f32.as_ref()?;
         let (n_in, n_bases) = (knots.n_in, knots.n_bases());
         let width = n_bases + 1;
         let last_position = (knots.n_knots - 1) as f32;
         let activation = self.activation;
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
         let mut out = vec![0f32; xs.len() * width];
         for_row_blocks(xs, &mut out, n_in, n_in * width, |xs, out| {
             let mut scratch = CubicScratch::new(n_in);
             for (x_row, out_row) in xs.chunks_exact(n_in).zip(out.chunks_exact_mut(n_in * width)) {
                 #[cfg(target_arch = "x86_64")]
                 {
-                    if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                        // SAFETY: the CPU has AVX2 and FMA, checked just above.
-                        unsafe { scratch.fill_avx2(x_row, &origin, &inv_h, last_position, activation) };
+                    if avx2 {
+                        // SAFETY: the CPU has AVX2 and FMA, checked above.
+                        unsafe { scratch.fill_avx2(x_row, origin, inv_h, last_position, activation) };
                     } else {
-                        scratch.fill(x_row, &origin, &inv_h, last_position, activation);
+                        scratch.fill(x_row, origin, inv_h, last_position, activation);
                     }
                 }
                 #[cfg(not(target_arch = "x86_64"))]
-                scratch.fill(x_row, &origin, &inv_h, last_position, activation);
+                scratch.fill(x_row, origin, inv_h, last_position, activation);
                 scratch.scatter(out_row, width, n_bases);
             }
         });
