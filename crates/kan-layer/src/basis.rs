@@ -122,7 +122,14 @@ pub(crate) struct LayerKnots {
     uniform: Arc<[Option<(f64, f64)>]>,
     /// Origins and 1/h of every input in f32, when all inputs are uniform
     /// (the f32 cubic path reads these on every forward).
-    uniform_f32: Option<(Arc<[f32]>, Arc<[f32]>)>,
+    uniform_f32: Option<UniformF32>,
+}
+
+/// Per input: the first knot and 1/h of a uniform grid, in f32.
+#[derive(Debug, Clone)]
+struct UniformF32 {
+    origin: Arc<[f32]>,
+    inv_h: Arc<[f32]>,
 }
 
 impl LayerKnots {
@@ -145,7 +152,7 @@ impl LayerKnots {
         let uniform_f32 = uniform.iter().copied().collect::<Option<Vec<(f64, f64)>>>().map(|all| {
             let origin: Arc<[f32]> = all.iter().map(|&(t0, _)| t0 as f32).collect();
             let inv_h: Arc<[f32]> = all.iter().map(|&(_, ih)| ih as f32).collect();
-            (origin, inv_h)
+            UniformF32 { origin, inv_h }
         });
         LayerKnots { n_in, n_knots, order, knots, inv_widths, uniform, uniform_f32 }
     }
@@ -398,7 +405,7 @@ impl KanFeatures {
         if knots.order != 3 {
             return None;
         }
-        let (origin, inv_h) = knots.uniform_f32.as_ref()?;
+        let UniformF32 { origin, inv_h } = knots.uniform_f32.as_ref()?;
         let (n_in, n_bases) = (knots.n_in, knots.n_bases());
         let width = n_bases + 1;
         let last_position = (knots.n_knots - 1) as f32;
