@@ -12,14 +12,21 @@ use crate::{Policy, PolicyError};
 ///
 /// One neuron per map cell with activity x_k, updated once per step:
 /// x_k ← g(Σ_j w_kj·[x_j]⁺ + I_k), w_kj = exp(−γ·|k − j|²) over the 8
-/// neighbours, g(v) = clamp(β·v, −1, 1). Obstacles get I = −E; a free cell's
-/// input grows with its existence probability, I = E·λ/λ_max (never-seen
-/// cells at E), instead of a one-off "uncovered" flag, so the field keeps
-/// pulling agents back to cells that have gone unseen; E·β < 1 keeps g out of
-/// saturation at a single cell. Each agent moves to the available neighbour of
-/// highest activity, scaled by (1 − c·|Δθ|/π) to prefer going straight, with
-/// cells already taken by a teammate this step reserved; when no neighbour is
-/// positive it follows a shortest path to the most active reachable cell.
+/// neighbours, g(v) = clamp(β·v, −1, 1). Obstacles get I = −E. A free cell's
+/// input is what an agent standing there would see: E times the mean, over
+/// its sensor footprint, of a cell value that is 1 for a never-seen cell and
+/// w·λ/λ_max (w = [`SEEN_WEIGHT`]) for a seen one. The reference's tool is a
+/// point, so its input is the cell's own "uncovered" flag; with a 3×3 sensor
+/// the cell's own flag is cleared from a cell away, and agents following it
+/// zig-zag through the middle of unseen areas and leave strips behind. The
+/// λ term replaces the reference's one-off flag, so the field keeps pulling
+/// agents back to cells that have gone unseen; w < 1 keeps a first look
+/// ahead of a second one, which a short horizon (map3, T = 400) needs
+/// to finish its first sweep. E·β < 1 keeps g out of saturation at a single
+/// cell. Each agent moves to the available neighbour of highest activity,
+/// scaled by (1 − c·|Δθ|/π) to prefer going straight, with cells already
+/// taken by a teammate this step reserved; when no neighbour is positive it
+/// follows a shortest path to the most active reachable cell.
 #[derive(Debug, Clone)]
 pub struct GbnnPolicy {
     rng: ChaCha8Rng,
@@ -27,6 +34,8 @@ pub struct GbnnPolicy {
     next: Vec<f64>,
     headings: Vec<Option<Action>>,
     reserved: Vec<u32>,
+    /// Per information-map cell: its value this step (see the type's docs).
+    cell_value: Vec<f64>,
     paths: FirstMoves,
 }
 
@@ -36,8 +45,10 @@ const GAMMA: f64 = 0.7;
 const BETA: f64 = 0.25;
 /// Input strength E (E·β < 1).
 const INPUT: f64 = 2.0;
+/// Weight w of a seen cell's λ/λ_max against a never-seen cell's 1.
+pub const SEEN_WEIGHT: f64 = 0.1;
 /// How much a full reversal costs against going straight.
-const TURN_COST: f64 = 0.5;
+const TURN_COST: f64 = 0.1;
 
 impl Default for GbnnPolicy {
     fn default() -> Self {
@@ -47,6 +58,7 @@ impl Default for GbnnPolicy {
             next: Vec::new(),
             headings: Vec::new(),
             reserved: Vec::new(),
+            cell_value: Vec::new(),
             paths: FirstMoves::default(),
         }
     }
@@ -60,11 +72,22 @@ impl GbnnPolicy {
         let (h, w) = (grid.height() as i64, grid.width() as i64);
         let lambda_max = world.config().lambda_max;
         let lateral = [(-GAMMA).exp(), (-2.0 * GAMMA).exp()];
+        self.cell_value.clear();
+        self.cell_value.resize(info.n_cells(), 0.0);
+        for cell in 0..grid.n_cells() as u32 {
+            let (r, c) = grid.position(cell);
+            if grid.is_free(r, c) {
+                let i = world.info_index(cell);
+                self.cell_value[i] =
+                    if info.is_covered(i) { SEEN_WEIGHT * info.lambda(i) / lambda_max } else { 1.0 };
+            }
+        }
         for cell in 0..grid.n_cells() {
             let (r, c) = grid.position(cell as u32);
             let input = if grid.is_free(r, c) {
-                let i = world.info_index(cell as u32);
-                if info.is_covered(i) { INPUT * info.lambda(i) / lambda_max } else { INPUT }
+                let footprint = world.footprint_indices(cell as u32);
+                let seen_from_here: f64 = footprint.iter().map(|&i| self.cell_value[i as usize]).sum();
+                INPUT * seen_from_here / footprint.len() as f64
             } else {
                 -INPUT
             };

@@ -37,13 +37,9 @@ fn episode(world: &Arc<World>, n_agents: usize, policy: &mut dyn Policy, seed: u
 
 #[test]
 fn greedy_covers_every_paper_map_and_keeps_moving() {
-    // map3 with 3 agents (T = 400) still ends at 0.9987 coverage: the frontier
-    // rule leaves a few isolated cells behind; tracked with the classic-baselines work.
-    let cases: [(&str, u32, &[usize]); 3] =
-        [("map1", 1000, &[3, 6, 9]), ("map2", 1000, &[3, 6, 9]), ("map3", 400, &[6, 9])];
-    for (map, horizon, agent_counts) in cases {
+    for (map, horizon) in [("map1", 1000), ("map2", 1000), ("map3", 400)] {
         let world = world(map, horizon);
-        for &n_agents in agent_counts {
+        for n_agents in [3, 6, 9] {
             let mut policy = ClassicAlgorithm::Greedy.policy();
             let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
             assert_eq!(coverage, 1.0, "{map} with {n_agents} agents");
@@ -86,14 +82,22 @@ fn wrong_slot_count_is_an_error() {
 }
 
 #[test]
-fn gbnn_covers_map2_and_keeps_moving() {
-    // map1 with 3 agents (0.997), map3 with 3 (0.86) and 6 (0.997) do not reach
-    // full coverage yet; tracked with the classic-baselines work.
-    let world = world("map2", 1000);
-    for n_agents in [3, 6, 9] {
-        let mut policy = ClassicAlgorithm::Gbnn.policy();
-        let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
-        assert_eq!(coverage, 1.0, "map2 with {n_agents} agents");
-        assert!(still <= 2, "map2 with {n_agents} agents: an agent idled {still} steps");
+fn gbnn_covers_map1_and_map2_and_keeps_moving() {
+    // map3's T = 400 is too short for GBNN's local rule with 3 agents (0.958
+    // mean coverage over 50 episodes) and leaves a few cells in 19 of 50
+    // episodes with 6; it still has to keep moving there.
+    let cases = [("map1", 1000, [3, 6, 9]), ("map2", 1000, [3, 6, 9]), ("map3", 400, [3, 6, 9])];
+    for (map, horizon, agent_counts) in cases {
+        let world = world(map, horizon);
+        for n_agents in agent_counts {
+            let mut policy = ClassicAlgorithm::Gbnn.policy();
+            let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
+            if map == "map3" {
+                assert!(coverage > 0.8, "{map} with {n_agents} agents: coverage {coverage}");
+            } else {
+                assert_eq!(coverage, 1.0, "{map} with {n_agents} agents");
+            }
+            assert!(still <= 2, "{map} with {n_agents} agents: an agent idled {still} steps");
+        }
     }
 }
