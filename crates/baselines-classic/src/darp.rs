@@ -40,9 +40,15 @@
 //! and smallest regions differ by at most the threshold, which starts at
 //! max(1, 1% of the cells) and is relaxed by one cell every
 //! [`DarpParams::relax_every`] iterations. After
-//! [`DarpParams::max_iterations`] it stops anyway, reports
-//! `converged: false` and keeps the best assignment it saw (fewest
-//! disconnected regions, then the smallest size spread).
+//! [`DarpParams::max_iterations`] it stops anyway and reports
+//! `converged: false` (on map3 this happens for about one start in six with
+//! 6 or 9 agents, when several agents start in one room). It then falls back
+//! to the best assignment it saw, judged after making every region
+//! connected (each stray component goes to the smallest region it touches),
+//! and balances that by moving boundary mega cells from larger regions to
+//! smaller neighbours while every region stays connected. Keeping the raw
+//! best assignment instead left regions of 7 to 176 mega cells on one such
+//! start, and loops too long for map3's T = 400.
 
 use std::collections::VecDeque;
 
@@ -239,7 +245,7 @@ pub fn divide(
         .collect();
     let mut threshold = ((cells.len() as f64 * 0.01).round() as usize).max(1);
     let mut assignment = vec![None; n_cells];
-    let mut best: Option<(usize, usize, Vec<Option<usize>>)> = None;
+    let mut best: Option<(usize, Vec<Option<usize>>)> = None;
     for iteration in 1..=params.max_iterations {
         for &m in &cells {
             let owner = (0..n).min_by(|&a, &b| metric[a][m].total_cmp(&metric[b][m])).unwrap_or(0);
@@ -256,11 +262,17 @@ pub fn divide(
             (0..n).map(|agent| region_components(mega, &assignment, agent)).collect();
         let disconnected = components.iter().filter(|c| c.len() > 1).count();
         let spread = sizes.iter().max().unwrap_or(&0) - sizes.iter().min().unwrap_or(&0);
-        if best.as_ref().is_none_or(|b| (disconnected, spread) < (b.0, b.1)) {
-            best = Some((disconnected, spread, assignment.clone()));
-        }
         if disconnected == 0 && spread <= threshold {
             return DarpOutcome { assignment, iterations: iteration, threshold, converged: true };
+        }
+        let candidate = if disconnected == 0 {
+            (spread, assignment.clone())
+        } else {
+            let joined = reconnect(mega, &assignment, origins);
+            (size_spread(&joined, n), joined)
+        };
+        if best.as_ref().is_none_or(|b| candidate.0 < b.0) {
+            best = Some(candidate);
         }
         if iteration % params.relax_every == 0 {
             threshold += 1;
@@ -291,8 +303,118 @@ pub fn divide(
             }
         }
     }
-    let (_, _, assignment) = best.unwrap_or((0, 0, assignment));
+    let (_, assignment) = best.unwrap_or((0, assignment));
+    let assignment = rebalance(mega, assignment, origins);
     DarpOutcome { assignment, iterations: params.max_iterations, threshold, converged: false }
+}
+
+/// Moves boundary mega cells from larger regions to smaller neighbouring
+/// ones, keeping every region connected, until no such move is left (every
+/// cycle is four steps per mega cell, so this shortens the longest loop).
+///
+/// Each move takes a cell from a region to a neighbour at least two cells
+/// smaller, so the sum of squared sizes falls every move and the loop ends.
+fn rebalance(mega: &MegaGrid, mut assignment: Vec<Option<usize>>, origins: &[usize]) -> Vec<Option<usize>> {
+    let n = origins.len();
+    let mut sizes = vec![0usize; n];
+    for a in assignment.iter().flatten() {
+        sizes[*a] += 1;
+    }
+    loop {
+        let mut donors: Vec<usize> = (0..n).collect();
+        donors.sort_by_key(|&d| (std::cmp::Reverse(sizes[d]), d));
+        let mut moved = false;
+        'donors: for donor in donors {
+            // Candidate cells of the donor with the smallest neighbouring region first.
+            let mut candidates: Vec<(usize, usize, usize)> = Vec::new();
+            for m in 0..assignment.len() {
+                if assignment[m] != Some(donor) || origins[donor] == m {
+                    continue;
+                }
+                let receiver = mega
+                    .neighbours(m)
+                    .filter_map(|x| assignment[x].filter(|&r| r != donor && sizes[r] + 1 < sizes[donor]))
+                    .min_by_key(|&r| (sizes[r], r));
+                if let Some(r) = receiver {
+                    candidates.push((sizes[r], m, r));
+                }
+            }
+            candidates.sort_unstable();
+            for (_, m, receiver) in candidates {
+                assignment[m] = None;
+                let still_connected = region_components(mega, &assignment, donor).len() <= 1;
+                if still_connected {
+                    assignment[m] = Some(receiver);
+                    sizes[donor] -= 1;
+                    sizes[receiver] += 1;
+                    moved = true;
+                    break 'donors;
+                }
+                assignment[m] = Some(donor);
+            }
+        }
+        if !moved {
+            return assignment;
+        }
+    }
+}
+
+/// Largest minus smallest region, in mega cells.
+fn size_spread(assignment: &[Option<usize>], n_agents: usize) -> usize {
+    let mut sizes = vec![0usize; n_agents];
+    for a in assignment.iter().flatten() {
+        sizes[*a] += 1;
+    }
+    sizes.iter().max().unwrap_or(&0) - sizes.iter().min().unwrap_or(&0)
+}
+
+/// `assignment` with every region connected: each component of a region
+/// that does not hold the agent's origin goes to the smallest neighbouring
+/// region, preferring one whose own origin component it touches.
+///
+/// Each pass hands every stray component touching some region's origin
+/// component to such a region, and the usable mega cells are connected, so
+/// the origin components grow every pass until no stray is left.
+fn reconnect(mega: &MegaGrid, assignment: &[Option<usize>], origins: &[usize]) -> Vec<Option<usize>> {
+    let n = origins.len();
+    let mut out = assignment.to_vec();
+    for _pass in 0..=assignment.len() {
+        let mut sizes = vec![0usize; n];
+        for a in out.iter().flatten() {
+            sizes[*a] += 1;
+        }
+        let mut home = vec![false; out.len()];
+        let mut strays = Vec::new();
+        for (agent, &origin) in origins.iter().enumerate() {
+            for component in region_components(mega, &out, agent) {
+                if component.contains(&origin) {
+                    component.iter().for_each(|&m| home[m] = true);
+                } else {
+                    strays.push((agent, component));
+                }
+            }
+        }
+        if strays.is_empty() {
+            break;
+        }
+        for (agent, component) in strays {
+            let target = component
+                .iter()
+                .flat_map(|&m| mega.neighbours(m))
+                .filter_map(|x| {
+                    out[x].filter(|&owner| owner != agent).map(|owner| (!home[x], sizes[owner], owner))
+                })
+                .min();
+            if let Some((_, _, owner)) = target {
+                for &m in &component {
+                    out[m] = Some(owner);
+                }
+                sizes[agent] -= component.len();
+                sizes[owner] += component.len();
+            }
+        }
+    }
+    out
 }
 
 /// The 4-connected components of `agent`'s region, the one holding its

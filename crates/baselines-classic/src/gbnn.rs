@@ -11,11 +11,11 @@ use crate::{Policy, PolicyError};
 /// Zhu et al., JIRS 94, 2019), made persistent.
 ///
 /// One neuron per map cell with activity x_k, updated once per step:
-/// x_k ← g(Σ_j w_kj·[x_j]⁺ + I_k), w_kj = exp(−γ·|k − j|²) over the 8
+/// x_k ← g(Σ_j w_kj·\[x_j\]⁺ + I_k), w_kj = exp(−γ·|k − j|²) over the 8
 /// neighbours, g(v) = clamp(β·v, −1, 1). Obstacles get I = −E. A free cell's
 /// input is what an agent standing there would see: E times the mean, over
 /// its sensor footprint, of a cell value that is 1 for a never-seen cell and
-/// w·λ/λ_max (w = [`SEEN_WEIGHT`]) for a seen one. The reference's tool is a
+/// w·λ/λ_max (w = 0.1) for a seen one. The reference's tool is a
 /// point, so its input is the cell's own "uncovered" flag; with a 3×3 sensor
 /// the cell's own flag is cleared from a cell away, and agents following it
 /// zig-zag through the middle of unseen areas and leave strips behind. The
@@ -46,7 +46,7 @@ const BETA: f64 = 0.25;
 /// Input strength E (E·β < 1).
 const INPUT: f64 = 2.0;
 /// Weight w of a seen cell's λ/λ_max against a never-seen cell's 1.
-pub const SEEN_WEIGHT: f64 = 0.1;
+const SEEN_WEIGHT: f64 = 0.1;
 /// How much a full reversal costs against going straight.
 const TURN_COST: f64 = 0.1;
 

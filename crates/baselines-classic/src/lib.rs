@@ -8,8 +8,9 @@
 //! Either way the evaluator drives them identically.
 //!
 //! - [`RandomPolicy`]: uniform over each agent's available actions.
-//! - [`GbnnPolicy`]: the Glasius bio-inspired neural network, with cell
-//!   inputs that grow with λ so the activity field keeps patrolling.
+//! - [`GbnnPolicy`]: the Glasius bio-inspired neural network; a cell's input
+//!   is the value of the footprint seen from it (never-seen cells first, seen
+//!   ones growing with λ), so the activity field keeps patrolling.
 //! - [`DarpPolicy`]: DARP divides the map's 2×2 mega cells into one
 //!   connected, balanced region per agent ([`darp`]); each agent loops a
 //!   Spanning Tree Coverage cycle of its region, with detours to the cells
@@ -18,6 +19,17 @@
 //!   whose footprint removes the most entropy, not counting cells a teammate
 //!   already claimed this step, and heads by shortest path for the most
 //!   valuable cell when no move gains anything.
+//!
+//! What to expect of first coverage within the horizon T (50 evaluation
+//! episodes per case, `mvpm eval --episodes 10 --seed 0..4`): every planner
+//! but random sees every cell of map1 and map2 with 3, 6 and 9 agents in
+//! every episode. map3's T = 400 is short for 2,380 cells: `greedy` reaches
+//! full coverage in 47 of 50 episodes with 3 agents (worst 0.9945) and in all
+//! with 6 and 9; `gbnn`'s local rule averages 0.958 with 3 agents, 0.9996
+//! with 6 (31 of 50 episodes complete); `darp` covers every cell with 6 and
+//! 9 agents in every episode, but its STC loops take one step per cell of a
+//! region, ~800 steps for a third of map3, so with 3 agents it ends at about
+//! 0.64.
 //!
 //! Randomness comes from the exploration stream of the episode seed, so a
 //! policy's draws never disturb the environment's.

@@ -168,3 +168,31 @@ fn darp_survives_maps_it_cannot_divide() {
         assert!(still <= 1, "{n_agents} agents idled {still} steps on\n{text}");
     }
 }
+
+#[test]
+fn an_unconverged_division_falls_back_to_connected_balanced_regions() {
+    // With this seed five of the nine agents start in map3's bottom-right
+    // room and DARP's iteration does not settle within its budget; before the
+    // fallback reconnected and rebalanced the best assignment, the regions
+    // were 7 to 176 mega cells and the team covered 0.89 of the map.
+    let world = paper_world("map3", 400);
+    let (n_agents, seed) = (9, 16_106_031_675_465_038_908);
+    let mut env = Env::new(Arc::clone(&world), n_agents).unwrap();
+    env.reset(seed);
+    let mut darp = DarpPolicy::default();
+    darp.reset(&env, seed);
+    let plan = darp.plan().unwrap();
+    assert!(!plan.outcome.converged, "this seed is meant to exercise the fallback");
+    for (m, owner) in plan.outcome.assignment.iter().enumerate() {
+        assert_eq!(owner.is_some(), plan.mega.usable[m], "mega cell {m}");
+    }
+    for (agent, components) in plan.regions.iter().enumerate() {
+        assert_eq!(components.len(), 1, "region {agent} is not connected");
+    }
+    let sizes = plan.outcome.sizes(n_agents);
+    let spread = sizes.iter().max().unwrap() - sizes.iter().min().unwrap();
+    assert!(spread <= plan.outcome.threshold, "sizes {sizes:?}, threshold {}", plan.outcome.threshold);
+    let (coverage, still) = episode(&world, n_agents, seed);
+    assert_eq!(coverage, 1.0);
+    assert!(still <= 1, "an agent idled {still} steps");
+}

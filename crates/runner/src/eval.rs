@@ -63,6 +63,10 @@ struct EvalRecord {
 /// One evaluation episode's SPEC §8 metrics.
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct EpisodeSummary {
+    /// The episode's seed: `mvpm rollout --seed` / `mvpm render --seed` replay it.
+    /// (Absent from files written before it was recorded.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
     pub total_reward: f64,
     pub coverage_rate: f64,
     pub catch_rate: Option<f64>,
@@ -88,7 +92,8 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     let mut deciding = std::time::Duration::ZERO;
     let mut decisions = 0u64;
     let mut final_entropy: Vec<f64> = Vec::new();
-    for seed in episode_seeds(args.seed, args.episodes) {
+    let seeds = episode_seeds(args.seed, args.episodes);
+    for &seed in &seeds {
         env.reset(seed);
         policy.reset(&env, seed);
         while !env.is_done() {
@@ -126,7 +131,9 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         entropy_map: args.entropy_map.then_some(final_entropy),
         per_episode: all
             .iter()
-            .map(|m| EpisodeSummary {
+            .zip(&seeds)
+            .map(|(m, &seed)| EpisodeSummary {
+                seed: Some(seed),
                 total_reward: m.total_reward,
                 coverage_rate: m.coverage_rate,
                 catch_rate: m.catch_rate,

@@ -378,6 +378,28 @@ fn eval_json_has_every_metric_with_a_ci() {
     let random: Value = serde_json::from_str(random.trim()).unwrap();
     assert_eq!(random["episodes"], 4);
     assert!(record["coverage_rate"]["mean"].as_f64() > random["coverage_rate"]["mean"].as_f64());
+    let seeds = |r: &Value| {
+        r["per_episode"].as_array().unwrap().iter().map(|e| e["seed"].as_u64().unwrap()).collect::<Vec<_>>()
+    };
+    assert_eq!(seeds(&record), seeds(&random));
+
+    // An episode's recorded seed replays it.
+    let episode = &record["per_episode"][1];
+    let seed = episode["seed"].as_u64().unwrap().to_string();
+    let trace = rollout(&[
+        "rollout",
+        "--map",
+        "maps/map3.txt",
+        "--agents",
+        "3",
+        "--seed",
+        &seed,
+        "--policy",
+        "greedy",
+    ]);
+    let summary: Value = serde_json::from_str(trace.lines().last().unwrap()).unwrap();
+    assert_eq!(summary["coverage_rate"], episode["coverage_rate"]);
+    assert_eq!(summary["total_reward"], episode["total_reward"]);
 }
 
 #[test]
