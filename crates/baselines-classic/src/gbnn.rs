@@ -15,7 +15,8 @@ use crate::{Policy, PolicyError};
 /// neighbours, g(v) = clamp(β·v, −1, 1). Obstacles get I = −E. A free cell's
 /// input is what an agent standing there would see: E times the mean, over
 /// its sensor footprint, of a cell value that is 1 for a never-seen cell and
-/// w·λ/λ_max (w = 0.1) for a seen one. The reference's tool is a
+/// w·λ/λ_max (w = 0.1) for a seen one, plus a bonus b = 1 when the footprint
+/// holds a never-seen cell, all over 1 + b so the input stays within E. The reference's tool is a
 /// point, so its input is the cell's own "uncovered" flag; with a 3×3 sensor
 /// the cell's own flag is cleared from a cell away, and agents following it
 /// zig-zag through the middle of unseen areas and leave strips behind. The
@@ -47,6 +48,14 @@ const BETA: f64 = 0.25;
 const INPUT: f64 = 2.0;
 /// Weight w of a seen cell's λ/λ_max against a never-seen cell's 1.
 const SEEN_WEIGHT: f64 = 0.1;
+// A value of 1 marks a never-seen cell (see `update_activity`).
+const _: () = assert!(SEEN_WEIGHT < 1.0);
+/// Added to the footprint's mean value when it holds a never-seen cell, so
+/// that one cell left behind draws agents about as strongly as open unseen
+/// space (as a ninth of the mean it was too weak to win against revisits:
+/// map3 with 6 agents ended short of full coverage in 19 of 50 episodes,
+/// none with the bonus).
+const FIRST_LOOK_BONUS: f64 = 1.0;
 /// How much a full reversal costs against going straight.
 const TURN_COST: f64 = 0.1;
 
@@ -86,8 +95,10 @@ impl GbnnPolicy {
             let (r, c) = grid.position(cell as u32);
             let input = if grid.is_free(r, c) {
                 let footprint = world.footprint_indices(cell as u32);
-                let seen_from_here: f64 = footprint.iter().map(|&i| self.cell_value[i as usize]).sum();
-                INPUT * seen_from_here / footprint.len() as f64
+                let values = footprint.iter().map(|&i| self.cell_value[i as usize]);
+                let mean = values.clone().sum::<f64>() / footprint.len() as f64;
+                let first_look = if values.clone().any(|v| v >= 1.0) { FIRST_LOOK_BONUS } else { 0.0 };
+                INPUT * (mean + first_look) / (1.0 + FIRST_LOOK_BONUS)
             } else {
                 -INPUT
             };

@@ -82,17 +82,15 @@ fn wrong_slot_count_is_an_error() {
 }
 
 #[test]
-fn gbnn_covers_map1_and_map2_and_keeps_moving() {
-    // map3's T = 400 is too short for GBNN's local rule with 3 agents (0.958
-    // mean coverage over 50 episodes) and leaves a few cells in 19 of 50
-    // episodes with 6; it still has to keep moving there.
-    let cases = [("map1", 1000, [3, 6, 9]), ("map2", 1000, [3, 6, 9]), ("map3", 400, [3, 6, 9])];
-    for (map, horizon, agent_counts) in cases {
+fn gbnn_covers_the_paper_maps_and_keeps_moving() {
+    for (map, horizon) in [("map1", 1000), ("map2", 1000), ("map3", 400)] {
         let world = world(map, horizon);
-        for n_agents in agent_counts {
+        for n_agents in [3, 6, 9] {
             let mut policy = ClassicAlgorithm::Gbnn.policy();
             let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
-            if map == "map3" {
+            if (map, n_agents) == ("map3", 3) {
+                // T = 400 is too short for GBNN's local rule with 3 agents on
+                // map3's 2,380 cells: 0.95 mean coverage over 50 episodes.
                 assert!(coverage > 0.8, "{map} with {n_agents} agents: coverage {coverage}");
             } else {
                 assert_eq!(coverage, 1.0, "{map} with {n_agents} agents");
