@@ -28,12 +28,23 @@ use crate::{Policy, PolicyError};
 /// scaled by (1 − c·|Δθ|/π) to prefer going straight, with cells already
 /// taken by a teammate this step reserved; when no neighbour is positive it
 /// follows a shortest path to the most active reachable cell.
+///
+/// Seen cells' positive input makes local maxima the field's propagation
+/// from far unseen cells cannot outweigh, so an agent can circle a patrolled
+/// area forever while cells elsewhere were never seen (found by the random-map
+/// property test: a pocket behind a wall corner, 3- and 20-step loops). An
+/// agent whose footprint has held no never-seen cell for 25 steps while some
+/// remain is therefore taken to be circling, like the reference's deadlock,
+/// and escapes the same way: a shortest path, to the nearest cell from which
+/// a never-seen cell is in view.
 #[derive(Debug, Clone)]
 pub struct GbnnPolicy {
     rng: ChaCha8Rng,
     activity: Vec<f64>,
     next: Vec<f64>,
     headings: Vec<Option<Action>>,
+    /// Per agent: steps since its footprint last held a never-seen cell.
+    since_first_look: Vec<u32>,
     reserved: Vec<u32>,
     /// Per information-map cell: its value this step (see the type's docs).
     cell_value: Vec<f64>,
@@ -56,6 +67,9 @@ const _: () = assert!(SEEN_WEIGHT < 1.0);
 /// map3 with 6 agents ended short of full coverage in 19 of 50 episodes,
 /// none with the bonus).
 const FIRST_LOOK_BONUS: f64 = 1.0;
+/// Steps without a first look, while cells remain unseen, after which an
+/// agent counts as circling (see the type's docs).
+const STUCK_STEPS: u32 = 25;
 /// How much a full reversal costs against going straight.
 const TURN_COST: f64 = 0.1;
 
@@ -66,6 +80,7 @@ impl Default for GbnnPolicy {
             activity: Vec::new(),
             next: Vec::new(),
             headings: Vec::new(),
+            since_first_look: Vec::new(),
             reserved: Vec::new(),
             cell_value: Vec::new(),
             paths: FirstMoves::default(),
@@ -109,6 +124,13 @@ impl GbnnPolicy {
                     if (dr, dc) == (0, 0) || nr < 0 || nc < 0 || nr >= h || nc >= w {
                         continue;
                     }
+                    // Diagonal synapses follow the motion rule: none across an
+                    // obstacle's corner, or activity would leak through walls.
+                    let cuts_corner =
+                        dr != 0 && dc != 0 && !(grid.is_free(nr as usize, c) && grid.is_free(r, nc as usize));
+                    if cuts_corner {
+                        continue;
+                    }
                     let x = self.activity[(nr * w + nc) as usize];
                     if x > 0.0 {
                         sum += lateral[(dr.abs() + dc.abs() - 1) as usize] * x;
@@ -131,6 +153,27 @@ impl GbnnPolicy {
                 (best, best_move) = (self.activity[c], first_move);
             }
             false
+        });
+        self.paths = paths;
+        best_move
+    }
+
+    /// Whether a never-seen free cell is in view from `cell`.
+    fn sees_never_seen(&self, env: &Env, cell: u32) -> bool {
+        env.world().footprint_indices(cell).iter().any(|&i| self.cell_value[i as usize] >= 1.0)
+    }
+
+    /// First move of a shortest path from `start` to the nearest cell from
+    /// which a never-seen cell is in view.
+    fn head_for_first_look(&mut self, env: &Env, start: u32) -> Action {
+        let mut paths = std::mem::take(&mut self.paths);
+        let mut best_move = Action::Stay;
+        paths.search(env.world().grid(), start, |cell, _, first_move| {
+            let found = self.sees_never_seen(env, cell);
+            if found {
+                best_move = first_move;
+            }
+            found
         });
         self.paths = paths;
         best_move
@@ -158,6 +201,7 @@ impl Policy for GbnnPolicy {
         self.activity = vec![0.0; n];
         self.next = vec![0.0; n];
         self.headings = vec![None; env.n_agents()];
+        self.since_first_look = vec![0; env.n_agents()];
         self.reserved = vec![0; n];
     }
 
@@ -200,7 +244,13 @@ impl Policy for GbnnPolicy {
             if best_score <= 0.0 {
                 best = self.head_for_activity(env, cell);
             }
+            let unseen_left = env.info().n_covered() < env.info().n_free();
+            if unseen_left && self.since_first_look[agent_idx] >= STUCK_STEPS {
+                best = self.head_for_first_look(env, cell);
+            }
             let target = grid.apply(cell, best).unwrap_or(cell);
+            self.since_first_look[agent_idx] =
+                if self.sees_never_seen(env, target) { 0 } else { self.since_first_look[agent_idx] + 1 };
             self.reserved[target as usize] = 1;
             if best != Action::Stay {
                 self.headings[agent_idx] = Some(best);

@@ -24,12 +24,12 @@
 //! episodes per case, `mvpm eval --episodes 10 --seed 0..4`): every planner
 //! but random sees every cell of map1 and map2 with 3, 6 and 9 agents in
 //! every episode. map3's T = 400 is short for 2,380 cells: `greedy` reaches
-//! full coverage in 47 of 50 episodes with 3 agents (worst 0.9945) and in all
-//! with 6 and 9; `gbnn`'s local rule averages 0.958 with 3 agents, 0.9996
-//! with 6 (31 of 50 episodes complete); `darp` covers every cell with 6 and
-//! 9 agents in every episode, but its STC loops take one step per cell of a
-//! region, ~800 steps for a third of map3, so with 3 agents it ends at about
-//! 0.64.
+//! full coverage in 47 of 50 episodes with 3 agents (worst 0.9945) and
+//! `gbnn` averages 0.974 there, both in every episode with 6 and 9; `darp`
+//! also covers every cell with 6 and 9 agents, but its STC loops take one
+//! step per cell of a region, ~800 steps for a third of map3, so with 3
+//! agents it ends at about 0.64. Given enough time, every planner but random
+//! sees every cell of any valid map (`tests/any_map.rs`).
 //!
 //! Randomness comes from the exploration stream of the episode seed, so a
 //! policy's draws never disturb the environment's.

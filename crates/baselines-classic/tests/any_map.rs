@@ -1,5 +1,5 @@
 //! Every classic planner on random valid maps: legal moves only, no panic,
-//! and (for the planners that promise it) every free cell seen.
+//! and, given time, every free cell seen (random sees most, not surely).
 
 use std::sync::Arc;
 
@@ -58,7 +58,7 @@ fn map_text(height: usize, width: usize, blocked: &[bool]) -> Option<String> {
 }
 
 fn maps() -> impl Strategy<Value = (String, usize)> {
-    (3usize..=12, 3usize..=12)
+    (3usize..=14, 3usize..=14)
         .prop_flat_map(|(h, w)| {
             (Just(h), Just(w), proptest::collection::vec(proptest::bool::weighted(0.3), h * w))
         })
@@ -70,10 +70,10 @@ fn maps() -> impl Strategy<Value = (String, usize)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
     #[test]
-    fn planners_move_legally_and_darp_and_greedy_see_everything(
+    fn planners_move_legally_and_see_every_cell(
         (text, n_free) in maps(),
         agents_wanted in 1usize..=6,
         seed in any::<u64>(),
@@ -95,7 +95,7 @@ proptest! {
                 }
                 env.step(&actions).unwrap();
             }
-            if matches!(algorithm.name(), "darp" | "greedy") {
+            if algorithm.name() != "random" {
                 prop_assert_eq!(env.metrics().coverage_rate, 1.0, "{} with {} agents on\n{}", algorithm.name(), n_agents, text);
             }
         }

@@ -90,7 +90,7 @@ fn gbnn_covers_the_paper_maps_and_keeps_moving() {
             let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
             if (map, n_agents) == ("map3", 3) {
                 // T = 400 is too short for GBNN's local rule with 3 agents on
-                // map3's 2,380 cells: 0.95 mean coverage over 50 episodes.
+                // map3's 2,380 cells: 0.97 mean coverage over 50 episodes.
                 assert!(coverage > 0.8, "{map} with {n_agents} agents: coverage {coverage}");
             } else {
                 assert_eq!(coverage, 1.0, "{map} with {n_agents} agents");
