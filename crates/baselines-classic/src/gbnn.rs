@@ -1,5 +1,5 @@
 use env_grid::seeding::{Stream, stream_rng};
-use env_grid::{Action, Env};
+use env_grid::{Action, Env, Grid};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
@@ -43,6 +43,10 @@ pub struct GbnnPolicy {
     activity: Vec<f64>,
     next: Vec<f64>,
     headings: Vec<Option<Action>>,
+    /// The lattice's synapses in compressed rows: cell k's are
+    /// `synapses[synapse_start[k]..synapse_start[k + 1]]`, as (neighbour, w_kj).
+    synapse_start: Vec<u32>,
+    synapses: Vec<(u32, f64)>,
     /// Per agent: steps since its footprint last held a never-seen cell.
     since_first_look: Vec<u32>,
     reserved: Vec<u32>,
@@ -81,6 +85,8 @@ impl Default for GbnnPolicy {
             next: Vec::new(),
             headings: Vec::new(),
             since_first_look: Vec::new(),
+            synapse_start: Vec::new(),
+            synapses: Vec::new(),
             reserved: Vec::new(),
             cell_value: Vec::new(),
             paths: FirstMoves::default(),
@@ -93,9 +99,7 @@ impl GbnnPolicy {
         let world = env.world();
         let grid = world.grid();
         let info = env.info();
-        let (h, w) = (grid.height() as i64, grid.width() as i64);
         let lambda_max = world.config().lambda_max;
-        let lateral = [(-GAMMA).exp(), (-2.0 * GAMMA).exp()];
         self.cell_value.clear();
         self.cell_value.resize(info.n_cells(), 0.0);
         for cell in 0..grid.n_cells() as u32 {
@@ -118,28 +122,45 @@ impl GbnnPolicy {
                 -INPUT
             };
             let mut sum = input;
+            let (from, to) = (self.synapse_start[cell] as usize, self.synapse_start[cell + 1] as usize);
+            for &(neighbour, weight) in &self.synapses[from..to] {
+                let x = self.activity[neighbour as usize];
+                if x > 0.0 {
+                    sum += weight * x;
+                }
+            }
+            self.next[cell] = (BETA * sum).clamp(-1.0, 1.0);
+        }
+        std::mem::swap(&mut self.activity, &mut self.next);
+    }
+
+    /// The lattice: w_kj = exp(−γ·|k − j|²) to each of the 8 neighbours, but
+    /// diagonal synapses follow the motion rule (none across an obstacle's
+    /// corner), or activity would leak through walls.
+    fn build_synapses(&mut self, grid: &Grid) {
+        let lateral = [(-GAMMA).exp(), (-2.0 * GAMMA).exp()];
+        let (h, w) = (grid.height() as i64, grid.width() as i64);
+        self.synapse_start.clear();
+        self.synapses.clear();
+        for cell in 0..grid.n_cells() as u32 {
+            self.synapse_start.push(self.synapses.len() as u32);
+            let (r, c) = grid.position(cell);
             for dr in -1i64..=1 {
                 for dc in -1i64..=1 {
                     let (nr, nc) = (r as i64 + dr, c as i64 + dc);
                     if (dr, dc) == (0, 0) || nr < 0 || nc < 0 || nr >= h || nc >= w {
                         continue;
                     }
-                    // Diagonal synapses follow the motion rule: none across an
-                    // obstacle's corner, or activity would leak through walls.
                     let cuts_corner =
                         dr != 0 && dc != 0 && !(grid.is_free(nr as usize, c) && grid.is_free(r, nc as usize));
-                    if cuts_corner {
-                        continue;
-                    }
-                    let x = self.activity[(nr * w + nc) as usize];
-                    if x > 0.0 {
-                        sum += lateral[(dr.abs() + dc.abs() - 1) as usize] * x;
+                    if !cuts_corner {
+                        self.synapses
+                            .push(((nr * w + nc) as u32, lateral[(dr.abs() + dc.abs() - 1) as usize]));
                     }
                 }
             }
-            self.next[cell] = (BETA * sum).clamp(-1.0, 1.0);
         }
-        std::mem::swap(&mut self.activity, &mut self.next);
+        self.synapse_start.push(self.synapses.len() as u32);
     }
 
     /// First move of a shortest path from `start` to the most active reachable
@@ -202,6 +223,7 @@ impl Policy for GbnnPolicy {
         self.next = vec![0.0; n];
         self.headings = vec![None; env.n_agents()];
         self.since_first_look = vec![0; env.n_agents()];
+        self.build_synapses(env.world().grid());
         self.reserved = vec![0; n];
     }
 
