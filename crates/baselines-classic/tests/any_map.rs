@@ -7,65 +7,48 @@ use baselines_classic::{ClassicAlgorithm, DarpPolicy, Policy};
 use env_grid::{Action, Env, EnvConfig, Grid, World};
 use proptest::prelude::*;
 
-/// A valid map text: random obstacles, then every free cell outside the
-/// largest 4-connected free component blocked (the loader rejects maps whose
-/// free cells are not connected).
-fn map_text(height: usize, width: usize, blocked: &[bool]) -> Option<String> {
-    let free = |cell: usize| !blocked[cell];
-    let mut component = vec![usize::MAX; height * width];
-    let mut sizes = Vec::new();
-    for start in 0..height * width {
-        if !free(start) || component[start] != usize::MAX {
-            continue;
+/// A valid map text: free cells carved out of solid rock, each step opening
+/// a neighbour (`direction` 0–3) of an already open cell (`pick`), so the
+/// free cells are always 4-connected; few steps leave one-cell corridors and
+/// pockets, many leave open rooms with scattered pillars.
+fn carve(height: usize, width: usize, steps: &[(usize, u8)]) -> String {
+    let mut free = vec![false; height * width];
+    let mut open = vec![0usize];
+    free[0] = true;
+    for &(pick, direction) in steps {
+        let cell = open[pick % open.len()];
+        let (r, c) = (cell / width, cell % width);
+        let next = match direction % 4 {
+            0 if r > 0 => cell - width,
+            1 if r + 1 < height => cell + width,
+            2 if c > 0 => cell - 1,
+            3 if c + 1 < width => cell + 1,
+            _ => continue,
+        };
+        if !free[next] {
+            free[next] = true;
+            open.push(next);
         }
-        let id = sizes.len();
-        let mut stack = vec![start];
-        component[start] = id;
-        let mut size = 0;
-        while let Some(cell) = stack.pop() {
-            size += 1;
-            let (r, c) = (cell / width, cell % width);
-            let mut push = |n: usize| {
-                if free(n) && component[n] == usize::MAX {
-                    component[n] = id;
-                    stack.push(n);
-                }
-            };
-            if r > 0 {
-                push(cell - width);
-            }
-            if r + 1 < height {
-                push(cell + width);
-            }
-            if c > 0 {
-                push(cell - 1);
-            }
-            if c + 1 < width {
-                push(cell + 1);
-            }
-        }
-        sizes.push(size);
     }
-    let largest = (0..sizes.len()).max_by_key(|&id| (sizes[id], std::cmp::Reverse(id)))?;
     let mut text = String::new();
     for r in 0..height {
         for c in 0..width {
-            text.push(if component[r * width + c] == largest { '.' } else { '#' });
+            text.push(if free[r * width + c] { '.' } else { '#' });
         }
         text.push('\n');
     }
-    Some(text)
+    text
 }
 
 fn maps() -> impl Strategy<Value = (String, usize)> {
     (3usize..=14, 3usize..=14)
         .prop_flat_map(|(h, w)| {
-            (Just(h), Just(w), proptest::collection::vec(proptest::bool::weighted(0.3), h * w))
+            (Just(h), Just(w), proptest::collection::vec((any::<usize>(), any::<u8>()), 1..=3 * h * w))
         })
-        .prop_filter_map("no free cell", |(h, w, blocked)| {
-            let text = map_text(h, w, &blocked)?;
+        .prop_map(|(h, w, steps)| {
+            let text = carve(h, w, &steps);
             let n_free = text.chars().filter(|&ch| ch == '.').count();
-            Some((text, n_free))
+            (text, n_free)
         })
 }
 

@@ -99,3 +99,26 @@ fn gbnn_covers_the_paper_maps_and_keeps_moving() {
         }
     }
 }
+
+#[test]
+fn gbnn_does_not_circle_while_cells_remain_unseen() {
+    // Found by tests/any_map.rs. Before the circling escape and the corner
+    // rule for synapses, one agent shuttled between the two top-left cells of
+    // the first map for ever (coverage 0.9), and on the second kept to its
+    // left part (0.59 in 296 steps).
+    let cases = [
+        ("..#.\n.#..\n....\n", 16_841_886_774_489_745_643u64),
+        (
+            "....#..#...#\n.##...#..#..\n......###...\n......##...#\n...........#\n",
+            11_200_445_564_513_773_871,
+        ),
+    ];
+    for (text, seed) in cases {
+        let grid = Grid::parse(text, "test").unwrap();
+        let horizon = 6 * grid.n_free() as u32 + 20;
+        let world = Arc::new(World::new(grid, EnvConfig::new(horizon)).unwrap());
+        let mut policy = ClassicAlgorithm::Gbnn.policy();
+        let (coverage, _) = episode(&world, 1, policy.as_mut(), seed);
+        assert_eq!(coverage, 1.0, "on\n{text}");
+    }
+}
