@@ -62,7 +62,7 @@ const BETA: f64 = 0.25;
 /// Input strength E (E·β < 1).
 const INPUT: f64 = 2.0;
 /// Weight w of a seen cell's λ/λ_max against a never-seen cell's 1 (0.03,
-/// 0.1 and 0.25 cover alike; 0.1 earned the most on map2 with 6 agents).
+/// 0.1 and 0.25 cover alike and earn within 1 % of each other on map2).
 const SEEN_WEIGHT: f64 = 0.1;
 // A value of 1 marks a never-seen cell (see `update_activity`).
 const _: () = assert!(SEEN_WEIGHT < 1.0);
@@ -74,11 +74,12 @@ const _: () = assert!(SEEN_WEIGHT < 1.0);
 const FIRST_LOOK_BONUS: f64 = 1.0;
 /// Steps without a first look, while cells remain unseen, after which an
 /// agent counts as circling (see the type's docs). Fewer make it a frontier
-/// planner: 10 steps cover map3 with 3 agents better (0.988 against 0.974
-/// mean) but earn 1 % less on map2; 50 steps earn the same as 25 and cover less.
+/// planner: 10 steps cover map3 with 3 agents better (0.988 against 0.971
+/// mean, measured before the corner rule) but earn 1 % less on map2; 50
+/// steps earn the same as 25 and cover less (0.960).
 const STUCK_STEPS: u32 = 25;
 /// How much a full reversal costs against going straight (0.1 against 0.5:
-/// 50 against 26 of 50 episodes fully covered on map1 with 3 agents).
+/// 50 against 37 of 50 episodes fully covered on map1 with 3 agents).
 const TURN_COST: f64 = 0.1;
 
 impl Default for GbnnPolicy {
