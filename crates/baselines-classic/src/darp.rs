@@ -76,13 +76,14 @@ impl MegaGrid {
         }
         // Keep the largest 4-connected component (the first one on ties).
         let mut component = vec![usize::MAX; height * width];
+        let mut seen = vec![false; height * width];
         let mut best = (0usize, usize::MAX);
         let mut n_components = 0;
         for start in 0..height * width {
-            if !all_free[start] || component[start] != usize::MAX {
+            if !all_free[start] || seen[start] {
                 continue;
             }
-            let members = flood(height, width, start, |m| all_free[m] && component[m] == usize::MAX);
+            let members = flood(height, width, start, &mut seen, |m| all_free[m]);
             for &m in &members {
                 component[m] = n_components;
             }
@@ -125,9 +126,16 @@ fn neighbours4(height: usize, width: usize, m: usize) -> impl Iterator<Item = us
     [up, right, down, left].into_iter().flatten()
 }
 
-/// The 4-connected set containing `start` among cells where `inside` holds.
-fn flood(height: usize, width: usize, start: usize, inside: impl Fn(usize) -> bool) -> Vec<usize> {
-    let mut seen = vec![false; height * width];
+/// The 4-connected set containing `start` among cells where `inside` holds
+/// and not yet `seen`; marks them seen, so one `seen` serves a sweep over
+/// all components.
+fn flood(
+    height: usize,
+    width: usize,
+    start: usize,
+    seen: &mut [bool],
+    inside: impl Fn(usize) -> bool,
+) -> Vec<usize> {
     let mut queue = VecDeque::from([start]);
     seen[start] = true;
     let mut out = Vec::new();
@@ -183,12 +191,22 @@ pub struct DarpOutcome {
 impl DarpOutcome {
     /// Region sizes in mega cells, per agent.
     pub fn sizes(&self, n_agents: usize) -> Vec<usize> {
-        let mut sizes = vec![0; n_agents];
-        for a in self.assignment.iter().flatten() {
-            sizes[*a] += 1;
-        }
-        sizes
+        region_sizes(&self.assignment, n_agents)
     }
+}
+
+/// Region sizes in mega cells, per agent.
+fn region_sizes(assignment: &[Option<usize>], n_agents: usize) -> Vec<usize> {
+    let mut sizes = vec![0; n_agents];
+    for a in assignment.iter().flatten() {
+        sizes[*a] += 1;
+    }
+    sizes
+}
+
+/// Largest minus smallest region.
+fn spread(sizes: &[usize]) -> usize {
+    sizes.iter().max().unwrap_or(&0) - sizes.iter().min().unwrap_or(&0)
 }
 
 /// Geodesic distances (legal moves) from `from` to every map cell.
@@ -254,22 +272,19 @@ pub fn divide(
         for (agent, &o) in origins.iter().enumerate() {
             assignment[o] = Some(agent);
         }
-        let mut sizes = vec![0usize; n];
-        for a in assignment.iter().flatten() {
-            sizes[*a] += 1;
-        }
+        let sizes = region_sizes(&assignment, n);
         let components: Vec<Vec<Vec<usize>>> =
             (0..n).map(|agent| region_components(mega, &assignment, agent)).collect();
         let disconnected = components.iter().filter(|c| c.len() > 1).count();
-        let spread = sizes.iter().max().unwrap_or(&0) - sizes.iter().min().unwrap_or(&0);
-        if disconnected == 0 && spread <= threshold {
+        let spread_now = spread(&sizes);
+        if disconnected == 0 && spread_now <= threshold {
             return DarpOutcome { assignment, iterations: iteration, threshold, converged: true };
         }
         let candidate = if disconnected == 0 {
-            (spread, assignment.clone())
+            (spread_now, assignment.clone())
         } else {
-            let joined = reconnect(mega, &assignment, origins);
-            (size_spread(&joined, n), joined)
+            let joined = reconnect(mega, &assignment, origins, &components);
+            (spread(&region_sizes(&joined, n)), joined)
         };
         if best.as_ref().is_none_or(|b| candidate.0 < b.0) {
             best = Some(candidate);
@@ -316,10 +331,7 @@ pub fn divide(
 /// smaller, so the sum of squared sizes falls every move and the loop ends.
 fn rebalance(mega: &MegaGrid, mut assignment: Vec<Option<usize>>, origins: &[usize]) -> Vec<Option<usize>> {
     let n = origins.len();
-    let mut sizes = vec![0usize; n];
-    for a in assignment.iter().flatten() {
-        sizes[*a] += 1;
-    }
+    let mut sizes = region_sizes(&assignment, n);
     loop {
         let mut donors: Vec<usize> = (0..n).collect();
         donors.sort_by_key(|&d| (std::cmp::Reverse(sizes[d]), d));
@@ -359,15 +371,6 @@ fn rebalance(mega: &MegaGrid, mut assignment: Vec<Option<usize>>, origins: &[usi
     }
 }
 
-/// Largest minus smallest region, in mega cells.
-fn size_spread(assignment: &[Option<usize>], n_agents: usize) -> usize {
-    let mut sizes = vec![0usize; n_agents];
-    for a in assignment.iter().flatten() {
-        sizes[*a] += 1;
-    }
-    sizes.iter().max().unwrap_or(&0) - sizes.iter().min().unwrap_or(&0)
-}
-
 /// `assignment` with every region connected: each component of a region
 /// that does not hold the agent's origin goes to the smallest neighbouring
 /// region, preferring one whose own origin component it touches.
@@ -375,22 +378,27 @@ fn size_spread(assignment: &[Option<usize>], n_agents: usize) -> usize {
 /// Each pass hands every stray component touching some region's origin
 /// component to such a region, and the usable mega cells are connected, so
 /// the origin components grow every pass until no stray is left.
-fn reconnect(mega: &MegaGrid, assignment: &[Option<usize>], origins: &[usize]) -> Vec<Option<usize>> {
+/// `components` are `assignment`'s, per agent, as the division computed them.
+fn reconnect(
+    mega: &MegaGrid,
+    assignment: &[Option<usize>],
+    origins: &[usize],
+    components: &[Vec<Vec<usize>>],
+) -> Vec<Option<usize>> {
     let n = origins.len();
     let mut out = assignment.to_vec();
+    let mut recomputed: Option<Vec<Vec<Vec<usize>>>> = None;
     for _pass in 0..=assignment.len() {
-        let mut sizes = vec![0usize; n];
-        for a in out.iter().flatten() {
-            sizes[*a] += 1;
-        }
+        let current = recomputed.as_deref().unwrap_or(components);
+        let mut sizes = region_sizes(&out, n);
         let mut home = vec![false; out.len()];
         let mut strays = Vec::new();
-        for (agent, &origin) in origins.iter().enumerate() {
-            for component in region_components(mega, &out, agent) {
+        for (agent, (&origin, agent_components)) in origins.iter().zip(current).enumerate() {
+            for component in agent_components {
                 if component.contains(&origin) {
                     component.iter().for_each(|&m| home[m] = true);
                 } else {
-                    strays.push((agent, component));
+                    strays.push((agent, component.clone()));
                 }
             }
         }
@@ -413,6 +421,7 @@ fn reconnect(mega: &MegaGrid, assignment: &[Option<usize>], origins: &[usize]) -
                 sizes[owner] += component.len();
             }
         }
+        recomputed = Some((0..n).map(|agent| region_components(mega, &out, agent)).collect());
     }
     out
 }
@@ -430,11 +439,7 @@ pub(crate) fn region_components(
         if seen[start] || assignment[start] != Some(agent) {
             continue;
         }
-        let members = flood(mega.height, mega.width, start, |m| assignment[m] == Some(agent));
-        for &m in &members {
-            seen[m] = true;
-        }
-        out.push(members);
+        out.push(flood(mega.height, mega.width, start, &mut seen, |m| assignment[m] == Some(agent)));
     }
     out
 }
