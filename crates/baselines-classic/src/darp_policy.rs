@@ -278,24 +278,14 @@ impl Policy for DarpPolicy {
                         Some(action) => action,
                         None => {
                             // Off the route (cannot happen on a stitched route): walk back.
-                            let mut first = Action::Stay;
-                            self.paths.search(grid, cell, |c, _, a| {
-                                first = a;
-                                c == target
-                            });
-                            first
+                            self.paths.toward_nearest(grid, cell, |c| c == target)
                         }
                     }
                 }
                 None => {
                     // Not on the route yet: a shortest path to its nearest cell.
                     let on_route = &self.position_on_route[agent];
-                    let mut first = Action::Stay;
-                    self.paths.search(grid, cell, |c, _, a| {
-                        first = a;
-                        on_route[c as usize] != u32::MAX
-                    });
-                    first
+                    self.paths.toward_nearest(grid, cell, |c| on_route[c as usize] != u32::MAX)
                 }
             };
         }

@@ -193,16 +193,9 @@ impl GbnnPolicy {
     /// which a never-seen cell is in view.
     fn head_for_first_look(&mut self, env: &Env, start: u32) -> Action {
         let mut paths = std::mem::take(&mut self.paths);
-        let mut best_move = Action::Stay;
-        paths.search(env.world().grid(), start, |cell, _, first_move| {
-            let found = self.sees_never_seen(env, cell);
-            if found {
-                best_move = first_move;
-            }
-            found
-        });
+        let toward = paths.toward_nearest(env.world().grid(), start, |cell| self.sees_never_seen(env, cell));
         self.paths = paths;
-        best_move
+        toward
     }
 }
 

@@ -97,21 +97,21 @@ impl GreedyPolicy {
             .any(|&c| !info.is_covered(c as usize) && self.claimed[c as usize] != self.stamp)
     }
 
-    /// The first move of a shortest path from `start`: while cells remain
-    /// unseen (`frontier`), to the nearest cell that sees one; otherwise to the
-    /// reachable cell with the largest unclaimed footprint gain per step,
-    /// gain / (1 + d).
-    fn head_for_value(&mut self, env: &Env, start: u32, frontier: bool) -> Action {
+    /// The first move of a shortest path from `start` to the nearest cell
+    /// that sees a never-seen, unclaimed cell (frontier exploration).
+    fn head_for_frontier(&mut self, env: &Env, start: u32) -> Action {
+        let mut paths = std::mem::take(&mut self.paths);
+        let toward = paths.toward_nearest(env.world().grid(), start, |cell| self.sees_new(env, cell));
+        self.paths = paths;
+        toward
+    }
+
+    /// The first move of a shortest path from `start` to the reachable cell
+    /// with the largest unclaimed footprint gain per step, gain / (1 + d).
+    fn head_for_value(&mut self, env: &Env, start: u32) -> Action {
         let mut paths = std::mem::take(&mut self.paths);
         let (mut best_score, mut best_move) = (0.0, Action::Stay);
         paths.search(env.world().grid(), start, |cell, d, first_move| {
-            if frontier {
-                let found = self.sees_new(env, cell);
-                if found {
-                    best_move = first_move;
-                }
-                return found;
-            }
             let score = self.gain(env, cell) / f64::from(1 + d);
             if score > best_score {
                 (best_score, best_move) = (score, first_move);
@@ -197,9 +197,9 @@ impl Policy for GreedyPolicy {
                 .filter_map(|a| grid.apply(cell, a))
                 .any(|target| self.sees_new(env, target));
             if unseen_left && !new_nearby {
-                best = self.head_for_value(env, cell, true);
+                best = self.head_for_frontier(env, cell);
             } else if best_gain <= 1e-12 {
-                best = self.head_for_value(env, cell, false);
+                best = self.head_for_value(env, cell);
             }
             let target = grid.apply(cell, best).unwrap_or(cell);
             for &c in world.footprint_indices(target) {

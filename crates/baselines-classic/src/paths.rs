@@ -51,6 +51,27 @@ impl FirstMoves {
     }
 }
 
+impl FirstMoves {
+    /// The first move of a shortest path from `start` to the nearest other
+    /// cell where `found` holds (`Stay` when none is reachable).
+    pub(crate) fn toward_nearest(
+        &mut self,
+        grid: &Grid,
+        start: u32,
+        mut found: impl FnMut(u32) -> bool,
+    ) -> Action {
+        let mut toward = Action::Stay;
+        self.search(grid, start, |cell, _, first_move| {
+            let hit = found(cell);
+            if hit {
+                toward = first_move;
+            }
+            hit
+        });
+        toward
+    }
+}
+
 /// A shortest path of legal moves from `from` to `to`, both included
 /// (`[from]` when they are equal, empty when `to` is unreachable).
 pub(crate) fn shortest_path(grid: &Grid, from: u32, to: u32) -> Vec<u32> {
