@@ -16,8 +16,9 @@ use crate::{Policy, PolicyError};
 /// input is what an agent standing there would see: E times the mean, over
 /// its sensor footprint, of a cell value that is 1 for a never-seen cell and
 /// w·λ/λ_max (w = 0.1) for a seen one, plus a bonus b = 1 when the footprint
-/// holds a never-seen cell, all over 1 + b so the input stays within E. The reference's tool is a
-/// point, so its input is the cell's own "uncovered" flag; with a 3×3 sensor
+/// holds a never-seen cell, all over 1 + b so the input stays within E. The
+/// reference's tool is a point, so its input is the cell's own "uncovered"
+/// flag; with a 3×3 sensor
 /// the cell's own flag is cleared from a cell away, and agents following it
 /// zig-zag through the middle of unseen areas and leave strips behind. The
 /// λ term replaces the reference's one-off flag, so the field keeps pulling
@@ -119,9 +120,9 @@ impl GbnnPolicy {
             let (r, c) = grid.position(cell as u32);
             let input = if grid.is_free(r, c) {
                 let footprint = world.footprint_indices(cell as u32);
-                let values = footprint.iter().map(|&i| self.cell_value[i as usize]);
-                let mean = values.clone().sum::<f64>() / footprint.len() as f64;
-                let first_look = if values.clone().any(|v| v >= 1.0) { FIRST_LOOK_BONUS } else { 0.0 };
+                let total: f64 = footprint.iter().map(|&i| self.cell_value[i as usize]).sum();
+                let mean = total / footprint.len() as f64;
+                let first_look = if self.sees_never_seen(env, cell as u32) { FIRST_LOOK_BONUS } else { 0.0 };
                 INPUT * (mean + first_look) / (1.0 + FIRST_LOOK_BONUS)
             } else {
                 -INPUT

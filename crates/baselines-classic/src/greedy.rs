@@ -35,8 +35,8 @@ pub struct GreedyPolicy {
 /// blocked (scaled by the fraction that are). Without it the team sweeps
 /// diagonally through open space and leaves single cells along walls and
 /// between sweeps, which a short horizon (map3, T = 400) has no time to
-/// come back for: 4 of 20 episodes on map3 with 3 agents ended short of
-/// full coverage without it, none of 50 missed more than 3 cells with it.
+/// come back for: 16 of 50 episodes on map3 with 3 agents ended short of
+/// full coverage without it, 3 of 50 with it.
 const EDGE_BONUS: f64 = 4.0;
 
 impl Default for GreedyPolicy {
@@ -54,9 +54,10 @@ impl Default for GreedyPolicy {
 impl GreedyPolicy {
     /// Unclaimed value of the footprint from `cell`: e(λ) per seen cell, and
     /// 1 + max e (plus the edge bonus) per never-seen cell, so that a first
-    /// look always outweighs a second one. (With the paper's −λ ln λ, which peaks at 1/e, an unseen
-    /// cell at λ = 0.5 would otherwise be worth less than one seen 0.37·T steps
-    /// ago, and a greedy team could leave corners unseen forever.)
+    /// look always outweighs a second one. (With the paper's −λ ln λ, which
+    /// peaks at 1/e, an unseen cell at λ = 0.5 would otherwise be worth less
+    /// than one seen 0.37·T steps ago, and a greedy team could leave corners
+    /// unseen forever.)
     fn gain(&self, env: &Env, cell: u32) -> f64 {
         let world = env.world();
         let entropy = world.config().entropy;
