@@ -1,10 +1,13 @@
 //! Every classic planner on random valid maps: legal moves only, no panic,
 //! and, given time, every free cell seen (random sees most, not surely).
 
+mod common;
+
 use std::sync::Arc;
 
 use baselines_classic::{ClassicAlgorithm, DarpPolicy, Policy};
-use env_grid::{Action, Env, EnvConfig, Grid, World};
+use common::{play, text_world};
+use env_grid::Env;
 use proptest::prelude::*;
 
 /// A valid map text: free cells carved out of solid rock, each step opening
@@ -64,22 +67,15 @@ proptest! {
         let n_agents = agents_wanted.min(n_free);
         // Long enough for a depth-first tour or an STC loop with detours.
         let horizon = (6 * n_free) as u32 + 20;
-        let world = Arc::new(World::new(Grid::parse(&text, "generated").unwrap(), EnvConfig::new(horizon)).unwrap());
+        let world = text_world(&text, horizon);
         for algorithm in ClassicAlgorithm::ALL {
             let mut env = Env::new(Arc::clone(&world), n_agents).unwrap();
             env.reset(seed);
             let mut policy = algorithm.policy();
             policy.reset(&env, seed);
-            let mut actions = vec![Action::Stay; n_agents];
-            while !env.is_done() {
-                policy.act(&env, &mut actions).unwrap();
-                for (agent_idx, &a) in actions.iter().enumerate() {
-                    prop_assert!(env.available_actions(agent_idx).contains(a), "{}: unavailable action on\n{text}", algorithm.name());
-                }
-                env.step(&actions).unwrap();
-            }
+            let (coverage, _) = play(&mut env, policy.as_mut());
             if algorithm.name() != "random" {
-                prop_assert_eq!(env.metrics().coverage_rate, 1.0, "{} with {} agents on\n{}", algorithm.name(), n_agents, text);
+                prop_assert_eq!(coverage, 1.0, "{} with {} agents on\n{}", algorithm.name(), n_agents, text);
             }
         }
         // DARP's regions partition the usable mega cells, each connected.

@@ -1,44 +1,25 @@
 //! The classic planners on the paper maps.
 
+mod common;
+
 use std::sync::Arc;
 
 use baselines_classic::{ClassicAlgorithm, Policy};
-use env_grid::{Action, Env, EnvConfig, Grid, World};
+use common::{paper_world, play, text_world};
+use env_grid::{Action, Env, World};
 
-fn world(name: &str, horizon: u32) -> Arc<World> {
-    let path = format!("{}/../../maps/{name}.txt", env!("CARGO_MANIFEST_DIR"));
-    let grid = Grid::parse(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
-    Arc::new(World::new(grid, EnvConfig::new(horizon)).unwrap())
-}
-
-/// Runs one episode; returns the metrics and the longest run of steps in
-/// which some agent stayed put while unseen free cells remained.
+/// One episode from `seed`; see [`play`].
 fn episode(world: &Arc<World>, n_agents: usize, policy: &mut dyn Policy, seed: u64) -> (f64, u32) {
     let mut env = Env::new(Arc::clone(world), n_agents).unwrap();
     env.reset(seed);
     policy.reset(&env, seed);
-    let mut actions = vec![Action::Stay; n_agents];
-    let mut still = vec![0u32; n_agents];
-    let mut longest_still = 0;
-    while !env.is_done() {
-        policy.act(&env, &mut actions).unwrap();
-        for (agent_idx, &a) in actions.iter().enumerate() {
-            assert!(env.available_actions(agent_idx).contains(a), "policy chose an unavailable action");
-        }
-        let unseen_left = env.info().n_covered() < env.info().n_free();
-        env.step(&actions).unwrap();
-        for (s, &a) in still.iter_mut().zip(&actions) {
-            *s = if a == Action::Stay && unseen_left { *s + 1 } else { 0 };
-            longest_still = longest_still.max(*s);
-        }
-    }
-    (env.metrics().coverage_rate, longest_still)
+    play(&mut env, policy)
 }
 
 #[test]
 fn greedy_covers_every_paper_map_and_keeps_moving() {
     for (map, horizon) in [("map1", 1000), ("map2", 1000), ("map3", 400)] {
-        let world = world(map, horizon);
+        let world = paper_world(map, horizon);
         for n_agents in [3, 6, 9] {
             let mut policy = ClassicAlgorithm::Greedy.policy();
             let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
@@ -50,7 +31,7 @@ fn greedy_covers_every_paper_map_and_keeps_moving() {
 
 #[test]
 fn policies_repeat_with_their_seed() {
-    let world = world("map2", 200);
+    let world = paper_world("map2", 200);
     for algorithm in ClassicAlgorithm::ALL {
         let run = |seed| {
             let mut env = Env::new(Arc::clone(&world), 4).unwrap();
@@ -73,7 +54,7 @@ fn policies_repeat_with_their_seed() {
 
 #[test]
 fn wrong_slot_count_is_an_error() {
-    let world = world("map1", 10);
+    let world = paper_world("map1", 10);
     let env = Env::new(world, 2).unwrap();
     let mut policy = ClassicAlgorithm::Random.policy();
     policy.reset(&env, 0);
@@ -84,7 +65,7 @@ fn wrong_slot_count_is_an_error() {
 #[test]
 fn gbnn_covers_the_paper_maps_and_keeps_moving() {
     for (map, horizon) in [("map1", 1000), ("map2", 1000), ("map3", 400)] {
-        let world = world(map, horizon);
+        let world = paper_world(map, horizon);
         for n_agents in [3, 6, 9] {
             let mut policy = ClassicAlgorithm::Gbnn.policy();
             let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
@@ -114,9 +95,8 @@ fn gbnn_does_not_circle_while_cells_remain_unseen() {
         ),
     ];
     for (text, seed) in cases {
-        let grid = Grid::parse(text, "test").unwrap();
-        let horizon = 6 * grid.n_free() as u32 + 20;
-        let world = Arc::new(World::new(grid, EnvConfig::new(horizon)).unwrap());
+        let n_free = text.chars().filter(|&ch| ch == '.').count() as u32;
+        let world = text_world(text, 6 * n_free + 20);
         let mut policy = ClassicAlgorithm::Gbnn.policy();
         let (coverage, _) = episode(&world, 1, policy.as_mut(), seed);
         assert_eq!(coverage, 1.0, "on\n{text}");

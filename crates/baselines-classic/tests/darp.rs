@@ -1,21 +1,14 @@
 //! DARP's division and STC's cycles on the paper maps, and the planner on
 //! maps DARP cannot divide well.
 
+mod common;
+
 use std::collections::HashSet;
 use std::sync::Arc;
 
 use baselines_classic::{DarpPolicy, Policy};
-use env_grid::{Action, Env, EnvConfig, Grid, World};
-
-fn paper_world(name: &str, horizon: u32) -> Arc<World> {
-    let path = format!("{}/../../maps/{name}.txt", env!("CARGO_MANIFEST_DIR"));
-    let grid = Grid::parse(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
-    Arc::new(World::new(grid, EnvConfig::new(horizon)).unwrap())
-}
-
-fn text_world(text: &str, horizon: u32) -> Arc<World> {
-    Arc::new(World::new(Grid::parse(text, "test").unwrap(), EnvConfig::new(horizon)).unwrap())
-}
+use common::{paper_world, play, text_world};
+use env_grid::{Env, Grid, World};
 
 const PAPER: [(&str, u32); 3] = [("map1", 1000), ("map2", 1000), ("map3", 400)];
 
@@ -104,7 +97,8 @@ fn each_stc_cycle_is_a_closed_loop_through_its_region() {
     }
 }
 
-/// Runs an episode; returns coverage and the longest stay while unseen cells remained.
+/// One episode from `seed`, after checking that every route is a closed
+/// walk of legal moves; see [`play`].
 fn episode(world: &Arc<World>, n_agents: usize, seed: u64) -> (f64, u32) {
     let mut env = Env::new(Arc::clone(world), n_agents).unwrap();
     env.reset(seed);
@@ -118,21 +112,7 @@ fn episode(world: &Arc<World>, n_agents: usize, seed: u64) -> (f64, u32) {
             assert!(a == b || legal(grid, a, b), "a route's consecutive cells must be one legal move apart");
         }
     }
-    let mut actions = vec![Action::Stay; n_agents];
-    let (mut still, mut longest) = (vec![0u32; n_agents], 0);
-    while !env.is_done() {
-        policy.act(&env, &mut actions).unwrap();
-        for (agent_idx, &a) in actions.iter().enumerate() {
-            assert!(env.available_actions(agent_idx).contains(a), "unavailable action");
-        }
-        let unseen_left = env.info().n_covered() < env.info().n_free();
-        env.step(&actions).unwrap();
-        for (s, &a) in still.iter_mut().zip(&actions) {
-            *s = if a == Action::Stay && unseen_left { *s + 1 } else { 0 };
-            longest = longest.max(*s);
-        }
-    }
-    (env.metrics().coverage_rate, longest)
+    play(&mut env, &mut policy)
 }
 
 #[test]
