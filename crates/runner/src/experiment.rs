@@ -35,6 +35,7 @@ use serde::{Deserialize, Serialize};
 use crate::cli::{EnvArgs, PolicyArg};
 use crate::eval::{EpisodeSummary, Estimate};
 use crate::plots;
+use crate::policies::ModelCost;
 use crate::train::write_atomic;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
@@ -471,15 +472,8 @@ fn run_one(exe: &Path, dir: &Path, spec: &Spec, run: &Run, threads: usize) -> Re
 #[derive(Deserialize)]
 struct EvalFile {
     decision_us: f64,
-    model: Option<ModelFile>,
+    model: Option<ModelCost>,
     per_episode: Vec<EpisodeSummary>,
-}
-
-#[derive(Deserialize)]
-struct ModelFile {
-    agent_params: usize,
-    mixer_params: usize,
-    agent_bytes: usize,
 }
 
 /// One row of the summary.

@@ -14,7 +14,7 @@ use crate::config::{build_env, load_grid};
 use crate::train::{ResolvedRun, latest_checkpoint, load_tensors};
 
 /// Model cost of a learned policy (paper Fig. 13).
-#[derive(Debug, Clone, Copy, serde::Serialize)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct ModelCost {
     /// Trained parameters of the agent network (the part that decides).
     pub agent_params: usize,
