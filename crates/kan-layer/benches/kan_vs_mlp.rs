@@ -43,7 +43,8 @@ impl Module for Mlp {
 fn kan(widths: &[usize]) -> Kan {
     let varmap = VarMap::new();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
-    Kan::init(KanConfig::default(), widths, &varmap, "kan", DType::F32, &Device::Cpu, &mut rng).expect("kan")
+    let vb = VarBuilder::from_varmap(&varmap, DType::F32, &Device::Cpu);
+    Kan::init(&KanConfig::default(), widths, vb.pp("kan"), &mut rng).expect("kan")
 }
 
 fn mlp(widths: &[usize]) -> Mlp {

@@ -42,7 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ..KanConfig::default()
     };
     let vb = VarBuilder::from_tensors(tensors, DType::F32, &device);
-    let layer = KanLinear::new(config, n_in, n_out, vb).map_err(|e| format!("{input_path}: {e}"))?;
+    let layer = KanLinear::new(&config, n_in, n_out, vb).map_err(|e| format!("{input_path}: {e}"))?;
     let output = layer.forward(&input)?;
     candle_core::safetensors::save(&HashMap::from([("output".to_string(), output)]), output_path)?;
     Ok(())

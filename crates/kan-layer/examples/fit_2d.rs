@@ -4,7 +4,7 @@
 //! cargo run --release -p kan-layer --example fit_2d
 
 use candle_core::{DType, Device, Module, Tensor};
-use candle_nn::{AdamW, Optimizer, ParamsAdamW, VarMap};
+use candle_nn::{AdamW, Optimizer, ParamsAdamW, VarBuilder, VarMap};
 use kan_layer::{Kan, KanConfig};
 use rand::SeedableRng;
 
@@ -12,7 +12,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let device = Device::Cpu;
     let varmap = VarMap::new();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(42);
-    let kan = Kan::init(KanConfig::default(), &[2, 5, 1], &varmap, "kan", DType::F32, &device, &mut rng)?;
+    let kan = Kan::init(
+        &KanConfig::default(),
+        &[2, 5, 1],
+        VarBuilder::from_varmap(&varmap, DType::F32, &device).pp("kan"),
+        &mut rng,
+    )?;
     let x = Tensor::rand(-1f32, 1f32, (1024, 2), &device)?;
     let target = {
         let a = (x.narrow(1, 0, 1)? * std::f64::consts::PI)?.sin()?;
@@ -20,7 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (a + b)?.exp()?
     };
     let mut optimizer =
-        AdamW::new(varmap.all_vars(), ParamsAdamW { lr: 1e-2, weight_decay: 0.0, ..Default::default() })?;
+        AdamW::new(kan.trainable_vars(), ParamsAdamW { lr: 1e-2, weight_decay: 0.0, ..Default::default() })?;
     for step in 0..=500 {
         let loss = (kan.forward(&x)? - &target)?.sqr()?.mean_all()?;
         optimizer.backward_step(&loss)?;

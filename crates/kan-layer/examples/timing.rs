@@ -8,7 +8,7 @@
 use std::time::Instant;
 
 use candle_core::{DType, Device, Module, Tensor};
-use candle_nn::VarMap;
+use candle_nn::{VarBuilder, VarMap};
 use kan_layer::{Kan, KanConfig};
 use rand::SeedableRng;
 
@@ -35,7 +35,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let device = Device::Cpu;
     let varmap = VarMap::new();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
-    let kan = Kan::init(KanConfig::default(), &widths, &varmap, "kan", DType::F32, &device, &mut rng)?;
+    let kan = Kan::init(
+        &KanConfig::default(),
+        &widths,
+        VarBuilder::from_varmap(&varmap, DType::F32, &device).pp("kan"),
+        &mut rng,
+    )?;
     let x = Tensor::rand(-1f32, 1f32, (batch, widths[0]), &device)?;
     let median = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);

@@ -1,11 +1,20 @@
+//! [`KanConfig`], the hyper-parameters every layer of a network shares, and
+//! [`BaseActivation`].
+
+use serde::{Deserialize, Serialize};
+
 use crate::KanError;
 
 /// The activation of the base branch, SiLU in efficient-kan.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum BaseActivation {
+    /// x·σ(x), efficient-kan's choice.
     #[default]
     Silu,
+    /// max(x, 0).
     Relu,
+    /// x.
     Identity,
 }
 
@@ -40,7 +49,21 @@ impl BaseActivation {
 
 /// The hyper-parameters of a [`KanLinear`](crate::KanLinear) layer, with
 /// efficient-kan's defaults.
-#[derive(Debug, Clone, Copy, PartialEq)]
+///
+/// Build one with [`KanConfig::new`] and the `with_*` methods; it is
+/// serde-serialisable, so it can be stored beside the weights (what
+/// [`Kan::save`](crate::Kan::save) does). Every layer checks it with
+/// [`validate`](Self::validate) when it is built.
+///
+/// ```
+/// use kan_layer::{BaseActivation, KanConfig};
+///
+/// let config = KanConfig::new().with_grid_size(8).with_base_activation(BaseActivation::Relu);
+/// assert_eq!(config.n_bases(), 8 + 3);
+/// assert!(KanConfig::new().with_grid_size(0).validate().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct KanConfig {
     /// G: intervals of the grid over `grid_range`.
     pub grid_size: usize,
@@ -56,6 +79,7 @@ pub struct KanConfig {
     pub scale_spline: f64,
     /// A trained per-edge scaler multiplying the spline weights.
     pub standalone_scaler: bool,
+    /// The activation of the base branch.
     pub base_activation: BaseActivation,
     /// Mix of uniform knots in [`KanLinear::update_grid`](crate::KanLinear::update_grid)
     /// (0: fully adaptive to the data, 1: uniform).
@@ -79,14 +103,69 @@ impl Default for KanConfig {
 }
 
 impl KanConfig {
+    /// efficient-kan's defaults: G = 5, k = 3, range [−1, 1], SiLU base,
+    /// standalone scaler.
+    pub fn new() -> Self {
+        KanConfig::default()
+    }
+
+    /// Sets G, the grid intervals.
+    pub fn with_grid_size(self, grid_size: usize) -> Self {
+        KanConfig { grid_size, ..self }
+    }
+
+    /// Sets k, the spline order.
+    pub fn with_spline_order(self, spline_order: usize) -> Self {
+        KanConfig { spline_order, ..self }
+    }
+
+    /// Sets the range the initial grid covers.
+    pub fn with_grid_range(self, lo: f64, hi: f64) -> Self {
+        KanConfig { grid_range: (lo, hi), ..self }
+    }
+
+    /// Sets the scale of the noise the initial spline is fitted to.
+    pub fn with_scale_noise(self, scale_noise: f64) -> Self {
+        KanConfig { scale_noise, ..self }
+    }
+
+    /// Sets the scale of the base weights' initialisation.
+    pub fn with_scale_base(self, scale_base: f64) -> Self {
+        KanConfig { scale_base, ..self }
+    }
+
+    /// Sets the scale of the spline branch.
+    pub fn with_scale_spline(self, scale_spline: f64) -> Self {
+        KanConfig { scale_spline, ..self }
+    }
+
+    /// Turns the trained per-edge scaler on or off.
+    pub fn with_standalone_scaler(self, standalone_scaler: bool) -> Self {
+        KanConfig { standalone_scaler, ..self }
+    }
+
+    /// Sets the base branch's activation.
+    pub fn with_base_activation(self, base_activation: BaseActivation) -> Self {
+        KanConfig { base_activation, ..self }
+    }
+
+    /// Sets the mix of uniform knots in `update_grid`.
+    pub fn with_grid_eps(self, grid_eps: f64) -> Self {
+        KanConfig { grid_eps, ..self }
+    }
+
     /// Checks every field; the message names the field.
     pub fn validate(&self) -> Result<(), KanError> {
         let fail = |m: String| Err(KanError::Config(m));
         if self.grid_size == 0 {
             return fail("grid_size must be at least 1".into());
         }
-        if self.spline_order > 10 {
-            return fail(format!("spline_order must be at most 10, got {}", self.spline_order));
+        if self.spline_order > crate::bases::MAX_NONZERO - 1 {
+            return fail(format!(
+                "spline_order must be at most {}, got {}",
+                crate::bases::MAX_NONZERO - 1,
+                self.spline_order
+            ));
         }
         let (lo, hi) = self.grid_range;
         if !(lo.is_finite() && hi.is_finite() && lo < hi) {
@@ -120,6 +199,12 @@ impl KanConfig {
     /// Features per input in the fused layout: the base activation, then the G + k bases.
     pub fn n_features(&self) -> usize {
         self.n_bases() + 1
+    }
+
+    /// Trained parameters of one `n_in → n_out` layer: base and spline
+    /// weights, and the scaler when it is standalone.
+    pub fn layer_params(&self, n_in: usize, n_out: usize) -> usize {
+        n_in * n_out * (1 + self.n_bases() + usize::from(self.standalone_scaler))
     }
 
     /// The uniform knots of one input: `grid_range` cut into G intervals,

@@ -3,7 +3,7 @@
 use rand::Rng;
 
 use crate::KanError;
-use crate::basis::{MAX_NONZERO, nonzero_bases};
+use crate::bases::{MAX_NONZERO, nonzero_bases};
 
 /// Kaiming-uniform values for a `rows × fan_in` matrix with negative slope `a`,
 /// as `torch.nn.init.kaiming_uniform_`: U(−b, b), b = √3·√(2/(1+a²))/√fan_in.

@@ -1,10 +1,13 @@
-//! `KanLinear`, one KAN layer, and `Kan`, a stack of them.
+//! [`KanLinear`], one KAN layer, and its inference-only [`KanLinearSnapshot`].
+
+use std::sync::Mutex;
 
 use candle_core::{D, DType, Device, Module, Tensor, Var};
-use candle_nn::{VarBuilder, VarMap};
+use candle_nn::{Init, VarBuilder};
 use rand::Rng;
 
-use crate::basis::{LayerKnots, fused_features, reference_features};
+use crate::bases::LayerKnots;
+use crate::features::{KanFeatures, fused_features, reference_features};
 use crate::fit::{curve_to_coeff, dense_bases, kaiming_uniform};
 use crate::{KanConfig, KanError};
 
@@ -18,61 +21,110 @@ use crate::{KanConfig, KanError};
 /// Tensor names (under the builder's prefix): `base_weight` [out, in],
 /// `spline_weight` [out, in, G+k], `spline_scaler` [out, in] (with the
 /// standalone scaler), `grid` [in, G+2k+1] (stored, never trained).
-#[derive(Debug, Clone)]
+///
+/// The layer holds its four tensors as [`Var`]s. Built from a
+/// [`VarBuilder`] over a [`candle_nn::VarMap`], they are the map's own
+/// variables, so an optimiser over `varmap.all_vars()` trains them and
+/// `varmap.load` replaces them; [`update_grid`](Self::update_grid) sets
+/// them in place. However the grid gets its values, the forward pass uses
+/// the grid that is in the tensor: the knot table derived from it is
+/// rebuilt whenever the tensor's contents differ from what it was built
+/// from.
+#[derive(Debug)]
 pub struct KanLinear {
     config: KanConfig,
     n_in: usize,
     n_out: usize,
-    prefix: String,
-    base_weight: Tensor,
-    spline_weight: Tensor,
-    spline_scaler: Option<Tensor>,
-    grid: Tensor,
-    /// The grid prepared for the fused op, rebuilt only when the grid changes.
-    knots: LayerKnots,
+    base_weight: Var,
+    spline_weight: Var,
+    spline_scaler: Option<Var>,
+    grid: Var,
+    /// The grid prepared for the fused op, checked against `grid` on use.
+    knots: Mutex<Option<LayerKnots>>,
+}
+
+impl Clone for KanLinear {
+    /// A second handle to the same variables (as cloning a candle `Linear`
+    /// shares its tensors).
+    fn clone(&self) -> Self {
+        let knots = self.knots.lock().map(|k| k.clone()).unwrap_or(None);
+        KanLinear {
+            config: self.config,
+            n_in: self.n_in,
+            n_out: self.n_out,
+            base_weight: self.base_weight.clone(),
+            spline_weight: self.spline_weight.clone(),
+            spline_scaler: self.spline_scaler.clone(),
+            grid: self.grid.clone(),
+            knots: Mutex::new(knots),
+        }
+    }
+}
+
+/// Where a constructor's variables come from: shape and name to variable.
+type VarSource<'a> = dyn Fn(Vec<usize>, &str) -> Result<Var, KanError> + 'a;
+
+/// The checks every constructor makes before touching a tensor.
+pub(crate) fn check_build(
+    config: &KanConfig,
+    widths: &[usize],
+    dtype: DType,
+    device: &Device,
+) -> Result<(), KanError> {
+    config.validate()?;
+    if widths.len() < 2 {
+        return Err(KanError::Widths {
+            widths: widths.to_vec(),
+            reason: "a KAN needs at least two widths (input and output)",
+        });
+    }
+    if widths.contains(&0) {
+        return Err(KanError::Widths { widths: widths.to_vec(), reason: "every width must be at least 1" });
+    }
+    if !matches!(dtype, DType::F32 | DType::F64) {
+        return Err(KanError::UnsupportedDtype(dtype));
+    }
+    match device {
+        Device::Cpu => Ok(()),
+        Device::Cuda(_) => Err(KanError::UnsupportedDevice("CUDA".into())),
+        Device::Metal(_) => Err(KanError::UnsupportedDevice("Metal".into())),
+    }
 }
 
 impl KanLinear {
-    /// Loads (or, from a [`VarMap`] already holding them, shares) the layer's
-    /// tensors through `vb`.
-    pub fn new(config: KanConfig, n_in: usize, n_out: usize, vb: VarBuilder) -> Result<Self, KanError> {
-        config.validate()?;
-        let base_weight = vb.get((n_out, n_in), "base_weight")?;
-        let spline_weight = vb.get((n_out, n_in, config.n_bases()), "spline_weight")?;
-        let spline_scaler =
-            if config.standalone_scaler { Some(vb.get((n_out, n_in), "spline_scaler")?) } else { None };
-        let grid = vb.get((n_in, config.n_knots()), "grid")?;
-        let knots = LayerKnots::from_grid(&grid, config.spline_order)?;
-        Ok(KanLinear {
-            config,
-            n_in,
-            n_out,
-            prefix: vb.prefix(),
-            base_weight,
-            spline_weight,
-            spline_scaler,
-            grid,
-            knots,
-        })
+    /// The layer whose tensors `vb` holds (a VarMap, safetensors, tensors
+    /// in memory): candle's usual loading route.
+    pub fn new(config: &KanConfig, n_in: usize, n_out: usize, vb: VarBuilder) -> Result<Self, KanError> {
+        check_build(config, &[n_in, n_out], vb.dtype(), vb.device())?;
+        let get = |shape: Vec<usize>, name: &str| -> Result<Var, KanError> {
+            let tensor = vb.get(shape, name)?;
+            if tensor.dtype() != vb.dtype() {
+                return Err(KanError::UnsupportedDtype(tensor.dtype()));
+            }
+            Ok(Var::from_tensor(&tensor)?)
+        };
+        KanLinear::from_vars(config, n_in, n_out, &get)
     }
 
-    /// A freshly initialised layer whose variables are inserted into `varmap`
-    /// under `prefix`, drawn from `rng` as efficient-kan does: Kaiming-uniform
-    /// base weights (a = √5·scale_base), spline weights fitted by least squares
-    /// to uniform noise of scale `scale_noise / G` at the grid points, and a
-    /// Kaiming-uniform scaler (a = √5·scale_spline).
-    #[allow(clippy::too_many_arguments)]
+    /// A freshly initialised layer, drawn from `rng` as efficient-kan does:
+    /// Kaiming-uniform base weights (a = √5·scale_base), spline weights
+    /// fitted by least squares to uniform noise of scale `scale_noise / G`
+    /// at the grid points, a Kaiming-uniform scaler (a = √5·scale_spline),
+    /// and uniform knots over `grid_range`.
+    ///
+    /// Over a `VarBuilder` of a [`candle_nn::VarMap`] the variables are
+    /// created in (or overwritten in) the map under the builder's prefix;
+    /// over any other builder the layer keeps them to itself (reach them
+    /// with [`trainable_vars`](Self::trainable_vars)). The same seed gives
+    /// the same layer: candle's own generator is never used.
     pub fn init(
-        config: KanConfig,
+        config: &KanConfig,
         n_in: usize,
         n_out: usize,
-        varmap: &VarMap,
-        prefix: &str,
-        dtype: DType,
-        device: &Device,
+        vb: VarBuilder,
         rng: &mut impl Rng,
     ) -> Result<Self, KanError> {
-        config.validate()?;
+        check_build(config, &[n_in, n_out], vb.dtype(), vb.device())?;
         let (g, k) = (config.grid_size, config.spline_order);
         let one = config.uniform_knots();
         let knots: Vec<f64> = (0..n_in).flat_map(|_| one.iter().copied()).collect();
@@ -85,67 +137,121 @@ impl KanLinear {
         let scale = if config.standalone_scaler { 1.0 } else { config.scale_spline };
         let spline: Vec<f64> =
             curve_to_coeff(&xs, &noise, &knots, n_in, n_out, k)?.into_iter().map(|c| c * scale).collect();
-        let mut tensors = vec![
-            ("base_weight", Tensor::from_vec(base, (n_out, n_in), device)?),
-            ("spline_weight", Tensor::from_vec(spline, (n_out, n_in, config.n_bases()), device)?),
-            ("grid", Tensor::from_vec(knots, (n_in, config.n_knots()), device)?),
+        let scaler = config
+            .standalone_scaler
+            .then(|| kaiming_uniform(rng, n_out * n_in, n_in, 5f64.sqrt() * config.scale_spline));
+        let device = vb.device().clone();
+        let mut drawn = vec![
+            ("base_weight", Tensor::from_vec(base, (n_out, n_in), &device)?),
+            ("spline_weight", Tensor::from_vec(spline, (n_out, n_in, config.n_bases()), &device)?),
+            ("grid", Tensor::from_vec(knots, (n_in, config.n_knots()), &device)?),
         ];
-        if config.standalone_scaler {
-            let scaler = kaiming_uniform(rng, n_out * n_in, n_in, 5f64.sqrt() * config.scale_spline);
-            tensors.push(("spline_scaler", Tensor::from_vec(scaler, (n_out, n_in), device)?));
+        if let Some(scaler) = scaler {
+            drawn.push(("spline_scaler", Tensor::from_vec(scaler, (n_out, n_in), &device)?));
         }
-        {
-            let mut data =
-                varmap.data().lock().map_err(|_| KanError::Config("var map lock poisoned".into()))?;
-            for (name, t) in tensors {
-                let path = if prefix.is_empty() { name.to_string() } else { format!("{prefix}.{name}") };
-                data.insert(path, Var::from_tensor(&t.to_dtype(dtype)?)?);
-            }
-        }
-        let vb = VarBuilder::from_varmap(varmap, dtype, device);
-        let vb = if prefix.is_empty() { vb } else { vb.pp(prefix) };
-        KanLinear::new(config, n_in, n_out, vb)
+        let get = |shape: Vec<usize>, name: &str| -> Result<Var, KanError> {
+            let value = drawn
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, t)| t.to_dtype(vb.dtype()))
+                .ok_or_else(|| KanError::Config(format!("no initial value for `{name}`")))??;
+            let var = Var::from_tensor(&vb.get_with_hints(shape, name, Init::Const(0.0))?)?;
+            var.set(&value)?;
+            Ok(var)
+        };
+        KanLinear::from_vars(config, n_in, n_out, &get)
     }
 
+    fn from_vars(
+        config: &KanConfig,
+        n_in: usize,
+        n_out: usize,
+        get: &VarSource<'_>,
+    ) -> Result<Self, KanError> {
+        let base_weight = get(vec![n_out, n_in], "base_weight")?;
+        let spline_weight = get(vec![n_out, n_in, config.n_bases()], "spline_weight")?;
+        let grid = get(vec![n_in, config.n_knots()], "grid")?;
+        let spline_scaler =
+            if config.standalone_scaler { Some(get(vec![n_out, n_in], "spline_scaler")?) } else { None };
+        Ok(KanLinear {
+            config: *config,
+            n_in,
+            n_out,
+            base_weight,
+            spline_weight,
+            spline_scaler,
+            grid,
+            knots: Mutex::new(None),
+        })
+    }
+
+    /// The layer's hyper-parameters.
     pub fn config(&self) -> &KanConfig {
         &self.config
     }
 
+    /// Input width.
     pub fn n_in(&self) -> usize {
         self.n_in
     }
 
+    /// Output width.
     pub fn n_out(&self) -> usize {
         self.n_out
     }
 
+    /// W_b, [out, in].
     pub fn base_weight(&self) -> &Tensor {
-        &self.base_weight
+        self.base_weight.as_tensor()
     }
 
+    /// W_s, [out, in, G+k] (unscaled).
     pub fn spline_weight(&self) -> &Tensor {
-        &self.spline_weight
+        self.spline_weight.as_tensor()
     }
 
+    /// The standalone scaler, [out, in], if the config has one.
     pub fn spline_scaler(&self) -> Option<&Tensor> {
-        self.spline_scaler.as_ref()
+        self.spline_scaler.as_ref().map(Var::as_tensor)
     }
 
+    /// The knots of every input, [in, G+2k+1].
     pub fn grid(&self) -> &Tensor {
-        &self.grid
+        self.grid.as_tensor()
+    }
+
+    /// The variables an optimiser trains: base and spline weights and the
+    /// scaler; never the grid, which only [`update_grid`](Self::update_grid) moves.
+    pub fn trainable_vars(&self) -> Vec<Var> {
+        let mut vars = vec![self.base_weight.clone(), self.spline_weight.clone()];
+        vars.extend(self.spline_scaler.clone());
+        vars
+    }
+
+    /// Every tensor of the layer by its name (`base_weight`,
+    /// `spline_weight`, `spline_scaler`, `grid`), as a file stores them.
+    pub fn named_tensors(&self) -> Vec<(&'static str, Tensor)> {
+        let mut tensors = vec![
+            ("base_weight", self.base_weight.as_tensor().clone()),
+            ("spline_weight", self.spline_weight.as_tensor().clone()),
+            ("grid", self.grid.as_tensor().clone()),
+        ];
+        if let Some(scaler) = &self.spline_scaler {
+            tensors.push(("spline_scaler", scaler.as_tensor().clone()));
+        }
+        tensors
     }
 
     /// Trained parameters: base and spline weights and the scaler.
     pub fn n_params(&self) -> usize {
-        let scaler = if self.config.standalone_scaler { self.n_out * self.n_in } else { 0 };
-        self.n_out * self.n_in * (1 + self.config.n_bases()) + scaler
+        self.config.layer_params(self.n_in, self.n_out)
     }
 
     /// W_s ⊙ scaler, [out, in, G+k].
     pub fn scaled_spline_weight(&self) -> candle_core::Result<Tensor> {
         match &self.spline_scaler {
             Some(scaler) => self.spline_weight.broadcast_mul(&scaler.unsqueeze(2)?),
-            None => Ok(self.spline_weight.clone()),
+            None => Ok(self.spline_weight.as_tensor().clone()),
         }
     }
 
@@ -155,11 +261,24 @@ impl KanLinear {
         w.reshape((self.n_out, self.n_in * self.config.n_features()))?.t()?.contiguous()
     }
 
-    fn as_rows(&self, x: &Tensor) -> candle_core::Result<(Tensor, Vec<usize>)> {
+    /// The knot table of the grid as it is now, rebuilt if the grid
+    /// variable's contents changed since it was last built.
+    pub(crate) fn knots(&self) -> candle_core::Result<LayerKnots> {
+        let mut cached =
+            self.knots.lock().map_err(|_| candle_core::Error::msg("kan-layer: knot cache lock poisoned"))?;
+        if let Some(knots) = cached.as_ref().filter(|k| k.describes(self.grid.as_tensor())) {
+            return Ok(knots.clone());
+        }
+        let knots = LayerKnots::from_grid(self.grid.as_tensor(), self.config.spline_order)?;
+        *cached = Some(knots.clone());
+        Ok(knots)
+    }
+
+    fn as_rows(&self, x: &Tensor) -> Result<(Tensor, Vec<usize>), KanError> {
         let dims = x.dims().to_vec();
         match dims.last() {
             Some(&n) if n == self.n_in => {}
-            _ => candle_core::bail!("KanLinear: expected last dimension {}, got shape {dims:?}", self.n_in),
+            _ => return Err(KanError::InputShape { expected: self.n_in, found: dims }),
         }
         let rows = dims[..dims.len() - 1].iter().product::<usize>();
         Ok((x.reshape((rows, self.n_in))?, dims))
@@ -205,26 +324,37 @@ impl KanLinear {
     /// each side; the *unscaled* spline W_s is refitted (the scaler is kept), so
     /// the scaler is applied once, not twice as in efficient-kan.
     ///
-    /// When `varmap` holds this layer's variables they are updated in place,
-    /// so an optimiser over them keeps training the refitted weights.
-    pub fn update_grid(&mut self, x: &Tensor, margin: f64, varmap: Option<&VarMap>) -> Result<(), KanError> {
+    /// The grid and spline variables are set in place, so every other handle
+    /// to them (the `VarMap` the layer was built from, an optimiser) sees the
+    /// refitted values and keeps training them. A sample holding NaN or an
+    /// infinity is refused before anything changes.
+    pub fn update_grid(&self, x: &Tensor, margin: f64) -> Result<(), KanError> {
         let (rows, _) = self.as_rows(x)?;
         let batch = rows.dim(0)?;
         if batch == 0 {
             return Err(KanError::Config("update_grid needs at least one sample".into()));
         }
+        if !margin.is_finite() || margin < 0.0 {
+            return Err(KanError::Config(format!(
+                "update_grid: margin must be finite and ≥ 0, got {margin}"
+            )));
+        }
         let (g, k, n_in, n_out) = (self.config.grid_size, self.config.spline_order, self.n_in, self.n_out);
         let nb = self.config.n_bases();
         let xs: Vec<f64> = rows.to_dtype(DType::F64)?.flatten_all()?.to_vec1()?;
+        if let Some(at) = xs.iter().position(|v| !v.is_finite()) {
+            return Err(KanError::NonFinite { sample: at / n_in, input: at % n_in, value: xs[at] });
+        }
         let weights: Vec<f64> = self.spline_weight.to_dtype(DType::F64)?.flatten_all()?.to_vec1()?;
         let n_knots = self.config.n_knots();
+        let current = self.knots()?;
 
         // The unscaled spline output of every sample, input and output.
         let mut spline_out = vec![0.0; batch * n_in * n_out];
         let mut bases = vec![0.0; nb];
         for s in 0..batch {
             for i in 0..n_in {
-                dense_bases(xs[s * n_in + i], self.knots.input(i), k, nb, &mut bases);
+                dense_bases(xs[s * n_in + i], current.input(i), k, nb, &mut bases);
                 for o in 0..n_out {
                     let w = &weights[(o * n_in + i) * nb..(o * n_in + i + 1) * nb];
                     spline_out[(s * n_in + i) * n_out + o] = w.iter().zip(&bases).map(|(a, b)| a * b).sum();
@@ -252,25 +382,31 @@ impl KanLinear {
         }
         let coeff = curve_to_coeff(&xs, &spline_out, &knots, n_in, n_out, k)?;
         let device = self.spline_weight.device().clone();
-        let dtype = self.spline_weight.dtype();
-        let spline = Tensor::from_vec(coeff, (n_out, n_in, nb), &device)?.to_dtype(dtype)?;
+        let spline =
+            Tensor::from_vec(coeff, (n_out, n_in, nb), &device)?.to_dtype(self.spline_weight.dtype())?;
         let grid = Tensor::from_vec(knots, (n_in, n_knots), &device)?.to_dtype(self.grid.dtype())?;
-        match varmap {
-            Some(varmap) => {
-                let path = |name: &str| {
-                    if self.prefix.is_empty() { name.to_string() } else { format!("{}.{name}", self.prefix) }
-                };
-                let mut varmap = varmap.clone();
-                varmap.set_one(path("spline_weight"), &spline)?;
-                varmap.set_one(path("grid"), &grid)?;
-            }
-            None => {
-                self.spline_weight = spline;
-                self.grid = grid;
-            }
-        }
-        self.knots = LayerKnots::from_grid(&self.grid, k)?;
+        self.spline_weight.set(&spline)?;
+        self.grid.set(&grid)?;
         Ok(())
+    }
+
+    /// The layer's current weights, detached and fused for fast inference.
+    pub fn snapshot(&self) -> candle_core::Result<KanLinearSnapshot> {
+        Ok(KanLinearSnapshot {
+            config: self.config,
+            n_in: self.n_in,
+            n_out: self.n_out,
+            knots: self.knots()?,
+            fused_weight: self.fused_weight()?.detach(),
+        })
+    }
+}
+
+impl Module for KanLinear {
+    fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
+        let (rows, dims) = self.as_rows(x)?;
+        let features = fused_features(&rows, &self.knots()?, self.config.base_activation)?;
+        self.finish(features, &dims)
     }
 }
 
@@ -288,152 +424,20 @@ pub struct KanLinearSnapshot {
     fused_weight: Tensor,
 }
 
-impl KanLinear {
-    /// The layer's current weights, detached and fused for fast inference.
-    pub fn snapshot(&self) -> candle_core::Result<KanLinearSnapshot> {
-        Ok(KanLinearSnapshot {
-            config: self.config,
-            n_in: self.n_in,
-            n_out: self.n_out,
-            knots: self.knots.clone(),
-            fused_weight: self.fused_weight()?.detach(),
-        })
-    }
-}
-
 impl Module for KanLinearSnapshot {
     fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
         let dims = x.dims().to_vec();
         match dims.last() {
             Some(&n) if n == self.n_in => {}
-            _ => candle_core::bail!("KanLinear: expected last dimension {}, got shape {dims:?}", self.n_in),
+            _ => return Err(KanError::InputShape { expected: self.n_in, found: dims }.into()),
         }
         let rows = dims[..dims.len() - 1].iter().product::<usize>();
         let x = x.reshape((rows, self.n_in))?.contiguous()?.detach();
-        let op =
-            crate::basis::KanFeatures { knots: self.knots.clone(), activation: self.config.base_activation };
+        let op = KanFeatures { knots: self.knots.clone(), activation: self.config.base_activation };
         let features = x.apply_op1_no_bwd(&op)?;
         let y = features.reshape((rows, self.n_in * self.config.n_features()))?.matmul(&self.fused_weight)?;
         let mut out_dims = dims[..dims.len() - 1].to_vec();
         out_dims.push(self.n_out);
         y.reshape(out_dims)
-    }
-}
-
-/// A [`Kan`] frozen for inference; see [`KanLinearSnapshot`].
-#[derive(Debug, Clone)]
-pub struct KanSnapshot {
-    layers: Vec<KanLinearSnapshot>,
-}
-
-impl Module for KanSnapshot {
-    fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
-        chain(&self.layers, x)
-    }
-}
-
-/// `x` through `layers` in order.
-fn chain<M: Module>(layers: &[M], x: &Tensor) -> candle_core::Result<Tensor> {
-    let mut x = x.clone();
-    for layer in layers {
-        x = layer.forward(&x)?;
-    }
-    Ok(x)
-}
-
-impl Module for KanLinear {
-    fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
-        let (rows, dims) = self.as_rows(x)?;
-        let features = fused_features(&rows, &self.knots, self.config.base_activation)?;
-        self.finish(features, &dims)
-    }
-}
-
-/// A stack of [`KanLinear`] layers, `widths[0] → widths[1] → …`, named
-/// `layers.{i}` under the builder's prefix.
-#[derive(Debug, Clone)]
-pub struct Kan {
-    layers: Vec<KanLinear>,
-}
-
-impl Kan {
-    pub fn new(config: KanConfig, widths: &[usize], vb: VarBuilder) -> Result<Self, KanError> {
-        if widths.len() < 2 {
-            return Err(KanError::Widths(widths.len()));
-        }
-        let layers = widths
-            .windows(2)
-            .enumerate()
-            .map(|(i, w)| KanLinear::new(config, w[0], w[1], vb.pp(format!("layers.{i}"))))
-            .collect::<Result<_, _>>()?;
-        Ok(Kan { layers })
-    }
-
-    /// A freshly initialised stack in `varmap` (see [`KanLinear::init`]);
-    /// layers draw from `rng` in order.
-    pub fn init(
-        config: KanConfig,
-        widths: &[usize],
-        varmap: &VarMap,
-        prefix: &str,
-        dtype: DType,
-        device: &Device,
-        rng: &mut impl Rng,
-    ) -> Result<Self, KanError> {
-        if widths.len() < 2 {
-            return Err(KanError::Widths(widths.len()));
-        }
-        let layers = widths
-            .windows(2)
-            .enumerate()
-            .map(|(i, w)| {
-                let name =
-                    if prefix.is_empty() { format!("layers.{i}") } else { format!("{prefix}.layers.{i}") };
-                KanLinear::init(config, w[0], w[1], varmap, &name, dtype, device, rng)
-            })
-            .collect::<Result<_, _>>()?;
-        Ok(Kan { layers })
-    }
-
-    pub fn layers(&self) -> &[KanLinear] {
-        &self.layers
-    }
-
-    /// The current weights frozen for fast inference (see [`KanLinearSnapshot`]).
-    pub fn snapshot(&self) -> candle_core::Result<KanSnapshot> {
-        Ok(KanSnapshot { layers: self.layers.iter().map(KanLinear::snapshot).collect::<Result<_, _>>()? })
-    }
-
-    pub fn n_params(&self) -> usize {
-        self.layers.iter().map(KanLinear::n_params).sum()
-    }
-
-    /// Σ of the layers' regularisation losses.
-    pub fn regularization_loss(
-        &self,
-        activation_weight: f64,
-        entropy_weight: f64,
-    ) -> candle_core::Result<Tensor> {
-        let mut total = self.layers[0].regularization_loss(activation_weight, entropy_weight)?;
-        for layer in &self.layers[1..] {
-            total = (total + layer.regularization_loss(activation_weight, entropy_weight)?)?;
-        }
-        Ok(total)
-    }
-
-    /// Updates every layer's grid on the activations `x` reaches it with.
-    pub fn update_grid(&mut self, x: &Tensor, margin: f64, varmap: Option<&VarMap>) -> Result<(), KanError> {
-        let mut x = x.clone();
-        for layer in &mut self.layers {
-            layer.update_grid(&x, margin, varmap)?;
-            x = layer.forward(&x)?;
-        }
-        Ok(())
-    }
-}
-
-impl Module for Kan {
-    fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
-        chain(&self.layers, x)
     }
 }

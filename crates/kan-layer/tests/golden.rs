@@ -29,7 +29,7 @@ fn matches_efficient_kan_to_1e_5() {
     ]);
     let config = KanConfig { grid_size: g, spline_order: k, ..KanConfig::default() };
     let layer =
-        KanLinear::new(config, n_in, n_out, VarBuilder::from_tensors(tensors, DType::F32, &device)).unwrap();
+        KanLinear::new(&config, n_in, n_out, VarBuilder::from_tensors(tensors, DType::F32, &device)).unwrap();
     let input = tensor("input", &[floats(&fixture, "input").len() / n_in, n_in]);
     let expected = floats(&fixture, "output");
     for output in [layer.forward(&input).unwrap(), layer.forward_reference(&input).unwrap()] {

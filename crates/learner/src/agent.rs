@@ -1,10 +1,10 @@
 //! The agent network shared by all agents: observation → one value per action.
 
-use candle_core::{DType, Device, Module, Tensor};
-use candle_nn::{Linear, VarMap};
+use candle_core::{DType, Device, Module, Tensor, Var};
+use candle_nn::{Linear, VarBuilder, VarMap};
 use env_grid::N_ACTIONS;
 use kan_layer::{Kan, KanConfig};
-use qmix_mixer::init::{linear, linear_params};
+use qmix_mixer::init::{linear, linear_params, linear_vars};
 use rand::Rng;
 
 use crate::LearnerError;
@@ -20,6 +20,10 @@ pub trait AgentNetwork: std::fmt::Debug + Send + Sync {
 
     /// Trainable parameters.
     fn n_params(&self) -> usize;
+
+    /// The variables an optimiser trains (the KAN's grids are not among
+    /// them), sharing storage with the var map the network was built into.
+    fn trainable_vars(&self) -> candle_core::Result<Vec<Var>>;
 
     /// Layer widths from the observation to the action values.
     fn widths(&self) -> &[usize];
@@ -79,6 +83,10 @@ impl AgentNetwork for MlpAgent {
         mlp_params(&self.widths)
     }
 
+    fn trainable_vars(&self) -> candle_core::Result<Vec<Var>> {
+        linear_vars(&self.layers.iter().collect::<Vec<_>>())
+    }
+
     fn widths(&self) -> &[usize] {
         &self.widths
     }
@@ -100,6 +108,10 @@ impl AgentNetwork for KanAgent {
         self.kan.n_params()
     }
 
+    fn trainable_vars(&self) -> candle_core::Result<Vec<Var>> {
+        Ok(self.kan.trainable_vars())
+    }
+
     fn frozen(&self) -> candle_core::Result<Option<Box<dyn Module + Send + Sync>>> {
         Ok(Some(Box::new(self.kan.snapshot()?)))
     }
@@ -111,13 +123,12 @@ impl AgentNetwork for KanAgent {
 
 /// Parameters of a KAN with these widths (base, spline and scaler weights).
 pub fn kan_params(config: &KanConfig, widths: &[usize]) -> usize {
-    let per_edge = 1 + config.grid_size + config.spline_order + usize::from(config.standalone_scaler);
-    widths.windows(2).map(|w| w[0] * w[1] * per_edge).sum()
+    widths.windows(2).map(|w| config.layer_params(w[0], w[1])).sum()
 }
 
 /// The KAN layer config of an agent config (efficient-kan's defaults otherwise).
 pub fn kan_config(agent: &AgentConfig) -> KanConfig {
-    KanConfig { grid_size: agent.kan_grid_size, spline_order: agent.kan_spline_order, ..KanConfig::default() }
+    KanConfig::new().with_grid_size(agent.kan_grid_size).with_spline_order(agent.kan_spline_order)
 }
 
 /// The widths of the agent network `agent` describes for observations of
@@ -167,7 +178,8 @@ pub fn build_agent(
     Ok(match kind {
         AgentKind::Mlp => Box::new(MlpAgent::init(&widths, varmap, prefix, device, rng)?),
         AgentKind::Kan => {
-            let kan = Kan::init(kan_config(agent), &widths, varmap, prefix, DType::F32, device, rng)?;
+            let vb = VarBuilder::from_varmap(varmap, DType::F32, device).pp(prefix);
+            let kan = Kan::init(&kan_config(agent), &widths, vb, rng)?;
             Box::new(KanAgent { kan, widths })
         }
     })
@@ -195,14 +207,7 @@ mod tests {
             let varmap = VarMap::new();
             let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
             let net = build_agent(kind, &agent, 40, &varmap, "agent", &Device::Cpu, &mut rng).unwrap();
-            let trained: usize = varmap
-                .data()
-                .lock()
-                .unwrap()
-                .iter()
-                .filter(|(name, _)| !name.ends_with(".grid"))
-                .map(|(_, v)| v.elem_count())
-                .sum();
+            let trained: usize = net.trainable_vars().unwrap().iter().map(|v| v.elem_count()).sum();
             assert_eq!(net.n_params(), trained, "{kind:?}");
             let out = net.forward(&Tensor::zeros((5, 40), DType::F32, &Device::Cpu).unwrap()).unwrap();
             assert_eq!(out.dims(), &[5, N_ACTIONS]);

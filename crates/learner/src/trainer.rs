@@ -202,9 +202,18 @@ impl Trainer {
                 (va.clone(), vb.clone())
             })
             .collect();
-        // The knot grids of KAN layers are buffers, not trained.
+        // What the networks say they train (a KAN's knot grids are buffers),
+        // named as the var map names them, for the optimiser's checkpoint.
+        let trainable: std::collections::HashSet<_> =
+            agent.trainable_vars()?.iter().chain(&mixer.trainable_vars()?).map(|v| v.id()).collect();
         let trained: Vec<(String, Var)> =
-            online.into_iter().filter(|(name, _)| !name.ends_with(".grid")).collect();
+            online.into_iter().filter(|(_, var)| trainable.contains(&var.id())).collect();
+        if trained.len() != trainable.len() {
+            return Err(LearnerError::Config(format!(
+                "{} trainable variables are not in the var map the networks were built into",
+                trainable.len() - trained.len()
+            )));
+        }
         let adam = Adam::new(trained, t.lr)?;
 
         let shape = ReplayShape { n_agents, obs_len, state_len, horizon };

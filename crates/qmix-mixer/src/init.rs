@@ -36,3 +36,16 @@ pub fn linear(
 pub fn linear_params(n_in: usize, n_out: usize) -> usize {
     n_in * n_out + n_out
 }
+
+/// The weight and bias variables of `layers`, sharing their storage (so an
+/// optimiser over them trains the layers).
+pub fn linear_vars(layers: &[&Linear]) -> candle_core::Result<Vec<Var>> {
+    let mut vars = Vec::new();
+    for layer in layers {
+        vars.push(Var::from_tensor(layer.weight())?);
+        if let Some(bias) = layer.bias() {
+            vars.push(Var::from_tensor(bias)?);
+        }
+    }
+    Ok(vars)
+}

@@ -1,4 +1,4 @@
-use candle_core::{D, Device, Module, Tensor};
+use candle_core::{D, Device, Module, Tensor, Var};
 use candle_nn::{Linear, VarMap};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
@@ -17,6 +17,10 @@ pub trait Mixer: std::fmt::Debug + Send + Sync {
 
     /// Trainable parameters.
     fn n_params(&self) -> usize;
+
+    /// The variables an optimiser trains (handles to the same storage as
+    /// the var map the mixer was built into).
+    fn trainable_vars(&self) -> candle_core::Result<Vec<Var>>;
 }
 
 /// Which mixer, as configs spell it.
@@ -126,6 +130,10 @@ impl Mixer for NoMixer {
     fn n_params(&self) -> usize {
         0
     }
+
+    fn trainable_vars(&self) -> candle_core::Result<Vec<Var>> {
+        Ok(Vec::new())
+    }
 }
 
 /// VDN: the team's value is the sum of the agents'.
@@ -143,6 +151,10 @@ impl Mixer for VdnMixer {
 
     fn n_params(&self) -> usize {
         0
+    }
+
+    fn trainable_vars(&self) -> candle_core::Result<Vec<Var>> {
+        Ok(Vec::new())
     }
 }
 
@@ -220,6 +232,19 @@ impl Mixer for QmixMixer {
     fn n_params(&self) -> usize {
         self.n_params
     }
+
+    fn trainable_vars(&self) -> candle_core::Result<Vec<Var>> {
+        let layers = [
+            &self.hyper_w1.0,
+            &self.hyper_w1.1,
+            &self.hyper_b1,
+            &self.hyper_w_final.0,
+            &self.hyper_w_final.1,
+            &self.value.0,
+            &self.value.1,
+        ];
+        crate::init::linear_vars(&layers)
+    }
 }
 
 #[cfg(test)]
@@ -242,6 +267,8 @@ mod tests {
         let mixer = QmixMixer::init(3, 10, 8, 16, &varmap, "mixer", &Device::Cpu, &mut rng).unwrap();
         let in_varmap: usize = varmap.all_vars().iter().map(|v| v.elem_count()).sum();
         assert_eq!(mixer.n_params(), in_varmap);
+        let trainable: usize = mixer.trainable_vars().unwrap().iter().map(|v| v.elem_count()).sum();
+        assert_eq!(trainable, in_varmap);
     }
 
     #[test]
