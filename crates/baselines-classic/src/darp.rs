@@ -55,6 +55,8 @@ use std::collections::VecDeque;
 use env_grid::{Env, Grid};
 use rand::Rng;
 
+use crate::paths::distances;
+
 /// The 2×2 coarse graining of a map.
 #[derive(Debug, Clone)]
 pub struct MegaGrid {
@@ -207,25 +209,6 @@ fn region_sizes(assignment: &[Option<usize>], n_agents: usize) -> Vec<usize> {
 /// Largest minus smallest region.
 fn spread(sizes: &[usize]) -> usize {
     sizes.iter().max().unwrap_or(&0) - sizes.iter().min().unwrap_or(&0)
-}
-
-/// Geodesic distances (legal moves) from `from` to every map cell.
-pub(crate) fn distances(grid: &Grid, from: u32) -> Vec<u32> {
-    let mut dist = vec![u32::MAX; grid.n_cells()];
-    let mut queue = VecDeque::from([from]);
-    dist[from as usize] = 0;
-    while let Some(cell) = queue.pop_front() {
-        let (row, col) = grid.position(cell);
-        for action in grid.available(row, col).iter() {
-            if let Some(next) = grid.apply(cell, action) {
-                if dist[next as usize] == u32::MAX {
-                    dist[next as usize] = dist[cell as usize] + 1;
-                    queue.push_back(next);
-                }
-            }
-        }
-    }
-    dist
 }
 
 /// Divides the usable mega cells among agents whose origins are the

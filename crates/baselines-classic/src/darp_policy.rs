@@ -4,9 +4,9 @@ use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, Env, Grid};
 
 use crate::darp::{DarpOutcome, DarpParams, MegaGrid, divide, origins, region_components, stc_cycle};
-use crate::paths::{FirstMoves, move_between, shortest_path};
-use crate::policy::check_slots;
-use crate::{Policy, PolicyError};
+use mvpm_policy::{Policy, PolicyError, check_slots};
+
+use crate::paths::{Bfs, move_between, shortest_path};
 
 /// What the planner decided at reset.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,7 +37,7 @@ pub struct DarpPolicy {
     cursors: Vec<Option<usize>>,
     /// Per agent, per map cell: its first position on the agent's route.
     position_on_route: Vec<Vec<u32>>,
-    paths: FirstMoves,
+    paths: Bfs,
 }
 
 impl DarpPolicy {

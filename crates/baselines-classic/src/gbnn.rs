@@ -1,11 +1,9 @@
-use env_grid::seeding::{Stream, stream_rng};
+use env_grid::seeding::{Stream, TieBreak, stream_rng};
 use env_grid::{Action, Env, Grid};
-use rand::Rng;
+use mvpm_policy::{Policy, PolicyError, check_slots};
 use rand_chacha::ChaCha8Rng;
 
-use crate::paths::FirstMoves;
-use crate::policy::check_slots;
-use crate::{Policy, PolicyError};
+use crate::paths::Bfs;
 
 /// Glasius bio-inspired neural network coverage (Glasius, Komoda & Gielen 1995;
 /// Zhu et al., JIRS 94, 2019), made persistent.
@@ -53,7 +51,7 @@ pub struct GbnnPolicy {
     reserved: Vec<u32>,
     /// Per information-map cell: its value this step (see the type's docs).
     cell_value: Vec<f64>,
-    paths: FirstMoves,
+    paths: Bfs,
 }
 
 /// Decay of the lateral weights with squared distance.
@@ -95,7 +93,7 @@ impl Default for GbnnPolicy {
             synapses: Vec::new(),
             reserved: Vec::new(),
             cell_value: Vec::new(),
-            paths: FirstMoves::default(),
+            paths: Bfs::default(),
         }
     }
 }
@@ -145,21 +143,19 @@ impl GbnnPolicy {
     /// corner), or activity would leak through walls.
     fn build_synapses(&mut self, grid: &Grid) {
         let lateral = [(-GAMMA).exp(), (-2.0 * GAMMA).exp()];
-        let (h, w) = (grid.height() as i64, grid.width() as i64);
+        let w = grid.width();
         self.synapse_start.clear();
         self.synapses.clear();
         for cell in 0..grid.n_cells() as u32 {
             self.synapse_start.push(self.synapses.len() as u32);
             let (r, c) = grid.position(cell);
-            for dr in -1i64..=1 {
-                for dc in -1i64..=1 {
-                    let (nr, nc) = (r as i64 + dr, c as i64 + dc);
-                    if (dr, dc) == (0, 0) || nr < 0 || nc < 0 || nr >= h || nc >= w {
+            for dr in -1i32..=1 {
+                for dc in -1i32..=1 {
+                    if (dr, dc) == (0, 0) {
                         continue;
                     }
-                    let cuts_corner =
-                        dr != 0 && dc != 0 && !(grid.is_free(nr as usize, c) && grid.is_free(r, nc as usize));
-                    if !cuts_corner {
+                    let Some((nr, nc)) = grid.neighbour(r, c, dr, dc) else { continue };
+                    if grid.corner_clear(r, c, dr, dc) {
                         self.synapses
                             .push(((nr * w + nc) as u32, lateral[(dr.abs() + dc.abs() - 1) as usize]));
                     }
@@ -173,14 +169,16 @@ impl GbnnPolicy {
     /// unreserved cell (nearest among equals).
     fn head_for_activity(&mut self, env: &Env, start: u32) -> Action {
         let mut paths = std::mem::take(&mut self.paths);
-        let (mut best, mut best_move) = (f64::NEG_INFINITY, Action::Stay);
-        paths.search(env.world().grid(), start, |cell, _, first_move| {
+        let (mut best, mut best_cell) = (f64::NEG_INFINITY, start);
+        let grid = env.world().grid();
+        paths.run_moves(grid, &[start], |cell, d| {
             let c = cell as usize;
-            if self.activity[c] > best && self.reserved[c] == 0 {
-                (best, best_move) = (self.activity[c], first_move);
+            if d > 0 && self.activity[c] > best && self.reserved[c] == 0 {
+                (best, best_cell) = (self.activity[c], cell);
             }
             false
         });
+        let best_move = paths.first_move(grid, start, best_cell);
         self.paths = paths;
         best_move
     }
@@ -242,7 +240,8 @@ impl Policy for GbnnPolicy {
             let cell = env.agent_cells()[agent_idx];
             self.reserved[cell as usize] = 0;
             let (row, col) = grid.position(cell);
-            let (mut best, mut best_score, mut ties) = (Action::Stay, 0.0, 0u32);
+            // Only positive activity draws an agent: its fallback scores 0.
+            let mut pick = TieBreak::new(Action::Stay, 0.0, 1e-12);
             for candidate in grid.available(row, col).iter().filter(|a| *a != Action::Stay) {
                 let Some(target) = grid.apply(cell, candidate) else { continue };
                 if self.reserved[target as usize] != 0 {
@@ -253,16 +252,12 @@ impl Policy for GbnnPolicy {
                     None => 1.0,
                 };
                 let score = self.activity[target as usize] * straight;
-                if score > best_score + 1e-12 {
-                    (best, best_score, ties) = (candidate, score, 1);
-                } else if score > 0.0 && (score - best_score).abs() <= 1e-12 {
-                    ties += 1;
-                    if self.rng.random_range(0..ties) == 0 {
-                        best = candidate;
-                    }
+                if score > 0.0 {
+                    pick.offer(candidate, score, &mut self.rng);
                 }
             }
-            if best_score <= 0.0 {
+            let mut best = pick.best();
+            if pick.score() <= 0.0 {
                 best = self.head_for_activity(env, cell);
             }
             let unseen_left = env.info().n_covered() < env.info().n_free();

@@ -1,11 +1,9 @@
-use env_grid::seeding::{Stream, stream_rng};
+use env_grid::seeding::{Stream, TieBreak, stream_rng};
 use env_grid::{Action, Env};
-use rand::Rng;
+use mvpm_policy::{Policy, PolicyError, check_slots};
 use rand_chacha::ChaCha8Rng;
 
-use crate::paths::FirstMoves;
-use crate::policy::check_slots;
-use crate::{Policy, PolicyError};
+use crate::paths::Bfs;
 
 /// Coordinated greedy information gain (beyond the paper; after Machado et
 /// al.'s greedy patrolling agents).
@@ -25,7 +23,7 @@ pub struct GreedyPolicy {
     /// Per information-map cell: the stamp of the step that claimed it.
     claimed: Vec<u32>,
     stamp: u32,
-    paths: FirstMoves,
+    paths: Bfs,
     /// Per information-map index of a free cell: the indices of its free
     /// 8-neighbours, `u32::MAX` for obstacles and the map's outside.
     neighbours: Vec<[u32; 8]>,
@@ -45,7 +43,7 @@ impl Default for GreedyPolicy {
             rng: stream_rng(0, Stream::Exploration),
             claimed: Vec::new(),
             stamp: 0,
-            paths: FirstMoves::default(),
+            paths: Bfs::default(),
             neighbours: Vec::new(),
         }
     }
@@ -111,14 +109,16 @@ impl GreedyPolicy {
     /// with the largest unclaimed footprint gain per step, gain / (1 + d).
     fn head_for_value(&mut self, env: &Env, start: u32) -> Action {
         let mut paths = std::mem::take(&mut self.paths);
-        let (mut best_score, mut best_move) = (0.0, Action::Stay);
-        paths.search(env.world().grid(), start, |cell, d, first_move| {
-            let score = self.gain(env, cell) / f64::from(1 + d);
+        let (mut best_score, mut best_cell) = (0.0, start);
+        let grid = env.world().grid();
+        paths.run_moves(grid, &[start], |cell, d| {
+            let score = if d > 0 { self.gain(env, cell) / f64::from(1 + d) } else { 0.0 };
             if score > best_score {
-                (best_score, best_move) = (score, first_move);
+                (best_score, best_cell) = (score, cell);
             }
             false
         });
+        let best_move = paths.first_move(grid, start, best_cell);
         self.paths = paths;
         best_move
     }
@@ -135,14 +135,8 @@ fn free_neighbours(env: &Env) -> Vec<[u32; 8]> {
         let list = &mut neighbours[world.info_index(cell)];
         for (slot, action) in Action::ALL.iter().filter(|a| **a != Action::Stay).enumerate() {
             let (dr, dc) = action.delta();
-            let (r, c) = (row as i64 + i64::from(dr), col as i64 + i64::from(dc));
-            if r >= 0
-                && c >= 0
-                && (r as usize) < grid.height()
-                && (c as usize) < grid.width()
-                && grid.is_free(r as usize, c as usize)
-            {
-                list[slot] = world.info_index((r as usize * grid.width() + c as usize) as u32) as u32;
+            if let Some((r, c)) = grid.neighbour(row, col, dr, dc).filter(|&(r, c)| grid.is_free(r, c)) {
+                list[slot] = world.info_index((r * grid.width() + c) as u32) as u32;
             }
         }
     }
@@ -178,19 +172,12 @@ impl Policy for GreedyPolicy {
         for (agent_idx, action) in actions.iter_mut().enumerate() {
             let cell = env.agent_cells()[agent_idx];
             let (row, col) = grid.position(cell);
-            let (mut best, mut best_gain, mut ties) = (Action::Stay, f64::NEG_INFINITY, 0u32);
+            let mut pick = TieBreak::new(Action::Stay, f64::NEG_INFINITY, 1e-12);
             for candidate in grid.available(row, col).iter() {
                 let Some(target) = grid.apply(cell, candidate) else { continue };
-                let gain = self.gain(env, target);
-                if gain > best_gain + 1e-12 {
-                    (best, best_gain, ties) = (candidate, gain, 1);
-                } else if (gain - best_gain).abs() <= 1e-12 {
-                    ties += 1;
-                    if self.rng.random_range(0..ties) == 0 {
-                        best = candidate;
-                    }
-                }
+                pick.offer(candidate, self.gain(env, target), &mut self.rng);
             }
+            let mut best = pick.best();
             let unseen_left = env.info().n_covered() < env.info().n_free();
             let new_nearby = grid
                 .available(row, col)
@@ -199,7 +186,7 @@ impl Policy for GreedyPolicy {
                 .any(|target| self.sees_new(env, target));
             if unseen_left && !new_nearby {
                 best = self.head_for_frontier(env, cell);
-            } else if best_gain <= 1e-12 {
+            } else if pick.score() <= 1e-12 {
                 best = self.head_for_value(env, cell);
             }
             let target = grid.apply(cell, best).unwrap_or(cell);

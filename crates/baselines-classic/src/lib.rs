@@ -1,5 +1,6 @@
-//! Classic planners for persistent monitoring, behind the [`Policy`] seam
-//! that learned policies implement too.
+//! Classic planners for persistent monitoring, behind the
+//! [`Policy`](mvpm_policy::Policy) seam of `mvpm-policy`, which learned
+//! policies implement too.
 //!
 //! A policy is asked once per step for one action per agent. It sees the
 //! whole [`Env`](env_grid::Env): planners such as the coordinated greedy one
@@ -36,6 +37,7 @@
 //!
 //! This crate does no IO and knows nothing of tensors.
 
+#![forbid(unsafe_code)]
 // Library code reports failures as errors; unwrap stays in tests.
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 
@@ -44,11 +46,21 @@ mod darp_policy;
 mod gbnn;
 mod greedy;
 mod paths;
-mod policy;
 mod random;
+
+use mvpm_policy::{ClassicAlgorithm, Policy};
 
 pub use darp_policy::{DarpPlan, DarpPolicy, MegaGridSummary};
 pub use gbnn::GbnnPolicy;
 pub use greedy::GreedyPolicy;
-pub use policy::{ClassicAlgorithm, Policy, PolicyError};
 pub use random::RandomPolicy;
+
+/// A fresh policy of a classic algorithm.
+pub fn policy(algorithm: ClassicAlgorithm) -> Box<dyn Policy> {
+    match algorithm {
+        ClassicAlgorithm::Random => Box::new(RandomPolicy::default()),
+        ClassicAlgorithm::Gbnn => Box::new(GbnnPolicy::default()),
+        ClassicAlgorithm::Darp => Box::new(DarpPolicy::default()),
+        ClassicAlgorithm::Greedy => Box::new(GreedyPolicy::default()),
+    }
+}

@@ -2,8 +2,7 @@ use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, Env};
 use rand_chacha::ChaCha8Rng;
 
-use crate::policy::check_slots;
-use crate::{Policy, PolicyError};
+use mvpm_policy::{Policy, PolicyError, check_slots};
 
 /// Uniform over each agent's available actions (the paper's Random row).
 #[derive(Debug, Clone)]
@@ -28,8 +27,8 @@ impl Policy for RandomPolicy {
 
     fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
         check_slots(env, actions)?;
-        for (agent_idx, action) in actions.iter_mut().enumerate() {
-            *action = env.available_actions(agent_idx).sample(&mut self.rng);
+        for (action, mask) in actions.iter_mut().zip(env.action_masks()) {
+            *action = mask.sample(&mut self.rng);
         }
         Ok(())
     }

@@ -5,9 +5,10 @@ mod common;
 
 use std::sync::Arc;
 
-use baselines_classic::{ClassicAlgorithm, DarpPolicy, Policy};
+use baselines_classic::DarpPolicy;
 use common::{play, text_world};
 use env_grid::Env;
+use mvpm_policy::{ClassicAlgorithm, Policy};
 use proptest::prelude::*;
 
 /// A valid map text: free cells carved out of solid rock, each step opening
@@ -68,10 +69,10 @@ proptest! {
         // Long enough for a depth-first tour or an STC loop with detours.
         let horizon = (6 * n_free) as u32 + 20;
         let world = text_world(&text, horizon);
-        for algorithm in ClassicAlgorithm::ALL {
+        for algorithm in <ClassicAlgorithm as strum::VariantArray>::VARIANTS.iter().copied() {
             let mut env = Env::new(Arc::clone(&world), n_agents).unwrap();
             env.reset(seed);
-            let mut policy = algorithm.policy();
+            let mut policy = baselines_classic::policy(algorithm);
             policy.reset(&env, seed);
             let (coverage, _) = play(&mut env, policy.as_mut());
             if algorithm.name() != "random" {

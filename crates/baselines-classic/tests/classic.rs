@@ -4,9 +4,9 @@ mod common;
 
 use std::sync::Arc;
 
-use baselines_classic::{ClassicAlgorithm, Policy};
 use common::{paper_world, play, text_world};
 use env_grid::{Action, Env, World};
+use mvpm_policy::{ClassicAlgorithm, Policy};
 
 /// One episode from `seed`; see [`play`].
 fn episode(world: &Arc<World>, n_agents: usize, policy: &mut dyn Policy, seed: u64) -> (f64, u32) {
@@ -21,7 +21,7 @@ fn greedy_covers_every_paper_map_and_keeps_moving() {
     for (map, horizon) in [("map1", 1000), ("map2", 1000), ("map3", 400)] {
         let world = paper_world(map, horizon);
         for n_agents in [3, 6, 9] {
-            let mut policy = ClassicAlgorithm::Greedy.policy();
+            let mut policy = baselines_classic::policy(ClassicAlgorithm::Greedy);
             let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
             assert_eq!(coverage, 1.0, "{map} with {n_agents} agents");
             assert!(still <= 2, "{map} with {n_agents} agents: an agent idled {still} steps");
@@ -32,11 +32,11 @@ fn greedy_covers_every_paper_map_and_keeps_moving() {
 #[test]
 fn policies_repeat_with_their_seed() {
     let world = paper_world("map2", 200);
-    for algorithm in ClassicAlgorithm::ALL {
+    for algorithm in <ClassicAlgorithm as strum::VariantArray>::VARIANTS.iter().copied() {
         let run = |seed| {
             let mut env = Env::new(Arc::clone(&world), 4).unwrap();
             env.reset(seed);
-            let mut policy = algorithm.policy();
+            let mut policy = baselines_classic::policy(algorithm);
             policy.reset(&env, seed);
             let mut actions = vec![Action::Stay; 4];
             let mut trace = Vec::new();
@@ -56,10 +56,10 @@ fn policies_repeat_with_their_seed() {
 fn wrong_slot_count_is_an_error() {
     let world = paper_world("map1", 10);
     let env = Env::new(world, 2).unwrap();
-    let mut policy = ClassicAlgorithm::Random.policy();
+    let mut policy = baselines_classic::policy(ClassicAlgorithm::Random);
     policy.reset(&env, 0);
     assert!(policy.act(&env, &mut [Action::Stay]).is_err());
-    assert!(ClassicAlgorithm::from_name("darpa").is_err());
+    assert!("darpa".parse::<ClassicAlgorithm>().is_err());
 }
 
 #[test]
@@ -67,7 +67,7 @@ fn gbnn_covers_the_paper_maps_and_keeps_moving() {
     for (map, horizon) in [("map1", 1000), ("map2", 1000), ("map3", 400)] {
         let world = paper_world(map, horizon);
         for n_agents in [3, 6, 9] {
-            let mut policy = ClassicAlgorithm::Gbnn.policy();
+            let mut policy = baselines_classic::policy(ClassicAlgorithm::Gbnn);
             let (coverage, still) = episode(&world, n_agents, policy.as_mut(), 7);
             if (map, n_agents) == ("map3", 3) {
                 // T = 400 is too short for GBNN's local rule with 3 agents on
@@ -97,7 +97,7 @@ fn gbnn_does_not_circle_while_cells_remain_unseen() {
     for (text, seed) in cases {
         let n_free = text.chars().filter(|&ch| ch == '.').count() as u32;
         let world = text_world(text, 6 * n_free + 20);
-        let mut policy = ClassicAlgorithm::Gbnn.policy();
+        let mut policy = baselines_classic::policy(ClassicAlgorithm::Gbnn);
         let (coverage, _) = episode(&world, 1, policy.as_mut(), seed);
         assert_eq!(coverage, 1.0, "on\n{text}");
     }

@@ -6,9 +6,10 @@ mod common;
 use std::collections::HashSet;
 use std::sync::Arc;
 
-use baselines_classic::{DarpPolicy, Policy};
+use baselines_classic::DarpPolicy;
 use common::{paper_world, play, text_world};
 use env_grid::{Env, Grid, World};
+use mvpm_policy::Policy;
 
 const PAPER: [(&str, u32); 3] = [("map1", 1000), ("map2", 1000), ("map3", 400)];
 

@@ -1,8 +1,26 @@
+//! [`Entropy`], the uncertainty of one cell as a function of its λ.
+
 use serde::{Deserialize, Serialize};
+use strum::{Display, EnumString, IntoStaticStr, VariantArray, VariantNames};
 
 /// Which entropy measures the uncertainty of one cell with existence probability λ.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    Serialize,
+    Deserialize,
+    Display,
+    EnumString,
+    IntoStaticStr,
+    VariantArray,
+    VariantNames,
+)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum Entropy {
     /// The paper's single term e(λ) = −λ ln λ (eqs. 5–6). It peaks at λ = 1/e,
     /// so on [0, 0.5] it is *not* monotone.
@@ -38,10 +56,7 @@ impl Entropy {
 
     /// The name used in configs and traces.
     pub fn name(self) -> &'static str {
-        match self {
-            Entropy::SingleTerm => "single_term",
-            Entropy::Bernoulli => "bernoulli",
-        }
+        self.into()
     }
 }
 
@@ -69,6 +84,23 @@ mod tests {
         assert!((Entropy::Bernoulli.value(0.5) - std::f64::consts::LN_2).abs() < 1e-12);
         assert_eq!(Entropy::Bernoulli.value(1.0), 0.0);
         assert_eq!(Entropy::Bernoulli.max_on(0.5), Entropy::Bernoulli.value(0.5));
+    }
+
+    #[test]
+    fn names_round_trip_and_match_serde() {
+        for &entropy in <Entropy as strum::VariantArray>::VARIANTS {
+            assert_eq!(entropy.name().parse::<Entropy>().unwrap(), entropy);
+            let json = format!("\"{entropy}\"");
+            assert_eq!(serde_json_like(&json), entropy);
+        }
+        assert_eq!(Entropy::SingleTerm.to_string(), "single_term");
+    }
+
+    /// serde's reading of a quoted name, through the derive (no JSON crate here).
+    fn serde_json_like(quoted: &str) -> Entropy {
+        use serde::de::IntoDeserializer;
+        let name = quoted.trim_matches('"').to_string();
+        Entropy::deserialize(IntoDeserializer::<serde::de::value::Error>::into_deserializer(name)).unwrap()
     }
 
     #[test]

@@ -7,7 +7,7 @@ pub enum InfoError {
     #[error("horizon must be at least 1 step, got {0}")]
     ZeroHorizon(u32),
     /// The horizon must stay far enough from `i32::MAX` for step arithmetic.
-    #[error("horizon {0} is too large (at most {max})", max = crate::info_map::MAX_HORIZON)]
+    #[error("horizon {0} is too large (at most {max})", max = crate::MAX_HORIZON)]
     HorizonTooLarge(u32),
     /// λ_max must lie in (0, 1].
     #[error("lambda_max must lie in (0, 1], got {0}")]

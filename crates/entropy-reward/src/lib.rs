@@ -24,15 +24,22 @@
 //!
 //! This crate does no IO and depends on no tensor library.
 
+#![forbid(unsafe_code)]
 // Library code reports failures as errors; unwrap stays in tests.
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 
+mod blocks;
 mod entropy;
 mod error;
+mod footprints;
 mod info_map;
+mod params;
 mod reward;
 
+pub use blocks::Blocks;
 pub use entropy::Entropy;
 pub use error::InfoError;
-pub use info_map::{Blocks, CellKind, Footprints, InfoMap, InfoParams, StepGain};
+pub use footprints::Footprints;
+pub use info_map::{CellKind, InfoMap, StepGain};
+pub use params::{InfoParams, MAX_HORIZON};
 pub use reward::{CoverageReward, EntropyReward, RewardKind, RewardModel, SeenCell, TabulatedEntropyReward};

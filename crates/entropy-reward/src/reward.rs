@@ -1,4 +1,9 @@
+//! The reward seam: [`RewardModel`] turns the cells seen in a step into
+//! gains; the paper's entropy reward and its coverage ablation, and
+//! [`RewardKind`] naming them for configs.
+
 use serde::{Deserialize, Serialize};
+use strum::{Display, EnumString, IntoStaticStr, VariantArray, VariantNames};
 
 use crate::{Entropy, InfoParams};
 
@@ -95,8 +100,26 @@ impl RewardModel for CoverageReward {
 }
 
 /// The reward models that configs can name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    Default,
+    Serialize,
+    Deserialize,
+    Display,
+    EnumString,
+    IntoStaticStr,
+    VariantArray,
+    VariantNames,
+)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum RewardKind {
     #[default]
     Entropy,
@@ -112,11 +135,9 @@ impl RewardKind {
         }
     }
 
+    /// The name used in configs and traces.
     pub fn name(self) -> &'static str {
-        match self {
-            RewardKind::Entropy => "entropy",
-            RewardKind::Coverage => "coverage",
-        }
+        self.into()
     }
 }
 

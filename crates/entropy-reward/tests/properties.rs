@@ -129,8 +129,9 @@ proptest! {
 }
 
 proptest! {
-    /// The O(1) totals and block sums, kept by `expire` with the footprints of
-    /// t − saturation_age, equal a brute-force sum over cells at every step.
+    /// The O(1) totals and block sums, with saturation settled by the map
+    /// itself at the end of every step, equal a brute-force sum over cells at
+    /// every step.
     #[test]
     fn running_sums_match_brute_force(
         (kinds, steps, horizon) in map_and_episode(),
@@ -146,21 +147,14 @@ proptest! {
             .collect();
         let mut map = InfoMap::new(kinds.clone(), InfoParams::new(horizon, lambda_max).unwrap());
         let partition = map.add_blocks(Blocks::new(Arc::clone(&block_of), n_blocks).unwrap());
-        let age = map.saturation_age() as usize;
-        let mut history: Vec<Footprints> = Vec::new();
         let mut initial = Footprints::default();
         initial.push_agent(&[0]);
         map.observe_initial(&initial).unwrap();
-        history.push(initial);
         for (k, agents) in steps.iter().enumerate() {
             let t = k + 1;
             let f = footprints(agents);
             let mut rewards = vec![0.0; agents.len()];
             map.step(&f, &CoverageReward, &mut rewards).unwrap();
-            if t >= age {
-                map.expire(&history[t - age]).unwrap();
-            }
-            history.push(f);
 
             let brute: f64 = (0..n).map(|c| map.lambda(c)).sum();
             prop_assert!((map.lambda_total() - brute).abs() < 1e-9, "t = {}: {} vs {}", t, map.lambda_total(), brute);

@@ -28,7 +28,7 @@ fn env_step(c: &mut Criterion) {
                     env.reset(seed);
                 }
                 for (agent_idx, action) in actions.iter_mut().enumerate() {
-                    *action = env.available_actions(agent_idx).sample(&mut rng);
+                    *action = env.available_actions(agent_idx).unwrap().sample(&mut rng);
                 }
                 env.step(&actions).expect("available actions");
                 env.write_observations(&mut obs).expect("sized");

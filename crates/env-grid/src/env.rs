@@ -3,6 +3,7 @@
 use std::sync::Arc;
 
 use entropy_reward::{CellKind, Footprints, InfoMap, InfoParams, RewardModel};
+use ndarray::{Array2, ArrayView2, Axis, Slice};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
@@ -171,10 +172,9 @@ pub struct Env {
     events: StepEvents,
     /// Block means for each of the world's pooling layouts, in the same order.
     pools: Vec<PooledMeans>,
-    /// Agent cells of the last `saturation_age` steps, a ring indexed by t,
-    /// so the information map can settle saturation without scanning the map.
-    history: Vec<u32>,
-    expiring: Footprints,
+    /// The agents' cells after the moves of the step being taken, before
+    /// they are committed.
+    next_cells: Vec<u32>,
     totals: Totals,
 }
 
@@ -208,12 +208,10 @@ impl Env {
             let partition = info.add_blocks(layout.blocks.clone());
             debug_assert_eq!(partition, k);
         }
-        let history = vec![0; info.saturation_age() as usize * n_agents];
         let mut env = Env {
             obs_layout: ObsLayout::new(&config.observation, h, w, n_agents),
             pools: world.pooling.iter().map(|p| PooledMeans::new(p.n_blocks())).collect(),
-            history,
-            expiring: Footprints::with_capacity(n_agents, world.footprints.max_len()),
+            next_cells: vec![0; n_agents],
             info,
             reward: config.reward.model(config.entropy, params),
             agents: vec![0; n_agents],
@@ -259,7 +257,6 @@ impl Env {
         self.collect_footprints();
         // The footprint table only holds valid indices, so this cannot fail.
         let _ = self.info.observe_initial(&self.footprints);
-        self.settle_saturation();
         self.refresh_pools();
     }
 
@@ -281,12 +278,34 @@ impl Env {
             }
         }
 
-        // 2. Move the agents.
-        for (((cell, position), &action), last) in
-            self.agents.iter_mut().zip(&mut self.agent_positions).zip(actions).zip(&mut self.last_actions)
+        // 2. The moves, held back until the information map has taken the
+        // step, so that an error there leaves the environment as it was.
+        for ((next, &cell), &action) in self.next_cells.iter_mut().zip(&self.agents).zip(actions) {
+            *next = grid.apply(cell, action).unwrap_or(cell);
+        }
+        // 4–5. Footprints, reward from λ(t−1), λ and coverage update (t ← t + 1).
+        // Intruders (step 3) neither see nor change λ, so they can move after.
+        self.footprints.clear();
+        for &cell in &self.next_cells {
+            self.footprints.push_agent(self.world.footprints.get(cell));
+        }
+        let gain = match self.info.step(&self.footprints, self.reward.as_ref(), &mut self.agent_rewards) {
+            Ok(gain) => gain,
+            Err(err) => {
+                self.collect_footprints();
+                return Err(err.into());
+            }
+        };
+        for ((((cell, position), &next), &action), last) in self
+            .agents
+            .iter_mut()
+            .zip(&mut self.agent_positions)
+            .zip(&self.next_cells)
+            .zip(actions)
+            .zip(&mut self.last_actions)
         {
-            *cell = grid.apply(*cell, action).unwrap_or(*cell);
-            *position = grid.position(*cell);
+            *cell = next;
+            *position = grid.position(next);
             *last = Some(action);
         }
         // 3. Move the intruders.
@@ -294,9 +313,6 @@ impl Env {
         for intruder in &mut self.intruders {
             intruder.advance(grid, intruders.model, intruders.sight, &self.agents);
         }
-        // 4–5. Footprints, reward from λ(t−1), λ and coverage update (t ← t + 1).
-        self.collect_footprints();
-        let gain = self.info.step(&self.footprints, self.reward.as_ref(), &mut self.agent_rewards)?;
         let t = self.info.t();
         self.events.clear();
         // 6. Catch intruders standing in U(t); then those past their lifetime leave.
@@ -321,7 +337,6 @@ impl Env {
             self.spawn(t);
         }
 
-        self.settle_saturation();
         self.refresh_pools();
         let n_free = f64::from(self.info.n_free());
         self.totals.total_reward += gain.team_reward;
@@ -368,24 +383,6 @@ impl Env {
         for &cell in &self.agents {
             self.footprints.push_agent(self.world.footprints.get(cell));
         }
-    }
-
-    /// Hands the information map the footprints of t − saturation_age (from
-    /// the ring of past agent cells), then records this step's agent cells.
-    fn settle_saturation(&mut self) {
-        let t = self.info.t() as usize;
-        let age = self.info.saturation_age() as usize;
-        let n = self.n_agents;
-        let slot = (t % age) * n;
-        if t >= age {
-            self.expiring.clear();
-            for &cell in &self.history[slot..slot + n] {
-                self.expiring.push_agent(self.world.footprints.get(cell));
-            }
-            // Footprint-table indices are always in range.
-            let _ = self.info.expire(&self.expiring);
-        }
-        self.history[slot..slot + n].copy_from_slice(&self.agents);
     }
 
     fn refresh_pools(&mut self) {
@@ -441,16 +438,24 @@ impl Env {
     }
 
     /// The actions agent `agent_idx` may take now.
-    pub fn available_actions(&self, agent_idx: usize) -> ActionMask {
-        let (row, col) = self.agent_positions[agent_idx];
-        self.world.grid.available(row, col)
+    pub fn available_actions(&self, agent_idx: usize) -> Result<ActionMask, EnvError> {
+        let &(row, col) = self
+            .agent_positions
+            .get(agent_idx)
+            .ok_or(EnvError::AgentIndex { agent_idx, n_agents: self.n_agents })?;
+        Ok(self.world.grid.available(row, col))
+    }
+
+    /// The actions every agent may take now, agent after agent.
+    pub fn action_masks(&self) -> impl ExactSizeIterator<Item = ActionMask> + '_ {
+        self.agent_positions.iter().map(|&(row, col)| self.world.grid.available(row, col))
     }
 
     /// Availability of every action of every agent, 1 or 0, `n_agents × 9`.
     pub fn write_available(&self, out: &mut [u8]) -> Result<(), EnvError> {
         check_len("available-actions", self.n_agents * N_ACTIONS, out.len())?;
-        for (agent_idx, chunk) in out.chunks_exact_mut(N_ACTIONS).enumerate() {
-            self.available_actions(agent_idx).write_u8(chunk);
+        for (mask, chunk) in self.action_masks().zip(out.chunks_exact_mut(N_ACTIONS)) {
+            mask.write_u8(chunk);
         }
         Ok(())
     }
@@ -485,13 +490,41 @@ impl Env {
         self.info.entropy_total(self.world.config.entropy)
     }
 
-    /// The row-major map of e(λ) of every cell now (0 on obstacles), H×W.
-    pub fn entropy_map(&self) -> Vec<f64> {
-        let grid = &self.world.grid;
+    /// λ of every cell now, H×W (0 on obstacles).
+    pub fn lambda_map(&self) -> Array2<f64> {
+        self.cell_map(|info, i| info.lambda(i))
+    }
+
+    /// e(λ) of every cell now with the configured entropy, H×W (0 on obstacles).
+    pub fn entropy_map(&self) -> Array2<f64> {
         let entropy = self.world.config.entropy;
-        (0..grid.n_cells() as u32)
-            .map(|cell| entropy.value(self.info.lambda(self.world.info_index(cell))))
-            .collect()
+        self.cell_map(|info, i| entropy.value(info.lambda(i)))
+    }
+
+    /// Steps since each free cell was last seen (reset counts as seen), H×W
+    /// (0 on obstacles).
+    pub fn idleness_map(&self) -> Array2<u32> {
+        self.cell_map(|info, i| if info.kinds()[i] == CellKind::Free { info.idleness(i) } else { 0 })
+    }
+
+    /// The coverage state S_c of every cell (0 never seen, 0.5 seen free,
+    /// 1 seen obstacle), H×W: a view into the information map, no copy.
+    pub fn coverage_map(&self) -> ArrayView2<'_, f32> {
+        let (pad, stride) = (self.world.pad, self.world.stride);
+        let (h, w) = (self.world.grid.height(), self.world.grid.width());
+        let padded = self.info.coverage_state();
+        // The padded layout is (h + 2·pad) rows of `stride`; the map is its interior.
+        ArrayView2::from_shape((h + 2 * pad, stride), padded)
+            .expect("the padded layout holds (h + 2·pad)·stride cells")
+            .slice_axis_move(Axis(0), Slice::from(pad..pad + h))
+            .slice_axis_move(Axis(1), Slice::from(pad..pad + w))
+    }
+
+    fn cell_map<T>(&self, value: impl Fn(&InfoMap, usize) -> T) -> Array2<T> {
+        let grid = &self.world.grid;
+        Array2::from_shape_fn((grid.height(), grid.width()), |(row, col)| {
+            value(&self.info, self.world.info_index((row * grid.width() + col) as u32))
+        })
     }
 
     /// The information map itself, for callers that need more than the accessors.
@@ -618,8 +651,7 @@ impl Env {
             + size_of_val(self.footprints.all_cells())
             + self.intruders.capacity() * size_of::<Intruder>()
             + self.pools.iter().map(PooledMeans::heap_bytes).sum::<usize>()
-            + self.history.capacity() * size_of::<u32>()
-            + size_of_val(self.expiring.all_cells())
+            + self.next_cells.capacity() * size_of::<u32>()
             + self.events.spawned.capacity() * size_of::<SpawnEvent>()
             + (self.events.caught.capacity() + self.events.left.capacity()) * size_of::<u32>()
     }

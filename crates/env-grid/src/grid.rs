@@ -147,25 +147,29 @@ impl Grid {
         }
         for action in &Action::ALL[1..] {
             let (dr, dc) = action.delta();
-            let target = self.offset(row, col, dr, dc);
-            let sides_free = !action.is_diagonal()
-                || (self.offset(row, col, dr, 0).is_some() && self.offset(row, col, 0, dc).is_some());
-            if target.is_some() && sides_free {
+            let free_target = self.neighbour(row, col, dr, dc).is_some_and(|(r, c)| self.is_free(r, c));
+            if free_target && self.corner_clear(row, col, dr, dc) {
                 mask.insert(*action);
             }
         }
         mask
     }
 
-    /// The free cell at (row + dr, col + dc), if it is inside and free.
-    fn offset(&self, row: usize, col: usize, dr: i32, dc: i32) -> Option<(usize, usize)> {
-        let r = row as i64 + i64::from(dr);
-        let c = col as i64 + i64::from(dc);
-        if r < 0 || c < 0 || r >= self.height as i64 || c >= self.width as i64 {
-            return None;
-        }
-        let (r, c) = (r as usize, c as usize);
-        (!self.obstacle[r * self.width + c]).then_some((r, c))
+    /// The cell at (row + dr, col + dc), free or not, if it lies inside the map.
+    #[inline]
+    pub fn neighbour(&self, row: usize, col: usize, dr: i32, dc: i32) -> Option<(usize, usize)> {
+        let r = row.checked_add_signed(dr as isize)?;
+        let c = col.checked_add_signed(dc as isize)?;
+        (r < self.height && c < self.width).then_some((r, c))
+    }
+
+    /// The corner rule of diagonal moves (SPEC §2): a step by (dr, dc) from
+    /// (row, col) cuts no obstacle's corner, i.e. when it is diagonal both
+    /// orthogonal side cells are inside and free. Always true for straight steps.
+    #[inline]
+    pub fn corner_clear(&self, row: usize, col: usize, dr: i32, dc: i32) -> bool {
+        let free = |dr, dc| self.neighbour(row, col, dr, dc).is_some_and(|(r, c)| self.is_free(r, c));
+        dr == 0 || dc == 0 || (free(dr, 0) && free(0, dc))
     }
 
     pub fn height(&self) -> usize {

@@ -1,14 +1,30 @@
 //! Intruders: the extrinsic test of a patrol (SPEC §6).
 
-use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use strum::{Display, EnumString, IntoStaticStr, VariantArray, VariantNames};
 
 use crate::Grid;
+use crate::seeding::TieBreak;
 
 /// How an intruder moves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    Serialize,
+    Deserialize,
+    Display,
+    EnumString,
+    IntoStaticStr,
+    VariantArray,
+    VariantNames,
+)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum IntruderModel {
     /// Each step a uniform draw among the moves available from its cell, stay included.
     #[default]
@@ -20,12 +36,9 @@ pub enum IntruderModel {
 }
 
 impl IntruderModel {
+    /// The name used in configs and on the command line.
     pub fn name(self) -> &'static str {
-        match self {
-            IntruderModel::RandomWalk => "random_walk",
-            IntruderModel::Static => "static",
-            IntruderModel::Evasive => "evasive",
-        }
+        self.into()
     }
 }
 
@@ -87,9 +100,8 @@ impl Intruder {
     /// The available move farthest (squared Euclidean) from the nearest agent,
     /// ties broken uniformly at random.
     fn flee(&mut self, grid: &Grid, mask: crate::ActionMask, agents: &[u32]) -> u32 {
-        let mut best = self.cell;
-        let mut best_score = -1i64;
-        let mut n_ties = 0u32;
+        // Squared distances are small integers, exact in f64: ties are exact.
+        let mut pick = TieBreak::new(self.cell, -1.0, 0.0);
         for action in mask.iter() {
             let Some(target) = grid.apply(self.cell, action) else { continue };
             let (tr, tc) = grid.position(target);
@@ -102,15 +114,8 @@ impl Intruder {
                 })
                 .min()
                 .unwrap_or(0);
-            if score > best_score {
-                (best, best_score, n_ties) = (target, score, 1);
-            } else if score == best_score {
-                n_ties += 1;
-                if self.rng.random_range(0..n_ties) == 0 {
-                    best = target;
-                }
-            }
+            pick.offer(target, score as f64, &mut self.rng);
         }
-        best
+        pick.best()
     }
 }

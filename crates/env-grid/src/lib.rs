@@ -26,6 +26,7 @@
 //!
 //! This crate does no IO: maps are parsed from text the caller has read.
 
+#![forbid(unsafe_code)]
 // Library code reports failures as errors; unwrap stays in tests.
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 
@@ -48,7 +49,7 @@ pub use env::{Env, SpawnEvent, StepEvents, StepOutcome, World};
 pub use error::{EnvError, MapError};
 pub use grid::{Grid, MAX_CELLS};
 pub use intruder::{Intruder, IntruderConfig, IntruderModel};
-pub use metrics::EpisodeMetrics;
+pub use metrics::{EpisodeMetrics, MeanMetrics};
 pub use observation::{ObsConfig, ObsLayout};
 
 pub use entropy_reward::{Entropy, RewardKind};

@@ -27,6 +27,32 @@ pub struct EpisodeMetrics {
     pub mean_lambda: f64,
 }
 
+/// Means of a few metrics over several episodes (a learner's greedy
+/// evaluations during training).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeanMetrics {
+    /// Mean Σ_t R_t.
+    pub total_reward: f64,
+    /// Mean coverage rate.
+    pub coverage_rate: f64,
+    /// Mean catch rate over the episodes in which an intruder spawned;
+    /// `None` when none did.
+    pub catch_rate: Option<f64>,
+}
+
+impl MeanMetrics {
+    /// The means over `episodes` (zeros when there are none).
+    pub fn of(episodes: &[EpisodeMetrics]) -> MeanMetrics {
+        let n = episodes.len().max(1) as f64;
+        let catches: Vec<f64> = episodes.iter().filter_map(|m| m.catch_rate).collect();
+        MeanMetrics {
+            total_reward: episodes.iter().map(|m| m.total_reward).sum::<f64>() / n,
+            coverage_rate: episodes.iter().map(|m| m.coverage_rate).sum::<f64>() / n,
+            catch_rate: (!catches.is_empty()).then(|| catches.iter().sum::<f64>() / catches.len() as f64),
+        }
+    }
+}
+
 /// Running sums from which [`EpisodeMetrics`] are read off.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Totals {

@@ -22,7 +22,7 @@ impl FootprintTable {
         occlusion: bool,
         to_info: impl Fn(usize, usize) -> u32,
     ) -> Self {
-        let r = radius as i64;
+        let r = radius as i32;
         let mut starts = Vec::with_capacity(grid.n_cells() + 1);
         let mut cells = Vec::new();
         let mut max_len = 0;
@@ -33,11 +33,7 @@ impl FootprintTable {
                 let before = cells.len();
                 for dr in -r..=r {
                     for dc in -r..=r {
-                        let (tr, tc) = (row as i64 + dr, col as i64 + dc);
-                        if tr < 0 || tc < 0 || tr >= grid.height() as i64 || tc >= grid.width() as i64 {
-                            continue;
-                        }
-                        let (tr, tc) = (tr as usize, tc as usize);
+                        let Some((tr, tc)) = grid.neighbour(row, col, dr, dc) else { continue };
                         if occlusion && !line_of_sight(grid, (row, col), (tr, tc)) {
                             continue;
                         }

@@ -12,7 +12,7 @@ fn world(name: &str, config: EnvConfig) -> Arc<World> {
 }
 
 fn random_actions(env: &Env, rng: &mut rand_chacha::ChaCha8Rng) -> Vec<Action> {
-    (0..env.n_agents()).map(|i| env.available_actions(i).sample(rng)).collect()
+    (0..env.n_agents()).map(|i| env.available_actions(i).unwrap().sample(rng)).collect()
 }
 
 #[test]
@@ -33,7 +33,7 @@ fn unavailable_action_is_an_error_and_changes_nothing() {
     let mut env = Env::new(world, 2).unwrap();
     env.reset(9);
     // Walk agent 0 up until the map's edge makes `Up` unavailable.
-    while env.available_actions(0).contains(Action::Up) {
+    while env.available_actions(0).unwrap().contains(Action::Up) {
         env.step(&[Action::Up, Action::Stay]).unwrap();
     }
     let (t, positions) = (env.t(), env.positions().collect::<Vec<_>>());
@@ -41,6 +41,73 @@ fn unavailable_action_is_an_error_and_changes_nothing() {
     assert!(matches!(err, EnvError::UnavailableAction { agent_idx: 0, action: Action::Up, .. }), "{err}");
     assert_eq!((env.t(), env.positions().collect::<Vec<_>>()), (t, positions));
     assert!(matches!(env.step(&[Action::Stay]), Err(EnvError::ActionCount { expected: 2, found: 1 })));
+}
+
+#[test]
+fn a_refused_step_leaves_every_observable_unchanged() {
+    let world = world("map2", EnvConfig::new(1000));
+    let mut env = Env::new(world, 3).unwrap();
+    env.reset(4);
+    let mut rng = stream_rng(4, Stream::Exploration);
+    for _ in 0..300 {
+        let actions = random_actions(&env, &mut rng);
+        env.step(&actions).unwrap();
+    }
+    let snapshot = |env: &Env| {
+        let mut obs = vec![0f32; env.n_agents() * env.obs_len()];
+        env.write_observations(&mut obs).unwrap();
+        let mut state = vec![0f32; env.state_len()];
+        env.write_state(&mut state).unwrap();
+        let intruders: Vec<(u32, u32)> = env.intruders().iter().map(|i| (i.id, i.cell)).collect();
+        (obs, state, env.lambda_map(), env.metrics(), intruders, env.agent_rewards().to_vec())
+    };
+    let before = snapshot(&env);
+    let blocked = (0..env.n_agents())
+        .flat_map(|agent| Action::ALL.into_iter().map(move |a| (agent, a)))
+        .find(|&(agent, a)| !env.available_actions(agent).unwrap().contains(a))
+        .expect("some agent has an unavailable move on map2");
+    let mut actions = vec![Action::Stay; env.n_agents()];
+    actions[blocked.0] = blocked.1;
+    assert!(env.step(&actions).is_err());
+    assert!(env.step(&[Action::Stay]).is_err());
+    assert!(before == snapshot(&env), "a refused step changed the environment");
+}
+
+#[test]
+fn agent_indices_are_checked() {
+    let world = world("map2", EnvConfig::new(100));
+    let env = Env::new(world, 2).unwrap();
+    assert!(matches!(env.available_actions(2), Err(EnvError::AgentIndex { agent_idx: 2, n_agents: 2 })));
+    assert_eq!(env.action_masks().len(), 2);
+}
+
+#[test]
+fn grid_shaped_maps_agree_with_the_cell_accessors() {
+    let world = world("map2", EnvConfig::new(1000));
+    let mut env = Env::new(Arc::clone(&world), 6).unwrap();
+    let mut rng = stream_rng(2, Stream::Exploration);
+    for _ in 0..150 {
+        let actions = random_actions(&env, &mut rng);
+        env.step(&actions).unwrap();
+    }
+    let (lambda, coverage, idleness, entropy) =
+        (env.lambda_map(), env.coverage_map(), env.idleness_map(), env.entropy_map());
+    assert_eq!(lambda.dim(), (50, 50));
+    assert_eq!(coverage.dim(), (50, 50));
+    let grid = world.grid();
+    for row in 0..50 {
+        for col in 0..50 {
+            assert_eq!(lambda[[row, col]], env.lambda(row, col));
+            assert_eq!(coverage[[row, col]], env.coverage_state(row, col));
+            assert_eq!(entropy[[row, col]], world.config().entropy.value(env.lambda(row, col)));
+            if grid.is_free(row, col) {
+                let seen = env.info().last_seen(world.info_index((row * 50 + col) as u32));
+                assert_eq!(idleness[[row, col]], env.t() - seen.unwrap_or(0));
+            } else {
+                assert_eq!(idleness[[row, col]], 0);
+            }
+        }
+    }
 }
 
 #[test]

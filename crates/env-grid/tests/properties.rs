@@ -86,7 +86,7 @@ fn run(case: &Case) -> Vec<(Vec<f32>, Vec<f32>, f64)> {
             .iter()
             .enumerate()
             .map(|(i, &k)| {
-                let mask = env.available_actions(i);
+                let mask = env.available_actions(i).unwrap();
                 mask.nth(u32::from(k) % mask.count()).unwrap()
             })
             .collect();
@@ -114,12 +114,12 @@ proptest! {
             let mut actions = Vec::new();
             for (agent_idx, (row, col)) in env.positions().enumerate() {
                 prop_assert!(grid.is_free(row, col), "agent on an obstacle or outside");
-                let available: Vec<Action> = env.available_actions(agent_idx).iter().collect();
+                let available: Vec<Action> = env.available_actions(agent_idx).unwrap().iter().collect();
                 prop_assert_eq!(&available, &spec_available(grid, row, col));
                 actions.push(available[usize::from(step[agent_idx]) % available.len()]);
             }
             // An unavailable action, where one exists, is refused without a change.
-            if let Some(bad) = Action::ALL.into_iter().find(|a| !env.available_actions(0).contains(*a)) {
+            if let Some(bad) = Action::ALL.into_iter().find(|a| !env.available_actions(0).unwrap().contains(*a)) {
                 let mut wrong = actions.clone();
                 wrong[0] = bad;
                 let before: Vec<_> = env.positions().collect();

@@ -3,10 +3,10 @@
 
 use std::sync::Arc;
 
-use baselines_classic::Policy;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use env_grid::{Action, Env, EnvConfig, Grid, World};
-use learner::{Algo, LearnerConfig, Trainer};
+use learner::{LearnerAlgorithm, LearnerConfig, Trainer};
+use mvpm_policy::Policy;
 
 const MAP2: &str = include_str!("../../../maps/map2.txt");
 
@@ -15,7 +15,7 @@ fn world() -> Arc<World> {
     Arc::new(World::new(grid, EnvConfig::new(1000)).expect("valid config"))
 }
 
-fn trainer(algo: Algo) -> Trainer {
+fn trainer(algo: LearnerAlgorithm) -> Trainer {
     let mut config = LearnerConfig::new(algo);
     config.train.n_envs = 1;
     // Fill the buffer with one episode without learning from it.
@@ -37,7 +37,7 @@ fn update(c: &mut Criterion) {
     pin_threads();
     let mut group = c.benchmark_group("train_update_map2_a6_b128");
     group.sample_size(20);
-    for algo in [Algo::Qmix, Algo::KanMix] {
+    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
         let mut trainer = trainer(algo);
         group.bench_function(BenchmarkId::from_parameter(algo.name()), |b| {
             b.iter(|| trainer.update().expect("update runs"))
@@ -49,7 +49,7 @@ fn update(c: &mut Criterion) {
 fn decision(c: &mut Criterion) {
     pin_threads();
     let mut group = c.benchmark_group("decision_map2_a6");
-    for algo in [Algo::Qmix, Algo::KanMix] {
+    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
         let trainer = trainer(algo);
         let mut policy = trainer.policy().expect("policy");
         let mut env = Env::new(world(), 6).expect("env");

@@ -4,8 +4,8 @@ use candle_core::{DType, Device, Module, Tensor, Var};
 use candle_nn::{Linear, VarBuilder, VarMap};
 use env_grid::N_ACTIONS;
 use kan_layer::{Kan, KanConfig};
-use qmix_mixer::init::{linear, linear_params, linear_vars};
 use rand::Rng;
+use seeded_init::{linear, linear_params, linear_vars};
 
 use crate::LearnerError;
 use crate::config::{AgentConfig, AgentKind};

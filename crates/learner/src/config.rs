@@ -2,89 +2,54 @@
 //! of a TOML config, with SPEC §9's defaults. Unknown keys are rejected by
 //! name when deserialising.
 
+use mvpm_policy::LearnerAlgorithm;
 use qmix_mixer::{MixerConfig, MixerKind};
 use serde::{Deserialize, Serialize};
 
 use crate::LearnerError;
 
-/// The four learners of SPEC §9.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum Algo {
-    #[serde(rename = "iql")]
-    Iql,
-    #[serde(rename = "vdn")]
-    Vdn,
-    #[serde(rename = "qmix")]
-    Qmix,
-    #[serde(rename = "kan-mix")]
-    KanMix,
-}
-
-impl Algo {
-    pub const ALL: [Algo; 4] = [Algo::Iql, Algo::Vdn, Algo::Qmix, Algo::KanMix];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Algo::Iql => "iql",
-            Algo::Vdn => "vdn",
-            Algo::Qmix => "qmix",
-            Algo::KanMix => "kan-mix",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Result<Algo, LearnerError> {
-        Algo::ALL
-            .into_iter()
-            .find(|a| a.name() == name)
-            .ok_or_else(|| LearnerError::UnknownAlgorithm(name.into()))
-    }
-
-    /// The agent network the algorithm trains.
-    pub fn agent_kind(self) -> AgentKind {
-        match self {
-            Algo::KanMix => AgentKind::Kan,
-            _ => AgentKind::Mlp,
-        }
-    }
-
-    pub fn mixer_kind(self) -> MixerKind {
-        match self {
-            Algo::Iql => MixerKind::None,
-            Algo::Vdn => MixerKind::Vdn,
-            Algo::Qmix | Algo::KanMix => MixerKind::Qmix,
-        }
-    }
-}
-
 /// A whole learner config.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LearnerConfig {
-    pub algo: Algo,
+    /// Which learner: it fixes the agent network and the mixer.
+    pub algo: LearnerAlgorithm,
+    /// `[train]`: budgets and optimisation.
     #[serde(default)]
     pub train: TrainConfig,
+    /// `[agent]`: the shared agent network.
     #[serde(default)]
     pub agent: AgentConfig,
+    /// `[mixer]`: QMIX's widths (ignored by IQL and VDN).
     #[serde(default)]
-    pub mixer: MixerParams,
+    pub mixer: MixerConfig,
 }
 
 impl LearnerConfig {
     /// The defaults of SPEC §9 for `algo`.
-    pub fn new(algo: Algo) -> LearnerConfig {
+    pub fn new(algo: LearnerAlgorithm) -> LearnerConfig {
         LearnerConfig {
             algo,
             train: TrainConfig::default(),
             agent: AgentConfig::default(),
-            mixer: MixerParams::default(),
+            mixer: MixerConfig::default(),
         }
     }
 
-    pub fn mixer_config(&self) -> MixerConfig {
-        MixerConfig {
-            kind: self.algo.mixer_kind(),
-            embed: self.mixer.embed,
-            hypernet_embed: self.mixer.hypernet_embed,
+    /// The agent network the algorithm trains: KAN-Mix's KAN, else the MLP.
+    pub fn agent_kind(&self) -> AgentKind {
+        match self.algo {
+            LearnerAlgorithm::KanMix => AgentKind::Kan,
+            LearnerAlgorithm::Iql | LearnerAlgorithm::Vdn | LearnerAlgorithm::Qmix => AgentKind::Mlp,
+        }
+    }
+
+    /// The mixer the algorithm trains through.
+    pub fn mixer_kind(&self) -> MixerKind {
+        match self.algo {
+            LearnerAlgorithm::Iql => MixerKind::None,
+            LearnerAlgorithm::Vdn => MixerKind::Vdn,
+            LearnerAlgorithm::Qmix | LearnerAlgorithm::KanMix => MixerKind::Qmix,
         }
     }
 
@@ -244,21 +209,6 @@ impl Default for AgentConfig {
     }
 }
 
-/// `[mixer]`: QMIX's widths (ignored by IQL and VDN).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct MixerParams {
-    pub embed: usize,
-    pub hypernet_embed: usize,
-}
-
-impl Default for MixerParams {
-    fn default() -> Self {
-        let defaults = MixerConfig::default();
-        MixerParams { embed: defaults.embed, hypernet_embed: defaults.hypernet_embed }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -272,10 +222,14 @@ mod tests {
     }
 
     #[test]
-    fn algorithms_round_trip_by_name() {
-        for algo in Algo::ALL {
-            assert_eq!(Algo::from_name(algo.name()).unwrap(), algo);
-        }
-        assert!(Algo::from_name("qtran").is_err());
+    fn each_algorithm_has_its_networks() {
+        let kinds = |algo| {
+            let c = LearnerConfig::new(algo);
+            (c.agent_kind(), c.mixer_kind())
+        };
+        assert_eq!(kinds(LearnerAlgorithm::Iql), (AgentKind::Mlp, MixerKind::None));
+        assert_eq!(kinds(LearnerAlgorithm::Vdn), (AgentKind::Mlp, MixerKind::Vdn));
+        assert_eq!(kinds(LearnerAlgorithm::Qmix), (AgentKind::Mlp, MixerKind::Qmix));
+        assert_eq!(kinds(LearnerAlgorithm::KanMix), (AgentKind::Kan, MixerKind::Qmix));
     }
 }

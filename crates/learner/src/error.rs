@@ -1,10 +1,10 @@
+//! [`LearnerError`].
+
 use thiserror::Error;
 
 /// Why training, a checkpoint or a learned policy failed.
 #[derive(Debug, Error)]
 pub enum LearnerError {
-    #[error("unknown algorithm `{0}` (expected one of: iql, vdn, qmix, kan-mix)")]
-    UnknownAlgorithm(String),
     #[error("config: {0}")]
     Config(String),
     #[error("checkpoint: {0}")]

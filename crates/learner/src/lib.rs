@@ -16,32 +16,39 @@
 //!   unavailable actions masked, copies the targets every few updates and
 //!   evaluates greedily on episodes that never enter the buffer;
 //! - [`LearnedPolicy`], a trained agent network behind the
-//!   [`Policy`](baselines_classic::Policy) seam the classic planners use, so
+//!   [`Policy`](mvpm_policy::Policy) seam the classic planners use, so
 //!   one evaluator scores every algorithm.
 //!
 //! All randomness (weights, exploration, replay sampling, episode seeds)
 //! derives from one seed through separate ChaCha streams, and a checkpoint
-//! (tensors from [`Trainer::checkpoint_tensors`], counters and generator
+//! ([`CheckpointTensors`] from [`Trainer::checkpoint_tensors`], which alone
+//! knows how the tensors are named; counters and generator
 //! positions from [`Trainer::state`], the buffer from
 //! [`ReplayBuffer::write_to`]) resumes to exactly the run that was never
 //! interrupted. This crate does no file IO: the runner decides where bytes go.
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
+#![forbid(unsafe_code)]
 
+mod acting;
 mod adam;
 mod agent;
+mod checkpoint;
 mod config;
 mod error;
 mod policy;
 mod replay;
 mod trainer;
 
+pub use acting::masked_argmax;
 pub use adam::Adam;
 pub use agent::{
     AgentNetwork, KanAgent, MlpAgent, agent_widths, build_agent, kan_config, kan_params, mlp_params,
 };
-pub use config::{AgentConfig, AgentKind, Algo, LearnerConfig, MixerParams, TrainConfig};
+pub use checkpoint::{CheckpointTensors, Network};
+pub use config::{AgentConfig, AgentKind, LearnerConfig, TrainConfig};
 pub use error::LearnerError;
-pub use policy::{LearnedPolicy, masked_argmax};
+pub use mvpm_policy::LearnerAlgorithm;
+pub use policy::LearnedPolicy;
 pub use replay::{ReplayBuffer, ReplayShape, Sample};
-pub use trainer::{EpisodeRow, EvalStats, RngState, Trainer, TrainerState, UpdateStats, double_q_values};
+pub use trainer::{EpisodeRow, RngState, Trainer, TrainerState, UpdateStats, double_q_values};

@@ -2,23 +2,25 @@
 //! double-Q TD updates through the mixer, hard target updates, greedy
 //! evaluations, and checkpoints that resume bit for bit.
 
-use std::collections::HashMap;
 use std::sync::Arc;
 
 use candle_core::{Device, Tensor, Var};
 use candle_nn::VarMap;
 use env_grid::seeding::{Stream, indexed_rng};
-use env_grid::{BatchBuffers, Env, EnvBatch, N_ACTIONS, World};
+use env_grid::{BatchBuffers, Env, EnvBatch, MeanMetrics, N_ACTIONS, World};
+use mvpm_policy::LearnerAlgorithm;
 use qmix_mixer::Mixer;
 use rand::{Rng, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::LearnerError;
+use crate::acting::{GreedyActor, masked_argmax, q_values};
 use crate::adam::Adam;
 use crate::agent::{AgentNetwork, build_agent};
+use crate::checkpoint::{ADAM, AGENT, CheckpointTensors, MIXER, Network, load_vars, sorted_vars};
 use crate::config::LearnerConfig;
-use crate::policy::{GreedyActor, LearnedPolicy, masked_argmax, q_values};
+use crate::policy::LearnedPolicy;
 use crate::replay::{ReplayBuffer, ReplayShape, Sample};
 
 /// One finished training episode (a row of `metrics.csv`).
@@ -37,17 +39,9 @@ pub struct EpisodeRow {
     pub q_taken_mean: Option<f64>,
     /// ε at the end of the episode.
     pub epsilon: f64,
-    /// A greedy evaluation run after this episode, if one was due.
-    pub eval: Option<EvalStats>,
-}
-
-/// Means over the greedy evaluation episodes of one evaluation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct EvalStats {
-    pub episode_return: f64,
-    pub coverage: f64,
-    /// `None` when no intruder spawned in any evaluation episode.
-    pub catch_rate: Option<f64>,
+    /// Means over the greedy evaluation episodes run after this episode,
+    /// if an evaluation was due.
+    pub eval: Option<MeanMetrics>,
 }
 
 /// Loss and friends of one update.
@@ -90,7 +84,7 @@ impl RngState {
 /// Everything a checkpoint holds besides tensors and the replay buffer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrainerState {
-    pub algo: String,
+    pub algo: LearnerAlgorithm,
     pub seed: u64,
     pub env_steps: u64,
     pub episodes: u64,
@@ -157,64 +151,19 @@ impl Trainer {
     ) -> Result<Trainer, LearnerError> {
         config.validate()?;
         let t = &config.train;
-        let device = Device::Cpu;
         let batch = EnvBatch::new(Arc::clone(&world), n_agents, t.n_envs)?;
         let eval_env = Env::new(Arc::clone(&world), n_agents)?;
         let (obs_len, state_len) = (batch.obs_len(), batch.state_len());
         let horizon = world.config().horizon as usize;
-        let kind = config.algo.agent_kind();
-        let mixer_config = config.mixer_config();
-
+        let shapes = NetworkShapes { obs_len, state_len, n_agents };
         let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
-        let online_vars = VarMap::new();
-        let agent = build_agent(kind, &config.agent, obs_len, &online_vars, "agent", &device, &mut init_rng)?;
-        let mixer = qmix_mixer::build(
-            &mixer_config,
-            n_agents,
-            state_len,
-            &online_vars,
-            "mixer",
-            &device,
-            &mut init_rng,
-        )?;
+        let Networks { agent, mixer, vars: online_vars } = build_networks(&config, shapes, &mut init_rng)?;
         // The target networks start as copies; their own draws are overwritten.
-        let target_vars = VarMap::new();
         let mut scratch = ChaCha8Rng::seed_from_u64(0);
-        let target_agent =
-            build_agent(kind, &config.agent, obs_len, &target_vars, "agent", &device, &mut scratch)?;
-        let target_mixer = qmix_mixer::build(
-            &mixer_config,
-            n_agents,
-            state_len,
-            &target_vars,
-            "mixer",
-            &device,
-            &mut scratch,
-        )?;
-
-        let online = sorted_vars(&online_vars)?;
-        let target = sorted_vars(&target_vars)?;
-        let var_pairs: Vec<(Var, Var)> = online
-            .iter()
-            .zip(&target)
-            .map(|((a, va), (b, vb))| {
-                debug_assert_eq!(a, b);
-                (va.clone(), vb.clone())
-            })
-            .collect();
-        // What the networks say they train (a KAN's knot grids are buffers),
-        // named as the var map names them, for the optimiser's checkpoint.
-        let trainable: std::collections::HashSet<_> =
-            agent.trainable_vars()?.iter().chain(&mixer.trainable_vars()?).map(|v| v.id()).collect();
-        let trained: Vec<(String, Var)> =
-            online.into_iter().filter(|(_, var)| trainable.contains(&var.id())).collect();
-        if trained.len() != trainable.len() {
-            return Err(LearnerError::Config(format!(
-                "{} trainable variables are not in the var map the networks were built into",
-                trainable.len() - trained.len()
-            )));
-        }
-        let adam = Adam::new(trained, t.lr)?;
+        let Networks { agent: target_agent, mixer: target_mixer, vars: target_vars } =
+            build_networks(&config, shapes, &mut scratch)?;
+        let var_pairs = paired_vars(&online_vars, &target_vars)?;
+        let adam = Adam::new(named_trainable(agent.as_ref(), mixer.as_ref(), &online_vars)?, t.lr)?;
 
         let shape = ReplayShape { n_agents, obs_len, state_len, horizon };
         let replay = ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs);
@@ -457,11 +406,11 @@ impl Trainer {
 
     /// Greedy episodes on their own environment: they never enter the
     /// buffer or the step count.
-    fn evaluate(&mut self) -> Result<EvalStats, LearnerError> {
+    fn evaluate(&mut self) -> Result<MeanMetrics, LearnerError> {
         let n_episodes = self.config.train.eval_episodes;
         let mut actor = GreedyActor::default();
         let agent = self.agent.as_ref();
-        let (mut ret, mut cov, mut catches) = (0.0, 0.0, Vec::new());
+        let mut episodes = Vec::with_capacity(n_episodes as usize);
         for j in 0..n_episodes {
             let index = 1 + self.evaluations * u64::from(n_episodes) + u64::from(j);
             let seed = indexed_rng(self.seed, Stream::Evaluation, index).next_u64();
@@ -471,43 +420,30 @@ impl Trainer {
                 actor.act(&self.eval_env, |x| agent.forward(x), &mut actions)?;
                 self.eval_env.step(&actions)?;
             }
-            let m = self.eval_env.metrics();
-            ret += m.total_reward;
-            cov += m.coverage_rate;
-            catches.extend(m.catch_rate);
+            episodes.push(self.eval_env.metrics());
         }
         self.evaluations += 1;
-        let n = f64::from(n_episodes);
-        Ok(EvalStats {
-            episode_return: ret / n,
-            coverage: cov / n,
-            catch_rate: (!catches.is_empty()).then(|| catches.iter().sum::<f64>() / catches.len() as f64),
-        })
+        Ok(MeanMetrics::of(&episodes))
     }
 
     /// The current greedy policy, detached from training.
     pub fn policy(&self) -> Result<LearnedPolicy, LearnerError> {
-        let tensors = self.checkpoint_tensors()?;
-        LearnedPolicy::from_tensors(&self.config, self.batch.obs_len(), &tensors, "online.")
+        LearnedPolicy::from_checkpoint(&self.config, self.batch.obs_len(), &self.checkpoint_tensors()?)
     }
 
     /// Networks, targets and optimiser moments, named for a safetensors file.
-    pub fn checkpoint_tensors(&self) -> Result<HashMap<String, Tensor>, LearnerError> {
-        let mut out = HashMap::new();
-        for (prefix, varmap) in [("online", &self.online_vars), ("target", &self.target_vars)] {
-            for (name, var) in sorted_vars(varmap)? {
-                // A copy, so later updates do not show through.
-                out.insert(format!("{prefix}.{name}"), var.as_tensor().copy()?);
-            }
-        }
-        out.extend(self.adam.state_tensors("adam"));
+    pub fn checkpoint_tensors(&self) -> Result<CheckpointTensors, LearnerError> {
+        let mut out = CheckpointTensors::default();
+        out.insert_network(Network::Online, &self.online_vars)?;
+        out.insert_network(Network::Target, &self.target_vars)?;
+        out.extend(self.adam.state_tensors(ADAM));
         Ok(out)
     }
 
     /// Counters and generator positions.
     pub fn state(&self) -> TrainerState {
         TrainerState {
-            algo: self.config.algo.name().to_string(),
+            algo: self.config.algo,
             seed: self.seed,
             env_steps: self.env_steps,
             episodes: self.episodes,
@@ -525,10 +461,10 @@ impl Trainer {
     pub fn restore(
         &mut self,
         state: &TrainerState,
-        tensors: &HashMap<String, Tensor>,
+        tensors: &CheckpointTensors,
         replay: &mut impl std::io::Read,
     ) -> Result<(), LearnerError> {
-        if state.algo != self.config.algo.name() || state.seed != self.seed {
+        if state.algo != self.config.algo || state.seed != self.seed {
             return Err(LearnerError::Checkpoint(format!(
                 "checkpoint is of {} seed {}, this run is {} seed {}",
                 state.algo,
@@ -537,9 +473,9 @@ impl Trainer {
                 self.seed
             )));
         }
-        load_vars(&self.online_vars, tensors, "online.")?;
-        load_vars(&self.target_vars, tensors, "target.")?;
-        self.adam.restore(tensors, "adam", state.adam_steps)?;
+        load_vars(&self.online_vars, tensors, Network::Online)?;
+        load_vars(&self.target_vars, tensors, Network::Target)?;
+        self.adam.restore(tensors.as_map(), ADAM, state.adam_steps)?;
         self.replay.read_from(replay)?;
         self.env_steps = state.env_steps;
         self.episodes = state.episodes;
@@ -551,6 +487,73 @@ impl Trainer {
         self.replay_rng = state.replay_rng.restore()?;
         Ok(())
     }
+}
+
+/// What the networks' shapes depend on.
+#[derive(Debug, Clone, Copy)]
+struct NetworkShapes {
+    obs_len: usize,
+    state_len: usize,
+    n_agents: usize,
+}
+
+/// An agent network and a mixer, with the var map holding both.
+struct Networks {
+    agent: Box<dyn AgentNetwork>,
+    mixer: Box<dyn Mixer>,
+    vars: VarMap,
+}
+
+/// An agent network and a mixer of `config`'s kinds, drawn from `rng` into a
+/// fresh var map (agent first, then mixer).
+fn build_networks(
+    config: &LearnerConfig,
+    shapes: NetworkShapes,
+    rng: &mut ChaCha8Rng,
+) -> Result<Networks, LearnerError> {
+    let device = Device::Cpu;
+    let vars = VarMap::new();
+    let agent = build_agent(config.agent_kind(), &config.agent, shapes.obs_len, &vars, AGENT, &device, rng)?;
+    let mixer = qmix_mixer::build(
+        config.mixer_kind(),
+        &config.mixer,
+        shapes.n_agents,
+        shapes.state_len,
+        &vars,
+        MIXER,
+        &device,
+        rng,
+    )?;
+    Ok(Networks { agent, mixer, vars })
+}
+
+/// (online, target) variable pairs, in name order, for the target copies.
+fn paired_vars(online: &VarMap, target: &VarMap) -> Result<Vec<(Var, Var)>, LearnerError> {
+    let (online, target) = (sorted_vars(online)?, sorted_vars(target)?);
+    if online.len() != target.len() || online.iter().zip(&target).any(|((a, _), (b, _))| a != b) {
+        return Err(LearnerError::Config("online and target networks hold different variables".into()));
+    }
+    Ok(online.into_iter().zip(target).map(|((_, a), (_, b))| (a, b)).collect())
+}
+
+/// What the networks say they train (a KAN's knot grids are buffers), named
+/// as the var map names them, for the optimiser's checkpoint.
+fn named_trainable(
+    agent: &dyn AgentNetwork,
+    mixer: &dyn Mixer,
+    vars: &VarMap,
+) -> Result<Vec<(String, Var)>, LearnerError> {
+    let trainable: std::collections::HashSet<_> =
+        agent.trainable_vars()?.iter().chain(&mixer.trainable_vars()?).map(|v| v.id()).collect();
+    let named: Vec<(String, Var)> =
+        sorted_vars(vars)?.into_iter().filter(|(_, var)| trainable.contains(&var.id())).collect();
+    if named.len() != trainable.len() {
+        return Err(LearnerError::Config(format!(
+            "{} trainable variables are not in the var map the networks were built into",
+            trainable.len() - named.len()
+        )));
+    }
+    Ok(named)
 }
 
 /// Double Q-learning's bootstrap values: per row (`rows × 9` inputs), the
@@ -581,34 +584,4 @@ impl StatsMean {
     fn mean(&self, field: impl Fn(&UpdateStats) -> f64) -> Option<f64> {
         (self.n > 0).then(|| field(&self.sum) / self.n as f64)
     }
-}
-
-/// The variables of a var map in name order.
-pub(crate) fn sorted_vars(varmap: &VarMap) -> Result<Vec<(String, Var)>, LearnerError> {
-    let data = varmap.data().lock().map_err(|_| LearnerError::Config("var map lock poisoned".into()))?;
-    let mut vars: Vec<(String, Var)> = data.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
-    vars.sort_by(|a, b| a.0.cmp(&b.0));
-    Ok(vars)
-}
-
-/// Sets every variable of `varmap` from `tensors[prefix + name]`.
-pub(crate) fn load_vars(
-    varmap: &VarMap,
-    tensors: &HashMap<String, Tensor>,
-    prefix: &str,
-) -> Result<(), LearnerError> {
-    for (name, var) in sorted_vars(varmap)? {
-        let key = format!("{prefix}{name}");
-        let t =
-            tensors.get(&key).ok_or_else(|| LearnerError::Checkpoint(format!("missing tensor `{key}`")))?;
-        if t.dims() != var.dims() {
-            return Err(LearnerError::Checkpoint(format!(
-                "`{key}` has shape {:?}, expected {:?} (was the checkpoint made with another config?)",
-                t.dims(),
-                var.dims()
-            )));
-        }
-        var.set(t)?;
-    }
-    Ok(())
 }

@@ -3,9 +3,10 @@
 
 use std::sync::Arc;
 
-use baselines_classic::{Policy, RandomPolicy};
+use baselines_classic::RandomPolicy;
 use env_grid::{Action, Env, EnvConfig, Grid, N_ACTIONS, World};
-use learner::{Algo, LearnerConfig, Trainer, double_q_values};
+use learner::{LearnerAlgorithm, LearnerConfig, Trainer, double_q_values};
+use mvpm_policy::Policy;
 
 /// 10×10 with a wall, two agents, T = 50.
 const TINY: &str = "\
@@ -26,7 +27,7 @@ fn world() -> Arc<World> {
     Arc::new(World::new(grid, EnvConfig::new(50)).unwrap())
 }
 
-fn tiny_config(algo: Algo, env_steps: u64) -> LearnerConfig {
+fn tiny_config(algo: LearnerAlgorithm, env_steps: u64) -> LearnerConfig {
     let mut config = LearnerConfig::new(algo);
     let t = &mut config.train;
     t.env_steps = env_steps;
@@ -77,7 +78,7 @@ fn double_q_takes_the_target_value_of_the_online_choice() {
 
 #[test]
 fn targets_are_copied_every_interval() {
-    let mut config = tiny_config(Algo::Qmix, 200);
+    let mut config = tiny_config(LearnerAlgorithm::Qmix, 200);
     config.train.target_update_interval = 3;
     config.train.learning_starts = usize::MAX;
     let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
@@ -104,7 +105,7 @@ fn targets_are_copied_every_interval() {
 
 #[test]
 fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
-    for algo in [Algo::Qmix, Algo::KanMix] {
+    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
         let config = tiny_config(algo, 1_200);
         let mut whole = Trainer::new(config.clone(), world(), 2, 9).unwrap();
         let mut rows = Vec::new();
@@ -130,8 +131,8 @@ fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
         }
         assert_eq!(rows, resumed_rows, "{}", algo.name());
         let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
-        for (name, t) in &a {
-            let u = &b[name];
+        for (name, t) in a.as_map() {
+            let u = &b.as_map()[name];
             let diff = (t - u).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
             assert_eq!(diff, 0.0, "{} tensor {name}", algo.name());
         }
@@ -142,7 +143,7 @@ fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
 fn qmix_and_kan_mix_beat_random_and_their_untrained_selves() {
     let seeds: Vec<u64> = (100..106).collect();
     let random = score(&mut RandomPolicy::default(), &seeds);
-    for algo in [Algo::Qmix, Algo::KanMix] {
+    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
         let mut trainer = Trainer::new(tiny_config(algo, 6_000), world(), 2, 1).unwrap();
         let untrained = score(&mut trainer.policy().unwrap(), &seeds);
         while !trainer.is_done() {

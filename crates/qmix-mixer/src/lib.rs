@@ -17,13 +17,13 @@
 //! Mixers are batched: one call mixes a whole batch of `(batch, n_agents)`
 //! agent values with their `(batch, state_len)` states.
 //!
-//! Weights are initialised from the caller's random number generator (see
-//! [`init`]) because candle's CPU generator cannot be seeded.
+//! Weights are initialised from the caller's random number generator
+//! (through `seeded-init`) because candle's CPU generator cannot be seeded.
 
+#![forbid(unsafe_code)]
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 
 mod error;
-pub mod init;
 mod mixer;
 
 pub use error::MixerError;

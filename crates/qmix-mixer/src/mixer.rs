@@ -1,10 +1,14 @@
+//! The [`Mixer`] trait and its three kinds: none (IQL), VDN's sum, QMIX's
+//! monotonic hypernetwork mixer.
+
 use candle_core::{D, Device, Module, Tensor, Var};
 use candle_nn::{Linear, VarMap};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
+use strum::{Display, EnumString, IntoStaticStr, VariantArray, VariantNames};
 
 use crate::MixerError;
-use crate::init::{linear, linear_params};
+use seeded_init::{linear, linear_params};
 
 /// Combines per-agent action values into the value the TD loss is taken on.
 pub trait Mixer: std::fmt::Debug + Send + Sync {
@@ -24,58 +28,52 @@ pub trait Mixer: std::fmt::Debug + Send + Sync {
 }
 
 /// Which mixer, as configs spell it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Display,
+    EnumString,
+    IntoStaticStr,
+    VariantArray,
+    VariantNames,
+)]
 #[serde(rename_all = "lowercase")]
+#[strum(serialize_all = "lowercase")]
 pub enum MixerKind {
+    /// IQL: every agent's value on its own.
     None,
+    /// VDN: the sum.
     Vdn,
+    /// QMIX: the monotonic hypernetwork mixer.
     Qmix,
 }
 
-impl MixerKind {
-    pub fn from_name(name: &str) -> Result<Self, MixerError> {
-        match name {
-            "none" => Ok(MixerKind::None),
-            "vdn" => Ok(MixerKind::Vdn),
-            "qmix" => Ok(MixerKind::Qmix),
-            other => Err(MixerError::UnknownKind(other.into())),
-        }
-    }
-}
-
-/// The mixer's hyper-parameters (the `[mixer]` table of a learner config).
+/// QMIX's widths (the `[mixer]` table of a learner config; IQL and VDN
+/// ignore them).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct MixerConfig {
-    pub kind: MixerKind,
     /// Width of QMIX's mixing layer (pymarl `mixing_embed_dim`).
-    #[serde(default = "default_embed")]
     pub embed: usize,
     /// Hidden width of QMIX's weight hypernetworks (pymarl `hypernet_embed`).
-    #[serde(default = "default_hypernet_embed")]
     pub hypernet_embed: usize,
-}
-
-fn default_embed() -> usize {
-    32
-}
-
-fn default_hypernet_embed() -> usize {
-    64
 }
 
 impl Default for MixerConfig {
     fn default() -> Self {
-        MixerConfig {
-            kind: MixerKind::Qmix,
-            embed: default_embed(),
-            hypernet_embed: default_hypernet_embed(),
-        }
+        MixerConfig { embed: 32, hypernet_embed: 64 }
     }
 }
 
-/// Builds the configured mixer; its variables go into `varmap` under `prefix`.
+/// Builds a mixer of `kind`; its variables go into `varmap` under `prefix`.
+#[allow(clippy::too_many_arguments)]
 pub fn build(
+    kind: MixerKind,
     config: &MixerConfig,
     n_agents: usize,
     state_len: usize,
@@ -89,7 +87,7 @@ pub fn build(
             "a mixer needs agents and a state (got {n_agents} agents, state of {state_len})"
         )));
     }
-    Ok(match config.kind {
+    Ok(match kind {
         MixerKind::None => Box::new(NoMixer { n_agents }),
         MixerKind::Vdn => Box::new(VdnMixer),
         MixerKind::Qmix => {
@@ -243,7 +241,7 @@ impl Mixer for QmixMixer {
             &self.value.0,
             &self.value.1,
         ];
-        crate::init::linear_vars(&layers)
+        seeded_init::linear_vars(&layers)
     }
 }
 
@@ -272,8 +270,9 @@ mod tests {
     }
 
     #[test]
-    fn unknown_kind_is_named() {
-        let err = MixerKind::from_name("qtran").unwrap_err().to_string();
-        assert!(err.contains("qtran"), "{err}");
+    fn kinds_are_named_as_configs_spell_them() {
+        assert_eq!("qmix".parse::<MixerKind>().unwrap(), MixerKind::Qmix);
+        assert_eq!(MixerKind::None.to_string(), "none");
+        assert!("qtran".parse::<MixerKind>().is_err());
     }
 }

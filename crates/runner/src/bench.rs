@@ -3,12 +3,26 @@
 use std::time::Instant;
 
 use anyhow::{Result, bail};
-use baselines_classic::{Policy, RandomPolicy};
+use baselines_classic::RandomPolicy;
+use clap::Args;
 use env_grid::{Action, Env};
+use mvpm_policy::Policy;
 use serde::Serialize;
 
-use crate::cli::BenchEnvArgs;
+use crate::args::EnvArgs;
 use crate::config::build_env;
+
+#[derive(Debug, Args)]
+pub struct BenchEnvArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    /// Steps to time (episodes restart at the horizon).
+    #[arg(long, value_name = "K", allow_negative_numbers = true, default_value_t = 200_000)]
+    pub steps: u64,
+    /// Seed of the first episode and of the random actions.
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
+    pub seed: u64,
+}
 
 #[derive(Serialize)]
 struct EnvBenchRecord {

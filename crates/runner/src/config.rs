@@ -12,7 +12,7 @@ use env_grid::{Env, EnvConfig, Grid, World};
 use serde::Deserialize;
 use toml::{Table, Value};
 
-use crate::cli::EnvArgs;
+use crate::args::EnvArgs;
 
 /// The per-map defaults shipped in `configs/maps.toml`.
 const MAP_DEFAULTS: &str = include_str!("../../../configs/maps.toml");
@@ -66,10 +66,10 @@ pub fn env_config_with(args: &EnvArgs, extra: Option<(Table, String)>) -> Result
     let mut config = EnvConfig::deserialize(Value::Table(env))
         .map_err(|e| anyhow::anyhow!("{origin}: [env]: {}", one_line(e.message())))?;
     if let Some(reward) = args.reward {
-        config.reward = reward.into();
+        config.reward = reward;
     }
     if let Some(model) = args.intruders {
-        config.intruders.model = model.into();
+        config.intruders.model = model;
     }
     config.validate().with_context(|| format!("{origin}: [env]"))?;
     Ok(config)

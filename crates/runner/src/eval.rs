@@ -6,7 +6,29 @@ use env_grid::{Action, EpisodeMetrics};
 use rand::RngCore;
 use serde::Serialize;
 
-use crate::cli::EvalArgs;
+use clap::Args;
+
+use crate::args::{EnvArgs, PolicyArgs};
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    #[command(flatten)]
+    pub policy: PolicyArgs,
+    /// Evaluation episodes; their seeds derive from --seed, the same for every algorithm.
+    #[arg(long, value_name = "E", allow_negative_numbers = true, default_value_t = 20)]
+    pub episodes: u32,
+    /// Seed from which the episode seeds derive.
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
+    pub seed: u64,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// With --json: add the first episode's final entropy map (for plots).
+    #[arg(long)]
+    pub entropy_map: bool,
+}
 
 /// Mean and half-width of the 95% confidence interval (1.96·s/√n).
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -85,13 +107,13 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     if args.episodes == 0 {
         bail!("--episodes must be at least 1");
     }
-    let built = crate::policies::build(&args.env, args.algo, args.checkpoint.as_deref())?;
+    let built = crate::policies::build(&args.env, args.policy.algo, args.policy.checkpoint.as_deref())?;
     let (mut env, mut policy) = (built.env, built.policy);
     let mut actions = vec![Action::Stay; env.n_agents()];
     let mut all: Vec<EpisodeMetrics> = Vec::new();
     let mut deciding = std::time::Duration::ZERO;
     let mut decisions = 0u64;
-    let mut final_entropy: Vec<f64> = Vec::new();
+    let mut final_entropy: Option<Vec<f64>> = None;
     let seeds = episode_seeds(args.seed, args.episodes);
     for &seed in &seeds {
         env.reset(seed);
@@ -104,8 +126,8 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             env.step(&actions)?;
         }
         all.push(env.metrics());
-        if final_entropy.is_empty() {
-            final_entropy = env.entropy_map();
+        if final_entropy.is_none() {
+            final_entropy = Some(env.entropy_map().iter().copied().collect());
         }
     }
     let column = |f: &dyn Fn(&EpisodeMetrics) -> Option<f64>| {
@@ -128,7 +150,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         model: built.cost,
         height: env.world().grid().height(),
         width: env.world().grid().width(),
-        entropy_map: args.entropy_map.then_some(final_entropy),
+        entropy_map: final_entropy.filter(|_| args.entropy_map),
         per_episode: all
             .iter()
             .zip(&seeds)

@@ -5,6 +5,7 @@
 //! prints its results. Errors end the process with one line on stderr and a
 //! non-zero exit code, never a panic.
 
+mod args;
 mod bench;
 mod cli;
 mod config;
@@ -20,6 +21,8 @@ use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
+
+use crate::cli::{BenchCommand, Command};
 
 fn main() -> ExitCode {
     pin_rayon_threads();
@@ -45,7 +48,16 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    match cli::run(cli) {
+    let outcome = match cli.command {
+        Command::Rollout(args) => rollout::run(&args),
+        Command::Eval(args) => eval::run(&args),
+        Command::Train(args) => train::run(&args),
+        Command::Render(args) => render::run(&args),
+        Command::Experiment(args) => experiment::run(&args),
+        Command::Report(args) => experiment::report(&args),
+        Command::Bench(BenchCommand::Env(args)) => bench::run_env(&args),
+    };
+    match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) if is_broken_pipe(&err) => ExitCode::SUCCESS,
         Err(err) => {

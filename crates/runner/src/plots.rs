@@ -6,6 +6,7 @@ use std::sync::Once;
 
 use anyhow::{Result, anyhow};
 use env_grid::Grid;
+use ndarray::ArrayView2;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
@@ -118,19 +119,19 @@ fn obstacles(chart: &mut Chart<'_, '_>, grid: &Grid) -> Result<()> {
 
 /// The final entropy map (paper Fig. 12): e(λ) per free cell from white (0)
 /// through yellow to dark red (`max`), obstacles black.
-pub fn entropy_map(path: &Path, grid: &Grid, entropy: &[f64], max: f64, title: &str) -> Result<()> {
+pub fn entropy_map(path: &Path, grid: &Grid, entropy: ArrayView2<f64>, max: f64, title: &str) -> Result<()> {
     on_map(path, grid, title, |chart| {
         heat_cells(chart, grid, entropy, max)?;
         obstacles(chart, grid)
     })
 }
 
-fn heat_cells(chart: &mut Chart<'_, '_>, grid: &Grid, entropy: &[f64], max: f64) -> Result<()> {
+fn heat_cells(chart: &mut Chart<'_, '_>, grid: &Grid, entropy: ArrayView2<f64>, max: f64) -> Result<()> {
     let mut cells = Vec::new();
     for r in 0..grid.height() {
         for c in 0..grid.width() {
             if grid.is_free(r, c) {
-                let v = (entropy[r * grid.width() + c] / max.max(1e-12)).clamp(0.0, 1.0);
+                let v = (entropy[[r, c]] / max.max(1e-12)).clamp(0.0, 1.0);
                 cells.push(Rectangle::new(
                     [(c as f64, r as f64), (c as f64 + 1.0, r as f64 + 1.0)],
                     heat(v).filled(),
@@ -258,7 +259,7 @@ mod tests {
         let traj = dir.path().join("t.png");
         trajectories(&traj, &grid, &[vec![(0, 0), (0, 1), (0, 2)], vec![(2, 3), (2, 2)]], "paths").unwrap();
         let ent = dir.path().join("e.png");
-        entropy_map(&ent, &grid, &[0.1; 12], 0.35, "entropy").unwrap();
+        entropy_map(&ent, &grid, ndarray::Array2::from_elem((3, 4), 0.1).view(), 0.35, "entropy").unwrap();
         let cur = dir.path().join("c.png");
         curves(&cur, &[("a".into(), vec![(0.0, 1.0), (10.0, 2.0)])], "curves", "steps", "return").unwrap();
         let bar = dir.path().join("b.png");

@@ -5,11 +5,11 @@ use std::path::Path;
 use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
-use baselines_classic::Policy;
 use env_grid::{Env, World};
 use learner::LearnedPolicy;
+use mvpm_policy::{Algorithm, Policy};
 
-use crate::cli::{EnvArgs, PolicyArg, PolicyChoice};
+use crate::args::EnvArgs;
 use crate::config::{build_env, load_grid};
 use crate::train::{ResolvedRun, latest_checkpoint, load_tensors};
 
@@ -34,15 +34,15 @@ pub struct Built {
 /// from the latest checkpoint of its run directory and runs on the run's
 /// environment config (map and agents from the flags, `--reward` and
 /// `--intruders` still override).
-pub fn build(env_args: &EnvArgs, arg: PolicyArg, checkpoint: Option<&Path>) -> Result<Built> {
-    match PolicyChoice::from(arg) {
-        PolicyChoice::Classic(algorithm) => {
+pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>) -> Result<Built> {
+    match algorithm {
+        Algorithm::Classic(algorithm) => {
             if checkpoint.is_some() {
                 bail!("--checkpoint applies to learned algorithms only, not {}", algorithm.name());
             }
-            Ok(Built { env: build_env(env_args)?, policy: algorithm.policy(), cost: None })
+            Ok(Built { env: build_env(env_args)?, policy: baselines_classic::policy(algorithm), cost: None })
         }
-        PolicyChoice::Learned(algo) => {
+        Algorithm::Learner(algo) => {
             let Some(dir) = checkpoint else {
                 bail!(
                     "{} is a learner: pass --checkpoint DIR (a run directory of `mvpm train`)",
@@ -57,10 +57,10 @@ pub fn build(env_args: &EnvArgs, arg: PolicyArg, checkpoint: Option<&Path>) -> R
                 latest_checkpoint(dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
             let mut env_config = run.env.clone();
             if let Some(reward) = env_args.reward {
-                env_config.reward = reward.into();
+                env_config.reward = reward;
             }
             if let Some(model) = env_args.intruders {
-                env_config.intruders.model = model.into();
+                env_config.intruders.model = model;
             }
             let map = env_args.map.display().to_string();
             let world =
@@ -68,8 +68,8 @@ pub fn build(env_args: &EnvArgs, arg: PolicyArg, checkpoint: Option<&Path>) -> R
             let env = Env::new(world, env_args.agents)
                 .with_context(|| format!("--agents {} on {map}", env_args.agents))?;
             let tensors = load_tensors(&latest)?;
-            let policy = LearnedPolicy::from_tensors(&run.learner, env.obs_len(), &tensors, "online.")
-                .with_context(|| {
+            let policy =
+                LearnedPolicy::from_checkpoint(&run.learner, env.obs_len(), &tensors).with_context(|| {
                     format!(
                         "{} (trained on {} with {} agents)",
                         latest.display(),
@@ -77,11 +77,7 @@ pub fn build(env_args: &EnvArgs, arg: PolicyArg, checkpoint: Option<&Path>) -> R
                         run.run.n_agents
                     )
                 })?;
-            let mixer_params = tensors
-                .iter()
-                .filter(|(name, _)| name.starts_with("online.mixer."))
-                .map(|(_, t)| t.elem_count())
-                .sum();
+            let mixer_params = tensors.mixer_params();
             let agent_params = policy.agent().n_params();
             let cost = ModelCost { agent_params, mixer_params, agent_bytes: agent_params * 4 };
             Ok(Built { env, policy: Box::new(policy), cost: Some(cost) })

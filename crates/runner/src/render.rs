@@ -3,19 +3,37 @@
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
-use baselines_classic::Policy;
-use env_grid::{Action, Env};
+use std::path::PathBuf;
 
-use crate::cli::RenderArgs;
+use anyhow::{Context, Result};
+use clap::Args;
+use env_grid::{Action, Env};
+use mvpm_policy::Policy;
+use ndarray::Array2;
+
+use crate::args::{EnvArgs, PolicyArgs};
 use crate::plots;
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    #[command(flatten)]
+    pub policy: PolicyArgs,
+    /// Episode seed.
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
+    pub seed: u64,
+    /// Directory the PNGs go to.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
 
 /// What one episode leaves for the pictures.
 pub struct EpisodeRecord {
     /// Per agent: its cell after reset and after every step.
     pub paths: Vec<Vec<(usize, usize)>>,
-    /// Final e(λ) per map cell.
-    pub entropy: Vec<f64>,
+    /// Final e(λ) of every cell, H×W.
+    pub entropy: Array2<f64>,
     pub coverage: f64,
     pub total_reward: f64,
 }
@@ -58,7 +76,7 @@ pub fn write_pictures(dir: &Path, name: &str, env: &Env, record: &EpisodeRecord)
     plots::entropy_map(
         &dir.join(format!("entropy_{name}.png")),
         grid,
-        &record.entropy,
+        record.entropy.view(),
         max,
         &format!("{name}: final entropy e(λ) (white 0, dark red {max:.3})"),
     )?;
@@ -66,7 +84,7 @@ pub fn write_pictures(dir: &Path, name: &str, env: &Env, record: &EpisodeRecord)
 }
 
 pub fn run(args: &RenderArgs) -> Result<()> {
-    let built = crate::policies::build(&args.env, args.algo, args.checkpoint.as_deref())?;
+    let built = crate::policies::build(&args.env, args.policy.algo, args.policy.checkpoint.as_deref())?;
     let (mut env, mut policy) = (built.env, built.policy);
     let record = record_episode(&mut env, policy.as_mut(), args.seed)?;
     let name = policy.name();

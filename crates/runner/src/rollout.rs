@@ -2,11 +2,33 @@
 
 use std::io::{BufWriter, Write};
 
+use std::path::PathBuf;
+
 use anyhow::{Context, Result, bail};
+use clap::Args;
 use env_grid::{Action, Env};
+use mvpm_policy::{Algorithm, ClassicAlgorithm};
 use serde::Serialize;
 
-use crate::cli::RolloutArgs;
+use crate::args::EnvArgs;
+
+#[derive(Debug, Args)]
+pub struct RolloutArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    /// Episode seed.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub seed: u64,
+    /// Steps to run (default: the horizon T).
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
+    pub steps: Option<u32>,
+    /// The policy that picks the actions.
+    #[arg(long, value_parser = crate::args::algorithm(), default_value_t = Algorithm::Classic(ClassicAlgorithm::Random))]
+    pub policy: Algorithm,
+    /// A learner's run directory, for a learned --policy.
+    #[arg(long, value_name = "DIR")]
+    pub checkpoint: Option<PathBuf>,
+}
 
 #[derive(Serialize)]
 struct ResetRecord<'a> {

@@ -5,8 +5,8 @@
 
 use std::sync::Arc;
 
-use baselines_classic::Policy;
 use env_grid::{Action, Env, EnvConfig, Grid, World};
+use mvpm_policy::Policy;
 
 /// One of the paper maps from `maps/`, with horizon T.
 pub fn paper_world(name: &str, horizon: u32) -> Arc<World> {
@@ -32,7 +32,7 @@ pub fn play(env: &mut Env, policy: &mut dyn Policy) -> (f64, u32) {
         policy.act(env, &mut actions).unwrap();
         for (agent_idx, &a) in actions.iter().enumerate() {
             assert!(
-                env.available_actions(agent_idx).contains(a),
+                env.available_actions(agent_idx).unwrap().contains(a),
                 "{} chose an unavailable action",
                 policy.name()
             );

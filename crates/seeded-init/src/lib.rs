@@ -2,7 +2,11 @@
 //!
 //! candle's CPU random number generator cannot be seeded, so layers are
 //! created here from the caller's generator and inserted into a
-//! [`VarMap`], where a [`VarBuilder`] then finds them.
+//! [`VarMap`], where a [`VarBuilder`] then finds them: the same seed gives
+//! the same network. The mixers of `qmix-mixer` and the learner's MLP agent
+//! both draw their layers here.
+
+#![forbid(unsafe_code)]
 
 use candle_core::{DType, Device, Tensor, Var};
 use candle_nn::{Linear, VarBuilder, VarMap};
@@ -48,4 +52,27 @@ pub fn linear_vars(layers: &[&Linear]) -> candle_core::Result<Vec<Var>> {
         }
     }
     Ok(vars)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn same_seed_same_layer_within_pytorch_bounds() {
+        let draw = |seed| {
+            let varmap = VarMap::new();
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            let layer = linear(16, 4, &varmap, "l", &Device::Cpu, &mut rng).unwrap();
+            let w: Vec<f32> = layer.weight().flatten_all().unwrap().to_vec1().unwrap();
+            (w, varmap.all_vars().len(), linear_vars(&[&layer]).unwrap().len())
+        };
+        let (a, n_vars, n_linear_vars) = draw(1);
+        assert_eq!(a, draw(1).0);
+        assert_ne!(a, draw(2).0);
+        assert!(a.iter().all(|w| w.abs() <= 0.25));
+        assert_eq!((n_vars, n_linear_vars), (2, 2));
+        assert_eq!(linear_params(16, 4), 68);
+    }
 }

@@ -1,0 +1,86 @@
+//! Greedy action selection over masked action values, shared by learned
+//! policies, the trainer's ε-greedy rollouts and its evaluations.
+
+use candle_core::{Device, Tensor};
+use env_grid::{Action, Env, N_ACTIONS};
+
+use crate::LearnerError;
+use crate::agent::AgentNetwork;
+
+/// The available action with the largest value in each row of `q`
+/// (`rows × 9`), masks `avail` (`rows × 9`, 1 = available); ties go to the
+/// lowest index, rows with nothing available to `Stay`.
+pub fn masked_argmax(q: &[f32], avail: &[u8], out: &mut [u32]) {
+    for (row, slot) in out.iter_mut().enumerate() {
+        let mut best = 0u32;
+        let mut best_q = f32::NEG_INFINITY;
+        for a in 0..N_ACTIONS {
+            if avail[row * N_ACTIONS + a] != 0 && q[row * N_ACTIONS + a] > best_q {
+                best_q = q[row * N_ACTIONS + a];
+                best = a as u32;
+            }
+        }
+        *slot = best;
+    }
+}
+
+/// Action values of a batch of observations as a flat `rows × 9` vector.
+pub(crate) fn q_values(agent: &dyn AgentNetwork, obs: &[f32], rows: usize) -> candle_core::Result<Vec<f32>> {
+    let obs_len = obs.len() / rows.max(1);
+    let x = Tensor::from_slice(obs, (rows, obs_len), &Device::Cpu)?;
+    agent.forward(&x)?.flatten_all()?.to_vec1::<f32>()
+}
+
+/// The buffers of greedy team decisions: each agent's observation, mask and
+/// choice. Learned policies and the trainer's evaluations both act through it.
+#[derive(Debug, Default)]
+pub(crate) struct GreedyActor {
+    obs: Vec<f32>,
+    avail: Vec<u8>,
+    chosen: Vec<u32>,
+}
+
+impl GreedyActor {
+    /// Writes each agent's available action of highest value into `actions`;
+    /// `forward` maps the team's observations `(n_agents, obs_len)` to their
+    /// action values `(n_agents, 9)` in one call.
+    pub(crate) fn act(
+        &mut self,
+        env: &Env,
+        forward: impl FnOnce(&Tensor) -> candle_core::Result<Tensor>,
+        actions: &mut [Action],
+    ) -> Result<(), LearnerError> {
+        let n = env.n_agents();
+        self.obs.resize(n * env.obs_len(), 0.0);
+        self.avail.resize(n * N_ACTIONS, 0);
+        self.chosen.resize(n, 0);
+        env.write_observations(&mut self.obs)?;
+        env.write_available(&mut self.avail)?;
+        let x = Tensor::from_slice(&self.obs, (n, env.obs_len()), &Device::Cpu)?;
+        let q = forward(&x)?.flatten_all()?.to_vec1::<f32>()?;
+        masked_argmax(&q, &self.avail, &mut self.chosen);
+        for (slot, &a) in actions.iter_mut().zip(&self.chosen) {
+            *slot = Action::ALL[a as usize];
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn argmax_skips_unavailable_actions() {
+        let mut q = vec![0f32; 18];
+        q[3] = 5.0;
+        q[4] = 2.0;
+        q[9 + 8] = -1.0;
+        let mut avail = vec![1u8; 18];
+        avail[3] = 0;
+        avail[9..17].fill(0);
+        let mut out = [0u32; 2];
+        masked_argmax(&q, &avail, &mut out);
+        assert_eq!(out, [4, 8]);
+    }
+}

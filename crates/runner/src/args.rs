@@ -1,0 +1,67 @@
+//! Flag groups that several subcommands share, and the value parsers that
+//! take their names from the library enums (one list of names per enum, in
+//! the crate that owns it).
+
+use std::path::PathBuf;
+use std::str::FromStr;
+
+use clap::Args;
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use env_grid::{IntruderModel, RewardKind};
+use mvpm_policy::Algorithm;
+
+/// A parser for an enum whose names strum lists: `--help` and errors offer
+/// the names, and the value parses with the enum's own `FromStr`.
+pub fn named<T>() -> impl TypedValueParser<Value = T>
+where
+    T: strum::VariantNames + FromStr + Clone + Send + Sync + 'static,
+    T::Err: std::error::Error + Send + Sync + 'static,
+{
+    PossibleValuesParser::new(T::VARIANTS.iter().copied()).try_map(|name| name.parse::<T>())
+}
+
+/// A parser for any of the eight algorithms, each with its one-line help.
+pub fn algorithm() -> impl TypedValueParser<Value = Algorithm> {
+    let values = Algorithm::all().map(|a| PossibleValue::new(a.name()).help(a.description()));
+    PossibleValuesParser::new(values).try_map(|name| name.parse::<Algorithm>())
+}
+
+/// Which map and environment: shared by every subcommand that builds one.
+#[derive(Debug, Clone, Args)]
+// Numeric flags accept a leading '-' so that `--agents -3` is reported as a
+// bad value of --agents rather than as an unknown flag.
+pub struct EnvArgs {
+    /// Map file (`.` free, `#` obstacle, `S` start cell).
+    #[arg(long, value_name = "PATH")]
+    pub map: PathBuf,
+    /// Number of agents.
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub agents: usize,
+    /// TOML file whose [env] table overrides the map's defaults.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Reward model (default: the config's, entropy unless changed).
+    #[arg(long, value_parser = named::<RewardKind>())]
+    pub reward: Option<RewardKind>,
+    /// Intruder model (default: the config's, random_walk unless changed).
+    #[arg(long, value_parser = named::<IntruderModel>())]
+    pub intruders: Option<IntruderModel>,
+}
+
+impl EnvArgs {
+    /// The flags of a map file with every other setting at its default.
+    pub fn for_map(map: PathBuf, agents: usize) -> EnvArgs {
+        EnvArgs { map, agents, config: None, reward: None, intruders: None }
+    }
+}
+
+/// Which algorithm acts, and the training run a learned one comes from.
+#[derive(Debug, Clone, Args)]
+pub struct PolicyArgs {
+    /// The algorithm.
+    #[arg(long, value_parser = algorithm())]
+    pub algo: Algorithm,
+    /// A learner's run directory (from `mvpm train --out`); its latest checkpoint is used.
+    #[arg(long, value_name = "DIR")]
+    pub checkpoint: Option<PathBuf>,
+}

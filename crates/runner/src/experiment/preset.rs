@@ -1,0 +1,150 @@
+//! The experiment presets and the training budget each gives a learner.
+
+use serde::{Deserialize, Serialize};
+use strum::{Display, EnumString, IntoStaticStr, VariantNames};
+
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Display,
+    EnumString,
+    IntoStaticStr,
+    VariantNames,
+)]
+#[serde(rename_all = "lowercase")]
+#[strum(serialize_all = "lowercase")]
+pub enum Preset {
+    /// The whole pipeline in about a minute (CI): tiny budgets, T = 100.
+    Smoke,
+    /// map2 with 6 agents in under an hour on two cores; the learners visibly learn.
+    Quick,
+    /// The paper's Table 1: 25K training episodes, 10K test episodes.
+    Paper,
+}
+
+/// The `[train]` keys a preset sets for every learner; the rest keep the
+/// learner's defaults (configs/<algo>.toml).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Budget {
+    /// Training budget in environment steps.
+    pub env_steps: u64,
+    pub n_envs: Option<usize>,
+    pub buffer_transitions: Option<usize>,
+    pub learning_starts: Option<usize>,
+    pub epsilon_anneal_steps: Option<u64>,
+    pub eval_interval: u64,
+    pub eval_episodes: u32,
+    pub checkpoint_interval: u64,
+}
+
+impl Budget {
+    /// The `--set train.KEY=VALUE` arguments that give a `mvpm train` child
+    /// this budget (the command line is the boundary between the processes).
+    pub fn train_sets(&self) -> Vec<String> {
+        let mut sets = vec![("env_steps", self.env_steps.to_string())];
+        let optional = [
+            ("n_envs", self.n_envs.map(|v| v.to_string())),
+            ("buffer_transitions", self.buffer_transitions.map(|v| v.to_string())),
+            ("learning_starts", self.learning_starts.map(|v| v.to_string())),
+            ("epsilon_anneal_steps", self.epsilon_anneal_steps.map(|v| v.to_string())),
+        ];
+        sets.extend(optional.into_iter().filter_map(|(key, value)| value.map(|v| (key, v))));
+        sets.extend([
+            ("eval_interval", self.eval_interval.to_string()),
+            ("eval_episodes", self.eval_episodes.to_string()),
+            ("checkpoint_interval", self.checkpoint_interval.to_string()),
+        ]);
+        sets.into_iter().map(|(key, value)| format!("train.{key}={value}")).collect()
+    }
+}
+
+/// What a preset fixes besides the training budget.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PresetPlan {
+    pub budget: Budget,
+    /// Training seeds per learner unless `--seeds` says otherwise.
+    pub default_seeds: u64,
+    /// Evaluation episodes per run.
+    pub eval_episodes: u32,
+    /// A shorter horizon than the map's (the smoke preset's).
+    pub horizon: Option<u32>,
+}
+
+impl Preset {
+    /// The preset's name.
+    pub fn name(self) -> &'static str {
+        self.into()
+    }
+
+    /// The plan of this preset on a map of horizon `horizon`.
+    pub fn plan(self, horizon: u32) -> PresetPlan {
+        match self {
+            Preset::Smoke => PresetPlan {
+                budget: Budget {
+                    env_steps: 800,
+                    n_envs: Some(4),
+                    buffer_transitions: Some(800),
+                    learning_starts: Some(128),
+                    epsilon_anneal_steps: Some(400),
+                    eval_interval: 0,
+                    eval_episodes: 1,
+                    checkpoint_interval: 400,
+                },
+                default_seeds: 1,
+                eval_episodes: 2,
+                horizon: Some(100),
+            },
+            Preset::Quick => PresetPlan {
+                budget: Budget {
+                    env_steps: 160_000,
+                    n_envs: Some(8),
+                    buffer_transitions: Some(40_000),
+                    learning_starts: None,
+                    epsilon_anneal_steps: Some(60_000),
+                    eval_interval: 16_000,
+                    eval_episodes: 2,
+                    checkpoint_interval: 32_000,
+                },
+                default_seeds: 2,
+                eval_episodes: 10,
+                horizon: None,
+            },
+            Preset::Paper => PresetPlan {
+                budget: Budget {
+                    env_steps: 25_000 * u64::from(horizon),
+                    n_envs: None,
+                    buffer_transitions: None,
+                    learning_starts: None,
+                    epsilon_anneal_steps: None,
+                    eval_interval: 250 * u64::from(horizon),
+                    eval_episodes: 10,
+                    checkpoint_interval: 250 * u64::from(horizon),
+                },
+                default_seeds: 3,
+                // 10K test episodes over the seeds.
+                eval_episodes: 3_334,
+                horizon: None,
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn budgets_become_train_sets() {
+        let sets = Preset::Quick.plan(1000).budget.train_sets();
+        assert_eq!(sets[0], "train.env_steps=160000");
+        assert!(sets.contains(&"train.n_envs=8".to_string()));
+        assert!(!sets.iter().any(|s| s.starts_with("train.learning_starts")));
+        assert_eq!(Preset::Paper.plan(400).budget.env_steps, 10_000_000);
+    }
+}

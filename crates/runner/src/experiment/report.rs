@@ -1,0 +1,194 @@
+//! `mvpm report`: the summary tables of an experiment (one row per
+//! algorithm, mean ± 95 % CI over runs × episodes, the paper's numbers
+//! beside), rebuilt from its evaluation files, and its figures.
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use clap::Args;
+use serde::{Deserialize, Serialize};
+
+use super::Spec;
+use super::figures;
+use super::grid::{Run, RunKind};
+use super::paper::paper_row;
+use crate::eval::{EpisodeSummary, Estimate};
+use crate::policies::ModelCost;
+use crate::train::write_atomic;
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// An experiment's run directory.
+    pub dir: PathBuf,
+}
+
+/// What the report reads of an evaluation file.
+#[derive(Deserialize)]
+pub struct EvalFile {
+    pub decision_us: f64,
+    pub model: Option<ModelCost>,
+    pub per_episode: Vec<EpisodeSummary>,
+}
+
+/// One row of the summary.
+#[derive(Debug, Serialize)]
+struct Row {
+    algorithm: String,
+    runs: usize,
+    episodes: usize,
+    total_reward_mean: Option<f64>,
+    total_reward_ci95: Option<f64>,
+    coverage_rate_mean: Option<f64>,
+    coverage_rate_ci95: Option<f64>,
+    catch_rate_mean: Option<f64>,
+    catch_rate_ci95: Option<f64>,
+    catch_step_mean: Option<f64>,
+    catch_step_ci95: Option<f64>,
+    mean_idleness_mean: Option<f64>,
+    mean_idleness_ci95: Option<f64>,
+    decision_us: f64,
+    agent_params: Option<usize>,
+    paper_total_reward: Option<f64>,
+    paper_coverage_rate: Option<f64>,
+    paper_catch_rate: Option<f64>,
+    paper_catch_step: Option<f64>,
+}
+
+/// Rebuilds summary tables and plots from the finished runs of `dir`.
+pub fn report(args: &ReportArgs) -> Result<()> {
+    let dir = &args.dir;
+    let spec_path = dir.join("experiment.toml");
+    let spec = Spec::load(&spec_path)?;
+    let runs = spec.grid();
+    let mut by_algorithm: BTreeMap<RunKind, Vec<(Run, EvalFile)>> = BTreeMap::new();
+    let mut missing = Vec::new();
+    for run in &runs {
+        let path = run.eval_path(dir);
+        match fs::read_to_string(&path) {
+            Ok(text) => {
+                let file: EvalFile = serde_json::from_str(&text)
+                    .with_context(|| format!("{} is malformed", path.display()))?;
+                by_algorithm.entry(run.kind).or_default().push((*run, file));
+            }
+            Err(_) => missing.push(run.id()),
+        }
+    }
+    if !missing.is_empty() {
+        eprintln!("report: {} run(s) not finished yet, left out: {}", missing.len(), missing.join(", "));
+    }
+    let mut rows = Vec::new();
+    for (&kind, files) in &by_algorithm {
+        let episodes: Vec<&EpisodeSummary> = files.iter().flat_map(|(_, f)| f.per_episode.iter()).collect();
+        let est = |f: &dyn Fn(&EpisodeSummary) -> Option<f64>| {
+            Estimate::of(&episodes.iter().filter_map(|e| f(e)).collect::<Vec<_>>())
+        };
+        let (tr, cov, cr, cs, idle) = (
+            est(&|e| Some(e.total_reward)),
+            est(&|e| Some(e.coverage_rate)),
+            est(&|e| e.catch_rate),
+            est(&|e| e.catch_step),
+            est(&|e| Some(e.mean_idleness)),
+        );
+        let paper = paper_row(&spec.map, spec.n_agents, kind);
+        rows.push(Row {
+            algorithm: kind.label(),
+            runs: files.len(),
+            episodes: episodes.len(),
+            total_reward_mean: tr.map(|e| e.mean),
+            total_reward_ci95: tr.map(|e| e.ci95),
+            coverage_rate_mean: cov.map(|e| e.mean),
+            coverage_rate_ci95: cov.map(|e| e.ci95),
+            catch_rate_mean: cr.map(|e| e.mean),
+            catch_rate_ci95: cr.map(|e| e.ci95),
+            catch_step_mean: cs.map(|e| e.mean),
+            catch_step_ci95: cs.map(|e| e.ci95),
+            mean_idleness_mean: idle.map(|e| e.mean),
+            mean_idleness_ci95: idle.map(|e| e.ci95),
+            decision_us: files.iter().map(|(_, f)| f.decision_us).sum::<f64>() / files.len() as f64,
+            agent_params: files.first().and_then(|(_, f)| f.model.as_ref().map(|m| m.agent_params)),
+            paper_total_reward: paper[0],
+            paper_coverage_rate: paper[1],
+            paper_catch_rate: paper[2],
+            paper_catch_step: paper[3],
+        });
+    }
+    write_summaries(dir, &spec, &rows)?;
+    figures::training(dir, &by_algorithm)?;
+    figures::model_cost(dir, &by_algorithm)?;
+    figures::episodes(dir, &spec, &by_algorithm)?;
+    eprintln!("report: wrote {}/summary.md, summary.csv, summary.json and the plots", dir.display());
+    print!("{}", fs::read_to_string(dir.join("summary.md"))?);
+    Ok(())
+}
+
+fn fmt_opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or_else(String::new, |x| format!("{x:.digits$}"))
+}
+
+fn write_summaries(dir: &Path, spec: &Spec, rows: &[Row]) -> Result<()> {
+    let mut csv = String::from(
+        "algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,coverage_rate_ci95,catch_rate_mean,catch_rate_ci95,catch_step_mean,catch_step_ci95,mean_idleness_mean,mean_idleness_ci95,decision_us,agent_params,paper_total_reward,paper_coverage_rate,paper_catch_rate,paper_catch_step\n",
+    );
+    for r in rows {
+        let o = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
+        csv.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            r.algorithm,
+            r.runs,
+            r.episodes,
+            o(r.total_reward_mean),
+            o(r.total_reward_ci95),
+            o(r.coverage_rate_mean),
+            o(r.coverage_rate_ci95),
+            o(r.catch_rate_mean),
+            o(r.catch_rate_ci95),
+            o(r.catch_step_mean),
+            o(r.catch_step_ci95),
+            o(r.mean_idleness_mean),
+            o(r.mean_idleness_ci95),
+            r.decision_us,
+            r.agent_params.map_or_else(String::new, |p| p.to_string()),
+            o(r.paper_total_reward),
+            o(r.paper_coverage_rate),
+            o(r.paper_catch_rate),
+            o(r.paper_catch_step),
+        ));
+    }
+    write_atomic(&dir.join("summary.csv"), csv.as_bytes())?;
+    write_atomic(&dir.join("summary.json"), serde_json::to_string_pretty(rows)?.as_bytes())?;
+    let pm = |m: Option<f64>, h: Option<f64>, d: usize| match (m, h) {
+        (Some(m), Some(h)) => format!("{m:.d$} ± {h:.d$}"),
+        _ => "n/a".into(),
+    };
+    let mut md = format!(
+        "# {} with {} agents, preset {}\n\n{} training seed(s) per learner; every algorithm evaluated on the same {} episode(s) per run (evaluation seed {}). Mean ± 95% CI over runs × episodes; paper numbers (Tables 2–5) beside ours.\n\n",
+        spec.map,
+        spec.n_agents,
+        spec.preset.name(),
+        spec.seeds,
+        spec.eval_episodes,
+        spec.eval_seed
+    );
+    md.push_str("| algorithm | episodes | total reward | coverage rate | catch rate | catch step | mean idleness | paper reward | paper coverage | paper catch rate | paper catch step |\n");
+    md.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    for r in rows {
+        md.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            r.algorithm,
+            r.episodes,
+            pm(r.total_reward_mean, r.total_reward_ci95, 1),
+            pm(r.coverage_rate_mean, r.coverage_rate_ci95, 3),
+            pm(r.catch_rate_mean, r.catch_rate_ci95, 3),
+            pm(r.catch_step_mean, r.catch_step_ci95, 1),
+            pm(r.mean_idleness_mean, r.mean_idleness_ci95, 1),
+            fmt_opt(r.paper_total_reward, 1),
+            fmt_opt(r.paper_coverage_rate, 3),
+            fmt_opt(r.paper_catch_rate, 3),
+            fmt_opt(r.paper_catch_step, 0),
+        ));
+    }
+    md.push_str("\nThe paper reports no total reward for GBNN and DARP; `greedy` is beyond the paper. `kan-mix-coverage` (with `--ablation`) is KAN-Mix trained and scored with the coverage reward, beside Table 5's coverage row.\n");
+    write_atomic(&dir.join("summary.md"), md.as_bytes())
+}
