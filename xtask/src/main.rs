@@ -13,6 +13,8 @@
 //! - `cargo xtask report DIR` — `mvpm report`: the summary tables and plots
 //!   rebuilt from an experiment's finished runs (after sharded runs, say).
 
+#![forbid(unsafe_code)]
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 

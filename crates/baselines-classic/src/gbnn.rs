@@ -1,6 +1,9 @@
+//! [`GbnnPolicy`]: the Glasius bio-inspired neural network, made persistent.
+
 use env_grid::seeding::{Stream, TieBreak, stream_rng};
 use env_grid::{Action, Env, Grid};
 use mvpm_policy::{Policy, PolicyError, check_slots};
+use ndarray::ArrayView2;
 use rand_chacha::ChaCha8Rng;
 
 use crate::paths::Bfs;
@@ -39,6 +42,8 @@ use crate::paths::Bfs;
 #[derive(Debug, Clone)]
 pub struct GbnnPolicy {
     rng: ChaCha8Rng,
+    /// The map's (height, width), for reading `activity` as a grid.
+    shape: (usize, usize),
     activity: Vec<f64>,
     next: Vec<f64>,
     headings: Vec<Option<Action>>,
@@ -67,24 +72,25 @@ const SEEN_WEIGHT: f64 = 0.1;
 const _: () = assert!(SEEN_WEIGHT < 1.0);
 /// Added to the footprint's mean value when it holds a never-seen cell, so
 /// that one cell left behind draws agents about as strongly as open unseen
-/// space (as a ninth of the mean it was too weak to win against revisits:
-/// map3 with 6 agents ended short of full coverage in 19 of 50 episodes,
-/// none with the bonus).
+/// space: as a mere ninth of the mean, a single leftover cell loses against
+/// revisits (map3 with 6 agents then ends short of full coverage in 19 of 50
+/// episodes; with the bonus, in none).
 const FIRST_LOOK_BONUS: f64 = 1.0;
 /// Steps without a first look, while cells remain unseen, after which an
-/// agent counts as circling (see the type's docs). Fewer make it a frontier
-/// planner: 10 steps cover map3 with 3 agents better (0.988 against 0.971
-/// mean, measured before the corner rule) but earn 1 % less on map2; 50
-/// steps earn the same as 25 and cover less (0.960).
+/// agent counts as circling (see the type's docs). Fewer turn GBNN into a
+/// frontier planner (10 steps: more first coverage on map3 with 3 agents,
+/// about 1 % less reward on map2); more leave circling agents circling
+/// longer (50 steps earn the same as 25 and cover less).
 const STUCK_STEPS: u32 = 25;
-/// How much a full reversal costs against going straight (0.1 against 0.5:
-/// 50 against 37 of 50 episodes fully covered on map1 with 3 agents).
+/// How much a full reversal costs against going straight (0.1 rather than
+/// 0.5 covers map1 with 3 agents fully in 50 rather than 37 of 50 episodes).
 const TURN_COST: f64 = 0.1;
 
 impl Default for GbnnPolicy {
     fn default() -> Self {
         GbnnPolicy {
             rng: stream_rng(0, Stream::Exploration),
+            shape: (0, 0),
             activity: Vec::new(),
             next: Vec::new(),
             headings: Vec::new(),
@@ -99,6 +105,12 @@ impl Default for GbnnPolicy {
 }
 
 impl GbnnPolicy {
+    /// The neural activity x of every cell after the last step, H×W (empty
+    /// before the first episode): the field the agents climb.
+    pub fn activity(&self) -> ArrayView2<'_, f64> {
+        ArrayView2::from_shape(self.shape, &self.activity).expect("the activity holds height × width cells")
+    }
+
     fn update_activity(&mut self, env: &Env) {
         let world = env.world();
         let grid = world.grid();
@@ -215,7 +227,9 @@ impl Policy for GbnnPolicy {
 
     fn reset(&mut self, env: &Env, seed: u64) {
         self.rng = stream_rng(seed, Stream::Exploration);
-        let n = env.world().grid().n_cells();
+        let grid = env.world().grid();
+        let n = grid.n_cells();
+        self.shape = (grid.height(), grid.width());
         self.activity = vec![0.0; n];
         self.next = vec![0.0; n];
         self.headings = vec![None; env.n_agents()];

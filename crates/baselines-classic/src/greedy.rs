@@ -1,3 +1,5 @@
+//! [`GreedyPolicy`]: coordinated greedy information gain.
+
 use env_grid::seeding::{Stream, TieBreak, stream_rng};
 use env_grid::{Action, Env};
 use mvpm_policy::{Policy, PolicyError, check_slots};

@@ -1,8 +1,9 @@
+//! [`RandomPolicy`]: uniform over each agent's available actions.
+
 use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, Env};
-use rand_chacha::ChaCha8Rng;
-
 use mvpm_policy::{Policy, PolicyError, check_slots};
+use rand_chacha::ChaCha8Rng;
 
 /// Uniform over each agent's available actions (the paper's Random row).
 #[derive(Debug, Clone)]

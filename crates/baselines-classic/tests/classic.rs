@@ -102,3 +102,26 @@ fn gbnn_does_not_circle_while_cells_remain_unseen() {
         assert_eq!(coverage, 1.0, "on\n{text}");
     }
 }
+
+#[test]
+fn gbnn_activity_reads_as_a_grid_and_peaks_where_agents_head() {
+    use baselines_classic::GbnnPolicy;
+    let world = common::paper_world("map2", 1000);
+    let mut env = env_grid::Env::new(world, 3).unwrap();
+    env.reset(5);
+    let mut policy = GbnnPolicy::default();
+    assert_eq!(policy.activity().dim(), (0, 0));
+    policy.reset(&env, 5);
+    let mut actions = vec![env_grid::Action::Stay; 3];
+    for _ in 0..20 {
+        policy.act(&env, &mut actions).unwrap();
+        env.step(&actions).unwrap();
+    }
+    let activity = policy.activity();
+    assert_eq!(activity.dim(), (50, 50));
+    let grid = env.world().grid();
+    // Obstacles are inhibited, unseen free space excited.
+    let obstacle = (0..50 * 50).find(|&i| !grid.is_free(i / 50, i % 50)).unwrap();
+    assert!(activity[[obstacle / 50, obstacle % 50]] <= 0.0);
+    assert!(activity.iter().any(|&a| a > 0.0));
+}

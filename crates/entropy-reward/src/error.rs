@@ -1,3 +1,5 @@
+//! [`InfoError`].
+
 use thiserror::Error;
 
 /// What can go wrong when building an [`InfoMap`](crate::InfoMap).

@@ -1,3 +1,5 @@
+//! The nine moves (SPEC §2) and [`ActionMask`], the set of those available.
+
 use std::fmt;
 
 /// The nine moves, in the fixed encoding of SPEC §2.

@@ -316,22 +316,7 @@ impl Env {
         let t = self.info.t();
         self.events.clear();
         // 6. Catch intruders standing in U(t); then those past their lifetime leave.
-        let world = &*self.world;
-        let (info, events, totals) = (&self.info, &mut self.events, &mut self.totals);
-        self.intruders.retain(|intruder| {
-            if info.last_seen(world.info_index(intruder.cell)) == Some(t) {
-                events.caught.push(intruder.id);
-                totals.caught += 1;
-                totals.sum_catch_steps += u64::from(t - intruder.spawned_at);
-                false
-            } else if intruders.lifetime.is_some_and(|life| t - intruder.spawned_at >= life) {
-                events.left.push(intruder.id);
-                totals.missed += 1;
-                false
-            } else {
-                true
-            }
-        });
+        self.catch_intruders(t);
         // 7. Spawn.
         if intruders.spawn_prob > 0.0 && self.spawn_rng.random_bool(intruders.spawn_prob) {
             self.spawn(t);
@@ -343,6 +328,28 @@ impl Env {
         self.totals.sum_mean_idleness += self.info.mean_idleness();
         self.totals.sum_mean_lambda += self.info.lambda_total() / n_free;
         Ok(StepOutcome { team_reward: gain.team_reward, done: t >= horizon })
+    }
+
+    /// Removes the intruders standing in U(t) (caught) and those past their
+    /// lifetime (missed), recording both.
+    fn catch_intruders(&mut self, t: u32) {
+        let lifetime = self.world.config.intruders.lifetime;
+        let world = &*self.world;
+        let (info, events, totals) = (&self.info, &mut self.events, &mut self.totals);
+        self.intruders.retain(|intruder| {
+            if info.last_seen(world.info_index(intruder.cell)) == Some(t) {
+                events.caught.push(intruder.id);
+                totals.caught += 1;
+                totals.sum_catch_steps += u64::from(t - intruder.spawned_at);
+                false
+            } else if lifetime.is_some_and(|life| t - intruder.spawned_at >= life) {
+                events.left.push(intruder.id);
+                totals.missed += 1;
+                false
+            } else {
+                true
+            }
+        });
     }
 
     /// Intruder k spawns at a cell drawn uniformly from the free cells outside

@@ -1,3 +1,6 @@
+//! [`MapError`] (a map file that cannot be loaded) and [`EnvError`] (a
+//! world or a step that cannot be made).
+
 use thiserror::Error;
 
 use crate::Action;

@@ -11,6 +11,7 @@ use candle_core::backprop::GradStore;
 use candle_core::{Tensor, Var};
 
 use crate::LearnerError;
+use crate::checkpoint::lookup;
 
 #[derive(Debug)]
 pub struct Adam {
@@ -97,18 +98,7 @@ impl Adam {
     ) -> Result<(), LearnerError> {
         for (k, (name, var)) in self.params.iter().enumerate() {
             for (moment, which) in [(&mut self.first_moment[k], "m"), (&mut self.second_moment[k], "v")] {
-                let key = format!("{prefix}.{which}.{name}");
-                let t = tensors
-                    .get(&key)
-                    .ok_or_else(|| LearnerError::Checkpoint(format!("missing tensor `{key}`")))?;
-                if t.dims() != var.dims() {
-                    return Err(LearnerError::Checkpoint(format!(
-                        "`{key}` has shape {:?}, expected {:?}",
-                        t.dims(),
-                        var.dims()
-                    )));
-                }
-                *moment = t.clone();
+                *moment = lookup(tensors, &format!("{prefix}.{which}.{name}"), var.dims())?.clone();
             }
         }
         self.step = step;

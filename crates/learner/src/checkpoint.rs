@@ -90,19 +90,23 @@ pub(crate) fn load_vars(
     network: Network,
 ) -> Result<(), LearnerError> {
     for (name, var) in sorted_vars(varmap)? {
-        let key = format!("{}{name}", network.prefix());
-        let t = checkpoint
-            .tensors
-            .get(&key)
-            .ok_or_else(|| LearnerError::Checkpoint(format!("missing tensor `{key}`")))?;
-        if t.dims() != var.dims() {
-            return Err(LearnerError::Checkpoint(format!(
-                "`{key}` has shape {:?}, expected {:?} (was the checkpoint made with another config?)",
-                t.dims(),
-                var.dims()
-            )));
-        }
-        var.set(t)?;
+        var.set(lookup(&checkpoint.tensors, &format!("{}{name}", network.prefix()), var.dims())?)?;
     }
     Ok(())
+}
+
+/// The tensor `key` of a checkpoint, which must have the shape `dims`.
+pub(crate) fn lookup<'a>(
+    tensors: &'a HashMap<String, Tensor>,
+    key: &str,
+    dims: &[usize],
+) -> Result<&'a Tensor, LearnerError> {
+    let t = tensors.get(key).ok_or_else(|| LearnerError::Checkpoint(format!("missing tensor `{key}`")))?;
+    if t.dims() != dims {
+        return Err(LearnerError::Checkpoint(format!(
+            "`{key}` has shape {:?}, expected {dims:?} (was the checkpoint made with another config?)",
+            t.dims()
+        )));
+    }
+    Ok(t)
 }

@@ -1,12 +1,12 @@
 //! `mvpm eval`: an algorithm over E episodes, SPEC §8 metrics with 95% CIs.
 
 use anyhow::{Result, bail};
+use clap::Args;
 use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, EpisodeMetrics};
+use mvpm_policy::Policy;
 use rand::RngCore;
 use serde::Serialize;
-
-use clap::Args;
 
 use crate::args::{EnvArgs, PolicyArgs};
 
@@ -82,7 +82,9 @@ struct EvalRecord {
     entropy_map: Option<Vec<f64>>,
 }
 
-/// One evaluation episode's SPEC §8 metrics.
+/// One evaluation episode in an eval file: the subset of
+/// [`EpisodeMetrics`] the reports aggregate, and the seed that replays it.
+/// This is the files' schema, so it changes only with them.
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct EpisodeSummary {
     /// The episode's seed: `mvpm rollout --seed` / `mvpm render --seed` replay it.
@@ -97,10 +99,58 @@ pub struct EpisodeSummary {
     pub max_idleness: u32,
 }
 
+impl EpisodeSummary {
+    pub fn of(seed: u64, m: &EpisodeMetrics) -> EpisodeSummary {
+        EpisodeSummary {
+            seed: Some(seed),
+            total_reward: m.total_reward,
+            coverage_rate: m.coverage_rate,
+            catch_rate: m.catch_rate,
+            catch_step: m.mean_catch_step,
+            mean_idleness: m.mean_idleness,
+            max_idleness: m.max_idleness,
+        }
+    }
+}
+
 /// The seeds of evaluation episodes: the same for every algorithm given `seed`.
 pub fn episode_seeds(seed: u64, episodes: u32) -> Vec<u64> {
     let mut rng = stream_rng(seed, Stream::Evaluation);
     (0..episodes).map(|_| rng.next_u64()).collect()
+}
+
+/// What evaluating one algorithm gave: every episode's metrics, with its seed.
+struct Evaluation {
+    episodes: Vec<(u64, EpisodeMetrics)>,
+    /// Mean wall time of one team decision.
+    decision_us: f64,
+    /// The first episode's final e(λ), row-major.
+    first_entropy_map: Vec<f64>,
+}
+
+/// Runs `policy` on one episode per seed.
+fn evaluate(env: &mut env_grid::Env, policy: &mut dyn Policy, seeds: &[u64]) -> Result<Evaluation> {
+    let mut actions = vec![Action::Stay; env.n_agents()];
+    let mut episodes = Vec::with_capacity(seeds.len());
+    let (mut deciding, mut decisions) = (std::time::Duration::ZERO, 0u64);
+    let mut first_entropy_map = Vec::new();
+    for &seed in seeds {
+        env.reset(seed);
+        policy.reset(env, seed);
+        while !env.is_done() {
+            let start = std::time::Instant::now();
+            policy.act(env, &mut actions)?;
+            deciding += start.elapsed();
+            decisions += 1;
+            env.step(&actions)?;
+        }
+        episodes.push((seed, env.metrics()));
+        if first_entropy_map.is_empty() {
+            first_entropy_map = env.entropy_map().iter().copied().collect();
+        }
+    }
+    let decision_us = deciding.as_secs_f64() * 1e6 / decisions.max(1) as f64;
+    Ok(Evaluation { episodes, decision_us, first_entropy_map })
 }
 
 pub fn run(args: &EvalArgs) -> Result<()> {
@@ -109,29 +159,11 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     }
     let built = crate::policies::build(&args.env, args.policy.algo, args.policy.checkpoint.as_deref())?;
     let (mut env, mut policy) = (built.env, built.policy);
-    let mut actions = vec![Action::Stay; env.n_agents()];
-    let mut all: Vec<EpisodeMetrics> = Vec::new();
-    let mut deciding = std::time::Duration::ZERO;
-    let mut decisions = 0u64;
-    let mut final_entropy: Option<Vec<f64>> = None;
     let seeds = episode_seeds(args.seed, args.episodes);
-    for &seed in &seeds {
-        env.reset(seed);
-        policy.reset(&env, seed);
-        while !env.is_done() {
-            let start = std::time::Instant::now();
-            policy.act(&env, &mut actions)?;
-            deciding += start.elapsed();
-            decisions += 1;
-            env.step(&actions)?;
-        }
-        all.push(env.metrics());
-        if final_entropy.is_none() {
-            final_entropy = Some(env.entropy_map().iter().copied().collect());
-        }
-    }
+    let evaluation = evaluate(&mut env, policy.as_mut(), &seeds)?;
+    let all: Vec<&EpisodeMetrics> = evaluation.episodes.iter().map(|(_, m)| m).collect();
     let column = |f: &dyn Fn(&EpisodeMetrics) -> Option<f64>| {
-        Estimate::of(&all.iter().filter_map(f).collect::<Vec<_>>())
+        Estimate::of(&all.iter().filter_map(|m| f(m)).collect::<Vec<_>>())
     };
     let record = EvalRecord {
         algorithm: policy.name(),
@@ -146,53 +178,45 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         mean_idleness: column(&|m| Some(m.mean_idleness)),
         max_idleness: column(&|m| Some(f64::from(m.max_idleness))),
         mean_lambda: column(&|m| Some(m.mean_lambda)),
-        decision_us: deciding.as_secs_f64() * 1e6 / decisions.max(1) as f64,
+        decision_us: evaluation.decision_us,
         model: built.cost,
         height: env.world().grid().height(),
         width: env.world().grid().width(),
-        entropy_map: final_entropy.filter(|_| args.entropy_map),
-        per_episode: all
-            .iter()
-            .zip(&seeds)
-            .map(|(m, &seed)| EpisodeSummary {
-                seed: Some(seed),
-                total_reward: m.total_reward,
-                coverage_rate: m.coverage_rate,
-                catch_rate: m.catch_rate,
-                catch_step: m.mean_catch_step,
-                mean_idleness: m.mean_idleness,
-                max_idleness: m.max_idleness,
-            })
-            .collect(),
+        entropy_map: args.entropy_map.then_some(evaluation.first_entropy_map),
+        per_episode: evaluation.episodes.iter().map(|(seed, m)| EpisodeSummary::of(*seed, m)).collect(),
     };
     if args.json {
         println!("{}", serde_json::to_string(&record)?);
     } else {
-        println!(
-            "{} on {} with {} agents, {} episodes (seed {})",
-            record.algorithm, record.map, record.n_agents, record.episodes, record.seed
-        );
-        let rows = [
-            ("total reward", record.total_reward),
-            ("coverage rate", record.coverage_rate),
-            ("catch rate", record.catch_rate),
-            ("catch step", record.catch_step),
-            ("mean idleness", record.mean_idleness),
-            ("max idleness", record.max_idleness),
-            ("mean lambda", record.mean_lambda),
-        ];
-        for (name, estimate) in rows {
-            match estimate {
-                Some(e) => println!("  {name:<14} {:>10.4} ± {:.4}", e.mean, e.ci95),
-                None => println!("  {name:<14} {:>10}", "n/a"),
-            }
-        }
-        println!("  {:<14} {:>10.1} µs", "decision time", record.decision_us);
-        if let Some(cost) = record.model {
-            println!("  {:<14} {:>10} ({} bytes)", "agent params", cost.agent_params, cost.agent_bytes);
-        }
+        print_table(&record);
     }
     Ok(())
+}
+
+fn print_table(record: &EvalRecord) {
+    println!(
+        "{} on {} with {} agents, {} episodes (seed {})",
+        record.algorithm, record.map, record.n_agents, record.episodes, record.seed
+    );
+    let rows = [
+        ("total reward", record.total_reward),
+        ("coverage rate", record.coverage_rate),
+        ("catch rate", record.catch_rate),
+        ("catch step", record.catch_step),
+        ("mean idleness", record.mean_idleness),
+        ("max idleness", record.max_idleness),
+        ("mean lambda", record.mean_lambda),
+    ];
+    for (name, estimate) in rows {
+        match estimate {
+            Some(e) => println!("  {name:<14} {:>10.4} ± {:.4}", e.mean, e.ci95),
+            None => println!("  {name:<14} {:>10}", "n/a"),
+        }
+    }
+    println!("  {:<14} {:>10.1} µs", "decision time", record.decision_us);
+    if let Some(cost) = record.model {
+        println!("  {:<14} {:>10} ({} bytes)", "agent params", cost.agent_params, cost.agent_bytes);
+    }
 }
 
 #[cfg(test)]

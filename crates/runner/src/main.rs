@@ -5,6 +5,8 @@
 //! prints its results. Errors end the process with one line on stderr and a
 //! non-zero exit code, never a panic.
 
+#![deny(unsafe_code)]
+
 mod args;
 mod bench;
 mod cli;
@@ -71,6 +73,7 @@ fn main() -> ExitCode {
 /// candle's CPU backend re-counts the CPUs on every matmul when
 /// `RAYON_NUM_THREADS` is unset (about 29 µs a call), so it is set once here,
 /// before any thread exists, unless the user chose a value.
+#[allow(unsafe_code)]
 fn pin_rayon_threads() {
     if std::env::var_os("RAYON_NUM_THREADS").is_none() {
         let n = std::thread::available_parallelism().map_or(1, |n| n.get());

@@ -86,7 +86,7 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
     env.reset(args.seed);
 
     let mut out = BufWriter::new(std::io::stdout().lock());
-    let grid = env.world().grid().clone();
+    let grid = env.world().grid();
     write_line(
         &mut out,
         &ResetRecord {
@@ -106,35 +106,7 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
     for _ in 0..steps {
         policy.act(&env, &mut actions)?;
         let outcome = env.step(&actions)?;
-        let events = env.events();
-        write_line(
-            &mut out,
-            &StepRecord {
-                event: "step",
-                t: env.t(),
-                actions: actions.iter().map(|a| a.index()).collect(),
-                positions: positions(&env),
-                team_reward: outcome.team_reward,
-                agent_rewards: env.agent_rewards(),
-                coverage: env.info().coverage_rate(),
-                lambda_mean: env.lambda_mean(),
-                entropy_total: env.entropy_total(),
-                spawned: events
-                    .spawned
-                    .iter()
-                    .map(|s| [u64::from(s.id), s.row as u64, s.col as u64])
-                    .collect(),
-                caught: &events.caught,
-                intruders: env
-                    .intruders()
-                    .iter()
-                    .map(|i| {
-                        let (row, col) = grid.position(i.cell);
-                        [u64::from(i.id), row as u64, col as u64]
-                    })
-                    .collect(),
-            },
-        )?;
+        write_line(&mut out, &StepRecord::of(&env, &actions, outcome.team_reward))?;
     }
 
     let metrics = env.metrics();
@@ -154,6 +126,35 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
     )?;
     out.flush().context("writing the trace to stdout")?;
     Ok(())
+}
+
+impl<'a> StepRecord<'a> {
+    /// The step `env` has just taken with `actions`.
+    fn of(env: &'a Env, actions: &[Action], team_reward: f64) -> StepRecord<'a> {
+        let grid = env.world().grid();
+        let events = env.events();
+        StepRecord {
+            event: "step",
+            t: env.t(),
+            actions: actions.iter().map(|a| a.index()).collect(),
+            positions: positions(env),
+            team_reward,
+            agent_rewards: env.agent_rewards(),
+            coverage: env.info().coverage_rate(),
+            lambda_mean: env.lambda_mean(),
+            entropy_total: env.entropy_total(),
+            spawned: events.spawned.iter().map(|s| [u64::from(s.id), s.row as u64, s.col as u64]).collect(),
+            caught: &events.caught,
+            intruders: env
+                .intruders()
+                .iter()
+                .map(|i| {
+                    let (row, col) = grid.position(i.cell);
+                    [u64::from(i.id), row as u64, col as u64]
+                })
+                .collect(),
+        }
+    }
 }
 
 fn positions(env: &Env) -> Vec<[usize; 2]> {
