@@ -151,38 +151,56 @@ impl InfoMap {
     /// lists of the union. Returns the free cells seen for the first time.
     fn apply_union(&mut self) -> u32 {
         let (t, saturation_age) = (self.t, self.saturation_age);
+        // Split borrows, so the compiler knows the arrays do not alias and
+        // keeps their addresses in registers across the loop.
+        let InfoMap {
+            seen_cells,
+            seen,
+            seen_at,
+            coverage_state,
+            union_slot,
+            totals,
+            partitions,
+            seen_lists,
+            ..
+        } = self;
+        let (seen_at, coverage_state, union_slot) =
+            (&mut seen_at[..], &mut coverage_state[..], &mut union_slot[..]);
         let mut newly_covered = 0;
-        for (&cell, cell_info) in self.seen_cells.iter().zip(self.seen.iter()) {
+        let (mut sum_last_seen, mut max_gap) = (0i64, self.max_gap);
+        for (&cell, cell_info) in seen_cells.iter().zip(seen.iter()) {
             let c = cell as usize;
             let first = cell_info.first_visit;
-            let old_seen_at = self.seen_at[c];
+            let old_seen_at = seen_at[c];
             // Saturation is settled at the end of each step, so a cell of age
             // ⌈λ_max·T⌉ or more at t − 1 was saturated then.
             let was_saturated = first || t - 1 - old_seen_at >= saturation_age;
-            self.totals.seen(was_saturated, old_seen_at, t);
-            for sums in self.partitions.iter_mut() {
+            totals.seen(was_saturated, old_seen_at, t);
+            for sums in partitions.iter_mut() {
                 sums.seen(c, was_saturated, old_seen_at, t);
                 if first {
                     sums.covered(c, 0.5);
                 }
             }
             if !was_saturated {
-                self.seen_lists.unlink(cell, old_seen_at);
+                seen_lists.unlink(cell, old_seen_at);
             }
-            self.seen_lists.link(cell, t);
+            seen_lists.link(cell, t);
             let last_seen = if first { 0 } else { old_seen_at };
-            self.sum_last_seen += i64::from(t - last_seen);
+            sum_last_seen += i64::from(t - last_seen);
             // Idleness at t − 1 is the peak of this gap; steps before 1 are not scored.
             if t >= 2 {
-                self.max_gap = self.max_gap.max((t - 1 - last_seen) as u32);
+                max_gap = max_gap.max((t - 1 - last_seen) as u32);
             }
-            self.seen_at[c] = t;
-            self.union_slot[c] = NO_SLOT;
+            seen_at[c] = t;
+            union_slot[c] = NO_SLOT;
             if first {
-                self.coverage_state[c] = 0.5;
+                coverage_state[c] = 0.5;
                 newly_covered += 1;
             }
         }
+        self.sum_last_seen += sum_last_seen;
+        self.max_gap = max_gap;
         self.n_covered += newly_covered;
         newly_covered
     }
