@@ -3,7 +3,9 @@
 use entropy_reward::{Entropy, RewardKind};
 use serde::{Deserialize, Serialize};
 
-use crate::{EnvError, IntruderConfig, ObsConfig};
+use crate::{
+    EnvError, IntruderConfig, IntruderModel, IntruderSpawn, IntruderSupport, ObsConfig, SpawnInView,
+};
 
 /// Everything that defines an environment besides its map and agent count.
 ///
@@ -12,8 +14,12 @@ use crate::{EnvError, IntruderConfig, ObsConfig};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EnvConfig {
-    /// Episode length T; λ grows by 1/T per unseen step.
+    /// Episode length T; λ grows by 1/T per unseen step unless `lambda_horizon` says otherwise.
     pub horizon: u32,
+    /// L of SPEC §13: an unseen cell's λ grows by 1/L per step (default:
+    /// the horizon T; the paper-fit profile: 10,000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lambda_horizon: Option<u32>,
     /// Cap of the existence probability λ (paper: 0.5).
     #[serde(default = "default_lambda_max")]
     pub lambda_max: f64,
@@ -31,6 +37,19 @@ pub struct EnvConfig {
     pub occlusion: bool,
     #[serde(default)]
     pub intruders: IntruderConfig,
+    /// Where an `iid` intruder is drawn from (SPEC §13).
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub intruder_support: IntruderSupport,
+    /// Intruders one at a time with `intruders.spawn_prob` per step, or
+    /// `intruder_count` at reset (SPEC §13).
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub intruder_spawn: IntruderSpawn,
+    /// Intruders spawned at reset under `intruder_spawn = "once"`.
+    #[serde(default = "default_intruder_count", skip_serializing_if = "is_one")]
+    pub intruder_count: u32,
+    /// What becomes of an intruder drawn inside the team's view at its spawn.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub spawn_in_view: SpawnInView,
     #[serde(default)]
     pub observation: ObsConfig,
     #[serde(default)]
@@ -53,6 +72,18 @@ impl Default for StateConfig {
     }
 }
 
+fn default_intruder_count() -> u32 {
+    1
+}
+
+fn is_one(n: &u32) -> bool {
+    *n == 1
+}
+
+fn is_default<T: Default + PartialEq>(value: &T) -> bool {
+    *value == T::default()
+}
+
 fn default_lambda_max() -> f64 {
     0.5
 }
@@ -69,22 +100,58 @@ impl EnvConfig {
     pub fn new(horizon: u32) -> Self {
         EnvConfig {
             horizon,
+            lambda_horizon: None,
             lambda_max: default_lambda_max(),
             entropy: Entropy::default(),
             reward: RewardKind::default(),
             sensor_radius: default_sensor_radius(),
             occlusion: false,
             intruders: IntruderConfig::default(),
+            intruder_support: IntruderSupport::default(),
+            intruder_spawn: IntruderSpawn::default(),
+            intruder_count: default_intruder_count(),
+            spawn_in_view: SpawnInView::default(),
             observation: ObsConfig::default(),
             state: StateConfig::default(),
         }
     }
 
+    /// L: the steps over which λ would grow by 1 (the horizon unless
+    /// `lambda_horizon` is set).
+    pub fn growth_horizon(&self) -> u32 {
+        self.lambda_horizon.unwrap_or(self.horizon)
+    }
+
+    /// The λ dynamics this config gives.
+    pub fn info_params(&self) -> Result<entropy_reward::InfoParams, EnvError> {
+        entropy_reward::InfoParams::new(self.growth_horizon(), self.lambda_max).map_err(|e| {
+            let key = if self.lambda_horizon.is_some() { "lambda_horizon" } else { "horizon" };
+            EnvError::Config(format!("{key}: {e}"))
+        })
+    }
+
+    /// Whether intruders follow SPEC §13 rather than §6 alone (their traces
+    /// then report spawns at reset and misses).
+    pub fn uses_section_13_intruders(&self) -> bool {
+        self.intruder_spawn != IntruderSpawn::Poisson || self.spawn_in_view != SpawnInView::Exclude
+    }
+
     /// Checks every value's range; the message names the key.
     pub fn validate(&self) -> Result<(), EnvError> {
         let fail = |msg: String| Err(EnvError::Config(msg));
+        // The horizon bounds step arithmetic even when λ grows on another scale.
         entropy_reward::InfoParams::new(self.horizon, self.lambda_max)
             .map_err(|e| EnvError::Config(e.to_string()))?;
+        self.info_params()?;
+        if self.intruder_spawn == IntruderSpawn::Once && self.intruder_count == 0 {
+            return fail("intruder_count must be at least 1 with intruder_spawn = \"once\"".into());
+        }
+        if self.intruder_support == IntruderSupport::Grid && self.intruders.model != IntruderModel::Iid {
+            return fail(format!(
+                "intruder_support = \"grid\" needs intruders.model = \"iid\" (a {} intruder cannot stand on an obstacle)",
+                self.intruders.model
+            ));
+        }
         if self.sensor_radius > MAX_RADIUS {
             return fail(format!("sensor_radius must be at most {MAX_RADIUS}, got {}", self.sensor_radius));
         }
@@ -123,6 +190,14 @@ mod tests {
         assert!(config.validate().unwrap_err().to_string().contains("intruders.spawn_prob"));
         let mut config = EnvConfig::new(0);
         assert!(config.validate().unwrap_err().to_string().contains("horizon"));
+        config.horizon = 5;
+        config.lambda_horizon = Some(0);
+        assert!(config.validate().unwrap_err().to_string().contains("lambda_horizon"));
+        config.lambda_horizon = None;
+        config.intruder_support = IntruderSupport::Grid;
+        assert!(config.validate().unwrap_err().to_string().contains("intruder_support"));
+        config.intruders.model = IntruderModel::Iid;
+        config.validate().unwrap();
         config.horizon = 5;
         config.state.pool = 0;
         assert!(config.validate().unwrap_err().to_string().contains("state.pool"));

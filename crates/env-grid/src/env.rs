@@ -2,17 +2,20 @@
 
 use std::sync::Arc;
 
-use entropy_reward::{CellKind, Footprints, InfoMap, InfoParams, RewardModel};
+use entropy_reward::{CellKind, Footprints, InfoMap, RewardModel};
 use ndarray::{Array2, ArrayView2, Axis, Slice};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::intruder::Intruder;
+use crate::intruder::{Intruder, SupportCells};
 use crate::metrics::Totals;
 use crate::observation::{BlockLayout, PooledMeans};
 use crate::seeding::{Stream, indexed_rng, stream_rng};
 use crate::sensor::FootprintTable;
-use crate::{Action, ActionMask, EnvConfig, EnvError, EpisodeMetrics, Grid, N_ACTIONS, ObsLayout};
+use crate::{
+    Action, ActionMask, EnvConfig, EnvError, EpisodeMetrics, Grid, IntruderModel, IntruderSpawn, N_ACTIONS,
+    ObsLayout, SpawnInView,
+};
 
 /// A map with its configuration and everything derived from them once:
 /// sensor footprints from every cell and the padded cell layout. Shared,
@@ -137,6 +140,9 @@ pub struct StepEvents {
     pub caught: Vec<u32>,
     /// Intruders that left uncaught after their lifetime.
     pub left: Vec<u32>,
+    /// Intruders drawn inside the team's view at their spawn and counted as
+    /// missed (`spawn_in_view = "miss"`, SPEC §13).
+    pub missed: Vec<u32>,
 }
 
 impl StepEvents {
@@ -144,6 +150,7 @@ impl StepEvents {
         self.spawned.clear();
         self.caught.clear();
         self.left.clear();
+        self.missed.clear();
     }
 }
 
@@ -201,7 +208,7 @@ impl Env {
         }
         let config = &world.config;
         let grid = &world.grid;
-        let params = InfoParams::new(config.horizon, config.lambda_max)?;
+        let params = config.info_params()?;
         let (h, w) = (grid.height(), grid.width());
         let mut info = InfoMap::new(world.info_kinds.clone(), params);
         for (k, layout) in world.pooling.iter().enumerate() {
@@ -257,6 +264,11 @@ impl Env {
         self.collect_footprints();
         // The footprint table only holds valid indices, so this cannot fail.
         let _ = self.info.observe_initial(&self.footprints);
+        if self.world.config.intruder_spawn == IntruderSpawn::Once {
+            for _ in 0..self.world.config.intruder_count {
+                self.spawn(0);
+            }
+        }
         self.refresh_pools();
     }
 
@@ -309,16 +321,18 @@ impl Env {
             *last = Some(action);
         }
         // 3. Move the intruders.
-        let intruders = self.world.config.intruders;
+        let config = &self.world.config;
+        let (intruders, support) = (config.intruders, SupportCells::of(grid, config.intruder_support));
         for intruder in &mut self.intruders {
-            intruder.advance(grid, intruders.model, intruders.sight, &self.agents);
+            intruder.advance(grid, intruders.model, intruders.sight, &self.agents, support);
         }
         let t = self.info.t();
         self.events.clear();
         // 6. Catch intruders standing in U(t); then those past their lifetime leave.
         self.catch_intruders(t);
         // 7. Spawn.
-        if intruders.spawn_prob > 0.0 && self.spawn_rng.random_bool(intruders.spawn_prob) {
+        let poisson = self.world.config.intruder_spawn == IntruderSpawn::Poisson;
+        if poisson && intruders.spawn_prob > 0.0 && self.spawn_rng.random_bool(intruders.spawn_prob) {
             self.spawn(t);
         }
 
@@ -335,9 +349,9 @@ impl Env {
     fn catch_intruders(&mut self, t: u32) {
         let lifetime = self.world.config.intruders.lifetime;
         let world = &*self.world;
-        let (info, events, totals) = (&self.info, &mut self.events, &mut self.totals);
+        let (footprints, events, totals) = (&self.footprints, &mut self.events, &mut self.totals);
         self.intruders.retain(|intruder| {
-            if info.last_seen(world.info_index(intruder.cell)) == Some(t) {
+            if in_view(footprints, world.info_index(intruder.cell)) {
                 events.caught.push(intruder.id);
                 totals.caught += 1;
                 totals.sum_catch_steps += u64::from(t - intruder.spawned_at);
@@ -352,36 +366,62 @@ impl Env {
         });
     }
 
-    /// Intruder k spawns at a cell drawn uniformly from the free cells outside
-    /// U(t), from its own stream: rejection first, an exact count when the
-    /// team sees most of the map.
+    /// Intruder k spawns at step `t` at a cell drawn uniformly from its
+    /// support (the free cells, or for `iid` intruders the configured
+    /// support), from its own stream. Under `spawn_in_view = "exclude"` the
+    /// draw is restricted to cells outside U(t) — rejection first, an exact
+    /// count when the team sees most of the map, no intruder (its id
+    /// skipped) when it sees all of it; otherwise an intruder drawn inside
+    /// U(t) is missed or caught on the spot.
     fn spawn(&mut self, t: u32) {
         let id = self.n_spawn_draws;
         self.n_spawn_draws += 1;
         let mut rng = indexed_rng(self.seed, Stream::Intruder, id);
         let world = &*self.world;
-        let free = world.grid.free_cells();
-        let outside_view = |cell: u32| self.info.last_seen(world.info_index(cell)) != Some(t);
-        let mut chosen = None;
-        for _ in 0..64 {
-            let cell = free[rng.random_range(0..free.len())];
-            if outside_view(cell) {
-                chosen = Some(cell);
-                break;
+        let config = &world.config;
+        let support = if config.intruders.model == IntruderModel::Iid {
+            SupportCells::of(&world.grid, config.intruder_support)
+        } else {
+            SupportCells::Listed(world.grid.free_cells())
+        };
+        let footprints = &self.footprints;
+        let visible = |cell: u32| in_view(footprints, world.info_index(cell));
+        let cell = match config.spawn_in_view {
+            SpawnInView::Exclude => {
+                let mut chosen = (0..64).map(|_| support.draw(&mut rng)).find(|&c| !visible(c));
+                if chosen.is_none() {
+                    let n_outside = support.iter().filter(|&c| !visible(c)).count();
+                    if n_outside > 0 {
+                        let k = rng.random_range(0..n_outside);
+                        chosen = support.iter().filter(|&c| !visible(c)).nth(k);
+                    }
+                }
+                match chosen {
+                    Some(cell) => cell,
+                    None => return,
+                }
             }
-        }
-        if chosen.is_none() {
-            let n_outside = free.iter().filter(|&&c| outside_view(c)).count();
-            if n_outside > 0 {
-                let k = rng.random_range(0..n_outside);
-                chosen = free.iter().copied().filter(|&c| outside_view(c)).nth(k);
-            }
-        }
-        let Some(cell) = chosen else { return };
+            SpawnInView::Miss | SpawnInView::Catch0 => support.draw(&mut rng),
+        };
         let (row, col) = world.grid.position(cell);
         let id = id as u32;
         self.events.spawned.push(SpawnEvent { id, row, col });
         self.totals.spawned += 1;
+        if visible(cell) {
+            match config.spawn_in_view {
+                SpawnInView::Miss => {
+                    self.events.missed.push(id);
+                    self.totals.missed += 1;
+                    return;
+                }
+                SpawnInView::Catch0 => {
+                    self.events.caught.push(id);
+                    self.totals.caught += 1;
+                    return;
+                }
+                SpawnInView::Exclude => {}
+            }
+        }
         self.intruders.push(Intruder { id, cell, spawned_at: t, rng });
     }
 
@@ -660,8 +700,15 @@ impl Env {
             + self.pools.iter().map(PooledMeans::heap_bytes).sum::<usize>()
             + self.next_cells.capacity() * size_of::<u32>()
             + self.events.spawned.capacity() * size_of::<SpawnEvent>()
-            + (self.events.caught.capacity() + self.events.left.capacity()) * size_of::<u32>()
+            + (self.events.caught.capacity() + self.events.left.capacity() + self.events.missed.capacity())
+                * size_of::<u32>()
     }
+}
+
+/// Whether information-map cell `index` lies in the union of `footprints`
+/// (the team's view U(t)), obstacles included.
+fn in_view(footprints: &Footprints, index: usize) -> bool {
+    footprints.all_cells().contains(&(index as u32))
 }
 
 fn check_len(what: &'static str, expected: usize, found: usize) -> Result<(), EnvError> {

@@ -48,7 +48,7 @@ pub use config::{EnvConfig, MAX_RADIUS, StateConfig};
 pub use env::{Env, SpawnEvent, StepEvents, StepOutcome, World};
 pub use error::{EnvError, MapError};
 pub use grid::{Grid, MAX_CELLS};
-pub use intruder::{Intruder, IntruderConfig, IntruderModel};
+pub use intruder::{Intruder, IntruderConfig, IntruderModel, IntruderSpawn, IntruderSupport, SpawnInView};
 pub use metrics::{EpisodeMetrics, MeanMetrics};
 pub use observation::{ObsConfig, ObsLayout};
 

@@ -13,7 +13,8 @@ pub struct EpisodeMetrics {
     pub coverage_rate: f64,
     pub spawned: u32,
     pub caught: u32,
-    /// Intruders that left uncaught after their lifetime.
+    /// Intruders that left uncaught after their lifetime, or were drawn
+    /// inside the team's view at their spawn under `spawn_in_view = "miss"`.
     pub missed: u32,
     /// caught / spawned; `None` when none spawned.
     pub catch_rate: Option<f64>,

@@ -45,17 +45,12 @@ pub fn env_config(args: &EnvArgs) -> Result<EnvConfig> {
 pub fn env_config_with(args: &EnvArgs, extra: Option<(Table, String)>) -> Result<EnvConfig> {
     let mut env = map_defaults(&args.map)?;
     if let Some(file) = &args.config {
-        let mut table = read_toml(file)?;
-        let keys: Vec<String> = table.keys().filter(|k| *k != "env").cloned().collect();
+        let table = read_toml(file)?;
+        let keys: Vec<String> = table.keys().filter(|k| *k != "env" && *k != "map").cloned().collect();
         if let Some(key) = keys.first() {
-            bail!("{}: unknown table or key `{key}` (expected [env])", file.display());
+            bail!("{}: unknown table or key `{key}` (expected [env] or [map.<name>])", file.display());
         }
-        if let Some(value) = table.remove("env") {
-            let Value::Table(overrides) = value else {
-                bail!("{}: `env` must be a table", file.display());
-            };
-            merge(&mut env, overrides);
-        }
+        merge(&mut env, env_tables(table, &args.map).with_context(|| file.display().to_string())?);
     }
     let mut origin =
         args.config.as_ref().map_or_else(|| "configs/maps.toml".to_string(), |f| f.display().to_string());
@@ -73,6 +68,28 @@ pub fn env_config_with(args: &EnvArgs, extra: Option<(Table, String)>) -> Result
     }
     config.validate().with_context(|| format!("{origin}: [env]"))?;
     Ok(config)
+}
+
+/// The `[env]` table of a config file with its `[map.<stem>]` table for
+/// this map (the map file's name without extension) merged on top: the
+/// environment overrides the file makes on `map`.
+pub fn env_tables(mut table: Table, map: &Path) -> Result<Table> {
+    let mut env = match table.remove("env") {
+        Some(Value::Table(t)) => t,
+        Some(_) => bail!("`env` must be a table"),
+        None => Table::new(),
+    };
+    let stem = map.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
+    match table.remove("map") {
+        Some(Value::Table(mut maps)) => match maps.remove(stem) {
+            Some(Value::Table(specific)) => merge(&mut env, specific),
+            Some(_) => bail!("`map.{stem}` must be a table"),
+            None => {}
+        },
+        Some(_) => bail!("`map` must hold one table per map name, [map.<name>]"),
+        None => {}
+    }
+    Ok(env)
 }
 
 /// `[default]` overlaid with `[map.<stem>]` of `configs/maps.toml`.

@@ -40,6 +40,19 @@ struct ResetRecord<'a> {
     seed: u64,
     reward: &'a str,
     positions: Vec<[usize; 2]>,
+    /// SPEC §13 intruder settings only: the intruders of reset.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    intruders: Option<ResetIntruders<'a>>,
+}
+
+/// What a reset line says of intruders when they can appear at reset or be
+/// missed at their spawn (SPEC §13).
+#[derive(Serialize)]
+struct ResetIntruders<'a> {
+    spawned: Vec<[u64; 3]>,
+    caught: &'a [u32],
+    missed: &'a [u32],
+    intruders: Vec<[u64; 3]>,
 }
 
 #[derive(Serialize)]
@@ -55,6 +68,9 @@ struct StepRecord<'a> {
     entropy_total: f64,
     spawned: Vec<[u64; 3]>,
     caught: &'a [u32],
+    /// SPEC §13 intruder settings only: intruders missed at their spawn.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    missed: Option<&'a [u32]>,
     intruders: Vec<[u64; 3]>,
 }
 
@@ -98,6 +114,12 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
             seed: args.seed,
             reward: reward_name,
             positions: positions(&env),
+            intruders: env.world().config().uses_section_13_intruders().then(|| ResetIntruders {
+                spawned: spawned(&env),
+                caught: &env.events().caught,
+                missed: &env.events().missed,
+                intruders: live_intruders(&env),
+            }),
         },
     )?;
 
@@ -131,8 +153,8 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
 impl<'a> StepRecord<'a> {
     /// The step `env` has just taken with `actions`.
     fn of(env: &'a Env, actions: &[Action], team_reward: f64) -> StepRecord<'a> {
-        let grid = env.world().grid();
         let events = env.events();
+        let section_13 = env.world().config().uses_section_13_intruders();
         StepRecord {
             event: "step",
             t: env.t(),
@@ -143,18 +165,29 @@ impl<'a> StepRecord<'a> {
             coverage: env.info().coverage_rate(),
             lambda_mean: env.lambda_mean(),
             entropy_total: env.entropy_total(),
-            spawned: events.spawned.iter().map(|s| [u64::from(s.id), s.row as u64, s.col as u64]).collect(),
+            spawned: spawned(env),
             caught: &events.caught,
-            intruders: env
-                .intruders()
-                .iter()
-                .map(|i| {
-                    let (row, col) = grid.position(i.cell);
-                    [u64::from(i.id), row as u64, col as u64]
-                })
-                .collect(),
+            missed: section_13.then_some(&events.missed[..]),
+            intruders: live_intruders(env),
         }
     }
+}
+
+/// `[id, row, col]` of the intruders spawned in the last step (or at reset).
+fn spawned(env: &Env) -> Vec<[u64; 3]> {
+    env.events().spawned.iter().map(|s| [u64::from(s.id), s.row as u64, s.col as u64]).collect()
+}
+
+/// `[id, row, col]` of every live intruder.
+fn live_intruders(env: &Env) -> Vec<[u64; 3]> {
+    let grid = env.world().grid();
+    env.intruders()
+        .iter()
+        .map(|i| {
+            let (row, col) = grid.position(i.cell);
+            [u64::from(i.id), row as u64, col as u64]
+        })
+        .collect()
 }
 
 fn positions(env: &Env) -> Vec<[usize; 2]> {

@@ -447,3 +447,108 @@ fn bench_env_prints_one_json_line() {
     assert_eq!(record["obs_len"], 369);
     assert_eq!(record["n_agents"], 6);
 }
+
+/// SPEC §13's trace fields under the paper-fit profile: the intruder of
+/// reset in the reset line, `missed` lists, iid cells re-drawn each step,
+/// `lambda_mean` following λ's own horizon L.
+#[test]
+fn paper_fit_traces_report_reset_spawns_and_misses() {
+    let map = workspace().join("maps/map2.txt");
+    let naive = NaiveMap::read(&map);
+    let (mut saw_missed, mut saw_live) = (false, false);
+    for seed in 0..40 {
+        let seed = seed.to_string();
+        let trace = rollout(&[
+            "rollout",
+            "--map",
+            "maps/map2.txt",
+            "--agents",
+            "6",
+            "--seed",
+            &seed,
+            "--steps",
+            "120",
+            "--config",
+            "configs/paper-fit.toml",
+        ]);
+        let mut lines = trace.lines();
+        let reset_line = lines.next().unwrap();
+        assert_key_order(
+            reset_line,
+            &[
+                "event",
+                "height",
+                "width",
+                "n_agents",
+                "horizon",
+                "seed",
+                "reward",
+                "positions",
+                "spawned",
+                "caught",
+                "missed",
+                "intruders",
+            ],
+        );
+        let reset: Value = serde_json::from_str(reset_line).unwrap();
+        let spawned = triples(&reset["spawned"]);
+        assert_eq!(spawned.len(), 1, "one intruder at reset");
+        let missed = reset["missed"].as_array().unwrap().len();
+        let live = triples(&reset["intruders"]).len();
+        assert_eq!(missed + live, 1, "missed at its spawn, or live");
+        saw_missed |= missed == 1;
+        let mut alive = live == 1;
+        let mut last_cell = triples(&reset["intruders"]).first().map(|t| (t.1, t.2));
+        let mut redrawn = false;
+        for line in lines.by_ref().take(120) {
+            assert_key_order(
+                line,
+                &[
+                    "event",
+                    "t",
+                    "actions",
+                    "positions",
+                    "team_reward",
+                    "agent_rewards",
+                    "coverage",
+                    "lambda_mean",
+                    "entropy_total",
+                    "spawned",
+                    "caught",
+                    "missed",
+                    "intruders",
+                ],
+            );
+            let step: Value = serde_json::from_str(line).unwrap();
+            assert!(step["spawned"].as_array().unwrap().is_empty(), "no spawns after reset");
+            assert!(step["missed"].as_array().unwrap().is_empty());
+            let now = triples(&step["intruders"]);
+            if let Some(&(_, r, c)) = now.first() {
+                assert!(r >= 0 && c >= 0 && (r as usize) < naive.height && (c as usize) < naive.width);
+                redrawn |= last_cell.is_some_and(|cell| cell != (r, c));
+                last_cell = Some((r, c));
+                saw_live = true;
+            } else if alive {
+                assert_eq!(step["caught"].as_array().unwrap().len(), 1, "gone only when caught");
+                alive = false;
+            }
+        }
+        if live == 1 && alive {
+            assert!(redrawn, "an iid intruder moves");
+        }
+        let summary: Value = serde_json::from_str(lines.next().unwrap()).unwrap();
+        assert_eq!(summary["spawned"], 1);
+    }
+    assert!(saw_missed && saw_live);
+    // λ grows by 1/10,000: after 120 steps the mean λ of a map2 episode is far below the spec's.
+    let lambda_at = |extra: &[&str]| {
+        let mut args =
+            vec!["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "1", "--steps", "120"];
+        args.extend_from_slice(extra);
+        let trace = rollout(&args);
+        let step: Value = serde_json::from_str(trace.lines().nth(120).unwrap()).unwrap();
+        step["lambda_mean"].as_f64().unwrap()
+    };
+    let (fit, spec) = (lambda_at(&["--config", "configs/paper-fit.toml"]), lambda_at(&[]));
+    assert!(fit < spec && fit > 0.0, "paper-fit λ̄ {fit}, spec λ̄ {spec}");
+}

@@ -42,7 +42,7 @@ use serde::{Deserialize, Serialize};
 use crate::args::{EnvArgs, algorithm, named};
 use crate::train::write_atomic;
 use grid::{Run, Shard, resolve_map};
-use preset::{Budget, Preset};
+use preset::{Budget, Preset, Profile};
 pub use report::{ReportArgs, report};
 
 #[derive(Debug, Args)]
@@ -54,6 +54,9 @@ pub struct ExperimentArgs {
     pub agents: usize,
     #[arg(long, value_parser = named::<Preset>(), default_value_t = Preset::Quick)]
     pub preset: Preset,
+    /// Environment semantics: the SPEC's (default) or the paper-fit profile of SPEC §13.
+    #[arg(long, value_parser = named::<Profile>(), default_value_t = Profile::Spec)]
+    pub profile: Profile,
     /// Algorithms to run, comma-separated (default: all eight).
     #[arg(long, value_name = "A,B,..", value_delimiter = ',', value_parser = algorithm())]
     pub algos: Vec<Algorithm>,
@@ -63,7 +66,7 @@ pub struct ExperimentArgs {
     /// Also train KAN-Mix with the coverage reward (the paper's Table 5).
     #[arg(long)]
     pub ablation: bool,
-    /// Run directory (default runs/<map>-a<N>-<preset>).
+    /// Run directory (default runs/<map>-a<N>-<preset>, with -paper-fit appended under that profile).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Take every n-th run of the sorted (algorithm, seed) grid, starting at i (0 ≤ i < n).
@@ -83,6 +86,8 @@ pub struct Spec {
     pub map_path: String,
     pub n_agents: usize,
     pub preset: Preset,
+    #[serde(default)]
+    pub profile: Profile,
     pub algorithms: Vec<Algorithm>,
     pub seeds: u64,
     pub ablation: bool,
@@ -101,6 +106,16 @@ impl Spec {
         grid::grid(&self.algorithms, self.seeds, self.ablation)
     }
 
+    /// The default run directory's name: `<map>-a<N>-<preset>`, with the
+    /// profile appended unless it is the SPEC's.
+    pub fn dir_name(&self) -> String {
+        let base = format!("{}-a{}-{}", self.map, self.n_agents, self.preset.name());
+        match self.profile {
+            Profile::Spec => base,
+            other => format!("{base}-{}", other.name()),
+        }
+    }
+
     /// Reads an experiment's `experiment.toml`.
     pub fn load(path: &Path) -> Result<Spec> {
         let text = fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
@@ -109,8 +124,9 @@ impl Spec {
 }
 
 /// The experiment the flags ask for, every flag checked before anything is
-/// written; and the `[env]` horizon the preset imposes, if any.
-fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, Option<u32>)> {
+/// written; and the `[env]` table every run gets (the profile's overrides
+/// for this map, then the preset's horizon).
+fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     if args.agents == 0 {
         bail!("--agents must be at least 1");
     }
@@ -119,8 +135,15 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, Option<u32>)> {
     if args.agents > grid.n_free() {
         bail!("--agents {} exceeds the {} free cells of {}", args.agents, grid.n_free(), map_path.display());
     }
-    let horizon = crate::config::env_config(&EnvArgs::for_map(map_path.clone(), args.agents))?.horizon;
-    let plan = args.preset.plan(horizon);
+    let mut env = args.profile.env_overrides(&map_path)?;
+    let profiled = crate::config::env_config_with(
+        &EnvArgs::for_map(map_path.clone(), args.agents),
+        Some((env.clone(), format!("profile {}", args.profile.name()))),
+    )?;
+    let plan = args.preset.plan(profiled.horizon);
+    if let Some(horizon) = plan.horizon {
+        env.insert("horizon".into(), toml::Value::Integer(i64::from(horizon)));
+    }
     let algorithms = if args.algos.is_empty() { Algorithm::all().collect() } else { args.algos.clone() };
     let shard = args.shard.as_deref().map_or(Ok(Shard::ALL), Shard::parse)?;
     let seeds = args.seeds.unwrap_or(plan.default_seeds);
@@ -132,6 +155,7 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, Option<u32>)> {
         map_path: map_path.display().to_string(),
         n_agents: args.agents,
         preset: args.preset,
+        profile: args.profile,
         algorithms,
         seeds,
         ablation: args.ablation,
@@ -139,12 +163,12 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, Option<u32>)> {
         eval_seed: EVAL_SEED,
         budget: plan.budget,
     };
-    Ok((spec, shard, plan.horizon))
+    Ok((spec, shard, env))
 }
 
 /// Creates the run directory, or checks that the one there was made by the
 /// same options; writes `env.toml`.
-fn prepare(dir: &Path, spec: &Spec, horizon: Option<u32>) -> Result<()> {
+fn prepare(dir: &Path, spec: &Spec, env: toml::Table) -> Result<()> {
     fs::create_dir_all(dir.join("train"))?;
     fs::create_dir_all(dir.join("eval"))?;
     let spec_path = dir.join("experiment.toml");
@@ -158,10 +182,7 @@ fn prepare(dir: &Path, spec: &Spec, horizon: Option<u32>) -> Result<()> {
     } else {
         write_atomic(&spec_path, toml::to_string(spec)?.as_bytes())?;
     }
-    let env_toml = match horizon {
-        Some(h) => format!("[env]\nhorizon = {h}\n"),
-        None => "[env]\n".to_string(),
-    };
+    let env_toml = toml::to_string(&toml::Table::from_iter([("env".to_string(), toml::Value::Table(env))]))?;
     write_atomic(&dir.join("env.toml"), env_toml.as_bytes())
 }
 
@@ -175,11 +196,9 @@ fn workers(jobs: Option<usize>, n_runs: usize) -> (usize, usize) {
 }
 
 pub fn run(args: &ExperimentArgs) -> Result<()> {
-    let (spec, shard, horizon) = plan(args)?;
-    let dir = args.out.clone().unwrap_or_else(|| {
-        PathBuf::from("runs").join(format!("{}-a{}-{}", spec.map, args.agents, args.preset.name()))
-    });
-    prepare(&dir, &spec, horizon)?;
+    let (spec, shard, env) = plan(args)?;
+    let dir = args.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(spec.dir_name()));
+    prepare(&dir, &spec, env)?;
     let all = spec.grid();
     let mine = shard.take(&all);
     let pending: Vec<Run> = mine.iter().filter(|r| !r.eval_path(&dir).exists()).copied().collect();

@@ -16,6 +16,45 @@ pub enum Preset {
     Paper,
 }
 
+/// The environment semantics an experiment runs under (SPEC §13): the SPEC's
+/// sections 3–6, or the paper-fit profile inferred from the paper's tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Display, EnumString, IntoStaticStr, VariantNames)]
+#[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
+pub enum Profile {
+    /// SPEC sections 3–6 as written.
+    #[default]
+    Spec,
+    /// `configs/paper-fit.toml`: λ growing by 1/10,000, one iid intruder over
+    /// the whole grid, missed when drawn in view, map3 with T = 1000.
+    PaperFit,
+}
+
+/// The profile's settings, compiled in so the binary works anywhere.
+const PAPER_FIT: &str = include_str!("../../../../configs/paper-fit.toml");
+
+impl Profile {
+    /// The profile's name.
+    pub fn name(self) -> &'static str {
+        self.into()
+    }
+
+    /// The `[env]` overrides the profile makes on the map named `map`
+    /// (its `[env]`, then its `[map.<map>]`).
+    pub fn env_overrides(self, map: &std::path::Path) -> anyhow::Result<toml::Table> {
+        match self {
+            Profile::Spec => Ok(toml::Table::new()),
+            Profile::PaperFit => {
+                let table: toml::Table = PAPER_FIT
+                    .parse()
+                    .map_err(|e| anyhow::anyhow!("configs/paper-fit.toml (compiled in): {e}"))?;
+                crate::config::env_tables(table, map)
+            }
+        }
+    }
+}
+
 /// The `[train]` keys a preset sets for every learner; the rest keep the
 /// learner's defaults (configs/<algo>.toml).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -127,6 +166,18 @@ impl Preset {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn profiles_override_the_environment_per_map() {
+        use std::path::Path;
+        assert!(Profile::Spec.env_overrides(Path::new("maps/map3.txt")).unwrap().is_empty());
+        let map3 = Profile::PaperFit.env_overrides(Path::new("maps/map3.txt")).unwrap();
+        assert_eq!(map3["horizon"].as_integer(), Some(1000));
+        assert_eq!(map3["lambda_horizon"].as_integer(), Some(10_000));
+        assert_eq!(map3["intruders"]["model"].as_str(), Some("iid"));
+        let map2 = Profile::PaperFit.env_overrides(Path::new("maps/map2.txt")).unwrap();
+        assert!(map2.get("horizon").is_none());
+    }
 
     #[test]
     fn budgets_become_train_sets() {

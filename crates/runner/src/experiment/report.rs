@@ -162,8 +162,12 @@ fn write_summaries(dir: &Path, spec: &Spec, rows: &[Row]) -> Result<()> {
         (Some(m), Some(h)) => format!("{m:.d$} ± {h:.d$}"),
         _ => "n/a".into(),
     };
+    let profile = match spec.profile {
+        super::preset::Profile::Spec => String::new(),
+        other => format!(", profile {other} (SPEC §13)"),
+    };
     let mut md = format!(
-        "# {} with {} agents, preset {}\n\n{} training seed(s) per learner; every algorithm evaluated on the same {} episode(s) per run (evaluation seed {}). Mean ± 95% CI over runs × episodes; paper numbers (Tables 2–5) beside ours.\n\n",
+        "# {} with {} agents, preset {}{profile}\n\n{} training seed(s) per learner; every algorithm evaluated on the same {} episode(s) per run (evaluation seed {}). Mean ± 95% CI over runs × episodes; paper numbers (Tables 2–5) beside ours.\n\n",
         spec.map,
         spec.n_agents,
         spec.preset.name(),
