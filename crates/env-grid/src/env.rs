@@ -107,6 +107,25 @@ impl World {
         (info_index / self.stride - self.pad, info_index % self.stride - self.pad)
     }
 
+    /// Floats of one agent's observation for a team of `n_agents`.
+    pub fn obs_len(&self, n_agents: usize) -> usize {
+        ObsLayout::new(&self.config.observation, self.grid.height(), self.grid.width(), n_agents).len()
+    }
+
+    /// Floats of the global state for a team of `n_agents`.
+    pub fn state_len(&self, n_agents: usize) -> usize {
+        2 * self.pooling[0].n_blocks() + 2 * n_agents
+    }
+
+    /// About the heap bytes one environment of `n_agents` on this world
+    /// takes (see [`Env::heap_bytes`]), to estimate before building many.
+    pub fn env_bytes(&self, n_agents: usize) -> usize {
+        let cells = self.info_kinds.len();
+        let blocks: usize = self.pooling.iter().map(BlockLayout::n_blocks).sum();
+        // Per information-map cell: kind, step last seen, S_c, union slot, saturation links.
+        cells * (1 + 4 + 4 + 4 + 8) + blocks * 48 + n_agents * (self.footprints.max_len() * 8 + 64) + 4096
+    }
+
     /// Bytes of the derived tables (footprints, layout), shared by all environments.
     pub fn heap_bytes(&self) -> usize {
         self.footprints.heap_bytes()
@@ -596,7 +615,7 @@ impl Env {
 
     /// Floats in the global state.
     pub fn state_len(&self) -> usize {
-        2 * self.world.pooling[0].n_blocks() + 2 * self.n_agents
+        self.world.state_len(self.n_agents)
     }
 
     /// Writes agent `agent_idx`'s observation (layout in [`crate::observation`]).

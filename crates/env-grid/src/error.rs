@@ -17,6 +17,12 @@ pub enum MapError {
     RaggedRow { origin: String, line: usize, column: usize, found: usize, expected: usize, first_line: usize },
     #[error("{origin}:{line}:1: empty map: no rows")]
     Empty { origin: String, line: usize },
+    #[error(
+        "{origin}:{line}:1: blank line inside the map (rows must follow one another; use a `;` comment line)"
+    )]
+    BlankLine { origin: String, line: usize },
+    #[error("{origin}:{line}:{column}: not UTF-8 text (a map holds '.', '#', 'S' and `;` comments)")]
+    InvalidUtf8 { origin: String, line: usize, column: usize },
     #[error("{origin}:{line}:{column}: map has no free cell")]
     NoFreeCell { origin: String, line: usize, column: usize },
     #[error(

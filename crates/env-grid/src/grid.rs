@@ -21,10 +21,29 @@ pub struct Grid {
 }
 
 impl Grid {
+    /// Parses a map file's bytes: UTF-8 (a leading byte-order mark is
+    /// skipped), else an error naming the line and column of the first
+    /// invalid byte; then [`Grid::parse`].
+    pub fn parse_bytes(bytes: &[u8], origin: &str) -> Result<Grid, MapError> {
+        let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+        match std::str::from_utf8(bytes) {
+            Ok(text) => Grid::parse(text, origin),
+            Err(e) => {
+                let valid = &bytes[..e.valid_up_to()];
+                let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
+                let line_start = valid.iter().rposition(|&b| b == b'\n').map_or(0, |at| at + 1);
+                // Columns count characters, as in every other map error.
+                let column = String::from_utf8_lossy(&valid[line_start..]).chars().count() + 1;
+                Err(MapError::InvalidUtf8 { origin: origin.into(), line, column })
+            }
+        }
+    }
+
     /// Parses the map text format: one line per row, `.` free, `#` obstacle,
     /// `S` preferred start cell (free). Lines starting with `;` are comments,
-    /// blank lines are skipped, trailing whitespace is ignored. `origin` (a file
-    /// name) prefixes every error message.
+    /// blank lines before the first row and after the last are skipped (a
+    /// blank line between rows is an error), trailing whitespace is ignored.
+    /// `origin` (a file name) prefixes every error message.
     pub fn parse(text: &str, origin: &str) -> Result<Grid, MapError> {
         let origin = origin.to_string();
         let mut obstacle = Vec::new();
@@ -32,12 +51,22 @@ impl Grid {
         let mut row_lines = Vec::new();
         let mut width = 0;
         let mut last_line = 0;
+        let mut blank_after_row = None;
         for (line_idx, raw) in text.lines().enumerate() {
             let line = line_idx + 1;
             last_line = line;
             let row = raw.trim_end();
-            if row.is_empty() || row.starts_with(';') {
+            if row.starts_with(';') {
                 continue;
+            }
+            if row.is_empty() {
+                if !row_lines.is_empty() && blank_after_row.is_none() {
+                    blank_after_row = Some(line);
+                }
+                continue;
+            }
+            if let Some(blank) = blank_after_row {
+                return Err(MapError::BlankLine { origin, line: blank });
             }
             let row_idx = row_lines.len();
             let mut n_cells = 0;
@@ -309,6 +338,21 @@ mod tests {
     fn start_cells_on_later_rows_are_indexed_by_row() {
         let grid = Grid::parse("...\n..S\nS..\n", "t").unwrap();
         assert_eq!(grid.start_cells(), &[5, 6]);
+    }
+
+    #[test]
+    fn blank_lines_between_rows_are_errors_and_bytes_are_checked() {
+        let err = Grid::parse("....\n\n....\n....\n", "m.txt").unwrap_err();
+        assert_eq!(err, MapError::BlankLine { origin: "m.txt".into(), line: 2 });
+        assert!(err.to_string().starts_with("m.txt:2:1:"), "{err}");
+        // Blank lines around the map, and comments between rows, are fine.
+        let grid = Grid::parse("\n; c\n..\n; inside\n..\n\n\n", "m").unwrap();
+        assert_eq!((grid.height(), grid.width()), (2, 2));
+        let bom = Grid::parse_bytes(b"\xEF\xBB\xBF..\n..\n", "m").unwrap();
+        assert_eq!(bom.n_free(), 4);
+        let err = Grid::parse_bytes(b"..\n.\xFF\n", "bad.txt").unwrap_err();
+        assert_eq!(err, MapError::InvalidUtf8 { origin: "bad.txt".into(), line: 2, column: 2 });
+        assert!(err.to_string().contains("bad.txt:2:2"), "{err}");
     }
 
     #[test]

@@ -58,6 +58,14 @@ impl Adam {
     /// `max_norm`; returns the norm before clipping.
     pub fn clipped_step(&mut self, grads: &GradStore, max_norm: f64) -> candle_core::Result<f64> {
         let norm = self.grad_norm(grads)?;
+        self.step_with_norm(grads, norm, max_norm)?;
+        Ok(norm)
+    }
+
+    /// [`clipped_step`](Self::clipped_step) given the norm already measured
+    /// by [`grad_norm`](Self::grad_norm) (so a caller can refuse a
+    /// non-finite one before anything changes).
+    pub fn step_with_norm(&mut self, grads: &GradStore, norm: f64, max_norm: f64) -> candle_core::Result<()> {
         let scale = if norm > max_norm { max_norm / (norm + 1e-6) } else { 1.0 };
         self.step += 1;
         let step = i32::try_from(self.step).unwrap_or(i32::MAX);
@@ -76,7 +84,7 @@ impl Adam {
             self.first_moment[k] = m.detach();
             self.second_moment[k] = v.detach();
         }
-        Ok(norm)
+        Ok(())
     }
 
     /// The moments as named tensors, for a checkpoint.

@@ -44,6 +44,17 @@ impl LearnerConfig {
         }
     }
 
+    /// Trained parameters of (agent network, mixer) for observations of
+    /// `obs_len` and states of `state_len`, without building them.
+    pub fn network_params(&self, obs_len: usize, state_len: usize, n_agents: usize) -> (usize, usize) {
+        let widths = crate::agent_widths(self.agent_kind(), &self.agent, obs_len);
+        let agent = match self.agent_kind() {
+            AgentKind::Mlp => crate::mlp_params(&widths),
+            AgentKind::Kan => crate::kan_params(&crate::kan_config(&self.agent), &widths),
+        };
+        (agent, qmix_mixer::mixer_params(self.mixer_kind(), &self.mixer, n_agents, state_len))
+    }
+
     /// The mixer the algorithm trains through.
     pub fn mixer_kind(&self) -> MixerKind {
         match self.algo {
@@ -51,6 +62,39 @@ impl LearnerConfig {
             LearnerAlgorithm::Vdn => MixerKind::Vdn,
             LearnerAlgorithm::Qmix | LearnerAlgorithm::KanMix => MixerKind::Qmix,
         }
+    }
+
+    /// Refuses a configuration under which no update could ever happen on
+    /// episodes of `horizon` steps: a batch (or `learning_starts`) larger
+    /// than the replay buffer holds or than the whole budget, or an update
+    /// interval longer than the budget. (A [`Trainer`](crate::Trainer)
+    /// accepts them, for callers that drive updates themselves.)
+    pub fn check_updates_possible(&self, horizon: usize) -> Result<(), LearnerError> {
+        let t = &self.train;
+        let ready = t.learning_starts.max(t.batch_size);
+        let capacity = crate::ReplayBuffer::capacity_for(t.buffer_transitions, horizon, t.n_envs);
+        let which = if t.batch_size >= t.learning_starts {
+            format!("train.batch_size = {}", t.batch_size)
+        } else {
+            format!("train.learning_starts = {}", t.learning_starts)
+        };
+        let never = |why: String| Err(LearnerError::Config(format!("{why}: no update could ever happen")));
+        if ready > capacity {
+            return never(format!(
+                "{which} exceeds the {capacity} transitions the replay buffer holds (train.buffer_transitions = {}, rounded to whole episodes of {horizon} steps)",
+                t.buffer_transitions
+            ));
+        }
+        if ready as u64 > t.env_steps {
+            return never(format!("{which} exceeds the training budget train.env_steps = {}", t.env_steps));
+        }
+        if t.update_interval > t.env_steps {
+            return never(format!(
+                "train.update_interval = {} exceeds the training budget train.env_steps = {}",
+                t.update_interval, t.env_steps
+            ));
+        }
+        Ok(())
     }
 
     /// Checks the ranges serde cannot.
@@ -219,6 +263,23 @@ mod tests {
         assert_eq!(t.epsilon(0), 1.0);
         assert!((t.epsilon(50) - 0.525).abs() < 1e-12);
         assert!((t.epsilon(1000) - 0.05).abs() < 1e-12);
+    }
+
+    #[test]
+    fn configurations_that_never_update_are_refused() {
+        let mut config = LearnerConfig::new(LearnerAlgorithm::Qmix);
+        config.check_updates_possible(1000).unwrap();
+        config.train.batch_size = 100_000;
+        config.train.buffer_transitions = 10;
+        let err = config.check_updates_possible(100).unwrap_err().to_string();
+        assert!(err.contains("train.batch_size = 100000") && err.contains("no update"), "{err}");
+        let mut config = LearnerConfig::new(LearnerAlgorithm::Qmix);
+        config.train.learning_starts = 300_000;
+        config.train.buffer_transitions = 400_000;
+        assert!(config.check_updates_possible(1000).unwrap_err().to_string().contains("train.env_steps"));
+        let mut config = LearnerConfig::new(LearnerAlgorithm::Vdn);
+        config.train.update_interval = 1 << 40;
+        assert!(config.check_updates_possible(1000).unwrap_err().to_string().contains("update_interval"));
     }
 
     #[test]

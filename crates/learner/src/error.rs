@@ -9,6 +9,11 @@ pub enum LearnerError {
     Config(String),
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// The loss or the gradient stopped being finite: training diverged.
+    #[error(
+        "training diverged at update {update} (after {env_steps} environment steps): the {what} is {value}; lower train.lr or check the reward scale"
+    )]
+    Diverged { update: u64, env_steps: u64, what: &'static str, value: f64 },
     #[error(transparent)]
     Env(#[from] env_grid::EnvError),
     #[error(transparent)]

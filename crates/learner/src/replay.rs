@@ -80,7 +80,7 @@ impl ReplayBuffer {
     /// Room for `capacity` transitions, rounded up to whole episodes and to at
     /// least `min_slots` episodes (the environment batch writes that many at once).
     pub fn new(shape: ReplayShape, capacity: usize, min_slots: usize) -> ReplayBuffer {
-        let n_slots = capacity.div_ceil(shape.horizon.max(1)).max(min_slots).max(1);
+        let n_slots = Self::slots_for(capacity, shape.horizon, min_slots);
         let steps = shape.horizon + 1;
         ReplayBuffer {
             shape,
@@ -94,6 +94,26 @@ impl ReplayBuffer {
             used_slots: 0,
             next_slot: 0,
         }
+    }
+
+    fn slots_for(capacity: usize, horizon: usize, min_slots: usize) -> usize {
+        capacity.div_ceil(horizon.max(1)).max(min_slots).max(1)
+    }
+
+    /// The transitions a buffer built with these arguments holds (capacity
+    /// rounded up to whole episodes), without building it.
+    pub fn capacity_for(capacity: usize, horizon: usize, min_slots: usize) -> usize {
+        Self::slots_for(capacity, horizon, min_slots).saturating_mul(horizon)
+    }
+
+    /// Bytes a buffer built with these arguments allocates, without building it.
+    pub fn bytes_for(shape: ReplayShape, capacity: usize, min_slots: usize) -> u128 {
+        let slots = Self::slots_for(capacity, shape.horizon, min_slots) as u128;
+        let steps = shape.horizon as u128 + 1;
+        let per_step = 2 * (shape.n_agents * shape.obs_len + shape.state_len) as u128
+            + (shape.n_agents * N_ACTIONS) as u128;
+        let per_transition = shape.n_agents as u128 + 4;
+        slots * (steps * per_step + shape.horizon as u128 * per_transition + 4)
     }
 
     pub fn shape(&self) -> ReplayShape {
@@ -278,6 +298,25 @@ impl ReplayBuffer {
             r.read_exact(&mut b)?;
             *l = u32::from_le_bytes(b);
         }
+        // Bounds, so a damaged file cannot make sampling panic or loop.
+        if let Some(slot) = self.lens.iter().position(|&l| l as usize > s.horizon) {
+            return Err(bad(format!("slot {slot} holds {} steps, more than the horizon", self.lens[slot])));
+        }
+        if self.lens[used..].iter().any(|&l| l != 0) {
+            return Err(bad("a slot past the used ones holds transitions".into()));
+        }
+        if used < self.n_slots && next != used % self.n_slots {
+            return Err(bad(format!("next slot {next} does not follow the {used} used ones")));
+        }
+        if let Some(&a) =
+            self.actions[..used * s.horizon * s.n_agents].iter().find(|&&a| a as usize >= N_ACTIONS)
+        {
+            return Err(bad(format!("action {a} is not one of the {N_ACTIONS}")));
+        }
+        let mut rest = [0u8; 1];
+        if r.read(&mut rest)? != 0 {
+            return Err(bad("trailing bytes after the buffer".into()));
+        }
         self.used_slots = used;
         self.next_slot = next;
         Ok(())
@@ -348,6 +387,31 @@ mod tests {
         assert_eq!(restored.begin_episode(), buffer.clone().begin_episode());
         let mut wrong = ReplayBuffer::new(ReplayShape { obs_len: 4, ..shape() }, 8, 1);
         assert!(wrong.read_from(&mut bytes.as_slice()).is_err());
+    }
+
+    #[test]
+    fn damaged_buffers_are_refused_not_sampled() {
+        let buffer = filled();
+        let mut bytes = Vec::new();
+        buffer.write_to(&mut bytes).unwrap();
+        let lens_at = bytes.len() - 4 * buffer.n_slots();
+        let damage = |at: usize, value: u8| {
+            let mut copy = bytes.clone();
+            copy[at] = value;
+            let mut restored = ReplayBuffer::new(shape(), 8, 1);
+            restored.read_from(&mut copy.as_slice()).map(|()| restored)
+        };
+        // A slot longer than the horizon, an action out of range, a short or long file.
+        assert!(damage(lens_at, 200).is_err());
+        let actions_at = 8 + 7 * 8 + 2 * (2 * 5 * 6 + 2 * 5 * 2) + 2 * 5 * 18;
+        assert!(damage(actions_at, 99).is_err());
+        let mut restored = ReplayBuffer::new(shape(), 8, 1);
+        assert!(restored.read_from(&mut &bytes[..bytes.len() - 1]).is_err());
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert!(restored.read_from(&mut longer.as_slice()).is_err());
+        // used_slots = 0 with transitions recorded: refused (sampling would panic).
+        assert!(damage(8 + 5 * 8, 0).is_err());
     }
 
     #[test]

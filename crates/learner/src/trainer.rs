@@ -382,14 +382,28 @@ impl Trainer {
         let q_tot = self.mixer.mix(&q_taken, &state)?;
         let td = (q_tot - targets)?;
         let loss = td.sqr()?.mean_all()?;
+        let loss_value = f64::from(loss.to_scalar::<f32>()?);
+        let diverged = |what, value| LearnerError::Diverged {
+            update: self.updates + 1,
+            env_steps: self.env_steps,
+            what,
+            value,
+        };
+        if !loss_value.is_finite() {
+            return Err(diverged("TD loss", loss_value));
+        }
         let grads = loss.backward()?;
-        let grad_norm = self.adam.clipped_step(&grads, t.grad_norm_clip)?;
+        let grad_norm = self.adam.grad_norm(&grads)?;
+        if !grad_norm.is_finite() {
+            return Err(diverged("gradient norm", grad_norm));
+        }
+        self.adam.step_with_norm(&grads, grad_norm, t.grad_norm_clip)?;
         self.updates += 1;
         if self.updates % t.target_update_interval == 0 {
             self.update_target()?;
         }
         Ok(UpdateStats {
-            loss: f64::from(loss.to_scalar::<f32>()?),
+            loss: loss_value,
             grad_norm,
             td_error_abs: f64::from(td.abs()?.mean_all()?.to_scalar::<f32>()?),
             q_taken_mean: f64::from(q_taken.mean_all()?.to_scalar::<f32>()?),

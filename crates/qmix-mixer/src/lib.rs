@@ -27,4 +27,4 @@ mod error;
 mod mixer;
 
 pub use error::MixerError;
-pub use mixer::{Mixer, MixerConfig, MixerKind, NoMixer, QmixMixer, VdnMixer, build};
+pub use mixer::{Mixer, MixerConfig, MixerKind, NoMixer, QmixMixer, VdnMixer, build, mixer_params};

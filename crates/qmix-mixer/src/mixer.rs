@@ -184,14 +184,28 @@ impl QmixMixer {
             linear(state_len, embed, varmap, &name("value.0"), device, rng)?,
             linear(embed, 1, varmap, &name("value.2"), device, rng)?,
         );
-        let n_params = linear_params(state_len, hypernet_embed)
-            + linear_params(hypernet_embed, embed * n_agents)
-            + linear_params(state_len, embed)
-            + linear_params(state_len, hypernet_embed)
-            + linear_params(hypernet_embed, embed)
-            + linear_params(state_len, embed)
-            + linear_params(embed, 1);
+        let n_params = qmix_params(n_agents, state_len, embed, hypernet_embed);
         Ok(QmixMixer { n_agents, embed, hyper_w1, hyper_b1, hyper_w_final, value, n_params })
+    }
+}
+
+/// Trained parameters of a QMIX mixer with these shapes.
+fn qmix_params(n_agents: usize, state_len: usize, embed: usize, hypernet_embed: usize) -> usize {
+    linear_params(state_len, hypernet_embed)
+        + linear_params(hypernet_embed, embed * n_agents)
+        + linear_params(state_len, embed)
+        + linear_params(state_len, hypernet_embed)
+        + linear_params(hypernet_embed, embed)
+        + linear_params(state_len, embed)
+        + linear_params(embed, 1)
+}
+
+/// Trained parameters of a mixer of `kind`, without building it (for
+/// memory estimates).
+pub fn mixer_params(kind: MixerKind, config: &MixerConfig, n_agents: usize, state_len: usize) -> usize {
+    match kind {
+        MixerKind::None | MixerKind::Vdn => 0,
+        MixerKind::Qmix => qmix_params(n_agents, state_len, config.embed, config.hypernet_embed),
     }
 }
 
@@ -255,6 +269,10 @@ mod tests {
         assert_eq!(mixer.n_params(), in_varmap);
         let trainable: usize = mixer.trainable_vars().unwrap().iter().map(|v| v.elem_count()).sum();
         assert_eq!(trainable, in_varmap);
+        assert_eq!(
+            mixer_params(MixerKind::Qmix, &MixerConfig { embed: 8, hypernet_embed: 16 }, 3, 10),
+            in_varmap
+        );
     }
 
     #[test]

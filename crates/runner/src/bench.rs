@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use baselines_classic::RandomPolicy;
 use clap::Args;
 use env_grid::{Action, Env};
@@ -85,6 +85,7 @@ pub fn run_env(args: &BenchEnvArgs) -> Result<()> {
         env_heap_bytes: env.heap_bytes(),
         world_heap_bytes: env.world().heap_bytes(),
     };
-    println!("{}", serde_json::to_string(&record)?);
+    use std::io::Write as _;
+    writeln!(std::io::stdout(), "{}", serde_json::to_string(&record)?).context("writing to stdout")?;
     Ok(())
 }

@@ -19,9 +19,8 @@ const MAP_DEFAULTS: &str = include_str!("../../../configs/maps.toml");
 
 /// Reads and validates a map file; errors name the file, line and column.
 pub fn load_grid(path: &Path) -> Result<Grid> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read map file {}", path.display()))?;
-    Ok(Grid::parse(&text, &path.display().to_string())?)
+    let bytes = std::fs::read(path).with_context(|| format!("cannot read map file {}", path.display()))?;
+    Ok(Grid::parse_bytes(&bytes, &path.display().to_string())?)
 }
 
 /// The environment the flags describe: map, config and agents, validated,
@@ -59,14 +58,14 @@ pub fn env_config_with(args: &EnvArgs, extra: Option<(Table, String)>) -> Result
         origin = name;
     }
     let mut config = EnvConfig::deserialize(Value::Table(env))
-        .map_err(|e| anyhow::anyhow!("{origin}: [env]: {}", one_line(e.message())))?;
+        .map_err(|e| anyhow::anyhow!("{}[env]: {}", blame(&origin), one_line(e.message())))?;
     if let Some(reward) = args.reward {
         config.reward = reward;
     }
     if let Some(model) = args.intruders {
         config.intruders.model = model;
     }
-    config.validate().with_context(|| format!("{origin}: [env]"))?;
+    config.validate().with_context(|| format!("{}[env]", blame(&origin)))?;
     Ok(config)
 }
 
@@ -90,6 +89,40 @@ pub fn env_tables(mut table: Table, map: &Path) -> Result<Table> {
         None => {}
     }
     Ok(env)
+}
+
+/// `base` with the `[env]` (and `[map.<name>]`) overrides of config file
+/// `file` on top, validated, and the keys they changed (`intruders.model`).
+pub fn with_config_file(base: &EnvConfig, file: &Path, map: &Path) -> Result<(EnvConfig, Vec<String>)> {
+    let table = read_toml(file)?;
+    if let Some(key) = table.keys().find(|k| *k != "env" && *k != "map") {
+        bail!("{}: unknown table or key `{key}` (expected [env] or [map.<name>])", file.display());
+    }
+    let overrides = env_tables(table, map).with_context(|| file.display().to_string())?;
+    let before = Table::try_from(base)?;
+    let mut after = before.clone();
+    merge(&mut after, overrides);
+    let config = EnvConfig::deserialize(Value::Table(after.clone()))
+        .map_err(|e| anyhow::anyhow!("{}: [env]: {}", file.display(), one_line(e.message())))?;
+    config.validate().with_context(|| format!("{}: [env]", file.display()))?;
+    let mut changed = Vec::new();
+    changed_keys(&before, &after, "", &mut changed);
+    Ok((config, changed))
+}
+
+/// The dotted keys whose values differ between two tables.
+fn changed_keys(a: &Table, b: &Table, prefix: &str, out: &mut Vec<String>) {
+    let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
+    keys.sort();
+    keys.dedup();
+    for key in keys {
+        let path = if prefix.is_empty() { key.clone() } else { format!("{prefix}.{key}") };
+        match (a.get(key), b.get(key)) {
+            (Some(Value::Table(x)), Some(Value::Table(y))) => changed_keys(x, y, &path, out),
+            (x, y) if x != y => out.push(path),
+            _ => {}
+        }
+    }
 }
 
 /// `[default]` overlaid with `[map.<stem>]` of `configs/maps.toml`.
@@ -128,6 +161,11 @@ pub fn merge(base: &mut Table, overrides: Table) {
             }
         }
     }
+}
+
+/// "`origin`: " for an error message, nothing when the caller blames the source itself.
+fn blame(origin: &str) -> String {
+    if origin.is_empty() { String::new() } else { format!("{origin}: ") }
 }
 
 fn line_column(text: &str, offset: usize) -> (usize, usize) {

@@ -1,6 +1,8 @@
 //! `mvpm eval`: an algorithm over E episodes, SPEC §8 metrics with 95% CIs.
 
-use anyhow::{Result, bail};
+use std::io::Write;
+
+use anyhow::{Context, Result, bail};
 use clap::Args;
 use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, EpisodeMetrics};
@@ -26,7 +28,7 @@ pub struct EvalArgs {
     #[arg(long)]
     pub json: bool,
     /// With --json: add the first episode's final entropy map (for plots).
-    #[arg(long)]
+    #[arg(long, requires = "json")]
     pub entropy_map: bool,
 }
 
@@ -185,19 +187,21 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         entropy_map: args.entropy_map.then_some(evaluation.first_entropy_map),
         per_episode: evaluation.episodes.iter().map(|(seed, m)| EpisodeSummary::of(*seed, m)).collect(),
     };
+    let mut out = std::io::stdout().lock();
     if args.json {
-        println!("{}", serde_json::to_string(&record)?);
+        writeln!(out, "{}", serde_json::to_string(&record)?)
     } else {
-        print_table(&record);
+        print_table(&mut out, &record)
     }
-    Ok(())
+    .context("writing the evaluation to stdout")
 }
 
-fn print_table(record: &EvalRecord) {
-    println!(
+fn print_table(out: &mut impl Write, record: &EvalRecord) -> std::io::Result<()> {
+    writeln!(
+        out,
         "{} on {} with {} agents, {} episodes (seed {})",
         record.algorithm, record.map, record.n_agents, record.episodes, record.seed
-    );
+    )?;
     let rows = [
         ("total reward", record.total_reward),
         ("coverage rate", record.coverage_rate),
@@ -209,14 +213,15 @@ fn print_table(record: &EvalRecord) {
     ];
     for (name, estimate) in rows {
         match estimate {
-            Some(e) => println!("  {name:<14} {:>10.4} ± {:.4}", e.mean, e.ci95),
-            None => println!("  {name:<14} {:>10}", "n/a"),
+            Some(e) => writeln!(out, "  {name:<14} {:>10.4} ± {:.4}", e.mean, e.ci95)?,
+            None => writeln!(out, "  {name:<14} {:>10}", "n/a")?,
         }
     }
-    println!("  {:<14} {:>10.1} µs", "decision time", record.decision_us);
+    writeln!(out, "  {:<14} {:>10.1} µs", "decision time", record.decision_us)?;
     if let Some(cost) = record.model {
-        println!("  {:<14} {:>10} ({} bytes)", "agent params", cost.agent_params, cost.agent_bytes);
+        writeln!(out, "  {:<14} {:>10} ({} bytes)", "agent params", cost.agent_params, cost.agent_bytes)?;
     }
+    Ok(())
 }
 
 #[cfg(test)]

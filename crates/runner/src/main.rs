@@ -7,27 +7,52 @@
 
 #![deny(unsafe_code)]
 
+/// A line on stderr that can never end the run: progress and notes go to a
+/// terminal or a log that may be gone (`mvpm train 2>&1 | head -1`).
+#[macro_export]
+macro_rules! note {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 mod args;
 mod bench;
 mod cli;
 mod config;
 mod eval;
 mod experiment;
+mod files;
+mod memory;
 mod plots;
 mod policies;
 mod render;
 mod rollout;
+mod signals;
 mod train;
 
 use std::io::Write;
 use std::process::ExitCode;
+use std::sync::OnceLock;
 
 use clap::Parser;
 
 use crate::cli::{BenchCommand, Command};
 
+/// `RAYON_NUM_THREADS` as the user set it (before `main` pins it), or `None`.
+static USER_THREADS: OnceLock<Option<usize>> = OnceLock::new();
+
+/// The threads the user gave this process through `RAYON_NUM_THREADS`, if any.
+pub fn user_threads() -> Option<usize> {
+    USER_THREADS.get().copied().flatten()
+}
+
 fn main() -> ExitCode {
+    let user = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).filter(|&n| n > 0);
+    let _ = USER_THREADS.set(user);
     pin_rayon_threads();
+    ignore_file_size_signal();
     let cli = match cli::Cli::try_parse() {
         Ok(cli) => cli,
         Err(err) => {
@@ -65,7 +90,10 @@ fn main() -> ExitCode {
         Err(err) => {
             let message = format!("{err:#}").replace('\n', " ");
             let _ = writeln!(std::io::stderr(), "mvpm: {message}");
-            ExitCode::FAILURE
+            match err.downcast_ref::<signals::Interrupted>() {
+                Some(interrupted) => ExitCode::from(128u8.saturating_add(interrupted.signal as u8)),
+                None => ExitCode::FAILURE,
+            }
         }
     }
 }
@@ -80,6 +108,14 @@ fn pin_rayon_threads() {
         // SAFETY: called first thing in `main`, while the process has one thread.
         unsafe { std::env::set_var("RAYON_NUM_THREADS", n.to_string()) };
     }
+}
+
+/// A write past a file-size limit (`ulimit -f`) fails with an error naming
+/// the file, as a full disk does, instead of killing the process unannounced.
+#[allow(unsafe_code)]
+fn ignore_file_size_signal() {
+    // SAFETY: setting a signal's disposition to "ignore" has no preconditions.
+    unsafe { libc::signal(libc::SIGXFSZ, libc::SIG_IGN) };
 }
 
 /// A reader that closed our stdout early (`mvpm rollout ... | head`) is not an error.

@@ -10,6 +10,8 @@ use ndarray::ArrayView2;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
+use crate::files::write_atomic_with;
+
 const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 fn register_font() {
@@ -52,6 +54,15 @@ pub fn trajectories(path: &Path, grid: &Grid, paths: &[Vec<(usize, usize)>], tit
 
 /// A PNG whose plot area is the map, row 0 at the top, one unit per cell.
 fn on_map(
+    path: &Path,
+    grid: &Grid,
+    title: &str,
+    draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<()>,
+) -> Result<()> {
+    write_atomic_with(path, |tmp| on_map_at(tmp, grid, title, draw))
+}
+
+fn on_map_at(
     path: &Path,
     grid: &Grid,
     title: &str,
@@ -163,6 +174,16 @@ pub fn curves(
     x_label: &str,
     y_label: &str,
 ) -> Result<()> {
+    write_atomic_with(path, |tmp| curves_at(tmp, series, title, x_label, y_label))
+}
+
+fn curves_at(
+    path: &Path,
+    series: &[(String, Vec<(f64, f64)>)],
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+) -> Result<()> {
     register_font();
     let points = series.iter().flat_map(|(_, p)| p.iter());
     let (mut x_max, mut y_min, mut y_max) = (1f64, f64::INFINITY, f64::NEG_INFINITY);
@@ -206,6 +227,10 @@ pub fn curves(
 
 /// Side-by-side bar panels, one per measure, one bar per model (Fig. 13).
 pub fn bars(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title: &str) -> Result<()> {
+    write_atomic_with(path, |tmp| bars_at(tmp, models, panels, title))
+}
+
+fn bars_at(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title: &str) -> Result<()> {
     register_font();
     let width = 300 * panels.len().max(1) as u32;
     let root = BitMapBackend::new(path, (width, 420)).into_drawing_area();

@@ -56,11 +56,32 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
             let latest =
                 latest_checkpoint(dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
             let mut env_config = run.env.clone();
+            if let Some(file) = &env_args.config {
+                let (config, changed) = crate::config::with_config_file(&env_config, file, &env_args.map)?;
+                if !changed.is_empty() {
+                    crate::note!(
+                        "{}: changes {} of the environment {} was trained on",
+                        file.display(),
+                        changed.join(", "),
+                        dir.display()
+                    );
+                }
+                env_config = config;
+            }
             if let Some(reward) = env_args.reward {
                 env_config.reward = reward;
             }
             if let Some(model) = env_args.intruders {
                 env_config.intruders.model = model;
+            }
+            env_config.validate().with_context(|| format!("the environment of {}", dir.display()))?;
+            if !same_file(Path::new(&run.run.map), &env_args.map) {
+                crate::note!(
+                    "{} was trained on {} and is evaluated on {} (a test of how it generalises)",
+                    dir.display(),
+                    run.run.map,
+                    env_args.map.display()
+                );
             }
             let map = env_args.map.display().to_string();
             let world =
@@ -82,5 +103,13 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
             let cost = ModelCost { agent_params, mixer_params, agent_bytes: agent_params * 4 };
             Ok(Built { env, policy: Box::new(policy), cost: Some(cost) })
         }
+    }
+}
+
+/// Whether two paths name the same file (by canonical path when both exist).
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
     }
 }

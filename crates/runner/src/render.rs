@@ -89,11 +89,13 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     let record = record_episode(&mut env, policy.as_mut(), args.seed)?;
     let name = policy.name();
     write_pictures(&args.out, name, &env, &record)?;
-    println!(
+    use std::io::Write as _;
+    writeln!(
+        std::io::stdout(),
         "{}: wrote trajectories_{name}.png and entropy_{name}.png (coverage {:.3}, reward {:.1})",
         args.out.display(),
         record.coverage,
         record.total_reward
-    );
-    Ok(())
+    )
+    .context("writing to stdout")
 }

@@ -29,6 +29,7 @@ mod paper;
 mod pool;
 mod preset;
 mod report;
+mod status;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -40,7 +41,8 @@ use mvpm_policy::Algorithm;
 use serde::{Deserialize, Serialize};
 
 use crate::args::{EnvArgs, algorithm, named};
-use crate::train::write_atomic;
+use crate::files::{DirLock, create_or_read, sweep_temps};
+use crate::signals::{self, Interrupted};
 use grid::{Run, Shard, resolve_map};
 use preset::{Budget, Preset, Profile};
 pub use report::{ReportArgs, report};
@@ -146,6 +148,9 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     }
     let algorithms = if args.algos.is_empty() { Algorithm::all().collect() } else { args.algos.clone() };
     let shard = args.shard.as_deref().map_or(Ok(Shard::ALL), Shard::parse)?;
+    if args.jobs == Some(0) {
+        bail!("--jobs must be at least 1");
+    }
     let seeds = args.seeds.unwrap_or(plan.default_seeds);
     if seeds == 0 {
         bail!("--seeds must be at least 1");
@@ -167,43 +172,83 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
 }
 
 /// Creates the run directory, or checks that the one there was made by the
-/// same options; writes `env.toml`.
+/// same options (processes racing to create it agree on one
+/// `experiment.toml`); writes `env.toml` the same way.
 fn prepare(dir: &Path, spec: &Spec, env: toml::Table) -> Result<()> {
-    fs::create_dir_all(dir.join("train"))?;
-    fs::create_dir_all(dir.join("eval"))?;
+    for sub in ["train", "eval"] {
+        let path = dir.join(sub);
+        fs::create_dir_all(&path).with_context(|| format!("cannot create {}", path.display()))?;
+    }
     let spec_path = dir.join("experiment.toml");
-    if spec_path.exists() {
-        if Spec::load(&spec_path)? != *spec {
+    if let Some(existing) = create_or_read(&spec_path, toml::to_string(spec)?.as_bytes())? {
+        let stored: Spec =
+            toml::from_str(&existing).with_context(|| format!("{} is malformed", spec_path.display()))?;
+        if stored != *spec {
             bail!(
-                "{} was made with other options (preset, algorithms, seeds or ablation); use another --out",
+                "{} was made with other options (preset, profile, algorithms, seeds or ablation); use another --out",
                 spec_path.display()
             );
         }
-    } else {
-        write_atomic(&spec_path, toml::to_string(spec)?.as_bytes())?;
     }
+    let env_path = dir.join("env.toml");
     let env_toml = toml::to_string(&toml::Table::from_iter([("env".to_string(), toml::Value::Table(env))]))?;
-    write_atomic(&dir.join("env.toml"), env_toml.as_bytes())
+    if let Some(existing) = create_or_read(&env_path, env_toml.as_bytes())? {
+        if existing != env_toml {
+            bail!(
+                "{} differs from what this experiment's options give; use another --out",
+                env_path.display()
+            );
+        }
+    }
+    Ok(())
 }
 
-/// Runs side by side and threads for each: `--jobs` (default one per core,
-/// or per CPU Slurm gave the task) at most as many as there are runs.
+/// Runs side by side and threads for each: `--jobs` (default one per core
+/// of the budget) at most as many as there are runs.
 fn workers(jobs: Option<usize>, n_runs: usize) -> (usize, usize) {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let cores = std::env::var("SLURM_CPUS_PER_TASK").ok().and_then(|v| v.parse().ok()).unwrap_or(cores);
+    // The user's RAYON_NUM_THREADS is the whole budget; else what Slurm gave
+    // the task; else every core.
+    let slurm = std::env::var("SLURM_CPUS_PER_TASK").ok().and_then(|v| v.parse().ok()).filter(|&n| n > 0);
+    let cores = crate::user_threads()
+        .or(slurm)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let jobs = jobs.unwrap_or(cores).clamp(1, n_runs.max(1));
     (jobs, (cores / jobs).max(1))
 }
 
 pub fn run(args: &ExperimentArgs) -> Result<()> {
+    signals::install()?;
     let (spec, shard, env) = plan(args)?;
     let dir = args.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(spec.dir_name()));
+    fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    // One process per shard of a directory; shards of one experiment run side by side.
+    let lock_path = dir.join(format!(".lock-shard-{}-of-{}", shard.index, shard.count));
+    let _lock = match DirLock::try_acquire(&lock_path)? {
+        Ok(lock) => lock,
+        Err(held) => bail!(
+            "experiment directory {} (shard {}/{}) is in use by {held}",
+            dir.display(),
+            shard.index,
+            shard.count
+        ),
+    };
+    for sub in [dir.clone(), dir.join("eval")] {
+        sweep_temps(&sub)?;
+    }
     prepare(&dir, &spec, env)?;
     let all = spec.grid();
     let mine = shard.take(&all);
-    let pending: Vec<Run> = mine.iter().filter(|r| !r.eval_path(&dir).exists()).copied().collect();
+    let mut pending = Vec::new();
+    for run in &mine {
+        if let Some(why) = status::todo(&dir, &spec, run) {
+            if !why.is_empty() {
+                crate::note!("{}: {why}", run.id());
+            }
+            pending.push(*run);
+        }
+    }
     let (jobs, threads) = workers(args.jobs, pending.len());
-    eprintln!(
+    crate::note!(
         "experiment {}: {} runs in this shard, {} already done, {} to go, {jobs} at a time with {threads} thread(s) each",
         dir.display(),
         mine.len(),
@@ -211,19 +256,34 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         pending.len()
     );
     let started = Instant::now();
-    let failures = pool::execute(&dir, &spec, pending, jobs, threads)?;
-    eprintln!(
+    let outcome = pool::execute(&dir, &spec, pending, jobs, threads)?;
+    crate::note!(
         "experiment {}: this shard took {:.1} min",
         dir.display(),
         started.elapsed().as_secs_f64() / 60.0
     );
-    if !failures.is_empty() {
-        bail!("{} run(s) failed: {}", failures.len(), failures.join("; "));
+    if let Some(signal) = outcome.interrupted {
+        return Err(Interrupted {
+            signal,
+            what: format!("rerun the same command to resume {}", dir.display()),
+        }
+        .into());
     }
-    if all.iter().all(|r| r.eval_path(&dir).exists()) {
+    if !outcome.failures.is_empty() {
+        bail!("{} run(s) failed: {}", outcome.failures.len(), outcome.failures.join("; "));
+    }
+    if all.iter().all(|r| status::todo(&dir, &spec, r).is_none()) {
         report(&ReportArgs { dir })
     } else {
-        eprintln!("other shards still have runs to do; `mvpm report {}` once they finish", dir.display());
+        let busy = if outcome.busy.is_empty() {
+            String::new()
+        } else {
+            format!(" ({} in progress elsewhere)", outcome.busy.len())
+        };
+        crate::note!(
+            "other processes still have runs to do{busy}; `mvpm report {}` once they finish",
+            dir.display()
+        );
         Ok(())
     }
 }

@@ -1,11 +1,19 @@
 //! The process pool of an experiment: each run a chain of child processes
 //! (this same binary), `train --resume` then `eval`, `--jobs` at a time with
 //! the cores split between them, and a status line every 30 s.
+//!
+//! Children die with the experiment: they stay in its process group (a
+//! terminal's Ctrl-C reaches them all), a SIGINT, SIGTERM or SIGHUP to the
+//! experiment alone is forwarded to them as SIGTERM (training checkpoints
+//! and stops), and on Linux each child asks the kernel for SIGTERM should
+//! the experiment die first (SIGKILL included). A run is held by a lock file
+//! while its chain runs, so a second process never runs it at the same time.
 
 use std::collections::{BTreeMap, VecDeque};
 use std::fs;
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, Stdio};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, mpsc};
 use std::time::{Duration, Instant};
 
@@ -14,76 +22,203 @@ use env_grid::RewardKind;
 
 use super::Spec;
 use super::grid::Run;
-use crate::train::write_atomic;
+use crate::files::{DirLock, write_atomic};
+use crate::signals;
+
+/// How one run of the pool ended.
+enum Outcome {
+    Done(Duration),
+    /// Another process holds the run's lock.
+    Busy(String),
+    Failed(String),
+}
 
 enum Event {
     Started(String),
-    Finished(String, Result<Duration, String>),
+    Finished(String, Outcome),
 }
 
-/// Runs the pending runs on `jobs` workers; returns the failures.
-pub fn execute(
-    dir: &Path,
-    spec: &Spec,
-    pending: Vec<Run>,
-    jobs: usize,
-    threads: usize,
-) -> Result<Vec<String>> {
+/// What the pool did with its runs.
+#[derive(Debug, Default)]
+pub struct Report {
+    pub failures: Vec<String>,
+    /// Runs another process was running.
+    pub busy: Vec<String>,
+    /// The signal that stopped the pool, if one did.
+    pub interrupted: Option<i32>,
+}
+
+/// The child processes running now, so a signal can be passed on to them.
+#[derive(Debug, Default)]
+struct Children {
+    pids: Mutex<Vec<u32>>,
+    /// Set once a signal arrived: no new child starts.
+    stopping: AtomicBool,
+}
+
+impl Children {
+    /// Spawns `cmd` as a child that dies with us; refuses once stopping.
+    fn spawn(&self, cmd: &mut Command) -> Result<Child> {
+        if self.stopping.load(Ordering::SeqCst) {
+            bail!("stopping");
+        }
+        die_with_parent(cmd);
+        let child = cmd.spawn().context("cannot start mvpm")?;
+        if let Ok(mut pids) = self.pids.lock() {
+            pids.push(child.id());
+        }
+        Ok(child)
+    }
+
+    fn forget(&self, pid: u32) {
+        if let Ok(mut pids) = self.pids.lock() {
+            pids.retain(|&p| p != pid);
+        }
+    }
+
+    /// Passes SIGTERM to every running child.
+    fn terminate_all(&self) {
+        self.stopping.store(true, Ordering::SeqCst);
+        if let Ok(pids) = self.pids.lock() {
+            for &pid in pids.iter() {
+                terminate(pid);
+            }
+        }
+    }
+}
+
+/// Asks the kernel to send the child SIGTERM when this process dies (Linux).
+#[cfg(target_os = "linux")]
+#[allow(unsafe_code)]
+fn die_with_parent(cmd: &mut Command) {
+    use std::os::unix::process::CommandExt;
+    let parent = std::process::id() as libc::pid_t;
+    // SAFETY: the closure runs in the child between fork and exec and calls
+    // only async-signal-safe functions (prctl, getppid, raise).
+    unsafe {
+        cmd.pre_exec(move || {
+            libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM);
+            // The parent may have died before prctl took effect.
+            if libc::getppid() != parent {
+                libc::raise(libc::SIGTERM);
+            }
+            Ok(())
+        });
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn die_with_parent(_cmd: &mut Command) {}
+
+#[allow(unsafe_code)]
+fn terminate(pid: u32) {
+    // SAFETY: kill has no memory-safety preconditions; a pid that has exited
+    // meanwhile only makes it fail.
+    unsafe {
+        libc::kill(pid as libc::pid_t, libc::SIGTERM);
+    }
+}
+
+/// Runs the pending runs on `jobs` workers.
+pub fn execute(dir: &Path, spec: &Spec, pending: Vec<Run>, jobs: usize, threads: usize) -> Result<Report> {
     let total = pending.len();
     let queue = Arc::new(Mutex::new(VecDeque::from(pending)));
+    let children = Children::default();
     let (tx, rx) = mpsc::channel();
     let exe = std::env::current_exe().context("cannot find the mvpm executable")?;
+    fs::create_dir_all(dir.join("locks"))
+        .with_context(|| format!("cannot create {}", dir.join("locks").display()))?;
     std::thread::scope(|scope| {
         for _ in 0..jobs {
-            let (queue, tx, exe) = (Arc::clone(&queue), tx.clone(), exe.clone());
+            let (queue, tx, exe, children) = (Arc::clone(&queue), tx.clone(), exe.clone(), &children);
             scope.spawn(move || {
                 loop {
+                    if children.stopping.load(Ordering::SeqCst) {
+                        break;
+                    }
                     let next = queue.lock().ok().and_then(|mut q| q.pop_front());
                     let Some(run) = next else { break };
                     let _ = tx.send(Event::Started(run.id()));
                     let start = Instant::now();
-                    let outcome = run_one(&exe, dir, spec, &run, threads).map(|()| start.elapsed());
-                    let _ = tx.send(Event::Finished(run.id(), outcome.map_err(|e| format!("{e:#}"))));
+                    let outcome =
+                        match DirLock::try_acquire(&dir.join("locks").join(format!("{}.lock", run.id()))) {
+                            Ok(Ok(_lock)) => match run_one(&exe, dir, spec, &run, threads, children) {
+                                Ok(()) => Outcome::Done(start.elapsed()),
+                                Err(e) => Outcome::Failed(format!("{e:#}")),
+                            },
+                            Ok(Err(held)) => Outcome::Busy(format!("in progress in {held}")),
+                            Err(e) => Outcome::Failed(format!("{e:#}")),
+                        };
+                    let _ = tx.send(Event::Finished(run.id(), outcome));
                 }
             });
         }
         drop(tx);
-        let mut done = 0;
-        let mut failures = Vec::new();
-        let mut running: BTreeMap<String, Instant> = BTreeMap::new();
-        let mut last_status = Instant::now();
-        loop {
-            match rx.recv_timeout(Duration::from_secs(1)) {
-                Ok(Event::Started(id)) => {
-                    eprintln!("[{done}/{total}] {id}: started");
-                    running.insert(id, Instant::now());
-                }
-                Ok(Event::Finished(id, outcome)) => {
-                    done += 1;
-                    running.remove(&id);
-                    match outcome {
-                        Ok(took) => {
-                            eprintln!("[{done}/{total}] {id}: done in {:.1} min", took.as_secs_f64() / 60.0)
-                        }
-                        Err(e) => {
-                            eprintln!("[{done}/{total}] {id}: FAILED: {e}");
-                            failures.push(format!("{id}: {e}"));
-                        }
-                    }
-                }
-                Err(mpsc::RecvTimeoutError::Timeout) => {
-                    if last_status.elapsed() >= Duration::from_secs(30) && !running.is_empty() {
-                        last_status = Instant::now();
-                        let status: Vec<String> =
-                            running.keys().map(|id| format!("{id} {}", progress_of(dir, spec, id))).collect();
-                        eprintln!("[{done}/{total}] running: {}", status.join(", "));
-                    }
-                }
-                Err(mpsc::RecvTimeoutError::Disconnected) => break,
+        monitor(dir, spec, total, &rx, &children)
+    })
+}
+
+/// Prints the pool's progress until every worker is done; passes a signal on.
+fn monitor(
+    dir: &Path,
+    spec: &Spec,
+    total: usize,
+    rx: &mpsc::Receiver<Event>,
+    children: &Children,
+) -> Result<Report> {
+    let mut done = 0;
+    let mut report = Report::default();
+    let mut running: BTreeMap<String, Instant> = BTreeMap::new();
+    let mut last_status = Instant::now();
+    loop {
+        if report.interrupted.is_none() {
+            if let Some(signal) = signals::received() {
+                crate::note!(
+                    "experiment: {} received; stopping the {} running run(s) at their next checkpoint",
+                    signals::name(signal),
+                    running.len()
+                );
+                report.interrupted = Some(signal);
+                children.terminate_all();
             }
         }
-        Ok(failures)
-    })
+        match rx.recv_timeout(Duration::from_millis(200)) {
+            Ok(Event::Started(id)) => {
+                crate::note!("[{done}/{total}] {id}: started");
+                running.insert(id, Instant::now());
+            }
+            Ok(Event::Finished(id, outcome)) => {
+                done += 1;
+                running.remove(&id);
+                match outcome {
+                    Outcome::Done(took) => {
+                        crate::note!("[{done}/{total}] {id}: done in {:.1} min", took.as_secs_f64() / 60.0)
+                    }
+                    Outcome::Busy(why) => {
+                        crate::note!("[{done}/{total}] {id}: skipped, {why}");
+                        report.busy.push(id);
+                    }
+                    Outcome::Failed(e) if report.interrupted.is_some() => {
+                        crate::note!("[{done}/{total}] {id}: stopped ({e})");
+                    }
+                    Outcome::Failed(e) => {
+                        crate::note!("[{done}/{total}] {id}: FAILED: {e}");
+                        report.failures.push(format!("{id}: {e}"));
+                    }
+                }
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => {
+                if last_status.elapsed() >= Duration::from_secs(30) && !running.is_empty() {
+                    last_status = Instant::now();
+                    let status: Vec<String> =
+                        running.keys().map(|id| format!("{id} {}", progress_of(dir, spec, id))).collect();
+                    crate::note!("[{done}/{total}] running: {}", status.join(", "));
+                }
+            }
+            Err(mpsc::RecvTimeoutError::Disconnected) => break,
+        }
+    }
+    Ok(report)
 }
 
 /// "env_steps/budget" of a learner run from its metrics.csv.
@@ -98,7 +233,15 @@ fn progress_of(dir: &Path, spec: &Spec, id: &str) -> String {
     }
 }
 
-fn run_one(exe: &Path, dir: &Path, spec: &Spec, run: &Run, threads: usize) -> Result<()> {
+/// Trains (resuming) and evaluates one run.
+fn run_one(
+    exe: &Path,
+    dir: &Path,
+    spec: &Spec,
+    run: &Run,
+    threads: usize,
+    children: &Children,
+) -> Result<()> {
     let env_toml = dir.join("env.toml");
     let common = |cmd: &mut Command| {
         cmd.arg("--map")
@@ -109,8 +252,21 @@ fn run_one(exe: &Path, dir: &Path, spec: &Spec, run: &Run, threads: usize) -> Re
     };
     if let Some((algo, reward)) = run.kind.learner() {
         let out = run.train_dir(dir);
-        fs::create_dir_all(&out)?;
-        let log = fs::OpenOptions::new().create(true).append(true).open(out.join("train.log"))?;
+        if !super::status::trained(dir, spec, run) {
+            // A new evaluation follows the training; the old one (if any) is stale.
+            let stale = run.eval_path(dir);
+            if stale.exists() {
+                fs::remove_file(&stale).with_context(|| format!("cannot remove {}", stale.display()))?;
+            }
+            super::status::clear_unrecoverable(dir, run)?;
+        }
+        fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+        let log_path = out.join("train.log");
+        let log = fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&log_path)
+            .with_context(|| format!("cannot open {}", log_path.display()))?;
         let mut cmd = Command::new(exe);
         cmd.arg("train").arg("--algo").arg(algo.name());
         common(&mut cmd);
@@ -120,16 +276,24 @@ fn run_one(exe: &Path, dir: &Path, spec: &Spec, run: &Run, threads: usize) -> Re
             .arg(run.seed.to_string())
             .arg("--out")
             .arg(&out)
-            .arg("--resume");
+            .arg("--resume")
+            .arg("--drop-final-replay");
         for set in spec.budget.train_sets() {
             cmd.arg("--set").arg(set);
         }
         if reward != RewardKind::default() {
             cmd.arg("--set").arg(format!("env.reward={reward}"));
         }
-        let status = cmd.stdout(Stdio::null()).stderr(log).status().context("cannot start mvpm train")?;
+        let mut child = children.spawn(cmd.stdout(Stdio::null()).stderr(log))?;
+        let status = child.wait().context("cannot wait for mvpm train")?;
+        children.forget(child.id());
         if !status.success() {
-            bail!("mvpm train failed (see {})", out.join("train.log").display());
+            let last = fs::read_to_string(&log_path).ok().and_then(|t| t.lines().last().map(str::to_string));
+            bail!(
+                "mvpm train failed (see {}): {}",
+                log_path.display(),
+                last.unwrap_or_else(|| status.to_string())
+            );
         }
     }
     let mut cmd = Command::new(exe);
@@ -144,7 +308,10 @@ fn run_one(exe: &Path, dir: &Path, spec: &Spec, run: &Run, threads: usize) -> Re
         Some(_) => cmd.arg("--checkpoint").arg(run.train_dir(dir)),
         None => cmd.arg("--config").arg(&env_toml),
     };
-    let output = cmd.stderr(Stdio::piped()).output().context("cannot start mvpm eval")?;
+    let child = children.spawn(cmd.stdout(Stdio::piped()).stderr(Stdio::piped()))?;
+    let pid = child.id();
+    let output = child.wait_with_output().context("cannot wait for mvpm eval")?;
+    children.forget(pid);
     if !output.status.success() {
         bail!("mvpm eval failed: {}", String::from_utf8_lossy(&output.stderr).trim());
     }

@@ -15,8 +15,8 @@ use super::figures;
 use super::grid::{Run, RunKind};
 use super::paper::paper_row;
 use crate::eval::{EpisodeSummary, Estimate};
+use crate::files::write_atomic;
 use crate::policies::ModelCost;
-use crate::train::write_atomic;
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
@@ -76,7 +76,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
         }
     }
     if !missing.is_empty() {
-        eprintln!("report: {} run(s) not finished yet, left out: {}", missing.len(), missing.join(", "));
+        crate::note!("report: {} run(s) not finished yet, left out: {}", missing.len(), missing.join(", "));
     }
     let mut rows = Vec::new();
     for (&kind, files) in &by_algorithm {
@@ -118,8 +118,10 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     figures::training(dir, &by_algorithm)?;
     figures::model_cost(dir, &by_algorithm)?;
     figures::episodes(dir, &spec, &by_algorithm)?;
-    eprintln!("report: wrote {}/summary.md, summary.csv, summary.json and the plots", dir.display());
-    print!("{}", fs::read_to_string(dir.join("summary.md"))?);
+    crate::note!("report: wrote {}/summary.md, summary.csv, summary.json and the plots", dir.display());
+    let summary = fs::read_to_string(dir.join("summary.md"))?;
+    std::io::Write::write_all(&mut std::io::stdout(), summary.as_bytes())
+        .context("writing the summary to stdout")?;
     Ok(())
 }
 

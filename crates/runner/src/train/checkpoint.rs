@@ -1,8 +1,16 @@
-//! A run directory's files: checkpoints (`checkpoints/<env_steps>/` with
-//! `model.safetensors`, `state.json` and `replay.bin`, `checkpoints/latest`
-//! naming the newest), written through temporary names and renames so that
-//! a killed run leaves its last complete checkpoint behind.
+//! A run directory's checkpoints: `checkpoints/<env_steps>/` holding
+//! `model.safetensors` (networks, targets, optimiser moments), `state.json`
+//! (counters, generator positions, which part of `metrics.csv` belongs to
+//! it), `replay.bin` (the replay buffer; dropped from a finished run's last
+//! checkpoint inside experiments) and `MANIFEST.json` (size and CRC-32 of
+//! each), with `checkpoints/latest` naming the newest.
+//!
+//! A checkpoint is written into a temporary directory, flushed and renamed
+//! into place, so a killed run leaves only whole checkpoints. The newest two
+//! are kept; every load verifies the manifest, and a resume falls back to
+//! the older one when the newer fails.
 
+use std::collections::BTreeMap;
 use std::fs;
 use std::io::{BufReader, BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -12,74 +20,201 @@ use candle_core::Device;
 use learner::{CheckpointTensors, Trainer, TrainerState};
 use serde::{Deserialize, Serialize};
 
+use crate::files::{checksum, sweep_temps, write_atomic, write_atomic_with};
+
+/// Which rows of `metrics.csv` a checkpoint accounts for: exactly its
+/// first `bytes` bytes (`rows` rows after the header), whose CRC-32 is `crc32`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct MetricsPrefix {
+    pub bytes: u64,
+    pub rows: u64,
+    pub crc32: u32,
+}
+
+impl MetricsPrefix {
+    /// The prefix of `text` (the whole metrics file so far).
+    pub fn of(text: &[u8]) -> MetricsPrefix {
+        let rows = text.iter().filter(|&&b| b == b'\n').count().saturating_sub(1) as u64;
+        MetricsPrefix { bytes: text.len() as u64, rows, crc32: crc32fast::hash(text) }
+    }
+
+    /// Rewrites `path` to exactly this prefix (atomically), or says why it
+    /// cannot: the file is shorter, or its first bytes are not those recorded.
+    pub fn restore(&self, path: &Path) -> Result<()> {
+        let text = fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let n = self.bytes as usize;
+        if text.len() < n {
+            bail!(
+                "{} holds {} bytes, fewer than the {n} ({} rows) the checkpoint accounts for: it was truncated, and the rows cannot be recovered",
+                path.display(),
+                text.len(),
+                self.rows
+            );
+        }
+        if crc32fast::hash(&text[..n]) != self.crc32 {
+            bail!(
+                "the first {n} bytes of {} are not those the checkpoint recorded ({} rows): the file was changed",
+                path.display(),
+                self.rows
+            );
+        }
+        if text.len() > n {
+            // Rows written after the checkpoint are produced again.
+            write_atomic(path, &text[..n])?;
+        }
+        Ok(())
+    }
+}
+
 /// What `state.json` of a checkpoint holds.
 #[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct CheckpointState {
     pub trainer: TrainerState,
-    /// Length of `metrics.csv` when the checkpoint was taken.
-    pub metrics_bytes: u64,
+    pub metrics: MetricsPrefix,
     /// Training wall time up to the checkpoint.
     pub wall_s: f64,
 }
 
-/// Writes `bytes` to `path` through a temporary file and a rename.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let tmp = path.with_extension("tmp");
-    fs::write(&tmp, bytes).with_context(|| format!("cannot write {}", tmp.display()))?;
-    fs::rename(&tmp, path).with_context(|| format!("cannot rename {} to {}", tmp.display(), path.display()))
+/// `MANIFEST.json`: every file of a checkpoint with its size and CRC-32.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Manifest {
+    files: BTreeMap<String, FileSum>,
 }
 
-/// The newest complete checkpoint of a run directory, if any.
-pub fn latest_checkpoint(dir: &Path) -> Result<Option<PathBuf>> {
-    let latest = dir.join("checkpoints").join("latest");
-    if !latest.exists() {
-        return Ok(None);
-    }
-    let name = fs::read_to_string(&latest).with_context(|| latest.display().to_string())?;
-    let path = dir.join("checkpoints").join(name.trim());
-    if !path.join("state.json").exists() {
-        bail!("{}: names {} which holds no checkpoint", latest.display(), path.display());
-    }
-    Ok(Some(path))
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileSum {
+    bytes: u64,
+    crc32: u32,
 }
 
-pub fn save_checkpoint(trainer: &Trainer, dir: &Path, metrics_bytes: u64, wall_s: f64) -> Result<()> {
-    let root = dir.join("checkpoints");
-    fs::create_dir_all(&root)?;
-    let name = format!("{:012}", trainer.env_steps());
-    let tmp = root.join(format!(".tmp-{name}"));
-    if tmp.exists() {
-        fs::remove_dir_all(&tmp)?;
+const MANIFEST: &str = "MANIFEST.json";
+const REPLAY: &str = "replay.bin";
+
+fn write_manifest(dir: &Path) -> Result<()> {
+    let mut files = BTreeMap::new();
+    for entry in fs::read_dir(dir).with_context(|| format!("cannot list {}", dir.display()))? {
+        let name = entry?.file_name().to_string_lossy().into_owned();
+        if name != MANIFEST && !name.starts_with('.') {
+            let (bytes, crc32) = checksum(&dir.join(&name))?;
+            files.insert(name, FileSum { bytes, crc32 });
+        }
     }
-    fs::create_dir_all(&tmp)?;
-    let tensors = trainer.checkpoint_tensors()?;
-    candle_core::safetensors::save(tensors.as_map(), tmp.join("model.safetensors"))
-        .with_context(|| format!("cannot write {}", tmp.join("model.safetensors").display()))?;
-    let state = CheckpointState { trainer: trainer.state(), metrics_bytes, wall_s };
-    fs::write(tmp.join("state.json"), serde_json::to_string_pretty(&state)?)?;
-    let mut replay = BufWriter::new(fs::File::create(tmp.join("replay.bin"))?);
-    trainer.replay().write_to(&mut replay)?;
-    replay.flush()?;
-    drop(replay);
-    let final_dir = root.join(&name);
-    if final_dir.exists() {
-        fs::remove_dir_all(&final_dir)?;
+    write_atomic(&dir.join(MANIFEST), serde_json::to_string_pretty(&Manifest { files })?.as_bytes())
+}
+
+/// Checks every file of checkpoint `dir` against its manifest; the error
+/// says which file of which checkpoint failed and how.
+pub fn verify(dir: &Path) -> Result<()> {
+    let path = dir.join(MANIFEST);
+    let text = fs::read_to_string(&path)
+        .with_context(|| format!("checkpoint {} has no readable {MANIFEST}", dir.display()))?;
+    let manifest: Manifest =
+        serde_json::from_str(&text).with_context(|| format!("{} is malformed", path.display()))?;
+    for required in ["model.safetensors", "state.json"] {
+        if !manifest.files.contains_key(required) {
+            bail!("checkpoint {} lists no {required}", dir.display());
+        }
     }
-    fs::rename(&tmp, &final_dir)?;
-    write_atomic(&root.join("latest"), name.as_bytes())?;
-    // Older checkpoints are superseded; only the newest is kept.
-    for entry in fs::read_dir(&root)? {
-        let entry = entry?;
-        let file_name = entry.file_name();
-        let file_name = file_name.to_string_lossy();
-        if entry.file_type()?.is_dir() && file_name != name.as_str() {
-            fs::remove_dir_all(entry.path())?;
+    for (name, expected) in &manifest.files {
+        let file = dir.join(name);
+        let (bytes, crc32) =
+            checksum(&file).with_context(|| format!("checkpoint {}: {name} is missing", dir.display()))?;
+        if bytes != expected.bytes || crc32 != expected.crc32 {
+            bail!(
+                "checkpoint {}: {name} fails its checksum ({bytes} bytes, CRC {crc32:08x}; the manifest says {} bytes, CRC {:08x}): the file is damaged",
+                dir.display(),
+                expected.bytes,
+                expected.crc32
+            );
         }
     }
     Ok(())
 }
 
-/// The agent weights of a checkpoint (for evaluation).
+/// The checkpoint directories of run `dir`, newest first.
+pub fn checkpoints(dir: &Path) -> Result<Vec<PathBuf>> {
+    let root = dir.join("checkpoints");
+    let Ok(entries) = fs::read_dir(&root) else { return Ok(Vec::new()) };
+    let mut found = Vec::new();
+    for entry in entries {
+        let entry = entry.with_context(|| format!("cannot list {}", root.display()))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if entry.file_type()?.is_dir() && !name.starts_with('.') && name.chars().all(|c| c.is_ascii_digit()) {
+            found.push(entry.path());
+        }
+    }
+    found.sort();
+    found.reverse();
+    Ok(found)
+}
+
+/// The newest checkpoint of run `dir`, verified (for evaluation: an older
+/// one would silently be another model).
+pub fn latest_checkpoint(dir: &Path) -> Result<Option<PathBuf>> {
+    match checkpoints(dir)?.into_iter().next() {
+        Some(latest) => {
+            verify(&latest).with_context(|| {
+                "its newest checkpoint fails verification (`mvpm train --resume` falls back to the previous one)"
+            })?;
+            Ok(Some(latest))
+        }
+        None => Ok(None),
+    }
+}
+
+/// Reads a verified checkpoint's `state.json`.
+pub fn read_state(checkpoint: &Path) -> Result<CheckpointState> {
+    let path = checkpoint.join("state.json");
+    let text = fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    serde_json::from_str(&text).with_context(|| format!("{} is malformed", path.display()))
+}
+
+/// Writes a checkpoint of `trainer` into run `dir`, then keeps the newest two.
+pub fn save_checkpoint(
+    trainer: &Trainer,
+    dir: &Path,
+    metrics: MetricsPrefix,
+    wall_s: f64,
+) -> Result<PathBuf> {
+    let root = dir.join("checkpoints");
+    fs::create_dir_all(&root).with_context(|| format!("cannot create {}", root.display()))?;
+    let name = format!("{:012}", trainer.env_steps());
+    let final_dir = root.join(&name);
+    write_atomic_with(&final_dir, |tmp| {
+        fs::create_dir(tmp)?;
+        let tensors = trainer.checkpoint_tensors()?;
+        candle_core::safetensors::save(tensors.as_map(), tmp.join("model.safetensors"))?;
+        let state = CheckpointState { trainer: trainer.state(), metrics, wall_s };
+        fs::write(tmp.join("state.json"), serde_json::to_string_pretty(&state)?)?;
+        let mut replay = BufWriter::new(fs::File::create(tmp.join(REPLAY))?);
+        trainer.replay().write_to(&mut replay)?;
+        replay.flush()?;
+        drop(replay);
+        write_manifest(tmp)
+    })?;
+    write_atomic(&root.join("latest"), name.as_bytes())?;
+    for old in checkpoints(dir)?.into_iter().skip(2) {
+        fs::remove_dir_all(&old).with_context(|| format!("cannot remove {}", old.display()))?;
+    }
+    sweep_temps(&root)?;
+    Ok(final_dir)
+}
+
+/// Drops the replay buffer from a finished run's checkpoint (its bulk, not
+/// needed to evaluate) and rewrites the manifest without it.
+pub fn drop_replay(checkpoint: &Path) -> Result<()> {
+    let replay = checkpoint.join(REPLAY);
+    if replay.exists() {
+        fs::remove_file(&replay).with_context(|| format!("cannot remove {}", replay.display()))?;
+        write_manifest(checkpoint)?;
+    }
+    Ok(())
+}
+
+/// The tensors of a checkpoint (verify it first).
 pub fn load_tensors(checkpoint: &Path) -> Result<CheckpointTensors> {
     let path = checkpoint.join("model.safetensors");
     let tensors = candle_core::safetensors::load(&path, &Device::Cpu)
@@ -87,16 +222,40 @@ pub fn load_tensors(checkpoint: &Path) -> Result<CheckpointTensors> {
     Ok(CheckpointTensors::from_map(tensors))
 }
 
+/// Restores `trainer` from a verified checkpoint with its replay buffer.
 pub fn restore(trainer: &mut Trainer, checkpoint: &Path) -> Result<CheckpointState> {
-    let state_path = checkpoint.join("state.json");
-    let state: CheckpointState = serde_json::from_str(&fs::read_to_string(&state_path)?)
-        .with_context(|| format!("{} is malformed", state_path.display()))?;
+    let state = read_state(checkpoint)?;
     let tensors = load_tensors(checkpoint)?;
-    let replay_path = checkpoint.join("replay.bin");
-    let mut replay =
-        BufReader::new(fs::File::open(&replay_path).with_context(|| replay_path.display().to_string())?);
+    let replay_path = checkpoint.join(REPLAY);
+    let file = fs::File::open(&replay_path).with_context(|| {
+        format!(
+            "{} has no replay buffer (dropped when the run finished), so training cannot continue from it",
+            checkpoint.display()
+        )
+    })?;
     trainer
-        .restore(&state.trainer, &tensors, &mut replay)
+        .restore(&state.trainer, &tensors, &mut BufReader::new(file))
         .with_context(|| checkpoint.display().to_string())?;
     Ok(state)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_metrics_prefix_restores_exactly_or_refuses() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("metrics.csv");
+        let head = b"h\n1\n2\n";
+        let prefix = MetricsPrefix::of(head);
+        assert_eq!((prefix.bytes, prefix.rows), (6, 2));
+        fs::write(&path, b"h\n1\n2\n3\n4").unwrap();
+        prefix.restore(&path).unwrap();
+        assert_eq!(fs::read(&path).unwrap(), head);
+        fs::write(&path, b"h\n1\n").unwrap();
+        assert!(prefix.restore(&path).unwrap_err().to_string().contains("truncated"));
+        fs::write(&path, b"h\n1\nX\n").unwrap();
+        assert!(prefix.restore(&path).unwrap_err().to_string().contains("changed"));
+    }
 }

@@ -11,12 +11,13 @@
 //! the rows and weights of a run that was never interrupted.
 
 mod checkpoint;
+mod preflight;
 mod progress;
 mod resolve;
 
 use std::fs;
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -29,8 +30,12 @@ use learner::{
 
 use crate::args::{EnvArgs, named};
 use crate::config::load_grid;
-pub use checkpoint::{latest_checkpoint, load_tensors, write_atomic};
-use checkpoint::{restore, save_checkpoint};
+use crate::files::{DirLock, sweep_temps, write_atomic};
+use crate::signals::{self, Interrupted};
+use checkpoint::{MetricsPrefix, checkpoints, drop_replay, read_state, restore, save_checkpoint, verify};
+pub use checkpoint::{
+    checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, verify as verify_checkpoint,
+};
 use progress::Progress;
 pub use resolve::ResolvedRun;
 
@@ -50,97 +55,196 @@ pub struct TrainArgs {
     /// Run directory: config.toml, metrics.csv, checkpoints/, DONE.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Continue the run in --out from its latest checkpoint.
+    /// Continue the run in --out from its latest checkpoint (or extend a
+    /// finished one: a larger `--set train.env_steps`).
     #[arg(long)]
     pub resume: bool,
+    /// When the run finishes, drop the replay buffer from its checkpoints
+    /// (the bulk of them; experiments do, for disk). The run can then be
+    /// evaluated but no longer extended.
+    #[arg(long)]
+    pub drop_final_replay: bool,
 }
 
 const METRICS_HEADER: &str = "env_steps,episode,return,coverage,loss,grad_norm,td_error_abs,q_taken_mean,epsilon,wall_s,eval_return,eval_coverage,eval_catch_rate\n";
 
 pub fn run(args: &TrainArgs) -> Result<()> {
+    signals::install()?;
     let resolved = resolve::resolve(args)?;
     let out = &args.out;
-    if out.join("DONE").exists() && args.resume {
-        eprintln!("{}: already done", out.display());
-        return Ok(());
-    }
-    let config_path = out.join("config.toml");
-    let text = resolved.to_toml()?;
-    if config_path.exists() {
-        if !args.resume {
-            bail!(
-                "{} already holds a run (pass --resume to continue it, or choose another --out)",
-                out.display()
-            );
-        }
-        let stored = ResolvedRun::load(out)?;
-        if stored != resolved {
-            bail!(
-                "{}: the stored config differs from this command's; refusing to resume",
-                config_path.display()
-            );
-        }
-    } else {
-        fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-        write_atomic(&config_path, text.as_bytes())?;
-    }
-
     let grid = load_grid(&args.env.map)?;
     let world = Arc::new(World::new(grid, resolved.env.clone()).with_context(|| resolved.run.map.clone())?);
+    preflight::check(&resolved.learner, &world, args.env.agents)?;
+    fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let _lock = DirLock::acquire_dir(out)?;
+    sweep_temps(out)?;
+    sweep_temps(&out.join("checkpoints"))?;
+    settle_config(args, &resolved)?;
+    let budget = resolved.learner.train.env_steps;
+    if args.resume && out.join("DONE").exists() {
+        match finished(out, budget) {
+            Ok(()) => {
+                note!("{}: already done", out.display());
+                return Ok(());
+            }
+            Err(why) => {
+                note!("{}: {why:#}; continuing", out.display());
+                let done = out.join("DONE");
+                fs::remove_file(&done).with_context(|| format!("cannot remove {}", done.display()))?;
+            }
+        }
+    }
     let mut trainer = Trainer::new(resolved.learner.clone(), world, args.env.agents, args.seed)
         .with_context(|| format!("--agents {} on {}", args.env.agents, resolved.run.map))?;
     report_sizes(&trainer, &resolved);
+    let wall_offset = resume_point(&mut trainer, out)?;
+    train_to_budget(args, &resolved, &mut trainer, wall_offset)?;
+    finish(args, &trainer)
+}
 
-    let metrics_path = out.join("metrics.csv");
-    let mut wall_offset = 0.0;
-    if let Some(latest) = latest_checkpoint(out)? {
-        let state = restore(&mut trainer, &latest)?;
-        wall_offset = state.wall_s;
-        // Rows written after the checkpoint are produced again.
-        let file = fs::OpenOptions::new()
-            .write(true)
-            .open(&metrics_path)
-            .with_context(|| metrics_path.display().to_string())?;
-        file.set_len(state.metrics_bytes)?;
-        eprintln!("resumed {} at {} env steps", out.display(), trainer.env_steps());
-    } else {
-        write_atomic(&metrics_path, METRICS_HEADER.as_bytes())?;
+/// Writes `config.toml` for a new run, or checks the stored one: the same
+/// config, or (with `--resume`) only a larger `train.env_steps`, which
+/// extends the run. Any other difference is refused, naming the key.
+fn settle_config(args: &TrainArgs, resolved: &ResolvedRun) -> Result<()> {
+    let out = &args.out;
+    let config_path = out.join("config.toml");
+    if !config_path.exists() {
+        return write_atomic(&config_path, resolved.to_toml()?.as_bytes());
     }
-    let mut metrics = fs::OpenOptions::new().append(true).open(&metrics_path)?;
+    if !args.resume {
+        bail!(
+            "{} already holds a run (pass --resume to continue it, or choose another --out)",
+            out.display()
+        );
+    }
+    let stored = ResolvedRun::load(out)?;
+    if stored == *resolved {
+        return Ok(());
+    }
+    let (old, new) = (stored.learner.train.env_steps, resolved.learner.train.env_steps);
+    let mut extended = stored.clone();
+    extended.learner.train.env_steps = new;
+    if extended == *resolved && new > old {
+        note!("{}: extending the run from {old} to {new} environment steps", out.display());
+        return write_atomic(&config_path, resolved.to_toml()?.as_bytes());
+    }
+    let (key, was, now) = resolve::first_difference(&stored.to_table()?, &resolved.to_table()?)
+        .unwrap_or_else(|| ("config".into(), "?".into(), "?".into()));
+    let hint = if key == "train.env_steps" { " (a finished run can be extended, not shortened)" } else { "" };
+    bail!(
+        "{}: {key} is {was} in the stored run but {now} in this command{hint}; refusing to resume (choose another --out)",
+        config_path.display()
+    )
+}
 
-    let budget = resolved.learner.train.env_steps;
-    let progress = Progress::new(
-        budget,
-        trainer.env_steps(),
-        format!("{} seed {}", resolved.learner.algo.name(), args.seed),
-    );
+/// Whether a run with `DONE` really is finished: its newest checkpoint
+/// verifies and holds the whole budget. The error says why not.
+pub fn finished(dir: &Path, budget: u64) -> Result<()> {
+    let Some(newest) = checkpoints(dir)?.into_iter().next() else {
+        bail!("DONE is there but no checkpoint is");
+    };
+    verify(&newest)?;
+    let steps = read_state(&newest)?.trainer.env_steps;
+    if steps < budget {
+        bail!("its last checkpoint holds {steps} of the {budget} environment steps");
+    }
+    Ok(())
+}
+
+/// Restores `trainer` from the newest checkpoint that verifies (falling back
+/// to the older one) and cuts `metrics.csv` to exactly the rows it accounts
+/// for; with no checkpoint, starts `metrics.csv` afresh. Returns the
+/// training wall time already spent.
+fn resume_point(trainer: &mut Trainer, out: &Path) -> Result<f64> {
+    let metrics_path = out.join("metrics.csv");
+    let found = checkpoints(out)?;
+    if found.is_empty() {
+        write_atomic(&metrics_path, METRICS_HEADER.as_bytes())?;
+        return Ok(0.0);
+    }
+    let mut failures = Vec::new();
+    for checkpoint in &found {
+        let attempt = verify(checkpoint).and_then(|()| restore(trainer, checkpoint));
+        match attempt {
+            Ok(state) => {
+                state.metrics.restore(&metrics_path)?;
+                note!("resumed {} at {} env steps", out.display(), trainer.env_steps());
+                return Ok(state.wall_s);
+            }
+            Err(err) => {
+                note!("{err:#}; trying an older checkpoint");
+                failures.push(format!("{err:#}"));
+            }
+        }
+    }
+    bail!(
+        "no checkpoint of {} can be resumed from ({}); remove the directory to train again from scratch",
+        out.display(),
+        failures.join("; ")
+    )
+}
+
+/// Trains until the budget is spent, appending rows to `metrics.csv` and
+/// checkpointing every `train.checkpoint_interval` steps and at the end; a
+/// signal stops it at the next batch boundary with a checkpoint.
+fn train_to_budget(
+    args: &TrainArgs,
+    resolved: &ResolvedRun,
+    trainer: &mut Trainer,
+    wall_offset: f64,
+) -> Result<()> {
+    let out = &args.out;
+    let metrics_path = out.join("metrics.csv");
+    let write_error = || format!("cannot write {}", metrics_path.display());
+    let mut metrics = fs::OpenOptions::new().append(true).open(&metrics_path).with_context(write_error)?;
+    let label = format!("{} seed {}", resolved.learner.algo.name(), args.seed);
+    let progress = Progress::new(resolved.learner.train.env_steps, trainer.env_steps(), label);
     let start = Instant::now();
     let mut last_checkpoint = trainer.env_steps();
+    let interval = resolved.learner.train.checkpoint_interval.max(1);
     while !trainer.is_done() {
         let rows = trainer.train_batch()?;
         let wall_s = wall_offset + start.elapsed().as_secs_f64();
-        let mut text = String::new();
-        for row in &rows {
-            text.push_str(&csv_row(row, wall_s));
-        }
-        metrics.write_all(text.as_bytes())?;
-        metrics.flush()?;
+        let text: String = rows.iter().map(|row| csv_row(row, wall_s)).collect();
+        metrics.write_all(text.as_bytes()).and_then(|()| metrics.flush()).with_context(write_error)?;
         progress.update(trainer.env_steps(), rows.last());
-        let interval = resolved.learner.train.checkpoint_interval.max(1);
-        if trainer.is_done() || trainer.env_steps() - last_checkpoint >= interval {
-            let metrics_bytes = fs::metadata(&metrics_path)?.len();
-            save_checkpoint(&trainer, out, metrics_bytes, wall_s)?;
+        let interrupted = signals::received();
+        let due = trainer.is_done() || trainer.env_steps() - last_checkpoint >= interval;
+        if due || (interrupted.is_some() && trainer.env_steps() > last_checkpoint) {
+            let prefix = MetricsPrefix::of(&fs::read(&metrics_path).with_context(write_error)?);
+            save_checkpoint(trainer, out, prefix, wall_s)?;
             last_checkpoint = trainer.env_steps();
+        }
+        if let Some(signal) = interrupted {
+            return Err(Interrupted {
+                signal,
+                what: format!(
+                    "{} checkpointed at {} environment steps; `mvpm train ... --resume` continues it",
+                    out.display(),
+                    trainer.env_steps()
+                ),
+            }
+            .into());
         }
     }
     progress.finish();
+    Ok(())
+}
+
+/// The budget is spent and the last checkpoint on disk: `DONE` marks the
+/// run finished; then, if asked, the replay buffers go (a finished run is
+/// evaluated, not resumed).
+fn finish(args: &TrainArgs, trainer: &Trainer) -> Result<()> {
+    let out = &args.out;
     write_atomic(&out.join("DONE"), format!("env_steps = {}\n", trainer.env_steps()).as_bytes())?;
-    // A finished run is never resumed, so its replay buffer (the bulk of a
-    // checkpoint) is dropped; networks, targets and optimiser state stay.
-    if let Some(latest) = latest_checkpoint(out)? {
-        let replay = latest.join("replay.bin");
-        if replay.exists() {
-            fs::remove_file(&replay).with_context(|| format!("cannot remove {}", replay.display()))?;
+    if args.drop_final_replay {
+        let mut found = checkpoints(out)?.into_iter();
+        if let Some(newest) = found.next() {
+            drop_replay(&newest)?;
+        }
+        // Without its replay buffer an older checkpoint could not be resumed from either.
+        for older in found {
+            fs::remove_dir_all(&older).with_context(|| format!("cannot remove {}", older.display()))?;
         }
     }
     Ok(())
@@ -152,7 +256,7 @@ fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) {
     let mlp = mlp_params(&agent_widths(AgentKind::Mlp, agent, obs_len));
     let kan_widths = agent_widths(AgentKind::Kan, agent, obs_len);
     let kan = kan_params(&kan_config(agent), &kan_widths);
-    eprintln!(
+    note!(
         "{}: agent {:?} ({} parameters; MLP agent {mlp}, KAN agent {kan_widths:?} {kan}), mixer {} parameters, replay {:.1} MB ({} bytes per transition)",
         resolved.learner.algo.name(),
         trainer.agent().widths(),

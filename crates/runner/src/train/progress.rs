@@ -45,7 +45,7 @@ impl Progress {
                 bar.set_position(env_steps);
                 bar.set_message(message);
             }
-            None => eprintln!("{} {env_steps}/{} steps {message}", self.label, self.budget),
+            None => crate::note!("{} {env_steps}/{} steps {message}", self.label, self.budget),
         }
     }
 

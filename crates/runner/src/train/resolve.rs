@@ -41,11 +41,16 @@ pub struct ResolvedRun {
 }
 
 impl ResolvedRun {
-    pub fn to_toml(&self) -> Result<String> {
+    /// The run as one TOML table: the learner tables, `[env]` and `[run]`.
+    pub fn to_table(&self) -> Result<Table> {
         let mut table = Table::try_from(&self.learner)?;
         table.insert("env".into(), Value::try_from(&self.env)?);
         table.insert("run".into(), Value::try_from(&self.run)?);
-        Ok(toml::to_string(&table)?)
+        Ok(table)
+    }
+
+    pub fn to_toml(&self) -> Result<String> {
+        Ok(toml::to_string(&self.to_table()?)?)
     }
 
     /// Reads a run directory's `config.toml`.
@@ -89,12 +94,15 @@ fn apply_set(table: &mut Table, assignment: &str) -> Result<()> {
     Ok(())
 }
 
-/// The learner config: the algorithm's defaults, then `--config`, then `--set`;
-/// an `[env]` table among them goes to the environment.
+/// The learner config: the algorithm's defaults, then `--config`, then each
+/// `--set` in order; an `[env]` table among them (and `[map.<name>]` tables
+/// of the file) goes to the environment. An error is blamed on the first
+/// source that brings it: the file and key, or the offending `--set`.
 pub fn resolve(args: &TrainArgs) -> Result<ResolvedRun> {
     let algo = args.algo;
-    let mut table: Table = default_config(algo).parse().context("compiled-in learner config is malformed")?;
-    let mut origin = format!("configs/{}.toml", algo.name());
+    check_sets(&args.set, algo)?;
+    let defaults: Table = default_config(algo).parse().context("compiled-in learner config is malformed")?;
+    let mut layers = vec![(format!("configs/{}.toml", algo.name()), defaults)];
     if let Some(file) = &args.env.config {
         let overrides = read_toml(file)?;
         if let Some(found) = overrides.get("algo").and_then(Value::as_str) {
@@ -102,30 +110,96 @@ pub fn resolve(args: &TrainArgs) -> Result<ResolvedRun> {
                 bail!("{}: algo = \"{found}\" but --algo is {}", file.display(), algo.name());
             }
         }
-        merge(&mut table, overrides);
-        origin = file.display().to_string();
+        layers.push((file.display().to_string(), overrides));
     }
     for assignment in &args.set {
-        apply_set(&mut table, assignment)?;
-        origin = format!("--set {assignment}");
+        let mut layer = Table::new();
+        apply_set(&mut layer, assignment)?;
+        layers.push((format!("--set {assignment}"), layer));
     }
-    let env_table = match table.remove("env") {
-        Some(Value::Table(t)) => Some(t),
-        Some(_) => bail!("{origin}: `env` must be a table"),
-        None => None,
+    let merged = |n: usize| {
+        let mut table = Table::new();
+        for (_, layer) in &layers[..n] {
+            merge(&mut table, layer.clone());
+        }
+        table
     };
-    let learner = LearnerConfig::deserialize(Value::Table(table)).map_err(|e| {
-        anyhow::anyhow!("{origin}: {}", e.message().split_whitespace().collect::<Vec<_>>().join(" "))
-    })?;
-    learner.validate().with_context(|| origin.clone())?;
-    // The --config file was merged above, [env] included.
+    match build(args, merged(layers.len())) {
+        Ok(run) => Ok(run),
+        Err(err) => {
+            // The first source after which the config no longer resolves.
+            let culprit =
+                (1..=layers.len()).find(|&n| build(args, merged(n)).is_err()).unwrap_or(layers.len());
+            Err(err.context(layers[culprit - 1].0.clone()))
+        }
+    }
+}
+
+/// The run a merged config table describes.
+fn build(args: &TrainArgs, mut table: Table) -> Result<ResolvedRun> {
+    let env_keys = ["env", "map"].map(|k| (k.to_string(), table.remove(k)));
+    let env_only: Table = env_keys.into_iter().filter_map(|(k, v)| v.map(|v| (k, v))).collect();
+    let env_table = crate::config::env_tables(env_only, &args.env.map)?;
+    let learner = LearnerConfig::deserialize(Value::Table(table))
+        .map_err(|e| anyhow::anyhow!("{}", e.message().split_whitespace().collect::<Vec<_>>().join(" ")))?;
+    learner.validate()?;
+    // The --config file is among the layers, [env] included.
     let env_args = crate::args::EnvArgs { config: None, ..args.env.clone() };
-    let env = env_config_with(&env_args, env_table.map(|t| (t, origin.clone())))?;
+    let env = env_config_with(&env_args, Some((env_table, String::new())))?;
     Ok(ResolvedRun {
         learner,
         env,
         run: RunInfo { map: args.env.map.display().to_string(), n_agents: args.env.agents, seed: args.seed },
     })
+}
+
+/// `--set` keys once each, and none that contradicts `--algo`.
+fn check_sets(sets: &[String], algo: LearnerAlgorithm) -> Result<()> {
+    let mut seen: Vec<(&str, &str)> = Vec::new();
+    for assignment in sets {
+        let key = assignment.split_once('=').map_or(assignment.as_str(), |(k, _)| k).trim();
+        if let Some((_, earlier)) = seen.iter().find(|(k, _)| *k == key) {
+            bail!("--set {earlier} and --set {assignment} set the same key `{key}`; give it once");
+        }
+        if key == "algo" {
+            let value = assignment.split_once('=').map_or("", |(_, v)| v).trim().trim_matches('"');
+            if value != algo.name() {
+                bail!(
+                    "--set {assignment} contradicts --algo {}; the algorithm is chosen by --algo",
+                    algo.name()
+                );
+            }
+        }
+        seen.push((key, assignment));
+    }
+    Ok(())
+}
+
+/// The first key whose value differs between two configs, as
+/// (`table.key`, stored, given); `None` when they are equal.
+pub fn first_difference(stored: &Table, given: &Table) -> Option<(String, String, String)> {
+    fn walk(a: &Table, b: &Table, prefix: &str) -> Option<(String, String, String)> {
+        let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
+        keys.sort();
+        keys.dedup();
+        for key in keys {
+            let path = if prefix.is_empty() { key.clone() } else { format!("{prefix}.{key}") };
+            match (a.get(key), b.get(key)) {
+                (Some(Value::Table(x)), Some(Value::Table(y))) => {
+                    if let Some(found) = walk(x, y, &path) {
+                        return Some(found);
+                    }
+                }
+                (x, y) if x != y => {
+                    let show = |v: Option<&Value>| v.map_or_else(|| "(absent)".to_string(), Value::to_string);
+                    return Some((path, show(x), show(y)));
+                }
+                _ => {}
+            }
+        }
+        None
+    }
+    walk(stored, given, "")
 }
 
 #[cfg(test)]
@@ -143,6 +217,24 @@ mod tests {
         assert_eq!(table["agent"]["hidden"].as_array().map(Vec::len), Some(2));
         assert!(apply_set(&mut table, "novalue").is_err());
         assert!(apply_set(&mut table, "train..x=1").is_err());
+    }
+
+    #[test]
+    fn sets_are_given_once_and_never_against_algo() {
+        let sets = |s: &[&str]| s.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let err = check_sets(&sets(&["train.lr=0.1", "train.lr=0.2"]), LearnerAlgorithm::Qmix).unwrap_err();
+        assert!(err.to_string().contains("train.lr=0.1") && err.to_string().contains("train.lr=0.2"));
+        let err = check_sets(&sets(&["algo=vdn"]), LearnerAlgorithm::Qmix).unwrap_err();
+        assert!(err.to_string().contains("--algo qmix"));
+        check_sets(&sets(&["algo=qmix", "train.lr=0.1"]), LearnerAlgorithm::Qmix).unwrap();
+    }
+
+    #[test]
+    fn the_first_difference_names_its_key() {
+        let a: Table = "[train]\nlr = 0.001\nenv_steps = 10\n".parse().unwrap();
+        let b: Table = "[train]\nlr = 0.01\nenv_steps = 10\n".parse().unwrap();
+        assert_eq!(first_difference(&a, &b).unwrap(), ("train.lr".into(), "0.001".into(), "0.01".into()));
+        assert_eq!(first_difference(&a, &a), None);
     }
 
     #[test]

@@ -1,0 +1,69 @@
+//! Which runs of an experiment are done. A run is done only when its
+//! evaluation file parses and, for a learner, its training directory
+//! verifies (`DONE`, and a newest checkpoint that passes its manifest and
+//! holds the whole budget); anything less is redone, with a line saying why.
+
+use std::fs;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+
+use super::Spec;
+use super::grid::Run;
+use super::report::EvalFile;
+use crate::train;
+
+/// Whether a learner run's training is finished and intact.
+pub fn trained(dir: &Path, spec: &Spec, run: &Run) -> bool {
+    training_problem(dir, spec, run).is_none()
+}
+
+/// Why a learner run's training is not finished and intact, if it is not.
+fn training_problem(dir: &Path, spec: &Spec, run: &Run) -> Option<String> {
+    let out = run.train_dir(dir);
+    if !out.exists() {
+        return Some(format!("{} is missing", out.display()));
+    }
+    if !out.join("DONE").exists() {
+        return Some(format!("{} is not finished", out.display()));
+    }
+    train::finished(&out, spec.budget.env_steps).err().map(|e| format!("{}: {e:#}", out.display()))
+}
+
+/// Why the evaluation file of a run cannot be used, if it cannot.
+fn evaluation_problem(dir: &Path, run: &Run) -> Option<String> {
+    let path = run.eval_path(dir);
+    let text = match fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(_) => return Some(format!("{} is missing", path.display())),
+    };
+    serde_json::from_str::<EvalFile>(&text).err().map(|e| format!("{} is unreadable ({e})", path.display()))
+}
+
+/// `None` when the run is done; else `Some` of what is broken and will be
+/// redone, for one line of the experiment's output (empty for a run that
+/// was simply not finished yet).
+pub fn todo(dir: &Path, spec: &Spec, run: &Run) -> Option<String> {
+    let evaluated = run.eval_path(dir).exists();
+    let evaluation = evaluation_problem(dir, run);
+    let training = run.kind.learner().and_then(|_| training_problem(dir, spec, run));
+    let finished_once = evaluated || run.train_dir(dir).join("DONE").exists();
+    match (training, evaluation) {
+        (None, None) => None,
+        (None, Some(why)) => Some(if evaluated { format!("{why}: evaluating again") } else { String::new() }),
+        (Some(why), _) if finished_once => Some(format!("{why}: training again")),
+        (Some(_), _) => Some(String::new()),
+    }
+}
+
+/// Before training a run again: a training directory none of whose
+/// checkpoints verifies cannot be resumed, so it is cleared to start over.
+pub fn clear_unrecoverable(dir: &Path, run: &Run) -> Result<()> {
+    let out = run.train_dir(dir);
+    let found = train::checkpoint_dirs(&out)?;
+    if found.is_empty() || found.iter().any(|c| train::verify_checkpoint(c).is_ok()) {
+        return Ok(());
+    }
+    crate::note!("{}: no checkpoint verifies; training it again from scratch", out.display());
+    fs::remove_dir_all(&out).with_context(|| format!("cannot remove {}", out.display()))
+}

@@ -1,0 +1,51 @@
+//! Before a training run allocates anything: whether its configuration can
+//! learn at all (some update must happen), and whether what it will
+//! allocate fits the memory there is.
+
+use anyhow::Result;
+use env_grid::World;
+use learner::{LearnerConfig, ReplayBuffer, ReplayShape, agent_widths};
+
+use crate::memory::{self, Part};
+
+/// Refuses a run whose replay buffer, networks or environments would not
+/// fit, naming the figure and the key to lower.
+pub fn check(config: &LearnerConfig, world: &World, n_agents: usize) -> Result<()> {
+    let t = &config.train;
+    let (obs_len, state_len) = (world.obs_len(n_agents), world.state_len(n_agents));
+    let horizon = world.config().horizon as usize;
+    config.check_updates_possible(horizon)?;
+    let (h, w) = (world.grid().height(), world.grid().width());
+    let shape = ReplayShape { n_agents, obs_len, state_len, horizon };
+    let replay = ReplayBuffer::bytes_for(shape, t.buffer_transitions, t.n_envs);
+    let widths = agent_widths(config.agent_kind(), &config.agent, obs_len);
+    let (agent_params, mixer_params) = config.network_params(obs_len, state_len, n_agents);
+    let (agent_params, mixer_params) = (agent_params as u128, mixer_params as u128);
+    // Online and target networks, gradients and Adam's two moments.
+    let networks = (agent_params + mixer_params) * 4 * 5;
+    // One update's inputs (observations, next observations, states) and its
+    // widest activations (a KAN layer's features: nine per input).
+    let rows = (t.batch_size * n_agents) as u128;
+    let widest = widths.iter().map(|&w| w as u128 * 10).max().unwrap_or(0);
+    let activations = rows * (3 * obs_len as u128 + 4 * widest) * 4 + (t.batch_size * state_len) as u128 * 8;
+    let envs =
+        (t.n_envs as u128 + 1) * (world.env_bytes(n_agents) as u128 + (n_agents * obs_len * 4) as u128);
+    memory::check(&[
+        Part {
+            what: format!("the replay buffer ({h}×{w} map, {} transitions)", t.buffer_transitions),
+            bytes: replay,
+            lower: "train.buffer_transitions",
+        },
+        Part {
+            what: format!("the networks ({} agent parameters, {mixer_params} mixer)", agent_params),
+            bytes: networks,
+            lower: "agent.hidden (or agent.kan_width)",
+        },
+        Part {
+            what: format!("one update of batch {} ({} rows)", t.batch_size, rows),
+            bytes: activations,
+            lower: "train.batch_size",
+        },
+        Part { what: format!("{} environments", t.n_envs), bytes: envs, lower: "train.n_envs" },
+    ])
+}
