@@ -184,20 +184,20 @@ fn add_detours(env: &Env, routes: &mut [Vec<u32>]) {
     while let Some(cell) = queue.pop_front() {
         let (row, col) = grid.position(cell);
         for action in grid.available(row, col).iter() {
-            if let Some(next) = grid.apply(cell, action) {
-                if owner[next as usize].is_none() {
-                    owner[next as usize] = owner[cell as usize];
-                    queue.push_back(next);
-                }
+            if let Some(next) = grid.apply(cell, action)
+                && owner[next as usize].is_none()
+            {
+                owner[next as usize] = owner[cell as usize];
+                queue.push_back(next);
             }
         }
     }
     let mut attached: Vec<Vec<(usize, u32)>> = vec![Vec::new(); routes.len()];
     for &cell in grid.free_cells() {
-        if !seen[cell as usize] {
-            if let Some((agent, p)) = owner[cell as usize] {
-                attached[agent].push((p, cell));
-            }
+        if !seen[cell as usize]
+            && let Some((agent, p)) = owner[cell as usize]
+        {
+            attached[agent].push((p, cell));
         }
     }
     for (agent, mut targets) in attached.into_iter().enumerate() {

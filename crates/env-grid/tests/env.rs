@@ -278,10 +278,10 @@ fn evasive_and_static_intruders_behave() {
         for _ in 0..500 {
             env.step(&random_actions(&env, &mut rng)).unwrap();
             for intruder in env.intruders() {
-                if let Some(&(_, cell)) = before.iter().find(|(id, _)| *id == intruder.id) {
-                    if model == env_grid::IntruderModel::Static {
-                        assert_eq!(cell, intruder.cell);
-                    }
+                if let Some(&(_, cell)) = before.iter().find(|(id, _)| *id == intruder.id)
+                    && model == env_grid::IntruderModel::Static
+                {
+                    assert_eq!(cell, intruder.cell);
                 }
                 assert!(env.t() - intruder.spawned_at < 30, "lifetime enforced");
             }

@@ -232,12 +232,12 @@ impl LayerKnots {
             values.fill(0.0);
             values[0] = 1.0;
             for d in 1..=order {
-                if d == order {
-                    if let Some(derivs) = derivs.as_deref_mut() {
-                        for m in 0..=order {
-                            let left = if m >= 1 { values[m - 1] } else { 0.0 };
-                            derivs[m] = (left - values[m]) * inv_h;
-                        }
+                if d == order
+                    && let Some(derivs) = derivs.as_deref_mut()
+                {
+                    for m in 0..=order {
+                        let left = if m >= 1 { values[m - 1] } else { 0.0 };
+                        derivs[m] = (left - values[m]) * inv_h;
                     }
                 }
                 let inv_d = 1.0 / d as f64;
@@ -246,10 +246,10 @@ impl LayerKnots {
                     values[m] = (left + ((m + 1) as f64 - u) * values[m]) * inv_d;
                 }
             }
-            if order == 0 {
-                if let Some(derivs) = derivs {
-                    derivs[0] = 0.0;
-                }
+            if order == 0
+                && let Some(derivs) = derivs
+            {
+                derivs[0] = 0.0;
             }
             return Some(span as isize - order as isize);
         }

@@ -399,7 +399,7 @@ impl Trainer {
         }
         self.adam.step_with_norm(&grads, grad_norm, t.grad_norm_clip)?;
         self.updates += 1;
-        if self.updates % t.target_update_interval == 0 {
+        if self.updates.is_multiple_of(t.target_update_interval) {
             self.update_target()?;
         }
         Ok(UpdateStats {

@@ -133,10 +133,10 @@ fn map_defaults(map: &Path) -> Result<Table> {
         _ => Table::new(),
     };
     let stem = map.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
-    if let Some(Value::Table(maps)) = all.get("map") {
-        if let Some(Value::Table(specific)) = maps.get(stem) {
-            merge(&mut env, specific.clone());
-        }
+    if let Some(Value::Table(maps)) = all.get("map")
+        && let Some(Value::Table(specific)) = maps.get(stem)
+    {
+        merge(&mut env, specific.clone());
     }
     Ok(env)
 }

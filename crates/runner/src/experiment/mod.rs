@@ -192,13 +192,10 @@ fn prepare(dir: &Path, spec: &Spec, env: toml::Table) -> Result<()> {
     }
     let env_path = dir.join("env.toml");
     let env_toml = toml::to_string(&toml::Table::from_iter([("env".to_string(), toml::Value::Table(env))]))?;
-    if let Some(existing) = create_or_read(&env_path, env_toml.as_bytes())? {
-        if existing != env_toml {
-            bail!(
-                "{} differs from what this experiment's options give; use another --out",
-                env_path.display()
-            );
-        }
+    if let Some(existing) = create_or_read(&env_path, env_toml.as_bytes())?
+        && existing != env_toml
+    {
+        bail!("{} differs from what this experiment's options give; use another --out", env_path.display());
     }
     Ok(())
 }

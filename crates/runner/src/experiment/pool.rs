@@ -171,16 +171,16 @@ fn monitor(
     let mut running: BTreeMap<String, Instant> = BTreeMap::new();
     let mut last_status = Instant::now();
     loop {
-        if report.interrupted.is_none() {
-            if let Some(signal) = signals::received() {
-                crate::note!(
-                    "experiment: {} received; stopping the {} running run(s) at their next checkpoint",
-                    signals::name(signal),
-                    running.len()
-                );
-                report.interrupted = Some(signal);
-                children.terminate_all();
-            }
+        if report.interrupted.is_none()
+            && let Some(signal) = signals::received()
+        {
+            crate::note!(
+                "experiment: {} received; stopping the {} running run(s) at their next checkpoint",
+                signals::name(signal),
+                running.len()
+            );
+            report.interrupted = Some(signal);
+            children.terminate_all();
         }
         match rx.recv_timeout(Duration::from_millis(200)) {
             Ok(Event::Started(id)) => {

@@ -105,10 +105,10 @@ pub fn resolve(args: &TrainArgs) -> Result<ResolvedRun> {
     let mut layers = vec![(format!("configs/{}.toml", algo.name()), defaults)];
     if let Some(file) = &args.env.config {
         let overrides = read_toml(file)?;
-        if let Some(found) = overrides.get("algo").and_then(Value::as_str) {
-            if found != algo.name() {
-                bail!("{}: algo = \"{found}\" but --algo is {}", file.display(), algo.name());
-            }
+        if let Some(found) = overrides.get("algo").and_then(Value::as_str)
+            && found != algo.name()
+        {
+            bail!("{}: algo = \"{found}\" but --algo is {}", file.display(), algo.name());
         }
         layers.push((file.display().to_string(), overrides));
     }
