@@ -43,6 +43,7 @@ fn bad_maps_name_file_line_and_column() {
         ("ragged.txt", "; c\n....\n..\n", "ragged.txt:3:3: row has 2 cells but the first row (line 2) has 4"),
         ("empty.txt", "; nothing\n\n", "empty.txt:2:1: empty map: no rows"),
         ("blocked.txt", "###\n###\n", "blocked.txt:1:1: map has no free cell"),
+        ("blank.txt", "....\n\n....\n....\n", "blank.txt:2:1: blank line inside the map"),
         (
             "split.txt",
             "..#..\n..#..\n",
@@ -55,6 +56,23 @@ fn bad_maps_name_file_line_and_column() {
         assert!(line.contains(expected), "{name}: {line}");
         assert!(line.contains(path.to_str().unwrap()), "{name}: names the file: {line}");
     }
+}
+
+#[test]
+fn map_bytes_are_checked_and_a_byte_order_mark_skipped() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("latin1.txt");
+    std::fs::write(&bad, b"....\n..\xe9.\n").unwrap();
+    let line = rollout_on(&bad, "1");
+    assert!(line.contains("latin1.txt:2:3: not UTF-8"), "{line}");
+    let bom = dir.path().join("bom.txt");
+    std::fs::write(&bom, b"\xEF\xBB\xBF....\n....\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_mvpm"))
+        .args(["rollout", "--map", bom.to_str().unwrap(), "--agents", "1", "--seed", "1", "--steps", "2"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("\"width\":4"));
 }
 
 #[test]

@@ -30,12 +30,21 @@ pub fn check(config: &LearnerConfig, world: &World, n_agents: usize) -> Result<(
     let activations = rows * (3 * obs_len as u128 + 4 * widest) * 4 + (t.batch_size * state_len) as u128 * 8;
     let envs =
         (t.n_envs as u128 + 1) * (world.env_bytes(n_agents) as u128 + (n_agents * obs_len * 4) as u128);
+    // The buffer holds at least one episode per environment of the batch.
+    let by_envs = t.n_envs > t.buffer_transitions.div_ceil(horizon.max(1));
+    let (what, lower) = if by_envs {
+        (
+            format!("the replay buffer ({h}×{w} map, one episode for each of {} environments)", t.n_envs),
+            "train.n_envs",
+        )
+    } else {
+        (
+            format!("the replay buffer ({h}×{w} map, {} transitions)", t.buffer_transitions),
+            "train.buffer_transitions",
+        )
+    };
     memory::check(&[
-        Part {
-            what: format!("the replay buffer ({h}×{w} map, {} transitions)", t.buffer_transitions),
-            bytes: replay,
-            lower: "train.buffer_transitions",
-        },
+        Part { what, bytes: replay, lower },
         Part {
             what: format!("the networks ({} agent parameters, {mixer_params} mixer)", agent_params),
             bytes: networks,
