@@ -1,32 +1,74 @@
 #!/bin/bash
 # One shard of an mvpm experiment per Slurm array task.
 #
-#   sbatch --array=0-7 scripts/slurm-experiment.sh map2 6 paper
+#   sbatch --array=0-7 scripts/slurm-experiment.sh MAP N_AGENTS PRESET SHARDS [PROFILE]
 #
-# runs shard $SLURM_ARRAY_TASK_ID of 8 of `mvpm experiment map2 --agents 6
-# --preset paper`: every 8th run of the sorted (algorithm, seed) grid. All
-# tasks share one run directory on the shared filesystem (runs/<map>-a<N>-<preset>),
-# each run writes only its own files, and a rerun of the array resumes what
-# was interrupted. When every task has finished, rebuild the tables and plots:
+# runs shard $SLURM_ARRAY_TASK_ID of SHARDS of `mvpm experiment MAP --agents
+# N_AGENTS --preset PRESET --profile PROFILE`: every SHARDS-th run of the
+# sorted (algorithm, seed) grid. The shard count is an argument, not the
+# array's size, so one shard can be resubmitted alone (`--array=3`). All tasks
+# share one run directory on the shared filesystem; each run is locked while
+# it runs, and a rerun resumes what was interrupted and skips what is done.
 #
-#   target/release/mvpm report runs/map2-a6-paper
+# The job runs where it was submitted (or in `sbatch --chdir DIR`), which must
+# hold the built binary: `cargo build --release -p runner` once, on any node
+# with cargo; compute nodes need only the binary (or set MVPM=/path/to/mvpm).
 #
-# Build once on a login node first: cargo build --release -p runner
+# Five minutes before its time limit Slurm sends the task SIGUSR1
+# (`--signal=B:USR1@300`; SIGTERM is scancel's): mvpm stops its runs at
+# their next checkpoint and the task requeues itself, to resume where it
+# stopped. A scancel stops the runs the same way, without the requeue.
+# Run directories go under $MVPM_RUNS (default runs/).
 #
 #SBATCH --job-name=mvpm
 #SBATCH --cpus-per-task=2
 #SBATCH --mem=8G
 #SBATCH --time=24:00:00
-#SBATCH --output=runs/slurm-%A_%a.log
+#SBATCH --requeue
+#SBATCH --signal=B:USR1@300
 set -euo pipefail
 
-MAP=${1:?usage: sbatch --array=0-(n-1) scripts/slurm-experiment.sh MAP N_AGENTS [PRESET]}
-AGENTS=${2:?number of agents}
-PRESET=${3:-paper}
-SHARDS=${SLURM_ARRAY_TASK_COUNT:?run through sbatch --array}
-SHARD=${SLURM_ARRAY_TASK_ID:?run through sbatch --array}
+usage="usage: sbatch --array=0-(SHARDS-1) scripts/slurm-experiment.sh MAP N_AGENTS PRESET SHARDS [PROFILE]"
+MAP=${1:?$usage}
+AGENTS=${2:?$usage}
+PRESET=${3:?$usage}
+SHARDS=${4:?$usage}
+PROFILE=${5:-spec}
+SHARD=${SLURM_ARRAY_TASK_ID:?run through sbatch --array ($usage)}
+if ! [[ $SHARDS =~ ^[0-9]+$ && $SHARD =~ ^[0-9]+$ ]] || ((SHARD >= SHARDS)); then
+    echo "slurm-experiment: array index $SHARD is not a shard of $SHARDS ($usage)" >&2
+    exit 2
+fi
+MVPM=${MVPM:-target/release/mvpm}
+if [[ ! -x $MVPM ]]; then
+    echo "slurm-experiment: no mvpm binary at $PWD/$MVPM: run \`cargo build --release -p runner\` there first (or set MVPM)" >&2
+    exit 2
+fi
 
-cd "${SLURM_SUBMIT_DIR:-.}"
+name=$(basename "$MAP" .txt)-a$AGENTS-$PRESET
+[[ $PROFILE == spec ]] || name=$name-$PROFILE
+out=${MVPM_RUNS:-runs}/$name
+
 # mvpm reads SLURM_CPUS_PER_TASK to size its threads; one run at a time per task.
-exec target/release/mvpm experiment "$MAP" --agents "$AGENTS" --preset "$PRESET" \
-    --shard "$SHARD/$SHARDS" --jobs 1
+"$MVPM" experiment "$MAP" --agents "$AGENTS" --preset "$PRESET" --profile "$PROFILE" \
+    --shard "$SHARD/$SHARDS" --jobs 1 --out "$out" &
+child=$!
+stop() {
+    kill -TERM "$child" 2>/dev/null || true
+    wait "$child" || true
+}
+requeue() {
+    echo "slurm-experiment: near the time limit; checkpointing and requeueing" >&2
+    stop
+    scontrol requeue "${SLURM_ARRAY_JOB_ID:-$SLURM_JOB_ID}_${SLURM_ARRAY_TASK_ID}" 2>/dev/null \
+        || scontrol requeue "$SLURM_JOB_ID"
+    exit 0
+}
+cancelled() {
+    echo "slurm-experiment: cancelled; stopping the runs at their next checkpoint" >&2
+    stop
+    exit 143
+}
+trap requeue USR1
+trap cancelled TERM
+wait "$child"

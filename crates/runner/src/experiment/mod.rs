@@ -77,6 +77,10 @@ pub struct ExperimentArgs {
     /// Runs side by side (default: one per core).
     #[arg(long, value_name = "J", allow_negative_numbers = true)]
     pub jobs: Option<usize>,
+    /// Run nothing: exit 0 if every run of this shard is done, 1 if not
+    /// (listing them), for scripts that resubmit what is missing.
+    #[arg(long)]
+    pub check: bool,
 }
 
 /// What `experiment.toml` records: the whole grid and every budget, so a
@@ -213,10 +217,27 @@ fn workers(jobs: Option<usize>, n_runs: usize) -> (usize, usize) {
     (jobs, (cores / jobs).max(1))
 }
 
+/// `--check`: whether every run of the shard is done, touching nothing.
+fn check(dir: &Path, spec: &Spec, shard: Shard) -> Result<()> {
+    let stored = Spec::load(&dir.join("experiment.toml"))?;
+    if stored != *spec {
+        bail!("{} was made with other options", dir.join("experiment.toml").display());
+    }
+    let todo: Vec<String> =
+        shard.take(&spec.grid()).iter().filter(|r| status::todo(dir, spec, r).is_some()).map(Run::id).collect();
+    if todo.is_empty() {
+        return Ok(());
+    }
+    bail!("shard {}/{} of {} has {} run(s) to do: {}", shard.index, shard.count, dir.display(), todo.len(), todo.join(", "))
+}
+
 pub fn run(args: &ExperimentArgs) -> Result<()> {
     signals::install()?;
     let (spec, shard, env) = plan(args)?;
     let dir = args.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(spec.dir_name()));
+    if args.check {
+        return check(&dir, &spec, shard);
+    }
     fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     // One process per shard of a directory; shards of one experiment run side by side.
     let lock_path = dir.join(format!(".lock-shard-{}-of-{}", shard.index, shard.count));
