@@ -21,7 +21,9 @@ mod error;
 mod features;
 mod fit;
 mod kan;
+mod kernel;
 mod linear;
+mod product;
 #[allow(unsafe_code)]
 mod simd;
 
@@ -31,4 +33,5 @@ pub use config::{BaseActivation, KanConfig};
 pub use error::KanError;
 pub use features::{features, reference_features};
 pub use kan::{Kan, KanSnapshot, META_TENSOR};
+pub use kernel::{KanKernel, KanScratch};
 pub use linear::{KanLinear, KanLinearSnapshot};

@@ -9,6 +9,8 @@ use rand::Rng;
 use crate::bases::LayerKnots;
 use crate::features::{KanFeatures, fused_features, reference_features};
 use crate::fit::{curve_to_coeff, dense_bases, kaiming_uniform};
+use crate::kernel::KanKernel;
+use crate::product::{KanProduct, with_scratch};
 use crate::{KanConfig, KanError};
 
 /// One Kolmogorov–Arnold layer with efficient-kan's parameterisation:
@@ -390,14 +392,33 @@ impl KanLinear {
         Ok(())
     }
 
+    /// The slice kernels of this layer with its grid as it is now (for
+    /// callers that keep the weights in their own buffers).
+    pub fn kernel(&self) -> candle_core::Result<KanKernel> {
+        Ok(KanKernel::from_knots(self.knots()?, self.config.base_activation, self.n_out))
+    }
+
     /// The layer's current weights, detached and fused for fast inference.
     pub fn snapshot(&self) -> candle_core::Result<KanLinearSnapshot> {
+        let fused_weight = self.fused_weight()?.detach();
+        let fused_f32 = match fused_weight.dtype() {
+            DType::F32 => {
+                let kernel = self.kernel()?;
+                let base = self.base_weight.flatten_all()?.to_vec1::<f32>()?;
+                let scaled = self.scaled_spline_weight()?.flatten_all()?.to_vec1::<f32>()?;
+                let mut fused = vec![0f32; kernel.fused_len()];
+                kernel.fuse(&base, &scaled, None, &mut fused);
+                Some(fused.into())
+            }
+            _ => None,
+        };
         Ok(KanLinearSnapshot {
             config: self.config,
             n_in: self.n_in,
             n_out: self.n_out,
             knots: self.knots()?,
-            fused_weight: self.fused_weight()?.detach(),
+            fused_weight,
+            fused_f32,
         })
     }
 }
@@ -405,6 +426,19 @@ impl KanLinear {
 impl Module for KanLinear {
     fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
         let (rows, dims) = self.as_rows(x)?;
+        if rows.dtype() == DType::F32 && self.base_weight.dtype() == DType::F32 {
+            // The f32 layer is one op over the slice kernels (forward and backward).
+            let op = KanProduct { kernel: self.kernel()? };
+            let rows = rows.contiguous()?;
+            let y = rows.apply_op3(
+                self.base_weight.as_tensor(),
+                &self.scaled_spline_weight()?.contiguous()?,
+                op,
+            )?;
+            let mut out_dims = dims[..dims.len() - 1].to_vec();
+            out_dims.push(self.n_out);
+            return y.reshape(out_dims);
+        }
         let features = fused_features(&rows, &self.knots()?, self.config.base_activation)?;
         self.finish(features, &dims)
     }
@@ -422,6 +456,39 @@ pub struct KanLinearSnapshot {
     n_out: usize,
     knots: LayerKnots,
     fused_weight: Tensor,
+    /// The fused weight's elements, for the f32 slice kernels.
+    fused_f32: Option<std::sync::Arc<[f32]>>,
+}
+
+impl KanLinearSnapshot {
+    /// y (`rows × out`) of x (`rows × in`), on the calling thread.
+    pub fn forward_slice(&self, x: &[f32], y: &mut [f32]) -> candle_core::Result<()> {
+        let Some(fused) = &self.fused_f32 else {
+            candle_core::bail!("kan-layer: forward_slice needs an f32 layer")
+        };
+        if x.len() % self.n_in != 0 || y.len() != x.len() / self.n_in * self.n_out {
+            candle_core::bail!(
+                "kan-layer: forward_slice got {} inputs and {} outputs for a {} → {} layer",
+                x.len(),
+                y.len(),
+                self.n_in,
+                self.n_out
+            )
+        }
+        let kernel = KanKernel::from_knots(self.knots.clone(), self.config.base_activation, self.n_out);
+        with_scratch(|s| kernel.forward(x, fused, y, s));
+        Ok(())
+    }
+
+    /// Input width.
+    pub fn n_in(&self) -> usize {
+        self.n_in
+    }
+
+    /// Output width.
+    pub fn n_out(&self) -> usize {
+        self.n_out
+    }
 }
 
 impl Module for KanLinearSnapshot {
@@ -433,6 +500,14 @@ impl Module for KanLinearSnapshot {
         }
         let rows = dims[..dims.len() - 1].iter().product::<usize>();
         let x = x.reshape((rows, self.n_in))?.contiguous()?.detach();
+        if x.dtype() == DType::F32 && self.fused_f32.is_some() {
+            let xs = x.flatten_all()?.to_vec1::<f32>()?;
+            let mut y = vec![0f32; rows * self.n_out];
+            self.forward_slice(&xs, &mut y)?;
+            let mut out_dims = dims[..dims.len() - 1].to_vec();
+            out_dims.push(self.n_out);
+            return Tensor::from_vec(y, out_dims, x.device());
+        }
         let op = KanFeatures { knots: self.knots.clone(), activation: self.config.base_activation };
         let features = x.apply_op1_no_bwd(&op)?;
         let y = features.reshape((rows, self.n_in * self.config.n_features()))?.matmul(&self.fused_weight)?;

@@ -169,6 +169,583 @@ pub(crate) fn uniform_cubic_features(
     Some(out)
 }
 
+/// Per-input compact features of a block of rows, input-major (entry
+/// `e = input · rows + row`), structure of arrays: the base activation and
+/// its derivative, the index of the first of the k + 1 nonzero bases
+/// (`first`, in −k..G+k; [`OFF_GRID`] when `x` is off the grid), and the
+/// k + 1 values and derivatives (`values[m · len + e]`).
+#[derive(Debug, Default, Clone)]
+pub(crate) struct CompactFeatures {
+    pub(crate) len: usize,
+    pub(crate) act: Vec<f32>,
+    pub(crate) dact: Vec<f32>,
+    pub(crate) first: Vec<i32>,
+    pub(crate) values: Vec<f32>,
+    pub(crate) derivs: Vec<f32>,
+}
+
+/// `first` of an input off the grid.
+pub(crate) const OFF_GRID: i32 = i32::MIN;
+
+impl CompactFeatures {
+    pub(crate) fn resize(&mut self, len: usize, order: usize, derivs: bool) {
+        self.len = len;
+        self.act.resize(len, 0.0);
+        self.first.resize(len, OFF_GRID);
+        self.values.resize(len * (order + 1), 0.0);
+        if derivs {
+            self.dact.resize(len, 0.0);
+            self.derivs.resize(len * (order + 1), 0.0);
+        }
+    }
+}
+
+/// The compact features (and, with `DERIVS`, their derivatives) of the
+/// input-major block `xt` (`n_in × rows`) on uniform cubic knots, in f32.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn cubic_compact_cols<const DERIVS: bool>(
+    xt: &[f32],
+    rows: usize,
+    uniform: &UniformF32,
+    last_position: f32,
+    activation: BaseActivation,
+    out: &mut CompactFeatures,
+) {
+    const SIXTH: f32 = 1.0 / 6.0;
+    let len = out.len;
+    let CompactFeatures { act, dact, first, values, derivs, .. } = out;
+    let x_len = xt.len();
+    debug_assert!(x_len == len && len % rows.max(1) == 0);
+    let (v0, rest) = values.split_at_mut(len);
+    let (v1, rest) = rest.split_at_mut(len);
+    let (v2, v3) = rest.split_at_mut(len);
+    let (d0, d1, d2, d3) = if DERIVS {
+        let (d0, rest) = derivs.split_at_mut(len);
+        let (d1, rest) = rest.split_at_mut(len);
+        let (d2, d3) = rest.split_at_mut(len);
+        (d0, d1, d2, d3)
+    } else {
+        Default::default()
+    };
+    for (input, x) in xt.chunks_exact(rows).enumerate() {
+        let span = input * rows..(input + 1) * rows;
+        let (origin, inv_h) = (uniform.origin[input], uniform.inv_h[input]);
+        // Every slice exactly `rows` long, so the loop carries no bounds checks.
+        let (act, first) = (&mut act[span.clone()], &mut first[span.clone()]);
+        let (v0, v1, v2, v3) =
+            (&mut v0[span.clone()], &mut v1[span.clone()], &mut v2[span.clone()], &mut v3[span.clone()]);
+        let (dact, d0, d1, d2, d3) = if DERIVS {
+            (
+                &mut dact[span.clone()],
+                &mut d0[span.clone()],
+                &mut d1[span.clone()],
+                &mut d2[span.clone()],
+                &mut d3[span.clone()],
+            )
+        } else {
+            Default::default()
+        };
+        // One pass per input: activation, span and the four bases (and
+        // their derivatives) of every row.
+        for r in 0..rows {
+            let x = x[r];
+            let (a, da) = match activation {
+                BaseActivation::Silu => {
+                    let sigma = 1.0 / (1.0 + exp_f32(-x));
+                    (x * sigma, sigma * (1.0 + x * (1.0 - sigma)))
+                }
+                BaseActivation::Relu => (x.max(0.0), if x > 0.0 { 1.0 } else { 0.0 }),
+                BaseActivation::Identity => (x, 1.0),
+            };
+            act[r] = a;
+            let position = (x - origin) * inv_h;
+            let inside = position >= 0.0 && position < last_position;
+            let p = if inside { position } else { 0.0 };
+            // SAFETY: 0 ≤ p < last_position, a small finite value that fits an i32.
+            let whole = unsafe { p.to_int_unchecked::<i32>() };
+            let u = p - whole as f32;
+            let (v, w) = (1.0 - u, u * u);
+            // Bases span − 3 ..= span are the nonzero ones.
+            first[r] = if inside { whole - 3 } else { OFF_GRID };
+            v0[r] = v * v * v * SIXTH;
+            v1[r] = (3.0 * w * u - 6.0 * w + 4.0) * SIXTH;
+            v2[r] = (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) * SIXTH;
+            v3[r] = w * u * SIXTH;
+            if DERIVS {
+                dact[r] = da;
+                d0[r] = -0.5 * v * v * inv_h;
+                d1[r] = (1.5 * w - 2.0 * u) * inv_h;
+                d2[r] = (-1.5 * w + u + 0.5) * inv_h;
+                d3[r] = 0.5 * w * inv_h;
+            }
+        }
+    }
+}
+
+/// The compact features of the input-major block `xt` (`n_in × rows`) for
+/// the default layer (cubic splines on uniform knots) in f32; `false` when
+/// the layer is not one (the caller then evaluates the general recursion).
+/// `out` must be sized by [`CompactFeatures::resize`] for `xt.len()` entries.
+pub(crate) fn uniform_cubic_compact(
+    knots: &LayerKnots,
+    activation: BaseActivation,
+    xt: &[f32],
+    rows: usize,
+    derivs: bool,
+    out: &mut CompactFeatures,
+) -> bool {
+    if knots.order != 3 {
+        return false;
+    }
+    let Some(uniform) = knots.uniform_f32.as_ref() else { return false };
+    let last = (knots.n_knots - 1) as f32;
+    multiversion(CubicCols { xt, rows, uniform, last, activation, derivs, out });
+    true
+}
+
+struct CubicCols<'a> {
+    xt: &'a [f32],
+    rows: usize,
+    uniform: &'a UniformF32,
+    last: f32,
+    activation: BaseActivation,
+    derivs: bool,
+    out: &'a mut CompactFeatures,
+}
+
+impl Kernel for CubicCols<'_> {
+    #[inline(always)]
+    fn run(self) {
+        let CubicCols { xt, rows, uniform, last, activation, derivs, out } = self;
+        if derivs {
+            cubic_compact_cols::<true>(xt, rows, uniform, last, activation, out);
+        } else {
+            cubic_compact_cols::<false>(xt, rows, uniform, last, activation, out);
+        }
+    }
+}
+
+/// Which vector extensions the CPU has, checked once.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Level {
+    Avx512,
+    Avx2,
+    Base,
+}
+
+pub(crate) fn level() -> Level {
+    static LEVEL: std::sync::OnceLock<Level> = std::sync::OnceLock::new();
+    *LEVEL.get_or_init(|| {
+        #[cfg(target_arch = "x86_64")]
+        {
+            let fma = std::is_x86_feature_detected!("fma");
+            if fma && std::is_x86_feature_detected!("avx512f") {
+                return Level::Avx512;
+            }
+            if fma && std::is_x86_feature_detected!("avx2") {
+                return Level::Avx2;
+            }
+        }
+        Level::Base
+    })
+}
+
+/// Defines `$name`, which calls `$imp` compiled for the widest vectors the
+/// CPU has: an AVX-512 and an AVX2 copy (each `$imp` inlined with its
+/// target features) and the baseline one. The arguments stay function
+/// arguments (slices, so the compiler knows they do not alias); the
+/// kernels use `mul_add`, one rounding whether or not the CPU fuses it, so
+/// every copy gives the same bits.
+macro_rules! dispatched {
+    ($(#[$doc:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) => $imp:path;) => {
+        $(#[$doc])*
+        #[allow(clippy::too_many_arguments)]
+        $vis fn $name($($arg: $ty),*) {
+            #[cfg(target_arch = "x86_64")]
+            {
+                #[target_feature(enable = "avx512f,avx512vl,fma")]
+                #[allow(clippy::too_many_arguments)]
+                unsafe fn avx512($($arg: $ty),*) {
+                    $imp($($arg),*)
+                }
+                #[target_feature(enable = "avx2,fma")]
+                #[allow(clippy::too_many_arguments)]
+                unsafe fn avx2($($arg: $ty),*) {
+                    $imp($($arg),*)
+                }
+                match level() {
+                    // SAFETY: the CPU has AVX-512F/VL and FMA (checked by `level`).
+                    Level::Avx512 => return unsafe { avx512($($arg),*) },
+                    // SAFETY: the CPU has AVX2 and FMA (checked by `level`).
+                    Level::Avx2 => return unsafe { avx2($($arg),*) },
+                    Level::Base => {}
+                }
+            }
+            $imp($($arg),*)
+        }
+    };
+}
+
+dispatched! {
+    /// [`forward_block_impl`](crate::kernel::forward_block_impl), multiversioned.
+    pub(crate) fn forward_block(
+        g: crate::kernel::Geometry, n_in: usize, rows: usize, k1: usize, len: usize,
+        fused: &[f32], act: &[f32], first: &[i32], values: &[f32], out: &mut [f32]
+    ) => crate::kernel::forward_block_impl;
+}
+
+dispatched! {
+    /// [`backward_block_impl`](crate::kernel::backward_block_impl), multiversioned.
+    pub(crate) fn backward_block(
+        g: crate::kernel::Geometry, n_in: usize, rows: usize, k1: usize, len: usize,
+        fused: &[f32], act: &[f32], dact: &[f32], first: &[i32], values: &[f32], derivs: &[f32],
+        dy: &[f32], d_fused: &mut [f32], dxt: &mut [f32]
+    ) => crate::kernel::backward_block_impl;
+}
+
+/// The narrow forward pass ([`narrow_forward_impl`](crate::kernel::narrow_forward_impl)):
+/// AVX-512 intrinsics where the CPU has them, else the portable code
+/// compiled for AVX2 or the baseline; the same bits on every path.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_forward(
+    g: crate::kernel::Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if level() == Level::Avx512 {
+        let lengths_ok =
+            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        assert!(lengths_ok && rows % 32 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
+        // SAFETY: AVX-512F is present (checked by `level`), and every load
+        // and store below stays within the slices (checked just above).
+        unsafe { narrow::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
+        return;
+    }
+    narrow_forward_portable(g, n_in, rows, k1, nb, len, fused, act, first, values, out);
+}
+
+dispatched! {
+    fn narrow_forward_portable(
+        g: crate::kernel::Geometry, n_in: usize, rows: usize, k1: usize, nb: usize, len: usize,
+        fused: &[f32], act: &[f32], first: &[i32], values: &[f32], out: &mut [f32]
+    ) => crate::kernel::narrow_forward_impl;
+}
+
+/// The narrow backward pass's weight gradient
+/// ([`narrow_backward_impl`](crate::kernel::narrow_backward_impl)), like [`narrow_forward`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_backward(
+    g: crate::kernel::Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dyt: &[f32],
+    d_fused: &mut [f32],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if level() == Level::Avx512 {
+        let lengths_ok =
+            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        assert!(
+            lengths_ok && rows % 32 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
+        );
+        // SAFETY: as in `narrow_forward`.
+        unsafe { narrow::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
+        return;
+    }
+    narrow_backward_portable(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused);
+}
+
+dispatched! {
+    fn narrow_backward_portable(
+        g: crate::kernel::Geometry, n_in: usize, rows: usize, k1: usize, nb: usize, len: usize,
+        act: &[f32], first: &[i32], values: &[f32], dyt: &[f32], d_fused: &mut [f32]
+    ) => crate::kernel::narrow_backward_impl;
+}
+
+/// The narrow kernels in AVX-512 intrinsics: rows in the lanes (a strip of
+/// 32 rows is two vectors, or one of 16 for more than 8 outputs), one
+/// accumulator per output and vector; basis j's values are gathered from
+/// the k + 1 compact values by masked loads where `j − first = m`. The
+/// arithmetic, and its order, is that of the portable code in `kernel`.
+#[cfg(target_arch = "x86_64")]
+mod narrow {
+    use std::arch::x86_64::*;
+
+    use crate::kernel::Geometry;
+
+    /// # Safety
+    ///
+    /// AVX-512F must be present; the slices must hold what `narrow_forward` checks.
+    #[target_feature(enable = "avx512f")]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) unsafe fn forward(
+        g: Geometry,
+        n_in: usize,
+        rows: usize,
+        k1: usize,
+        nb: usize,
+        len: usize,
+        fused: &[f32],
+        act: &[f32],
+        first: &[i32],
+        values: &[f32],
+        out: &mut [f32],
+    ) {
+        macro_rules! go {
+            ($no:literal, $v:literal) => {
+                // SAFETY: forwarded contract.
+                unsafe { strips::<$no, $v>(g, n_in, rows, k1, nb, len, fused, act, first, values, out) }
+            };
+        }
+        match g.n_out {
+            n if n <= 4 => go!(4, 2),
+            n if n <= 8 => go!(8, 2),
+            n if n <= 12 => go!(12, 1),
+            _ => go!(16, 1),
+        }
+    }
+
+    /// Basis `j`'s values over the `V` vectors of rows from entry `e0`.
+    ///
+    /// # Safety
+    ///
+    /// As [`forward`], for the entries `e0..e0 + 16·V` of every value array.
+    #[inline(always)]
+    unsafe fn basis<const V: usize>(
+        j: i32,
+        k1: usize,
+        f: &[__m512i; V],
+        values: *const f32,
+        len: usize,
+        e0: usize,
+    ) -> [__m512; V] {
+        // SAFETY: the contract.
+        unsafe {
+            let mut feature = [_mm512_setzero_ps(); V];
+            for v in 0..V {
+                let offset = _mm512_sub_epi32(_mm512_set1_epi32(j), f[v]);
+                for m in 0..k1 {
+                    let mask = _mm512_cmpeq_epi32_mask(offset, _mm512_set1_epi32(m as i32));
+                    feature[v] = _mm512_mask_loadu_ps(feature[v], mask, values.add(m * len + e0 + 16 * v));
+                }
+            }
+            feature
+        }
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn strips<const NO: usize, const V: usize>(
+        g: Geometry,
+        n_in: usize,
+        rows: usize,
+        k1: usize,
+        nb: usize,
+        len: usize,
+        fused: &[f32],
+        act: &[f32],
+        first: &[i32],
+        values: &[f32],
+        out: &mut [f32],
+    ) {
+        let w = g.width;
+        let (act, first, values, fused) = (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr());
+        let mut lanes = [0f32; 16];
+        // SAFETY: every offset stays within the slices (the caller's checks).
+        unsafe {
+            for r0 in (0..rows).step_by(16 * V) {
+                let mut acc = [[_mm512_setzero_ps(); V]; NO];
+                for i in 0..n_in {
+                    let e0 = i * rows + r0;
+                    let block = fused.add(g.input(i));
+                    let mut f = [_mm512_setzero_si512(); V];
+                    for v in 0..V {
+                        let a = _mm512_loadu_ps(act.add(e0 + 16 * v));
+                        f[v] = _mm512_loadu_si512(first.add(e0 + 16 * v).cast());
+                        for o in 0..NO {
+                            acc[o][v] = _mm512_fmadd_ps(a, _mm512_set1_ps(*block.add(o)), acc[o][v]);
+                        }
+                    }
+                    for j in 0..nb {
+                        let feature = basis::<V>(j as i32, k1, &f, values, len, e0);
+                        let wj = block.add(g.basis_row(j) * w);
+                        for o in 0..NO {
+                            let weight = _mm512_set1_ps(*wj.add(o));
+                            for v in 0..V {
+                                acc[o][v] = _mm512_fmadd_ps(feature[v], weight, acc[o][v]);
+                            }
+                        }
+                    }
+                }
+                for v in 0..V {
+                    for o in 0..NO {
+                        _mm512_storeu_ps(lanes.as_mut_ptr(), acc[o][v]);
+                        for (l, &value) in lanes.iter().enumerate() {
+                            *out.get_unchecked_mut((r0 + 16 * v + l) * w + o) = value;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// # Safety
+    ///
+    /// AVX-512F must be present; the slices must hold what `narrow_backward` checks.
+    #[target_feature(enable = "avx512f")]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) unsafe fn backward(
+        g: Geometry,
+        n_in: usize,
+        rows: usize,
+        k1: usize,
+        nb: usize,
+        len: usize,
+        act: &[f32],
+        first: &[i32],
+        values: &[f32],
+        dyt: &[f32],
+        d_fused: &mut [f32],
+    ) {
+        macro_rules! go {
+            ($no:literal, $v:literal) => {
+                // SAFETY: forwarded contract.
+                unsafe {
+                    backward_strips::<$no, $v>(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused)
+                }
+            };
+        }
+        match g.n_out {
+            n if n <= 4 => go!(4, 2),
+            n if n <= 8 => go!(8, 2),
+            n if n <= 12 => go!(12, 1),
+            _ => go!(16, 1),
+        }
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn backward_strips<const NO: usize, const V: usize>(
+        g: Geometry,
+        n_in: usize,
+        rows: usize,
+        k1: usize,
+        nb: usize,
+        len: usize,
+        act: &[f32],
+        first: &[i32],
+        values: &[f32],
+        dyt: &[f32],
+        d_fused: &mut [f32],
+    ) {
+        let w = g.width;
+        let (act, first, values, dyt) = (act.as_ptr(), first.as_ptr(), values.as_ptr(), dyt.as_ptr());
+        let mut lanes = [0f32; 16];
+        // SAFETY: every offset stays within the slices (the caller's checks).
+        unsafe {
+            for i in 0..n_in {
+                let d_block = d_fused.as_mut_ptr().add(g.input(i));
+                for feature_index in 0..=nb {
+                    let mut partial = [[_mm512_setzero_ps(); V]; NO];
+                    for r0 in (0..rows).step_by(16 * V) {
+                        let e0 = i * rows + r0;
+                        let feature = if feature_index == 0 {
+                            let mut a = [_mm512_setzero_ps(); V];
+                            for v in 0..V {
+                                a[v] = _mm512_loadu_ps(act.add(e0 + 16 * v));
+                            }
+                            a
+                        } else {
+                            let mut f = [_mm512_setzero_si512(); V];
+                            for v in 0..V {
+                                f[v] = _mm512_loadu_si512(first.add(e0 + 16 * v).cast());
+                            }
+                            basis::<V>(feature_index as i32 - 1, k1, &f, values, len, e0)
+                        };
+                        for o in 0..NO {
+                            for v in 0..V {
+                                let dy = _mm512_loadu_ps(dyt.add(o * rows + r0 + 16 * v));
+                                partial[o][v] = _mm512_fmadd_ps(feature[v], dy, partial[o][v]);
+                            }
+                        }
+                    }
+                    let row = if feature_index == 0 { 0 } else { g.basis_row(feature_index - 1) };
+                    for o in 0..NO {
+                        // Lanes summed in the portable code's order: lane by lane, vector by vector.
+                        let mut total = 0f32;
+                        for v in 0..V {
+                            _mm512_storeu_ps(lanes.as_mut_ptr(), partial[o][v]);
+                            for &value in &lanes {
+                                total += value;
+                            }
+                        }
+                        *d_block.add(row * w + o) += total;
+                    }
+                }
+            }
+        }
+    }
+}
+
+dispatched! {
+    /// [`narrow_dx_impl`](crate::kernel::narrow_dx_impl), multiversioned.
+    pub(crate) fn narrow_dx(
+        g: crate::kernel::Geometry, n_in: usize, rows: usize, padded: usize, n_out: usize, k1: usize, len: usize,
+        fused: &[f32], dact: &[f32], first: &[i32], derivs: &[f32], dy: &[f32], dxt: &mut [f32]
+    ) => crate::kernel::narrow_dx_impl;
+}
+
+/// A kernel call with its arguments, whose `run` is `#[inline(always)]`,
+/// so that [`multiversion`] can compile it once per instruction set.
+pub(crate) trait Kernel {
+    fn run(self);
+}
+
+/// Runs `kernel` compiled for the widest vectors the CPU has: each wrapper
+/// below gets its own copy of `K::run` (and of the `#[inline(always)]`
+/// functions it calls), built with that wrapper's target features. The
+/// kernels use `mul_add`, one rounding whether or not the CPU fuses it, so
+/// every path gives the same bits.
+#[inline(always)]
+pub(crate) fn multiversion<K: Kernel>(kernel: K) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx512f,avx512vl,fma")]
+        unsafe fn avx512<K: Kernel>(kernel: K) {
+            kernel.run()
+        }
+        #[target_feature(enable = "avx2,fma")]
+        unsafe fn avx2<K: Kernel>(kernel: K) {
+            kernel.run()
+        }
+        match level() {
+            // SAFETY: the CPU has AVX-512F/VL and FMA (checked by `level`).
+            Level::Avx512 => unsafe { avx512(kernel) },
+            // SAFETY: the CPU has AVX2 and FMA (checked by `level`).
+            Level::Avx2 => unsafe { avx2(kernel) },
+            Level::Base => kernel.run(),
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    kernel.run()
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

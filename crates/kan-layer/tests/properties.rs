@@ -113,6 +113,53 @@ proptest! {
         prop_assert!((numeric - analytic).abs() < 1e-5 * (1.0 + numeric.abs()));
     }
 
+    /// The f32 layer runs on the slice kernels (dense feature blocks of 48
+    /// rows, the GEMM, rows split over threads); it must compute what the
+    /// dense tensor-op reference computes, in value and in the gradient of
+    /// every variable and of the input, on uniform grids (the closed-form
+    /// cubic path among them) and on grids moved by `update_grid` (the
+    /// general recursion), for batches across block edges.
+    #[test]
+    fn f32_kernels_equal_the_reference_in_values_and_gradients(
+        seed in any::<u64>(),
+        rows in 1usize..130,
+        n_in in 1usize..6,
+        n_out in 1usize..40,
+        g in 1usize..7,
+        k in 1usize..4,
+        moved in any::<bool>(),
+    ) {
+        let config = config(g, k);
+        let varmap = VarMap::new();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let vb = VarBuilder::from_varmap(&varmap, DType::F32, &Device::Cpu);
+        let layer = KanLinear::init(&config, n_in, n_out, vb.pp("l"), &mut rng).unwrap();
+        let draw = |n: usize, rng: &mut ChaCha8Rng| -> Vec<f32> { (0..n).map(|_| rand::Rng::random_range(rng, -1.6f32..1.6)).collect() };
+        if moved {
+            let sample = Tensor::from_vec(draw(64 * n_in, &mut rng), (64, n_in), &Device::Cpu).unwrap();
+            layer.update_grid(&sample, 0.01).unwrap();
+        }
+        let x = Var::from_tensor(&Tensor::from_vec(draw(rows * n_in, &mut rng), (rows, n_in), &Device::Cpu).unwrap()).unwrap();
+        let weights = Tensor::from_vec(draw(rows * n_out, &mut rng), (rows, n_out), &Device::Cpu).unwrap();
+        let fast = layer.forward(x.as_tensor()).unwrap();
+        let reference = layer.forward_reference(x.as_tensor()).unwrap();
+        let close = |a: &[f64], b: &[f64], what: &str| -> Result<(), TestCaseError> {
+            let scale = b.iter().fold(1e-6f64, |m, v| m.max(v.abs()));
+            for (i, (a, b)) in a.iter().zip(b).enumerate() {
+                prop_assert!((a - b).abs() <= 1e-5 * scale, "{}[{}]: {} vs {} (scale {})", what, i, a, b, scale);
+            }
+            Ok(())
+        };
+        close(&to_vec(&fast), &to_vec(&reference), "y")?;
+        let grads_fast = (fast * &weights).unwrap().sum_all().unwrap().backward().unwrap();
+        let grads_reference = (reference * &weights).unwrap().sum_all().unwrap().backward().unwrap();
+        let mut vars = layer.trainable_vars();
+        vars.push(x.clone());
+        for (i, var) in vars.iter().enumerate() {
+            close(&to_vec(grads_fast.get(var).unwrap()), &to_vec(grads_reference.get(var).unwrap()), &format!("grad {i}"))?;
+        }
+    }
+
     #[test]
     fn update_grid_keeps_outputs_within_five_percent(seed in any::<u64>(), spread in 0.5f64..3.0) {
         let (layer, _varmap) = layer(config(5, 3), 4, 3, seed);

@@ -1,5 +1,6 @@
-//! One training update (batch 128, map2, 6 agents) of QMIX and KAN-Mix, and
-//! one greedy team decision (6 agents, one forward) of each agent network.
+//! One training update (batch 128, map2, 6 agents) of every learner on the
+//! fast path, and of QMIX and KAN-Mix on the candle reference path; one
+//! greedy team decision (6 agents, one forward) of each agent network.
 
 use std::sync::Arc;
 
@@ -15,8 +16,9 @@ fn world() -> Arc<World> {
     Arc::new(World::new(grid, EnvConfig::new(1000)).expect("valid config"))
 }
 
-fn trainer(algo: LearnerAlgorithm) -> Trainer {
+fn trainer(algo: LearnerAlgorithm, fast: bool) -> Trainer {
     let mut config = LearnerConfig::new(algo);
+    config.train.fast = fast;
     config.train.n_envs = 1;
     // Fill the buffer with one episode without learning from it.
     config.train.learning_starts = usize::MAX;
@@ -37,9 +39,18 @@ fn update(c: &mut Criterion) {
     pin_threads();
     let mut group = c.benchmark_group("train_update_map2_a6_b128");
     group.sample_size(20);
-    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
-        let mut trainer = trainer(algo);
-        group.bench_function(BenchmarkId::from_parameter(algo.name()), |b| {
+    let runs = [
+        (LearnerAlgorithm::Iql, true),
+        (LearnerAlgorithm::Vdn, true),
+        (LearnerAlgorithm::Qmix, true),
+        (LearnerAlgorithm::KanMix, true),
+        (LearnerAlgorithm::Qmix, false),
+        (LearnerAlgorithm::KanMix, false),
+    ];
+    for (algo, fast) in runs {
+        let mut trainer = trainer(algo, fast);
+        let name = format!("{}{}", algo.name(), if fast { "" } else { "-reference" });
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
             b.iter(|| trainer.update().expect("update runs"))
         });
     }
@@ -49,13 +60,19 @@ fn update(c: &mut Criterion) {
 fn decision(c: &mut Criterion) {
     pin_threads();
     let mut group = c.benchmark_group("decision_map2_a6");
-    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
-        let trainer = trainer(algo);
+    for (algo, fast) in [
+        (LearnerAlgorithm::Qmix, true),
+        (LearnerAlgorithm::KanMix, true),
+        (LearnerAlgorithm::Qmix, false),
+        (LearnerAlgorithm::KanMix, false),
+    ] {
+        let trainer = trainer(algo, fast);
         let mut policy = trainer.policy().expect("policy");
+        let name = format!("{}{}", algo.name(), if fast { "" } else { "-reference" });
         let mut env = Env::new(world(), 6).expect("env");
         env.reset(1);
         let mut actions = vec![Action::Stay; 6];
-        group.bench_function(BenchmarkId::from_parameter(algo.name()), |b| {
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
             b.iter(|| policy.act(&env, &mut actions).expect("act"))
         });
     }

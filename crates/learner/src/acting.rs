@@ -38,16 +38,17 @@ pub(crate) struct GreedyActor {
     obs: Vec<f32>,
     avail: Vec<u8>,
     chosen: Vec<u32>,
+    q: Vec<f32>,
 }
 
 impl GreedyActor {
     /// Writes each agent's available action of highest value into `actions`;
-    /// `forward` maps the team's observations `(n_agents, obs_len)` to their
-    /// action values `(n_agents, 9)` in one call.
+    /// `forward(obs, rows, q)` writes the action values (`rows × 9`) of the
+    /// team's observations (`rows × obs_len`) into `q`, in one call.
     pub(crate) fn act(
         &mut self,
         env: &Env,
-        forward: impl FnOnce(&Tensor) -> candle_core::Result<Tensor>,
+        forward: impl FnOnce(&[f32], usize, &mut Vec<f32>) -> Result<(), LearnerError>,
         actions: &mut [Action],
     ) -> Result<(), LearnerError> {
         let n = env.n_agents();
@@ -56,14 +57,25 @@ impl GreedyActor {
         self.chosen.resize(n, 0);
         env.write_observations(&mut self.obs)?;
         env.write_available(&mut self.avail)?;
-        let x = Tensor::from_slice(&self.obs, (n, env.obs_len()), &Device::Cpu)?;
-        let q = forward(&x)?.flatten_all()?.to_vec1::<f32>()?;
-        masked_argmax(&q, &self.avail, &mut self.chosen);
+        forward(&self.obs, n, &mut self.q)?;
+        masked_argmax(&self.q, &self.avail, &mut self.chosen);
         for (slot, &a) in actions.iter_mut().zip(&self.chosen) {
             *slot = Action::ALL[a as usize];
         }
         Ok(())
     }
+}
+
+/// [`GreedyActor::act`]'s `forward` for a candle module.
+pub(crate) fn module_forward(
+    module: impl FnOnce(&Tensor) -> candle_core::Result<Tensor>,
+    obs: &[f32],
+    rows: usize,
+    q: &mut Vec<f32>,
+) -> Result<(), LearnerError> {
+    let x = Tensor::from_slice(obs, (rows, obs.len() / rows.max(1)), &Device::Cpu)?;
+    *q = module(&x)?.flatten_all()?.to_vec1::<f32>()?;
+    Ok(())
 }
 
 #[cfg(test)]

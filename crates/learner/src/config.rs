@@ -179,6 +179,11 @@ pub struct TrainConfig {
     pub eval_episodes: u32,
     /// Environment steps between checkpoints (taken at episode boundaries).
     pub checkpoint_interval: u64,
+    /// The fast path (flat buffers, hand-written passes) for updates and
+    /// acting; `false` runs everything through candle's autograd, the
+    /// reference the fast path is tested against. Both give the same
+    /// results up to float rounding, each the same bits on every run.
+    pub fast: bool,
 }
 
 impl Default for TrainConfig {
@@ -200,6 +205,7 @@ impl Default for TrainConfig {
             eval_interval: 20_000,
             eval_episodes: 2,
             checkpoint_interval: 20_000,
+            fast: true,
         }
     }
 }

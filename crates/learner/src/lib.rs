@@ -36,6 +36,7 @@ mod agent;
 mod checkpoint;
 mod config;
 mod error;
+mod fast;
 mod policy;
 mod replay;
 mod trainer;

@@ -8,17 +8,28 @@ use mvpm_policy::{Policy, PolicyError};
 use rand::SeedableRng;
 
 use crate::LearnerError;
-use crate::acting::GreedyActor;
+use crate::acting::{GreedyActor, module_forward};
 use crate::agent::{AgentNetwork, build_agent};
 use crate::checkpoint::{CheckpointTensors, Network, load_vars};
 use crate::config::LearnerConfig;
+use crate::fast::{AgentBuffers, FastAgent, Layout, fast_agent, var_getter};
 
 /// A trained agent acting greedily: each agent from its own observation.
 pub struct LearnedPolicy {
     name: &'static str,
     agent: Box<dyn AgentNetwork>,
     frozen: Option<Box<dyn candle_core::Module + Send + Sync>>,
+    /// The fast path's twin of `agent` (config `train.fast`), which acts when present.
+    fast: Option<FastActor>,
     actor: GreedyActor,
+}
+
+/// An agent network on flat parameters, for acting.
+#[derive(Debug)]
+struct FastActor {
+    agent: FastAgent,
+    params: Vec<f32>,
+    buffers: AgentBuffers,
 }
 
 impl std::fmt::Debug for LearnedPolicy {
@@ -51,13 +62,22 @@ impl LearnedPolicy {
             &mut rng,
         )?;
         load_vars(&varmap, checkpoint, Network::Online)?;
-        LearnedPolicy::new(config.algo.name(), agent)
+        let mut policy = LearnedPolicy::new(config.algo.name(), agent)?;
+        if config.train.fast {
+            let mut layout = Layout::default();
+            let get = var_getter(&varmap);
+            let agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
+            let mut params = vec![0f32; layout.len()];
+            layout.import(&get, &mut params)?;
+            policy.fast = Some(FastActor { agent, params, buffers: AgentBuffers::default() });
+        }
+        Ok(policy)
     }
 
     /// Acts with `agent`'s current weights (frozen now, when it has a faster frozen form).
     pub fn new(name: &'static str, agent: Box<dyn AgentNetwork>) -> Result<LearnedPolicy, LearnerError> {
         let frozen = agent.frozen()?;
-        Ok(LearnedPolicy { name, agent, frozen, actor: GreedyActor::default() })
+        Ok(LearnedPolicy { name, agent, frozen, fast: None, actor: GreedyActor::default() })
     }
 
     pub fn agent(&self) -> &dyn AgentNetwork {
@@ -77,13 +97,18 @@ impl Policy for LearnedPolicy {
         if actions.len() != n {
             return Err(PolicyError::ActionSlots { expected: n, found: actions.len() });
         }
-        let (agent, frozen) = (&self.agent, &self.frozen);
+        let (agent, frozen, fast) = (&self.agent, &self.frozen, &mut self.fast);
         self.actor
             .act(
                 env,
-                |x| match frozen {
-                    Some(frozen) => frozen.forward(x),
-                    None => agent.forward(x),
+                |obs, rows, q| match (fast, frozen) {
+                    (Some(fast), _) => {
+                        // The parameters never change: version 0 throughout.
+                        fast.agent.infer(&fast.params, 0, obs, rows, &mut fast.buffers, q);
+                        Ok(())
+                    }
+                    (None, Some(frozen)) => module_forward(|x| frozen.forward(x), obs, rows, q),
+                    (None, None) => module_forward(|x| agent.forward(x), obs, rows, q),
                 },
                 actions,
             )

@@ -15,11 +15,12 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::LearnerError;
-use crate::acting::{GreedyActor, masked_argmax, q_values};
+use crate::acting::{GreedyActor, masked_argmax, module_forward, q_values};
 use crate::adam::Adam;
 use crate::agent::{AgentNetwork, build_agent};
 use crate::checkpoint::{ADAM, AGENT, CheckpointTensors, MIXER, Network, load_vars, sorted_vars};
 use crate::config::LearnerConfig;
+use crate::fast::FastEngine;
 use crate::policy::LearnedPolicy;
 use crate::replay::{ReplayBuffer, ReplayShape, Sample};
 
@@ -127,6 +128,11 @@ pub struct Trainer {
     actions: Vec<u8>,
     slots: Vec<usize>,
     chosen: Vec<u32>,
+    /// The fast path (`train.fast`): when present it does the updates and
+    /// the acting, and the candle networks are brought up to date from it
+    /// whenever they are read.
+    fast: Option<FastEngine>,
+    q: Vec<f32>,
 }
 
 impl std::fmt::Debug for Trainer {
@@ -194,9 +200,22 @@ impl Trainer {
             actions: vec![0; config.train.n_envs * n_agents],
             slots: Vec::new(),
             chosen: vec![0; config.train.n_envs * n_agents],
+            fast: None,
+            q: Vec::new(),
             config,
         };
         trainer.update_target()?;
+        if trainer.config.train.fast {
+            let engine = FastEngine::new(
+                &trainer.config,
+                obs_len,
+                state_len,
+                n_agents,
+                &trainer.online_vars,
+                &trainer.target_vars,
+            )?;
+            trainer.fast = Some(engine);
+        }
         Ok(trainer)
     }
 
@@ -221,16 +240,37 @@ impl Trainer {
         self.env_steps >= self.config.train.env_steps
     }
 
-    pub fn agent(&self) -> &dyn AgentNetwork {
-        self.agent.as_ref()
+    /// The online agent network (its weights brought up to date from the
+    /// fast path first, when that is training).
+    pub fn agent(&self) -> Result<&dyn AgentNetwork, LearnerError> {
+        self.sync_networks()?;
+        Ok(self.agent.as_ref())
     }
 
-    pub fn target_agent(&self) -> &dyn AgentNetwork {
-        self.target_agent.as_ref()
+    /// The target agent network, up to date like [`agent`](Self::agent).
+    pub fn target_agent(&self) -> Result<&dyn AgentNetwork, LearnerError> {
+        self.sync_networks()?;
+        Ok(self.target_agent.as_ref())
     }
 
-    pub fn mixer(&self) -> &dyn Mixer {
-        self.mixer.as_ref()
+    /// The online mixer, up to date like [`agent`](Self::agent).
+    pub fn mixer(&self) -> Result<&dyn Mixer, LearnerError> {
+        self.sync_networks()?;
+        Ok(self.mixer.as_ref())
+    }
+
+    /// Writes the fast path's weights into the candle networks (nothing to
+    /// do on the reference path).
+    fn sync_networks(&self) -> Result<(), LearnerError> {
+        match &self.fast {
+            Some(engine) => engine.export(&self.online_vars, &self.target_vars),
+            None => Ok(()),
+        }
+    }
+
+    /// Whether updates and acting run on the fast path.
+    pub fn is_fast(&self) -> bool {
+        self.fast.is_some()
     }
 
     pub fn replay(&self) -> &ReplayBuffer {
@@ -331,8 +371,11 @@ impl Trainer {
     fn choose_actions(&mut self, epsilon: f64) -> Result<(), LearnerError> {
         let rows = self.actions.len();
         if epsilon < 1.0 {
-            let q = q_values(self.agent.as_ref(), &self.buffers.obs, rows)?;
-            masked_argmax(&q, &self.buffers.avail, &mut self.chosen);
+            match self.fast.as_mut() {
+                Some(engine) => engine.q_values(&self.buffers.obs, rows, &mut self.q),
+                None => self.q = q_values(self.agent.as_ref(), &self.buffers.obs, rows)?,
+            }
+            masked_argmax(&self.q, &self.buffers.avail, &mut self.chosen);
         }
         for row in 0..rows {
             let avail = &self.buffers.avail[row * N_ACTIONS..(row + 1) * N_ACTIONS];
@@ -351,10 +394,38 @@ impl Trainer {
     /// One TD update on a replay batch; returns its statistics.
     pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
         let t = &self.config.train;
+        self.replay.sample(t.batch_size, &mut self.replay_rng, &mut self.sample);
+        if let Some(engine) = self.fast.as_mut() {
+            let (updates, env_steps) = (self.updates, self.env_steps);
+            let stats = engine.update(&self.sample, t.gamma as f32, t.lr, t.grad_norm_clip).map_err(|d| {
+                LearnerError::Diverged { update: updates + 1, env_steps, what: d.what, value: d.value }
+            })?;
+            self.updates += 1;
+            if self.updates.is_multiple_of(t.target_update_interval) {
+                self.update_target()?;
+            }
+            return Ok(stats);
+        }
+        let (stats, grads) = self.reference_gradients()?;
+        let grad_norm = self.adam.grad_norm(&grads)?;
+        if !grad_norm.is_finite() {
+            return Err(self.diverged("gradient norm", grad_norm));
+        }
+        self.adam.step_with_norm(&grads, grad_norm, t.grad_norm_clip)?;
+        self.updates += 1;
+        if self.updates.is_multiple_of(t.target_update_interval) {
+            self.update_target()?;
+        }
+        Ok(UpdateStats { grad_norm, ..stats })
+    }
+
+    /// The reference path's loss on the current sample (`self.sample`) and
+    /// its gradients, through candle's autograd (`grad_norm` left 0).
+    fn reference_gradients(&self) -> Result<(UpdateStats, candle_core::backprop::GradStore), LearnerError> {
+        let t = &self.config.train;
         let shape = self.replay.shape();
-        let (batch, n_agents) = (t.batch_size, shape.n_agents);
+        let (batch, n_agents) = (self.sample.rewards.len(), shape.n_agents);
         let rows = batch * n_agents;
-        self.replay.sample(batch, &mut self.replay_rng, &mut self.sample);
         let s = &self.sample;
         let device = Device::Cpu;
         let obs = Tensor::from_slice(&s.obs, (rows, shape.obs_len), &device)?;
@@ -382,36 +453,28 @@ impl Trainer {
         let q_tot = self.mixer.mix(&q_taken, &state)?;
         let td = (q_tot - targets)?;
         let loss = td.sqr()?.mean_all()?;
-        let loss_value = f64::from(loss.to_scalar::<f32>()?);
-        let diverged = |what, value| LearnerError::Diverged {
-            update: self.updates + 1,
-            env_steps: self.env_steps,
-            what,
-            value,
-        };
-        if !loss_value.is_finite() {
-            return Err(diverged("TD loss", loss_value));
-        }
-        let grads = loss.backward()?;
-        let grad_norm = self.adam.grad_norm(&grads)?;
-        if !grad_norm.is_finite() {
-            return Err(diverged("gradient norm", grad_norm));
-        }
-        self.adam.step_with_norm(&grads, grad_norm, t.grad_norm_clip)?;
-        self.updates += 1;
-        if self.updates.is_multiple_of(t.target_update_interval) {
-            self.update_target()?;
-        }
-        Ok(UpdateStats {
-            loss: loss_value,
-            grad_norm,
+        let stats = UpdateStats {
+            loss: f64::from(loss.to_scalar::<f32>()?),
+            grad_norm: 0.0,
             td_error_abs: f64::from(td.abs()?.mean_all()?.to_scalar::<f32>()?),
             q_taken_mean: f64::from(q_taken.mean_all()?.to_scalar::<f32>()?),
-        })
+        };
+        if !stats.loss.is_finite() {
+            return Err(self.diverged("TD loss", stats.loss));
+        }
+        Ok((stats, loss.backward()?))
+    }
+
+    fn diverged(&self, what: &'static str, value: f64) -> LearnerError {
+        LearnerError::Diverged { update: self.updates + 1, env_steps: self.env_steps, what, value }
     }
 
     /// Copies the online networks into the targets.
     pub fn update_target(&mut self) -> Result<(), LearnerError> {
+        if let Some(engine) = self.fast.as_mut() {
+            engine.update_target();
+            return Ok(());
+        }
         for (online, target) in &self.var_pairs {
             target.set(online.as_tensor())?;
         }
@@ -424,6 +487,7 @@ impl Trainer {
         let n_episodes = self.config.train.eval_episodes;
         let mut actor = GreedyActor::default();
         let agent = self.agent.as_ref();
+        let mut fast = self.fast.as_mut();
         let mut episodes = Vec::with_capacity(n_episodes as usize);
         for j in 0..n_episodes {
             let index = 1 + self.evaluations * u64::from(n_episodes) + u64::from(j);
@@ -431,7 +495,17 @@ impl Trainer {
             self.eval_env.reset(seed);
             let mut actions = vec![env_grid::Action::Stay; self.eval_env.n_agents()];
             while !self.eval_env.is_done() {
-                actor.act(&self.eval_env, |x| agent.forward(x), &mut actions)?;
+                actor.act(
+                    &self.eval_env,
+                    |obs, rows, q| match fast.as_deref_mut() {
+                        Some(engine) => {
+                            engine.q_values(obs, rows, q);
+                            Ok(())
+                        }
+                        None => module_forward(|x| agent.forward(x), obs, rows, q),
+                    },
+                    &mut actions,
+                )?;
                 self.eval_env.step(&actions)?;
             }
             episodes.push(self.eval_env.metrics());
@@ -447,10 +521,14 @@ impl Trainer {
 
     /// Networks, targets and optimiser moments, named for a safetensors file.
     pub fn checkpoint_tensors(&self) -> Result<CheckpointTensors, LearnerError> {
+        self.sync_networks()?;
         let mut out = CheckpointTensors::default();
         out.insert_network(Network::Online, &self.online_vars)?;
         out.insert_network(Network::Target, &self.target_vars)?;
-        out.extend(self.adam.state_tensors(ADAM));
+        match &self.fast {
+            Some(engine) => out.extend(engine.moment_tensors(ADAM)?.into_iter().collect()),
+            None => out.extend(self.adam.state_tensors(ADAM)),
+        }
         Ok(out)
     }
 
@@ -465,7 +543,7 @@ impl Trainer {
             evaluations: self.evaluations,
             pending_update_steps: self.pending_update_steps,
             next_eval_at: self.next_eval_at,
-            adam_steps: self.adam.steps_taken(),
+            adam_steps: self.fast.as_ref().map_or(self.adam.steps_taken(), FastEngine::steps_taken),
             exploration_rng: RngState::of(&self.exploration_rng),
             replay_rng: RngState::of(&self.replay_rng),
         }
@@ -489,7 +567,13 @@ impl Trainer {
         }
         load_vars(&self.online_vars, tensors, Network::Online)?;
         load_vars(&self.target_vars, tensors, Network::Target)?;
-        self.adam.restore(tensors.as_map(), ADAM, state.adam_steps)?;
+        match self.fast.as_mut() {
+            Some(engine) => {
+                engine.import(&self.online_vars, &self.target_vars)?;
+                engine.restore_moments(tensors.as_map(), ADAM, state.adam_steps)?;
+            }
+            None => self.adam.restore(tensors.as_map(), ADAM, state.adam_steps)?,
+        }
         self.replay.read_from(replay)?;
         self.env_steps = state.env_steps;
         self.episodes = state.episodes;
@@ -598,4 +682,61 @@ impl StatsMean {
     fn mean(&self, field: impl Fn(&UpdateStats) -> f64) -> Option<f64> {
         (self.n > 0).then(|| field(&self.sum) / self.n as f64)
     }
+}
+
+#[cfg(test)]
+impl Trainer {
+    /// One replay batch drawn with `seed`, differentiated on both paths:
+    /// (reference, fast) statistics, named gradients of every trained
+    /// variable, and the online agent's action values of the batch's
+    /// observations. The trainer must be on the reference path.
+    pub(crate) fn both_paths(&mut self, seed: u64) -> Result<PathComparison, LearnerError> {
+        assert!(self.fast.is_none(), "compare from a reference-path trainer");
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        self.replay.sample(self.config.train.batch_size, &mut rng, &mut self.sample);
+        let (reference_stats, grads) = self.reference_gradients()?;
+        let trainable = named_trainable(self.agent.as_ref(), self.mixer.as_ref(), &self.online_vars)?;
+        let mut reference_grads = Vec::new();
+        for (name, var) in &trainable {
+            let grad = grads.get(var.as_tensor()).map(|g| g.flatten_all()?.to_vec1::<f32>()).transpose()?;
+            reference_grads.push((name.clone(), grad.unwrap_or_else(|| vec![0.0; var.elem_count()])));
+        }
+        let rows = self.sample.actions.len();
+        let reference_q = q_values(self.agent.as_ref(), &self.sample.obs, rows)?;
+        let (obs_len, state_len, n_agents) =
+            (self.batch.obs_len(), self.batch.state_len(), self.batch.n_agents());
+        let mut engine = FastEngine::new(
+            &self.config,
+            obs_len,
+            state_len,
+            n_agents,
+            &self.online_vars,
+            &self.target_vars,
+        )?;
+        let fast_stats = engine
+            .gradients(&self.sample, self.config.train.gamma as f32)
+            .map_err(|d| self.diverged(d.what, d.value))?;
+        let mut fast_grads = Vec::new();
+        for (name, tensor) in engine.gradient_tensors()? {
+            fast_grads.push((name, tensor.flatten_all()?.to_vec1::<f32>()?));
+        }
+        let mut fast_q = Vec::new();
+        engine.q_values(&self.sample.obs, rows, &mut fast_q);
+        let reference_norm = self.adam.grad_norm(&grads)?;
+        Ok(PathComparison {
+            reference: (
+                UpdateStats { grad_norm: reference_norm, ..reference_stats },
+                reference_grads,
+                reference_q,
+            ),
+            fast: (fast_stats, fast_grads, fast_q),
+        })
+    }
+}
+
+/// What [`Trainer::both_paths`] measured on each path.
+#[cfg(test)]
+pub(crate) struct PathComparison {
+    pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
+    pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
 }

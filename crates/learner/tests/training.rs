@@ -84,14 +84,15 @@ fn targets_are_copied_every_interval() {
     let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
     trainer.train_batch().unwrap();
     let obs = candle_core::Tensor::ones(
-        (3, trainer.agent().widths()[0]),
+        (3, trainer.agent().unwrap().widths()[0]),
         candle_core::DType::F32,
         &candle_core::Device::Cpu,
     )
     .unwrap();
     let same = |t: &Trainer| {
-        let a = t.agent().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
-        let b = t.target_agent().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
+        let a = t.agent().unwrap().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
+        let b =
+            t.target_agent().unwrap().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
         a == b
     };
     assert!(same(&trainer), "targets start as copies");
@@ -105,8 +106,15 @@ fn targets_are_copied_every_interval() {
 
 #[test]
 fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
-    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
-        let config = tiny_config(algo, 1_200);
+    // On both paths: the fast one (the default) and candle's autograd.
+    for (algo, fast) in [
+        (LearnerAlgorithm::Qmix, true),
+        (LearnerAlgorithm::KanMix, true),
+        (LearnerAlgorithm::Qmix, false),
+        (LearnerAlgorithm::KanMix, false),
+    ] {
+        let mut config = tiny_config(algo, 1_200);
+        config.train.fast = fast;
         let mut whole = Trainer::new(config.clone(), world(), 2, 9).unwrap();
         let mut rows = Vec::new();
         while !whole.is_done() {
@@ -129,13 +137,36 @@ fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
         while !second.is_done() {
             resumed_rows.extend(second.train_batch().unwrap());
         }
-        assert_eq!(rows, resumed_rows, "{}", algo.name());
+        assert_eq!(rows, resumed_rows, "{} (fast {fast})", algo.name());
         let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
         for (name, t) in a.as_map() {
             let u = &b.as_map()[name];
             let diff = (t - u).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
-            assert_eq!(diff, 0.0, "{} tensor {name}", algo.name());
+            assert_eq!(diff, 0.0, "{} (fast {fast}) tensor {name}", algo.name());
         }
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_run_on_each_path_and_the_paths_agree_closely() {
+    let run = |algo, fast| {
+        let mut config = tiny_config(algo, 800);
+        config.train.fast = fast;
+        let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+        let mut rows = Vec::new();
+        while !trainer.is_done() {
+            rows.extend(trainer.train_batch().unwrap());
+        }
+        rows
+    };
+    for algo in [LearnerAlgorithm::Vdn, LearnerAlgorithm::KanMix] {
+        let (fast, fast_again, reference) = (run(algo, true), run(algo, true), run(algo, false));
+        assert_eq!(fast, fast_again, "{}: same seed, same rows", algo.name());
+        assert_eq!(reference, run(algo, false), "{}: same seed, same rows (reference)", algo.name());
+        // Different rounding, the same learning: the first updates' losses agree closely.
+        let first_loss = |rows: &[learner::EpisodeRow]| rows.iter().find_map(|r| r.loss).unwrap();
+        let (a, b) = (first_loss(&fast), first_loss(&reference));
+        assert!((a - b).abs() <= 1e-3 * b.abs(), "{}: first losses {a} vs {b}", algo.name());
     }
 }
 

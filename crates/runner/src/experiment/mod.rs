@@ -223,12 +223,23 @@ fn check(dir: &Path, spec: &Spec, shard: Shard) -> Result<()> {
     if stored != *spec {
         bail!("{} was made with other options", dir.join("experiment.toml").display());
     }
-    let todo: Vec<String> =
-        shard.take(&spec.grid()).iter().filter(|r| status::todo(dir, spec, r).is_some()).map(Run::id).collect();
+    let todo: Vec<String> = shard
+        .take(&spec.grid())
+        .iter()
+        .filter(|r| status::todo(dir, spec, r).is_some())
+        .map(Run::id)
+        .collect();
     if todo.is_empty() {
         return Ok(());
     }
-    bail!("shard {}/{} of {} has {} run(s) to do: {}", shard.index, shard.count, dir.display(), todo.len(), todo.join(", "))
+    bail!(
+        "shard {}/{} of {} has {} run(s) to do: {}",
+        shard.index,
+        shard.count,
+        dir.display(),
+        todo.len(),
+        todo.join(", ")
+    )
 }
 
 pub fn run(args: &ExperimentArgs) -> Result<()> {

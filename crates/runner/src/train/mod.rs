@@ -96,7 +96,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     }
     let mut trainer = Trainer::new(resolved.learner.clone(), world, args.env.agents, args.seed)
         .with_context(|| format!("--agents {} on {}", args.env.agents, resolved.run.map))?;
-    report_sizes(&trainer, &resolved);
+    report_sizes(&trainer, &resolved)?;
     let wall_offset = resume_point(&mut trainer, out)?;
     train_to_budget(args, &resolved, &mut trainer, wall_offset)?;
     finish(args, &trainer)
@@ -250,8 +250,9 @@ fn finish(args: &TrainArgs, trainer: &Trainer) -> Result<()> {
     Ok(())
 }
 
-fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) {
-    let obs_len = trainer.agent().widths()[0];
+fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()> {
+    let (agent_net, mixer) = (trainer.agent()?, trainer.mixer()?);
+    let obs_len = agent_net.widths()[0];
     let agent = &resolved.learner.agent;
     let mlp = mlp_params(&agent_widths(AgentKind::Mlp, agent, obs_len));
     let kan_widths = agent_widths(AgentKind::Kan, agent, obs_len);
@@ -259,12 +260,13 @@ fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) {
     note!(
         "{}: agent {:?} ({} parameters; MLP agent {mlp}, KAN agent {kan_widths:?} {kan}), mixer {} parameters, replay {:.1} MB ({} bytes per transition)",
         resolved.learner.algo.name(),
-        trainer.agent().widths(),
-        trainer.agent().n_params(),
-        trainer.mixer().n_params(),
+        agent_net.widths(),
+        agent_net.n_params(),
+        mixer.n_params(),
         trainer.replay().heap_bytes() as f64 / 1e6,
         trainer.replay().shape().bytes_per_transition(),
     );
+    Ok(())
 }
 
 fn opt(v: Option<f64>) -> String {

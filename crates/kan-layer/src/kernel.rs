@@ -1,0 +1,932 @@
+//! [`KanKernel`]: one f32 KAN layer as kernels over plain slices, the
+//! engine under [`KanLinear`](crate::KanLinear)'s f32 forward and backward
+//! passes, for callers that keep their parameters in their own buffers (a
+//! learner's flat parameter vector, say) and want no tensor graph.
+//!
+//! Of an input's G + k + 1 features (the base activation and the G + k
+//! bases) at most k + 2 are nonzero, so a dense product of features and
+//! weights spends almost half its work on zeros, and building the dense
+//! features costs as much again. The kernels work on the nonzero features
+//! only: input by input, each row adds `act·w₀ + Σₘ Bₘ·w_{first+m}` to its
+//! output, where the input's k + 2 weight rows (a few KiB) stay in the L1
+//! cache while every row of a 32-row block passes over them. The fused
+//! weight pads each input's spline rows with k zero rows on both sides (so
+//! the bases that fall off the ends of the grid need no test) and each row
+//! to a multiple of 16 outputs (so the inner loops run over whole vectors).
+//!
+//! The inner loops are compiled for AVX-512, AVX2 and plain x86-64 (picked
+//! at run time) from one source; each output is one chain of `mul_add` in
+//! a fixed order, so every path, and every thread count, gives the same bits.
+
+use crate::bases::{LayerKnots, MAX_NONZERO};
+use crate::simd::{self, CompactFeatures, OFF_GRID, uniform_cubic_compact};
+use crate::{BaseActivation, KanConfig, KanError};
+
+/// Rows per block: the block's outputs (128 × 64 floats) stay in L1.
+pub(crate) const BLOCK_ROWS: usize = 128;
+
+/// Rows the narrow path handles at once (two 16-lane vectors).
+const STRIP: usize = 32;
+
+/// Lanes the fused rows are padded to.
+const LANES: usize = 16;
+
+/// The f32 kernels of one KAN layer: its knots, base activation and shape.
+///
+/// Parameters are passed in on every call: `base` [out, in], `spline`
+/// [out, in, G+k] and `scaler` [out, in], row-major as the layer's tensors
+/// hold them, fused by [`fuse`](Self::fuse) into one buffer of
+/// [`fused_len`](Self::fused_len) elements whose layout is the kernel's
+/// own. Inputs are `rows × in`, outputs `rows × out`, row-major.
+///
+/// ```
+/// use kan_layer::{KanConfig, KanKernel, KanScratch};
+///
+/// let config = KanConfig::new();
+/// let (n_in, n_out) = (2, 3);
+/// let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+/// let kernel = KanKernel::new(&config, n_in, n_out, &grid)?;
+/// let base = vec![0.5f32; n_out * n_in];
+/// let spline = vec![0.1f32; n_out * n_in * config.n_bases()];
+/// let mut fused = vec![0f32; kernel.fused_len()];
+/// kernel.fuse(&base, &spline, None, &mut fused);
+///
+/// let x = [0.3f32, -0.2, 0.9, 0.0]; // two rows
+/// let mut y = [0f32; 6];
+/// let mut scratch = KanScratch::default();
+/// kernel.forward(&x, &fused, &mut y, &mut scratch);
+///
+/// let dy = [1f32; 6];
+/// let mut d_fused = vec![0f32; kernel.fused_len()];
+/// let mut dx = [0f32; 4];
+/// kernel.backward(&x, &fused, &dy, &mut d_fused, Some(&mut dx), &mut scratch);
+/// let (mut d_base, mut d_spline) = (vec![0f32; base.len()], vec![0f32; spline.len()]);
+/// kernel.unfuse_grad(&d_fused, &mut d_base, &mut d_spline, None);
+/// # Ok::<(), kan_layer::KanError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct KanKernel {
+    knots: LayerKnots,
+    activation: BaseActivation,
+    n_out: usize,
+}
+
+/// Reusable buffers of [`KanKernel`]'s passes (one per thread). Any scratch
+/// serves any kernel; it grows to the largest layer it has served.
+#[derive(Debug, Default)]
+pub struct KanScratch {
+    /// A block of inputs, input-major.
+    xt: Vec<f32>,
+    compact: CompactFeatures,
+    /// A block of outputs or output gradients, rows padded to whole vectors.
+    out: Vec<f32>,
+}
+
+/// The fused weight's geometry.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Geometry {
+    /// Outputs (unpadded).
+    pub(crate) n_out: usize,
+    /// Weight rows per input: the base row, k zero rows, G + k spline rows, k zero rows.
+    pub(crate) rows_per_input: usize,
+    /// Outputs padded to whole vectors.
+    pub(crate) width: usize,
+    pub(crate) order: usize,
+}
+
+impl Geometry {
+    /// Offset of input `i`'s block.
+    pub(crate) fn input(self, i: usize) -> usize {
+        i * self.rows_per_input * self.width
+    }
+
+    /// Row of basis `basis` (0-based) within an input's block.
+    pub(crate) fn basis_row(self, basis: usize) -> usize {
+        1 + self.order + basis
+    }
+}
+
+impl KanKernel {
+    /// The kernels of a layer of `config` with `n_in` inputs, `n_out`
+    /// outputs and knots `grid` ([in, G+2k+1] row-major, as the layer's
+    /// `grid` tensor holds them).
+    pub fn new(config: &KanConfig, n_in: usize, n_out: usize, grid: &[f32]) -> Result<Self, KanError> {
+        crate::linear::check_build(
+            config,
+            &[n_in, n_out],
+            candle_core::DType::F32,
+            &candle_core::Device::Cpu,
+        )?;
+        let expected = n_in * config.n_knots();
+        if grid.len() != expected {
+            return Err(KanError::Config(format!(
+                "a grid of {n_in} inputs × {} knots has {expected} values, got {}",
+                config.n_knots(),
+                grid.len()
+            )));
+        }
+        if let Some(at) = grid.iter().position(|g| !g.is_finite()) {
+            return Err(KanError::Config(format!("grid value {at} is {}", grid[at])));
+        }
+        let knots = grid.iter().map(|&g| f64::from(g)).collect::<Vec<_>>();
+        let knots = LayerKnots::new(knots.into(), n_in, config.spline_order);
+        Ok(KanKernel::from_knots(knots, config.base_activation, n_out))
+    }
+
+    pub(crate) fn from_knots(knots: LayerKnots, activation: BaseActivation, n_out: usize) -> Self {
+        KanKernel { knots, activation, n_out }
+    }
+
+    /// Input width.
+    pub fn n_in(&self) -> usize {
+        self.knots.n_in
+    }
+
+    /// Output width.
+    pub fn n_out(&self) -> usize {
+        self.n_out
+    }
+
+    /// Bases per input: G + k.
+    pub fn n_bases(&self) -> usize {
+        self.knots.n_bases()
+    }
+
+    fn geometry(&self) -> Geometry {
+        let order = self.knots.order;
+        Geometry {
+            n_out: self.n_out,
+            rows_per_input: 1 + self.n_bases() + 2 * order,
+            width: self.n_out.div_ceil(LANES) * LANES,
+            order,
+        }
+    }
+
+    /// Elements of the fused weight.
+    pub fn fused_len(&self) -> usize {
+        let g = self.geometry();
+        self.n_in() * g.rows_per_input * g.width
+    }
+
+    /// Writes the fused weight of `base` and `spline` (scaled by `scaler`
+    /// when given; pass `None` when `spline` is already scaled or the layer
+    /// has no scaler).
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape.
+    pub fn fuse(&self, base: &[f32], spline: &[f32], scaler: Option<&[f32]>, fused: &mut [f32]) {
+        let (n_in, n_out, nb, g) = (self.n_in(), self.n_out, self.n_bases(), self.geometry());
+        assert_eq!(base.len(), n_out * n_in, "base weight length");
+        assert_eq!(spline.len(), n_out * n_in * nb, "spline weight length");
+        assert_eq!(fused.len(), self.fused_len(), "fused weight length");
+        if let Some(s) = scaler {
+            assert_eq!(s.len(), n_out * n_in, "scaler length");
+        }
+        fused.fill(0.0);
+        for i in 0..n_in {
+            let block = &mut fused[g.input(i)..g.input(i + 1)];
+            for o in 0..n_out {
+                let edge = o * n_in + i;
+                block[o] = base[edge];
+                let scale = scaler.map_or(1.0, |s| s[edge]);
+                for c in 0..nb {
+                    block[g.basis_row(c) * g.width + o] = spline[edge * nb + c] * scale;
+                }
+            }
+        }
+    }
+
+    /// Adds the gradients of the base and spline weights (and of the
+    /// scaler) given the gradient of the fused weight: the chain rule
+    /// through [`fuse`](Self::fuse). Without `scaler` the spline gradient is
+    /// that of the fused spline; with `Some((spline, scaler, d_scaler))` (the
+    /// values that were fused) it is that of the unscaled one, and the
+    /// scaler's gradient is added to `d_scaler`.
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape.
+    pub fn unfuse_grad(
+        &self,
+        d_fused: &[f32],
+        d_base: &mut [f32],
+        d_spline: &mut [f32],
+        mut scaler: Option<(&[f32], &[f32], &mut [f32])>,
+    ) {
+        let (n_in, n_out, nb, g) = (self.n_in(), self.n_out, self.n_bases(), self.geometry());
+        assert_eq!(d_fused.len(), self.fused_len(), "fused gradient length");
+        assert!(d_base.len() == n_out * n_in && d_spline.len() == n_out * n_in * nb);
+        if let Some((spline, scale, d_scale)) = &scaler {
+            assert!(
+                spline.len() == n_out * n_in * nb
+                    && scale.len() == n_out * n_in
+                    && d_scale.len() == n_out * n_in
+            );
+        }
+        for i in 0..n_in {
+            let block = &d_fused[g.input(i)..g.input(i + 1)];
+            for o in 0..n_out {
+                let edge = o * n_in + i;
+                d_base[edge] += block[o];
+                let grads = (0..nb).map(|c| block[g.basis_row(c) * g.width + o]);
+                match scaler.as_mut() {
+                    None => {
+                        for (d, grad) in d_spline[edge * nb..(edge + 1) * nb].iter_mut().zip(grads) {
+                            *d += grad;
+                        }
+                    }
+                    Some((spline, scale, d_scale)) => {
+                        let mut total = 0f32;
+                        let weights = &spline[edge * nb..(edge + 1) * nb];
+                        for ((d, grad), &w) in
+                            d_spline[edge * nb..(edge + 1) * nb].iter_mut().zip(grads).zip(weights)
+                        {
+                            *d += grad * scale[edge];
+                            total += grad * w;
+                        }
+                        d_scale[edge] += total;
+                    }
+                }
+            }
+        }
+    }
+
+    /// y (`rows × out`) = the layer at x (`rows × in`) with fused weight `fused`.
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape.
+    pub fn forward(&self, x: &[f32], fused: &[f32], y: &mut [f32], scratch: &mut KanScratch) {
+        let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
+        let rows = x.len() / n_in;
+        assert!(x.len() == rows * n_in && y.len() == rows * n_out && fused.len() == self.fused_len());
+        let k1 = self.knots.order + 1;
+        for start in (0..rows).step_by(BLOCK_ROWS) {
+            let r = (rows - start).min(BLOCK_ROWS);
+            let padded = self.padded_rows(r);
+            self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, false, scratch);
+            let KanScratch { compact, out, .. } = scratch;
+            out.clear();
+            out.resize(padded * g.width, 0.0);
+            let c = &*compact;
+            if self.is_narrow() {
+                let nb = self.n_bases();
+                simd::narrow_forward(g, n_in, padded, k1, nb, c.len, fused, &c.act, &c.first, &c.values, out);
+            } else {
+                simd::forward_block(g, n_in, r, k1, c.len, fused, &c.act, &c.first, &c.values, out);
+            }
+            for (y_row, out_row) in
+                y[start * n_out..(start + r) * n_out].chunks_exact_mut(n_out).zip(out.chunks_exact(g.width))
+            {
+                y_row.copy_from_slice(&out_row[..n_out]);
+            }
+        }
+    }
+
+    /// Layers of at most 16 outputs vectorise over rows (16 or 32 at a
+    /// time) instead of over outputs, which would leave most lanes idle.
+    fn is_narrow(&self) -> bool {
+        self.n_out <= LANES
+    }
+
+    /// Rows a block of `rows` is computed over: whole strips on the narrow path.
+    fn padded_rows(&self, rows: usize) -> usize {
+        if self.is_narrow() { rows.div_ceil(STRIP) * STRIP } else { rows }
+    }
+
+    /// The backward pass at x given dy = dL/dy (`rows × out`): **adds**
+    /// dL/d fused to `d_fused` and, when `dx` is given, **writes** dL/dx
+    /// (`rows × in`) into it.
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape.
+    pub fn backward(
+        &self,
+        x: &[f32],
+        fused: &[f32],
+        dy: &[f32],
+        d_fused: &mut [f32],
+        mut dx: Option<&mut [f32]>,
+        scratch: &mut KanScratch,
+    ) {
+        let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
+        let rows = x.len() / n_in;
+        assert!(x.len() == rows * n_in && dy.len() == rows * n_out);
+        assert!(fused.len() == self.fused_len() && d_fused.len() == self.fused_len());
+        if let Some(dx) = dx.as_deref() {
+            assert_eq!(dx.len(), rows * n_in, "dx length");
+        }
+        let k1 = self.knots.order + 1;
+        let nb = self.n_bases();
+        for start in (0..rows).step_by(BLOCK_ROWS) {
+            let r = (rows - start).min(BLOCK_ROWS);
+            let padded = self.padded_rows(r);
+            self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, dx.is_some(), scratch);
+            let KanScratch { compact, out, xt } = scratch;
+            let dy_block = &dy[start * n_out..(start + r) * n_out];
+            out.clear();
+            out.resize(padded * g.width, 0.0);
+            let c = &*compact;
+            if self.is_narrow() {
+                // dy output-major (`width × padded`), zero in the padding rows.
+                for (row, dy_row) in dy_block.chunks_exact(n_out).enumerate() {
+                    for (o, &v) in dy_row.iter().enumerate() {
+                        out[o * padded + row] = v;
+                    }
+                }
+                simd::narrow_backward(
+                    g, n_in, padded, k1, nb, c.len, &c.act, &c.first, &c.values, out, d_fused,
+                );
+                if dx.is_some() {
+                    simd::narrow_dx(
+                        g, n_in, r, padded, n_out, k1, c.len, fused, &c.dact, &c.first, &c.derivs, dy_block,
+                        xt,
+                    );
+                }
+            } else {
+                for (out_row, dy_row) in out.chunks_exact_mut(g.width).zip(dy_block.chunks_exact(n_out)) {
+                    out_row[..n_out].copy_from_slice(dy_row);
+                }
+                // dL/dx lands input-major in `xt` (the inputs are no longer needed).
+                let dxt: &mut [f32] = if dx.is_some() { xt } else { &mut [] };
+                simd::backward_block(
+                    g, n_in, r, k1, c.len, fused, &c.act, &c.dact, &c.first, &c.values, &c.derivs, out,
+                    d_fused, dxt,
+                );
+            }
+            if let Some(dx) = dx.as_deref_mut() {
+                for (row, dx_row) in dx[start * n_in..(start + r) * n_in].chunks_exact_mut(n_in).enumerate() {
+                    for (i, slot) in dx_row.iter_mut().enumerate() {
+                        *slot = xt[i * padded + row];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Transposes a block of inputs into `scratch.xt` (`n_in × rows`, rows
+    /// past `x`'s padded with zeros) and computes their compact features.
+    fn prepare(&self, x: &[f32], x_rows: usize, rows: usize, derivs: bool, scratch: &mut KanScratch) {
+        let n_in = self.n_in();
+        let KanScratch { xt, compact, .. } = scratch;
+        xt.clear();
+        xt.resize(rows * n_in, 0.0);
+        // In 16 × 16 tiles, so reads and writes both stay in a few cache lines.
+        const TILE: usize = 16;
+        for r0 in (0..x_rows).step_by(TILE) {
+            for i0 in (0..n_in).step_by(TILE) {
+                for r in r0..(r0 + TILE).min(x_rows) {
+                    let x_row = &x[r * n_in..(r + 1) * n_in];
+                    for i in i0..(i0 + TILE).min(n_in) {
+                        xt[i * rows + r] = x_row[i];
+                    }
+                }
+            }
+        }
+        let order = self.knots.order;
+        compact.resize(rows * n_in, order, derivs);
+        if uniform_cubic_compact(&self.knots, self.activation, xt, rows, derivs, compact) {
+            return;
+        }
+        let (mut values, mut d) = ([0.0; MAX_NONZERO], [0.0; MAX_NONZERO]);
+        let len = compact.len;
+        for (e, &x) in xt.iter().enumerate() {
+            let x = f64::from(x);
+            compact.act[e] = self.activation.value(x) as f32;
+            if derivs {
+                compact.dact[e] = self.activation.derivative(x) as f32;
+            }
+            let first = self.knots.eval(e / rows, x, &mut values, if derivs { Some(&mut d) } else { None });
+            compact.first[e] = first.map_or(OFF_GRID, |first| first as i32);
+            for m in 0..=order {
+                compact.values[m * len + e] = values[m] as f32;
+                if derivs {
+                    compact.derivs[m * len + e] = d[m] as f32;
+                }
+            }
+        }
+    }
+}
+
+/// The first weight row of an entry's nonzero bases (`None`: off the grid).
+#[inline(always)]
+fn spline_rows(g: Geometry, first: i32) -> Option<usize> {
+    // first ≥ −k, so the row is ≥ 1: the pad rows catch the bases off either end.
+    (first != OFF_GRID).then(|| (1 + g.order as i32 + first) as usize)
+}
+
+macro_rules! by_panels {
+    ($width:expr, $panel:ident, $($arg:expr),*) => {{
+        let mut column = 0;
+        while column < $width {
+            match $width - column {
+                n if n >= 64 => $panel::<64>($($arg,)* column),
+                48 => $panel::<48>($($arg,)* column),
+                32 => $panel::<32>($($arg,)* column),
+                _ => $panel::<16>($($arg,)* column),
+            }
+            column += ($width - column).min(64);
+        }
+    }};
+}
+
+/// `W` lanes of a slice from `at`.
+#[inline(always)]
+fn lanes<const W: usize>(v: &[f32], at: usize) -> &[f32; W] {
+    v[at..at + W].try_into().expect("a panel lies inside the row")
+}
+
+#[inline(always)]
+fn lanes_mut<const W: usize>(v: &mut [f32], at: usize) -> &mut [f32; W] {
+    (&mut v[at..at + W]).try_into().expect("a panel lies inside the row")
+}
+
+/// `out` (`rows × width`) += the layer's outputs of a block, input by input.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn forward_block_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    by_panels!(g.width, forward_panel, g, n_in, rows, k1, len, fused, act, first, values, out);
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn forward_panel<const W: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+    column: usize,
+) {
+    let w = g.width;
+    for i in 0..n_in {
+        let block = &fused[g.input(i)..g.input(i + 1)];
+        let w0 = lanes::<W>(block, column);
+        let entries = i * rows..(i + 1) * rows;
+        let (act, first) = (&act[entries.clone()], &first[entries.clone()]);
+        for r in 0..rows {
+            let e = i * rows + r;
+            let y = lanes_mut::<W>(out, r * w + column);
+            let a = act[r];
+            match spline_rows(g, first[r]) {
+                Some(row) if k1 == 4 => {
+                    let at = row * w + column;
+                    let (w1, w2, w3, w4) = (
+                        lanes::<W>(block, at),
+                        lanes::<W>(block, at + w),
+                        lanes::<W>(block, at + 2 * w),
+                        lanes::<W>(block, at + 3 * w),
+                    );
+                    let (v0, v1, v2, v3) =
+                        (values[e], values[len + e], values[2 * len + e], values[3 * len + e]);
+                    for l in 0..W {
+                        y[l] = v3.mul_add(
+                            w4[l],
+                            v2.mul_add(w3[l], v1.mul_add(w2[l], v0.mul_add(w1[l], a.mul_add(w0[l], y[l])))),
+                        );
+                    }
+                }
+                Some(row) => {
+                    for l in 0..W {
+                        y[l] = a.mul_add(w0[l], y[l]);
+                    }
+                    for m in 0..k1 {
+                        let (v, wm) = (values[m * len + e], lanes::<W>(block, (row + m) * w + column));
+                        for l in 0..W {
+                            y[l] = v.mul_add(wm[l], y[l]);
+                        }
+                    }
+                }
+                None => {
+                    for l in 0..W {
+                        y[l] = a.mul_add(w0[l], y[l]);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The backward pass of a block: `d_fused` += features ⊗ dy, and with
+/// `dxt`, dL/dx input-major into it (`n_in × rows`).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn backward_block_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    dact: &[f32],
+    first: &[i32],
+    values: &[f32],
+    derivs: &[f32],
+    dy: &[f32],
+    d_fused: &mut [f32],
+    dxt: &mut [f32],
+) {
+    // An empty `dxt`: no input gradient wanted.
+    let want_dx = !dxt.is_empty();
+    if want_dx {
+        dxt[..n_in * rows].fill(0.0);
+    }
+    by_panels!(
+        g.width,
+        backward_panel,
+        g,
+        n_in,
+        rows,
+        k1,
+        len,
+        fused,
+        act,
+        dact,
+        first,
+        values,
+        derivs,
+        dy,
+        d_fused,
+        dxt,
+        want_dx
+    );
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn backward_panel<const W: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    dact: &[f32],
+    first: &[i32],
+    values: &[f32],
+    derivs: &[f32],
+    dy: &[f32],
+    d_fused: &mut [f32],
+    dxt: &mut [f32],
+    want_dx: bool,
+    column: usize,
+) {
+    let w = g.width;
+    for i in 0..n_in {
+        let block = &fused[g.input(i)..g.input(i + 1)];
+        let d_block = &mut d_fused[g.input(i)..g.input(i + 1)];
+        for r in 0..rows {
+            let e = i * rows + r;
+            let g0 = lanes::<W>(dy, r * w + column);
+            let a = act[e];
+            let row = spline_rows(g, first[e]);
+            {
+                let d0 = lanes_mut::<W>(d_block, column);
+                for l in 0..W {
+                    d0[l] = a.mul_add(g0[l], d0[l]);
+                }
+            }
+            if let Some(row) = row {
+                for m in 0..k1 {
+                    let v = values[m * len + e];
+                    let dm = lanes_mut::<W>(d_block, (row + m) * w + column);
+                    for l in 0..W {
+                        dm[l] = v.mul_add(g0[l], dm[l]);
+                    }
+                }
+            }
+            if want_dx {
+                // Σ_o dy_o·(act'·w₀ₒ + Σₘ B'ₘ·wₘₒ), lanes summed in a fixed order.
+                let w0 = lanes::<W>(block, column);
+                let da = dact[e];
+                let mut t = [0f32; W];
+                for l in 0..W {
+                    t[l] = da * w0[l];
+                }
+                if let Some(row) = row {
+                    for m in 0..k1 {
+                        let (dm, wm) = (derivs[m * len + e], lanes::<W>(block, (row + m) * w + column));
+                        for l in 0..W {
+                            t[l] = dm.mul_add(wm[l], t[l]);
+                        }
+                    }
+                }
+                let mut sums = [0f32; LANES];
+                for (t, g0) in t.chunks_exact(LANES).zip(g0.chunks_exact(LANES)) {
+                    for l in 0..LANES {
+                        sums[l] = g0[l].mul_add(t[l], sums[l]);
+                    }
+                }
+                dxt[e] += sums.iter().sum::<f32>();
+            }
+        }
+    }
+}
+
+/// Basis `j`'s values over `S` rows: each row's value of its `m`-th nonzero
+/// basis where `j = first + m`, else 0.
+#[inline(always)]
+fn basis_lanes<const S: usize>(
+    j: i32,
+    k1: usize,
+    first: &[i32; S],
+    values: &[f32],
+    len: usize,
+    e0: usize,
+) -> [f32; S] {
+    let mut offset = [0i32; S];
+    for l in 0..S {
+        offset[l] = j - first[l];
+    }
+    let mut out = [0f32; S];
+    for m in 0..k1 {
+        let v = lanes::<S>(values, m * len + e0);
+        for l in 0..S {
+            out[l] = if offset[l] == m as i32 { v[l] } else { out[l] };
+        }
+    }
+    out
+}
+
+/// y += a·b over `S` lanes.
+#[inline(always)]
+fn fma_lanes<const S: usize>(y: &mut [f32; S], a: &[f32; S], b: f32) {
+    for l in 0..S {
+        y[l] = a[l].mul_add(b, y[l]);
+    }
+}
+
+#[inline(always)]
+fn lanes_i32<const S: usize>(v: &[i32], at: usize) -> &[i32; S] {
+    v[at..at + S].try_into().expect("a strip lies inside the block")
+}
+
+/// The narrow forward pass over a block of `rows` (a multiple of [`STRIP`])
+/// rows: `out` (`rows × width`) = the outputs, accumulated in registers over
+/// every input, 16 or 32 rows × up to 16 outputs at a time.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_forward_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    macro_rules! go {
+        ($no:literal, $s:literal) => {
+            narrow_forward_strips::<$no, $s>(g, n_in, rows, k1, nb, len, fused, act, first, values, out)
+        };
+    }
+    match g.n_out {
+        w if w <= 4 => go!(4, 32),
+        w if w <= 8 => go!(8, 32),
+        w if w <= 12 => go!(12, 16),
+        _ => go!(16, 16),
+    }
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn narrow_forward_strips<const NO: usize, const S: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    let w = g.width;
+    for r0 in (0..rows).step_by(S) {
+        let mut acc = [[0f32; S]; NO];
+        for i in 0..n_in {
+            let e0 = i * rows + r0;
+            let block = &fused[g.input(i)..g.input(i + 1)];
+            let a = lanes::<S>(act, e0);
+            let w0 = lanes::<NO>(block, 0);
+            for o in 0..NO {
+                fma_lanes(&mut acc[o], a, w0[o]);
+            }
+            let f = lanes_i32::<S>(first, e0);
+            for j in 0..nb {
+                let feature = basis_lanes::<S>(j as i32, k1, f, values, len, e0);
+                let wj = lanes::<NO>(block, g.basis_row(j) * w);
+                for o in 0..NO {
+                    fma_lanes(&mut acc[o], &feature, wj[o]);
+                }
+            }
+        }
+        for l in 0..S.min(rows - r0) {
+            let y = &mut out[(r0 + l) * w..(r0 + l) * w + NO];
+            for o in 0..NO {
+                y[o] = acc[o][l];
+            }
+        }
+    }
+}
+
+/// The narrow backward pass's weight gradient: `d_fused` += Σ_rows
+/// features ⊗ dy, with dy output-major in `dyt` (`width × rows`, zero in
+/// padding rows), as per-lane partial sums added up in a fixed order.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_backward_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dyt: &[f32],
+    d_fused: &mut [f32],
+) {
+    macro_rules! go {
+        ($no:literal, $s:literal) => {
+            narrow_backward_strips::<$no, $s>(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused)
+        };
+    }
+    match g.n_out {
+        w if w <= 4 => go!(4, 32),
+        w if w <= 8 => go!(8, 32),
+        w if w <= 12 => go!(12, 16),
+        _ => go!(16, 16),
+    }
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn narrow_backward_strips<const NO: usize, const S: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dyt: &[f32],
+    d_fused: &mut [f32],
+) {
+    let w = g.width;
+    for i in 0..n_in {
+        let d_block = &mut d_fused[g.input(i)..g.input(i + 1)];
+        // Feature 0 is the base activation, feature 1 + j basis j.
+        for feature in 0..=nb {
+            let mut partial = [[0f32; S]; NO];
+            for r0 in (0..rows).step_by(S) {
+                let e0 = i * rows + r0;
+                let values_here = if feature == 0 {
+                    *lanes::<S>(act, e0)
+                } else {
+                    basis_lanes::<S>(feature as i32 - 1, k1, lanes_i32::<S>(first, e0), values, len, e0)
+                };
+                for o in 0..NO {
+                    let dy = lanes::<S>(dyt, o * rows + r0);
+                    let p = &mut partial[o];
+                    for l in 0..S {
+                        p[l] = values_here[l].mul_add(dy[l], p[l]);
+                    }
+                }
+            }
+            let row = if feature == 0 { 0 } else { g.basis_row(feature - 1) };
+            for o in 0..NO {
+                d_block[row * w + o] += partial[o].iter().sum::<f32>();
+            }
+        }
+    }
+}
+
+/// The narrow backward pass's input gradient, input-major into `dxt`
+/// (`n_in × padded`): per entry Σ_o dy_o·(act'·w₀ₒ + Σₘ B'ₘ·wₘₒ).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_dx_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    padded: usize,
+    n_out: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    dact: &[f32],
+    first: &[i32],
+    derivs: &[f32],
+    dy: &[f32],
+    dxt: &mut [f32],
+) {
+    let w = g.width;
+    for i in 0..n_in {
+        let block = &fused[g.input(i)..g.input(i + 1)];
+        for r in 0..rows {
+            let e = i * padded + r;
+            let dy = &dy[r * n_out..(r + 1) * n_out];
+            let mut total = 0f32;
+            let row = spline_rows(g, first[e]);
+            for (o, &g0) in dy.iter().enumerate() {
+                let mut t = dact[e] * block[o];
+                if let Some(row) = row {
+                    for m in 0..k1 {
+                        t = derivs[m * len + e].mul_add(block[(row + m) * w + o], t);
+                    }
+                }
+                total = g0.mul_add(t, total);
+            }
+            dxt[e] = total;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Dense reference: every feature evaluated, the product summed in f64.
+    fn reference(kernel: &KanKernel, x: &[f32], base: &[f32], spline: &[f32]) -> Vec<f64> {
+        let (n_in, n_out, nb) = (kernel.n_in(), kernel.n_out(), kernel.n_bases());
+        let rows = x.len() / n_in;
+        let mut y = vec![0f64; rows * n_out];
+        let mut values = [0.0; MAX_NONZERO];
+        for r in 0..rows {
+            for i in 0..n_in {
+                let xv = f64::from(x[r * n_in + i]);
+                let mut bases = vec![0f64; nb];
+                if let Some(first) = kernel.knots.eval(i, xv, &mut values, None) {
+                    for m in 0..=kernel.knots.order {
+                        let index = first + m as isize;
+                        if index >= 0 && (index as usize) < nb {
+                            bases[index as usize] = values[m];
+                        }
+                    }
+                }
+                for o in 0..n_out {
+                    let edge = o * n_in + i;
+                    y[r * n_out + o] += kernel.activation.value(xv) * f64::from(base[edge]);
+                    for (c, b) in bases.iter().enumerate() {
+                        y[r * n_out + o] += b * f64::from(spline[edge * nb + c]);
+                    }
+                }
+            }
+        }
+        y
+    }
+
+    #[test]
+    fn blocks_edges_and_off_grid_inputs_match_the_dense_reference() {
+        for (n_in, n_out, rows, order) in
+            [(3, 2, 1, 3), (5, 7, 49, 3), (4, 33, 100, 2), (2, 1, 97, 1), (3, 17, 33, 4)]
+        {
+            let config = KanConfig::new().with_spline_order(order);
+            let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+            let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
+            let nb = config.n_bases();
+            let value = |i: usize, salt: usize| (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0;
+            let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
+            let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
+            let mut fused = vec![f32::NAN; kernel.fused_len()];
+            kernel.fuse(&base, &spline, None, &mut fused);
+            // Inputs sweep past both ends of the extended grid.
+            let x: Vec<f32> = (0..rows * n_in).map(|i| ((i * 13 % 41) as f32 - 20.0) / 8.0).collect();
+            let mut y = vec![f32::NAN; rows * n_out];
+            kernel.forward(&x, &fused, &mut y, &mut KanScratch::default());
+            for (got, want) in y.iter().zip(reference(&kernel, &x, &base, &spline)) {
+                assert!((f64::from(*got) - want).abs() <= 1e-5 * (1.0 + want.abs()), "{got} vs {want}");
+            }
+        }
+    }
+}

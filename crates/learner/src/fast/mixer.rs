@@ -1,0 +1,392 @@
+//! The three mixers on flat parameters, forward and backward by hand.
+//!
+//! QMIX's four hypernetwork first layers all read the state, so they are
+//! one product `state · [W_w1 | W_b1 | W_wf | W_v]` (stored side by side,
+//! transposed); the second layers follow pymarl's `QMixer`.
+
+use skinny_gemm::{Mat, gemm};
+
+use super::layout::Layout;
+use qmix_mixer::MixerKind;
+
+/// Where QMIX's variables lie.
+#[derive(Debug, Clone)]
+pub(crate) struct Qmix {
+    n_agents: usize,
+    state_len: usize,
+    embed: usize,
+    hyper: usize,
+    /// [S × F] with F = He + E + He + E (hyper_w1.0, hyper_b1, hyper_w_final.0, value.0).
+    first_w: usize,
+    first_b: usize,
+    /// hyper_w1.2 transposed [He × N·E] and its bias.
+    w1_w: usize,
+    w1_b: usize,
+    /// hyper_w_final.2 transposed [He × E] and its bias.
+    wf_w: usize,
+    wf_b: usize,
+    /// value.2 transposed [E × 1] and its bias.
+    v_w: usize,
+    v_b: usize,
+}
+
+/// A mixer kind with its parameters' places.
+#[derive(Debug, Clone)]
+pub(crate) enum FastMixer {
+    None { n_agents: usize },
+    Vdn,
+    Qmix(Qmix),
+}
+
+/// What QMIX's training forward keeps for the backward pass.
+#[derive(Debug, Default)]
+pub(crate) struct MixerActs {
+    /// [B × F] after the first layers (ReLU on the three hidden parts).
+    first: Vec<f32>,
+    /// Pre-abs hypernetwork outputs: [B × N·E] and [B × E].
+    pre_w1: Vec<f32>,
+    pre_wf: Vec<f32>,
+    /// Pre-ELU mixing layer [B × E] and its output.
+    pre_hidden: Vec<f32>,
+    hidden: Vec<f32>,
+}
+
+/// Buffers of the backward pass.
+#[derive(Debug, Default)]
+pub(crate) struct MixerBuffers {
+    d_first: Vec<f32>,
+    d_pre_w1: Vec<f32>,
+    d_pre_wf: Vec<f32>,
+    dv: Vec<f32>,
+    transposed: Vec<f32>,
+    value: Vec<f32>,
+}
+
+impl FastMixer {
+    /// Appends the variables of the candle mixer named `prefix.*` to `layout`.
+    pub fn new(
+        kind: MixerKind,
+        config: &qmix_mixer::MixerConfig,
+        n_agents: usize,
+        state_len: usize,
+        prefix: &str,
+        layout: &mut Layout,
+    ) -> FastMixer {
+        match kind {
+            MixerKind::None => FastMixer::None { n_agents },
+            MixerKind::Vdn => FastMixer::Vdn,
+            MixerKind::Qmix => {
+                let (e, he, s, n) = (config.embed, config.hypernet_embed, state_len, n_agents);
+                let name = |part: &str| format!("{prefix}.{part}");
+                let f = he + e + he + e;
+                let first_w = layout.reserve(s * f);
+                let first_b = layout.reserve(f);
+                let mut column = 0;
+                for (part, width) in
+                    [("hyper_w1.0", he), ("hyper_b1", e), ("hyper_w_final.0", he), ("value.0", e)]
+                {
+                    layout.transposed(name(&format!("{part}.weight")), width, s, first_w + column, f);
+                    layout.copied(name(&format!("{part}.bias")), vec![width], first_b + column);
+                    column += width;
+                }
+                let mut second = |part: &str, n_out: usize, n_in: usize| {
+                    let w = layout.reserve(n_in * n_out);
+                    layout.transposed(name(&format!("{part}.weight")), n_out, n_in, w, n_out);
+                    let b = layout.reserve(n_out);
+                    layout.copied(name(&format!("{part}.bias")), vec![n_out], b);
+                    (w, b)
+                };
+                let (w1_w, w1_b) = second("hyper_w1.2", n * e, he);
+                let (wf_w, wf_b) = second("hyper_w_final.2", e, he);
+                let (v_w, v_b) = second("value.2", 1, e);
+                FastMixer::Qmix(Qmix {
+                    n_agents,
+                    state_len,
+                    embed: e,
+                    hyper: he,
+                    first_w,
+                    first_b,
+                    w1_w,
+                    w1_b,
+                    wf_w,
+                    wf_b,
+                    v_w,
+                    v_b,
+                })
+            }
+        }
+    }
+
+    /// Columns of the mixed value.
+    pub fn n_outputs(&self) -> usize {
+        match self {
+            FastMixer::None { n_agents } => *n_agents,
+            _ => 1,
+        }
+    }
+
+    /// `q_tot` (`batch × n_outputs`) of the agents' values `qs` (`batch × n_agents`).
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward(
+        &self,
+        params: &[f32],
+        qs: &[f32],
+        state: &[f32],
+        batch: usize,
+        acts: &mut MixerActs,
+        buffers: &mut MixerBuffers,
+        q_tot: &mut Vec<f32>,
+    ) {
+        match self {
+            FastMixer::None { .. } => {
+                q_tot.clear();
+                q_tot.extend_from_slice(qs);
+            }
+            FastMixer::Vdn => {
+                let n = qs.len() / batch.max(1);
+                q_tot.clear();
+                q_tot.extend(qs.chunks_exact(n.max(1)).map(|row| row.iter().sum::<f32>()));
+            }
+            FastMixer::Qmix(m) => m.forward(params, qs, state, batch, acts, buffers, q_tot),
+        }
+    }
+
+    /// From `dq_tot` (`batch × n_outputs`): adds the mixer's parameter
+    /// gradients to `grads` and writes d loss / d qs into `d_qs`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn backward(
+        &self,
+        params: &[f32],
+        qs: &[f32],
+        state: &[f32],
+        batch: usize,
+        acts: &MixerActs,
+        dq_tot: &[f32],
+        grads: &mut [f32],
+        buffers: &mut MixerBuffers,
+        d_qs: &mut Vec<f32>,
+    ) {
+        match self {
+            FastMixer::None { .. } => {
+                d_qs.clear();
+                d_qs.extend_from_slice(dq_tot);
+            }
+            FastMixer::Vdn => {
+                let n = qs.len() / batch.max(1);
+                d_qs.clear();
+                d_qs.extend(dq_tot.iter().flat_map(|&d| std::iter::repeat_n(d, n)));
+            }
+            FastMixer::Qmix(m) => m.backward(params, qs, state, batch, acts, dq_tot, grads, buffers, d_qs),
+        }
+    }
+}
+
+fn add_bias(out: &mut [f32], width: usize, stride: usize, rows: usize, bias: &[f32]) {
+    for r in 0..rows {
+        for (o, &b) in out[r * stride..r * stride + width].iter_mut().zip(bias) {
+            *o += b;
+        }
+    }
+}
+
+/// Σ over rows of a `rows × width` block (rows `stride` apart), added to `out`.
+fn add_column_sums(block: &[f32], rows: usize, width: usize, stride: usize, out: &mut [f32]) {
+    for r in 0..rows {
+        for (o, &v) in out[..width].iter_mut().zip(&block[r * stride..r * stride + width]) {
+            *o += v;
+        }
+    }
+}
+
+impl Qmix {
+    fn width(&self) -> usize {
+        2 * (self.hyper + self.embed)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn forward(
+        &self,
+        params: &[f32],
+        qs: &[f32],
+        state: &[f32],
+        batch: usize,
+        acts: &mut MixerActs,
+        buffers: &mut MixerBuffers,
+        q_tot: &mut Vec<f32>,
+    ) {
+        let (n, e, he, s, f) = (self.n_agents, self.embed, self.hyper, self.state_len, self.width());
+        let (b1_at, wf_at, v_at) = (he, he + e, he + e + he);
+        let MixerActs { first, pre_w1, pre_wf, pre_hidden, hidden } = acts;
+        first.resize(batch * f, 0.0);
+        gemm(
+            Mat::rows(state, batch, s, s),
+            Mat::rows(&params[self.first_w..self.first_w + s * f], s, f, f),
+            0.0,
+            first,
+            f,
+        );
+        add_bias(first, f, f, batch, &params[self.first_b..self.first_b + f]);
+        for row in first.chunks_exact_mut(f) {
+            for (i, v) in row.iter_mut().enumerate() {
+                // ReLU on the hidden layers of the three two-layer hypernetworks.
+                if !(b1_at..wf_at).contains(&i) {
+                    *v = v.max(0.0);
+                }
+            }
+        }
+        pre_w1.resize(batch * n * e, 0.0);
+        gemm(
+            Mat::rows(first, batch, he, f),
+            Mat::rows(&params[self.w1_w..self.w1_w + he * n * e], he, n * e, n * e),
+            0.0,
+            pre_w1,
+            n * e,
+        );
+        add_bias(pre_w1, n * e, n * e, batch, &params[self.w1_b..self.w1_b + n * e]);
+        pre_wf.resize(batch * e, 0.0);
+        gemm(
+            Mat::rows(&first[wf_at..], batch, he, f),
+            Mat::rows(&params[self.wf_w..self.wf_w + he * e], he, e, e),
+            0.0,
+            pre_wf,
+            e,
+        );
+        add_bias(pre_wf, e, e, batch, &params[self.wf_b..self.wf_b + e]);
+        let value = &mut buffers.value;
+        value.resize(batch, 0.0);
+        gemm(
+            Mat::rows(&first[v_at..], batch, e, f),
+            Mat::rows(&params[self.v_w..self.v_w + e], e, 1, 1),
+            0.0,
+            value,
+            1,
+        );
+        let v_bias = params[self.v_b];
+        pre_hidden.resize(batch * e, 0.0);
+        hidden.resize(batch * e, 0.0);
+        q_tot.clear();
+        for b in 0..batch {
+            let (q, w1) = (&qs[b * n..(b + 1) * n], &pre_w1[b * n * e..(b + 1) * n * e]);
+            let pre = &mut pre_hidden[b * e..(b + 1) * e];
+            pre.copy_from_slice(&first[b * f + b1_at..b * f + b1_at + e]);
+            for (agent, &qa) in q.iter().enumerate() {
+                for (p, &w) in pre.iter_mut().zip(&w1[agent * e..(agent + 1) * e]) {
+                    *p += qa * w.abs();
+                }
+            }
+            let h = &mut hidden[b * e..(b + 1) * e];
+            let mut total = value[b] + v_bias;
+            for ((h, &p), &wf) in h.iter_mut().zip(pre.iter()).zip(&pre_wf[b * e..(b + 1) * e]) {
+                *h = if p > 0.0 { p } else { p.exp() - 1.0 };
+                total += *h * wf.abs();
+            }
+            q_tot.push(total);
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn backward(
+        &self,
+        params: &[f32],
+        qs: &[f32],
+        state: &[f32],
+        batch: usize,
+        acts: &MixerActs,
+        dq_tot: &[f32],
+        grads: &mut [f32],
+        buffers: &mut MixerBuffers,
+        d_qs: &mut Vec<f32>,
+    ) {
+        let (n, e, he, s, f) = (self.n_agents, self.embed, self.hyper, self.state_len, self.width());
+        let (b1_at, wf_at, v_at) = (he, he + e, he + e + he);
+        let MixerActs { first, pre_w1, pre_wf, pre_hidden, hidden } = acts;
+        let MixerBuffers { d_first, d_pre_w1, d_pre_wf, dv, transposed, .. } = buffers;
+        d_first.clear();
+        d_first.resize(batch * f, 0.0);
+        d_pre_w1.resize(batch * n * e, 0.0);
+        d_pre_wf.resize(batch * e, 0.0);
+        dv.resize(batch, 0.0);
+        d_qs.clear();
+        d_qs.resize(batch * n, 0.0);
+        let sign = |x: f32| {
+            if x > 0.0 {
+                1.0
+            } else if x < 0.0 {
+                -1.0
+            } else {
+                0.0
+            }
+        };
+        for b in 0..batch {
+            let dq = dq_tot[b];
+            dv[b] = dq;
+            let (pre, h) = (&pre_hidden[b * e..(b + 1) * e], &hidden[b * e..(b + 1) * e]);
+            let pwf = &pre_wf[b * e..(b + 1) * e];
+            let d_b1 = &mut d_first[b * f + b1_at..b * f + b1_at + e];
+            for j in 0..e {
+                d_pre_wf[b * e + j] = dq * h[j] * sign(pwf[j]);
+                let d_hidden = dq * pwf[j].abs();
+                // ELU'(p) = 1 for p > 0, else e^p.
+                d_b1[j] = d_hidden * if pre[j] > 0.0 { 1.0 } else { pre[j].exp() };
+            }
+            let w1 = &pre_w1[b * n * e..(b + 1) * n * e];
+            for agent in 0..n {
+                let qa = qs[b * n + agent];
+                let mut d_q = 0f32;
+                for j in 0..e {
+                    let w = w1[agent * e + j];
+                    d_q += d_b1[j] * w.abs();
+                    d_pre_w1[b * n * e + agent * e + j] = qa * d_b1[j] * sign(w);
+                }
+                d_qs[b * n + agent] = d_q;
+            }
+        }
+        // Second layers: weights (A = hidden activations, transposed), biases, and their inputs' gradients.
+        let parts = [
+            (0, he, self.w1_w, self.w1_b, n * e, &d_pre_w1[..]),
+            (wf_at, he, self.wf_w, self.wf_b, e, &d_pre_wf[..]),
+            (v_at, e, self.v_w, self.v_b, 1, &dv[..]),
+        ];
+        for (column, n_in, w, bias, n_out, delta) in parts {
+            gemm(
+                Mat::transposed(&first[column..], batch, n_in, f),
+                Mat::rows(delta, batch, n_out, n_out),
+                1.0,
+                &mut grads[w..w + n_in * n_out],
+                n_out,
+            );
+            add_column_sums(delta, batch, n_out, n_out, &mut grads[bias..bias + n_out]);
+            // d input = delta · W, W = the stored Wᵀ transposed back ([n_out × n_in]).
+            transposed.resize(n_out * n_in, 0.0);
+            for p in 0..n_in {
+                for o in 0..n_out {
+                    transposed[o * n_in + p] = params[w + p * n_out + o];
+                }
+            }
+            gemm(
+                Mat::rows(delta, batch, n_out, n_out),
+                Mat::rows(transposed, n_out, n_in, n_in),
+                0.0,
+                &mut d_first[column..],
+                f,
+            );
+            // Through the ReLU (its output is `first`).
+            for b in 0..batch {
+                for c in column..column + n_in {
+                    if first[b * f + c] <= 0.0 {
+                        d_first[b * f + c] = 0.0;
+                    }
+                }
+            }
+        }
+        // The fused first layer.
+        gemm(
+            Mat::transposed(state, batch, s, s),
+            Mat::rows(d_first, batch, f, f),
+            1.0,
+            &mut grads[self.first_w..self.first_w + s * f],
+            f,
+        );
+        add_column_sums(d_first, batch, f, f, &mut grads[self.first_b..self.first_b + f]);
+    }
+}

@@ -1,0 +1,459 @@
+//! The fast training path: the learner update and acting over flat `f32`
+//! buffers, with hand-written forward and backward passes, instead of
+//! candle's tensor graph.
+//!
+//! Why: an update is ~0.2 GFLOP of small, skinny products plus dozens of
+//! element-wise steps; through candle each step allocates a tensor and
+//! walks it once more, and its GEMM uses AVX2 only, so the update ran at a
+//! fifth of the core's speed. Here every buffer is allocated once, the
+//! products use [`skinny_gemm`] (AVX-512 where the CPU has it), the online
+//! and target agents read `next_obs` in one pass, and Adam with the global
+//! norm clip is one loop over one contiguous parameter buffer.
+//!
+//! The candle networks stay: they draw the initial weights, name the
+//! tensors of checkpoints, and are the reference this path is tested
+//! against (`tests/fast_path.rs`: values and gradients of every parameter,
+//! every agent network × mixer). [`Layout`] maps each named candle
+//! variable into the flat buffer, so a checkpoint written by either path
+//! loads into the other.
+
+mod kan;
+mod layout;
+mod mixer;
+mod mlp;
+#[cfg(test)]
+mod tests;
+
+use candle_core::Tensor;
+use candle_nn::VarMap;
+use env_grid::N_ACTIONS;
+
+use crate::LearnerError;
+use crate::acting::masked_argmax;
+use crate::agent::{agent_widths, kan_config};
+use crate::config::{AgentKind, LearnerConfig};
+use crate::replay::Sample;
+use crate::trainer::UpdateStats;
+use kan::{KanActs, KanBuffers, KanNet};
+pub(crate) use layout::Layout;
+use mixer::{FastMixer, MixerActs, MixerBuffers};
+use mlp::{Mlp, MlpActs};
+
+/// The agent network on flat parameters.
+#[derive(Debug, Clone)]
+pub(crate) enum FastAgent {
+    Mlp(Mlp),
+    Kan(KanNet),
+}
+
+/// Buffers of the agent passes.
+#[derive(Debug, Default)]
+pub(crate) struct AgentBuffers {
+    mlp_hidden: [Vec<f32>; 2],
+    mlp_fused: Vec<f32>,
+    mlp_backward: [Vec<f32>; 3],
+    mlp_acts: MlpActs,
+    kan: KanBuffers,
+    kan_acts: KanActs,
+    /// The KAN's fused weights of the online and target parameters.
+    kan_fused: Vec<Vec<f32>>,
+    kan_fused_target: Vec<Vec<f32>>,
+    /// Which online parameters `kan_fused` was built from (`None`: stale).
+    kan_fused_version: Option<u64>,
+}
+
+/// The agent network of `config` for observations of `obs_len`, with its
+/// variables (named as the candle network names them under `prefix`)
+/// appended to `layout`; a KAN's knots come from the tensors `get` finds.
+pub(crate) fn fast_agent(
+    config: &LearnerConfig,
+    obs_len: usize,
+    prefix: &str,
+    layout: &mut Layout,
+    get: &dyn Fn(&str) -> Option<Tensor>,
+) -> Result<FastAgent, LearnerError> {
+    let widths = agent_widths(config.agent_kind(), &config.agent, obs_len);
+    Ok(match config.agent_kind() {
+        AgentKind::Mlp => FastAgent::Mlp(Mlp::new(&widths, prefix, layout)),
+        AgentKind::Kan => {
+            FastAgent::Kan(KanNet::new(&kan_config(&config.agent), &widths, prefix, layout, get)?)
+        }
+    })
+}
+
+impl FastAgent {
+    /// Action values (`rows × 9`) of `rows` observations with parameters
+    /// `params` at `version` (fused KAN weights are rebuilt only when the
+    /// version changes).
+    pub fn infer(
+        &self,
+        params: &[f32],
+        version: u64,
+        x: &[f32],
+        rows: usize,
+        buffers: &mut AgentBuffers,
+        q: &mut Vec<f32>,
+    ) {
+        match self {
+            FastAgent::Mlp(mlp) => mlp.infer(params, x, rows, &mut buffers.mlp_hidden, q),
+            FastAgent::Kan(kan) => {
+                if buffers.kan_fused_version != Some(version) {
+                    kan.fuse(params, &mut buffers.kan_fused);
+                    buffers.kan_fused_version = Some(version);
+                }
+                kan.infer(&buffers.kan_fused, x, rows, &mut buffers.kan, q);
+            }
+        }
+    }
+}
+
+/// Buffers of one update, kept between updates.
+#[derive(Debug, Default)]
+struct UpdateBuffers {
+    agent: AgentBuffers,
+    mixer_acts: MixerActs,
+    mixer: MixerBuffers,
+    next_online: Vec<f32>,
+    next_target: Vec<f32>,
+    target_qs: Vec<f32>,
+    target_tot: Vec<f32>,
+    q: Vec<f32>,
+    q_taken: Vec<f32>,
+    q_tot: Vec<f32>,
+    dq_tot: Vec<f32>,
+    d_qs: Vec<f32>,
+    best: Vec<u32>,
+}
+
+/// The networks, their targets and Adam's moments as flat buffers.
+#[derive(Debug)]
+pub(crate) struct FastEngine {
+    layout: Layout,
+    agent: FastAgent,
+    /// Where the agent's parameters end and the mixer's begin.
+    agent_len: usize,
+    mixer: FastMixer,
+    params: Vec<f32>,
+    target: Vec<f32>,
+    grads: Vec<f32>,
+    first_moment: Vec<f32>,
+    second_moment: Vec<f32>,
+    /// Adam steps taken; also the version of `params`.
+    steps: u64,
+    n_agents: usize,
+    buffers: UpdateBuffers,
+    acting: AgentBuffers,
+}
+
+/// Where the fast path's Adam constants come from: PyTorch's defaults, as
+/// the reference [`Adam`](crate::Adam) uses.
+const BETA1: f32 = 0.9;
+const BETA2: f32 = 0.999;
+const EPS: f32 = 1e-8;
+
+impl FastEngine {
+    /// The fast twin of the networks in `online` and `target` (the candle
+    /// networks the trainer built, named `agent.*` and `mixer.*`).
+    pub fn new(
+        config: &LearnerConfig,
+        obs_len: usize,
+        state_len: usize,
+        n_agents: usize,
+        online: &VarMap,
+        target: &VarMap,
+    ) -> Result<FastEngine, LearnerError> {
+        let mut layout = Layout::default();
+        let get = var_getter(online);
+        let agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
+        let agent_len = layout.len();
+        let mixer = FastMixer::new(
+            config.mixer_kind(),
+            &config.mixer,
+            n_agents,
+            state_len,
+            crate::checkpoint::MIXER,
+            &mut layout,
+        );
+        let len = layout.len();
+        let mut engine = FastEngine {
+            layout,
+            agent,
+            agent_len,
+            mixer,
+            params: vec![0.0; len],
+            target: vec![0.0; len],
+            grads: vec![0.0; len],
+            first_moment: vec![0.0; len],
+            second_moment: vec![0.0; len],
+            steps: 0,
+            n_agents,
+            buffers: UpdateBuffers::default(),
+            acting: AgentBuffers::default(),
+        };
+        engine.import(online, target)?;
+        Ok(engine)
+    }
+
+    /// Takes the weights of the candle networks (after a checkpoint was loaded into them).
+    pub fn import(&mut self, online: &VarMap, target: &VarMap) -> Result<(), LearnerError> {
+        self.layout.import(&var_getter(online), &mut self.params)?;
+        self.layout.import(&var_getter(target), &mut self.target)?;
+        self.invalidate();
+        Ok(())
+    }
+
+    /// Writes the current weights into the candle networks' variables.
+    pub fn export(&self, online: &VarMap, target: &VarMap) -> Result<(), LearnerError> {
+        for (flat, vars) in [(&self.params, online), (&self.target, target)] {
+            let data =
+                vars.data().lock().map_err(|_| LearnerError::Config("var map lock poisoned".into()))?;
+            for (name, tensor) in self.layout.export(flat)? {
+                let var = data.get(&name).ok_or_else(|| {
+                    LearnerError::Config(format!("the candle network has no variable {name}"))
+                })?;
+                var.set(&tensor)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Adam's moments, named as the reference optimiser names them (`{prefix}.m.{name}`, `{prefix}.v.{name}`).
+    pub fn moment_tensors(&self, prefix: &str) -> Result<Vec<(String, Tensor)>, LearnerError> {
+        let mut out = Vec::new();
+        for (which, flat) in [("m", &self.first_moment), ("v", &self.second_moment)] {
+            for (name, tensor) in self.layout.export(flat)? {
+                out.push((format!("{prefix}.{which}.{name}"), tensor));
+            }
+        }
+        Ok(out)
+    }
+
+    /// Restores Adam's moments and step count from checkpoint tensors.
+    pub fn restore_moments(
+        &mut self,
+        tensors: &std::collections::HashMap<String, Tensor>,
+        prefix: &str,
+        steps: u64,
+    ) -> Result<(), LearnerError> {
+        for (which, flat) in [("m", &mut self.first_moment), ("v", &mut self.second_moment)] {
+            let get = |name: &str| tensors.get(&format!("{prefix}.{which}.{name}")).cloned();
+            self.layout.import(&get, flat)?;
+        }
+        self.steps = steps;
+        self.invalidate();
+        Ok(())
+    }
+
+    pub fn steps_taken(&self) -> u64 {
+        self.steps
+    }
+
+    fn invalidate(&mut self) {
+        self.acting.kan_fused_version = None;
+        self.buffers.agent.kan_fused_version = None;
+    }
+
+    /// Copies the online parameters into the target.
+    pub fn update_target(&mut self) {
+        self.target.copy_from_slice(&self.params);
+    }
+
+    /// Greedy-able action values of `rows` observations with the online agent.
+    pub fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) {
+        let params = &self.params[..self.agent_len];
+        self.agent.infer(params, self.steps, obs, rows, &mut self.acting, q);
+    }
+
+    /// One TD update on `sample`: double-Q targets through the target
+    /// mixer, the TD loss through the online mixer, gradients, the global
+    /// norm clip and Adam. Returns the statistics, or the non-finite value
+    /// that stopped it (nothing changes then).
+    pub fn update(
+        &mut self,
+        sample: &Sample,
+        gamma: f32,
+        lr: f64,
+        max_norm: f64,
+    ) -> Result<UpdateStats, Diverged> {
+        let stats = self.gradients(sample, gamma)?;
+        if !stats.grad_norm.is_finite() {
+            return Err(Diverged { what: "gradient norm", value: stats.grad_norm });
+        }
+        self.adam_step(stats.grad_norm, lr, max_norm);
+        Ok(stats)
+    }
+
+    /// The loss of `sample` and its gradient (into `self.grads`), without a step.
+    pub fn gradients(&mut self, sample: &Sample, gamma: f32) -> Result<UpdateStats, Diverged> {
+        let (n, batch) = (self.n_agents, sample.rewards.len());
+        let rows = batch * n;
+        let n_out = self.mixer.n_outputs();
+        let agent_len = self.agent_len;
+        let FastEngine { agent, mixer, params, target, grads, buffers: b, .. } = self;
+        // The agent's variables come first; the mixer's offsets are absolute.
+        let (online_agent, target_agent) = (&params[..agent_len], &target[..agent_len]);
+        let (online_mixer, target_mixer) = (&params[..], &target[..]);
+
+        // Double Q: the online agent picks each next action among the
+        // available ones, the target agent values it.
+        match agent {
+            FastAgent::Mlp(mlp) => mlp.infer_pair(
+                online_agent,
+                target_agent,
+                &sample.next_obs,
+                rows,
+                &mut b.agent.mlp_fused,
+                &mut b.agent.mlp_hidden,
+                &mut b.next_online,
+                &mut b.next_target,
+            ),
+            FastAgent::Kan(kan) => {
+                kan.fuse(online_agent, &mut b.agent.kan_fused);
+                kan.fuse(target_agent, &mut b.agent.kan_fused_target);
+                kan.infer(&b.agent.kan_fused, &sample.next_obs, rows, &mut b.agent.kan, &mut b.next_online);
+                kan.infer(
+                    &b.agent.kan_fused_target,
+                    &sample.next_obs,
+                    rows,
+                    &mut b.agent.kan,
+                    &mut b.next_target,
+                );
+            }
+        }
+        b.best.resize(rows, 0);
+        masked_argmax(&b.next_online, &sample.next_avail, &mut b.best);
+        b.target_qs.clear();
+        b.target_qs
+            .extend(b.best.iter().enumerate().map(|(row, &a)| b.next_target[row * N_ACTIONS + a as usize]));
+        mixer.forward(
+            target_mixer,
+            &b.target_qs,
+            &sample.next_state,
+            batch,
+            &mut b.mixer_acts,
+            &mut b.mixer,
+            &mut b.target_tot,
+        );
+
+        // The online pass, keeping what the backward pass needs.
+        match agent {
+            FastAgent::Mlp(mlp) => {
+                mlp.forward(online_agent, &sample.obs, rows, &mut b.agent.mlp_acts);
+                b.q.clone_from(b.agent.mlp_acts.outputs.last().expect("an MLP has a layer"));
+            }
+            FastAgent::Kan(kan) => {
+                kan.forward(&b.agent.kan_fused, &sample.obs, rows, &mut b.agent.kan_acts, &mut b.agent.kan);
+                b.q.clone_from(b.agent.kan_acts.outputs.last().expect("a KAN has a layer"));
+            }
+        }
+        b.q_taken.clear();
+        b.q_taken
+            .extend(sample.actions.iter().enumerate().map(|(row, &a)| b.q[row * N_ACTIONS + a as usize]));
+        mixer.forward(
+            online_mixer,
+            &b.q_taken,
+            &sample.state,
+            batch,
+            &mut b.mixer_acts,
+            &mut b.mixer,
+            &mut b.q_tot,
+        );
+
+        // Episodes end only at the time limit, so every target bootstraps.
+        let count = (batch * n_out) as f64;
+        let (mut loss, mut td_abs) = (0f64, 0f64);
+        b.dq_tot.clear();
+        for (j, &q_tot) in b.q_tot.iter().enumerate() {
+            let target = sample.rewards[j / n_out] + gamma * b.target_tot[j];
+            let td = q_tot - target;
+            loss += f64::from(td) * f64::from(td);
+            td_abs += f64::from(td.abs());
+            b.dq_tot.push(2.0 * td / count as f32);
+        }
+        let loss = loss / count;
+        if !loss.is_finite() {
+            return Err(Diverged { what: "TD loss", value: loss });
+        }
+
+        grads.fill(0.0);
+        mixer.backward(
+            online_mixer,
+            &b.q_taken,
+            &sample.state,
+            batch,
+            &b.mixer_acts,
+            &b.dq_tot,
+            grads,
+            &mut b.mixer,
+            &mut b.d_qs,
+        );
+        let agent_grads = &mut grads[..agent_len];
+        match agent {
+            FastAgent::Mlp(mlp) => mlp.backward(
+                online_agent,
+                &sample.obs,
+                rows,
+                &b.agent.mlp_acts,
+                &sample.actions,
+                &b.d_qs,
+                agent_grads,
+                &mut b.agent.mlp_backward,
+            ),
+            FastAgent::Kan(kan) => kan.backward(
+                online_agent,
+                &b.agent.kan_fused,
+                &sample.obs,
+                rows,
+                &b.agent.kan_acts,
+                &sample.actions,
+                &b.d_qs,
+                agent_grads,
+                &mut b.agent.kan,
+            ),
+        }
+        let grad_norm = grads.iter().map(|&g| f64::from(g) * f64::from(g)).sum::<f64>().sqrt();
+        let q_taken_mean = b.q_taken.iter().map(|&q| f64::from(q)).sum::<f64>() / rows as f64;
+        Ok(UpdateStats { loss, grad_norm, td_error_abs: td_abs / count, q_taken_mean })
+    }
+
+    /// Adam (PyTorch's, as the reference) with the gradient scaled so its
+    /// global norm is at most `max_norm`.
+    fn adam_step(&mut self, norm: f64, lr: f64, max_norm: f64) {
+        let scale = if norm > max_norm { (max_norm / (norm + 1e-6)) as f32 } else { 1.0 };
+        self.steps += 1;
+        let step = i32::try_from(self.steps).unwrap_or(i32::MAX);
+        let bias1 = (1.0 - f64::from(BETA1).powi(step)) as f32;
+        let bias2 = (1.0 - f64::from(BETA2).powi(step)) as f32;
+        let lr = lr as f32;
+        let parts = self
+            .params
+            .iter_mut()
+            .zip(&self.grads)
+            .zip(self.first_moment.iter_mut().zip(self.second_moment.iter_mut()));
+        for ((theta, &g), (m, v)) in parts {
+            let g = g * scale;
+            *m = BETA1 * *m + (1.0 - BETA1) * g;
+            *v = BETA2 * *v + (1.0 - BETA2) * g * g;
+            *theta -= lr * (*m / bias1) / ((*v / bias2).sqrt() + EPS);
+        }
+    }
+
+    /// The last update's gradient of every variable, named (for the
+    /// reference tests).
+    #[cfg(test)]
+    pub fn gradient_tensors(&self) -> Result<Vec<(String, Tensor)>, LearnerError> {
+        self.layout.export(&self.grads)
+    }
+}
+
+/// A non-finite loss or gradient norm.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Diverged {
+    pub what: &'static str,
+    pub value: f64,
+}
+
+/// Looks variables of `vars` up by name.
+pub(crate) fn var_getter(vars: &VarMap) -> impl Fn(&str) -> Option<Tensor> + '_ {
+    move |name: &str| vars.data().lock().ok().and_then(|data| data.get(name).map(|v| v.as_tensor().clone()))
+}

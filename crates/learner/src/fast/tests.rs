@@ -1,0 +1,106 @@
+//! The fast path against candle's autograd: action values, loss and the
+//! gradient of every trained variable, for every agent network × mixer.
+
+use std::sync::Arc;
+
+use env_grid::{EnvConfig, Grid, World};
+use mvpm_policy::LearnerAlgorithm;
+use proptest::prelude::*;
+
+use crate::{LearnerConfig, Trainer};
+
+/// 8×8 with walls, so masks and the state vary.
+const SMALL: &str = "\
+........
+..##....
+........
+.....#..
+.....#..
+........
+.#......
+........
+";
+
+fn world() -> Arc<World> {
+    let grid = Grid::parse(SMALL, "small").unwrap();
+    Arc::new(World::new(grid, EnvConfig::new(30)).unwrap())
+}
+
+/// A reference-path trainer whose buffer holds one batch of episodes and
+/// which never updated (so weights are the seed's draw).
+fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64) -> Trainer {
+    let mut config = LearnerConfig::new(algo);
+    config.train.fast = false;
+    config.train.n_envs = 2;
+    config.train.batch_size = 16;
+    config.train.learning_starts = usize::MAX;
+    config.train.buffer_transitions = 1_000;
+    // ε = 1: the episodes are random walks; the values below are all the networks'.
+    config.train.epsilon_anneal_steps = u64::MAX;
+    let mut trainer = Trainer::new(config, world(), n_agents, seed).unwrap();
+    trainer.train_batch().unwrap();
+    trainer
+}
+
+/// |a − b| ≤ 1e-5 · max |b| (and a floor for all-zero tensors), element by element.
+fn assert_close(what: &str, fast: &[f32], reference: &[f32]) {
+    assert_eq!(fast.len(), reference.len(), "{what}: lengths");
+    let scale = reference.iter().fold(1e-6f32, |m, v| m.max(v.abs()));
+    for (i, (a, b)) in fast.iter().zip(reference).enumerate() {
+        assert!((a - b).abs() <= 1e-5 * scale, "{what}[{i}]: fast {a} vs reference {b} (scale {scale})");
+    }
+}
+
+fn compare(algo: LearnerAlgorithm, n_agents: usize, seed: u64, sample_seed: u64) {
+    let mut trainer = filled(algo, n_agents, seed);
+    let both = trainer.both_paths(sample_seed).unwrap();
+    let (ref_stats, ref_grads, ref_q) = both.reference;
+    let (fast_stats, fast_grads, fast_q) = both.fast;
+    assert_close("action values", &fast_q, &ref_q);
+    let rel = |a: f64, b: f64| (a - b).abs() <= 1e-5 * b.abs().max(1e-6);
+    assert!(rel(fast_stats.loss, ref_stats.loss), "loss {} vs {}", fast_stats.loss, ref_stats.loss);
+    assert!(rel(fast_stats.td_error_abs, ref_stats.td_error_abs), "|td| {:?} vs {:?}", fast_stats, ref_stats);
+    assert!(
+        rel(fast_stats.q_taken_mean, ref_stats.q_taken_mean),
+        "q taken {:?} vs {:?}",
+        fast_stats,
+        ref_stats
+    );
+    assert!(
+        rel(fast_stats.grad_norm, ref_stats.grad_norm),
+        "grad norm {} vs {}",
+        fast_stats.grad_norm,
+        ref_stats.grad_norm
+    );
+    let mut fast_grads = fast_grads;
+    fast_grads.sort_by(|a, b| a.0.cmp(&b.0));
+    let names = |g: &[(String, Vec<f32>)]| g.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&fast_grads), names(&ref_grads), "{algo}: the same trained variables");
+    for ((name, fast), (_, reference)) in fast_grads.iter().zip(&ref_grads) {
+        assert_close(&format!("{algo} d/d {name}"), fast, reference);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 6, ..ProptestConfig::default() })]
+
+    #[test]
+    fn iql_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
+        compare(LearnerAlgorithm::Iql, n_agents, seed, sample);
+    }
+
+    #[test]
+    fn vdn_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
+        compare(LearnerAlgorithm::Vdn, n_agents, seed, sample);
+    }
+
+    #[test]
+    fn qmix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
+        compare(LearnerAlgorithm::Qmix, n_agents, seed, sample);
+    }
+
+    #[test]
+    fn kan_mix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
+        compare(LearnerAlgorithm::KanMix, n_agents, seed, sample);
+    }
+}
