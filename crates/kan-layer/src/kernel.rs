@@ -28,6 +28,9 @@ pub(crate) const BLOCK_ROWS: usize = 128;
 /// Rows the narrow path handles at once (two 16-lane vectors).
 const STRIP: usize = 32;
 
+/// Blocks of at most this many rows (single decisions) use strips of 16.
+const SHORT: usize = 16;
+
 /// Lanes the fused rows are padded to.
 const LANES: usize = 16;
 
@@ -258,28 +261,49 @@ impl KanKernel {
     ///
     /// When a slice's length does not match the layer's shape.
     pub fn forward(&self, x: &[f32], fused: &[f32], y: &mut [f32], scratch: &mut KanScratch) {
+        self.forward_many(x, &[fused], &mut [y], scratch);
+    }
+
+    /// [`forward`](Self::forward) of the same inputs with several fused
+    /// weights (a network and its target copy, say), into one output each:
+    /// the features of `x` are computed once.
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape, or the
+    /// numbers of weights and outputs differ.
+    pub fn forward_many(&self, x: &[f32], fused: &[&[f32]], ys: &mut [&mut [f32]], scratch: &mut KanScratch) {
         let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
         let rows = x.len() / n_in;
-        assert!(x.len() == rows * n_in && y.len() == rows * n_out && fused.len() == self.fused_len());
+        assert_eq!(fused.len(), ys.len(), "one output per fused weight");
+        assert!(x.len() == rows * n_in);
+        for (f, y) in fused.iter().zip(ys.iter()) {
+            assert!(y.len() == rows * n_out && f.len() == self.fused_len());
+        }
         let k1 = self.knots.order + 1;
         for start in (0..rows).step_by(BLOCK_ROWS) {
             let r = (rows - start).min(BLOCK_ROWS);
             let padded = self.padded_rows(r);
             self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, false, scratch);
             let KanScratch { compact, out, .. } = scratch;
-            out.clear();
-            out.resize(padded * g.width, 0.0);
             let c = &*compact;
-            if self.is_narrow() {
-                let nb = self.n_bases();
-                simd::narrow_forward(g, n_in, padded, k1, nb, c.len, fused, &c.act, &c.first, &c.values, out);
-            } else {
-                simd::forward_block(g, n_in, r, k1, c.len, fused, &c.act, &c.first, &c.values, out);
-            }
-            for (y_row, out_row) in
-                y[start * n_out..(start + r) * n_out].chunks_exact_mut(n_out).zip(out.chunks_exact(g.width))
-            {
-                y_row.copy_from_slice(&out_row[..n_out]);
+            for (fused, y) in fused.iter().zip(ys.iter_mut()) {
+                out.clear();
+                out.resize(padded * g.width, 0.0);
+                if self.is_narrow() {
+                    let nb = self.n_bases();
+                    simd::narrow_forward(
+                        g, n_in, padded, k1, nb, c.len, fused, &c.act, &c.first, &c.values, out,
+                    );
+                } else {
+                    simd::forward_block(g, n_in, r, k1, c.len, fused, &c.act, &c.first, &c.values, out);
+                }
+                for (y_row, out_row) in y[start * n_out..(start + r) * n_out]
+                    .chunks_exact_mut(n_out)
+                    .zip(out.chunks_exact(g.width))
+                {
+                    y_row.copy_from_slice(&out_row[..n_out]);
+                }
             }
         }
     }
@@ -292,7 +316,11 @@ impl KanKernel {
 
     /// Rows a block of `rows` is computed over: whole strips on the narrow path.
     fn padded_rows(&self, rows: usize) -> usize {
-        if self.is_narrow() { rows.div_ceil(STRIP) * STRIP } else { rows }
+        match self.is_narrow() {
+            true if rows <= SHORT => SHORT,
+            true => rows.div_ceil(STRIP) * STRIP,
+            false => rows,
+        }
     }
 
     /// The backward pass at x given dy = dL/dy (`rows × out`): **adds**
@@ -668,6 +696,25 @@ fn basis_lanes<const S: usize>(
     out
 }
 
+/// The bases that are nonzero for some row of a strip (`first` of each
+/// row): the others add exact zeros, so skipping them changes no bit.
+#[inline(always)]
+pub(crate) fn basis_range(first: &[i32], k1: usize, nb: usize) -> std::ops::Range<usize> {
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for &f in first {
+        if f != OFF_GRID {
+            lo = lo.min(f);
+            hi = hi.max(f);
+        }
+    }
+    if lo > hi {
+        return 0..0;
+    }
+    let start = lo.max(0) as usize;
+    let end = (hi + k1 as i32).clamp(0, nb as i32) as usize;
+    start..end.max(start)
+}
+
 /// y += a·b over `S` lanes.
 #[inline(always)]
 fn fma_lanes<const S: usize>(y: &mut [f32; S], a: &[f32; S], b: f32) {
@@ -705,8 +752,9 @@ pub(crate) fn narrow_forward_impl(
         };
     }
     match g.n_out {
-        w if w <= 4 => go!(4, 32),
-        w if w <= 8 => go!(8, 32),
+        w if w <= 4 && rows % 32 == 0 => go!(4, 32),
+        w if w <= 8 && rows % 32 == 0 => go!(8, 32),
+        w if w <= 8 => go!(8, 16),
         w if w <= 12 => go!(12, 16),
         _ => go!(16, 16),
     }
@@ -739,7 +787,7 @@ fn narrow_forward_strips<const NO: usize, const S: usize>(
                 fma_lanes(&mut acc[o], a, w0[o]);
             }
             let f = lanes_i32::<S>(first, e0);
-            for j in 0..nb {
+            for j in basis_range(f, k1, nb) {
                 let feature = basis_lanes::<S>(j as i32, k1, f, values, len, e0);
                 let wj = lanes::<NO>(block, g.basis_row(j) * w);
                 for o in 0..NO {
@@ -780,8 +828,9 @@ pub(crate) fn narrow_backward_impl(
         };
     }
     match g.n_out {
-        w if w <= 4 => go!(4, 32),
-        w if w <= 8 => go!(8, 32),
+        w if w <= 4 && rows % 32 == 0 => go!(4, 32),
+        w if w <= 8 && rows % 32 == 0 => go!(8, 32),
+        w if w <= 8 => go!(8, 16),
         w if w <= 12 => go!(12, 16),
         _ => go!(16, 16),
     }
@@ -813,7 +862,11 @@ fn narrow_backward_strips<const NO: usize, const S: usize>(
                 let values_here = if feature == 0 {
                     *lanes::<S>(act, e0)
                 } else {
-                    basis_lanes::<S>(feature as i32 - 1, k1, lanes_i32::<S>(first, e0), values, len, e0)
+                    let f = lanes_i32::<S>(first, e0);
+                    if !basis_range(f, k1, nb).contains(&(feature - 1)) {
+                        continue;
+                    }
+                    basis_lanes::<S>(feature as i32 - 1, k1, f, values, len, e0)
                 };
                 for o in 0..NO {
                     let dy = lanes::<S>(dyt, o * rows + r0);

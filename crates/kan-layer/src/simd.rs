@@ -425,7 +425,7 @@ pub(crate) fn narrow_forward(
     if level() == Level::Avx512 {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
-        assert!(lengths_ok && rows % 32 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
+        assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
         // SAFETY: AVX-512F is present (checked by `level`), and every load
         // and store below stays within the slices (checked just above).
         unsafe { narrow::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
@@ -462,7 +462,7 @@ pub(crate) fn narrow_backward(
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(
-            lengths_ok && rows % 32 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
+            lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
         );
         // SAFETY: as in `narrow_forward`.
         unsafe { narrow::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
@@ -514,8 +514,9 @@ mod narrow {
             };
         }
         match g.n_out {
-            n if n <= 4 => go!(4, 2),
-            n if n <= 8 => go!(8, 2),
+            n if n <= 4 && rows % 32 == 0 => go!(4, 2),
+            n if n <= 8 && rows % 32 == 0 => go!(8, 2),
+            n if n <= 8 => go!(8, 1),
             n if n <= 12 => go!(12, 1),
             _ => go!(16, 1),
         }
@@ -582,7 +583,8 @@ mod narrow {
                             acc[o][v] = _mm512_fmadd_ps(a, _mm512_set1_ps(*block.add(o)), acc[o][v]);
                         }
                     }
-                    for j in 0..nb {
+                    let strip = std::slice::from_raw_parts(first.add(e0), 16 * V);
+                    for j in crate::kernel::basis_range(strip, k1, nb) {
                         let feature = basis::<V>(j as i32, k1, &f, values, len, e0);
                         let wj = block.add(g.basis_row(j) * w);
                         for o in 0..NO {
@@ -632,8 +634,9 @@ mod narrow {
             };
         }
         match g.n_out {
-            n if n <= 4 => go!(4, 2),
-            n if n <= 8 => go!(8, 2),
+            n if n <= 4 && rows % 32 == 0 => go!(4, 2),
+            n if n <= 8 && rows % 32 == 0 => go!(8, 2),
+            n if n <= 8 => go!(8, 1),
             n if n <= 12 => go!(12, 1),
             _ => go!(16, 1),
         }
@@ -672,6 +675,10 @@ mod narrow {
                             }
                             a
                         } else {
+                            let strip = std::slice::from_raw_parts(first.add(e0), 16 * V);
+                            if !crate::kernel::basis_range(strip, k1, nb).contains(&(feature_index - 1)) {
+                                continue;
+                            }
                             let mut f = [_mm512_setzero_si512(); V];
                             for v in 0..V {
                                 f[v] = _mm512_loadu_si512(first.add(e0 + 16 * v).cast());

@@ -51,6 +51,7 @@ pub(crate) struct KanActs {
 #[derive(Debug, Default)]
 pub(crate) struct KanBuffers {
     kernel: KanScratch,
+    pair: [Vec<f32>; 2],
     hidden: [Vec<f32>; 2],
     dy: Vec<f32>,
     dx: Vec<f32>,
@@ -115,19 +116,70 @@ impl KanNet {
         buffers: &mut KanBuffers,
         q: &mut Vec<f32>,
     ) {
+        self.infer_from(0, fused, x, rows, buffers, q);
+    }
+
+    /// [`infer`](Self::infer) from layer `from` on, `x` being that layer's input.
+    fn infer_from(
+        &self,
+        from: usize,
+        fused: &[Vec<f32>],
+        x: &[f32],
+        rows: usize,
+        buffers: &mut KanBuffers,
+        q: &mut Vec<f32>,
+    ) {
         let last = self.layers.len() - 1;
         let KanBuffers { kernel, hidden, .. } = buffers;
         let [even, odd] = hidden;
-        for (l, layer) in self.layers.iter().enumerate() {
+        for (l, layer) in self.layers.iter().enumerate().skip(from) {
             // Layer l writes the buffer of its parity (the last one `q`) and reads l − 1's.
             let (input, out): (&[f32], &mut Vec<f32>) = match (l, l % 2) {
-                (0, _) => (x, if l == last { &mut *q } else { &mut *even }),
+                (l, _) if l == from => (
+                    x,
+                    if l == last {
+                        &mut *q
+                    } else if l % 2 == 0 {
+                        &mut *even
+                    } else {
+                        &mut *odd
+                    },
+                ),
                 (_, 1) => (&even[..], if l == last { &mut *q } else { &mut *odd }),
                 _ => (&odd[..], if l == last { &mut *q } else { &mut *even }),
             };
             out.resize(rows * layer.n_out, 0.0);
             layer.kernel.forward(input, &fused[l], out, kernel);
         }
+    }
+
+    /// The online and target networks on the same observations: the first
+    /// layer's features of `x` computed once for both.
+    #[allow(clippy::too_many_arguments)]
+    pub fn infer_pair(
+        &self,
+        online: &[Vec<f32>],
+        target: &[Vec<f32>],
+        x: &[f32],
+        rows: usize,
+        buffers: &mut KanBuffers,
+        q_online: &mut Vec<f32>,
+        q_target: &mut Vec<f32>,
+    ) {
+        let first = &self.layers[0];
+        let KanBuffers { kernel, pair, .. } = buffers;
+        let [a, b] = pair;
+        a.resize(rows * first.n_out, 0.0);
+        b.resize(rows * first.n_out, 0.0);
+        first.kernel.forward_many(x, &[&online[0], &target[0]], &mut [&mut a[..], &mut b[..]], kernel);
+        if self.layers.len() == 1 {
+            (q_online.clone_from(a), q_target.clone_from(b));
+            return;
+        }
+        let (a, b) = (std::mem::take(a), std::mem::take(b));
+        self.infer_from(1, online, &a, rows, buffers, q_online);
+        self.infer_from(1, target, &b, rows, buffers, q_target);
+        buffers.pair = [a, b];
     }
 
     /// A training forward: action values, with every layer's output kept.

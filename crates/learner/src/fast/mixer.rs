@@ -4,7 +4,7 @@
 //! one product `state · [W_w1 | W_b1 | W_wf | W_v]` (stored side by side,
 //! transposed); the second layers follow pymarl's `QMixer`.
 
-use skinny_gemm::{Mat, gemm};
+use fast_kernels::{Mat, gemm};
 
 use super::layout::Layout;
 use qmix_mixer::MixerKind;

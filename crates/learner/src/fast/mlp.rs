@@ -2,7 +2,7 @@
 //! layers, each layer's weight stored transposed (`in × out`, so a forward
 //! pass is `X · Wᵀ` with B row-major) followed by its bias.
 
-use skinny_gemm::{Mat, gemm};
+use fast_kernels::{Mat, gemm};
 
 use super::layout::Layout;
 
@@ -82,7 +82,7 @@ impl Mlp {
         x: &[f32],
         rows: usize,
         fused: &mut Vec<f32>,
-        hidden: &mut [Vec<f32>; 2],
+        hidden: &mut [Vec<f32>; 3],
         q_online: &mut Vec<f32>,
         q_target: &mut Vec<f32>,
     ) {
@@ -96,19 +96,22 @@ impl Mlp {
         let bias_at = n_in * 2 * h;
         fused[bias_at..bias_at + h].copy_from_slice(&online[b..b + h]);
         fused[bias_at + h..bias_at + 2 * h].copy_from_slice(&target[b..b + h]);
-        let [first, rest] = hidden;
+        let [first, rest_a, rest_b] = hidden;
         first.resize(rows * 2 * h, 0.0);
         let (weights, biases) = fused.split_at(bias_at);
         gemm(Mat::rows(x, rows, n_in, n_in), Mat::rows(weights, n_in, 2 * h, 2 * h), 0.0, first, 2 * h);
         add_bias(first, biases);
         relu(first);
+        let mut rest = [std::mem::take(rest_a), std::mem::take(rest_b)];
         for (params, half, q) in [(online, 0, &mut *q_online), (target, h, &mut *q_target)] {
-            self.rest(params, &first[half..], rows, h, 2 * h, rest, q);
+            self.rest(params, &first[half..], rows, h, 2 * h, &mut rest, q);
         }
+        let [a, b] = rest;
+        (*rest_a, *rest_b) = (a, b);
     }
 
     /// Layers 1.. from the first layer's output `input` (`rows × width`,
-    /// rows `stride` apart).
+    /// rows `stride` apart), through the two buffers of `scratch`.
     #[allow(clippy::too_many_arguments)]
     fn rest(
         &self,
@@ -117,7 +120,7 @@ impl Mlp {
         rows: usize,
         width: usize,
         stride: usize,
-        scratch: &mut Vec<f32>,
+        scratch: &mut [Vec<f32>; 2],
         q: &mut Vec<f32>,
     ) {
         let last = self.n_layers() - 1;
@@ -129,19 +132,19 @@ impl Mlp {
             }
             return;
         }
-        let mut owned: Vec<f32> = Vec::new();
-        let (mut current, mut current_stride) = (input, stride);
+        let [even, odd] = scratch;
         for l in 1..=last {
             let ((w, n_in, n_out), b) = self.layer(l);
-            let out = if l == last { &mut *q } else { &mut *scratch };
+            // Layer l writes the buffer of its parity (the last one `q`) and reads l − 1's.
+            let (input, in_stride, out): (&[f32], usize, &mut Vec<f32>) = match (l, l % 2) {
+                (1, _) => (input, stride, if l == last { &mut *q } else { &mut *odd }),
+                (_, 0) => (&odd[..], n_in, if l == last { &mut *q } else { &mut *even }),
+                _ => (&even[..], n_in, if l == last { &mut *q } else { &mut *odd }),
+            };
             out.resize(rows * n_out, 0.0);
-            dense(params, current, rows, n_in, current_stride, w, b, n_out, out, n_out);
+            dense(params, input, rows, n_in, in_stride, w, b, n_out, out, n_out);
             if l < last {
                 relu(out);
-                owned.clear();
-                owned.extend_from_slice(out);
-                current = &owned;
-                current_stride = n_out;
             }
         }
     }

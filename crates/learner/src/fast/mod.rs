@@ -6,7 +6,7 @@
 //! element-wise steps; through candle each step allocates a tensor and
 //! walks it once more, and its GEMM uses AVX2 only, so the update ran at a
 //! fifth of the core's speed. Here every buffer is allocated once, the
-//! products use [`skinny_gemm`] (AVX-512 where the CPU has it), the online
+//! products use [`fast_kernels`] (AVX-512 where the CPU has it), the online
 //! and target agents read `next_obs` in one pass, and Adam with the global
 //! norm clip is one loop over one contiguous parameter buffer.
 //!
@@ -27,6 +27,7 @@ mod tests;
 use candle_core::Tensor;
 use candle_nn::VarMap;
 use env_grid::N_ACTIONS;
+use fast_kernels::{AdamStep, adam_step, sum_of_squares};
 
 use crate::LearnerError;
 use crate::acting::masked_argmax;
@@ -50,6 +51,7 @@ pub(crate) enum FastAgent {
 #[derive(Debug, Default)]
 pub(crate) struct AgentBuffers {
     mlp_hidden: [Vec<f32>; 2],
+    mlp_pair: [Vec<f32>; 3],
     mlp_fused: Vec<f32>,
     mlp_backward: [Vec<f32>; 3],
     mlp_acts: MlpActs,
@@ -117,7 +119,6 @@ struct UpdateBuffers {
     next_target: Vec<f32>,
     target_qs: Vec<f32>,
     target_tot: Vec<f32>,
-    q: Vec<f32>,
     q_taken: Vec<f32>,
     q_tot: Vec<f32>,
     dq_tot: Vec<f32>,
@@ -144,12 +145,6 @@ pub(crate) struct FastEngine {
     buffers: UpdateBuffers,
     acting: AgentBuffers,
 }
-
-/// Where the fast path's Adam constants come from: PyTorch's defaults, as
-/// the reference [`Adam`](crate::Adam) uses.
-const BETA1: f32 = 0.9;
-const BETA2: f32 = 0.999;
-const EPS: f32 = 1e-8;
 
 impl FastEngine {
     /// The fast twin of the networks in `online` and `target` (the candle
@@ -303,19 +298,20 @@ impl FastEngine {
                 &sample.next_obs,
                 rows,
                 &mut b.agent.mlp_fused,
-                &mut b.agent.mlp_hidden,
+                &mut b.agent.mlp_pair,
                 &mut b.next_online,
                 &mut b.next_target,
             ),
             FastAgent::Kan(kan) => {
                 kan.fuse(online_agent, &mut b.agent.kan_fused);
                 kan.fuse(target_agent, &mut b.agent.kan_fused_target);
-                kan.infer(&b.agent.kan_fused, &sample.next_obs, rows, &mut b.agent.kan, &mut b.next_online);
-                kan.infer(
+                kan.infer_pair(
+                    &b.agent.kan_fused,
                     &b.agent.kan_fused_target,
                     &sample.next_obs,
                     rows,
                     &mut b.agent.kan,
+                    &mut b.next_online,
                     &mut b.next_target,
                 );
             }
@@ -336,19 +332,19 @@ impl FastEngine {
         );
 
         // The online pass, keeping what the backward pass needs.
-        match agent {
+        let q = match agent {
             FastAgent::Mlp(mlp) => {
                 mlp.forward(online_agent, &sample.obs, rows, &mut b.agent.mlp_acts);
-                b.q.clone_from(b.agent.mlp_acts.outputs.last().expect("an MLP has a layer"));
+                b.agent.mlp_acts.outputs.last()
             }
             FastAgent::Kan(kan) => {
                 kan.forward(&b.agent.kan_fused, &sample.obs, rows, &mut b.agent.kan_acts, &mut b.agent.kan);
-                b.q.clone_from(b.agent.kan_acts.outputs.last().expect("a KAN has a layer"));
+                b.agent.kan_acts.outputs.last()
             }
-        }
+        };
+        let q = q.map_or(&[][..], Vec::as_slice);
         b.q_taken.clear();
-        b.q_taken
-            .extend(sample.actions.iter().enumerate().map(|(row, &a)| b.q[row * N_ACTIONS + a as usize]));
+        b.q_taken.extend(sample.actions.iter().enumerate().map(|(row, &a)| q[row * N_ACTIONS + a as usize]));
         mixer.forward(
             online_mixer,
             &b.q_taken,
@@ -411,7 +407,7 @@ impl FastEngine {
                 &mut b.agent.kan,
             ),
         }
-        let grad_norm = grads.iter().map(|&g| f64::from(g) * f64::from(g)).sum::<f64>().sqrt();
+        let grad_norm = sum_of_squares(grads).sqrt();
         let q_taken_mean = b.q_taken.iter().map(|&q| f64::from(q)).sum::<f64>() / rows as f64;
         Ok(UpdateStats { loss, grad_norm, td_error_abs: td_abs / count, q_taken_mean })
     }
@@ -421,21 +417,8 @@ impl FastEngine {
     fn adam_step(&mut self, norm: f64, lr: f64, max_norm: f64) {
         let scale = if norm > max_norm { (max_norm / (norm + 1e-6)) as f32 } else { 1.0 };
         self.steps += 1;
-        let step = i32::try_from(self.steps).unwrap_or(i32::MAX);
-        let bias1 = (1.0 - f64::from(BETA1).powi(step)) as f32;
-        let bias2 = (1.0 - f64::from(BETA2).powi(step)) as f32;
-        let lr = lr as f32;
-        let parts = self
-            .params
-            .iter_mut()
-            .zip(&self.grads)
-            .zip(self.first_moment.iter_mut().zip(self.second_moment.iter_mut()));
-        for ((theta, &g), (m, v)) in parts {
-            let g = g * scale;
-            *m = BETA1 * *m + (1.0 - BETA1) * g;
-            *v = BETA2 * *v + (1.0 - BETA2) * g * g;
-            *theta -= lr * (*m / bias1) / ((*v / bias2).sqrt() + EPS);
-        }
+        let step = AdamStep::pytorch(lr, self.steps, scale);
+        adam_step(&mut self.params, &self.grads, &mut self.first_moment, &mut self.second_moment, &step);
     }
 
     /// The last update's gradient of every variable, named (for the
