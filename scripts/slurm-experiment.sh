@@ -20,6 +20,15 @@
 # stopped. A scancel stops the runs the same way, without the requeue.
 # Run directories go under $MVPM_RUNS (default runs/).
 #
+# The time limit, measured (docs/BENCHMARKS.md, one learner per core): a
+# paper-preset run is 25,000 episodes (25 M environment steps on map2); at
+# about 1,000 steps/s KAN-Mix takes about 7 h, QMIX about 3.5 h and IQL/VDN
+# about 2.5 h, plus a few minutes of evaluation; the quick preset is
+# 160,000 steps (1-4 min). With 2 CPUs a shard runs two at a time, so 24 h
+# holds up to about six paper runs; a shard that runs longer is requeued at
+# the limit and resumes from its checkpoints, so the limit costs nothing
+# but the queue's patience. Pass `--time` to sbatch to change it.
+#
 #SBATCH --job-name=mvpm
 #SBATCH --cpus-per-task=2
 #SBATCH --mem=8G

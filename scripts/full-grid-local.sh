@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The paper's full grid on one machine: maps 1-3 x 3, 6 and 9 agents, all
+# eight algorithms plus KAN-Mix with the coverage reward (--ablation), at the
+# quick preset with 3 training seeds, under both profiles (SPEC section 13).
+# Resumable: run it again and finished runs are skipped, interrupted ones
+# resume from their checkpoints. Each cell's wall time is appended to
+# runs/grid-times.csv (cell, profile, seconds, exit status).
+#
+#   scripts/full-grid-local.sh [--maps map1,map2,map3] [--agents 3,6,9] [--profiles spec,paper-fit]
+#
+# One cell by hand is one command, e.g.
+#   cargo xtask experiment map2 --agents 6 --seeds 3 --ablation --profile paper-fit
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+maps=map2,map1,map3
+agents=6,3,9
+profiles=spec,paper-fit
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --maps) maps=$2; shift 2 ;;
+    --agents) agents=$2; shift 2 ;;
+    --profiles) profiles=$2; shift 2 ;;
+    *) echo "full-grid-local: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+
+mkdir -p runs
+times=runs/grid-times.csv
+[ -f "$times" ] || echo "cell,profile,seconds,status" > "$times"
+cargo build --release -p runner --bin mvpm
+for map in ${maps//,/ }; do
+  for n in ${agents//,/ }; do
+    for profile in ${profiles//,/ }; do
+      start=$(date +%s)
+      status=0
+      cargo xtask experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" || status=$?
+      echo "$map-a$n,$profile,$(( $(date +%s) - start )),$status" >> "$times"
+    done
+  done
+done
