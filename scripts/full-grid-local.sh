@@ -25,16 +25,19 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-mkdir -p runs
+mkdir -p runs/bin
 times=runs/grid-times.csv
 [ -f "$times" ] || echo "cell,profile,seconds,status" > "$times"
+# One binary for the whole grid, so editing the sources while it runs
+# changes nothing (cargo xtask would rebuild before every cell).
 cargo build --release -p runner --bin mvpm
+cp target/release/mvpm runs/bin/mvpm
 for map in ${maps//,/ }; do
   for n in ${agents//,/ }; do
     for profile in ${profiles//,/ }; do
       start=$(date +%s)
       status=0
-      cargo xtask experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" || status=$?
+      runs/bin/mvpm experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" || status=$?
       echo "$map-a$n,$profile,$(( $(date +%s) - start )),$status" >> "$times"
     done
   done
