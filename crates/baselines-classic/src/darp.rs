@@ -1,25 +1,37 @@
 //! DARP area division (Kapoutsis et al. 2017) with one Spanning Tree
 //! Coverage cycle (Gabriely & Rimon 2003) per region.
 //!
-//! # Mega cells
+//! # Units and groups
 //!
-//! The map is cut into 2×2 mega cells, row-major from the top-left; a mega
-//! cell is usable when all four of its sub-cells are free. DARP divides the
-//! largest 4-connected component of usable mega cells among the agents; each
-//! agent's region is covered by circumnavigating a spanning tree of its mega
-//! cells on the sub-cell grid, a closed loop of orthogonal moves through
-//! every sub-cell of the region.
+//! The map is tiled into units ([`Tiling`]), each visited at one viewpoint:
+//! for `darp` (SPEC §14) the (2r+1)×(2r+1) sensing blocks of a radius-r
+//! sensor, seen whole from their centres, so a lap of a region takes
+//! (2r+1) steps per block instead of one per cell; for `darp-cell` (SPEC
+//! §10's variant, kept for comparison) the map cells themselves. Units are
+//! grouped 2×2 ([`MegaGrid`]); a group is usable when all four of its units
+//! have viewpoints. DARP divides the largest 4-connected component of
+//! usable groups among the agents; each agent's region is covered by
+//! circumnavigating a spanning tree of its groups on the unit grid, a closed
+//! loop through every unit of the region, moving viewpoint to viewpoint
+//! (neighbouring blocks' centres are 2r+1 straight moves apart; other
+//! viewpoints are joined by shortest paths).
 //!
 //! # Cells lost to coarse graining
 //!
-//! Free cells outside that component (in mega cells holding an obstacle, on
-//! the odd last row or column, in small pockets) are still seen: every free
+//! Free cells outside that component (in blocks that no one cell sees whole,
+//! in groups holding such a block or an obstacle cell for `darp-cell`, on
+//! the odd last row or column of units, in small pockets, along corridors
+//! narrower than a block) are still seen: every free
 //! cell that no agent's cycle sees is attached to the route whose cells are
 //! nearest to it (a breadth-first search over legal moves from all routes at
 //! once), and that route makes a detour there and back at the attachment
 //! point, in cycle order. Agents without a region (more agents than usable
 //! mega cells, or a map of one-cell corridors with none) patrol a
-//! depth-first tour of every free cell instead. Each route is a closed walk of
+//! depth-first tour of every free cell instead. Because every free cell is
+//! either seen from a viewpoint on some route or attached to one by a
+//! detour, a lap of the routes sees the whole map, on any map
+//! (`tests/any_map.rs`: random caves, perfect mazes of 1- and 2-wide
+//! corridors, rooms with doors, scattered obstacles). Each route is a closed walk of
 //! legal moves, followed forever, so the planner is persistent and never
 //! deadlocks.
 //!
@@ -52,105 +64,286 @@
 
 use std::collections::VecDeque;
 
-use env_grid::{Env, Grid};
+use env_grid::{Env, Grid, World};
 use rand::Rng;
 
 use crate::paths::distances;
 
-/// The 2×2 coarse graining of a map.
+/// How a map is tiled into the units an STC cycle visits: map cells
+/// (`darp-cell`, unit 1) or sensing blocks of (2r+1)×(2r+1) cells (`darp`,
+/// SPEC §14), each visited at its viewpoint.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Tiling {
+    /// Cells per side of a unit.
+    pub unit: usize,
+    /// Units per column and per row (blocks cut by the map's border count).
+    pub height: usize,
+    pub width: usize,
+    /// Cells the unit grid is shifted up and left by (the first row and
+    /// column of units may be cut short).
+    pub offset: (usize, usize),
+    /// Per unit, row-major: the free cell from which every free cell of the
+    /// unit is seen (the cell itself for unit 1), if there is one.
+    pub viewpoints: Vec<Option<u32>>,
+}
+
+impl Tiling {
+    /// Every map cell a unit; free cells are their own viewpoints.
+    pub fn cells(grid: &Grid) -> Tiling {
+        let viewpoints = (0..grid.n_cells() as u32)
+            .map(|c| {
+                let (row, col) = grid.position(c);
+                grid.is_free(row, col).then_some(c)
+            })
+            .collect();
+        Tiling { unit: 1, height: grid.height(), width: grid.width(), offset: (0, 0), viewpoints }
+    }
+
+    /// (2r+1)×(2r+1) sensing blocks. A block's viewpoint is its centre
+    /// when the centre's footprint sees every free cell of the block (any
+    /// fully free block, for the square sensor), else the free cell of the
+    /// block nearest the centre that does; a block with no such cell (a
+    /// one-cell wall through its middle, say) has none, and its free cells
+    /// are left to the planner's detours. Of the (2r+1)² ways to lay the
+    /// blocks over the map (the offset of the first block row and column),
+    /// the one that leaves the most free cells inside usable groups wins
+    /// (ties: the smallest offset), so walls fall on block edges where they can.
+    pub fn blocks(world: &World) -> Tiling {
+        let unit = 2 * world.config().sensor_radius as usize + 1;
+        let mut best: Option<(usize, Tiling)> = None;
+        for row_offset in 0..2 * unit {
+            for col_offset in 0..2 * unit {
+                let tiling = Tiling::blocks_at(world, (row_offset, col_offset));
+                let covered = MegaGrid::new(&tiling, world.grid()).covered_free_cells(world.grid());
+                if best.as_ref().is_none_or(|(b, _)| covered > *b) {
+                    best = Some((covered, tiling));
+                }
+            }
+        }
+        best.map(|(_, t)| t).unwrap_or_else(|| Tiling::blocks_at(world, (0, 0)))
+    }
+
+    /// [`blocks`](Self::blocks) laid with the first full block starting at
+    /// `offset` (row, col) cells: unit (ur, uc) covers rows
+    /// `ur·unit − offset.0 ..` of the map (cut by the border).
+    pub fn blocks_at(world: &World, offset: (usize, usize)) -> Tiling {
+        let grid = world.grid();
+        let unit = 2 * world.config().sensor_radius as usize + 1;
+        let (height, width) =
+            ((grid.height() + offset.0).div_ceil(unit), (grid.width() + offset.1).div_ceil(unit));
+        let mut viewpoints = Vec::with_capacity(height * width);
+        let span = |index: usize, shift: usize, limit: usize| {
+            (index * unit).saturating_sub(shift)..((index + 1) * unit).saturating_sub(shift).min(limit)
+        };
+        for br in 0..height {
+            for bc in 0..width {
+                let (rows, cols) = (span(br, offset.0, grid.height()), span(bc, offset.1, grid.width()));
+                let free: Vec<(usize, usize)> = rows
+                    .clone()
+                    .flat_map(|r| cols.clone().map(move |c| (r, c)))
+                    .filter(|&(r, c)| grid.is_free(r, c))
+                    .collect();
+                let centre = (
+                    (br * unit + unit / 2).saturating_sub(offset.0),
+                    (bc * unit + unit / 2).saturating_sub(offset.1),
+                );
+                let mut candidates = free.clone();
+                candidates.sort_by_key(|&(r, c)| (r.abs_diff(centre.0).max(c.abs_diff(centre.1)), r, c));
+                let viewpoint = candidates.into_iter().find(|&(r, c)| {
+                    let seen = world.footprint(r, c);
+                    free.iter().all(|cell| seen.contains(cell))
+                });
+                viewpoints.push(viewpoint.map(|(r, c)| (r * grid.width() + c) as u32));
+            }
+        }
+        Tiling { unit, height, width, offset, viewpoints }
+    }
+
+    /// Whether the viewpoints of units `a` and `b` (indices into the unit
+    /// grid) are joined by a walk of at most `unit + 1` legal moves: the
+    /// straight line of a fully free pair of blocks, or a step around a
+    /// corner, but not a way round a wall.
+    pub fn direct(&self, grid: &Grid, a: usize, b: usize) -> bool {
+        let (Some(from), Some(to)) = (self.viewpoints[a], self.viewpoints[b]) else { return false };
+        within_moves(grid, from, to, self.unit + 1)
+    }
+
+    /// The viewpoint of unit (row, col) of the unit grid.
+    pub fn viewpoint(&self, row: usize, col: usize) -> Option<u32> {
+        self.viewpoints[row * self.width + col]
+    }
+}
+
+/// 2×2 groups of units, the cells DARP divides (each group is four units
+/// of the tiling).
 #[derive(Debug, Clone)]
 pub struct MegaGrid {
     pub height: usize,
     pub width: usize,
-    /// Per mega cell: whether it belongs to the component DARP divides.
+    /// Cells per side of a unit (a group is 2·unit cells wide).
+    pub unit: usize,
+    /// The tiling's offset.
+    pub offset: (usize, usize),
+    /// Per group: whether it belongs to the component DARP divides (all four
+    /// units have viewpoints, and it is in the largest such component).
     pub usable: Vec<bool>,
+    /// Per group: the viewpoint of its top-left unit (where distances are measured from).
+    anchors: Vec<u32>,
+    /// Per group: which of its sides (up, right, down, left) lead to a neighbour.
+    open: Vec<[bool; 4]>,
 }
 
 impl MegaGrid {
-    pub fn new(grid: &Grid) -> MegaGrid {
-        let (height, width) = (grid.height() / 2, grid.width() / 2);
-        let mut all_free = vec![false; height * width];
+    /// The groups of `tiling` on `grid`. A group is usable when its four
+    /// units have viewpoints joined in a ring of direct moves (see
+    /// [`Tiling::direct`]); two usable groups are neighbours when both unit
+    /// pairs facing each other are direct, so no spanning-tree edge and no
+    /// region crosses a wall. DARP divides the largest component.
+    pub fn new(tiling: &Tiling, grid: &Grid) -> MegaGrid {
+        let (height, width) = (tiling.height / 2, tiling.width / 2);
+        let unit = |r: usize, c: usize, dr: usize, dc: usize| (2 * r + dr) * tiling.width + 2 * c + dc;
+        let direct = |a: usize, b: usize| tiling.direct(grid, a, b);
+        let mut whole = vec![false; height * width];
+        let mut anchors = vec![0u32; height * width];
         for r in 0..height {
             for c in 0..width {
-                all_free[r * width + c] =
-                    (0..2).all(|dr| (0..2).all(|dc| grid.is_free(2 * r + dr, 2 * c + dc)));
+                let [tl, tr, bl, br] = [(0, 0), (0, 1), (1, 0), (1, 1)].map(|(dr, dc)| unit(r, c, dr, dc));
+                whole[r * width + c] = direct(tl, tr) && direct(tr, br) && direct(br, bl) && direct(bl, tl);
+                anchors[r * width + c] = tiling.viewpoints[tl].unwrap_or(0);
             }
         }
-        // Keep the largest 4-connected component (the first one on ties).
-        let mut component = vec![usize::MAX; height * width];
+        // Open sides, [up, right, down, left], between whole groups.
+        let mut open = vec![[false; 4]; height * width];
+        for r in 0..height {
+            for c in 0..width {
+                let m = r * width + c;
+                if c + 1 < width && whole[m] && whole[m + 1] {
+                    let side = direct(unit(r, c, 0, 1), unit(r, c + 1, 0, 0))
+                        && direct(unit(r, c, 1, 1), unit(r, c + 1, 1, 0));
+                    open[m][1] = side;
+                    open[m + 1][3] = side;
+                }
+                if r + 1 < height && whole[m] && whole[m + width] {
+                    let side = direct(unit(r, c, 1, 0), unit(r + 1, c, 0, 0))
+                        && direct(unit(r, c, 1, 1), unit(r + 1, c, 0, 1));
+                    open[m][2] = side;
+                    open[m + width][0] = side;
+                }
+            }
+        }
+        let mut mega = MegaGrid {
+            height,
+            width,
+            unit: tiling.unit,
+            offset: tiling.offset,
+            usable: whole.clone(),
+            anchors,
+            open,
+        };
+        // Keep the largest component (the first one on ties).
         let mut seen = vec![false; height * width];
-        let mut best = (0usize, usize::MAX);
-        let mut n_components = 0;
+        let mut best: Vec<usize> = Vec::new();
         for start in 0..height * width {
-            if !all_free[start] || seen[start] {
+            if !whole[start] || seen[start] {
                 continue;
             }
-            let members = flood(height, width, start, &mut seen, |m| all_free[m]);
-            for &m in &members {
-                component[m] = n_components;
+            let members = mega.flood(start, &mut seen, |m| whole[m]);
+            if members.len() > best.len() {
+                best = members;
             }
-            if members.len() > best.0 {
-                best = (members.len(), n_components);
-            }
-            n_components += 1;
         }
-        let usable = component.iter().map(|&k| k == best.1 && best.0 > 0).collect();
-        MegaGrid { height, width, usable }
+        mega.usable = vec![false; height * width];
+        for m in best {
+            mega.usable[m] = true;
+        }
+        mega
     }
 
     pub fn n_usable(&self) -> usize {
         self.usable.iter().filter(|&&u| u).count()
     }
 
-    /// The top-left sub-cell of mega cell `m`, as a map cell index.
-    pub fn top_left(&self, m: usize, map_width: usize) -> u32 {
-        let (r, c) = (m / self.width, m % self.width);
-        (2 * r * map_width + 2 * c) as u32
+    /// The map cell group `m` is measured from (its top-left unit's viewpoint).
+    pub fn anchor(&self, m: usize) -> u32 {
+        self.anchors[m]
     }
 
-    /// The mega cell holding map cell (row, col), if it is inside the mega grid.
+    /// The group holding map cell (row, col), if it is inside the groups.
     pub fn of_cell(&self, row: usize, col: usize) -> Option<usize> {
-        let (r, c) = (row / 2, col / 2);
+        let (r, c) = ((row + self.offset.0) / (2 * self.unit), (col + self.offset.1) / (2 * self.unit));
         (r < self.height && c < self.width).then_some(r * self.width + c)
     }
 
-    fn neighbours(&self, m: usize) -> impl Iterator<Item = usize> + '_ {
-        neighbours4(self.height, self.width, m)
+    /// Free cells inside usable groups (what the STC cycles see without detours).
+    fn covered_free_cells(&self, grid: &Grid) -> usize {
+        grid.free_cells()
+            .iter()
+            .filter(|&&c| {
+                let (row, col) = grid.position(c);
+                self.of_cell(row, col).is_some_and(|m| self.usable[m])
+            })
+            .count()
     }
-}
 
-fn neighbours4(height: usize, width: usize, m: usize) -> impl Iterator<Item = usize> {
-    let (r, c) = (m / width, m % width);
-    let up = (r > 0).then(|| m - width);
-    let down = (r + 1 < height).then(|| m + width);
-    let left = (c > 0).then(|| m - 1);
-    let right = (c + 1 < width).then(|| m + 1);
-    [up, right, down, left].into_iter().flatten()
-}
+    /// The groups joined to `m` by an open side.
+    fn neighbours(&self, m: usize) -> impl Iterator<Item = usize> + '_ {
+        let (r, c, w) = (m / self.width, m % self.width, self.width);
+        let open = self.open[m];
+        let up = (open[0] && r > 0).then(|| m - w);
+        let right = (open[1] && c + 1 < w).then(|| m + 1);
+        let down = (open[2] && r + 1 < self.height).then(|| m + w);
+        let left = (open[3] && c > 0).then(|| m - 1);
+        [up, right, down, left].into_iter().flatten()
+    }
 
-/// The 4-connected set containing `start` among cells where `inside` holds
-/// and not yet `seen`; marks them seen, so one `seen` serves a sweep over
-/// all components.
-fn flood(
-    height: usize,
-    width: usize,
-    start: usize,
-    seen: &mut [bool],
-    inside: impl Fn(usize) -> bool,
-) -> Vec<usize> {
-    let mut queue = VecDeque::from([start]);
-    seen[start] = true;
-    let mut out = Vec::new();
-    while let Some(m) = queue.pop_front() {
-        out.push(m);
-        for n in neighbours4(height, width, m) {
-            if !seen[n] && inside(n) {
-                seen[n] = true;
-                queue.push_back(n);
+    /// The connected set containing `start` among groups where `inside`
+    /// holds and not yet `seen`; marks them seen, so one `seen` serves a
+    /// sweep over all components.
+    fn flood(&self, start: usize, seen: &mut [bool], inside: impl Fn(usize) -> bool) -> Vec<usize> {
+        let mut queue = VecDeque::from([start]);
+        seen[start] = true;
+        let mut out = Vec::new();
+        while let Some(m) = queue.pop_front() {
+            out.push(m);
+            for n in self.neighbours(m) {
+                if !seen[n] && inside(n) {
+                    seen[n] = true;
+                    queue.push_back(n);
+                }
             }
         }
+        out
     }
-    out
+}
+
+/// Whether `to` is at most `limit` legal moves from `from` (a breadth-first
+/// search cut at that depth).
+fn within_moves(grid: &Grid, from: u32, to: u32, limit: usize) -> bool {
+    let (fr, fc) = grid.position(from);
+    let (tr, tc) = grid.position(to);
+    if fr.abs_diff(tr).max(fc.abs_diff(tc)) > limit {
+        return false;
+    }
+    let mut frontier = vec![from];
+    let mut seen = std::collections::HashSet::from([from]);
+    for _ in 0..limit {
+        let mut next = Vec::new();
+        for &cell in &frontier {
+            if cell == to {
+                return true;
+            }
+            let (row, col) = grid.position(cell);
+            for action in grid.available(row, col).iter() {
+                if let Some(n) = grid.apply(cell, action)
+                    && seen.insert(n)
+                {
+                    next.push(n);
+                }
+            }
+        }
+        frontier = next;
+    }
+    frontier.contains(&to)
 }
 
 /// Iteration budget and constants of the division.
@@ -165,6 +358,9 @@ pub struct DarpParams {
     pub connectivity_variation: f64,
     /// Half-width of the random factor (reference: 10⁻⁴).
     pub random_level: f64,
+    /// Divisions tried per plan; the planner keeps the one whose longest
+    /// route is shortest.
+    pub divisions: u32,
 }
 
 impl Default for DarpParams {
@@ -175,6 +371,7 @@ impl Default for DarpParams {
             balance_step: 0.01,
             connectivity_variation: 0.01,
             random_level: 1e-4,
+            divisions: 8,
         }
     }
 }
@@ -235,11 +432,13 @@ pub fn divide(
     let mut metric: Vec<Vec<f64>> = origins
         .iter()
         .map(|&o| {
-            let dist = distances(grid, mega.top_left(o, grid.width()));
+            let dist = distances(grid, mega.anchor(o));
+            // In group steps: neighbouring groups' anchors are 2·unit moves apart.
+            let step = (2 * mega.unit) as f64;
             (0..n_cells)
                 .map(|m| {
-                    let d = dist[mega.top_left(m, grid.width()) as usize];
-                    if mega.usable[m] && d != u32::MAX { f64::from(d) / 2.0 + 1.0 } else { f64::MAX }
+                    let d = if mega.usable[m] { dist[mega.anchor(m) as usize] } else { u32::MAX };
+                    if d != u32::MAX { f64::from(d) / step + 1.0 } else { f64::MAX }
                 })
                 .collect()
         })
@@ -304,6 +503,64 @@ pub fn divide(
     let (_, assignment) = best.unwrap_or((0, assignment));
     let assignment = rebalance(mega, assignment, origins);
     DarpOutcome { assignment, iterations: params.max_iterations, threshold, converged: false }
+}
+
+/// A division by balanced growth, DARP's alternative where rooms meet
+/// through narrow doors: every region starts at its agent's origin and the
+/// smallest region that can still grow takes the unclaimed neighbour it
+/// reached first (breadth-first); a region at its fair share (rounded up)
+/// waits while another can still grow. Regions are connected by
+/// construction and as even as the map's shape lets them be.
+pub fn grow(mega: &MegaGrid, origins: &[usize]) -> DarpOutcome {
+    let n = origins.len();
+    let mut assignment = vec![None; mega.usable.len()];
+    let mut frontiers: Vec<VecDeque<usize>> = vec![VecDeque::new(); n];
+    let mut sizes = vec![0usize; n];
+    for (agent, &o) in origins.iter().enumerate() {
+        assignment[o] = Some(agent);
+        sizes[agent] = 1;
+        frontiers[agent].extend(mega.neighbours(o).filter(|&x| mega.usable[x]));
+    }
+    loop {
+        // Drop claimed cells from the fronts, then grow the smallest region that can.
+        for frontier in &mut frontiers {
+            while frontier.front().is_some_and(|&m| assignment[m].is_some()) {
+                frontier.pop_front();
+            }
+        }
+        let fair = mega.n_usable().div_ceil(n.max(1));
+        let can_grow = |a: &usize| !frontiers[*a].is_empty();
+        let under = (0..n).filter(can_grow).filter(|&a| sizes[a] < fair).min_by_key(|&a| (sizes[a], a));
+        let Some(agent) = under.or_else(|| (0..n).filter(can_grow).min_by_key(|&a| (sizes[a], a))) else {
+            break;
+        };
+        let Some(m) = frontiers[agent].pop_front() else { continue };
+        assignment[m] = Some(agent);
+        sizes[agent] += 1;
+        let fresh: Vec<usize> =
+            mega.neighbours(m).filter(|&x| mega.usable[x] && assignment[x].is_none()).collect();
+        frontiers[agent].extend(fresh);
+    }
+    let threshold = spread(&sizes);
+    DarpOutcome { assignment, iterations: 0, threshold, converged: false }
+}
+
+/// Seeds for [`grow`] spread over the groups regardless of where the agents
+/// stand: the first agent's origin, then each time the usable group
+/// farthest (in open-side steps) from the seeds so far.
+pub fn spread_seeds(mega: &MegaGrid, first: usize, n: usize) -> Vec<usize> {
+    let mut seeds = vec![first];
+    while seeds.len() < n {
+        let dist = mega_distances(mega, &seeds);
+        let next = (0..mega.usable.len())
+            .filter(|&m| mega.usable[m] && !seeds.contains(&m))
+            .max_by(|&a, &b| dist[a].total_cmp(&dist[b]).then(b.cmp(&a)));
+        match next {
+            Some(m) => seeds.push(m),
+            None => break,
+        }
+    }
+    seeds
 }
 
 /// Moves boundary mega cells from larger regions to smaller neighbouring
@@ -422,7 +679,7 @@ pub(crate) fn region_components(
         if seen[start] || assignment[start] != Some(agent) {
             continue;
         }
-        out.push(flood(mega.height, mega.width, start, &mut seen, |m| assignment[m] == Some(agent)));
+        out.push(mega.flood(start, &mut seen, |m| assignment[m] == Some(agent)));
     }
     out
 }
@@ -469,14 +726,15 @@ fn mega_distances(mega: &MegaGrid, sources: &[usize]) -> Vec<f64> {
     dist.iter().map(|&d| if d == f64::MAX { far } else { d }).collect()
 }
 
-/// The STC cycle of a connected set of usable mega cells: every sub-cell
-/// once, consecutive cells (and last to first) orthogonally adjacent.
+/// The STC cycle of a connected set of usable groups, as the viewpoints of
+/// the units it visits: every unit of the groups once, consecutive units
+/// (and last to first) orthogonal neighbours in the unit grid.
 ///
-/// The spanning tree is breadth-first from the first cell; each mega cell's
-/// four sub-cells start as a ring, and every tree edge replaces the two
-/// facing sides of its cells by two bridges, merging their rings, so the
-/// tree's n − 1 edges leave one ring around it.
-pub fn stc_cycle(mega: &MegaGrid, component: &[usize], map_width: usize) -> Vec<u32> {
+/// The spanning tree is breadth-first from the first group; each group's
+/// four units start as a ring, and every tree edge replaces the two facing
+/// sides of its groups by two bridges, merging their rings, so the tree's
+/// n − 1 edges leave one ring around it.
+pub fn stc_cycle(mega: &MegaGrid, component: &[usize], tiling: &Tiling) -> Vec<u32> {
     if component.is_empty() {
         return Vec::new();
     }
@@ -487,7 +745,7 @@ pub fn stc_cycle(mega: &MegaGrid, component: &[usize], map_width: usize) -> Vec<
         }
         v
     };
-    // Sub-cell graph on a (2h × 2w) grid; node = 2r·(2w) + 2c style index.
+    // Unit graph on the (2h × 2w) units the groups cover.
     let sub_w = 2 * mega.width;
     let node =
         |m: usize, dr: usize, dc: usize| (2 * (m / mega.width) + dr) * sub_w + 2 * (m % mega.width) + dc;
@@ -553,7 +811,8 @@ pub fn stc_cycle(mega: &MegaGrid, component: &[usize], map_width: usize) -> Vec<
             break;
         }
     }
-    cycle.iter().map(|&s| ((s / sub_w) * map_width + s % sub_w) as u32).collect()
+    // Every unit of a usable group has a viewpoint (that is what usable means).
+    cycle.iter().filter_map(|&s| tiling.viewpoint(s / sub_w, s % sub_w)).collect()
 }
 
 /// Origin mega cells: for each agent in index order, the nearest usable mega

@@ -3,7 +3,11 @@
 use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, Env, Grid};
 
-use crate::darp::{DarpOutcome, DarpParams, MegaGrid, divide, origins, region_components, stc_cycle};
+use crate::darp::{
+    DarpOutcome, DarpParams, MegaGrid, Tiling, divide, grow, origins, region_components, spread_seeds,
+    stc_cycle,
+};
+use crate::paths::distances;
 use mvpm_policy::{Policy, PolicyError, check_slots};
 
 use crate::paths::{Bfs, move_between, shortest_path};
@@ -21,18 +25,33 @@ pub struct DarpPlan {
     pub routes: Vec<Vec<u32>>,
 }
 
-/// Shape of the mega grid a plan was made on.
+/// Shape of the group grid a plan was made on.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct MegaGridSummary {
     pub height: usize,
     pub width: usize,
+    /// Cells per side of a unit (a group is 2·unit cells wide).
+    pub unit: usize,
     pub usable: Vec<bool>,
+    /// The tiling the groups are made of.
+    pub tiling: Tiling,
+}
+
+/// The size of the units an STC cycle visits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DarpScale {
+    /// Sensing blocks of (2r+1)×(2r+1) cells (`darp`, SPEC §14).
+    #[default]
+    Footprint,
+    /// Single map cells, 2×2 mega cells for DARP (`darp-cell`, SPEC §10).
+    Cell,
 }
 
 /// DARP + STC, persistent (see [`crate::darp`] for the method).
 #[derive(Debug, Clone, Default)]
 pub struct DarpPolicy {
     params: DarpParams,
+    scale: DarpScale,
     plan: Option<DarpPlan>,
     cursors: Vec<Option<usize>>,
     /// Per agent, per map cell: its first position on the agent's route.
@@ -43,6 +62,22 @@ pub struct DarpPolicy {
 impl DarpPolicy {
     pub fn with_params(params: DarpParams) -> DarpPolicy {
         DarpPolicy { params, ..DarpPolicy::default() }
+    }
+
+    /// The planner on units of `scale`.
+    pub fn with_scale(scale: DarpScale) -> DarpPolicy {
+        DarpPolicy { scale, ..DarpPolicy::default() }
+    }
+
+    /// `darp-cell`: STC over single map cells, one division (SPEC §10, as
+    /// it was before footprint-scale DARP).
+    pub fn cell() -> DarpPolicy {
+        let params = DarpParams { divisions: 1, ..DarpParams::default() };
+        DarpPolicy { params, scale: DarpScale::Cell, ..DarpPolicy::default() }
+    }
+
+    pub fn scale(&self) -> DarpScale {
+        self.scale
     }
 
     /// The plan of the current episode (after [`Policy::reset`]).
@@ -107,28 +142,134 @@ fn depth_first_tour(grid: &Grid, start: u32) -> Vec<u32> {
     tour
 }
 
-fn plan(env: &Env, params: &DarpParams, seed: u64) -> DarpPlan {
+fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan {
     let world = env.world();
     let grid = world.grid();
     let n_agents = env.n_agents();
-    let mega = MegaGrid::new(grid);
+    let tiling = match scale {
+        DarpScale::Footprint => Tiling::blocks(world),
+        DarpScale::Cell => Tiling::cells(grid),
+    };
+    let mega = MegaGrid::new(&tiling, grid);
     let agent_origins = origins(env, &mega);
     let darp_agents: Vec<usize> = (0..n_agents).filter(|&a| agent_origins[a].is_some()).collect();
     let origin_cells: Vec<usize> = darp_agents.iter().filter_map(|&a| agent_origins[a]).collect();
     let mut rng = stream_rng(seed, Stream::Exploration);
-    let division = divide(grid, &mega, &origin_cells, params, &mut rng);
-    // Re-index the assignment from DARP's agents to the team's.
-    let assignment: Vec<Option<usize>> =
-        division.assignment.iter().map(|a| a.map(|k| darp_agents[k])).collect();
-    let outcome = DarpOutcome { assignment, ..division };
+    // Several divisions (DARP's random factor makes each different) and the
+    // one whose longest route is shortest: on maps of rooms joined by doors
+    // DARP may not settle, and a lap longer than T leaves cells unseen.
+    let mut best: Option<(usize, Candidate)> = None;
+    let reindex = |division: DarpOutcome| {
+        // Re-index the assignment from DARP's agents to the team's.
+        let assignment: Vec<Option<usize>> =
+            division.assignment.iter().map(|a| a.map(|k| darp_agents[k])).collect();
+        DarpOutcome { assignment, ..division }
+    };
+    // A plan is as good as its slowest agent: the walk to its route plus one lap.
+    let from_agents: Vec<Vec<u32>> = env.agent_cells().iter().map(|&c| distances(grid, c)).collect();
+    let consider = |outcome: DarpOutcome, best: &mut Option<(usize, Candidate)>| {
+        let candidate = routes_of(env, &mega, &tiling, outcome);
+        let slowest = candidate
+            .routes
+            .iter()
+            .zip(&from_agents)
+            .map(|(route, dist)| {
+                let approach = route.iter().map(|&c| dist[c as usize]).min().unwrap_or(0);
+                approach as usize + route.len()
+            })
+            .max()
+            .unwrap_or(0);
+        if best.as_ref().is_none_or(|(b, _)| slowest < *b) {
+            *best = Some((slowest, candidate));
+        }
+    };
+    for _ in 0..params.divisions.max(1) {
+        let division = divide(grid, &mega, &origin_cells, params, &mut rng);
+        consider(reindex(division), &mut best);
+    }
+    if params.divisions > 1 && !origin_cells.is_empty() {
+        // Balanced growth from the agents' origins, and from seeds spread
+        // over the map with the regions then handed to the nearest agents
+        // (when several agents start in one room, the room cannot hold
+        // their fair shares, and someone must walk to another).
+        consider(reindex(grow(&mega, &origin_cells)), &mut best);
+        for &first in &origin_cells {
+            let seeds = spread_seeds(&mega, first, origin_cells.len());
+            if seeds.len() == origin_cells.len() {
+                let grown = grow(&mega, &seeds);
+                let owners = nearest_owners(&mega, &grown.assignment, &darp_agents, &from_agents);
+                let assignment = grown.assignment.iter().map(|a| a.map(|k| owners[k])).collect();
+                consider(DarpOutcome { assignment, ..grown }, &mut best);
+            }
+        }
+    }
+    let Some((_, Candidate { outcome, regions, cycles, routes })) = best else {
+        unreachable!("at least one division is tried")
+    };
+    DarpPlan {
+        mega: MegaGridSummary {
+            height: mega.height,
+            width: mega.width,
+            unit: mega.unit,
+            usable: mega.usable.clone(),
+            tiling,
+        },
+        outcome,
+        regions,
+        cycles,
+        routes,
+    }
+}
 
+/// The agent each region of `assignment` (regions `0..agents.len()`) goes
+/// to: pairs taken nearest first (distance from the agent's cell to the
+/// region's closest group anchor), each agent and region once.
+fn nearest_owners(
+    mega: &MegaGrid,
+    assignment: &[Option<usize>],
+    agents: &[usize],
+    from_agents: &[Vec<u32>],
+) -> Vec<usize> {
+    let n = agents.len();
+    let mut pairs = Vec::with_capacity(n * n);
+    for region in 0..n {
+        for (k, &agent) in agents.iter().enumerate() {
+            let d = (0..assignment.len())
+                .filter(|&m| assignment[m] == Some(region))
+                .map(|m| from_agents[agent][mega.anchor(m) as usize])
+                .min()
+                .unwrap_or(u32::MAX);
+            pairs.push((d, region, k));
+        }
+    }
+    pairs.sort_unstable();
+    let (mut owner, mut taken) = (vec![usize::MAX; n], vec![false; n]);
+    for (_, region, k) in pairs {
+        if owner[region] == usize::MAX && !taken[k] {
+            owner[region] = k;
+            taken[k] = true;
+        }
+    }
+    owner
+}
+
+/// A division with its regions, cycles and routes (detours added).
+struct Candidate {
+    outcome: DarpOutcome,
+    regions: Vec<Vec<Vec<usize>>>,
+    cycles: Vec<Vec<Vec<u32>>>,
+    routes: Vec<Vec<u32>>,
+}
+
+fn routes_of(env: &Env, mega: &MegaGrid, tiling: &Tiling, outcome: DarpOutcome) -> Candidate {
+    let grid = env.world().grid();
+    let n_agents = env.n_agents();
     let mut regions = Vec::with_capacity(n_agents);
     let mut cycles = Vec::with_capacity(n_agents);
     let mut routes = Vec::with_capacity(n_agents);
     for agent in 0..n_agents {
-        let components = region_components(&mega, &outcome.assignment, agent);
-        let agent_cycles: Vec<Vec<u32>> =
-            components.iter().map(|c| stc_cycle(&mega, c, grid.width())).collect();
+        let components = region_components(mega, &outcome.assignment, agent);
+        let agent_cycles: Vec<Vec<u32>> = components.iter().map(|c| stc_cycle(mega, c, tiling)).collect();
         let mut route = Vec::new();
         for cycle in &agent_cycles {
             for &cell in cycle {
@@ -144,13 +285,7 @@ fn plan(env: &Env, params: &DarpParams, seed: u64) -> DarpPlan {
         routes.push(route);
     }
     add_detours(env, &mut routes);
-    DarpPlan {
-        mega: MegaGridSummary { height: mega.height, width: mega.width, usable: mega.usable.clone() },
-        outcome,
-        regions,
-        cycles,
-        routes,
-    }
+    Candidate { outcome, regions, cycles, routes }
 }
 
 /// Attaches every free cell no route sees to the nearest route, which then
@@ -230,11 +365,14 @@ fn add_detours(env: &Env, routes: &mut [Vec<u32>]) {
 
 impl Policy for DarpPolicy {
     fn name(&self) -> &'static str {
-        "darp"
+        match self.scale {
+            DarpScale::Footprint => "darp",
+            DarpScale::Cell => "darp-cell",
+        }
     }
 
     fn reset(&mut self, env: &Env, seed: u64) {
-        let plan = plan(env, &self.params, seed);
+        let plan = plan(env, &self.params, self.scale, seed);
         let n_cells = env.world().grid().n_cells();
         self.position_on_route = plan
             .routes

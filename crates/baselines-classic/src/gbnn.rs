@@ -78,10 +78,26 @@ const _: () = assert!(SEEN_WEIGHT < 1.0);
 const FIRST_LOOK_BONUS: f64 = 1.0;
 /// Steps without a first look, while cells remain unseen, after which an
 /// agent counts as circling (see the type's docs). Fewer turn GBNN into a
-/// frontier planner (10 steps: more first coverage on map3 with 3 agents,
-/// about 1 % less reward on map2); more leave circling agents circling
-/// longer (50 steps earn the same as 25 and cover less).
+/// frontier planner (10 steps: about 1 % less reward on map2); more leave
+/// circling agents circling longer (50 steps earn the same as 25 and cover
+/// less).
 const STUCK_STEPS: u32 = 25;
+
+/// The same when the team has no time to circle: each agent must see more
+/// than [`PRESSED`] free cells per step on average to cover the map within
+/// the horizon (map3 with 3 agents, 2.0: full coverage in 2 of 50 episodes
+/// with 25 steps, 11 with 10, 16 with 5; every other paper cell is below
+/// 1.0 and keeps 25).
+const PRESSED_STUCK_STEPS: u32 = 5;
+const PRESSED: f64 = 1.5;
+
+/// Steps without a first look after which an agent heads for one, on `env`.
+fn stuck_steps(env: &Env) -> u32 {
+    let cells_per_agent_step =
+        f64::from(env.info().n_free()) / (env.n_agents() as f64 * f64::from(env.horizon()));
+    if cells_per_agent_step > PRESSED { PRESSED_STUCK_STEPS } else { STUCK_STEPS }
+}
+
 /// How much a full reversal costs against going straight (0.1 rather than
 /// 0.5 covers map1 with 3 agents fully in 50 rather than 37 of 50 episodes).
 const TURN_COST: f64 = 0.1;
@@ -275,7 +291,7 @@ impl Policy for GbnnPolicy {
                 best = self.head_for_activity(env, cell);
             }
             let unseen_left = env.info().n_covered() < env.info().n_free();
-            if unseen_left && self.since_first_look[agent_idx] >= STUCK_STEPS {
+            if unseen_left && self.since_first_look[agent_idx] >= stuck_steps(env) {
                 best = self.head_for_first_look(env, cell);
             }
             let target = grid.apply(cell, best).unwrap_or(cell);

@@ -29,15 +29,23 @@ pub struct GreedyPolicy {
     /// Per information-map index of a free cell: the indices of its free
     /// 8-neighbours, `u32::MAX` for obstacles and the map's outside.
     neighbours: Vec<[u32; 8]>,
+    /// Per information-map index: whether it is a free map cell. Only free
+    /// cells are worth a look: an obstacle is never "covered" in the
+    /// information map's sense, and counting it as never seen drew agents
+    /// toward walls.
+    free: Vec<bool>,
 }
 
 /// Extra value of a never-seen cell whose 8 neighbours are all seen or
 /// blocked (scaled by the fraction that are). Without it the team sweeps
 /// diagonally through open space and leaves single cells along walls and
 /// between sweeps, which a short horizon (map3, T = 400) has no time to
-/// come back for: 16 of 50 episodes on map3 with 3 agents ended short of
-/// full coverage without it, 3 of 50 with it.
-const EDGE_BONUS: f64 = 4.0;
+/// come back for: with obstacles no longer counted as unseen and frontier
+/// targets claimed, map3 with 3 agents reaches full coverage in 38 of 50
+/// episodes without it, 48 with 2.0, 46 with 1.0, 30 with 3.0 and 47 with
+/// 6.0 (`mvpm eval --episodes 50 --seed 0`); 2.0 also gives map2 with 6
+/// agents its best total reward of those but 0.0's.
+const EDGE_BONUS: f64 = 2.0;
 
 impl Default for GreedyPolicy {
     fn default() -> Self {
@@ -47,6 +55,7 @@ impl Default for GreedyPolicy {
             stamp: 0,
             paths: Bfs::default(),
             neighbours: Vec::new(),
+            free: Vec::new(),
         }
     }
 }
@@ -66,7 +75,7 @@ impl GreedyPolicy {
         world
             .footprint_indices(cell)
             .iter()
-            .filter(|&&c| self.claimed[c as usize] != self.stamp)
+            .filter(|&&c| self.free[c as usize] && self.claimed[c as usize] != self.stamp)
             .map(|&c| {
                 let c = c as usize;
                 if info.is_covered(c) {
@@ -92,19 +101,38 @@ impl GreedyPolicy {
     /// Whether the footprint from `cell` holds a never-seen, unclaimed cell.
     fn sees_new(&self, env: &Env, cell: u32) -> bool {
         let info = env.info();
-        env.world()
-            .footprint_indices(cell)
-            .iter()
-            .any(|&c| !info.is_covered(c as usize) && self.claimed[c as usize] != self.stamp)
+        env.world().footprint_indices(cell).iter().any(|&c| {
+            self.free[c as usize] && !info.is_covered(c as usize) && self.claimed[c as usize] != self.stamp
+        })
     }
 
     /// The first move of a shortest path from `start` to the nearest cell
-    /// that sees a never-seen, unclaimed cell (frontier exploration).
+    /// that sees a never-seen, unclaimed cell (frontier exploration). The
+    /// never-seen cells that target sees are claimed for this step, so a
+    /// teammate planning after this agent heads for another frontier instead
+    /// of following it there.
     fn head_for_frontier(&mut self, env: &Env, start: u32) -> Action {
         let mut paths = std::mem::take(&mut self.paths);
-        let toward = paths.toward_nearest(env.world().grid(), start, |cell| self.sees_new(env, cell));
+        let grid = env.world().grid();
+        let found = paths.nearest(grid, start, |cell| self.sees_new(env, cell)).or_else(|| {
+            // Every frontier is some teammate's target: share the nearest one.
+            let info = env.info();
+            paths.nearest(grid, start, |cell| {
+                env.world()
+                    .footprint_indices(cell)
+                    .iter()
+                    .any(|&c| self.free[c as usize] && !info.is_covered(c as usize))
+            })
+        });
         self.paths = paths;
-        toward
+        let Some((target, first)) = found else { return Action::Stay };
+        let info = env.info();
+        for &c in env.world().footprint_indices(target) {
+            if self.free[c as usize] && !info.is_covered(c as usize) {
+                self.claimed[c as usize] = self.stamp;
+            }
+        }
+        first
     }
 
     /// The first move of a shortest path from `start` to the reachable cell
@@ -124,6 +152,16 @@ impl GreedyPolicy {
         self.paths = paths;
         best_move
     }
+}
+
+/// Per information-map index: whether it stands for a free map cell.
+fn free_cells(env: &Env) -> Vec<bool> {
+    let world = env.world();
+    let mut free = vec![false; env.info().n_cells()];
+    for &cell in world.grid().free_cells() {
+        free[world.info_index(cell)] = true;
+    }
+    free
 }
 
 /// Per information-map index: the indices of the free 8-neighbours of the
@@ -156,6 +194,7 @@ impl Policy for GreedyPolicy {
         self.claimed.resize(env.info().n_cells(), 0);
         self.stamp = 0;
         self.neighbours = free_neighbours(env);
+        self.free = free_cells(env);
     }
 
     fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
@@ -163,6 +202,7 @@ impl Policy for GreedyPolicy {
         if self.claimed.len() != env.info().n_cells() {
             self.claimed = vec![0; env.info().n_cells()];
             self.neighbours = free_neighbours(env);
+            self.free = free_cells(env);
         }
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
@@ -198,5 +238,40 @@ impl Policy for GreedyPolicy {
             *action = best;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use env_grid::{EnvConfig, Grid, World};
+
+    use super::*;
+
+    #[test]
+    fn never_seen_obstacles_are_worth_nothing() {
+        // Every free cell is seen from the middle of the 3 × 3 room; the
+        // wall to its right never is (S_c stays 0 for an unseen obstacle),
+        // and used to count as three never-seen cells from the room's right
+        // column, drawing agents toward walls.
+        let grid = Grid::parse("...##\n...##\n...##\n", "room").unwrap();
+        let world = Arc::new(World::new(grid, EnvConfig::new(20)).unwrap());
+        let mut env = Env::new(Arc::clone(&world), 1).unwrap();
+        let seed = (0..500u64)
+            .find(|&s| {
+                env.reset(s);
+                env.agent_cells()[0] == 6
+            })
+            .expect("some seed starts the agent in the middle");
+        env.reset(seed);
+        let mut greedy = GreedyPolicy::default();
+        greedy.reset(&env, seed);
+        greedy.stamp = 1;
+        assert_eq!(env.info().n_covered(), env.info().n_free());
+        let right_column = 7; // (1, 2)
+        assert!(!greedy.sees_new(&env, right_column), "only obstacles are unseen from there");
+        let unseen = 1.0 + world.config().entropy.max_on(world.config().lambda_max);
+        assert!(greedy.gain(&env, right_column) < unseen, "gain {}", greedy.gain(&env, right_column));
     }
 }

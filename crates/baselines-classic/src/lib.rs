@@ -50,7 +50,7 @@ mod random;
 
 use mvpm_policy::{ClassicAlgorithm, Policy};
 
-pub use darp_policy::{DarpPlan, DarpPolicy, MegaGridSummary};
+pub use darp_policy::{DarpPlan, DarpPolicy, DarpScale, MegaGridSummary};
 pub use gbnn::GbnnPolicy;
 pub use greedy::GreedyPolicy;
 pub use random::RandomPolicy;
@@ -61,6 +61,7 @@ pub fn policy(algorithm: ClassicAlgorithm) -> Box<dyn Policy> {
         ClassicAlgorithm::Random => Box::new(RandomPolicy::default()),
         ClassicAlgorithm::Gbnn => Box::new(GbnnPolicy::default()),
         ClassicAlgorithm::Darp => Box::new(DarpPolicy::default()),
+        ClassicAlgorithm::DarpCell => Box::new(DarpPolicy::cell()),
         ClassicAlgorithm::Greedy => Box::new(GreedyPolicy::default()),
     }
 }

@@ -101,6 +101,18 @@ impl Bfs {
 
     /// The first move of a shortest path from `start` to the nearest other
     /// cell where `found` holds (`Stay` when none is reachable).
+    /// The nearest cell (one move or more away) where `found` holds, and
+    /// the first move of a shortest path to it.
+    pub(crate) fn nearest(
+        &mut self,
+        grid: &Grid,
+        start: u32,
+        mut found: impl FnMut(u32) -> bool,
+    ) -> Option<(u32, Action)> {
+        let cell = self.run_moves(grid, &[start], |cell, d| d > 0 && found(cell))?;
+        Some((cell, self.first_move(grid, start, cell)))
+    }
+
     pub(crate) fn toward_nearest(
         &mut self,
         grid: &Grid,

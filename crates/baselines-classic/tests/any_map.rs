@@ -1,5 +1,8 @@
 //! Every classic planner on random valid maps: legal moves only, no panic,
 //! and, given time, every free cell seen (random sees most, not surely).
+//! The maps: caves carved by random steps, perfect mazes with corridors one
+//! or two cells wide, rooms joined by doors, and open maps with many small
+//! obstacles (keeping the component of the first free cell).
 
 mod common;
 
@@ -44,6 +47,168 @@ fn carve(height: usize, width: usize, steps: &[(usize, u8)]) -> String {
     text
 }
 
+/// SplitMix64, for the generators below (one proptest seed, a whole map).
+struct Mix(u64);
+
+impl Mix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+fn render(height: usize, width: usize, free: &[bool]) -> String {
+    let mut text = String::new();
+    for r in 0..height {
+        for c in 0..width {
+            text.push(if free[r * width + c] { '.' } else { '#' });
+        }
+        text.push('\n');
+    }
+    text
+}
+
+/// A perfect maze (one path between any two places) of `rows × cols` maze
+/// cells with corridors `wide` cells wide and walls one cell thick, by a
+/// randomised depth-first search.
+fn maze(rows: usize, cols: usize, wide: usize, seed: u64) -> String {
+    let mut rng = Mix(seed);
+    let pitch = wide + 1;
+    let (height, width) = (rows * pitch - 1, cols * pitch - 1);
+    let mut free = vec![false; height * width];
+    let open_block = |free: &mut Vec<bool>, r0: usize, c0: usize, h: usize, w: usize| {
+        for r in r0..r0 + h {
+            for c in c0..c0 + w {
+                free[r * width + c] = true;
+            }
+        }
+    };
+    let mut visited = vec![false; rows * cols];
+    let mut stack = vec![0usize];
+    visited[0] = true;
+    open_block(&mut free, 0, 0, wide, wide);
+    while let Some(&cell) = stack.last() {
+        let (r, c) = (cell / cols, cell % cols);
+        let mut next = Vec::new();
+        if r > 0 && !visited[cell - cols] {
+            next.push(cell - cols);
+        }
+        if r + 1 < rows && !visited[cell + cols] {
+            next.push(cell + cols);
+        }
+        if c > 0 && !visited[cell - 1] {
+            next.push(cell - 1);
+        }
+        if c + 1 < cols && !visited[cell + 1] {
+            next.push(cell + 1);
+        }
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let n = next[rng.below(next.len())];
+        let (nr, nc) = (n / cols, n % cols);
+        visited[n] = true;
+        open_block(&mut free, nr * pitch, nc * pitch, wide, wide);
+        // The wall between the two maze cells.
+        let (wr, wc, h, w) = if nr != r {
+            (r.max(nr) * pitch - 1, c * pitch, 1, wide)
+        } else {
+            (r * pitch, c.max(nc) * pitch - 1, wide, 1)
+        };
+        open_block(&mut free, wr, wc, h, w);
+        stack.push(n);
+    }
+    render(height, width, &free)
+}
+
+/// Rooms of `room` cells square behind one-cell walls, with a door of one
+/// or two cells at a random place in every wall between two rooms.
+fn rooms(rows: usize, cols: usize, room: usize, seed: u64) -> String {
+    let mut rng = Mix(seed);
+    let pitch = room + 1;
+    let (height, width) = (rows * pitch - 1, cols * pitch - 1);
+    let mut free = vec![true; height * width];
+    for r in 0..height {
+        for c in 0..width {
+            if (r + 1) % pitch == 0 || (c + 1) % pitch == 0 {
+                free[r * width + c] = false;
+            }
+        }
+    }
+    for i in 0..rows {
+        for j in 0..cols {
+            let door = 1 + rng.below(2);
+            if j + 1 < cols {
+                let at = rng.below(room + 1 - door);
+                for k in 0..door {
+                    free[(i * pitch + at + k) * width + (j + 1) * pitch - 1] = true;
+                }
+            }
+            if i + 1 < rows {
+                let at = rng.below(room + 1 - door);
+                for k in 0..door {
+                    free[((i + 1) * pitch - 1) * width + j * pitch + at + k] = true;
+                }
+            }
+        }
+    }
+    render(height, width, &free)
+}
+
+/// An open map with obstacles dropped at random (about one cell in
+/// `one_in`), keeping only the free cells reachable from the first one.
+fn scattered(height: usize, width: usize, one_in: usize, seed: u64) -> String {
+    let mut rng = Mix(seed);
+    let mut free: Vec<bool> = (0..height * width).map(|i| i == 0 || rng.below(one_in) != 0).collect();
+    let mut reached = vec![false; height * width];
+    let mut queue = std::collections::VecDeque::from([0usize]);
+    reached[0] = true;
+    while let Some(cell) = queue.pop_front() {
+        let (r, c) = (cell / width, cell % width);
+        let around = [
+            (r > 0).then(|| cell - width),
+            (r + 1 < height).then(|| cell + width),
+            (c > 0).then(|| cell - 1),
+            (c + 1 < width).then(|| cell + 1),
+        ];
+        for n in around.into_iter().flatten() {
+            if free[n] && !reached[n] {
+                reached[n] = true;
+                queue.push_back(n);
+            }
+        }
+    }
+    for (f, r) in free.iter_mut().zip(&reached) {
+        *f &= *r;
+    }
+    render(height, width, &free)
+}
+
+fn with_free(text: String) -> (String, usize) {
+    let n_free = text.chars().filter(|&ch| ch == '.').count();
+    (text, n_free)
+}
+
+/// Mazes, rooms and scattered obstacles, up to about 24 × 24 cells.
+fn structured_maps() -> impl Strategy<Value = (String, usize)> {
+    prop_oneof![
+        (2usize..=8, 2usize..=8, any::<u64>()).prop_map(|(r, c, s)| with_free(maze(r, c, 1, s))),
+        (2usize..=6, 2usize..=6, any::<u64>()).prop_map(|(r, c, s)| with_free(maze(r, c, 2, s))),
+        (1usize..=4, 1usize..=4, 2usize..=6, any::<u64>())
+            .prop_map(|(r, c, k, s)| with_free(rooms(r, c, k, s))),
+        (4usize..=20, 4usize..=20, 3usize..=8, any::<u64>())
+            .prop_map(|(h, w, k, s)| with_free(scattered(h, w, k, s))),
+    ]
+}
+
 fn maps() -> impl Strategy<Value = (String, usize)> {
     (3usize..=14, 3usize..=14)
         .prop_flat_map(|(h, w)| {
@@ -56,8 +221,37 @@ fn maps() -> impl Strategy<Value = (String, usize)> {
         })
 }
 
+/// Every planner on `text`: legal moves (checked by `play`), and full
+/// coverage within 6 · free cells + 20 steps for all but random (the
+/// lower bound, free cells ÷ (N · (4r + 1)), is far below that).
+fn check_planners(text: &str, n_free: usize, agents_wanted: usize, seed: u64) -> Result<(), TestCaseError> {
+    let n_agents = agents_wanted.min(n_free);
+    let horizon = (6 * n_free) as u32 + 20;
+    let world = text_world(text, horizon);
+    for algorithm in <ClassicAlgorithm as strum::VariantArray>::VARIANTS.iter().copied() {
+        let mut env = Env::new(Arc::clone(&world), n_agents).unwrap();
+        env.reset(seed);
+        let mut policy = baselines_classic::policy(algorithm);
+        policy.reset(&env, seed);
+        let (coverage, _) = play(&mut env, policy.as_mut());
+        if algorithm.name() != "random" {
+            prop_assert_eq!(coverage, 1.0, "{} with {} agents on\n{}", algorithm.name(), n_agents, text);
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    #[test]
+    fn planners_see_every_cell_of_mazes_rooms_and_scattered_obstacles(
+        (text, n_free) in structured_maps(),
+        agents_wanted in 1usize..=6,
+        seed in any::<u64>(),
+    ) {
+        check_planners(&text, n_free, agents_wanted, seed)?;
+    }
 
     #[test]
     fn planners_move_legally_and_see_every_cell(

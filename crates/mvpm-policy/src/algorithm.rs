@@ -26,6 +26,10 @@ pub enum ClassicAlgorithm {
     /// Coordinated greedy information gain (beyond the paper).
     #[strum(message = "coordinated greedy information gain")]
     Greedy,
+    /// DARP with STC over single map cells (SPEC §10's variant, for
+    /// comparison; not in the experiment's default set).
+    #[strum(message = "DARP with a spanning-tree cycle over single cells (SPEC 10's variant)")]
+    DarpCell,
 }
 
 /// The learners of `learner`: a shared agent network and a mixer.
@@ -82,6 +86,13 @@ impl Algorithm {
     pub fn all() -> impl Iterator<Item = Algorithm> {
         let classic = <ClassicAlgorithm as VariantArray>::VARIANTS.iter().map(|&a| Algorithm::Classic(a));
         classic.chain(<LearnerAlgorithm as VariantArray>::VARIANTS.iter().map(|&a| Algorithm::Learner(a)))
+    }
+
+    /// The algorithms of the paper's tables (and greedy), in table order:
+    /// what an experiment runs unless told otherwise (`darp-cell` is only
+    /// for comparison).
+    pub fn table() -> impl Iterator<Item = Algorithm> {
+        Algorithm::all().filter(|a| *a != Algorithm::Classic(ClassicAlgorithm::DarpCell))
     }
 
     /// Every algorithm's name, in table order.
@@ -161,7 +172,9 @@ mod tests {
     #[test]
     fn names_round_trip_in_table_order() {
         let names = Algorithm::names();
-        assert_eq!(names, ["random", "gbnn", "darp", "greedy", "iql", "vdn", "qmix", "kan-mix"]);
+        assert_eq!(names, ["random", "gbnn", "darp", "greedy", "darp-cell", "iql", "vdn", "qmix", "kan-mix"]);
+        let table: Vec<&str> = Algorithm::table().map(Algorithm::name).collect();
+        assert_eq!(table, ["random", "gbnn", "darp", "greedy", "iql", "vdn", "qmix", "kan-mix"]);
         for algorithm in Algorithm::all() {
             assert_eq!(algorithm.name().parse::<Algorithm>().unwrap(), algorithm);
             assert_eq!(algorithm.to_string(), algorithm.name());

@@ -154,7 +154,7 @@ mod tests {
         assert_eq!(Shard::parse("1/3").unwrap(), Shard { index: 1, count: 3 });
         assert!(Shard::parse("3/3").is_err());
         assert!(Shard::parse("x").is_err());
-        let runs = grid(&Algorithm::all().collect::<Vec<_>>(), 2, true);
+        let runs = grid(&Algorithm::table().collect::<Vec<_>>(), 2, true);
         let mut taken: Vec<Run> = (0..3).flat_map(|i| Shard { index: i, count: 3 }.take(&runs)).collect();
         taken.sort();
         assert_eq!(taken, runs);
@@ -162,7 +162,7 @@ mod tests {
 
     #[test]
     fn the_grid_is_in_table_order_with_the_ablation_last() {
-        let runs = grid(&Algorithm::all().collect::<Vec<_>>(), 2, true);
+        let runs = grid(&Algorithm::table().collect::<Vec<_>>(), 2, true);
         let ids: Vec<String> = runs.iter().map(Run::id).collect();
         assert_eq!(
             ids,

@@ -150,7 +150,7 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     if let Some(horizon) = plan.horizon {
         env.insert("horizon".into(), toml::Value::Integer(i64::from(horizon)));
     }
-    let algorithms = if args.algos.is_empty() { Algorithm::all().collect() } else { args.algos.clone() };
+    let algorithms = if args.algos.is_empty() { Algorithm::table().collect() } else { args.algos.clone() };
     let shard = args.shard.as_deref().map_or(Ok(Shard::ALL), Shard::parse)?;
     if args.jobs == Some(0) {
         bail!("--jobs must be at least 1");

@@ -35,7 +35,7 @@ fn paper_name(kind: RunKind) -> Option<&'static str> {
         RunKind::Learner { reward, .. } if reward != RewardKind::Entropy => return None,
         RunKind::Classic(ClassicAlgorithm::Random) => "Random",
         RunKind::Classic(ClassicAlgorithm::Gbnn) => "GBNN",
-        RunKind::Classic(ClassicAlgorithm::Darp) => "DARP",
+        RunKind::Classic(ClassicAlgorithm::Darp | ClassicAlgorithm::DarpCell) => "DARP",
         RunKind::Classic(ClassicAlgorithm::Greedy) => return None,
         RunKind::Learner { algo: LearnerAlgorithm::Iql, .. } => "IQL",
         RunKind::Learner { algo: LearnerAlgorithm::Vdn, .. } => "VDN",
