@@ -126,7 +126,7 @@ fn changed_keys(a: &Table, b: &Table, prefix: &str, out: &mut Vec<String>) {
 }
 
 /// `[default]` overlaid with `[map.<stem>]` of `configs/maps.toml`.
-fn map_defaults(map: &Path) -> Result<Table> {
+pub fn map_defaults(map: &Path) -> Result<Table> {
     let all: Table = toml::from_str(MAP_DEFAULTS).context("configs/maps.toml (compiled in) is malformed")?;
     let mut env = match all.get("default") {
         Some(Value::Table(t)) => t.clone(),

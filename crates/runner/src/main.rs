@@ -7,50 +7,17 @@
 
 #![deny(unsafe_code)]
 
-/// A line on stderr that can never end the run: progress and notes go to a
-/// terminal or a log that may be gone (`mvpm train 2>&1 | head -1`).
-#[macro_export]
-macro_rules! note {
-    ($($arg:tt)*) => {{
-        use std::io::Write as _;
-        let _ = writeln!(std::io::stderr(), $($arg)*);
-    }};
-}
-
-mod args;
-mod bench;
-mod cli;
-mod config;
-mod eval;
-mod experiment;
-mod files;
-mod memory;
-mod plots;
-mod policies;
-mod render;
-mod rollout;
-mod signals;
-mod train;
-
 use std::io::Write;
 use std::process::ExitCode;
-use std::sync::OnceLock;
 
 use clap::Parser;
 
-use crate::cli::{BenchCommand, Command};
-
-/// `RAYON_NUM_THREADS` as the user set it (before `main` pins it), or `None`.
-static USER_THREADS: OnceLock<Option<usize>> = OnceLock::new();
-
-/// The threads the user gave this process through `RAYON_NUM_THREADS`, if any.
-pub fn user_threads() -> Option<usize> {
-    USER_THREADS.get().copied().flatten()
-}
+use runner::cli::{BenchCommand, Command};
+use runner::{bench, cli, eval, experiment, render, rollout, signals, train};
 
 fn main() -> ExitCode {
     let user = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).filter(|&n| n > 0);
-    let _ = USER_THREADS.set(user);
+    runner::set_user_threads(user);
     pin_rayon_threads();
     ignore_file_size_signal();
     let cli = match cli::Cli::try_parse() {

@@ -68,11 +68,40 @@ fn on_map_at(
     title: &str,
     draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<()>,
 ) -> Result<()> {
-    register_font();
+    let root = BitMapBackend::new(path, map_picture_size(grid)).into_drawing_area();
+    draw_on_map(root, grid, title, draw)
+}
+
+/// Width and height in pixels of a picture of `grid`.
+pub fn map_picture_size(grid: &Grid) -> (u32, u32) {
     let (h, w) = (grid.height() as f64, grid.width() as f64);
     let scale = (600.0 / w.max(h)).max(4.0);
-    let size = ((w * scale) as u32 + 60, (h * scale) as u32 + 70);
-    let root = BitMapBackend::new(path, size).into_drawing_area();
+    ((w * scale) as u32 + 60, (h * scale) as u32 + 70)
+}
+
+/// The picture [`trajectories`] writes, as `height × width × 3` RGB bytes in
+/// row-major order (the Python module's `render()`).
+pub fn trajectories_rgb(grid: &Grid, paths: &[Vec<(usize, usize)>], title: &str) -> Result<Vec<u8>> {
+    let (width, height) = map_picture_size(grid);
+    let mut pixels = vec![0u8; width as usize * height as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, (width, height)).into_drawing_area();
+        draw_on_map(root, grid, title, |chart| {
+            obstacles(chart, grid)?;
+            agent_paths(chart, paths)
+        })?;
+    }
+    Ok(pixels)
+}
+
+fn draw_on_map(
+    root: DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    grid: &Grid,
+    title: &str,
+    draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<()>,
+) -> Result<()> {
+    register_font();
+    let (h, w) = (grid.height() as f64, grid.width() as f64);
     root.fill(&WHITE).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 18))

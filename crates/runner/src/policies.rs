@@ -30,6 +30,16 @@ pub struct Built {
     pub cost: Option<ModelCost>,
 }
 
+impl std::fmt::Debug for Built {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Built")
+            .field("env", &self.env)
+            .field("policy", &self.policy.name())
+            .field("cost", &self.cost)
+            .finish()
+    }
+}
+
 /// The environment and policy the flags describe. A learned policy comes
 /// from the latest checkpoint of its run directory and runs on the run's
 /// environment config (map and agents from the flags, `--reward` and

@@ -29,6 +29,7 @@ pub struct RenderArgs {
 }
 
 /// What one episode leaves for the pictures.
+#[derive(Debug)]
 pub struct EpisodeRecord {
     /// Per agent: its cell after reset and after every step.
     pub paths: Vec<Vec<(usize, usize)>>,
