@@ -254,6 +254,86 @@ fn curves_at(
     Ok(())
 }
 
+/// One line of [`by_agent_count`]: a metric at 3, 6 and 9 agents.
+#[derive(Debug, Clone)]
+pub struct AgentSeries {
+    pub name: String,
+    /// Palette index; ours and the paper's line of one algorithm share it.
+    pub color: usize,
+    pub points: Vec<(f64, f64)>,
+    /// The paper's numbers: thin line, hollow markers, not in the legend.
+    pub paper: bool,
+}
+
+/// Side-by-side panels (one per map) of a metric against the agent count.
+pub fn by_agent_count(
+    path: &Path,
+    panels: &[(String, Vec<AgentSeries>)],
+    title: &str,
+    y_label: &str,
+) -> Result<()> {
+    write_atomic_with(path, |tmp| by_agent_count_at(tmp, panels, title, y_label))
+}
+
+fn by_agent_count_at(
+    path: &Path,
+    panels: &[(String, Vec<AgentSeries>)],
+    title: &str,
+    y_label: &str,
+) -> Result<()> {
+    register_font();
+    let all = panels.iter().flat_map(|(_, s)| s.iter()).flat_map(|s| s.points.iter().map(|p| p.1));
+    let (mut y_min, mut y_max) = (f64::INFINITY, f64::NEG_INFINITY);
+    for y in all {
+        y_min = y_min.min(y);
+        y_max = y_max.max(y);
+    }
+    if !y_min.is_finite() {
+        (y_min, y_max) = (0.0, 1.0);
+    }
+    let pad = ((y_max - y_min) * 0.08).max(1e-3);
+    let width = 420 * panels.len().max(1) as u32;
+    let root = BitMapBackend::new(path, (width, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
+    let areas = root.split_evenly((1, panels.len().max(1)));
+    for (area, (panel_title, series)) in areas.iter().zip(panels) {
+        let mut chart = ChartBuilder::on(area)
+            .caption(panel_title, ("sans-serif", 16))
+            .margin(12)
+            .x_label_area_size(35)
+            .y_label_area_size(60)
+            .build_cartesian_2d(2f64..10f64, (y_min - pad)..(y_max + pad))
+            .map_err(err)?;
+        chart.configure_mesh().x_desc("agents").y_desc(y_label).x_labels(9).draw().map_err(err)?;
+        for s in series {
+            let c = color(s.color);
+            let line = chart
+                .draw_series(LineSeries::new(s.points.clone(), c.stroke_width(if s.paper { 1 } else { 2 })))
+                .map_err(err)?;
+            if !s.paper {
+                line.label(s.name.clone())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+            }
+            let style = if s.paper { c.stroke_width(1) } else { c.filled() };
+            chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 4, style))).map_err(err)?;
+        }
+        if series.iter().all(|s| s.paper) {
+            continue;
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 11))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)?;
+    Ok(())
+}
+
 /// Side-by-side bar panels, one per measure, one bar per model (Fig. 13).
 pub fn bars(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title: &str) -> Result<()> {
     write_atomic_with(path, |tmp| bars_at(tmp, models, panels, title))

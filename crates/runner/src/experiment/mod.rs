@@ -30,6 +30,7 @@ mod pool;
 mod preset;
 mod report;
 mod status;
+mod tables;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -302,7 +303,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         bail!("{} run(s) failed: {}", outcome.failures.len(), outcome.failures.join("; "));
     }
     if all.iter().all(|r| status::todo(&dir, &spec, r).is_none()) {
-        report(&ReportArgs { dir })
+        report(&ReportArgs { dir: Some(dir), tables: Vec::new(), out: None })
     } else {
         let busy = if outcome.busy.is_empty() {
             String::new()

@@ -20,8 +20,16 @@ use crate::policies::ModelCost;
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// An experiment's run directory.
-    pub dir: PathBuf,
+    /// An experiment's run directory: rebuild its summary and plots.
+    #[arg(required_unless_present = "tables", conflicts_with = "tables")]
+    pub dir: Option<PathBuf>,
+    /// Experiment directories (or their committed summaries): one document of
+    /// the paper's Tables 2-5, ours beside the paper's, and the claims checked.
+    #[arg(long, value_name = "DIR", num_args = 1..)]
+    pub tables: Vec<PathBuf>,
+    /// With --tables: write tables.md and the plots into this directory.
+    #[arg(long, value_name = "DIR", requires = "tables")]
+    pub out: Option<PathBuf>,
 }
 
 /// What the report reads of an evaluation file.
@@ -58,7 +66,20 @@ struct Row {
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
 pub fn report(args: &ReportArgs) -> Result<()> {
-    let dir = &args.dir;
+    let Some(dir) = &args.dir else {
+        let mut command = String::from("mvpm report --tables");
+        for dir in &args.tables {
+            command.push(' ');
+            command.push_str(&dir.display().to_string());
+        }
+        if let Some(out) = &args.out {
+            command.push_str(&format!(" --out {}", out.display()));
+        }
+        let md = super::tables::tables(&args.tables, args.out.as_deref(), &command)?;
+        std::io::Write::write_all(&mut std::io::stdout(), md.as_bytes())
+            .context("writing the tables to stdout")?;
+        return Ok(());
+    };
     let spec_path = dir.join("experiment.toml");
     let spec = Spec::load(&spec_path)?;
     let runs = spec.grid();

@@ -1,0 +1,371 @@
+//! `mvpm report --tables DIR...`: the paper's Tables 2–5 rebuilt from many
+//! experiment directories (one per map, agent count and profile), ours
+//! beside the paper's, with the paper's claims checked cell by cell.
+//!
+//! Each directory needs only what an experiment leaves and the repository
+//! keeps of it (`docs/results/<profile>/<map>-a<N>/`): `experiment.toml`
+//! (map, agents, profile, preset, seeds) and `summary.json` (the rows of
+//! `mvpm report`). Cells not given are printed as not run, so the tables
+//! always have the paper's full shape.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use serde::Deserialize;
+
+use super::paper::{paper_ablation_row, paper_table_row};
+use crate::files::write_atomic;
+use crate::plots::{self, AgentSeries};
+
+/// The paper's maps and team sizes (Tables 2–4).
+const MAPS: [&str; 3] = ["map1", "map2", "map3"];
+const AGENTS: [usize; 3] = [3, 6, 9];
+/// Rows of Tables 2–4 in the paper's order, `greedy` (ours alone) last.
+const ALGORITHMS: [&str; 8] = ["random", "gbnn", "darp", "iql", "vdn", "qmix", "kan-mix", "greedy"];
+const PROFILES: [&str; 2] = ["spec", "paper-fit"];
+
+#[derive(Debug, Deserialize)]
+struct CellSpec {
+    map: String,
+    n_agents: usize,
+    #[serde(default = "default_profile")]
+    profile: String,
+    preset: String,
+    seeds: u32,
+    eval_episodes: u32,
+}
+
+fn default_profile() -> String {
+    "spec".into()
+}
+
+/// The part of a `summary.json` row the tables use.
+#[derive(Debug, Clone, Deserialize)]
+struct SummaryRow {
+    algorithm: String,
+    total_reward_mean: Option<f64>,
+    total_reward_ci95: Option<f64>,
+    coverage_rate_mean: Option<f64>,
+    coverage_rate_ci95: Option<f64>,
+    catch_rate_mean: Option<f64>,
+    catch_rate_ci95: Option<f64>,
+    catch_step_mean: Option<f64>,
+    catch_step_ci95: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Value {
+    mean: f64,
+    ci95: f64,
+}
+
+impl Value {
+    fn of(mean: Option<f64>, ci95: Option<f64>) -> Option<Value> {
+        Some(Value { mean: mean?, ci95: ci95.unwrap_or(0.0) })
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Metric {
+    TotalReward,
+    Coverage,
+    CatchRate,
+    CatchStep,
+}
+
+impl Metric {
+    const ALL: [Metric; 4] = [Metric::TotalReward, Metric::Coverage, Metric::CatchRate, Metric::CatchStep];
+
+    fn name(self) -> &'static str {
+        match self {
+            Metric::TotalReward => "total reward",
+            Metric::Coverage => "coverage rate",
+            Metric::CatchRate => "catch rate",
+            Metric::CatchStep => "catch step",
+        }
+    }
+
+    fn digits(self) -> usize {
+        match self {
+            Metric::TotalReward | Metric::CatchStep => 1,
+            Metric::Coverage | Metric::CatchRate => 3,
+        }
+    }
+
+    fn of(self, row: &SummaryRow) -> Option<Value> {
+        match self {
+            Metric::TotalReward => Value::of(row.total_reward_mean, row.total_reward_ci95),
+            Metric::Coverage => Value::of(row.coverage_rate_mean, row.coverage_rate_ci95),
+            Metric::CatchRate => Value::of(row.catch_rate_mean, row.catch_rate_ci95),
+            Metric::CatchStep => Value::of(row.catch_step_mean, row.catch_step_ci95),
+        }
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// One experiment directory's rows.
+#[derive(Debug)]
+struct Cell {
+    dir: PathBuf,
+    spec: CellSpec,
+    rows: BTreeMap<String, SummaryRow>,
+}
+
+impl Cell {
+    fn load(dir: &Path) -> Result<Cell> {
+        let spec_path = dir.join("experiment.toml");
+        let text =
+            fs::read_to_string(&spec_path).with_context(|| format!("cannot read {}", spec_path.display()))?;
+        let spec: CellSpec = toml::from_str(&text)
+            .map_err(|e| anyhow::anyhow!("{}: {}", spec_path.display(), e.message().replace('\n', " ")))?;
+        let summary_path = dir.join("summary.json");
+        let text = fs::read_to_string(&summary_path)
+            .with_context(|| format!("cannot read {}", summary_path.display()))?;
+        let rows: Vec<SummaryRow> = serde_json::from_str(&text)
+            .with_context(|| format!("{} is malformed", summary_path.display()))?;
+        let rows = rows.into_iter().map(|r| (r.algorithm.clone(), r)).collect();
+        Ok(Cell { dir: dir.to_path_buf(), spec, rows })
+    }
+
+    fn value(&self, algorithm: &str, metric: Metric) -> Option<Value> {
+        self.rows.get(algorithm).and_then(|r| metric.of(r))
+    }
+}
+
+type Key = (String, String, usize);
+
+/// Builds the document (and, with `out`, writes it and the plots there).
+pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<String> {
+    if dirs.is_empty() {
+        bail!("--tables needs at least one experiment directory");
+    }
+    let mut cells: BTreeMap<Key, Cell> = BTreeMap::new();
+    for dir in dirs {
+        let cell = Cell::load(dir)?;
+        let key = (cell.spec.profile.clone(), cell.spec.map.clone(), cell.spec.n_agents);
+        if let Some(other) = cells.get(&key) {
+            bail!(
+                "{} and {} are both {} with {} agents under profile {}",
+                other.dir.display(),
+                dir.display(),
+                key.1,
+                key.2,
+                key.0
+            );
+        }
+        cells.insert(key, cell);
+    }
+    let mut md = String::new();
+    writeln!(md, "# The paper's tables, ours beside them\n")?;
+    writeln!(md, "Generated by `{command}` from {} experiment directories.", cells.len())?;
+    writeln!(
+        md,
+        "Ours: mean ± 95 % CI over training seeds × evaluation episodes; the paper's numbers (Tables 2–5, \
+         `data/paper/`) after the slash. `—`: the paper gives none; `not run`: no directory for that cell.\n"
+    )?;
+    writeln!(
+        md,
+        "| profile | map | agents | preset | training seeds | evaluation episodes per run | directory |"
+    )?;
+    writeln!(md, "| --- | --- | --- | --- | --- | --- | --- |")?;
+    for ((profile, map, n), cell) in &cells {
+        writeln!(
+            md,
+            "| {profile} | {map} | {n} | {} | {} | {} | `{}` |",
+            cell.spec.preset,
+            cell.spec.seeds,
+            cell.spec.eval_episodes,
+            cell.dir.display()
+        )?;
+    }
+    let profiles: Vec<&str> =
+        PROFILES.iter().copied().filter(|p| cells.keys().any(|(profile, _, _)| profile == p)).collect();
+    for profile in &profiles {
+        let cell = |map: &str, n: usize| cells.get(&(profile.to_string(), map.to_string(), n));
+        writeln!(md, "\n## Profile `{profile}`\n")?;
+        for (table_no, map) in MAPS.iter().enumerate() {
+            writeln!(md, "### Table {} — {map}\n", table_no + 2)?;
+            writeln!(
+                md,
+                "| algorithm | agents | total reward | coverage rate | catch rate | catch step |\n| --- | --- | --- | --- | --- | --- |"
+            )?;
+            for algorithm in ALGORITHMS {
+                for n in AGENTS {
+                    let paper = paper_table_row(map, n, algorithm);
+                    let mut line = format!("| {algorithm} | {n} |");
+                    for metric in Metric::ALL {
+                        let ours = match cell(map, n) {
+                            Some(c) => c
+                                .value(algorithm, metric)
+                                .map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
+                            None => "not run".into(),
+                        };
+                        write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
+                    }
+                    writeln!(md, "{line}")?;
+                }
+            }
+            writeln!(md)?;
+        }
+        writeln!(md, "### Table 5 — KAN-Mix with the entropy and the coverage reward\n")?;
+        writeln!(
+            md,
+            "| map | agents | reward | coverage rate | catch rate | catch step |\n| --- | --- | --- | --- | --- | --- |"
+        )?;
+        for map in MAPS {
+            for n in AGENTS {
+                for (reward, algorithm) in [("entropy", "kan-mix"), ("coverage", "kan-mix-coverage")] {
+                    let paper = paper_ablation_row(map, n, reward);
+                    let mut line = format!("| {map} | {n} | {reward} |");
+                    for metric in [Metric::Coverage, Metric::CatchRate, Metric::CatchStep] {
+                        let ours = match cell(map, n) {
+                            Some(c) => c
+                                .value(algorithm, metric)
+                                .map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
+                            None => "not run".into(),
+                        };
+                        write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
+                    }
+                    writeln!(md, "{line}")?;
+                }
+            }
+        }
+        writeln!(md, "\n### The paper's claims, cell by cell\n")?;
+        writeln!(
+            md,
+            "Each entry compares two of our rows: ✓ the claim holds with disjoint 95 % CIs, ≈ the means are in the \
+             claimed order but the CIs overlap, ✗ the opposite order (↯ with disjoint CIs).\n"
+        )?;
+        writeln!(
+            md,
+            "| map | agents | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix |\n| --- | --- | --- | --- | --- | --- |"
+        )?;
+        for map in MAPS {
+            for n in AGENTS {
+                let Some(c) = cell(map, n) else {
+                    writeln!(md, "| {map} | {n} | not run | not run | not run | not run |")?;
+                    continue;
+                };
+                let coverage =
+                    claim(c.value("kan-mix", Metric::Coverage), c.value("qmix", Metric::Coverage), 3);
+                let catch =
+                    claim(c.value("kan-mix", Metric::CatchRate), c.value("qmix", Metric::CatchRate), 3);
+                let reward = claim(
+                    c.value("kan-mix", Metric::Coverage),
+                    c.value("kan-mix-coverage", Metric::Coverage),
+                    3,
+                );
+                let classic = classic_claim(c);
+                writeln!(md, "| {map} | {n} | {coverage} | {catch} | {reward} | {classic} |")?;
+            }
+        }
+    }
+    if let Some(out) = out {
+        fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+        let mut pictures = Vec::new();
+        for profile in &profiles {
+            for metric in [Metric::TotalReward, Metric::CatchRate] {
+                let name = format!("tables-{profile}-{}.png", metric.name().replace(' ', "-"));
+                plot(&out.join(&name), &cells, profile, metric)?;
+                pictures.push(name);
+            }
+        }
+        writeln!(md, "\n## Plots\n")?;
+        for name in &pictures {
+            writeln!(md, "![{name}]({name})")?;
+        }
+        write_atomic(&out.join("tables.md"), md.as_bytes())?;
+    }
+    Ok(md)
+}
+
+fn pm(v: Value, digits: usize) -> String {
+    format!("{:.digits$} ± {:.digits$}", v.mean, v.ci95)
+}
+
+fn paper_value(v: Option<f64>, metric: Metric) -> String {
+    v.map_or_else(|| "—".into(), |x| format!("{x:.*}", metric.digits()))
+}
+
+/// Whether `a > b`, with the CIs' overlap stated.
+fn claim(a: Option<Value>, b: Option<Value>, digits: usize) -> String {
+    let (Some(a), Some(b)) = (a, b) else { return "n/a".into() };
+    let disjoint = (a.mean - b.mean).abs() > a.ci95 + b.ci95;
+    let mark = match (a.mean > b.mean, disjoint) {
+        (true, true) => "✓",
+        (true, false) => "≈",
+        (false, false) => "✗",
+        (false, true) => "↯",
+    };
+    format!("{mark} {:.digits$} vs {:.digits$}", a.mean, b.mean)
+}
+
+/// For GBNN and DARP: full coverage (≥ 0.999) and a lower catch rate than KAN-Mix.
+fn classic_claim(c: &Cell) -> String {
+    let kan = c.value("kan-mix", Metric::CatchRate);
+    let mut parts = Vec::new();
+    for planner in ["gbnn", "darp"] {
+        let (Some(cov), Some(catch)) =
+            (c.value(planner, Metric::Coverage), c.value(planner, Metric::CatchRate))
+        else {
+            parts.push(format!("{planner} n/a"));
+            continue;
+        };
+        let full = cov.mean >= 0.999;
+        let fewer = kan.map(|k| catch.mean < k.mean);
+        let mark = match (full, fewer) {
+            (true, Some(true)) => "✓",
+            (_, None) => "n/a",
+            _ => "✗",
+        };
+        parts.push(format!("{planner} {mark} (coverage {:.3}, catch {:.3})", cov.mean, catch.mean));
+    }
+    parts.join("; ")
+}
+
+fn plot(path: &Path, cells: &BTreeMap<Key, Cell>, profile: &str, metric: Metric) -> Result<()> {
+    let mut panels = Vec::new();
+    for map in MAPS {
+        let mut series = Vec::new();
+        for (color, algorithm) in ALGORITHMS.iter().enumerate() {
+            let ours: Vec<(f64, f64)> = AGENTS
+                .iter()
+                .filter_map(|&n| {
+                    let cell = cells.get(&(profile.to_string(), map.to_string(), n))?;
+                    Some((n as f64, cell.value(algorithm, metric)?.mean))
+                })
+                .collect();
+            let paper: Vec<(f64, f64)> = AGENTS
+                .iter()
+                .filter_map(|&n| Some((n as f64, paper_table_row(map, n, algorithm)[metric.index()]?)))
+                .collect();
+            if !ours.is_empty() {
+                series.push(AgentSeries { name: algorithm.to_string(), color, points: ours, paper: false });
+            }
+            if !paper.is_empty() {
+                series.push(AgentSeries {
+                    name: format!("{algorithm} (paper)"),
+                    color,
+                    points: paper,
+                    paper: true,
+                });
+            }
+        }
+        panels.push((map.to_string(), series));
+    }
+    plots::by_agent_count(
+        path,
+        &panels,
+        &format!(
+            "{} against agent count, profile {profile}: ours (filled, solid) and the paper's (hollow, thin)",
+            metric.name()
+        ),
+        metric.name(),
+    )
+}

@@ -1,0 +1,81 @@
+//! `mvpm report --tables` on the committed fixture (two smoke-preset cells,
+//! one per profile): the paper's tables with ours beside them, the claims,
+//! the plots, and one-line errors for bad directories.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn fixture(cell: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tables").join(cell).display().to_string()
+}
+
+fn mvpm(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mvpm")).args(args).output().expect("mvpm runs")
+}
+
+#[test]
+fn tables_hold_every_cell_ours_beside_the_papers() {
+    let out_dir = tempfile::tempdir().unwrap();
+    let out = out_dir.path().display().to_string();
+    let (spec, fit) = (fixture("spec/map2-a6"), fixture("paper-fit/map3-a3"));
+    let o = mvpm(&["report", "--tables", &spec, &fit, "--out", &out]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = std::fs::read_to_string(out_dir.path().join("tables.md")).unwrap();
+    assert_eq!(String::from_utf8(o.stdout).unwrap(), md, "stdout is the document");
+    assert!(md.contains(&format!("`mvpm report --tables {spec} {fit} --out {out}`")), "the command is in it");
+    for profile in ["## Profile `spec`", "## Profile `paper-fit`"] {
+        assert_eq!(md.matches(profile).count(), 1, "{profile}");
+    }
+    // Tables 2-4 per profile: 8 algorithms x 3 agent counts; Table 5: 9 cells x 2 rewards.
+    for table in ["### Table 2 — map1", "### Table 3 — map2", "### Table 4 — map3", "### Table 5"] {
+        assert_eq!(md.matches(table).count(), 2, "{table}");
+    }
+    assert_eq!(md.lines().filter(|l| l.starts_with("| kan-mix | 6 |")).count(), 6);
+    // The run cell has our numbers and the paper's (Table 3, KAN-Mix, 6 agents: 1245.4).
+    let kan_map2 =
+        md.lines().filter(|l| l.starts_with("| kan-mix | 6 |")).nth(1).expect("the spec profile's map2 row");
+    assert!(
+        kan_map2.contains('±') && kan_map2.contains("/ 1245.4 |") && kan_map2.contains("/ 0.876 |"),
+        "{kan_map2}"
+    );
+    // Cells without a directory are marked, not invented.
+    assert!(md.lines().any(|l| l.starts_with("| random | 3 | not run / 623.1 |")));
+    // Claims: the run cells have a verdict, the others say not run.
+    let claims: Vec<&str> =
+        md.lines().filter(|l| l.starts_with("| map2 | 6 |") || l.starts_with("| map3 | 3 |")).collect();
+    assert!(claims.iter().any(|l| ["✓", "≈", "✗", "↯"].iter().any(|m| l.contains(m))), "{claims:?}");
+    assert!(md.contains("| map1 | 9 | not run | not run | not run | not run |"));
+    for png in [
+        "tables-spec-total-reward.png",
+        "tables-spec-catch-rate.png",
+        "tables-paper-fit-total-reward.png",
+        "tables-paper-fit-catch-rate.png",
+    ] {
+        let bytes = std::fs::read(out_dir.path().join(png)).unwrap();
+        assert!(bytes.starts_with(b"\x89PNG") && bytes.len() > 10_000, "{png}");
+        assert!(md.contains(&format!("![{png}]({png})")));
+    }
+}
+
+fn fails(args: &[&str]) -> String {
+    let o = mvpm(args);
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert!(!o.status.success() && o.status.code() != Some(101), "{args:?}: {stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    stderr
+}
+
+#[test]
+fn bad_table_directories_fail_in_one_line() {
+    let spec = fixture("spec/map2-a6");
+    assert!(fails(&["report", "--tables", &spec, &spec]).contains("are both map2 with 6 agents"));
+    let empty = tempfile::tempdir().unwrap();
+    let empty_path: PathBuf = empty.path().to_path_buf();
+    assert!(fails(&["report", "--tables", empty_path.to_str().unwrap()]).contains("experiment.toml"));
+    std::fs::copy(Path::new(&spec).join("experiment.toml"), empty_path.join("experiment.toml")).unwrap();
+    std::fs::write(empty_path.join("summary.json"), "[{").unwrap();
+    assert!(
+        fails(&["report", "--tables", empty_path.to_str().unwrap()]).contains("summary.json is malformed")
+    );
+    assert!(fails(&["report", "--out", "x"]).contains("--tables"));
+}
