@@ -174,12 +174,12 @@ impl<'a> StepRecord<'a> {
 }
 
 /// `[id, row, col]` of the intruders spawned in the last step (or at reset).
-fn spawned(env: &Env) -> Vec<[u64; 3]> {
+pub fn spawned(env: &Env) -> Vec<[u64; 3]> {
     env.events().spawned.iter().map(|s| [u64::from(s.id), s.row as u64, s.col as u64]).collect()
 }
 
 /// `[id, row, col]` of every live intruder.
-fn live_intruders(env: &Env) -> Vec<[u64; 3]> {
+pub fn live_intruders(env: &Env) -> Vec<[u64; 3]> {
     let grid = env.world().grid();
     env.intruders()
         .iter()

@@ -40,28 +40,28 @@ pub struct EvalFile {
     pub per_episode: Vec<EpisodeSummary>,
 }
 
-/// One row of the summary.
-#[derive(Debug, Serialize)]
-struct Row {
-    algorithm: String,
-    runs: usize,
-    episodes: usize,
-    total_reward_mean: Option<f64>,
-    total_reward_ci95: Option<f64>,
-    coverage_rate_mean: Option<f64>,
-    coverage_rate_ci95: Option<f64>,
-    catch_rate_mean: Option<f64>,
-    catch_rate_ci95: Option<f64>,
-    catch_step_mean: Option<f64>,
-    catch_step_ci95: Option<f64>,
-    mean_idleness_mean: Option<f64>,
-    mean_idleness_ci95: Option<f64>,
-    decision_us: f64,
-    agent_params: Option<usize>,
-    paper_total_reward: Option<f64>,
-    paper_coverage_rate: Option<f64>,
-    paper_catch_rate: Option<f64>,
-    paper_catch_step: Option<f64>,
+/// One row of the summary (`summary.json` holds a list of them).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(super) struct Row {
+    pub(super) algorithm: String,
+    pub(super) runs: usize,
+    pub(super) episodes: usize,
+    pub(super) total_reward_mean: Option<f64>,
+    pub(super) total_reward_ci95: Option<f64>,
+    pub(super) coverage_rate_mean: Option<f64>,
+    pub(super) coverage_rate_ci95: Option<f64>,
+    pub(super) catch_rate_mean: Option<f64>,
+    pub(super) catch_rate_ci95: Option<f64>,
+    pub(super) catch_step_mean: Option<f64>,
+    pub(super) catch_step_ci95: Option<f64>,
+    pub(super) mean_idleness_mean: Option<f64>,
+    pub(super) mean_idleness_ci95: Option<f64>,
+    pub(super) decision_us: f64,
+    pub(super) agent_params: Option<usize>,
+    pub(super) paper_total_reward: Option<f64>,
+    pub(super) paper_coverage_rate: Option<f64>,
+    pub(super) paper_catch_rate: Option<f64>,
+    pub(super) paper_catch_step: Option<f64>,
 }
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.

@@ -17,6 +17,7 @@ use anyhow::{Context, Result, bail};
 use serde::Deserialize;
 
 use super::paper::{paper_ablation_row, paper_table_row};
+use super::report::Row;
 use crate::files::write_atomic;
 use crate::plots::{self, AgentSeries};
 
@@ -40,20 +41,6 @@ struct CellSpec {
 
 fn default_profile() -> String {
     "spec".into()
-}
-
-/// The part of a `summary.json` row the tables use.
-#[derive(Debug, Clone, Deserialize)]
-struct SummaryRow {
-    algorithm: String,
-    total_reward_mean: Option<f64>,
-    total_reward_ci95: Option<f64>,
-    coverage_rate_mean: Option<f64>,
-    coverage_rate_ci95: Option<f64>,
-    catch_rate_mean: Option<f64>,
-    catch_rate_ci95: Option<f64>,
-    catch_step_mean: Option<f64>,
-    catch_step_ci95: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,7 +82,7 @@ impl Metric {
         }
     }
 
-    fn of(self, row: &SummaryRow) -> Option<Value> {
+    fn of(self, row: &Row) -> Option<Value> {
         match self {
             Metric::TotalReward => Value::of(row.total_reward_mean, row.total_reward_ci95),
             Metric::Coverage => Value::of(row.coverage_rate_mean, row.coverage_rate_ci95),
@@ -114,7 +101,7 @@ impl Metric {
 struct Cell {
     dir: PathBuf,
     spec: CellSpec,
-    rows: BTreeMap<String, SummaryRow>,
+    rows: BTreeMap<String, Row>,
 }
 
 impl Cell {
@@ -127,7 +114,7 @@ impl Cell {
         let summary_path = dir.join("summary.json");
         let text = fs::read_to_string(&summary_path)
             .with_context(|| format!("cannot read {}", summary_path.display()))?;
-        let rows: Vec<SummaryRow> = serde_json::from_str(&text)
+        let rows: Vec<Row> = serde_json::from_str(&text)
             .with_context(|| format!("{} is malformed", summary_path.display()))?;
         let rows = rows.into_iter().map(|r| (r.algorithm.clone(), r)).collect();
         Ok(Cell { dir: dir.to_path_buf(), spec, rows })
@@ -200,12 +187,7 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
                     let paper = paper_table_row(map, n, algorithm);
                     let mut line = format!("| {algorithm} | {n} |");
                     for metric in Metric::ALL {
-                        let ours = match cell(map, n) {
-                            Some(c) => c
-                                .value(algorithm, metric)
-                                .map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
-                            None => "not run".into(),
-                        };
+                        let ours = ours_text(cell(map, n), algorithm, metric);
                         write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
                     }
                     writeln!(md, "{line}")?;
@@ -224,12 +206,7 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
                     let paper = paper_ablation_row(map, n, reward);
                     let mut line = format!("| {map} | {n} | {reward} |");
                     for metric in [Metric::Coverage, Metric::CatchRate, Metric::CatchStep] {
-                        let ours = match cell(map, n) {
-                            Some(c) => c
-                                .value(algorithm, metric)
-                                .map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
-                            None => "not run".into(),
-                        };
+                        let ours = ours_text(cell(map, n), algorithm, metric);
                         write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
                     }
                     writeln!(md, "{line}")?;
@@ -283,6 +260,15 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
         write_atomic(&out.join("tables.md"), md.as_bytes())?;
     }
     Ok(md)
+}
+
+/// Our value of `metric` for `algorithm` in a cell, `n/a` where the row has
+/// none (no intruder caught) and `not run` where the cell is missing.
+fn ours_text(cell: Option<&Cell>, algorithm: &str, metric: Metric) -> String {
+    match cell {
+        Some(c) => c.value(algorithm, metric).map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
+        None => "not run".into(),
+    }
 }
 
 fn pm(v: Value, digits: usize) -> String {

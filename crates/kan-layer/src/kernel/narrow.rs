@@ -1,0 +1,258 @@
+//! The narrow path: strips of 16 or 32 rows against all outputs of a layer
+//! with few of them, skipping the bases no row of a strip touches.
+
+use super::*;
+
+/// Basis `j`'s values over `S` rows: each row's value of its `m`-th nonzero
+/// basis where `j = first + m`, else 0.
+#[inline(always)]
+pub(super) fn basis_lanes<const S: usize>(
+    j: i32,
+    k1: usize,
+    first: &[i32; S],
+    values: &[f32],
+    len: usize,
+    e0: usize,
+) -> [f32; S] {
+    let mut offset = [0i32; S];
+    for l in 0..S {
+        offset[l] = j - first[l];
+    }
+    let mut out = [0f32; S];
+    for m in 0..k1 {
+        let v = lanes::<S>(values, m * len + e0);
+        for l in 0..S {
+            out[l] = if offset[l] == m as i32 { v[l] } else { out[l] };
+        }
+    }
+    out
+}
+
+/// The bases that are nonzero for some row of a strip (`first` of each
+/// row): the others add exact zeros, so skipping them changes no bit.
+#[inline(always)]
+pub(crate) fn basis_range(first: &[i32], k1: usize, nb: usize) -> std::ops::Range<usize> {
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for &f in first {
+        if f != OFF_GRID {
+            lo = lo.min(f);
+            hi = hi.max(f);
+        }
+    }
+    if lo > hi {
+        return 0..0;
+    }
+    let start = lo.max(0) as usize;
+    let end = (hi + k1 as i32).clamp(0, nb as i32) as usize;
+    start..end.max(start)
+}
+
+/// y += a·b over `S` lanes.
+#[inline(always)]
+pub(super) fn fma_lanes<const S: usize>(y: &mut [f32; S], a: &[f32; S], b: f32) {
+    for l in 0..S {
+        y[l] = a[l].mul_add(b, y[l]);
+    }
+}
+
+#[inline(always)]
+pub(super) fn lanes_i32<const S: usize>(v: &[i32], at: usize) -> &[i32; S] {
+    v[at..at + S].try_into().expect("a strip lies inside the block")
+}
+
+/// The narrow forward pass over a block of `rows` (a multiple of [`STRIP`])
+/// rows: `out` (`rows × width`) = the outputs, accumulated in registers over
+/// every input, 16 or 32 rows × up to 16 outputs at a time.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_forward_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    macro_rules! go {
+        ($no:literal, $s:literal) => {
+            narrow_forward_strips::<$no, $s>(g, n_in, rows, k1, nb, len, fused, act, first, values, out)
+        };
+    }
+    match g.n_out {
+        w if w <= 4 && rows % 32 == 0 => go!(4, 32),
+        w if w <= 8 && rows % 32 == 0 => go!(8, 32),
+        w if w <= 8 => go!(8, 16),
+        w if w <= 12 => go!(12, 16),
+        _ => go!(16, 16),
+    }
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn narrow_forward_strips<const NO: usize, const S: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    let w = g.width;
+    for r0 in (0..rows).step_by(S) {
+        let mut acc = [[0f32; S]; NO];
+        for i in 0..n_in {
+            let e0 = i * rows + r0;
+            let block = &fused[g.input(i)..g.input(i + 1)];
+            let a = lanes::<S>(act, e0);
+            let w0 = lanes::<NO>(block, 0);
+            for o in 0..NO {
+                fma_lanes(&mut acc[o], a, w0[o]);
+            }
+            let f = lanes_i32::<S>(first, e0);
+            for j in basis_range(f, k1, nb) {
+                let feature = basis_lanes::<S>(j as i32, k1, f, values, len, e0);
+                let wj = lanes::<NO>(block, g.basis_row(j) * w);
+                for o in 0..NO {
+                    fma_lanes(&mut acc[o], &feature, wj[o]);
+                }
+            }
+        }
+        for l in 0..S.min(rows - r0) {
+            let y = &mut out[(r0 + l) * w..(r0 + l) * w + NO];
+            for o in 0..NO {
+                y[o] = acc[o][l];
+            }
+        }
+    }
+}
+
+/// The narrow backward pass's weight gradient: `d_fused` += Σ_rows
+/// features ⊗ dy, with dy output-major in `dyt` (`width × rows`, zero in
+/// padding rows), as per-lane partial sums added up in a fixed order.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_backward_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dyt: &[f32],
+    d_fused: &mut [f32],
+) {
+    macro_rules! go {
+        ($no:literal, $s:literal) => {
+            narrow_backward_strips::<$no, $s>(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused)
+        };
+    }
+    match g.n_out {
+        w if w <= 4 && rows % 32 == 0 => go!(4, 32),
+        w if w <= 8 && rows % 32 == 0 => go!(8, 32),
+        w if w <= 8 => go!(8, 16),
+        w if w <= 12 => go!(12, 16),
+        _ => go!(16, 16),
+    }
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn narrow_backward_strips<const NO: usize, const S: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dyt: &[f32],
+    d_fused: &mut [f32],
+) {
+    let w = g.width;
+    for i in 0..n_in {
+        let d_block = &mut d_fused[g.input(i)..g.input(i + 1)];
+        // Feature 0 is the base activation, feature 1 + j basis j.
+        for feature in 0..=nb {
+            let mut partial = [[0f32; S]; NO];
+            for r0 in (0..rows).step_by(S) {
+                let e0 = i * rows + r0;
+                let values_here = if feature == 0 {
+                    *lanes::<S>(act, e0)
+                } else {
+                    let f = lanes_i32::<S>(first, e0);
+                    if !basis_range(f, k1, nb).contains(&(feature - 1)) {
+                        continue;
+                    }
+                    basis_lanes::<S>(feature as i32 - 1, k1, f, values, len, e0)
+                };
+                for o in 0..NO {
+                    let dy = lanes::<S>(dyt, o * rows + r0);
+                    let p = &mut partial[o];
+                    for l in 0..S {
+                        p[l] = values_here[l].mul_add(dy[l], p[l]);
+                    }
+                }
+            }
+            let row = if feature == 0 { 0 } else { g.basis_row(feature - 1) };
+            for o in 0..NO {
+                d_block[row * w + o] += partial[o].iter().sum::<f32>();
+            }
+        }
+    }
+}
+
+/// The narrow backward pass's input gradient, input-major into `dxt`
+/// (`n_in × padded`): per entry Σ_o dy_o·(act'·w₀ₒ + Σₘ B'ₘ·wₘₒ).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn narrow_dx_impl(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    padded: usize,
+    n_out: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    dact: &[f32],
+    first: &[i32],
+    derivs: &[f32],
+    dy: &[f32],
+    dxt: &mut [f32],
+) {
+    let w = g.width;
+    for i in 0..n_in {
+        let block = &fused[g.input(i)..g.input(i + 1)];
+        for r in 0..rows {
+            let e = i * padded + r;
+            let dy = &dy[r * n_out..(r + 1) * n_out];
+            let mut total = 0f32;
+            let row = spline_rows(g, first[e]);
+            for (o, &g0) in dy.iter().enumerate() {
+                let mut t = dact[e] * block[o];
+                if let Some(row) = row {
+                    for m in 0..k1 {
+                        t = derivs[m * len + e].mul_add(block[(row + m) * w + o], t);
+                    }
+                }
+                total = g0.mul_add(t, total);
+            }
+            dxt[e] = total;
+        }
+    }
+}
