@@ -56,6 +56,9 @@ pub struct GbnnPolicy {
     reserved: Vec<u32>,
     /// Per information-map cell: its value this step (see the type's docs).
     cell_value: Vec<f64>,
+    /// Per information-map cell: claimed this step as some escaping agent's
+    /// first look (only when the team is pressed for time).
+    first_look_claimed: Vec<bool>,
     paths: Bfs,
 }
 
@@ -85,10 +88,15 @@ const STUCK_STEPS: u32 = 25;
 
 /// The same when the team has no time to circle: each agent must see more
 /// than [`PRESSED`] free cells per step on average to cover the map within
-/// the horizon (map3 with 3 agents, 2.0: full coverage in 2 of 50 episodes
-/// with 25 steps, 11 with 10, 16 with 5; every other paper cell is below
-/// 1.0 and keeps 25).
-const PRESSED_STUCK_STEPS: u32 = 5;
+/// the horizon (map3 with 3 agents, 2.0; every other paper cell is below
+/// 1.0 and keeps 25). Then an agent whose last step gave no first look
+/// heads for one at once, and escaping agents claim the unseen cells they
+/// head for (see `head_for_first_look`): map3 with 3 agents reaches full
+/// coverage in 44 of 50 episodes (`mvpm eval --episodes 50 --seed 0`),
+/// against 33 with 2 steps, 32 with 3, 18 with 5 and 16 with 5 and no
+/// claims; 0 steps (never follow the field while cells are unseen)
+/// oscillates and covers 0.74.
+const PRESSED_STUCK_STEPS: u32 = 1;
 const PRESSED: f64 = 1.5;
 
 /// Steps without a first look after which an agent heads for one, on `env`.
@@ -115,6 +123,7 @@ impl Default for GbnnPolicy {
             synapses: Vec::new(),
             reserved: Vec::new(),
             cell_value: Vec::new(),
+            first_look_claimed: Vec::new(),
             paths: Bfs::default(),
         }
     }
@@ -218,11 +227,32 @@ impl GbnnPolicy {
 
     /// First move of a shortest path from `start` to the nearest cell from
     /// which a never-seen cell is in view.
-    fn head_for_first_look(&mut self, env: &Env, start: u32) -> Action {
+    ///
+    /// When the team is pressed for time (`claim`), the never-seen cells in
+    /// view of the chosen target are claimed for the step, so a teammate
+    /// escaping after this agent heads for other unseen cells rather than
+    /// the same ones (a shared target only when every one is claimed).
+    fn head_for_first_look(&mut self, env: &Env, start: u32, claim: bool) -> Action {
         let mut paths = std::mem::take(&mut self.paths);
-        let toward = paths.toward_nearest(env.world().grid(), start, |cell| self.sees_never_seen(env, cell));
+        let grid = env.world().grid();
+        let footprint = |cell: u32| env.world().footprint_indices(cell);
+        let unclaimed = |cell: u32| {
+            footprint(cell)
+                .iter()
+                .any(|&i| self.cell_value[i as usize] >= 1.0 && !self.first_look_claimed[i as usize])
+        };
+        let found = if claim { paths.nearest(grid, start, unclaimed) } else { None }
+            .or_else(|| paths.nearest(grid, start, |cell| self.sees_never_seen(env, cell)));
         self.paths = paths;
-        toward
+        let Some((target, first)) = found else { return Action::Stay };
+        if claim {
+            for &i in footprint(target) {
+                if self.cell_value[i as usize] >= 1.0 {
+                    self.first_look_claimed[i as usize] = true;
+                }
+            }
+        }
+        first
     }
 }
 
@@ -261,6 +291,8 @@ impl Policy for GbnnPolicy {
             self.reset(env, 0);
         }
         self.update_activity(env);
+        self.first_look_claimed.clear();
+        self.first_look_claimed.resize(self.cell_value.len(), false);
         let grid = env.world().grid();
         self.reserved.fill(0);
         for &cell in env.agent_cells() {
@@ -291,8 +323,9 @@ impl Policy for GbnnPolicy {
                 best = self.head_for_activity(env, cell);
             }
             let unseen_left = env.info().n_covered() < env.info().n_free();
-            if unseen_left && self.since_first_look[agent_idx] >= stuck_steps(env) {
-                best = self.head_for_first_look(env, cell);
+            let stuck = stuck_steps(env);
+            if unseen_left && self.since_first_look[agent_idx] >= stuck {
+                best = self.head_for_first_look(env, cell, stuck == PRESSED_STUCK_STEPS);
             }
             let target = grid.apply(cell, best).unwrap_or(cell);
             self.since_first_look[agent_idx] =
