@@ -68,7 +68,7 @@ fn fails(args: &[&str]) -> String {
 #[test]
 fn bad_table_directories_fail_in_one_line() {
     let spec = fixture("spec/map2-a6");
-    assert!(fails(&["report", "--tables", &spec, &spec]).contains("are both map2 with 6 agents"));
+    assert!(fails(&["report", "--tables", &spec, &spec]).contains("both have random on map2 with 6 agents"));
     let empty = tempfile::tempdir().unwrap();
     let empty_path: PathBuf = empty.path().to_path_buf();
     assert!(fails(&["report", "--tables", empty_path.to_str().unwrap()]).contains("experiment.toml"));
