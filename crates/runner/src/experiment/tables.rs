@@ -166,7 +166,7 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
     writeln!(
         md,
         "Ours: mean ± 95 % CI over training seeds × evaluation episodes; the paper's numbers (Tables 2–5, \
-         `data/paper/`) after the slash. `—`: the paper gives none; `not run`: no directory for that cell.\n"
+         `data/paper/`) after the slash. `—`: the paper gives none; `not run`: no run of ours for that row yet; `n/a`: the runs define no such value (no intruder caught).\n"
     )?;
     writeln!(
         md,
@@ -243,15 +243,16 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
                     writeln!(md, "| {map} | {n} | not run | not run | not run | not run |")?;
                     continue;
                 };
-                let coverage =
-                    claim(c.value("kan-mix", Metric::Coverage), c.value("qmix", Metric::Coverage), 3);
-                let catch =
-                    claim(c.value("kan-mix", Metric::CatchRate), c.value("qmix", Metric::CatchRate), 3);
-                let reward = claim(
-                    c.value("kan-mix", Metric::Coverage),
-                    c.value("kan-mix-coverage", Metric::Coverage),
-                    3,
-                );
+                let versus = |a: &str, b: &str, metric: Metric| {
+                    if c.rows.contains_key(a) && c.rows.contains_key(b) {
+                        claim(c.value(a, metric), c.value(b, metric), 3)
+                    } else {
+                        "not run".to_string()
+                    }
+                };
+                let coverage = versus("kan-mix", "qmix", Metric::Coverage);
+                let catch = versus("kan-mix", "qmix", Metric::CatchRate);
+                let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
                 let classic = classic_claim(c);
                 writeln!(md, "| {map} | {n} | {coverage} | {catch} | {reward} | {classic} |")?;
             }
@@ -277,10 +278,10 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
 }
 
 /// Our value of `metric` for `algorithm` in a cell, `n/a` where the row has
-/// none (no intruder caught) and `not run` where the cell is missing.
+/// none (no intruder caught) and `not run` where the row is missing.
 fn ours_text(cell: Option<&Cell>, algorithm: &str, metric: Metric) -> String {
-    match cell {
-        Some(c) => c.value(algorithm, metric).map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
+    match cell.and_then(|c| c.rows.get(algorithm)) {
+        Some(row) => metric.of(row).map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
         None => "not run".into(),
     }
 }
@@ -318,13 +319,17 @@ fn classic_claim(c: &Cell) -> String {
             continue;
         };
         let full = cov.mean >= 0.999;
-        let fewer = kan.map(|k| catch.mean < k.mean);
-        let mark = match (full, fewer) {
-            (true, Some(true)) => "✓",
-            (_, None) => "n/a",
-            _ => "✗",
+        let text = match kan {
+            Some(k) => {
+                let mark = if full && catch.mean < k.mean { "✓" } else { "✗" };
+                format!(
+                    "{planner} {mark} (coverage {:.3}, catch {:.3} vs {:.3})",
+                    cov.mean, catch.mean, k.mean
+                )
+            }
+            None => format!("{planner}: coverage {:.3}, catch {:.3} (KAN-Mix not run)", cov.mean, catch.mean),
         };
-        parts.push(format!("{planner} {mark} (coverage {:.3}, catch {:.3})", cov.mean, catch.mean));
+        parts.push(text);
     }
     parts.join("; ")
 }
