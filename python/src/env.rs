@@ -171,7 +171,8 @@ impl PyEnv {
         numpy::IntoPyArray::into_pyarray(self.env.entropy_map(), py)
     }
 
-    /// The coverage state S_c, `(H, W)` float32 (1 seen or obstacle), a copy.
+    /// The coverage state S_c, `(H, W)` float32 (0 never seen, 0.5 a seen free
+    /// cell, 1 a seen obstacle), a copy.
     fn coverage_map<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f32>> {
         numpy::IntoPyArray::into_pyarray(self.env.coverage_map().to_owned(), py)
     }

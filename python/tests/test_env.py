@@ -68,6 +68,10 @@ def test_arrays_have_the_documented_shapes_and_types():
     kept = obs2.copy()
     env.step([0, 0, 0])
     np.testing.assert_array_equal(obs2, kept)
+    coverage = env.coverage_map()
+    assert set(np.unique(coverage)) <= {0.0, 0.5, 1.0}
+    assert (coverage == 0.5).sum() / env.n_free == env.metrics()["coverage_rate"]
+    assert not ((coverage == 0.5) & env.obstacles()).any()
     img = env.render()
     assert img.ndim == 3 and img.shape[2] == 3 and img.dtype == np.uint8 and img.std() > 0
 
