@@ -190,73 +190,9 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
     for profile in &profiles {
         let cell = |map: &str, n: usize| cells.get(&(profile.to_string(), map.to_string(), n));
         writeln!(md, "\n## Profile `{profile}`\n")?;
-        for (table_no, map) in MAPS.iter().enumerate() {
-            writeln!(md, "### Table {} — {map}\n", table_no + 2)?;
-            writeln!(
-                md,
-                "| algorithm | agents | total reward | coverage rate | catch rate | catch step |\n| --- | --- | --- | --- | --- | --- |"
-            )?;
-            for algorithm in ALGORITHMS {
-                for n in AGENTS {
-                    let paper = paper_table_row(map, n, algorithm);
-                    let mut line = format!("| {algorithm} | {n} |");
-                    for metric in Metric::ALL {
-                        let ours = ours_text(cell(map, n), algorithm, metric);
-                        write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
-                    }
-                    writeln!(md, "{line}")?;
-                }
-            }
-            writeln!(md)?;
-        }
-        writeln!(md, "### Table 5 — KAN-Mix with the entropy and the coverage reward\n")?;
-        writeln!(
-            md,
-            "| map | agents | reward | coverage rate | catch rate | catch step |\n| --- | --- | --- | --- | --- | --- |"
-        )?;
-        for map in MAPS {
-            for n in AGENTS {
-                for (reward, algorithm) in [("entropy", "kan-mix"), ("coverage", "kan-mix-coverage")] {
-                    let paper = paper_ablation_row(map, n, reward);
-                    let mut line = format!("| {map} | {n} | {reward} |");
-                    for metric in [Metric::Coverage, Metric::CatchRate, Metric::CatchStep] {
-                        let ours = ours_text(cell(map, n), algorithm, metric);
-                        write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
-                    }
-                    writeln!(md, "{line}")?;
-                }
-            }
-        }
-        writeln!(md, "\n### The paper's claims, cell by cell\n")?;
-        writeln!(
-            md,
-            "Each entry compares two of our rows: ✓ the claim holds with disjoint 95 % CIs, ≈ the means are in the \
-             claimed order but the CIs overlap, ✗ the opposite order (↯ with disjoint CIs).\n"
-        )?;
-        writeln!(
-            md,
-            "| map | agents | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix |\n| --- | --- | --- | --- | --- | --- |"
-        )?;
-        for map in MAPS {
-            for n in AGENTS {
-                let Some(c) = cell(map, n) else {
-                    writeln!(md, "| {map} | {n} | not run | not run | not run | not run |")?;
-                    continue;
-                };
-                let versus = |a: &str, b: &str, metric: Metric| {
-                    if c.rows.contains_key(a) && c.rows.contains_key(b) {
-                        claim(c.value(a, metric), c.value(b, metric), 3)
-                    } else {
-                        "not run".to_string()
-                    }
-                };
-                let coverage = versus("kan-mix", "qmix", Metric::Coverage);
-                let catch = versus("kan-mix", "qmix", Metric::CatchRate);
-                let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
-                let classic = classic_claim(c);
-                writeln!(md, "| {map} | {n} | {coverage} | {catch} | {reward} | {classic} |")?;
-            }
-        }
+        tables_2_to_4(&mut md, &cell)?;
+        table_5(&mut md, &cell)?;
+        claims(&mut md, &cell)?;
     }
     if let Some(out) = out {
         fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
@@ -275,6 +211,91 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
         write_atomic(&out.join("tables.md"), md.as_bytes())?;
     }
     Ok(md)
+}
+
+/// A cell of the profile being written, by map and team size.
+type CellOf<'a> = dyn Fn(&str, usize) -> Option<&'a Cell> + 'a;
+
+/// Tables 2–4: every algorithm at 3, 6 and 9 agents, one table per map.
+fn tables_2_to_4(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
+    for (table_no, map) in MAPS.iter().enumerate() {
+        writeln!(md, "### Table {} — {map}\n", table_no + 2)?;
+        writeln!(
+            md,
+            "| algorithm | agents | total reward | coverage rate | catch rate | catch step |\n| --- | --- | --- | --- | --- | --- |"
+        )?;
+        for algorithm in ALGORITHMS {
+            for n in AGENTS {
+                let paper = paper_table_row(map, n, algorithm);
+                let mut line = format!("| {algorithm} | {n} |");
+                for metric in Metric::ALL {
+                    let ours = ours_text(cell(map, n), algorithm, metric);
+                    write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
+                }
+                writeln!(md, "{line}")?;
+            }
+        }
+        writeln!(md)?;
+    }
+    Ok(())
+}
+
+/// Table 5: KAN-Mix trained with the entropy and with the coverage reward.
+fn table_5(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
+    writeln!(md, "### Table 5 — KAN-Mix with the entropy and the coverage reward\n")?;
+    writeln!(
+        md,
+        "| map | agents | reward | coverage rate | catch rate | catch step |\n| --- | --- | --- | --- | --- | --- |"
+    )?;
+    for map in MAPS {
+        for n in AGENTS {
+            for (reward, algorithm) in [("entropy", "kan-mix"), ("coverage", "kan-mix-coverage")] {
+                let paper = paper_ablation_row(map, n, reward);
+                let mut line = format!("| {map} | {n} | {reward} |");
+                for metric in [Metric::Coverage, Metric::CatchRate, Metric::CatchStep] {
+                    let ours = ours_text(cell(map, n), algorithm, metric);
+                    write!(line, " {ours} / {} |", paper_value(paper[metric.index()], metric))?;
+                }
+                writeln!(md, "{line}")?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The paper's claims, one row per cell.
+fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
+    writeln!(md, "\n### The paper's claims, cell by cell\n")?;
+    writeln!(
+        md,
+        "Each entry compares two of our rows: ✓ the claim holds with disjoint 95 % CIs, ≈ the means are in the \
+         claimed order but the CIs overlap, ✗ the opposite order (↯ with disjoint CIs).\n"
+    )?;
+    writeln!(
+        md,
+        "| map | agents | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix |\n| --- | --- | --- | --- | --- | --- |"
+    )?;
+    for map in MAPS {
+        for n in AGENTS {
+            let Some(c) = cell(map, n) else {
+                writeln!(md, "| {map} | {n} | not run | not run | not run | not run |")?;
+                continue;
+            };
+            let versus = |a: &str, b: &str, metric: Metric| {
+                if c.rows.contains_key(a) && c.rows.contains_key(b) {
+                    claim(c.value(a, metric), c.value(b, metric), 3)
+                } else {
+                    "not run".to_string()
+                }
+            };
+            let coverage = versus("kan-mix", "qmix", Metric::Coverage);
+            let catch = versus("kan-mix", "qmix", Metric::CatchRate);
+            let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
+            let classic = classic_claim(c);
+            writeln!(md, "| {map} | {n} | {coverage} | {catch} | {reward} | {classic} |")?;
+        }
+    }
+    Ok(())
 }
 
 /// Our value of `metric` for `algorithm` in a cell, `n/a` where the row has
