@@ -34,6 +34,12 @@ pub struct GreedyPolicy {
     /// information map's sense, and counting it as never seen drew agents
     /// toward walls.
     free: Vec<bool>,
+    /// Per information-map index: how many of the cell's 8 neighbours lie
+    /// outside the map.
+    outside: Vec<u8>,
+    /// The extra value of a never-seen border cell (see [`BORDER_BONUS`]);
+    /// 0 unless the team is pressed for time.
+    border_bonus: f64,
 }
 
 /// Extra value of a never-seen cell whose 8 neighbours are all seen or
@@ -47,6 +53,18 @@ pub struct GreedyPolicy {
 /// agents its best total reward of those but 0.0's.
 const EDGE_BONUS: f64 = 2.0;
 
+/// Extra value of a never-seen cell on the map's border (scaled by its
+/// neighbours outside the map, 3 on a side, 5 in a corner), when the team
+/// is pressed for time: more than [`PRESSED`] free cells per agent-step of
+/// the horizon must be seen (map3 with 3 agents; no other paper cell). The
+/// cells a short horizon leaves unseen are border strips and corners the
+/// sweeps passed by; with the bonus map3 with 3 agents is fully covered in
+/// 147 of 150 episodes (`mvpm eval --episodes 50`, seeds 0, 1, 2: 50, 49,
+/// 48) against 145 without (48, 47, 50), and earns 2 % more (1458 against
+/// 1428 on seed 0); 4.0 covers fewer, 8.0 as many with less reward.
+const BORDER_BONUS: f64 = 2.0;
+const PRESSED: f64 = 1.5;
+
 impl Default for GreedyPolicy {
     fn default() -> Self {
         GreedyPolicy {
@@ -56,6 +74,8 @@ impl Default for GreedyPolicy {
             paths: Bfs::default(),
             neighbours: Vec::new(),
             free: Vec::new(),
+            outside: Vec::new(),
+            border_bonus: 0.0,
         }
     }
 }
@@ -81,7 +101,9 @@ impl GreedyPolicy {
                 if info.is_covered(c) {
                     entropy.value(info.lambda(c))
                 } else {
-                    unseen + EDGE_BONUS * self.enclosure(env, c)
+                    unseen
+                        + EDGE_BONUS * self.enclosure(env, c)
+                        + self.border_bonus * f64::from(self.outside[c]) / 3.0
                 }
             })
             .sum()
@@ -183,6 +205,26 @@ fn free_neighbours(env: &Env) -> Vec<[u32; 8]> {
     neighbours
 }
 
+/// Per information-map index: the number of the map cell's 8 neighbours
+/// that lie outside the map.
+fn outside_neighbours(env: &Env) -> Vec<u8> {
+    let world = env.world();
+    let grid = world.grid();
+    let mut outside = vec![0u8; env.info().n_cells()];
+    for cell in 0..grid.n_cells() as u32 {
+        let (row, col) = grid.position(cell);
+        outside[world.info_index(cell)] = Action::ALL
+            .iter()
+            .filter(|a| **a != Action::Stay)
+            .filter(|a| {
+                let (dr, dc) = a.delta();
+                grid.neighbour(row, col, dr, dc).is_none()
+            })
+            .count() as u8;
+    }
+    outside
+}
+
 impl Policy for GreedyPolicy {
     fn name(&self) -> &'static str {
         "greedy"
@@ -195,6 +237,10 @@ impl Policy for GreedyPolicy {
         self.stamp = 0;
         self.neighbours = free_neighbours(env);
         self.free = free_cells(env);
+        self.outside = outside_neighbours(env);
+        let cells_per_agent_step =
+            env.info().n_free() as f64 / (env.n_agents() as f64 * f64::from(env.horizon()));
+        self.border_bonus = if cells_per_agent_step > PRESSED { BORDER_BONUS } else { 0.0 };
     }
 
     fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {
@@ -203,6 +249,7 @@ impl Policy for GreedyPolicy {
             self.claimed = vec![0; env.info().n_cells()];
             self.neighbours = free_neighbours(env);
             self.free = free_cells(env);
+            self.outside = outside_neighbours(env);
         }
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
@@ -248,6 +295,21 @@ mod tests {
     use env_grid::{EnvConfig, Grid, World};
 
     use super::*;
+
+    #[test]
+    fn border_cells_are_worth_more_only_when_the_team_is_pressed() {
+        let text = ".".repeat(30) + "\n" + &".".repeat(30) + "\n" + &".".repeat(30) + "\n";
+        let grid = Grid::parse(&text, "strip").unwrap();
+        for (horizon, pressed) in [(20, true), (1000, false)] {
+            let world = Arc::new(World::new(grid.clone(), EnvConfig::new(horizon)).unwrap());
+            let env = Env::new(Arc::clone(&world), 1).unwrap();
+            let mut greedy = GreedyPolicy::default();
+            greedy.reset(&env, 0);
+            assert_eq!(greedy.border_bonus > 0.0, pressed, "T = {horizon}");
+            let at = |row: usize, col: usize| greedy.outside[world.info_index((row * 30 + col) as u32)];
+            assert_eq!((at(0, 0), at(0, 5), at(1, 5), at(2, 29)), (5, 3, 0, 5));
+        }
+    }
 
     #[test]
     fn never_seen_obstacles_are_worth_nothing() {
