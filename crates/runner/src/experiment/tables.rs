@@ -273,26 +273,28 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     )?;
     writeln!(
         md,
-        "| map | agents | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix |\n| --- | --- | --- | --- | --- | --- |"
+        "| map | agents | KAN-Mix > QMIX, total reward | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix |\n| --- | --- | --- | --- | --- | --- | --- |"
     )?;
     for map in MAPS {
         for n in AGENTS {
             let Some(c) = cell(map, n) else {
-                writeln!(md, "| {map} | {n} | not run | not run | not run | not run |")?;
+                writeln!(md, "| {map} | {n} | not run | not run | not run | not run | not run |")?;
                 continue;
             };
-            let versus = |a: &str, b: &str, metric: Metric| {
+            let versus_digits = |a: &str, b: &str, metric: Metric, digits: usize| {
                 if c.rows.contains_key(a) && c.rows.contains_key(b) {
-                    claim(c.value(a, metric), c.value(b, metric), 3)
+                    claim(c.value(a, metric), c.value(b, metric), digits)
                 } else {
                     "not run".to_string()
                 }
             };
+            let versus = |a: &str, b: &str, metric: Metric| versus_digits(a, b, metric, 3);
+            let total = versus_digits("kan-mix", "qmix", Metric::TotalReward, 1);
             let coverage = versus("kan-mix", "qmix", Metric::Coverage);
             let catch = versus("kan-mix", "qmix", Metric::CatchRate);
             let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
             let classic = classic_claim(c);
-            writeln!(md, "| {map} | {n} | {coverage} | {catch} | {reward} | {classic} |")?;
+            writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} |")?;
         }
     }
     Ok(())
