@@ -269,7 +269,7 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     writeln!(
         md,
         "Each entry compares two of our rows: ✓ the claim holds with disjoint 95 % CIs, ≈ the means are in the \
-         claimed order but the CIs overlap, ✗ the opposite order (↯ with disjoint CIs).\n"
+         claimed order but the CIs overlap, ✗ the opposite order (↯ with disjoint CIs), = equal means.\n"
     )?;
     writeln!(
         md,
@@ -321,6 +321,9 @@ fn paper_value(v: Option<f64>, metric: Metric) -> String {
 fn claim(a: Option<Value>, b: Option<Value>, digits: usize) -> String {
     let (Some(a), Some(b)) = (a, b) else { return "n/a".into() };
     let disjoint = (a.mean - b.mean).abs() > a.ci95 + b.ci95;
+    if a.mean == b.mean {
+        return format!("= {:.digits$} vs {:.digits$}", a.mean, b.mean);
+    }
     let mark = match (a.mean > b.mean, disjoint) {
         (true, true) => "✓",
         (true, false) => "≈",
