@@ -125,14 +125,7 @@ impl PyVecEnv {
                 metrics.append(metrics_dict(py, env)?)?;
             }
             info.set_item("final_metrics", metrics)?;
-            let (batch, buffers, seeds) = (&mut self.batch, &mut self.buffers, &mut self.seeds);
-            let n = n_envs as u64;
-            let first = self.base_seed.wrapping_add(self.next_episode.wrapping_mul(n));
-            for (k, seed) in seeds.iter_mut().enumerate() {
-                *seed = first.wrapping_add(k as u64);
-            }
-            self.next_episode += 1;
-            py.detach(|| batch.reset(seeds, buffers)).map_err(value_error)?;
+            py.detach(|| self.reset_batch())?;
             self.obs_array(py)?
         } else {
             self.obs_array(py)?

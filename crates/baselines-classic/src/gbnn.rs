@@ -7,6 +7,7 @@ use ndarray::ArrayView2;
 use rand_chacha::ChaCha8Rng;
 
 use crate::paths::Bfs;
+use crate::pressed_for_time;
 
 /// Glasius bio-inspired neural network coverage (Glasius, Komoda & Gielen 1995;
 /// Zhu et al., JIRS 94, 2019), made persistent.
@@ -86,10 +87,8 @@ const FIRST_LOOK_BONUS: f64 = 1.0;
 /// less).
 const STUCK_STEPS: u32 = 25;
 
-/// The same when the team has no time to circle: each agent must see more
-/// than [`PRESSED`] free cells per step on average to cover the map within
-/// the horizon (map3 with 3 agents, 2.0; every other paper cell is below
-/// 1.0 and keeps 25). Then an agent whose last step gave no first look
+/// The same when the team has no time to circle ([`pressed_for_time`]:
+/// map3 with 3 agents; every other paper cell keeps 25). Then an agent whose last step gave no first look
 /// heads for one at once, and escaping agents claim the unseen cells they
 /// head for (see `head_for_first_look`): map3 with 3 agents reaches full
 /// coverage in 44 of 50 episodes (`mvpm eval --episodes 50 --seed 0`),
@@ -97,14 +96,6 @@ const STUCK_STEPS: u32 = 25;
 /// claims; 0 steps (never follow the field while cells are unseen)
 /// oscillates and covers 0.74.
 const PRESSED_STUCK_STEPS: u32 = 1;
-const PRESSED: f64 = 1.5;
-
-/// Steps without a first look after which an agent heads for one, on `env`.
-fn stuck_steps(env: &Env) -> u32 {
-    let cells_per_agent_step =
-        f64::from(env.info().n_free()) / (env.n_agents() as f64 * f64::from(env.horizon()));
-    if cells_per_agent_step > PRESSED { PRESSED_STUCK_STEPS } else { STUCK_STEPS }
-}
 
 /// How much a full reversal costs against going straight (0.1 rather than
 /// 0.5 covers map1 with 3 agents fully in 50 rather than 37 of 50 episodes).
@@ -293,6 +284,8 @@ impl Policy for GbnnPolicy {
         self.update_activity(env);
         self.first_look_claimed.clear();
         self.first_look_claimed.resize(self.cell_value.len(), false);
+        let pressed = pressed_for_time(env);
+        let stuck = if pressed { PRESSED_STUCK_STEPS } else { STUCK_STEPS };
         let grid = env.world().grid();
         self.reserved.fill(0);
         for &cell in env.agent_cells() {
@@ -323,9 +316,8 @@ impl Policy for GbnnPolicy {
                 best = self.head_for_activity(env, cell);
             }
             let unseen_left = env.info().n_covered() < env.info().n_free();
-            let stuck = stuck_steps(env);
             if unseen_left && self.since_first_look[agent_idx] >= stuck {
-                best = self.head_for_first_look(env, cell, stuck == PRESSED_STUCK_STEPS);
+                best = self.head_for_first_look(env, cell, pressed);
             }
             let target = grid.apply(cell, best).unwrap_or(cell);
             self.since_first_look[agent_idx] =

@@ -6,6 +6,7 @@ use mvpm_policy::{Policy, PolicyError, check_slots};
 use rand_chacha::ChaCha8Rng;
 
 use crate::paths::Bfs;
+use crate::pressed_for_time;
 
 /// Coordinated greedy information gain (beyond the paper; after Machado et
 /// al.'s greedy patrolling agents).
@@ -55,15 +56,14 @@ const EDGE_BONUS: f64 = 2.0;
 
 /// Extra value of a never-seen cell on the map's border (scaled by its
 /// neighbours outside the map, 3 on a side, 5 in a corner), when the team
-/// is pressed for time: more than [`PRESSED`] free cells per agent-step of
-/// the horizon must be seen (map3 with 3 agents; no other paper cell). The
+/// is pressed for time ([`pressed_for_time`]: map3 with 3 agents; no other
+/// paper cell). The
 /// cells a short horizon leaves unseen are border strips and corners the
 /// sweeps passed by; with the bonus map3 with 3 agents is fully covered in
 /// 147 of 150 episodes (`mvpm eval --episodes 50`, seeds 0, 1, 2: 50, 49,
 /// 48) against 145 without (48, 47, 50), and earns 2 % more (1458 against
 /// 1428 on seed 0); 4.0 covers fewer, 8.0 as many with less reward.
 const BORDER_BONUS: f64 = 2.0;
-const PRESSED: f64 = 1.5;
 
 impl Default for GreedyPolicy {
     fn default() -> Self {
@@ -238,9 +238,7 @@ impl Policy for GreedyPolicy {
         self.neighbours = free_neighbours(env);
         self.free = free_cells(env);
         self.outside = outside_neighbours(env);
-        let cells_per_agent_step =
-            env.info().n_free() as f64 / (env.n_agents() as f64 * f64::from(env.horizon()));
-        self.border_bonus = if cells_per_agent_step > PRESSED { BORDER_BONUS } else { 0.0 };
+        self.border_bonus = if pressed_for_time(env) { BORDER_BONUS } else { 0.0 };
     }
 
     fn act(&mut self, env: &Env, actions: &mut [Action]) -> Result<(), PolicyError> {

@@ -65,3 +65,17 @@ pub fn policy(algorithm: ClassicAlgorithm) -> Box<dyn Policy> {
         ClassicAlgorithm::Greedy => Box::new(GreedyPolicy::default()),
     }
 }
+
+/// Free cells per agent-step of the horizon above which a team counts as
+/// pressed for time: each agent must see more than this many new cells a
+/// step on average to cover the map within T (map3 with 3 agents, 2.0; every
+/// other paper cell is below 1.0). GBNN and greedy change their exploration
+/// then (see their docs).
+const PRESSED: f64 = 1.5;
+
+/// Whether the team on `env` is pressed for time (see [`PRESSED`]).
+pub(crate) fn pressed_for_time(env: &env_grid::Env) -> bool {
+    let cells_per_agent_step =
+        env.info().n_free() as f64 / (env.n_agents() as f64 * f64::from(env.horizon()));
+    cells_per_agent_step > PRESSED
+}
