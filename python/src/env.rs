@@ -78,8 +78,7 @@ impl PyEnv {
         config: Option<PathBuf>,
         settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<PyEnv> {
-        let default_map = "map2".into_pyobject(py)?.into_any();
-        let (world, name) = world(map.unwrap_or(&default_map), config, settings)?;
+        let (world, name) = world(py, map, config, settings)?;
         let env = env_grid::Env::new(world, n_agents)
             .map_err(|e| value_error(format!("n_agents {n_agents} on {name}: {e}")))?;
         let (obs_len, state_len) = (env.obs_len(), env.state_len());

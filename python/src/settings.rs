@@ -158,12 +158,18 @@ pub(crate) fn env_config(
     Ok(config)
 }
 
+/// The world an `Env(map, ..., config, **settings)` call describes; no map
+/// means the paper's map 2.
 pub(crate) fn world(
-    map: &Bound<'_, PyAny>,
+    py: Python<'_>,
+    map: Option<&Bound<'_, PyAny>>,
     config: Option<PathBuf>,
     settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<(Arc<World>, String)> {
-    let (grid, path, name) = load_map(map)?;
+    let (grid, path, name) = match map {
+        Some(map) => load_map(map)?,
+        None => load_map(&"map2".into_pyobject(py)?.into_any())?,
+    };
     let config = env_config(&path, config, settings)?;
     let world = World::new(grid, config).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
     Ok((Arc::new(world), name))

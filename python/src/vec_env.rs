@@ -60,8 +60,7 @@ impl PyVecEnv {
         config: Option<PathBuf>,
         settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<PyVecEnv> {
-        let default_map = "map2".into_pyobject(py)?.into_any();
-        let (world, name) = world(map.unwrap_or(&default_map), config, settings)?;
+        let (world, name) = world(py, map, config, settings)?;
         let batch = EnvBatch::new(world, n_agents, n_envs)
             .map_err(|e| value_error(format!("n_agents {n_agents} on {name}: {e}")))?;
         let buffers = batch.buffers();
