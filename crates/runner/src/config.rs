@@ -105,8 +105,10 @@ pub fn with_config_file(base: &EnvConfig, file: &Path, map: &Path) -> Result<(En
     let config = EnvConfig::deserialize(Value::Table(after.clone()))
         .map_err(|e| anyhow::anyhow!("{}: [env]: {}", file.display(), one_line(e.message())))?;
     config.validate().with_context(|| format!("{}: [env]", file.display()))?;
+    // Compared as serialised, so a key the file sets to the value the base
+    // already had (one serialisation leaves out at its default) is no change.
     let mut changed = Vec::new();
-    changed_keys(&before, &after, "", &mut changed);
+    changed_keys(&before, &Table::try_from(&config)?, "", &mut changed);
     Ok((config, changed))
 }
 
@@ -198,6 +200,19 @@ mod tests {
         assert_eq!(base["t"]["x"].as_integer(), Some(1));
         assert_eq!(base["t"]["y"].as_integer(), Some(3));
         assert_eq!(base["a"].as_integer(), Some(1));
+    }
+
+    #[test]
+    fn a_file_restating_a_value_changes_nothing() {
+        let base: Table = map_defaults(Path::new("maps/map1.txt")).unwrap();
+        let base = EnvConfig::deserialize(Value::Table(base)).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("fit.toml");
+        std::fs::write(&file, "[env]\nintruder_count = 1\nlambda_horizon = 10000\n").unwrap();
+        let (config, changed) = with_config_file(&base, &file, Path::new("maps/map1.txt")).unwrap();
+        assert_eq!(changed, vec!["lambda_horizon".to_string()]);
+        let (_, again) = with_config_file(&config, &file, Path::new("maps/map1.txt")).unwrap();
+        assert!(again.is_empty(), "{again:?}");
     }
 
     #[test]
