@@ -14,9 +14,30 @@ times=runs/grid-times.csv
 [ -f "$times" ] || { echo "collect-results: no $times yet (run scripts/full-grid-local.sh)" >&2; exit 1; }
 out=docs/results
 mkdir -p "$out"
-[ -f "$out/grid-times.csv" ] || echo "cell,profile,seconds,status,machine" > "$out/grid-times.csv"
+header="cell,profile,seconds,status,machine,train_seconds,note"
+[ -f "$out/grid-times.csv" ] || echo "$header" > "$out/grid-times.csv"
 machine="$(nproc) cores $(uname -m)"
-tail -n +2 "$times" | while IFS=, read -r cell profile seconds status; do
+# Training time summed over a cell's runs (each run's wall_s, which its
+# checkpoints carry across resumes), the one time a resumed cell still has.
+train_seconds() {
+  cat "$1"/train/*/metrics.csv 2> /dev/null | awk -F, '
+    $1 == "env_steps" { if (have) total += last; have = 0; next }
+    { last = $10; have = 1 }
+    END { if (have) total += last; printf "%d", total }'
+}
+# Older files lack the last two columns: fill them in from runs/ where it is.
+if ! head -1 "$out/grid-times.csv" | grep -q train_seconds; then
+  tail -n +2 "$out/grid-times.csv" | while IFS=, read -r cell profile seconds status machine_was; do
+    suffix=""
+    [ "$profile" = spec ] || suffix="-$profile"
+    train=""
+    [ -d "runs/$cell-quick$suffix/train" ] && train=$(train_seconds "runs/$cell-quick$suffix")
+    echo "$cell,$profile,$seconds,$status,$machine_was,$train,"
+  done > "$out/grid-times.new"
+  { echo "$header"; cat "$out/grid-times.new"; } > "$out/grid-times.csv"
+  rm "$out/grid-times.new"
+fi
+tail -n +2 "$times" | while IFS=, read -r cell profile seconds status note; do
   [ "$status" = 0 ] || continue
   suffix=""
   [ "$profile" = spec ] || suffix="-$profile"
@@ -28,7 +49,8 @@ tail -n +2 "$times" | while IFS=, read -r cell profile seconds status; do
   for png in training_return eval_return model_cost trajectories_kan-mix entropy_kan-mix trajectories_qmix trajectories_darp; do
     if [ -f "$src/$png.png" ]; then cp "$src/$png.png" "$dst/"; fi
   done
-  grep -q "^$cell,$profile," "$out/grid-times.csv" || echo "$cell,$profile,$seconds,$status,$machine" >> "$out/grid-times.csv"
+  grep -q "^$cell,$profile," "$out/grid-times.csv" ||
+    echo "$cell,$profile,$seconds,$status,$machine,$(train_seconds "$src"),$note" >> "$out/grid-times.csv"
 done
 # The classic planners' cells (scripts/classic-grid.sh) stand in where the
 # full cell has not run yet, in <map>-a<N>-classic/.
@@ -48,4 +70,26 @@ cargo build --release -q -p runner --bin mvpm
 # One argument per committed cell directory.
 # shellcheck disable=SC2046
 target/release/mvpm report --tables $(ls -d "$out"/*/map*-a*) --out "$out" > /dev/null
+# The cells-run table of docs/REPRODUCTION.md, between its grid-times markers.
+doc=docs/REPRODUCTION.md
+if grep -q '^<!-- grid-times' "$doc"; then
+  table=$(mktemp)
+  {
+    echo "| cell | profile | wall time | training, summed over the 15 runs |"
+    echo "| --- | --- | --- | --- |"
+    tail -n +2 "$out/grid-times.csv" | while IFS=, read -r cell profile seconds _ _ train note; do
+      wall=$(printf '%d min %02d s' $((seconds / 60)) $((seconds % 60)))
+      [ "$note" = resumed ] && wall="$wall (resumed: this sitting's share)"
+      summed=""
+      [ -n "$train" ] && summed=$(printf '%d min %02d s' $((train / 60)) $((train % 60)))
+      printf '| %s × %s | %s | %s | %s |\n' "${cell%-a*}" "${cell##*-a}" "$profile" "$wall" "$summed"
+    done
+  } > "$table"
+  awk -v table="$table" '
+    /^<!-- \/grid-times -->/ { while ((getline line < table) > 0) print line; skip = 0 }
+    !skip { print }
+    /^<!-- grid-times/ { skip = 1 }
+  ' "$doc" > "$doc.new" && mv "$doc.new" "$doc"
+  rm -f "$table"
+fi
 echo "collect-results: $(ls -d "$out"/*/map*-a* | wc -l) cells in $out, tables in $out/tables.md"

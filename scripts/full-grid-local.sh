@@ -4,7 +4,8 @@
 # quick preset with 3 training seeds, under both profiles (SPEC section 13).
 # Resumable: run it again and finished runs are skipped, interrupted ones
 # resume from their checkpoints. Each cell's wall time is appended to
-# runs/grid-times.csv (cell, profile, seconds, exit status).
+# runs/grid-times.csv (cell, profile, seconds, exit status, and `resumed`
+# where it had started in an earlier sitting).
 #
 #   scripts/full-grid-local.sh [--maps map1,map2,map3] [--agents 3,6,9] [--profiles spec,paper-fit]
 #
@@ -35,10 +36,16 @@ cp target/release/mvpm runs/bin/mvpm
 for map in ${maps//,/ }; do
   for n in ${agents//,/ }; do
     for profile in ${profiles//,/ }; do
+      dir="runs/$map-a$n-quick"
+      [ "$profile" = spec ] || dir="$dir-$profile"
+      # A cell that had checkpoints already is resumed: its seconds are only
+      # this sitting's share.
+      resumed=""
+      if compgen -G "$dir/train/*/checkpoints" > /dev/null; then resumed=resumed; fi
       start=$(date +%s)
       status=0
       runs/bin/mvpm experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" || status=$?
-      echo "$map-a$n,$profile,$(( $(date +%s) - start )),$status" >> "$times"
+      echo "$map-a$n,$profile,$(( $(date +%s) - start )),$status,$resumed" >> "$times"
     done
   done
 done
