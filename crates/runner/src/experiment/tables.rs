@@ -37,6 +37,21 @@ struct CellSpec {
     preset: String,
     seeds: u32,
     eval_episodes: u32,
+    #[serde(default)]
+    algorithms: Vec<String>,
+}
+
+impl CellSpec {
+    /// Training seeds, or `—` where the directory holds no learner (its
+    /// `seeds` then trained nothing).
+    fn seeds_text(&self) -> String {
+        let planners = ["random", "gbnn", "darp", "greedy"];
+        if !self.algorithms.is_empty() && self.algorithms.iter().all(|a| planners.contains(&a.as_str())) {
+            "— (planners only)".into()
+        } else {
+            self.seeds.to_string()
+        }
+    }
 }
 
 fn default_profile() -> String {
@@ -179,7 +194,7 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
                 md,
                 "| {profile} | {map} | {n} | {} | {} | {} | `{}` |",
                 spec.preset,
-                spec.seeds,
+                spec.seeds_text(),
                 spec.eval_episodes,
                 dir.display()
             )?;
@@ -269,12 +284,16 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     writeln!(
         md,
         "Each entry compares two of our rows: ✓ the claim holds with disjoint 95 % CIs, ≈ the means are in the \
-         claimed order but the CIs overlap, ✗ the opposite order (↯ with disjoint CIs), = equal means.\n"
+         claimed order but the CIs overlap, ✗ the opposite order (↯ with disjoint CIs), = equal means. The last \
+         row counts each mark over the cells run (GBNN and DARP separately).\n"
     )?;
     writeln!(
         md,
         "| map | agents | KAN-Mix > QMIX, total reward | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix |\n| --- | --- | --- | --- | --- | --- | --- |"
     )?;
+    // Each column's entries, for the tally under the table; the classic
+    // column counts GBNN and DARP separately.
+    let mut columns: [Vec<String>; 5] = Default::default();
     for map in MAPS {
         for n in AGENTS {
             let Some(c) = cell(map, n) else {
@@ -295,9 +314,30 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
             let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
             let classic = classic_claim(c);
             writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} |")?;
+            for (column, entry) in columns.iter_mut().zip([&total, &coverage, &catch, &reward]) {
+                column.push(entry.clone());
+            }
+            columns[4].extend(
+                classic.split("; ").map(|part| part.split_once(' ').map_or("", |(_, rest)| rest).to_string()),
+            );
         }
     }
+    let tallies: Vec<String> = columns.iter().map(|column| tally(column)).collect();
+    writeln!(md, "| all cells run | | {} |", tallies.join(" | "))?;
     Ok(())
+}
+
+/// How many entries of a claims column carry each mark, e.g. `✓ 3 · ≈ 1 · ↯ 2`
+/// (entries without a mark, `not run` or `n/a`, are left out).
+fn tally(entries: &[String]) -> String {
+    let counts: Vec<String> = ["✓", "≈", "✗", "↯", "="]
+        .iter()
+        .filter_map(|mark| {
+            let n = entries.iter().filter(|e| e.starts_with(mark)).count();
+            (n > 0).then(|| format!("{mark} {n}"))
+        })
+        .collect();
+    if counts.is_empty() { "none run".to_string() } else { counts.join(" · ") }
 }
 
 /// Our value of `metric` for `algorithm` in a cell, `n/a` where the row has
