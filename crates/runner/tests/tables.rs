@@ -44,7 +44,7 @@ fn tables_hold_every_cell_ours_beside_the_papers() {
     let claims: Vec<&str> =
         md.lines().filter(|l| l.starts_with("| map2 | 6 |") || l.starts_with("| map3 | 3 |")).collect();
     assert!(claims.iter().any(|l| ["✓", "≈", "✗", "↯"].iter().any(|m| l.contains(m))), "{claims:?}");
-    assert!(md.contains("| map1 | 9 | not run | not run | not run | not run | not run |"));
+    assert!(md.contains("| map1 | 9 | not run | not run | not run | not run | not run | not run |"));
     // Under each profile's claims, a tally per column over the cells run (one here).
     let tallies: Vec<&str> = md.lines().filter(|l| l.starts_with("| all cells run |")).collect();
     assert_eq!(tallies.len(), 2, "{tallies:?}");

@@ -289,7 +289,7 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     )?;
     writeln!(
         md,
-        "| map | agents | KAN-Mix > QMIX, total reward | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix |\n| --- | --- | --- | --- | --- | --- | --- |"
+        "| map | agents | KAN-Mix > QMIX, total reward | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix | most total reward of ours |\n| --- | --- | --- | --- | --- | --- | --- | --- |"
     )?;
     // Each column's entries, for the tally under the table; the classic
     // column counts GBNN and DARP separately.
@@ -297,7 +297,7 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     for map in MAPS {
         for n in AGENTS {
             let Some(c) = cell(map, n) else {
-                writeln!(md, "| {map} | {n} | not run | not run | not run | not run | not run |")?;
+                writeln!(md, "| {map} | {n} | not run | not run | not run | not run | not run | not run |")?;
                 continue;
             };
             let versus_digits = |a: &str, b: &str, metric: Metric, digits: usize| {
@@ -313,7 +313,8 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
             let catch = versus("kan-mix", "qmix", Metric::CatchRate);
             let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
             let classic = classic_claim(c);
-            writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} |")?;
+            let best = most_reward(c);
+            writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} | {best} |")?;
             for (column, entry) in columns.iter_mut().zip([&total, &coverage, &catch, &reward]) {
                 column.push(entry.clone());
             }
@@ -323,8 +324,21 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
         }
     }
     let tallies: Vec<String> = columns.iter().map(|column| tally(column)).collect();
-    writeln!(md, "| all cells run | | {} |", tallies.join(" | "))?;
+    writeln!(md, "| all cells run | | {} | |", tallies.join(" | "))?;
     Ok(())
+}
+
+/// The algorithm of a cell with the highest mean total reward (KAN-Mix with
+/// the coverage reward left out: its reward is another quantity).
+fn most_reward(c: &Cell) -> String {
+    let best = c
+        .rows
+        .keys()
+        .filter(|a| a.as_str() != "kan-mix-coverage")
+        .filter_map(|a| c.value(a, Metric::TotalReward).map(|v| (a, v.mean)))
+        .max_by(|x, y| x.1.total_cmp(&y.1));
+    let partial = if c.rows.contains_key("kan-mix") { "" } else { " (learners not run)" };
+    best.map_or_else(|| "n/a".into(), |(a, mean)| format!("{a} {mean:.1}{partial}"))
 }
 
 /// How many entries of a claims column carry each mark, e.g. `✓ 3 · ≈ 1 · ↯ 2`
