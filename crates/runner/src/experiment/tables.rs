@@ -312,15 +312,14 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
             let coverage = versus("kan-mix", "qmix", Metric::Coverage);
             let catch = versus("kan-mix", "qmix", Metric::CatchRate);
             let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
-            let classic = classic_claim(c);
+            let classic_parts = classic_claim(c);
+            let classic = classic_parts.iter().map(|(_, text)| text.as_str()).collect::<Vec<_>>().join("; ");
             let best = most_reward(c);
             writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} | {best} |")?;
             for (column, entry) in columns.iter_mut().zip([&total, &coverage, &catch, &reward]) {
                 column.push(entry.clone());
             }
-            columns[4].extend(
-                classic.split("; ").map(|part| part.split_once(' ').map_or("", |(_, rest)| rest).to_string()),
-            );
+            columns[4].extend(classic_parts.iter().filter_map(|(mark, _)| mark.map(str::to_string)));
         }
     }
     let tallies: Vec<String> = columns.iter().map(|column| tally(column)).collect();
@@ -387,31 +386,35 @@ fn claim(a: Option<Value>, b: Option<Value>, digits: usize) -> String {
     format!("{mark} {:.digits$} vs {:.digits$}", a.mean, b.mean)
 }
 
-/// For GBNN and DARP: full coverage (≥ 0.999) and a lower catch rate than KAN-Mix.
-fn classic_claim(c: &Cell) -> String {
+/// For GBNN and DARP: full coverage (≥ 0.999) and a lower catch rate than
+/// KAN-Mix, each as its mark (none where KAN-Mix has not run) and its text.
+fn classic_claim(c: &Cell) -> Vec<(Option<&'static str>, String)> {
     let kan = c.value("kan-mix", Metric::CatchRate);
     let mut parts = Vec::new();
     for planner in ["gbnn", "darp"] {
         let (Some(cov), Some(catch)) =
             (c.value(planner, Metric::Coverage), c.value(planner, Metric::CatchRate))
         else {
-            parts.push(format!("{planner} n/a"));
+            parts.push((None, format!("{planner} n/a")));
             continue;
         };
         let full = cov.mean >= 0.999;
-        let text = match kan {
+        parts.push(match kan {
             Some(k) => {
                 let mark = if full && catch.mean < k.mean { "✓" } else { "✗" };
-                format!(
+                let text = format!(
                     "{planner} {mark} (coverage {:.3}, catch {:.3} vs {:.3})",
                     cov.mean, catch.mean, k.mean
-                )
+                );
+                (Some(mark), text)
             }
-            None => format!("{planner}: coverage {:.3}, catch {:.3} (KAN-Mix not run)", cov.mean, catch.mean),
-        };
-        parts.push(text);
+            None => (
+                None,
+                format!("{planner}: coverage {:.3}, catch {:.3} (KAN-Mix not run)", cov.mean, catch.mean),
+            ),
+        });
     }
-    parts.join("; ")
+    parts
 }
 
 fn plot(path: &Path, cells: &BTreeMap<Key, Cell>, profile: &str, metric: Metric) -> Result<()> {
