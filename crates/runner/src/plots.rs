@@ -305,7 +305,14 @@ fn by_agent_count_at(
             .y_label_area_size(60)
             .build_cartesian_2d(2f64..10f64, (y_min - pad)..(y_max + pad))
             .map_err(err)?;
-        chart.configure_mesh().x_desc("agents").y_desc(y_label).x_labels(9).draw().map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("agents")
+            .y_desc(y_label)
+            .x_labels(9)
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .draw()
+            .map_err(err)?;
         for s in series {
             let c = color(s.color);
             let line = chart
