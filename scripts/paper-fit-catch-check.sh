@@ -10,10 +10,12 @@
 # Tables 2-4. Needs the cells' run directories (scripts/full-grid-local.sh);
 # docs/results/paper-fit-catch.md holds its output.
 #
-#   scripts/paper-fit-catch-check.sh [EPISODES]
+#   scripts/paper-fit-catch-check.sh [EPISODES [CELL...]]    # CELL: map2-a9, ...; default every finished one
 set -euo pipefail
 cd "$(dirname "$0")/.."
 episodes=${1:-300}
+shift || true
+cells=" $* "
 cargo build --release -q -p runner --bin mvpm
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -25,6 +27,7 @@ for map in map1 map2 map3; do
   for n in 3 6 9; do
     dir="runs/$map-a$n-quick-paper-fit"
     [ -f "$dir/summary.json" ] || continue
+    [ "$cells" = "  " ] || [[ "$cells" == *" $map-a$n "* ]] || continue
     for algo in random gbnn darp greedy iql vdn qmix kan-mix; do
       if [ -d "$dir/train/$algo-s0" ]; then
         for run in "$dir/train/$algo"-s[0-9]*; do
