@@ -17,26 +17,13 @@ mkdir -p "$out"
 header="cell,profile,seconds,status,machine,train_seconds,note"
 [ -f "$out/grid-times.csv" ] || echo "$header" > "$out/grid-times.csv"
 machine="$(nproc) cores $(uname -m)"
-# Training time summed over a cell's runs (each run's wall_s, which its
-# checkpoints carry across resumes), the one time a resumed cell still has.
+# Training time summed over a cell's runs: the last wall_s (column 10) of each
+# run's metrics.csv, which its checkpoints carry across resumes, so it is the
+# one time a resumed cell still has.
 train_seconds() {
-  cat "$1"/train/*/metrics.csv 2> /dev/null | awk -F, '
-    $1 == "env_steps" { if (have) total += last; have = 0; next }
-    { last = $10; have = 1 }
-    END { if (have) total += last; printf "%d", total }'
+  awk -F, 'FNR > 1 { last[FILENAME] = $10 } END { for (f in last) total += last[f]; printf "%d", total }' \
+    "$1"/train/*/metrics.csv
 }
-# Older files lack the last two columns: fill them in from runs/ where it is.
-if ! head -1 "$out/grid-times.csv" | grep -q train_seconds; then
-  tail -n +2 "$out/grid-times.csv" | while IFS=, read -r cell profile seconds status machine_was; do
-    suffix=""
-    [ "$profile" = spec ] || suffix="-$profile"
-    train=""
-    [ -d "runs/$cell-quick$suffix/train" ] && train=$(train_seconds "runs/$cell-quick$suffix")
-    echo "$cell,$profile,$seconds,$status,$machine_was,$train,"
-  done > "$out/grid-times.new"
-  { echo "$header"; cat "$out/grid-times.new"; } > "$out/grid-times.csv"
-  rm "$out/grid-times.new"
-fi
 tail -n +2 "$times" | while IFS=, read -r cell profile seconds status note; do
   [ "$status" = 0 ] || continue
   suffix=""

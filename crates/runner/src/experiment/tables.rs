@@ -14,6 +14,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
+use mvpm_policy::Algorithm;
 use serde::Deserialize;
 
 use super::paper::{paper_ablation_row, paper_table_row};
@@ -38,15 +39,14 @@ struct CellSpec {
     seeds: u32,
     eval_episodes: u32,
     #[serde(default)]
-    algorithms: Vec<String>,
+    algorithms: Vec<Algorithm>,
 }
 
 impl CellSpec {
     /// Training seeds, or `—` where the directory holds no learner (its
     /// `seeds` then trained nothing).
     fn seeds_text(&self) -> String {
-        let planners = ["random", "gbnn", "darp", "greedy"];
-        if !self.algorithms.is_empty() && self.algorithms.iter().all(|a| planners.contains(&a.as_str())) {
+        if !self.algorithms.is_empty() && self.algorithms.iter().all(|a| matches!(a, Algorithm::Classic(_))) {
             "— (planners only)".into()
         } else {
             self.seeds.to_string()
@@ -293,7 +293,7 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     )?;
     // Each column's entries, for the tally under the table; the classic
     // column counts GBNN and DARP separately.
-    let mut columns: [Vec<String>; 5] = Default::default();
+    let mut columns: [Vec<&'static str>; 5] = Default::default();
     for map in MAPS {
         for n in AGENTS {
             let Some(c) = cell(map, n) else {
@@ -304,7 +304,7 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
                 if c.rows.contains_key(a) && c.rows.contains_key(b) {
                     claim(c.value(a, metric), c.value(b, metric), digits)
                 } else {
-                    "not run".to_string()
+                    (None, "not run".to_string())
                 }
             };
             let versus = |a: &str, b: &str, metric: Metric| versus_digits(a, b, metric, 3);
@@ -315,11 +315,13 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
             let classic_parts = classic_claim(c);
             let classic = classic_parts.iter().map(|(_, text)| text.as_str()).collect::<Vec<_>>().join("; ");
             let best = most_reward(c);
+            let entries = [total, coverage, catch, reward];
+            let [total, coverage, catch, reward] = entries.each_ref().map(|(_, text)| text.as_str());
             writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} | {best} |")?;
-            for (column, entry) in columns.iter_mut().zip([&total, &coverage, &catch, &reward]) {
-                column.push(entry.clone());
+            for (column, (mark, _)) in columns.iter_mut().zip(&entries) {
+                column.extend(*mark);
             }
-            columns[4].extend(classic_parts.iter().filter_map(|(mark, _)| mark.map(str::to_string)));
+            columns[4].extend(classic_parts.iter().filter_map(|(mark, _)| *mark));
         }
     }
     let tallies: Vec<String> = columns.iter().map(|column| tally(column)).collect();
@@ -341,12 +343,12 @@ fn most_reward(c: &Cell) -> String {
 }
 
 /// How many entries of a claims column carry each mark, e.g. `✓ 3 · ≈ 1 · ↯ 2`
-/// (entries without a mark, `not run` or `n/a`, are left out).
-fn tally(entries: &[String]) -> String {
+/// (entries without a mark, `not run` or `n/a`, are not in `marks`).
+fn tally(marks: &[&str]) -> String {
     let counts: Vec<String> = ["✓", "≈", "✗", "↯", "="]
         .iter()
         .filter_map(|mark| {
-            let n = entries.iter().filter(|e| e.starts_with(mark)).count();
+            let n = marks.iter().filter(|m| *m == mark).count();
             (n > 0).then(|| format!("{mark} {n}"))
         })
         .collect();
@@ -370,20 +372,18 @@ fn paper_value(v: Option<f64>, metric: Metric) -> String {
     v.map_or_else(|| "—".into(), |x| format!("{x:.*}", metric.digits()))
 }
 
-/// Whether `a > b`, with the CIs' overlap stated.
-fn claim(a: Option<Value>, b: Option<Value>, digits: usize) -> String {
-    let (Some(a), Some(b)) = (a, b) else { return "n/a".into() };
+/// Whether `a > b`, with the CIs' overlap stated: the mark and the entry.
+fn claim(a: Option<Value>, b: Option<Value>, digits: usize) -> (Option<&'static str>, String) {
+    let (Some(a), Some(b)) = (a, b) else { return (None, "n/a".into()) };
     let disjoint = (a.mean - b.mean).abs() > a.ci95 + b.ci95;
-    if a.mean == b.mean {
-        return format!("= {:.digits$} vs {:.digits$}", a.mean, b.mean);
-    }
     let mark = match (a.mean > b.mean, disjoint) {
+        _ if a.mean == b.mean => "=",
         (true, true) => "✓",
         (true, false) => "≈",
         (false, false) => "✗",
         (false, true) => "↯",
     };
-    format!("{mark} {:.digits$} vs {:.digits$}", a.mean, b.mean)
+    (Some(mark), format!("{mark} {:.digits$} vs {:.digits$}", a.mean, b.mean))
 }
 
 /// For GBNN and DARP: full coverage (≥ 0.999) and a lower catch rate than
