@@ -56,6 +56,32 @@ fn tables_hold_every_cell_ours_beside_the_papers() {
             .sum();
         assert_eq!(counted, 1, "{line}");
     }
+    // The claims by outcome: each claim's cells grouped by mark, with the
+    // paper's numbers for the same comparison, between the markers that
+    // scripts/collect-results.sh copies into docs/REPRODUCTION.md.
+    let by_outcome = md
+        .split("<!-- claims-by-outcome -->")
+        .nth(1)
+        .and_then(|rest| rest.split("<!-- /claims-by-outcome -->").next())
+        .expect("the by-outcome block");
+    assert!(by_outcome.contains("**Profile `spec`**, 1 cell with learners (not run: map1 × 3,"));
+    let spec_block = by_outcome.split("**Profile `paper-fit`**").next().unwrap();
+    let reward_line = spec_block
+        .lines()
+        .find(|l| l.starts_with("- **KAN-Mix > QMIX, total reward**: "))
+        .expect("the reward claim's line");
+    assert!(
+        reward_line.contains(" 1: map2 × 6 (") && reward_line.contains("; paper 1245.4 vs 1176.2)"),
+        "{reward_line}"
+    );
+    for claim in [
+        "gbnn: full coverage",
+        "darp: full coverage",
+        "Most total reward of ours",
+        "more total reward than every learner",
+    ] {
+        assert_eq!(by_outcome.matches(claim).count(), 2, "{claim}");
+    }
     for png in [
         "tables-spec-total-reward.png",
         "tables-spec-catch-rate.png",

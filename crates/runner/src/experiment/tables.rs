@@ -1,6 +1,11 @@
 //! `mvpm report --tables DIR...`: the paper's Tables 2–5 rebuilt from many
 //! experiment directories (one per map, agent count and profile), ours
-//! beside the paper's, with the paper's claims checked cell by cell.
+//! beside the paper's, with the paper's claims checked cell by cell and
+//! then read the other way, by outcome: for each claim the cells where it
+//! holds, where it is within the CIs and where it fails, each with our two
+//! numbers and the paper's. That block is what docs/REPRODUCTION.md quotes
+//! (`scripts/collect-results.sh` copies it between its markers), so the
+//! document's claims carry no number typed by hand.
 //!
 //! Each directory needs only what an experiment leaves and the repository
 //! keeps of it (`docs/results/<profile>/<map>-a<N>/`): `experiment.toml`
@@ -209,6 +214,7 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
         table_5(&mut md, &cell)?;
         claims(&mut md, &cell)?;
     }
+    claims_by_outcome(&mut md, &profiles, &cells)?;
     if let Some(out) = out {
         fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
         let mut pictures = Vec::new();
@@ -278,6 +284,103 @@ fn table_5(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     Ok(())
 }
 
+/// One claim's verdict on one cell: its mark (none where a side has not
+/// run or has no value) and the two numbers compared, ours and the paper's.
+#[derive(Debug, Clone)]
+struct Verdict {
+    mark: Option<&'static str>,
+    ours: String,
+    paper: Option<String>,
+}
+
+impl Verdict {
+    fn unmarked(text: &str) -> Verdict {
+        Verdict { mark: None, ours: text.into(), paper: None }
+    }
+
+    /// The claims table's entry, e.g. `✓ 1542.8 vs 1111.8`.
+    fn entry(&self) -> String {
+        match self.mark {
+            Some(mark) => format!("{mark} {}", self.ours),
+            None => self.ours.clone(),
+        }
+    }
+
+    /// The by-outcome list's entry, e.g. `map1 × 3 (1542.8 vs 1111.8; paper 789.3 vs 700.1)`.
+    fn listed(&self, map: &str, n: usize) -> String {
+        match &self.paper {
+            Some(paper) => format!("{map} × {n} ({}; paper {paper})", self.ours),
+            None => format!("{map} × {n} ({})", self.ours),
+        }
+    }
+}
+
+/// The claims checked on one cell, each as its verdict.
+struct CellClaims {
+    /// KAN-Mix > QMIX on total reward, coverage, catch rate; entropy >
+    /// coverage reward on coverage (Table 5).
+    versus: [Verdict; 4],
+    /// GBNN and DARP: full coverage and fewer catches than KAN-Mix.
+    classic: Vec<(&'static str, Verdict)>,
+    best: Option<(String, f64)>,
+    /// The planners whose total reward is above every learner's run in the
+    /// cell, each with the two numbers.
+    planners_above_learners: Vec<(&'static str, String)>,
+}
+
+/// The columns of the claims table that compare two rows, in order.
+const VERSUS_CLAIMS: [&str; 4] = [
+    "KAN-Mix > QMIX, total reward",
+    "KAN-Mix > QMIX, coverage",
+    "KAN-Mix > QMIX, catch rate",
+    "entropy > coverage reward, coverage (Table 5)",
+];
+const CLASSIC_CLAIM: &str = "classic planners: full coverage, fewer catches than KAN-Mix";
+const MARKS: [&str; 5] = ["✓", "≈", "=", "✗", "↯"];
+const LEARNERS: [&str; 4] = ["iql", "vdn", "qmix", "kan-mix"];
+const PLANNERS: [&str; 3] = ["gbnn", "darp", "greedy"];
+
+fn cell_claims(c: &Cell, map: &str, n: usize) -> CellClaims {
+    let versus = |a: &str, b: &str, metric: Metric, paper: [Option<f64>; 2]| {
+        if c.rows.contains_key(a) && c.rows.contains_key(b) {
+            claim(c.value(a, metric), c.value(b, metric), paper, metric.digits())
+        } else {
+            Verdict::unmarked("not run")
+        }
+    };
+    let kan_paper = paper_table_row(map, n, "kan-mix");
+    let qmix_paper = paper_table_row(map, n, "qmix");
+    let both = |m: Metric| [kan_paper[m.index()], qmix_paper[m.index()]];
+    let reward_paper = [
+        paper_ablation_row(map, n, "entropy")[Metric::Coverage.index()],
+        paper_ablation_row(map, n, "coverage")[Metric::Coverage.index()],
+    ];
+    let best_learner = LEARNERS
+        .iter()
+        .filter_map(|a| c.value(a, Metric::TotalReward).map(|v| (*a, v.mean)))
+        .max_by(|x, y| x.1.total_cmp(&y.1));
+    let planners_above_learners = best_learner.map_or_else(Vec::new, |(learner, best)| {
+        PLANNERS
+            .iter()
+            .filter_map(|p| {
+                let mean = c.value(p, Metric::TotalReward)?.mean;
+                (mean > best).then(|| (*p, format!("{mean:.1} vs {learner} {best:.1}")))
+            })
+            .collect()
+    });
+    CellClaims {
+        versus: [
+            versus("kan-mix", "qmix", Metric::TotalReward, both(Metric::TotalReward)),
+            versus("kan-mix", "qmix", Metric::Coverage, both(Metric::Coverage)),
+            versus("kan-mix", "qmix", Metric::CatchRate, both(Metric::CatchRate)),
+            versus("kan-mix", "kan-mix-coverage", Metric::Coverage, reward_paper),
+        ],
+        classic: classic_claim(c, map, n),
+        best: most_reward(c),
+        planners_above_learners,
+    }
+}
+
 /// The paper's claims, one row per cell.
 fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     writeln!(md, "\n### The paper's claims, cell by cell\n")?;
@@ -289,9 +392,10 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     )?;
     writeln!(
         md,
-        "| map | agents | KAN-Mix > QMIX, total reward | KAN-Mix > QMIX, coverage | KAN-Mix > QMIX, catch rate | entropy > coverage reward, coverage (Table 5) | classic planners: full coverage, fewer catches than KAN-Mix | most total reward of ours |\n| --- | --- | --- | --- | --- | --- | --- | --- |"
+        "| map | agents | {} | {CLASSIC_CLAIM} | most total reward of ours |\n| --- | --- | --- | --- | --- | --- | --- | --- |",
+        VERSUS_CLAIMS.join(" | ")
     )?;
-    // Each column's entries, for the tally under the table; the classic
+    // Each column's marks, for the tally under the table; the classic
     // column counts GBNN and DARP separately.
     let mut columns: [Vec<&'static str>; 5] = Default::default();
     for map in MAPS {
@@ -300,28 +404,27 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
                 writeln!(md, "| {map} | {n} | not run | not run | not run | not run | not run | not run |")?;
                 continue;
             };
-            let versus_digits = |a: &str, b: &str, metric: Metric, digits: usize| {
-                if c.rows.contains_key(a) && c.rows.contains_key(b) {
-                    claim(c.value(a, metric), c.value(b, metric), digits)
-                } else {
-                    (None, "not run".to_string())
-                }
-            };
-            let versus = |a: &str, b: &str, metric: Metric| versus_digits(a, b, metric, 3);
-            let total = versus_digits("kan-mix", "qmix", Metric::TotalReward, 1);
-            let coverage = versus("kan-mix", "qmix", Metric::Coverage);
-            let catch = versus("kan-mix", "qmix", Metric::CatchRate);
-            let reward = versus("kan-mix", "kan-mix-coverage", Metric::Coverage);
-            let classic_parts = classic_claim(c);
-            let classic = classic_parts.iter().map(|(_, text)| text.as_str()).collect::<Vec<_>>().join("; ");
-            let best = most_reward(c);
-            let entries = [total, coverage, catch, reward];
-            let [total, coverage, catch, reward] = entries.each_ref().map(|(_, text)| text.as_str());
+            let claims = cell_claims(c, map, n);
+            let [total, coverage, catch, reward] = claims.versus.each_ref().map(Verdict::entry);
+            let classic = claims
+                .classic
+                .iter()
+                .map(|(planner, v)| match v.mark {
+                    Some(mark) => format!("{planner} {mark} ({})", v.ours),
+                    None => format!("{planner}: {}", v.ours),
+                })
+                .collect::<Vec<_>>()
+                .join("; ");
+            let partial = if c.rows.contains_key("kan-mix") { "" } else { " (learners not run)" };
+            let best = claims
+                .best
+                .as_ref()
+                .map_or_else(|| "n/a".into(), |(algorithm, mean)| format!("{algorithm} {mean:.1}{partial}"));
             writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} | {best} |")?;
-            for (column, (mark, _)) in columns.iter_mut().zip(&entries) {
-                column.extend(*mark);
+            for (column, verdict) in columns.iter_mut().zip(&claims.versus) {
+                column.extend(verdict.mark);
             }
-            columns[4].extend(classic_parts.iter().filter_map(|(mark, _)| *mark));
+            columns[4].extend(claims.classic.iter().filter_map(|(_, v)| v.mark));
         }
     }
     let tallies: Vec<String> = columns.iter().map(|column| tally(column)).collect();
@@ -329,23 +432,115 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     Ok(())
 }
 
-/// The algorithm of a cell with the highest mean total reward (KAN-Mix with
-/// the coverage reward left out: its reward is another quantity).
-fn most_reward(c: &Cell) -> String {
-    let best = c
-        .rows
+/// The claims table read the other way, for prose to stand on: for each
+/// claim the cells grouped by their mark, each with our two numbers and the
+/// paper's, then which planners out-earn every learner. Between markers, so
+/// that `scripts/collect-results.sh` can copy it into docs/REPRODUCTION.md.
+fn claims_by_outcome(md: &mut String, profiles: &[&str], cells: &BTreeMap<Key, Cell>) -> Result<()> {
+    writeln!(md, "\n## The claims, by outcome\n")?;
+    writeln!(md, "<!-- claims-by-outcome -->")?;
+    for profile in profiles {
+        let run: Vec<(&str, usize, CellClaims)> = MAPS
+            .iter()
+            .flat_map(|map| AGENTS.iter().map(move |&n| (*map, n)))
+            .filter_map(|(map, n)| {
+                let c = cells.get(&(profile.to_string(), map.to_string(), n))?;
+                c.rows.contains_key("kan-mix").then(|| (map, n, cell_claims(c, map, n)))
+            })
+            .collect();
+        let names = |list: &[(&str, usize)]| {
+            list.iter().map(|(map, n)| format!("{map} × {n}")).collect::<Vec<_>>().join(", ")
+        };
+        let not_run: Vec<(&str, usize)> = MAPS
+            .iter()
+            .flat_map(|map| AGENTS.iter().map(move |&n| (*map, n)))
+            .filter(|(map, n)| !run.iter().any(|(m, k, _)| m == map && k == n))
+            .collect();
+        let noun = if run.len() == 1 { "cell" } else { "cells" };
+        write!(md, "\n**Profile `{profile}`**, {} {noun} with learners", run.len())?;
+        if not_run.is_empty() {
+            writeln!(md, " (all nine):\n")?;
+        } else {
+            writeln!(md, " (not run: {}):\n", names(&not_run))?;
+        }
+        let grouped = |verdicts: Vec<(&str, usize, &Verdict)>| -> String {
+            MARKS
+                .iter()
+                .filter_map(|mark| {
+                    let cells: Vec<String> = verdicts
+                        .iter()
+                        .filter(|(_, _, v)| v.mark == Some(*mark))
+                        .map(|(map, n, v)| v.listed(map, *n))
+                        .collect();
+                    (!cells.is_empty()).then(|| format!("{mark} {}: {}", cells.len(), cells.join(", ")))
+                })
+                .collect::<Vec<_>>()
+                .join("; ")
+        };
+        for (claim_no, name) in VERSUS_CLAIMS.iter().enumerate() {
+            let verdicts = run.iter().map(|(map, n, c)| (*map, *n, &c.versus[claim_no])).collect();
+            writeln!(md, "- **{name}**: {}.", grouped(verdicts))?;
+        }
+        for planner in ["gbnn", "darp"] {
+            let verdicts = run
+                .iter()
+                .flat_map(|(map, n, c)| {
+                    c.classic.iter().filter(|(p, _)| *p == planner).map(move |(_, v)| (*map, *n, v))
+                })
+                .collect();
+            writeln!(
+                md,
+                "- **{planner}: full coverage, fewer catches than KAN-Mix**: {}.",
+                grouped(verdicts)
+            )?;
+        }
+        let mut best: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+        for (map, n, c) in &run {
+            if let Some((algorithm, mean)) = &c.best {
+                best.entry(algorithm).or_default().push(format!("{map} × {n} ({mean:.1})"));
+            }
+        }
+        let best: Vec<String> =
+            best.iter().map(|(a, cells)| format!("{a} on {}: {}", cells.len(), cells.join(", "))).collect();
+        writeln!(md, "- **Most total reward of ours**: {}.", best.join("; "))?;
+        let above: Vec<String> = PLANNERS
+            .iter()
+            .map(|planner| {
+                let cells: Vec<String> = run
+                    .iter()
+                    .filter_map(|(map, n, c)| {
+                        let (_, text) = c.planners_above_learners.iter().find(|(p, _)| p == planner)?;
+                        Some(format!("{map} × {n} ({text})"))
+                    })
+                    .collect();
+                if cells.is_empty() {
+                    format!("{planner} on none")
+                } else {
+                    format!("{planner} on {}: {}", cells.len(), cells.join(", "))
+                }
+            })
+            .collect();
+        writeln!(md, "- **A planner earns more total reward than every learner**: {}.", above.join("; "))?;
+    }
+    writeln!(md, "<!-- /claims-by-outcome -->")?;
+    Ok(())
+}
+
+/// The algorithm of a cell with the highest mean total reward and that
+/// reward (KAN-Mix with the coverage reward left out: its reward is another
+/// quantity).
+fn most_reward(c: &Cell) -> Option<(String, f64)> {
+    c.rows
         .keys()
         .filter(|a| a.as_str() != "kan-mix-coverage")
-        .filter_map(|a| c.value(a, Metric::TotalReward).map(|v| (a, v.mean)))
-        .max_by(|x, y| x.1.total_cmp(&y.1));
-    let partial = if c.rows.contains_key("kan-mix") { "" } else { " (learners not run)" };
-    best.map_or_else(|| "n/a".into(), |(a, mean)| format!("{a} {mean:.1}{partial}"))
+        .filter_map(|a| c.value(a, Metric::TotalReward).map(|v| (a.clone(), v.mean)))
+        .max_by(|x, y| x.1.total_cmp(&y.1))
 }
 
 /// How many entries of a claims column carry each mark, e.g. `✓ 3 · ≈ 1 · ↯ 2`
 /// (entries without a mark, `not run` or `n/a`, are not in `marks`).
 fn tally(marks: &[&str]) -> String {
-    let counts: Vec<String> = ["✓", "≈", "✗", "↯", "="]
+    let counts: Vec<String> = MARKS
         .iter()
         .filter_map(|mark| {
             let n = marks.iter().filter(|m| *m == mark).count();
@@ -372,9 +567,10 @@ fn paper_value(v: Option<f64>, metric: Metric) -> String {
     v.map_or_else(|| "—".into(), |x| format!("{x:.*}", metric.digits()))
 }
 
-/// Whether `a > b`, with the CIs' overlap stated: the mark and the entry.
-fn claim(a: Option<Value>, b: Option<Value>, digits: usize) -> (Option<&'static str>, String) {
-    let (Some(a), Some(b)) = (a, b) else { return (None, "n/a".into()) };
+/// Whether `a > b`, with the CIs' overlap stated, beside the paper's two
+/// numbers for the same comparison where it gives both.
+fn claim(a: Option<Value>, b: Option<Value>, paper: [Option<f64>; 2], digits: usize) -> Verdict {
+    let (Some(a), Some(b)) = (a, b) else { return Verdict::unmarked("n/a") };
     let disjoint = (a.mean - b.mean).abs() > a.ci95 + b.ci95;
     let mark = match (a.mean > b.mean, disjoint) {
         _ if a.mean == b.mean => "=",
@@ -383,36 +579,55 @@ fn claim(a: Option<Value>, b: Option<Value>, digits: usize) -> (Option<&'static 
         (false, false) => "✗",
         (false, true) => "↯",
     };
-    (Some(mark), format!("{mark} {:.digits$} vs {:.digits$}", a.mean, b.mean))
+    let paper = match paper {
+        [Some(pa), Some(pb)] => Some(format!("{pa:.digits$} vs {pb:.digits$}")),
+        _ => None,
+    };
+    Verdict { mark: Some(mark), ours: format!("{:.digits$} vs {:.digits$}", a.mean, b.mean), paper }
 }
 
 /// For GBNN and DARP: full coverage (≥ 0.999) and a lower catch rate than
-/// KAN-Mix, each as its mark (none where KAN-Mix has not run) and its text.
-fn classic_claim(c: &Cell) -> Vec<(Option<&'static str>, String)> {
+/// KAN-Mix, each as its verdict (unmarked where KAN-Mix has not run).
+fn classic_claim(c: &Cell, map: &str, n: usize) -> Vec<(&'static str, Verdict)> {
     let kan = c.value("kan-mix", Metric::CatchRate);
+    let kan_paper = paper_table_row(map, n, "kan-mix")[Metric::CatchRate.index()];
     let mut parts = Vec::new();
     for planner in ["gbnn", "darp"] {
         let (Some(cov), Some(catch)) =
             (c.value(planner, Metric::Coverage), c.value(planner, Metric::CatchRate))
         else {
-            parts.push((None, format!("{planner} n/a")));
+            parts.push((planner, Verdict::unmarked("n/a")));
             continue;
         };
         let full = cov.mean >= 0.999;
-        parts.push(match kan {
-            Some(k) => {
-                let mark = if full && catch.mean < k.mean { "✓" } else { "✗" };
-                let text = format!(
-                    "{planner} {mark} (coverage {:.3}, catch {:.3} vs {:.3})",
-                    cov.mean, catch.mean, k.mean
-                );
-                (Some(mark), text)
-            }
-            None => (
-                None,
-                format!("{planner}: coverage {:.3}, catch {:.3} (KAN-Mix not run)", cov.mean, catch.mean),
-            ),
-        });
+        parts.push((
+            planner,
+            match kan {
+                Some(k) => {
+                    let mark = if full && catch.mean < k.mean { "✓" } else { "✗" };
+                    let planner_paper = paper_table_row(map, n, planner);
+                    let paper = match (
+                        planner_paper[Metric::Coverage.index()],
+                        planner_paper[Metric::CatchRate.index()],
+                        kan_paper,
+                    ) {
+                        (Some(pc), Some(pk), Some(kp)) => {
+                            Some(format!("coverage {pc:.3}, catch {pk:.3} vs {kp:.3}"))
+                        }
+                        _ => None,
+                    };
+                    Verdict {
+                        mark: Some(mark),
+                        ours: format!("coverage {:.3}, catch {:.3} vs {:.3}", cov.mean, catch.mean, k.mean),
+                        paper,
+                    }
+                }
+                None => Verdict::unmarked(&format!(
+                    "coverage {:.3}, catch {:.3} (KAN-Mix not run)",
+                    cov.mean, catch.mean
+                )),
+            },
+        ));
     }
     parts
 }
