@@ -292,11 +292,15 @@ fn by_agent_count_at(
         (y_min, y_max) = (0.0, 1.0);
     }
     let pad = ((y_max - y_min) * 0.08).max(1e-3);
-    let width = 420 * panels.len().max(1) as u32;
+    // One legend for all panels, in a strip of its own: inside a panel it
+    // would hide the 9-agent points, which is where the lines end.
+    let legend_width = 170;
+    let width = 420 * panels.len().max(1) as u32 + legend_width;
     let root = BitMapBackend::new(path, (width, 520)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
-    let areas = root.split_evenly((1, panels.len().max(1)));
+    let (plots_area, legend_area) = root.split_horizontally(width - legend_width);
+    let areas = plots_area.split_evenly((1, panels.len().max(1)));
     for (area, (panel_title, series)) in areas.iter().zip(panels) {
         let mut chart = ChartBuilder::on(area)
             .caption(panel_title, ("sans-serif", 16))
@@ -315,27 +319,36 @@ fn by_agent_count_at(
             .map_err(err)?;
         for s in series {
             let c = color(s.color);
-            let line = chart
+            chart
                 .draw_series(LineSeries::new(s.points.clone(), c.stroke_width(if s.paper { 1 } else { 2 })))
                 .map_err(err)?;
-            if !s.paper {
-                line.label(s.name.clone())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-            }
             let style = if s.paper { c.stroke_width(1) } else { c.filled() };
             chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 4, style))).map_err(err)?;
         }
-        if series.iter().all(|s| s.paper) {
-            continue;
+    }
+    // Each algorithm once (the first panel that has it gives its colour),
+    // then the two marker styles.
+    let mut names: Vec<(&str, usize)> = Vec::new();
+    for s in panels.iter().flat_map(|(_, series)| series).filter(|s| !s.paper) {
+        if !names.iter().any(|(name, _)| *name == s.name) {
+            names.push((&s.name, s.color));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 11))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(err)?;
+    }
+    let font = ("sans-serif", 13).into_font();
+    let (x, mut y) = (12, 60);
+    for (name, i) in &names {
+        let c = color(*i);
+        legend_area.draw(&PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(2))).map_err(err)?;
+        legend_area.draw(&Circle::new((x + 12, y), 4, c.filled())).map_err(err)?;
+        legend_area.draw(&Text::new(name.to_string(), (x + 32, y - 7), font.clone())).map_err(err)?;
+        y += 22;
+    }
+    y += 12;
+    for (text, filled) in [("ours", true), ("the paper's", false)] {
+        let style = if filled { BLACK.filled() } else { BLACK.stroke_width(1) };
+        legend_area.draw(&Circle::new((x + 12, y), 4, style)).map_err(err)?;
+        legend_area.draw(&Text::new(text, (x + 32, y - 7), font.clone())).map_err(err)?;
+        y += 22;
     }
     root.present().map_err(err)?;
     Ok(())
