@@ -58,7 +58,7 @@ fn tables_hold_every_cell_ours_beside_the_papers() {
     }
     // The claims by outcome: each claim's cells grouped by mark, with the
     // paper's numbers for the same comparison, between the markers that
-    // scripts/collect-results.sh copies into docs/REPRODUCTION.md.
+    // scripts/build-docs.sh copies into docs/REPRODUCTION.md.
     let by_outcome = md
         .split("<!-- claims-by-outcome -->")
         .nth(1)

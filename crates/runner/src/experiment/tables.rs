@@ -4,7 +4,7 @@
 //! then read the other way, by outcome: for each claim the cells where it
 //! holds, where it is within the CIs and where it fails, each with our two
 //! numbers and the paper's. That block is what docs/REPRODUCTION.md quotes
-//! (`scripts/collect-results.sh` copies it between its markers), so the
+//! (`scripts/build-docs.sh` copies it between its markers), so the
 //! document's claims carry no number typed by hand.
 //!
 //! Each directory needs only what an experiment leaves and the repository
@@ -435,7 +435,7 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
 /// The claims table read the other way, for prose to stand on: for each
 /// claim the cells grouped by their mark, each with our two numbers and the
 /// paper's, then which planners out-earn every learner. Between markers, so
-/// that `scripts/collect-results.sh` can copy it into docs/REPRODUCTION.md.
+/// that `scripts/build-docs.sh` can copy it into docs/REPRODUCTION.md.
 fn claims_by_outcome(md: &mut String, profiles: &[&str], cells: &BTreeMap<Key, Cell>) -> Result<()> {
     writeln!(md, "\n## The claims, by outcome\n")?;
     writeln!(md, "<!-- claims-by-outcome -->")?;

@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# Rebuilds what the documentation generates from the committed results:
+# docs/results/tables.md and its plots (`mvpm report --tables` over every
+# docs/results/<profile>/<map>-a<N>/), and the blocks docs/REPRODUCTION.md
+# quotes between its markers (`<!-- NAME: source -->` ... `<!-- /NAME -->`):
+# the random check, the cells-run table with its total, the claims by
+# outcome of tables.md and the per-cell reading of the paper-fit catch check.
+# scripts/collect-results.sh runs it after copying finished cells.
+#
+#   scripts/build-docs.sh           # rewrite them in place
+#   scripts/build-docs.sh --check   # rebuild into a scratch copy and fail if
+#                                   # tables.md or REPRODUCTION.md differ (CI);
+#                                   # the plots are rebuilt but not compared
+set -euo pipefail
+cd "$(dirname "$0")/.."
+check=false
+case "${1:-}" in
+  --check) check=true ;;
+  "") ;;
+  *) echo "build-docs: unknown argument $1 (expected --check or nothing)" >&2; exit 2 ;;
+esac
+src=docs/results
+cargo build --release -q -p runner --bin mvpm
+if $check; then
+  scratch=$(mktemp -d)
+  trap 'rm -rf "$scratch"' EXIT
+  out=$scratch/results
+  doc=$scratch/REPRODUCTION.md
+  cp docs/REPRODUCTION.md "$doc"
+else
+  out=$src
+  doc=docs/REPRODUCTION.md
+fi
+# One argument per committed cell directory.
+# shellcheck disable=SC2046
+target/release/mvpm report --tables $(ls -d "$src"/*/map*-a*) --out "$out" > /dev/null
+# The document names the command that made it; a check's scratch output
+# names the committed one.
+if $check; then sed -i "s#--out $out\`#--out $src\`#" "$out/tables.md"; fi
+splice() {
+  local name=$1 content=$2
+  grep -q "^<!-- $name" "$doc" || return 0
+  awk -v content="$content" -v name="$name" '
+    $0 ~ "^<!-- /" name " -->" { while ((getline line < content) > 0) print line; skip = 0 }
+    !skip { print }
+    $0 ~ "^<!-- " name { skip = 1 }
+  ' "$doc" > "$doc.new" && mv "$doc.new" "$doc"
+}
+table=$(mktemp)
+{
+  echo "| cell | profile | wall time | training, summed over the 15 runs |"
+  echo "| --- | --- | --- | --- |"
+  tail -n +2 "$src/grid-times.csv" | while IFS=, read -r cell profile seconds _ _ train note; do
+    wall=$(printf '%d min %02d s' $((seconds / 60)) $((seconds % 60)))
+    [ "$note" = resumed ] && wall="$wall (resumed: this sitting's share)"
+    summed=""
+    [ -n "$train" ] && summed=$(printf '%d min %02d s' $((train / 60)) $((train % 60)))
+    printf '| %s × %s | %s | %s | %s |\n' "${cell%-a*}" "${cell##*-a}" "$profile" "$wall" "$summed"
+  done
+  awk -F, 'NR > 1 { n++; wall += $3; train += $6; resumed += ($7 == "resumed") }
+    END {
+      note = resumed ? sprintf(" (%d resumed cell%s: the last sitting only)", resumed, resumed > 1 ? "s" : "") : ""
+      printf "| all %d cells | | %d h %02d min%s | %d h %02d min |\n", n, wall / 3600, wall % 3600 / 60, note, train / 3600, train % 3600 / 60
+    }' \
+    "$src/grid-times.csv"
+} > "$table"
+splice grid-times "$table"
+grep '^|' "$src/random-check.md" > "$table"
+splice random-check "$table"
+# The catch check (scripts/paper-fit-catch-check.sh) read per cell: the catch
+# rate most of the cell's algorithms share, the algorithms that differ from
+# it, and the range of their catch steps beside random's.
+if [ -f "$src/paper-fit-catch.md" ]; then
+  {
+    echo "| cell | catch rate shared | algorithms sharing it | the others | catch steps, lowest – highest | random's catch step |"
+    echo "| --- | --- | --- | --- | --- | --- |"
+    awk -F' [|] ' '
+      $1 ~ /^[|] map[0-9]/ {
+        cell = substr($1, 3) " × " $2
+        if (!(cell in seen)) { seen[cell] = 1; order[++n] = cell }
+        split($5, rate, " "); split($6, step, " ")
+        rates[cell, rate[1]] = rates[cell, rate[1]] " " $3
+        count[cell, rate[1]]++
+        if (index(distinct[cell], " " rate[1] " ") == 0) distinct[cell] = distinct[cell] " " rate[1] " "
+        if (!(cell in low) || step[1] + 0 < low[cell] + 0) low[cell] = step[1]
+        if (!(cell in high) || step[1] + 0 > high[cell] + 0) high[cell] = step[1]
+        if ($3 == "random") random[cell] = step[1]
+        total[cell]++
+      }
+      END {
+        for (i = 1; i <= n; i++) {
+          c = order[i]; best = ""; others = ""
+          m = split(distinct[c], rs, " ")
+          for (j = 1; j <= m; j++) if (best == "" || count[c, rs[j]] > count[c, best]) best = rs[j]
+          for (j = 1; j <= m; j++) if (rs[j] != best) others = others (others == "" ? "" : "; ") substr(rates[c, rs[j]], 2) " " rs[j]
+          printf "| %s | %s | %d of %d | %s | %s – %s | %s |\n", c, best, count[c, best], total[c], (others == "" ? "none" : others), low[c], high[c], random[c]
+        }
+      }' "$src/paper-fit-catch.md"
+  } > "$table"
+  splice catch-summary "$table"
+fi
+awk '/^<!-- \/claims-by-outcome -->/ { keep = 0 } keep; /^<!-- claims-by-outcome -->/ { keep = 1 }' \
+  "$out/tables.md" > "$table"
+splice claims-by-outcome "$table"
+rm -f "$table"
+if $check; then
+  for pair in "$out/tables.md:$src/tables.md" "$doc:docs/REPRODUCTION.md"; do
+    if ! cmp -s "${pair%%:*}" "${pair#*:}"; then
+      echo "build-docs: ${pair#*:} is not what the committed results give (run scripts/build-docs.sh); the difference:" >&2
+      diff "${pair#*:}" "${pair%%:*}" | head -20 >&2 || true
+      exit 1
+    fi
+  done
+  echo "build-docs: $src/tables.md and docs/REPRODUCTION.md are what the committed results give"
+fi
