@@ -322,8 +322,9 @@ struct CellClaims {
     versus: [Verdict; 4],
     /// GBNN and DARP: full coverage and fewer catches than KAN-Mix.
     classic: Vec<(&'static str, Verdict)>,
+    /// The algorithm with the most total reward, and that reward.
     best: Option<(String, f64)>,
-    /// The planners whose total reward is above every learner's run in the
+    /// The planners whose total reward is above every learner's in the
     /// cell, each with the two numbers.
     planners_above_learners: Vec<(&'static str, String)>,
 }
