@@ -207,14 +207,17 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
     }
     let profiles: Vec<&str> =
         PROFILES.iter().copied().filter(|p| cells.keys().any(|(profile, _, _)| profile == p)).collect();
+    let mut checked = Vec::new();
     for profile in &profiles {
         let cell = |map: &str, n: usize| cells.get(&(profile.to_string(), map.to_string(), n));
         writeln!(md, "\n## Profile `{profile}`\n")?;
         tables_2_to_4(&mut md, &cell)?;
         table_5(&mut md, &cell)?;
-        claims(&mut md, &cell)?;
+        let grid = check_claims(&cell);
+        claims(&mut md, &grid)?;
+        checked.push((*profile, grid));
     }
-    claims_by_outcome(&mut md, &profiles, &cells)?;
+    claims_by_outcome(&mut md, &checked)?;
     if let Some(out) = out {
         fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
         let mut pictures = Vec::new();
@@ -327,6 +330,20 @@ struct CellClaims {
     /// The planners whose total reward is above every learner's in the
     /// cell, each with the two numbers.
     planners_above_learners: Vec<(&'static str, String)>,
+    /// Whether the cell's learners have run (KAN-Mix stands for them; a
+    /// planners-only directory has none).
+    learners_run: bool,
+}
+
+/// Every (map, team size) of the paper's grid in table order, with its
+/// claims where the profile has the cell.
+type CheckedGrid = Vec<(&'static str, usize, Option<CellClaims>)>;
+
+fn check_claims(cell: &CellOf<'_>) -> CheckedGrid {
+    MAPS.iter()
+        .flat_map(|map| AGENTS.iter().map(move |&n| (*map, n)))
+        .map(|(map, n)| (map, n, cell(map, n).map(|c| cell_claims(c, map, n))))
+        .collect()
 }
 
 /// The columns of the claims table that compare two rows, in order.
@@ -340,6 +357,8 @@ const CLASSIC_CLAIM: &str = "classic planners: full coverage, fewer catches than
 const MARKS: [&str; 5] = ["✓", "≈", "=", "✗", "↯"];
 const LEARNERS: [&str; 4] = ["iql", "vdn", "qmix", "kan-mix"];
 const PLANNERS: [&str; 3] = ["gbnn", "darp", "greedy"];
+/// The planners of the paper's claim: full coverage, fewer catches.
+const FULL_COVERAGE_PLANNERS: [&str; 2] = ["gbnn", "darp"];
 
 fn cell_claims(c: &Cell, map: &str, n: usize) -> CellClaims {
     let versus = |a: &str, b: &str, metric: Metric, paper: [Option<f64>; 2]| {
@@ -379,11 +398,12 @@ fn cell_claims(c: &Cell, map: &str, n: usize) -> CellClaims {
         classic: classic_claim(c, map, n),
         best: most_reward(c),
         planners_above_learners,
+        learners_run: c.rows.contains_key("kan-mix"),
     }
 }
 
 /// The paper's claims, one row per cell.
-fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
+fn claims(md: &mut String, grid: &CheckedGrid) -> Result<()> {
     writeln!(md, "\n### The paper's claims, cell by cell\n")?;
     writeln!(
         md,
@@ -399,34 +419,31 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     // Each column's marks, for the tally under the table; the classic
     // column counts GBNN and DARP separately.
     let mut columns: [Vec<&'static str>; 5] = Default::default();
-    for map in MAPS {
-        for n in AGENTS {
-            let Some(c) = cell(map, n) else {
-                writeln!(md, "| {map} | {n} | not run | not run | not run | not run | not run | not run |")?;
-                continue;
-            };
-            let claims = cell_claims(c, map, n);
-            let [total, coverage, catch, reward] = claims.versus.each_ref().map(Verdict::entry);
-            let classic = claims
-                .classic
-                .iter()
-                .map(|(planner, v)| match v.mark {
-                    Some(mark) => format!("{planner} {mark} ({})", v.ours),
-                    None => format!("{planner}: {}", v.ours),
-                })
-                .collect::<Vec<_>>()
-                .join("; ");
-            let partial = if c.rows.contains_key("kan-mix") { "" } else { " (learners not run)" };
-            let best = claims
-                .best
-                .as_ref()
-                .map_or_else(|| "n/a".into(), |(algorithm, mean)| format!("{algorithm} {mean:.1}{partial}"));
-            writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} | {best} |")?;
-            for (column, verdict) in columns.iter_mut().zip(&claims.versus) {
-                column.extend(verdict.mark);
-            }
-            columns[4].extend(claims.classic.iter().filter_map(|(_, v)| v.mark));
+    for (map, n, claims) in grid {
+        let Some(claims) = claims else {
+            writeln!(md, "| {map} | {n} | not run | not run | not run | not run | not run | not run |")?;
+            continue;
+        };
+        let [total, coverage, catch, reward] = claims.versus.each_ref().map(Verdict::entry);
+        let classic = claims
+            .classic
+            .iter()
+            .map(|(planner, v)| match v.mark {
+                Some(mark) => format!("{planner} {mark} ({})", v.ours),
+                None => format!("{planner}: {}", v.ours),
+            })
+            .collect::<Vec<_>>()
+            .join("; ");
+        let partial = if claims.learners_run { "" } else { " (learners not run)" };
+        let best = claims
+            .best
+            .as_ref()
+            .map_or_else(|| "n/a".into(), |(algorithm, mean)| format!("{algorithm} {mean:.1}{partial}"));
+        writeln!(md, "| {map} | {n} | {total} | {coverage} | {catch} | {reward} | {classic} | {best} |")?;
+        for (column, verdict) in columns.iter_mut().zip(&claims.versus) {
+            column.extend(verdict.mark);
         }
+        columns[4].extend(claims.classic.iter().filter_map(|(_, v)| v.mark));
     }
     let tallies: Vec<String> = columns.iter().map(|column| tally(column)).collect();
     writeln!(md, "| all cells run | | {} | |", tallies.join(" | "))?;
@@ -437,32 +454,24 @@ fn claims(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
 /// claim the cells grouped by their mark, each with our two numbers and the
 /// paper's, then which planners out-earn every learner. Between markers, so
 /// that `scripts/build-docs.sh` can copy it into docs/REPRODUCTION.md.
-fn claims_by_outcome(md: &mut String, profiles: &[&str], cells: &BTreeMap<Key, Cell>) -> Result<()> {
+fn claims_by_outcome(md: &mut String, checked: &[(&str, CheckedGrid)]) -> Result<()> {
     writeln!(md, "\n## The claims, by outcome\n")?;
     writeln!(md, "<!-- claims-by-outcome -->")?;
-    for profile in profiles {
-        let run: Vec<(&str, usize, CellClaims)> = MAPS
-            .iter()
-            .flat_map(|map| AGENTS.iter().map(move |&n| (*map, n)))
-            .filter_map(|(map, n)| {
-                let c = cells.get(&(profile.to_string(), map.to_string(), n))?;
-                c.rows.contains_key("kan-mix").then(|| (map, n, cell_claims(c, map, n)))
-            })
-            .collect();
-        let names = |list: &[(&str, usize)]| {
-            list.iter().map(|(map, n)| format!("{map} × {n}")).collect::<Vec<_>>().join(", ")
-        };
-        let not_run: Vec<(&str, usize)> = MAPS
-            .iter()
-            .flat_map(|map| AGENTS.iter().map(move |&n| (*map, n)))
-            .filter(|(map, n)| !run.iter().any(|(m, k, _)| m == map && k == n))
-            .collect();
+    for (profile, grid) in checked {
+        let mut run: Vec<(&str, usize, &CellClaims)> = Vec::new();
+        let mut not_run = Vec::new();
+        for (map, n, claims) in grid {
+            match claims {
+                Some(claims) if claims.learners_run => run.push((map, *n, claims)),
+                _ => not_run.push(format!("{map} × {n}")),
+            }
+        }
         let noun = if run.len() == 1 { "cell" } else { "cells" };
         write!(md, "\n**Profile `{profile}`**, {} {noun} with learners", run.len())?;
         if not_run.is_empty() {
             writeln!(md, " (all nine):\n")?;
         } else {
-            writeln!(md, " (not run: {}):\n", names(&not_run))?;
+            writeln!(md, " (not run: {}):\n", not_run.join(", "))?;
         }
         let grouped = |verdicts: Vec<(&str, usize, &Verdict)>| -> String {
             MARKS
@@ -482,7 +491,7 @@ fn claims_by_outcome(md: &mut String, profiles: &[&str], cells: &BTreeMap<Key, C
             let verdicts = run.iter().map(|(map, n, c)| (*map, *n, &c.versus[claim_no])).collect();
             writeln!(md, "- **{name}**: {}.", grouped(verdicts))?;
         }
-        for planner in ["gbnn", "darp"] {
+        for planner in FULL_COVERAGE_PLANNERS {
             let verdicts = run
                 .iter()
                 .flat_map(|(map, n, c)| {
@@ -593,7 +602,7 @@ fn classic_claim(c: &Cell, map: &str, n: usize) -> Vec<(&'static str, Verdict)> 
     let kan = c.value("kan-mix", Metric::CatchRate);
     let kan_paper = paper_table_row(map, n, "kan-mix")[Metric::CatchRate.index()];
     let mut parts = Vec::new();
-    for planner in ["gbnn", "darp"] {
+    for planner in FULL_COVERAGE_PLANNERS {
         let (Some(cov), Some(catch)) =
             (c.value(planner, Metric::Coverage), c.value(planner, Metric::CatchRate))
         else {
