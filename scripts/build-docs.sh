@@ -46,15 +46,16 @@ splice() {
     $0 ~ "^<!-- " name { skip = 1 }
   ' "$doc" > "$doc.new" && mv "$doc.new" "$doc"
 }
+minutes() { printf '%d min %02d s' $(($1 / 60)) $(($1 % 60)); }
 table=$(mktemp)
 {
   echo "| cell | profile | wall time | training, summed over the 15 runs |"
   echo "| --- | --- | --- | --- |"
   tail -n +2 "$src/grid-times.csv" | while IFS=, read -r cell profile seconds _ _ train note; do
-    wall=$(printf '%d min %02d s' $((seconds / 60)) $((seconds % 60)))
+    wall=$(minutes "$seconds")
     [ "$note" = resumed ] && wall="$wall (resumed: this sitting's share)"
     summed=""
-    [ -n "$train" ] && summed=$(printf '%d min %02d s' $((train / 60)) $((train % 60)))
+    [ -n "$train" ] && summed=$(minutes "$train")
     printf '| %s × %s | %s | %s | %s |\n' "${cell%-a*}" "${cell##*-a}" "$profile" "$wall" "$summed"
   done
   awk -F, 'NR > 1 { n++; wall += $3; train += $6; resumed += ($7 == "resumed") }
