@@ -87,13 +87,13 @@ const FIRST_LOOK_BONUS: f64 = 1.0;
 /// less).
 const STUCK_STEPS: u32 = 25;
 
-/// The same when the team has no time to circle ([`pressed_for_time`]:
-/// map3 with 3 agents; every other paper cell keeps 25). Then an agent whose last step gave no first look
-/// heads for one at once, and escaping agents claim the unseen cells they
-/// head for (see `head_for_first_look`): map3 with 3 agents reaches full
-/// coverage in 44 of 50 episodes (`mvpm eval --episodes 50 --seed 0`),
-/// against 33 with 2 steps, 32 with 3, 18 with 5 and 16 with 5 and no
-/// claims; 0 steps (never follow the field while cells are unseen)
+/// The same when the team has no time to circle ([`pressed_for_time`]: map3
+/// with 3 agents; every other paper cell keeps 25). Then an agent whose last
+/// step gave no first look heads for one at once, and escaping agents claim
+/// the unseen cells they head for (see `head_for_first_look`): map3 with 3
+/// agents reaches full coverage in 44 of 50 episodes (`mvpm eval --episodes
+/// 50 --seed 0`), against 33 with 2 steps, 32 with 3, 18 with 5 and 16 with 5
+/// and no claims; 0 steps (never follow the field while cells are unseen)
 /// oscillates and covers 0.74.
 const PRESSED_STUCK_STEPS: u32 = 1;
 

@@ -55,14 +55,13 @@ pub struct GreedyPolicy {
 const EDGE_BONUS: f64 = 2.0;
 
 /// Extra value of a never-seen cell on the map's border (scaled by its
-/// neighbours outside the map, 3 on a side, 5 in a corner), when the team
-/// is pressed for time ([`pressed_for_time`]: map3 with 3 agents; no other
-/// paper cell). The
-/// cells a short horizon leaves unseen are border strips and corners the
-/// sweeps passed by; with the bonus map3 with 3 agents is fully covered in
-/// 147 of 150 episodes (`mvpm eval --episodes 50`, seeds 0, 1, 2: 50, 49,
-/// 48) against 145 without (48, 47, 50), and earns 2 % more (1458 against
-/// 1428 on seed 0); 4.0 covers fewer, 8.0 as many with less reward.
+/// neighbours outside the map, 3 on a side, 5 in a corner), when the team is
+/// pressed for time ([`pressed_for_time`]: map3 with 3 agents; no other paper
+/// cell). The cells a short horizon leaves unseen are border strips and
+/// corners the sweeps passed by; with the bonus map3 with 3 agents is fully
+/// covered in 147 of 150 episodes (`mvpm eval --episodes 50`, seeds 0, 1, 2:
+/// 50, 49, 48) against 145 without (48, 47, 50), and earns 2 % more (1458
+/// against 1428 on seed 0); 4.0 covers fewer, 8.0 as many with less reward.
 const BORDER_BONUS: f64 = 2.0;
 
 impl Default for GreedyPolicy {
