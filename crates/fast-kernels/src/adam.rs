@@ -1,7 +1,7 @@
 //! The Adam step over one flat parameter buffer, and the sum of squares
 //! its global-norm clip needs.
 
-use crate::gemm::{Isa, isa};
+use crate::isa::{Isa, isa};
 
 /// The constants of one Adam step (PyTorch's `Adam`: θ ← θ − lr·m̂/(√v̂ + ε)).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,6 +1,6 @@
 //! C = β·C + A·B for the skinny shapes of small networks, without packing.
 
-use std::sync::OnceLock;
+use crate::isa::{Isa, isa};
 
 /// A read-only matrix: element (i, p) at `data[i * row_stride + p * col_stride]`.
 #[derive(Debug, Clone, Copy)]
@@ -37,29 +37,6 @@ impl<'a> Mat<'a> {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Isa {
-    Avx512,
-    Avx2,
-    Portable,
-}
-
-pub(crate) fn isa() -> Isa {
-    static ISA: OnceLock<Isa> = OnceLock::new();
-    *ISA.get_or_init(|| {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("fma") {
-                return Isa::Avx512;
-            }
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                return Isa::Avx2;
-            }
-        }
-        Isa::Portable
-    })
-}
-
 /// C (`a.rows × b.cols`, row-major, rows `ldc` apart) = β·C + A·B, where B
 /// is row-major (`b.col_stride == 1`). β is 0 (overwrite) or 1 (accumulate).
 ///
@@ -72,7 +49,14 @@ pub fn gemm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
     gemm_with(isa(), a, b, beta, c, ldc)
 }
 
-fn gemm_with(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
+/// [`gemm`] on the path of `isa` rather than the process's: for comparing
+/// the paths side by side in one run.
+///
+/// # Panics
+///
+/// As [`gemm`], and when the CPU cannot run `isa`.
+pub fn gemm_with(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
+    assert!(isa.is_supported(), "this CPU has no {isa}");
     let (m, k, n) = (a.rows, a.cols, b.cols);
     assert_eq!(b.rows, k, "inner dimensions differ");
     assert_eq!(b.col_stride, 1, "B must be row-major");
@@ -101,7 +85,7 @@ fn gemm_with(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: us
         #[cfg(target_arch = "x86_64")]
         // SAFETY: as above, with AVX2 and FMA.
         Isa::Avx2 => unsafe {
-            generic_avx2(m, n, k, pa, a.row_stride, a.col_stride, pb, b.row_stride, beta, pc, ldc)
+            avx2::gemm(m, n, k, pa, a.row_stride, a.col_stride, pb, b.row_stride, beta, pc, ldc)
         },
         // SAFETY: the indices lie within the slices (checked above).
         _ => unsafe {
@@ -165,31 +149,6 @@ unsafe fn generic<const MR: usize, const NR: usize>(
         }
         i0 += MR;
     }
-}
-
-/// [`generic`] compiled for AVX2 and FMA.
-///
-/// # Safety
-///
-/// The CPU must have AVX2 and FMA, and the contract of [`generic`] holds.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-unsafe fn generic_avx2(
-    m: usize,
-    n: usize,
-    k: usize,
-    a: *const f32,
-    ars: usize,
-    acs: usize,
-    b: *const f32,
-    ldb: usize,
-    beta: f32,
-    c: *mut f32,
-    ldc: usize,
-) {
-    // SAFETY: forwarded contract.
-    unsafe { generic::<6, 16>(m, n, k, a, ars, acs, b, ldb, beta, c, ldc) }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -309,6 +268,208 @@ mod avx512 {
     }
 }
 
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use std::arch::x86_64::*;
+
+    /// Lanes `0..width` of a vector of 8 set (all bits), the rest clear: the
+    /// mask of `_mm256_maskload_ps` and `_mm256_maskstore_ps`.
+    #[inline(always)]
+    fn lane_mask(width: usize) -> __m256i {
+        // SAFETY: AVX2 is enabled in every function this is inlined into.
+        unsafe {
+            _mm256_cmpgt_epi32(
+                _mm256_set1_epi32(width.min(8) as i32),
+                _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+            )
+        }
+    }
+
+    /// Tiles of 6 × 16 (12 accumulators, two FMA ports busy, 15 of the 16
+    /// vector registers in use), or of 12 × 8 where at most 8 columns
+    /// remain (the 7- and 9-wide products of the KAN and the heads); the
+    /// last columns through masked loads and stores. The tiles walk the
+    /// rows of C in the outer loop, so a tile's rows of A stay in L1 while
+    /// B (a weight matrix, at most a few hundred KiB) is read from L2: a
+    /// 768 × 369 A read once per 16 columns would come from L3 on CPUs with
+    /// half a MiB of L2.
+    ///
+    /// # Safety
+    ///
+    /// The CPU must have AVX2 and FMA, and every element the product reads
+    /// or writes must lie inside the allocations behind the pointers.
+    #[target_feature(enable = "avx2,fma")]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) unsafe fn gemm(
+        m: usize,
+        n: usize,
+        k: usize,
+        a: *const f32,
+        ars: usize,
+        acs: usize,
+        b: *const f32,
+        ldb: usize,
+        beta: f32,
+        c: *mut f32,
+        ldc: usize,
+    ) {
+        // Columns in blocks of 16; the last block, if 8 wide or less, is a
+        // one-vector block.
+        let wide_end = if n % 16 != 0 && n % 16 <= 8 { n - n % 16 } else { n };
+        // SAFETY: every tile below covers rows and columns inside the
+        // matrices (the contract), its edges through masks.
+        unsafe {
+            let mut i0 = 0;
+            while i0 < m {
+                let rows = (m - i0).min(6);
+                let mut j0 = 0;
+                while j0 < wide_end {
+                    let w = (wide_end - j0).min(16);
+                    let (ta, tb, tc) = (a.add(i0 * ars), b.add(j0), c.add(i0 * ldc + j0));
+                    if w == 16 {
+                        rows_of::<2, true>(rows, k, ta, ars, acs, tb, ldb, beta, tc, ldc, w);
+                    } else {
+                        rows_of::<2, false>(rows, k, ta, ars, acs, tb, ldb, beta, tc, ldc, w);
+                    }
+                    j0 += 16;
+                }
+                i0 += 6;
+            }
+            if wide_end < n {
+                let (j0, w) = (wide_end, n - wide_end);
+                let mut i0 = 0;
+                while i0 < m {
+                    let rows = (m - i0).min(12);
+                    let (ta, tb, tc) = (a.add(i0 * ars), b.add(j0), c.add(i0 * ldc + j0));
+                    if w == 8 {
+                        rows_of::<1, true>(rows, k, ta, ars, acs, tb, ldb, beta, tc, ldc, w);
+                    } else {
+                        rows_of::<1, false>(rows, k, ta, ars, acs, tb, ldb, beta, tc, ldc, w);
+                    }
+                    i0 += 12;
+                }
+            }
+        }
+    }
+
+    /// One tile of `rows` rows (1 to 6) and two vectors of columns, or
+    /// (`NV` = 1) of 1 to 12 rows and one vector, `width` columns kept.
+    ///
+    /// # Safety
+    ///
+    /// As [`gemm`], for the tile's rows and kept columns.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn rows_of<const NV: usize, const FULL: bool>(
+        rows: usize,
+        k: usize,
+        a: *const f32,
+        ars: usize,
+        acs: usize,
+        b: *const f32,
+        ldb: usize,
+        beta: f32,
+        c: *mut f32,
+        ldc: usize,
+        width: usize,
+    ) {
+        macro_rules! go {
+            ($r:literal, $nv:literal) => {
+                // SAFETY: forwarded contract.
+                unsafe { tile::<$r, $nv, FULL>(k, a, ars, acs, b, ldb, beta, c, ldc, width) }
+            };
+        }
+        match (NV, rows) {
+            (2, 1) => go!(1, 2),
+            (2, 2) => go!(2, 2),
+            (2, 3) => go!(3, 2),
+            (2, 4) => go!(4, 2),
+            (2, 5) => go!(5, 2),
+            (2, _) => go!(6, 2),
+            (_, 1) => go!(1, 1),
+            (_, 2) => go!(2, 1),
+            (_, 3) => go!(3, 1),
+            (_, 4) => go!(4, 1),
+            (_, 5) => go!(5, 1),
+            (_, 6) => go!(6, 1),
+            (_, 7) => go!(7, 1),
+            (_, 8) => go!(8, 1),
+            (_, 9) => go!(9, 1),
+            (_, 10) => go!(10, 1),
+            (_, 11) => go!(11, 1),
+            _ => go!(12, 1),
+        }
+    }
+
+    /// One `R × 8·NV` tile of C: `R` broadcasts of A against `NV` vector
+    /// loads of B per step of k, each element one chain of fused
+    /// multiply-adds in the order of p (the order of every other path).
+    ///
+    /// # Safety
+    ///
+    /// As [`gemm`], for the tile's `R` rows and its first `width` columns
+    /// (all `8·NV` when `FULL`).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn tile<const R: usize, const NV: usize, const FULL: bool>(
+        k: usize,
+        a: *const f32,
+        ars: usize,
+        acs: usize,
+        b: *const f32,
+        ldb: usize,
+        beta: f32,
+        c: *mut f32,
+        ldc: usize,
+        width: usize,
+    ) {
+        const { assert!(R * NV <= 12, "more accumulators than registers") };
+        let masks: [__m256i; NV] = std::array::from_fn(|v| lane_mask(width.saturating_sub(8 * v)));
+        // SAFETY: every pointer offset below stays inside the tile's rows of
+        // A, its rows of B and the columns the masks keep (the contract).
+        unsafe {
+            let mut acc = [[_mm256_setzero_ps(); NV]; R];
+            let (mut pa, mut pb) = (a, b);
+            for _ in 0..k {
+                let mut bv = [_mm256_setzero_ps(); NV];
+                for v in 0..NV {
+                    bv[v] = if FULL {
+                        _mm256_loadu_ps(pb.add(8 * v))
+                    } else {
+                        _mm256_maskload_ps(pb.add(8 * v), masks[v])
+                    };
+                }
+                for (i, row) in acc.iter_mut().enumerate() {
+                    let ai = _mm256_broadcast_ss(&*pa.add(i * ars));
+                    for v in 0..NV {
+                        row[v] = _mm256_fmadd_ps(ai, bv[v], row[v]);
+                    }
+                }
+                pa = pa.add(acs);
+                pb = pb.add(ldb);
+            }
+            for (i, row) in acc.iter().enumerate() {
+                let out = c.add(i * ldc);
+                for v in 0..NV {
+                    let mut r = row[v];
+                    let dst = out.add(8 * v);
+                    if FULL {
+                        if beta != 0.0 {
+                            r = _mm256_add_ps(_mm256_loadu_ps(dst), r);
+                        }
+                        _mm256_storeu_ps(dst, r);
+                    } else {
+                        if beta != 0.0 {
+                            r = _mm256_add_ps(_mm256_maskload_ps(dst, masks[v]), r);
+                        }
+                        _mm256_maskstore_ps(dst, masks[v], r);
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -328,12 +489,9 @@ mod tests {
     }
 
     /// Every kernel this CPU can run, the dispatched one first.
-    fn kernels() -> Vec<(&'static str, Isa)> {
-        let mut out = vec![("dispatched", isa()), ("portable", Isa::Portable)];
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            out.push(("avx2", Isa::Avx2));
-        }
+    fn kernels() -> Vec<Isa> {
+        let mut out = vec![isa()];
+        out.extend(Isa::available().into_iter().filter(|&other| other != isa()));
         out
     }
 
@@ -347,9 +505,21 @@ mod tests {
         let b = Mat::rows(&bdata, k, n, n);
         let expected = naive(a, b);
         let ldc = n + ldc_pad;
-        for (name, kernel) in kernels() {
+        let mut first_bits: Option<Vec<u32>> = None;
+        for kernel in kernels() {
+            let name = kernel.name();
             let mut c = vec![if beta == 1.0 { 1.0 } else { f32::NAN }; m.max(1) * ldc];
             gemm_with(kernel, a, b, beta, &mut c, ldc);
+            // Every path sums in the same order: the same bits.
+            let bits: Vec<u32> = c.iter().map(|v| v.to_bits()).collect();
+            match &first_bits {
+                None => first_bits = Some(bits),
+                Some(first) => assert!(
+                    *first == bits,
+                    "{name} {m}x{n}x{k} (transposed {transposed}, beta {beta}) differs in bits from {}",
+                    isa().name()
+                ),
+            }
             for i in 0..m {
                 for j in 0..n {
                     let (got, want) = (c[i * ldc + j], expected[i * n + j] + beta);
@@ -369,8 +539,18 @@ mod tests {
 
     #[test]
     fn the_update_shapes_and_the_edges_match_the_naive_product() {
-        let shapes =
-            [(1, 1, 1), (13, 33, 7), (24, 64, 369), (5, 9, 64), (769, 17, 3), (12, 32, 0), (3321, 7, 48)];
+        let shapes = [
+            (1, 1, 1),
+            (13, 33, 7),
+            (24, 64, 369),
+            (5, 9, 64),
+            (769, 17, 3),
+            (12, 32, 0),
+            (3321, 7, 48),
+            (25, 24, 5),
+            (7, 8, 3),
+            (6, 16, 2),
+        ];
         for &(m, n, k) in &shapes {
             for transposed in [false, true] {
                 for beta in [0.0, 1.0] {

@@ -51,6 +51,8 @@
 
 mod adam;
 mod gemm;
+mod isa;
 
 pub use adam::{AdamStep, adam_step, sum_of_squares};
-pub use gemm::{Mat, gemm};
+pub use gemm::{Mat, gemm, gemm_with};
+pub use isa::{ISA_VARIABLE, Isa, IsaError, isa};

@@ -183,6 +183,8 @@ pub struct TrainConfig {
     /// acting; `false` runs everything through candle's autograd, the
     /// reference the fast path is tested against. Both give the same
     /// results up to float rounding, each the same bits on every run.
+    /// A CPU whose fast kernels could only fuse in software (x86-64 without
+    /// FMA) gets the reference either way: see `Trainer::is_fast`.
     pub fast: bool,
 }
 

@@ -205,7 +205,7 @@ impl Trainer {
             config,
         };
         trainer.update_target()?;
-        if trainer.config.train.fast {
+        if trainer.config.train.fast && fast_path_pays() {
             let engine = FastEngine::new(
                 &trainer.config,
                 obs_len,
@@ -739,4 +739,13 @@ impl Trainer {
 pub(crate) struct PathComparison {
     pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
     pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
+}
+
+/// Whether `train.fast` takes the fast path on this machine: everywhere its
+/// products are fused in hardware (AVX-512, AVX2, aarch64, or a build for
+/// a CPU with FMA), or where `MVPM_ISA` asks for a path by name. An x86-64
+/// CPU without FMA would run the fast path's multiply-adds in software,
+/// slower than candle's reference, so it gets the reference.
+fn fast_path_pays() -> bool {
+    fast_kernels::isa().fuses_in_hardware() || fast_kernels::Isa::is_forced()
 }

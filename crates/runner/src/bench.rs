@@ -1,15 +1,19 @@
-//! `mvpm bench env`: environment throughput on one thread.
+//! `mvpm bench env`: environment throughput on one thread; `mvpm bench
+//! update`: the learners' fast path against the candle reference.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use baselines_classic::RandomPolicy;
 use clap::Args;
-use env_grid::{Action, Env};
+use env_grid::{Action, Env, World};
+use learner::{LearnerAlgorithm, LearnerConfig, Trainer};
 use mvpm_policy::Policy;
 use serde::Serialize;
+use strum::VariantArray;
 
-use crate::args::EnvArgs;
+use crate::args::{EnvArgs, named};
 use crate::config::build_env;
 
 #[derive(Debug, Args)]
@@ -88,4 +92,160 @@ pub fn run_env(args: &BenchEnvArgs) -> Result<()> {
     use std::io::Write as _;
     writeln!(std::io::stdout(), "{}", serde_json::to_string(&record)?).context("writing to stdout")?;
     Ok(())
+}
+
+#[derive(Debug, Args)]
+pub struct BenchUpdateArgs {
+    #[command(flatten)]
+    pub env: EnvArgs,
+    /// Learners to time, each on the fast path and on the candle reference.
+    #[arg(long, value_name = "A,B,..", value_delimiter = ',', value_parser = named::<LearnerAlgorithm>(),
+          default_values_t = LearnerAlgorithm::VARIANTS.to_vec())]
+    pub algos: Vec<LearnerAlgorithm>,
+    /// Updates per path and learner, timed in `--rounds` interleaved rounds.
+    #[arg(long, value_name = "U", allow_negative_numbers = true, default_value_t = 200)]
+    pub updates: u64,
+    /// Rounds the updates are split into; the paths alternate between rounds.
+    #[arg(long, value_name = "R", allow_negative_numbers = true, default_value_t = 10)]
+    pub rounds: u64,
+    /// Exit non-zero when, for any learner, the reference's time per update
+    /// divided by the fast path's is below this (1 = the fast path must not be slower).
+    #[arg(long, value_name = "RATIO")]
+    pub require_speedup: Option<f64>,
+    /// One JSON object per learner instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct UpdateBenchRecord {
+    algo: String,
+    isa: String,
+    cpu: String,
+    threads: usize,
+    updates: u64,
+    fast_ms: f64,
+    reference_ms: f64,
+    speedup: f64,
+}
+
+/// The CPU's model name (`/proc/cpuinfo`), or the architecture where none is given.
+pub fn cpu_name() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|text| {
+            text.lines()
+                .find(|line| line.starts_with("model name"))
+                .and_then(|line| line.split_once(':'))
+                .map(|(_, name)| name.trim().to_string())
+        })
+        .unwrap_or_else(|| std::env::consts::ARCH.to_string())
+}
+
+/// A trainer of `algo` with one episode in its replay and no learning yet.
+fn filled_trainer(
+    algo: LearnerAlgorithm,
+    fast: bool,
+    world: &Arc<World>,
+    n_agents: usize,
+) -> Result<Trainer> {
+    let mut config = LearnerConfig::new(algo);
+    config.train.fast = fast;
+    config.train.n_envs = 1;
+    config.train.learning_starts = usize::MAX;
+    let mut trainer =
+        Trainer::new(config, world.clone(), n_agents, 0).with_context(|| format!("--agents {n_agents}"))?;
+    trainer.train_batch().with_context(|| format!("{algo}: filling the replay"))?;
+    Ok(trainer)
+}
+
+/// `mvpm bench update`: the fast path against the candle reference, update
+/// for update, interleaved in one process so that a busy or throttled
+/// machine slows both alike; the figure that matters is their ratio.
+pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
+    if args.rounds == 0 || args.updates < args.rounds {
+        bail!("--updates must be at least --rounds, and --rounds at least 1");
+    }
+    if args.algos.is_empty() {
+        bail!("--algos names no learner");
+    }
+    let env = build_env(&args.env)?;
+    let world = env.world().clone();
+    let (isa, cpu) = (fast_kernels::isa(), cpu_name());
+    // `main` pinned RAYON_NUM_THREADS before any thread existed.
+    let threads = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).unwrap_or(1);
+    let per_round = args.updates / args.rounds;
+    let mut records = Vec::new();
+    for &algo in &args.algos {
+        let mut fast = filled_trainer(algo, true, &world, args.env.agents)?;
+        let mut reference = filled_trainer(algo, false, &world, args.env.agents)?;
+        // One untimed update each: buffers grow, caches warm.
+        fast.update()?;
+        reference.update()?;
+        let (mut fast_ms, mut reference_ms) = (Vec::new(), Vec::new());
+        for round in 0..args.rounds {
+            let time = |trainer: &mut Trainer| -> Result<f64> {
+                let start = Instant::now();
+                for _ in 0..per_round {
+                    trainer.update()?;
+                }
+                Ok(start.elapsed().as_secs_f64() * 1e3 / per_round as f64)
+            };
+            if round % 2 == 0 {
+                fast_ms.push(time(&mut fast)?);
+                reference_ms.push(time(&mut reference)?);
+            } else {
+                reference_ms.push(time(&mut reference)?);
+                fast_ms.push(time(&mut fast)?);
+            }
+        }
+        let (fast_ms, reference_ms) = (median(&mut fast_ms), median(&mut reference_ms));
+        let record = UpdateBenchRecord {
+            algo: algo.to_string(),
+            isa: isa.to_string(),
+            cpu: cpu.clone(),
+            threads,
+            updates: per_round * args.rounds,
+            fast_ms,
+            reference_ms,
+            speedup: reference_ms / fast_ms,
+        };
+        if args.json {
+            println!("{}", serde_json::to_string(&record)?);
+        } else {
+            println!(
+                "{:<8} {:>9.2} ms fast  {:>9.2} ms reference  {:>5.2}x  ({} updates, {} on {}, {} thread{})",
+                record.algo,
+                fast_ms,
+                reference_ms,
+                record.speedup,
+                record.updates,
+                record.isa,
+                record.cpu,
+                threads,
+                if threads == 1 { "" } else { "s" }
+            );
+        }
+        records.push(record);
+    }
+    if let Some(required) = args.require_speedup {
+        let slow: Vec<String> = records
+            .iter()
+            .filter(|r| r.speedup < required)
+            .map(|r| format!("{} {:.2}x", r.algo, r.speedup))
+            .collect();
+        if !slow.is_empty() {
+            bail!(
+                "the fast path ({isa}) is below {required}x the reference for {} on {cpu}",
+                slow.join(", ")
+            );
+        }
+    }
+    Ok(())
+}
+
+/// The median of per-round times (the upper one of an even count).
+fn median(values: &mut [f64]) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
 }

@@ -3,7 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
-use crate::bench::BenchEnvArgs;
+use crate::bench::{BenchEnvArgs, BenchUpdateArgs};
 use crate::eval::EvalArgs;
 use crate::experiment::{ExperimentArgs, ReportArgs};
 use crate::render::RenderArgs;
@@ -41,4 +41,7 @@ pub enum BenchCommand {
     /// Environment steps per second: one environment, one thread, random
     /// actions, every agent's observation and the pooled state built every step.
     Env(BenchEnvArgs),
+    /// Learner updates on the fast path against the candle reference path,
+    /// interleaved in one process: time per update and their ratio.
+    Update(BenchUpdateArgs),
 }

@@ -20,6 +20,12 @@ fn main() -> ExitCode {
     runner::set_user_threads(user);
     pin_rayon_threads();
     ignore_file_size_signal();
+    // The kernels read MVPM_ISA once, lazily; a bad value is refused here,
+    // in one line, rather than by a panic inside a kernel.
+    if let Err(err) = fast_kernels::Isa::from_env() {
+        eprintln!("mvpm: {err}");
+        return ExitCode::from(2);
+    }
     let cli = match cli::Cli::try_parse() {
         Ok(cli) => cli,
         Err(err) => {
@@ -50,6 +56,7 @@ fn main() -> ExitCode {
         Command::Experiment(args) => experiment::run(&args),
         Command::Report(args) => experiment::report(&args),
         Command::Bench(BenchCommand::Env(args)) => bench::run_env(&args),
+        Command::Bench(BenchCommand::Update(args)) => bench::run_update(&args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

@@ -401,18 +401,7 @@ impl KanKernel {
         let KanScratch { xt, compact, .. } = scratch;
         xt.clear();
         xt.resize(rows * n_in, 0.0);
-        // In 16 × 16 tiles, so reads and writes both stay in a few cache lines.
-        const TILE: usize = 16;
-        for r0 in (0..x_rows).step_by(TILE) {
-            for i0 in (0..n_in).step_by(TILE) {
-                for r in r0..(r0 + TILE).min(x_rows) {
-                    let x_row = &x[r * n_in..(r + 1) * n_in];
-                    for i in i0..(i0 + TILE).min(n_in) {
-                        xt[i * rows + r] = x_row[i];
-                    }
-                }
-            }
-        }
+        simd::transpose(x, x_rows, n_in, rows, xt);
         let order = self.knots.order;
         compact.resize(rows * n_in, order, derivs);
         if uniform_cubic_compact(&self.knots, self.activation, xt, rows, derivs, compact) {
@@ -509,6 +498,59 @@ mod tests {
             }
         }
         y
+    }
+
+    /// Forward outputs, weight gradients and input gradients of a layer, as bits.
+    fn pass_bits(n_in: usize, n_out: usize, rows: usize, order: usize) -> Vec<u32> {
+        let config = KanConfig::new().with_spline_order(order);
+        let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+        let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
+        let nb = config.n_bases();
+        let value = |i: usize, salt: usize| {
+            (((i as u64 ^ salt as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) % 2001) as f32 / 700.0 - 1.4
+        };
+        let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
+        let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
+        let mut fused = vec![0f32; kernel.fused_len()];
+        kernel.fuse(&base, &spline, None, &mut fused);
+        let x: Vec<f32> = (0..rows * n_in).map(|i| value(i, 7)).collect();
+        let dy: Vec<f32> = (0..rows * n_out).map(|i| value(i, 11)).collect();
+        let mut scratch = KanScratch::default();
+        let mut y = vec![0f32; rows * n_out];
+        kernel.forward(&x, &fused, &mut y, &mut scratch);
+        let mut d_fused = vec![0f32; kernel.fused_len()];
+        let mut dx = vec![0f32; rows * n_in];
+        kernel.backward(&x, &fused, &dy, &mut d_fused, Some(&mut dx), &mut scratch);
+        y.iter().chain(&d_fused).chain(&dx).map(|v| v.to_bits()).collect()
+    }
+
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        let levels = crate::simd::available_levels();
+        // Narrow layers (strips of 32 and of 16 rows, up to 4, 8, 12 and 16
+        // outputs, short blocks) and a wide one; cubic and quadratic knots.
+        let shapes = [
+            (37, 7, 256, 3),
+            (37, 7, 100, 3),
+            (20, 9, 70, 3),
+            (7, 7, 5, 3),
+            (5, 16, 40, 3),
+            (5, 3, 64, 3),
+            (6, 33, 50, 3),
+            (9, 7, 64, 2),
+        ];
+        for (n_in, n_out, rows, order) in shapes {
+            let expected = crate::simd::with_level(levels[0], || pass_bits(n_in, n_out, rows, order));
+            for &level in &levels[1..] {
+                let got = crate::simd::with_level(level, || pass_bits(n_in, n_out, rows, order));
+                let first_difference = got.iter().zip(&expected).position(|(a, b)| a != b);
+                assert_eq!(
+                    first_difference, None,
+                    "{level:?} differs from {:?} on [{n_in}, {n_out}] x {rows} rows, order {order}",
+                    levels[0]
+                );
+            }
+        }
     }
 
     #[test]

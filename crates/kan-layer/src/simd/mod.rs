@@ -21,7 +21,13 @@ fn exp_f32(x: f32) -> f32 {
     // Rounding by truncation after ±0.5: f32::round is a library call
     // without SSE4.1.
     let t = x * LOG2_E;
-    let ki = (t + if t >= 0.0 { 0.5 } else { -0.5 }) as i32;
+    let rounded = t + if t >= 0.0 { 0.5 } else { -0.5 };
+    // `as i32` would saturate, which compilers do lane by lane outside the
+    // vector registers; |rounded| ≤ 126 after the clamp, and a NaN goes to
+    // 0 as `as` sends it, so the plain conversion gives the same bits.
+    let rounded = if rounded.is_nan() { 0.0 } else { rounded };
+    // SAFETY: finite and within ±126 (above), so it fits an i32.
+    let ki = unsafe { rounded.to_int_unchecked::<i32>() };
     let k = ki as f32;
     let r = x - k * LN2_HI - k * LN2_LO;
     let p = 1.0
@@ -326,6 +332,46 @@ impl Kernel for CubicCols<'_> {
     }
 }
 
+/// `xt` (`n_in × rows`, input-major) = the transpose of `x` (`x_rows × n_in`),
+/// `x_rows ≤ rows`; the entries of rows past `x_rows` are left as they are.
+pub(crate) fn transpose(x: &[f32], x_rows: usize, n_in: usize, rows: usize, xt: &mut [f32]) {
+    assert!(x.len() >= x_rows * n_in && xt.len() >= n_in * rows && x_rows <= rows);
+    #[cfg(target_arch = "x86_64")]
+    if matches!(level(), Level::Avx2 | Level::Avx512) {
+        // SAFETY: AVX2 is present (AVX-512 CPUs have it too), and the
+        // lengths were checked just above.
+        unsafe { avx2::transpose(x, x_rows, n_in, rows, xt) };
+        return;
+    }
+    transpose_tiles(x, 0, x_rows, 0, n_in, n_in, rows, xt);
+}
+
+/// The transpose of rows `r0..r1` and columns `i0..i1` of `x`, in 16 × 16
+/// tiles so that reads and writes both stay in a few cache lines.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn transpose_tiles(
+    x: &[f32],
+    r_start: usize,
+    r_end: usize,
+    i_start: usize,
+    i_end: usize,
+    n_in: usize,
+    rows: usize,
+    xt: &mut [f32],
+) {
+    const TILE: usize = 16;
+    for r0 in (r_start..r_end).step_by(TILE) {
+        for i0 in (i_start..i_end).step_by(TILE) {
+            for r in r0..(r0 + TILE).min(r_end) {
+                let x_row = &x[r * n_in..(r + 1) * n_in];
+                for i in i0..(i0 + TILE).min(i_end) {
+                    xt[i * rows + r] = x_row[i];
+                }
+            }
+        }
+    }
+}
+
 /// Which vector extensions the CPU has, checked once.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Level {
@@ -334,21 +380,51 @@ pub(crate) enum Level {
     Base,
 }
 
+/// The instruction set of the process ([`fast_kernels::isa`]: the widest
+/// the CPU has, or the one `MVPM_ISA` names), so that the learner's
+/// products and these kernels always take the same path.
 pub(crate) fn level() -> Level {
-    static LEVEL: std::sync::OnceLock<Level> = std::sync::OnceLock::new();
-    *LEVEL.get_or_init(|| {
-        #[cfg(target_arch = "x86_64")]
-        {
-            let fma = std::is_x86_feature_detected!("fma");
-            if fma && std::is_x86_feature_detected!("avx512f") {
-                return Level::Avx512;
-            }
-            if fma && std::is_x86_feature_detected!("avx2") {
-                return Level::Avx2;
-            }
+    #[cfg(test)]
+    if let Some(level) = FORCED.get() {
+        return level;
+    }
+    match fast_kernels::isa() {
+        fast_kernels::Isa::Avx512 => Level::Avx512,
+        fast_kernels::Isa::Avx2 => Level::Avx2,
+        fast_kernels::Isa::Portable => Level::Base,
+    }
+}
+
+#[cfg(test)]
+thread_local! {
+    static FORCED: std::cell::Cell<Option<Level>> = const { std::cell::Cell::new(None) };
+}
+
+/// Every level this CPU can run, the process's first.
+#[cfg(test)]
+pub(crate) fn available_levels() -> Vec<Level> {
+    let mut levels = vec![level()];
+    for isa in fast_kernels::Isa::available() {
+        let other = match isa {
+            fast_kernels::Isa::Avx512 => Level::Avx512,
+            fast_kernels::Isa::Avx2 => Level::Avx2,
+            fast_kernels::Isa::Portable => Level::Base,
+        };
+        if !levels.contains(&other) {
+            levels.push(other);
         }
-        Level::Base
-    })
+    }
+    levels
+}
+
+/// Runs `f` with every kernel of this thread on `level` (one the CPU has).
+#[cfg(test)]
+pub(crate) fn with_level<R>(level: Level, f: impl FnOnce() -> R) -> R {
+    assert!(available_levels().contains(&level), "this CPU cannot run {level:?}");
+    let previous = FORCED.replace(Some(level));
+    let result = f();
+    FORCED.set(previous);
+    result
 }
 
 /// Defines `$name`, which calls `$imp` compiled for the widest vectors the
@@ -405,8 +481,8 @@ dispatched! {
 }
 
 /// The narrow forward pass ([`narrow_forward_impl`](crate::kernel::narrow_forward_impl)):
-/// AVX-512 intrinsics where the CPU has them, else the portable code
-/// compiled for AVX2 or the baseline; the same bits on every path.
+/// AVX-512 or AVX2 intrinsics where the process uses them, else the
+/// portable code; the same bits on every path.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn narrow_forward(
     g: crate::kernel::Geometry,
@@ -428,7 +504,18 @@ pub(crate) fn narrow_forward(
         assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
         // SAFETY: AVX-512F is present (checked by `level`), and every load
         // and store below stays within the slices (checked just above).
-        unsafe { narrow::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
+        unsafe { avx512::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if level() == Level::Avx2 {
+        let lengths_ok =
+            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
+        assert!(g.n_out <= 16 && g.width >= 16);
+        // SAFETY: AVX2 and FMA are present (checked by `level`), and every
+        // load and store stays within the slices (checked just above).
+        unsafe { avx2::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
         return;
     }
     narrow_forward_portable(g, n_in, rows, k1, nb, len, fused, act, first, values, out);
@@ -465,7 +552,19 @@ pub(crate) fn narrow_backward(
             lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
         );
         // SAFETY: as in `narrow_forward`.
-        unsafe { narrow::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
+        unsafe { avx512::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if level() == Level::Avx2 {
+        let lengths_ok =
+            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        assert!(
+            lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
+        );
+        assert!(g.n_out <= 16 && g.width >= 16);
+        // SAFETY: as in `narrow_forward`.
+        unsafe { avx2::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
         return;
     }
     narrow_backward_portable(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused);
@@ -478,237 +577,10 @@ dispatched! {
     ) => crate::kernel::narrow_backward_impl;
 }
 
-/// The narrow kernels in AVX-512 intrinsics: rows in the lanes (a strip of
-/// 32 rows is two vectors, or one of 16 for more than 8 outputs), one
-/// accumulator per output and vector; basis j's values are gathered from
-/// the k + 1 compact values by masked loads where `j − first = m`. The
-/// arithmetic, and its order, is that of the portable code in `kernel`.
 #[cfg(target_arch = "x86_64")]
-mod narrow {
-    use std::arch::x86_64::*;
-
-    use crate::kernel::Geometry;
-
-    /// # Safety
-    ///
-    /// AVX-512F must be present; the slices must hold what `narrow_forward` checks.
-    #[target_feature(enable = "avx512f")]
-    #[allow(clippy::too_many_arguments)]
-    pub(super) unsafe fn forward(
-        g: Geometry,
-        n_in: usize,
-        rows: usize,
-        k1: usize,
-        nb: usize,
-        len: usize,
-        fused: &[f32],
-        act: &[f32],
-        first: &[i32],
-        values: &[f32],
-        out: &mut [f32],
-    ) {
-        macro_rules! go {
-            ($no:literal, $v:literal) => {
-                // SAFETY: forwarded contract.
-                unsafe { strips::<$no, $v>(g, n_in, rows, k1, nb, len, fused, act, first, values, out) }
-            };
-        }
-        match g.n_out {
-            n if n <= 4 && rows % 32 == 0 => go!(4, 2),
-            n if n <= 8 && rows % 32 == 0 => go!(8, 2),
-            n if n <= 8 => go!(8, 1),
-            n if n <= 12 => go!(12, 1),
-            _ => go!(16, 1),
-        }
-    }
-
-    /// Basis `j`'s values over the `V` vectors of rows from entry `e0`.
-    ///
-    /// # Safety
-    ///
-    /// As [`forward`], for the entries `e0..e0 + 16·V` of every value array.
-    #[inline(always)]
-    unsafe fn basis<const V: usize>(
-        j: i32,
-        k1: usize,
-        f: &[__m512i; V],
-        values: *const f32,
-        len: usize,
-        e0: usize,
-    ) -> [__m512; V] {
-        // SAFETY: the contract.
-        unsafe {
-            let mut feature = [_mm512_setzero_ps(); V];
-            for v in 0..V {
-                let offset = _mm512_sub_epi32(_mm512_set1_epi32(j), f[v]);
-                for m in 0..k1 {
-                    let mask = _mm512_cmpeq_epi32_mask(offset, _mm512_set1_epi32(m as i32));
-                    feature[v] = _mm512_mask_loadu_ps(feature[v], mask, values.add(m * len + e0 + 16 * v));
-                }
-            }
-            feature
-        }
-    }
-
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    unsafe fn strips<const NO: usize, const V: usize>(
-        g: Geometry,
-        n_in: usize,
-        rows: usize,
-        k1: usize,
-        nb: usize,
-        len: usize,
-        fused: &[f32],
-        act: &[f32],
-        first: &[i32],
-        values: &[f32],
-        out: &mut [f32],
-    ) {
-        let w = g.width;
-        let (act, first, values, fused) = (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr());
-        let mut lanes = [0f32; 16];
-        // SAFETY: every offset stays within the slices (the caller's checks).
-        unsafe {
-            for r0 in (0..rows).step_by(16 * V) {
-                let mut acc = [[_mm512_setzero_ps(); V]; NO];
-                for i in 0..n_in {
-                    let e0 = i * rows + r0;
-                    let block = fused.add(g.input(i));
-                    let mut f = [_mm512_setzero_si512(); V];
-                    for v in 0..V {
-                        let a = _mm512_loadu_ps(act.add(e0 + 16 * v));
-                        f[v] = _mm512_loadu_si512(first.add(e0 + 16 * v).cast());
-                        for o in 0..NO {
-                            acc[o][v] = _mm512_fmadd_ps(a, _mm512_set1_ps(*block.add(o)), acc[o][v]);
-                        }
-                    }
-                    let strip = std::slice::from_raw_parts(first.add(e0), 16 * V);
-                    for j in crate::kernel::basis_range(strip, k1, nb) {
-                        let feature = basis::<V>(j as i32, k1, &f, values, len, e0);
-                        let wj = block.add(g.basis_row(j) * w);
-                        for o in 0..NO {
-                            let weight = _mm512_set1_ps(*wj.add(o));
-                            for v in 0..V {
-                                acc[o][v] = _mm512_fmadd_ps(feature[v], weight, acc[o][v]);
-                            }
-                        }
-                    }
-                }
-                for v in 0..V {
-                    for o in 0..NO {
-                        _mm512_storeu_ps(lanes.as_mut_ptr(), acc[o][v]);
-                        for (l, &value) in lanes.iter().enumerate() {
-                            *out.get_unchecked_mut((r0 + 16 * v + l) * w + o) = value;
-                        }
-                    }
-                }
-            }
-        }
-    }
-
-    /// # Safety
-    ///
-    /// AVX-512F must be present; the slices must hold what `narrow_backward` checks.
-    #[target_feature(enable = "avx512f")]
-    #[allow(clippy::too_many_arguments)]
-    pub(super) unsafe fn backward(
-        g: Geometry,
-        n_in: usize,
-        rows: usize,
-        k1: usize,
-        nb: usize,
-        len: usize,
-        act: &[f32],
-        first: &[i32],
-        values: &[f32],
-        dyt: &[f32],
-        d_fused: &mut [f32],
-    ) {
-        macro_rules! go {
-            ($no:literal, $v:literal) => {
-                // SAFETY: forwarded contract.
-                unsafe {
-                    backward_strips::<$no, $v>(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused)
-                }
-            };
-        }
-        match g.n_out {
-            n if n <= 4 && rows % 32 == 0 => go!(4, 2),
-            n if n <= 8 && rows % 32 == 0 => go!(8, 2),
-            n if n <= 8 => go!(8, 1),
-            n if n <= 12 => go!(12, 1),
-            _ => go!(16, 1),
-        }
-    }
-
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    unsafe fn backward_strips<const NO: usize, const V: usize>(
-        g: Geometry,
-        n_in: usize,
-        rows: usize,
-        k1: usize,
-        nb: usize,
-        len: usize,
-        act: &[f32],
-        first: &[i32],
-        values: &[f32],
-        dyt: &[f32],
-        d_fused: &mut [f32],
-    ) {
-        let w = g.width;
-        let (act, first, values, dyt) = (act.as_ptr(), first.as_ptr(), values.as_ptr(), dyt.as_ptr());
-        let mut lanes = [0f32; 16];
-        // SAFETY: every offset stays within the slices (the caller's checks).
-        unsafe {
-            for i in 0..n_in {
-                let d_block = d_fused.as_mut_ptr().add(g.input(i));
-                for feature_index in 0..=nb {
-                    let mut partial = [[_mm512_setzero_ps(); V]; NO];
-                    for r0 in (0..rows).step_by(16 * V) {
-                        let e0 = i * rows + r0;
-                        let feature = if feature_index == 0 {
-                            let mut a = [_mm512_setzero_ps(); V];
-                            for v in 0..V {
-                                a[v] = _mm512_loadu_ps(act.add(e0 + 16 * v));
-                            }
-                            a
-                        } else {
-                            let strip = std::slice::from_raw_parts(first.add(e0), 16 * V);
-                            if !crate::kernel::basis_range(strip, k1, nb).contains(&(feature_index - 1)) {
-                                continue;
-                            }
-                            let mut f = [_mm512_setzero_si512(); V];
-                            for v in 0..V {
-                                f[v] = _mm512_loadu_si512(first.add(e0 + 16 * v).cast());
-                            }
-                            basis::<V>(feature_index as i32 - 1, k1, &f, values, len, e0)
-                        };
-                        for o in 0..NO {
-                            for v in 0..V {
-                                let dy = _mm512_loadu_ps(dyt.add(o * rows + r0 + 16 * v));
-                                partial[o][v] = _mm512_fmadd_ps(feature[v], dy, partial[o][v]);
-                            }
-                        }
-                    }
-                    let row = if feature_index == 0 { 0 } else { g.basis_row(feature_index - 1) };
-                    for o in 0..NO {
-                        // Lanes summed in the portable code's order: lane by lane, vector by vector.
-                        let mut total = 0f32;
-                        for v in 0..V {
-                            _mm512_storeu_ps(lanes.as_mut_ptr(), partial[o][v]);
-                            for &value in &lanes {
-                                total += value;
-                            }
-                        }
-                        *d_block.add(row * w + o) += total;
-                    }
-                }
-            }
-        }
-    }
-}
+mod avx2;
+#[cfg(target_arch = "x86_64")]
+mod avx512;
 
 dispatched! {
     /// [`narrow_dx_impl`](crate::kernel::narrow_dx_impl), multiversioned.

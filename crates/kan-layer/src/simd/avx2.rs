@@ -1,0 +1,365 @@
+//! The narrow kernels in AVX2 intrinsics: rows in the lanes, eight to a
+//! vector. Sixteen vector registers cannot hold a 32-row strip's
+//! accumulators for eight outputs, so the forward pass walks each strip of
+//! the portable code (16 or 32 rows) in sub-strips of 8 rows, one
+//! accumulator per output, over the bases the whole strip touches; the
+//! weight gradient keeps the portable code's per-lane partial sums of the
+//! whole strip (in memory, added lane by lane at the end). Basis j's values
+//! are blended from the k + 1 compact values where `j − first = m`. Every
+//! fused multiply-add is the portable code's, in its order, so the bits are
+//! the same on every path.
+
+use std::arch::x86_64::*;
+
+use crate::kernel::Geometry;
+
+/// Rows a vector holds.
+const LANES: usize = 8;
+
+/// The portable code's strip ([`basis_range`](crate::kernel::basis_range) runs over it): 32 rows for up to 8 outputs where the rows
+/// allow, else 16 (its `narrow_forward_impl` and `narrow_backward_impl`).
+fn strip_rows(n_out: usize, rows: usize) -> usize {
+    if n_out <= 8 && rows % 32 == 0 { 32 } else { 16 }
+}
+
+/// [`basis_range`] of the `strip` (16 or 32) entries of `first` from `at`,
+/// in vector registers: the least and greatest `first` of the rows on the
+/// grid.
+///
+/// # Safety
+///
+/// AVX2 must be present, and the `strip` entries must lie inside `first`.
+#[inline(always)]
+unsafe fn strip_range(first: *const i32, strip: usize, k1: usize, nb: usize) -> std::ops::Range<usize> {
+    // SAFETY: the contract.
+    unsafe {
+        let off_grid = _mm256_set1_epi32(crate::simd::OFF_GRID);
+        let (mut lo, mut hi) = (_mm256_set1_epi32(i32::MAX), _mm256_set1_epi32(i32::MIN));
+        for v in 0..strip / LANES {
+            let f = _mm256_loadu_si256(first.add(LANES * v).cast());
+            let on_grid = _mm256_blendv_epi8(f, _mm256_set1_epi32(i32::MAX), _mm256_cmpeq_epi32(f, off_grid));
+            lo = _mm256_min_epi32(lo, on_grid);
+            hi = _mm256_max_epi32(hi, f);
+        }
+        let (mut lo_lanes, mut hi_lanes) = ([0i32; LANES], [0i32; LANES]);
+        _mm256_storeu_si256(lo_lanes.as_mut_ptr().cast(), lo);
+        _mm256_storeu_si256(hi_lanes.as_mut_ptr().cast(), hi);
+        let (lo, hi) =
+            (lo_lanes.into_iter().min().unwrap_or(i32::MAX), hi_lanes.into_iter().max().unwrap_or(i32::MIN));
+        if lo > hi || hi == crate::simd::OFF_GRID {
+            return 0..0;
+        }
+        let start = lo.max(0) as usize;
+        let end = (hi + k1 as i32).clamp(0, nb as i32) as usize;
+        start..end.max(start)
+    }
+}
+
+/// Basis `j`'s values over the 8 rows from entry `e0` whose first nonzero
+/// bases are `f`: the value of the `m`-th nonzero basis where `j − f = m`,
+/// else 0.
+///
+/// # Safety
+///
+/// AVX2 must be present, and `values` must hold `k1 · len` floats with
+/// `e0 + 8 ≤ len`.
+#[inline(always)]
+unsafe fn basis<const K1: usize>(
+    j: i32,
+    k1: usize,
+    f: __m256i,
+    values: *const f32,
+    len: usize,
+    e0: usize,
+) -> __m256 {
+    // A known order unrolls the blends (0: the order is `k1`).
+    let k1 = if K1 > 0 { K1 } else { k1 };
+    // SAFETY: the contract.
+    unsafe {
+        let offset = _mm256_sub_epi32(_mm256_set1_epi32(j), f);
+        let mut feature = _mm256_setzero_ps();
+        for m in 0..k1 {
+            let mask = _mm256_castsi256_ps(_mm256_cmpeq_epi32(offset, _mm256_set1_epi32(m as i32)));
+            feature = _mm256_blendv_ps(feature, _mm256_loadu_ps(values.add(m * len + e0)), mask);
+        }
+        feature
+    }
+}
+
+/// # Safety
+///
+/// AVX2 and FMA must be present; the slices must hold what
+/// `narrow_forward` checks.
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+pub(super) unsafe fn forward(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    let strip = strip_rows(g.n_out, rows);
+    for r0 in (0..rows).step_by(strip) {
+        // Outputs beyond twelve (sixteen accumulators would leave no
+        // register for the operands) go in groups of eight; each output's
+        // sum is the same whichever group holds it.
+        macro_rules! go {
+            ($no:literal, $o0:expr) => {
+                for sub in (r0..r0 + strip).step_by(LANES) {
+                    // SAFETY: forwarded contract.
+                    unsafe {
+                        if k1 == 4 {
+                            sub_strip::<$no, 4>(
+                                g, n_in, rows, k1, nb, len, fused, act, first, values, out, r0, strip, sub,
+                                $o0,
+                            )
+                        } else {
+                            sub_strip::<$no, 0>(
+                                g, n_in, rows, k1, nb, len, fused, act, first, values, out, r0, strip, sub,
+                                $o0,
+                            )
+                        }
+                    }
+                }
+            };
+        }
+        match g.n_out {
+            n if n <= 4 => go!(4, 0),
+            n if n <= 8 => go!(8, 0),
+            n if n <= 12 => go!(12, 0),
+            n => {
+                for o0 in (0..n.min(16)).step_by(8) {
+                    go!(8, o0);
+                }
+            }
+        }
+    }
+}
+
+/// The outputs `o0..o0 + NO` of the 8 rows from `r0`, accumulated in
+/// registers over every input.
+///
+/// # Safety
+///
+/// As [`forward`]; `r0 + 8 ≤ rows` and `o0 + NO ≤ g.width`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn sub_strip<const NO: usize, const K1: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+    strip_start: usize,
+    strip: usize,
+    r0: usize,
+    o0: usize,
+) {
+    let w = g.width;
+    let (act, first, values, fused) = (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr());
+    let mut lanes = [0f32; LANES];
+    // SAFETY: every offset stays within the slices (the caller's checks).
+    unsafe {
+        let mut acc = [_mm256_setzero_ps(); NO];
+        for i in 0..n_in {
+            // The bases the whole strip touches, as the portable code adds them.
+            let range = strip_range(first.add(i * rows + strip_start), strip, k1, nb);
+            let e0 = i * rows + r0;
+            let block = fused.add(g.input(i) + o0);
+            let a = _mm256_loadu_ps(act.add(e0));
+            for (o, slot) in acc.iter_mut().enumerate() {
+                *slot = _mm256_fmadd_ps(a, _mm256_broadcast_ss(&*block.add(o)), *slot);
+            }
+            let f = _mm256_loadu_si256(first.add(e0).cast());
+            for j in range {
+                let feature = basis::<K1>(j as i32, k1, f, values, len, e0);
+                let wj = block.add(g.basis_row(j) * w);
+                for (o, slot) in acc.iter_mut().enumerate() {
+                    *slot = _mm256_fmadd_ps(feature, _mm256_broadcast_ss(&*wj.add(o)), *slot);
+                }
+            }
+        }
+        for (o, &sum) in acc.iter().enumerate() {
+            _mm256_storeu_ps(lanes.as_mut_ptr(), sum);
+            for (l, &value) in lanes.iter().enumerate() {
+                *out.get_unchecked_mut((r0 + l) * w + o0 + o) = value;
+            }
+        }
+    }
+}
+
+/// # Safety
+///
+/// AVX2 and FMA must be present; the slices must hold what
+/// `narrow_backward` checks.
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+pub(super) unsafe fn backward(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dyt: &[f32],
+    d_fused: &mut [f32],
+) {
+    macro_rules! go {
+        ($no:literal, $v:literal) => {
+            // SAFETY: forwarded contract.
+            unsafe {
+                if k1 == 4 {
+                    backward_strips::<$no, $v, 4>(
+                        g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused,
+                    )
+                } else {
+                    backward_strips::<$no, $v, 0>(
+                        g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused,
+                    )
+                }
+            }
+        };
+    }
+    // The portable code's shapes: `$v` vectors of 8 make its strip.
+    match g.n_out {
+        n if n <= 4 && rows % 32 == 0 => go!(4, 4),
+        n if n <= 8 && rows % 32 == 0 => go!(8, 4),
+        n if n <= 8 => go!(8, 2),
+        n if n <= 12 => go!(12, 2),
+        _ => go!(16, 2),
+    }
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn backward_strips<const NO: usize, const V: usize, const K1: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dyt: &[f32],
+    d_fused: &mut [f32],
+) {
+    let (w, strip) = (g.width, LANES * V);
+    const { assert!(V <= 4, "strips of at most 32 rows") };
+    // Blocks are at most 128 rows (`BLOCK_ROWS`): at most 8 strips.
+    let mut ranges: [std::ops::Range<usize>; 8] = Default::default();
+    let ranges = &mut ranges[..rows / strip];
+    let (act_p, values_p, dyt_p) = (act.as_ptr(), values.as_ptr(), dyt.as_ptr());
+    let mut lanes = [0f32; 32];
+    // SAFETY: every offset stays within the slices (the caller's checks).
+    unsafe {
+        for i in 0..n_in {
+            for (s, range) in ranges.iter_mut().enumerate() {
+                *range = strip_range(first.as_ptr().add(i * rows + s * strip), strip, k1, nb);
+            }
+            let d_block = d_fused.as_mut_ptr().add(g.input(i));
+            // Feature 0 is the base activation, feature 1 + j basis j.
+            for feature_index in 0..=nb {
+                let mut partial = [[_mm256_setzero_ps(); V]; NO];
+                for (s, range) in ranges.iter().enumerate() {
+                    let (r0, e0) = (s * strip, i * rows + s * strip);
+                    let mut feature = [_mm256_setzero_ps(); V];
+                    if feature_index == 0 {
+                        for (v, slot) in feature.iter_mut().enumerate() {
+                            *slot = _mm256_loadu_ps(act_p.add(e0 + LANES * v));
+                        }
+                    } else {
+                        if !range.contains(&(feature_index - 1)) {
+                            continue;
+                        }
+                        for (v, slot) in feature.iter_mut().enumerate() {
+                            let e = e0 + LANES * v;
+                            let f = _mm256_loadu_si256(first.as_ptr().add(e).cast());
+                            *slot = basis::<K1>(feature_index as i32 - 1, k1, f, values_p, len, e);
+                        }
+                    }
+                    for (o, sums) in partial.iter_mut().enumerate() {
+                        for v in 0..V {
+                            let dy = _mm256_loadu_ps(dyt_p.add(o * rows + r0 + LANES * v));
+                            sums[v] = _mm256_fmadd_ps(feature[v], dy, sums[v]);
+                        }
+                    }
+                }
+                let row = if feature_index == 0 { 0 } else { g.basis_row(feature_index - 1) };
+                for (o, sums) in partial.iter().enumerate() {
+                    for (v, &sum) in sums.iter().enumerate() {
+                        _mm256_storeu_ps(lanes.as_mut_ptr().add(LANES * v), sum);
+                    }
+                    // The portable code's sum over its strip's lanes, in order.
+                    *d_block.add(row * w + o) += lanes[..strip].iter().sum::<f32>();
+                }
+            }
+        }
+    }
+}
+
+/// [`transpose`](super::transpose) in 8 × 8 register blocks; the edges
+/// (rows or columns past a multiple of 8) through the portable tiles.
+///
+/// # Safety
+///
+/// AVX2 must be present; `x` must hold `x_rows × n_in` and `xt` `n_in × rows` floats.
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn transpose(x: &[f32], x_rows: usize, n_in: usize, rows: usize, xt: &mut [f32]) {
+    let (r_full, i_full) = (x_rows - x_rows % LANES, n_in - n_in % LANES);
+    let (src, dst) = (x.as_ptr(), xt.as_mut_ptr());
+    // SAFETY: every block lies inside both matrices (r0 + 8 ≤ x_rows ≤ rows, i0 + 8 ≤ n_in).
+    unsafe {
+        for r0 in (0..r_full).step_by(LANES) {
+            for i0 in (0..i_full).step_by(LANES) {
+                let row = |k: usize| _mm256_loadu_ps(src.add((r0 + k) * n_in + i0));
+                let (a0, a1, a2, a3) = (row(0), row(1), row(2), row(3));
+                let (a4, a5, a6, a7) = (row(4), row(5), row(6), row(7));
+                let (t0, t1) = (_mm256_unpacklo_ps(a0, a1), _mm256_unpackhi_ps(a0, a1));
+                let (t2, t3) = (_mm256_unpacklo_ps(a2, a3), _mm256_unpackhi_ps(a2, a3));
+                let (t4, t5) = (_mm256_unpacklo_ps(a4, a5), _mm256_unpackhi_ps(a4, a5));
+                let (t6, t7) = (_mm256_unpacklo_ps(a6, a7), _mm256_unpackhi_ps(a6, a7));
+                let s0 = _mm256_shuffle_ps::<0x44>(t0, t2);
+                let s1 = _mm256_shuffle_ps::<0xEE>(t0, t2);
+                let s2 = _mm256_shuffle_ps::<0x44>(t1, t3);
+                let s3 = _mm256_shuffle_ps::<0xEE>(t1, t3);
+                let s4 = _mm256_shuffle_ps::<0x44>(t4, t6);
+                let s5 = _mm256_shuffle_ps::<0xEE>(t4, t6);
+                let s6 = _mm256_shuffle_ps::<0x44>(t5, t7);
+                let s7 = _mm256_shuffle_ps::<0xEE>(t5, t7);
+                let out = [
+                    _mm256_permute2f128_ps::<0x20>(s0, s4),
+                    _mm256_permute2f128_ps::<0x20>(s1, s5),
+                    _mm256_permute2f128_ps::<0x20>(s2, s6),
+                    _mm256_permute2f128_ps::<0x20>(s3, s7),
+                    _mm256_permute2f128_ps::<0x31>(s0, s4),
+                    _mm256_permute2f128_ps::<0x31>(s1, s5),
+                    _mm256_permute2f128_ps::<0x31>(s2, s6),
+                    _mm256_permute2f128_ps::<0x31>(s3, s7),
+                ];
+                for (k, &column) in out.iter().enumerate() {
+                    _mm256_storeu_ps(dst.add((i0 + k) * rows + r0), column);
+                }
+            }
+        }
+    }
+    super::transpose_tiles(x, 0, r_full, i_full, n_in, n_in, rows, xt);
+    super::transpose_tiles(x, r_full, x_rows, 0, n_in, n_in, rows, xt);
+}
