@@ -7,27 +7,34 @@
 //! The shapes of a small network's training step are skinny (768 × 369 × 64,
 //! 3321 × 768 × 7 and the like): one operand is narrow, so a general GEMM's
 //! packing of both operands into cache blocks costs as much as it saves.
-//! This crate packs nothing: a 12 × 32 register tile of C accumulates rank-1
-//! updates, one broadcast of A against two vector loads of B per step of the
-//! inner dimension, which keeps both FMA units busy (134–155 GFLOP/s on one
-//! core of an AVX-512 Sapphire Rapids at 2.6 GHz, 166 GFLOP/s peak; a
-//! PyTorch CPU build reaches 119 GFLOP/s on the same shapes). Columns past a
-//! multiple of 32 go through masked loads and stores, rows past a multiple
-//! of 12 through a shorter tile, so any shape runs at the kernel's rate
-//! without padding.
+//! This crate packs nothing: a register tile of C accumulates rank-1
+//! updates, one broadcast of A against vector loads of B per step of the
+//! inner dimension, which keeps both FMA units busy. AVX-512 uses 12 × 32
+//! tiles, AVX2 6 × 16 (or 12 × 8 where at most 8 columns remain), both in
+//! intrinsics with masked loads and stores for the last columns and shorter
+//! tiles for the last rows, so any shape runs without padding; other CPUs
+//! get plain Rust over 4 × 8 tiles. Rates per CPU are in the workspace's
+//! docs/BENCHMARKS.md (`cargo bench -p fast-kernels --bench gemm` times
+//! every path the CPU has, side by side).
 //!
-//! CPUs without AVX-512 get the same loop over 6 × 16 tiles compiled for
-//! AVX2 and FMA, and other CPUs plain Rust over 4 × 8 tiles. The CPU is
-//! checked once, at the first product.
+//! [`isa`] picks the path once per process: the widest the CPU has, or the
+//! one the `MVPM_ISA` environment variable names (`avx512`, `avx2`,
+//! `portable`; [`Isa::from_env`] refuses one the CPU lacks), so every path
+//! can be tested and timed on one machine. [`gemm_with`] runs any path the
+//! CPU has, for comparing them in one run.
 //!
 //! What is deliberately absent: threads (callers split rows, which are
-//! independent), f64, and any allocation. Every kernel is single-threaded
+//! independent), f64, any allocation, and a NEON path (aarch64 runs the
+//! portable loop, whose `mul_add` is an instruction there; SIMD code that
+//! cannot be tested here does not ship). Every kernel is single-threaded
 //! and sums in an order fixed by the source, whatever vectors the CPU has
 //! (products use fused multiply-adds on every path, `mul_add` in the
 //! portable one, so the same inputs give the same bits on every machine).
+//! On an x86-64 build without FMA the portable `mul_add` is a library call,
+//! about a hundred times slower ([`Isa::fuses_in_hardware`] says so).
 //!
 //! The Adam step is element-wise and multiversioned the same way: compiled
-//! for AVX-512, for AVX2 and for the baseline, picked at run time.
+//! for AVX-512, for AVX2 and for the baseline, picked by [`isa`].
 //!
 //! ```
 //! use fast_kernels::{Mat, gemm};

@@ -9,7 +9,7 @@
 //! base activation rides along as one more feature, so a whole layer is one
 //! matrix product. `bases` holds the scalar evaluator (any grid; closed form
 //! on uniform grids), `simd` the f32 path of the default cubic layer (the one
-//! module with `unsafe`: its AVX2 copy), `fit` the least-squares spline fit
+//! module with `unsafe`: intrinsics and per-instruction-set copies), `fit` the least-squares spline fit
 //! that initialisation and `update_grid` use, `linear` and `kan` the layers.
 #![deny(missing_docs)]
 #![deny(unsafe_code)]

@@ -171,3 +171,71 @@ fn experiment_and_report_errors_are_one_line() {
         assert!(line.contains(needle), "mvpm {args:?}: {line}");
     }
 }
+
+#[test]
+fn an_instruction_set_the_cpu_lacks_or_an_unknown_one_is_refused() {
+    let run = |isa: &str| {
+        Command::new(env!("CARGO_BIN_EXE_mvpm"))
+            .args(["rollout", "--map", "maps/map2.txt", "--agents", "3", "--seed", "1", "--steps", "2"])
+            .current_dir(workspace())
+            .env("MVPM_ISA", isa)
+            .output()
+            .expect("mvpm runs")
+    };
+    let unknown = run("sse9");
+    let stderr = String::from_utf8_lossy(&unknown.stderr);
+    assert_eq!(unknown.status.code(), Some(2), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("MVPM_ISA=\"sse9\" is not an instruction set"), "{stderr}");
+    for isa in fast_kernels::Isa::ALL {
+        let out = run(isa.name());
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        if isa.is_supported() {
+            assert!(out.status.success(), "{isa}: {stderr}");
+        } else {
+            assert_eq!(out.status.code(), Some(2), "{isa}: {stderr}");
+            assert!(stderr.contains(&format!("this CPU has no {isa}")), "{stderr}");
+        }
+    }
+}
+
+#[test]
+fn bench_update_counts_are_checked() {
+    let line = fails(&[
+        "bench",
+        "update",
+        "--map",
+        "maps/map2.txt",
+        "--agents",
+        "2",
+        "--updates",
+        "3",
+        "--rounds",
+        "4",
+    ]);
+    assert!(line.contains("--updates must be at least --rounds"), "{line}");
+}
+
+#[test]
+fn bench_update_times_both_paths_and_enforces_the_ratio() {
+    let bench = |extra: &[&str]| {
+        let mut args =
+            vec!["bench", "update", "--map", "maps/map2.txt", "--agents", "2", "--algos", "vdn", "--json"];
+        args.extend_from_slice(extra);
+        Command::new(env!("CARGO_BIN_EXE_mvpm")).args(&args).current_dir(workspace()).output().unwrap()
+    };
+    let out = bench(&["--updates", "2", "--rounds", "2"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let record: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(record["algo"], "vdn");
+    assert_eq!(record["updates"], 2);
+    assert_eq!(record["isa"], fast_kernels::isa().name());
+    let (fast, reference) = (record["fast_ms"].as_f64().unwrap(), record["reference_ms"].as_f64().unwrap());
+    assert!(fast > 0.0 && reference > 0.0);
+    assert!((record["speedup"].as_f64().unwrap() - reference / fast).abs() < 1e-9);
+    // No path is a million times faster than the other: the check bites.
+    let out = bench(&["--updates", "1", "--rounds", "1", "--require-speedup", "1e6"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("is below 1000000x the reference for vdn"), "{stderr}");
+}

@@ -1,9 +1,11 @@
 //! The f32 feature path of the default layer (cubic splines on uniform
 //! knots): straight passes over per-input arrays that the compiler
-//! vectorises, compiled a second time with AVX2 and FMA enabled for CPUs
-//! that have them (detected at run time), and a polynomial exp so the loop
-//! keeps its registers. The one module of the crate with `unsafe`: calling
-//! the AVX2 copy, after the CPU was checked.
+//! vectorises, compiled once per instruction set, and a polynomial exp so
+//! the loop keeps its registers; the narrow kernels' intrinsics (`avx512`,
+//! `avx2`) and the 8 × 8 transposes. The one module of the crate with
+//! `unsafe`: intrinsics and calling the copies compiled for an instruction
+//! set, after the CPU was checked. The instruction set is
+//! [`fast_kernels::isa`]'s (the widest the CPU has, or `MVPM_ISA`'s).
 
 use crate::BaseActivation;
 use crate::bases::{LayerKnots, UniformF32};
