@@ -46,7 +46,7 @@ impl<'a> Mat<'a> {
 /// 1, or a matrix does not fit its slice (these are programming errors, not
 /// data errors).
 pub fn gemm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
-    gemm_with(isa(), a, b, beta, c, ldc)
+    gemm_on(isa(), a, b, beta, c, ldc)
 }
 
 /// [`gemm`] on the path of `isa` rather than the process's: for comparing
@@ -57,6 +57,12 @@ pub fn gemm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
 /// As [`gemm`], and when the CPU cannot run `isa`.
 pub fn gemm_with(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
     assert!(isa.is_supported(), "this CPU has no {isa}");
+    gemm_on(isa, a, b, beta, c, ldc)
+}
+
+/// [`gemm`] on `isa`, which the CPU has (the process's, or one checked by
+/// [`gemm_with`]), so that the products of an update ask the CPU nothing.
+fn gemm_on(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
     let (m, k, n) = (a.rows, a.cols, b.cols);
     assert_eq!(b.rows, k, "inner dimensions differ");
     assert_eq!(b.col_stride, 1, "B must be row-major");

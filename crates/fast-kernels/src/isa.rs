@@ -79,7 +79,7 @@ impl Isa {
 
     /// Whether `MVPM_ISA` names the path (rather than the CPU choosing it).
     pub fn is_forced() -> bool {
-        std::env::var(ISA_VARIABLE).is_ok_and(|value| !value.trim().is_empty())
+        forced_name().is_some()
     }
 
     /// The instruction sets this CPU can run, widest first.
@@ -95,17 +95,13 @@ impl Isa {
     /// The instruction set `MVPM_ISA` asks for (the detected one when it is
     /// unset or empty), refusing one the CPU lacks.
     pub fn from_env() -> Result<Isa, IsaError> {
-        match std::env::var(ISA_VARIABLE) {
-            Ok(value) if !value.trim().is_empty() => {
-                let isa: Isa = value.parse()?;
-                if isa.is_supported() {
-                    Ok(isa)
-                } else {
-                    let available: Vec<_> = Isa::available().into_iter().map(Isa::name).collect();
-                    Err(IsaError::Unsupported { isa, available: available.join(", ") })
-                }
-            }
-            _ => Ok(Isa::detected()),
+        let Some(name) = forced_name() else { return Ok(Isa::detected()) };
+        let isa: Isa = name.parse()?;
+        if isa.is_supported() {
+            Ok(isa)
+        } else {
+            let available: Vec<_> = Isa::available().into_iter().map(Isa::name).collect();
+            Err(IsaError::Unsupported { isa, available: available.join(", ") })
         }
     }
 }
@@ -128,16 +124,27 @@ impl FromStr for Isa {
     }
 }
 
-/// The instruction set every kernel of this process uses, fixed at the
-/// first call: [`Isa::from_env`]. Binaries should call `Isa::from_env`
-/// first and report its error; this one can only panic with it.
+/// `MVPM_ISA`'s value, where it is set and not blank.
+fn forced_name() -> Option<String> {
+    std::env::var(ISA_VARIABLE).ok().filter(|value| !value.trim().is_empty())
+}
+
+/// The instruction set every kernel of this process uses, or why
+/// `MVPM_ISA` cannot be honoured: [`Isa::from_env`], decided at the first
+/// call and the same for the life of the process. Binaries call it first
+/// and report the error; [`isa`] is the same value.
+pub fn try_isa() -> Result<Isa, IsaError> {
+    static ISA: OnceLock<Result<Isa, IsaError>> = OnceLock::new();
+    ISA.get_or_init(Isa::from_env).clone()
+}
+
+/// The instruction set every kernel of this process uses ([`try_isa`]).
 ///
 /// # Panics
 ///
 /// When `MVPM_ISA` names an unknown instruction set or one the CPU lacks.
 pub fn isa() -> Isa {
-    static ISA: OnceLock<Isa> = OnceLock::new();
-    *ISA.get_or_init(|| Isa::from_env().unwrap_or_else(|e| panic!("{e}")))
+    try_isa().unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[cfg(test)]

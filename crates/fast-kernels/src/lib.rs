@@ -19,7 +19,7 @@
 //!
 //! [`isa`] picks the path once per process: the widest the CPU has, or the
 //! one the `MVPM_ISA` environment variable names (`avx512`, `avx2`,
-//! `portable`; [`Isa::from_env`] refuses one the CPU lacks), so every path
+//! `portable`; [`try_isa`] refuses one the CPU lacks), so every path
 //! can be tested and timed on one machine. [`gemm_with`] runs any path the
 //! CPU has, for comparing them in one run.
 //!
@@ -62,4 +62,4 @@ mod isa;
 
 pub use adam::{AdamStep, adam_step, sum_of_squares};
 pub use gemm::{Mat, gemm, gemm_with};
-pub use isa::{ISA_VARIABLE, Isa, IsaError, isa};
+pub use isa::{ISA_VARIABLE, Isa, IsaError, isa, try_isa};

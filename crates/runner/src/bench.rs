@@ -130,7 +130,7 @@ struct UpdateBenchRecord {
 }
 
 /// The CPU's model name (`/proc/cpuinfo`), or the architecture where none is given.
-pub fn cpu_name() -> String {
+fn cpu_name() -> String {
     std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|text| {
@@ -178,6 +178,13 @@ pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
     let mut records = Vec::new();
     for &algo in &args.algos {
         let mut fast = filled_trainer(algo, true, &world, args.env.agents)?;
+        if !fast.is_fast() {
+            // `train.fast` takes the reference on this CPU: nothing to compare.
+            eprintln!(
+                "mvpm: {algo}: the fast path is not taken on {cpu} ({isa} fuses in software), train.fast uses the reference"
+            );
+            continue;
+        }
         let mut reference = filled_trainer(algo, false, &world, args.env.agents)?;
         // One untimed update each: buffers grow, caches warm.
         fast.update()?;

@@ -20,9 +20,9 @@ fn main() -> ExitCode {
     runner::set_user_threads(user);
     pin_rayon_threads();
     ignore_file_size_signal();
-    // The kernels read MVPM_ISA once, lazily; a bad value is refused here,
-    // in one line, rather than by a panic inside a kernel.
-    if let Err(err) = fast_kernels::Isa::from_env() {
+    // The kernels' instruction set is decided here, once: a bad MVPM_ISA is
+    // refused in one line rather than by a panic inside a kernel.
+    if let Err(err) = fast_kernels::try_isa() {
         eprintln!("mvpm: {err}");
         return ExitCode::from(2);
     }

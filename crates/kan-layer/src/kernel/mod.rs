@@ -463,7 +463,7 @@ fn lanes_mut<const W: usize>(v: &mut [f32], at: usize) -> &mut [f32; W] {
 mod narrow;
 mod wide;
 
-pub(crate) use narrow::{basis_range, narrow_backward_impl, narrow_dx_impl, narrow_forward_impl};
+pub(crate) use narrow::{basis_range, narrow_backward_impl, narrow_dx_impl, narrow_forward_impl, strip_rows};
 pub(crate) use wide::{backward_block_impl, forward_block_impl};
 
 #[cfg(test)]
@@ -526,7 +526,7 @@ mod tests {
 
     #[test]
     fn every_instruction_set_gives_the_same_bits() {
-        let levels = crate::simd::available_levels();
+        let isas = crate::simd::available_isas();
         // Narrow layers (strips of 32 and of 16 rows, up to 4, 8, 12 and 16
         // outputs, short blocks) and a wide one; cubic and quadratic knots.
         let shapes = [
@@ -540,14 +540,14 @@ mod tests {
             (9, 7, 64, 2),
         ];
         for (n_in, n_out, rows, order) in shapes {
-            let expected = crate::simd::with_level(levels[0], || pass_bits(n_in, n_out, rows, order));
-            for &level in &levels[1..] {
-                let got = crate::simd::with_level(level, || pass_bits(n_in, n_out, rows, order));
+            let expected = crate::simd::with_isa(isas[0], || pass_bits(n_in, n_out, rows, order));
+            for &isa in &isas[1..] {
+                let got = crate::simd::with_isa(isa, || pass_bits(n_in, n_out, rows, order));
                 let first_difference = got.iter().zip(&expected).position(|(a, b)| a != b);
                 assert_eq!(
                     first_difference, None,
-                    "{level:?} differs from {:?} on [{n_in}, {n_out}] x {rows} rows, order {order}",
-                    levels[0]
+                    "{isa} differs from {} on [{n_in}, {n_out}] x {rows} rows, order {order}",
+                    isas[0]
                 );
             }
         }

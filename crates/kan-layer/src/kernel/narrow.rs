@@ -28,6 +28,14 @@ pub(super) fn basis_lanes<const S: usize>(
     out
 }
 
+/// Rows of a strip: 32 for up to 8 outputs where the block's rows allow,
+/// else 16. Every instruction set's narrow kernels add over these strips
+/// (the weight gradient sums its per-lane partial sums of one strip), so
+/// they all follow this one rule.
+pub(crate) fn strip_rows(n_out: usize, rows: usize) -> usize {
+    if n_out <= 8 && rows % 32 == 0 { 32 } else { 16 }
+}
+
 /// The bases that are nonzero for some row of a strip (`first` of each
 /// row): the others add exact zeros, so skipping them changes no bit.
 #[inline(always)]
@@ -83,11 +91,11 @@ pub(crate) fn narrow_forward_impl(
             narrow_forward_strips::<$no, $s>(g, n_in, rows, k1, nb, len, fused, act, first, values, out)
         };
     }
-    match g.n_out {
-        w if w <= 4 && rows % 32 == 0 => go!(4, 32),
-        w if w <= 8 && rows % 32 == 0 => go!(8, 32),
-        w if w <= 8 => go!(8, 16),
-        w if w <= 12 => go!(12, 16),
+    match (g.n_out, strip_rows(g.n_out, rows)) {
+        (w, 32) if w <= 4 => go!(4, 32),
+        (_, 32) => go!(8, 32),
+        (w, _) if w <= 8 => go!(8, 16),
+        (w, _) if w <= 12 => go!(12, 16),
         _ => go!(16, 16),
     }
 }
@@ -159,11 +167,11 @@ pub(crate) fn narrow_backward_impl(
             narrow_backward_strips::<$no, $s>(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused)
         };
     }
-    match g.n_out {
-        w if w <= 4 && rows % 32 == 0 => go!(4, 32),
-        w if w <= 8 && rows % 32 == 0 => go!(8, 32),
-        w if w <= 8 => go!(8, 16),
-        w if w <= 12 => go!(12, 16),
+    match (g.n_out, strip_rows(g.n_out, rows)) {
+        (w, 32) if w <= 4 => go!(4, 32),
+        (_, 32) => go!(8, 32),
+        (w, _) if w <= 8 => go!(8, 16),
+        (w, _) if w <= 12 => go!(12, 16),
         _ => go!(16, 16),
     }
 }

@@ -11,18 +11,12 @@
 
 use std::arch::x86_64::*;
 
-use crate::kernel::Geometry;
+use crate::kernel::{Geometry, strip_rows};
 
 /// Rows a vector holds.
 const LANES: usize = 8;
 
-/// The portable code's strip ([`basis_range`](crate::kernel::basis_range) runs over it): 32 rows for up to 8 outputs where the rows
-/// allow, else 16 (its `narrow_forward_impl` and `narrow_backward_impl`).
-fn strip_rows(n_out: usize, rows: usize) -> usize {
-    if n_out <= 8 && rows % 32 == 0 { 32 } else { 16 }
-}
-
-/// [`basis_range`] of the `strip` (16 or 32) entries of `first` from `at`,
+/// [`basis_range`](crate::kernel::basis_range) of the `strip` (16 or 32) entries from `first`,
 /// in vector registers: the least and greatest `first` of the rows on the
 /// grid.
 ///
@@ -237,11 +231,11 @@ pub(super) unsafe fn backward(
         };
     }
     // The portable code's shapes: `$v` vectors of 8 make its strip.
-    match g.n_out {
-        n if n <= 4 && rows % 32 == 0 => go!(4, 4),
-        n if n <= 8 && rows % 32 == 0 => go!(8, 4),
-        n if n <= 8 => go!(8, 2),
-        n if n <= 12 => go!(12, 2),
+    match (g.n_out, strip_rows(g.n_out, rows)) {
+        (n, 32) if n <= 4 => go!(4, 4),
+        (_, 32) => go!(8, 4),
+        (n, _) if n <= 8 => go!(8, 2),
+        (n, _) if n <= 12 => go!(12, 2),
         _ => go!(16, 2),
     }
 }

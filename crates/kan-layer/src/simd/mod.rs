@@ -7,6 +7,8 @@
 //! set, after the CPU was checked. The instruction set is
 //! [`fast_kernels::isa`]'s (the widest the CPU has, or `MVPM_ISA`'s).
 
+use fast_kernels::Isa;
+
 use crate::BaseActivation;
 use crate::bases::{LayerKnots, UniformF32};
 use crate::features::for_row_blocks;
@@ -100,24 +102,6 @@ impl CubicScratch {
         }
     }
 
-    /// [`fill`](Self::fill) compiled with AVX2 and FMA.
-    ///
-    /// # Safety
-    ///
-    /// The CPU must support AVX2 and FMA.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    unsafe fn fill_avx2(
-        &mut self,
-        x: &[f32],
-        origin: &[f32],
-        inv_h: &[f32],
-        last_position: f32,
-        activation: BaseActivation,
-    ) {
-        self.fill(x, origin, inv_h, last_position, activation);
-    }
-
     fn scatter(&self, out_row: &mut [f32], width: usize, n_bases: usize) {
         let [v0, v1, v2, v3] = &self.values;
         for (i, slot) in out_row.chunks_exact_mut(width).enumerate() {
@@ -154,27 +138,34 @@ pub(crate) fn uniform_cubic_features(
     let (n_in, n_bases) = (knots.n_in, knots.n_bases());
     let width = n_bases + 1;
     let last_position = (knots.n_knots - 1) as f32;
-    #[cfg(target_arch = "x86_64")]
-    let avx2 = std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
     let mut out = vec![0f32; xs.len() * width];
     for_row_blocks(xs, &mut out, n_in, n_in * width, |xs, out| {
         let mut scratch = CubicScratch::new(n_in);
         for (x_row, out_row) in xs.chunks_exact(n_in).zip(out.chunks_exact_mut(n_in * width)) {
-            #[cfg(target_arch = "x86_64")]
-            {
-                if avx2 {
-                    // SAFETY: the CPU has AVX2 and FMA, checked above.
-                    unsafe { scratch.fill_avx2(x_row, origin, inv_h, last_position, activation) };
-                } else {
-                    scratch.fill(x_row, origin, inv_h, last_position, activation);
-                }
-            }
-            #[cfg(not(target_arch = "x86_64"))]
-            scratch.fill(x_row, origin, inv_h, last_position, activation);
+            let scratch = &mut scratch;
+            multiversion(CubicFill { scratch, x_row, origin, inv_h, last_position, activation });
             scratch.scatter(out_row, width, n_bases);
         }
     });
     Some(out)
+}
+
+/// One row of [`CubicScratch::fill`], compiled per instruction set.
+struct CubicFill<'a> {
+    scratch: &'a mut CubicScratch,
+    x_row: &'a [f32],
+    origin: &'a [f32],
+    inv_h: &'a [f32],
+    last_position: f32,
+    activation: BaseActivation,
+}
+
+impl Kernel for CubicFill<'_> {
+    #[inline(always)]
+    fn run(self) {
+        let CubicFill { scratch, x_row, origin, inv_h, last_position, activation } = self;
+        scratch.fill(x_row, origin, inv_h, last_position, activation);
+    }
 }
 
 /// Per-input compact features of a block of rows, input-major (entry
@@ -339,7 +330,7 @@ impl Kernel for CubicCols<'_> {
 pub(crate) fn transpose(x: &[f32], x_rows: usize, n_in: usize, rows: usize, xt: &mut [f32]) {
     assert!(x.len() >= x_rows * n_in && xt.len() >= n_in * rows && x_rows <= rows);
     #[cfg(target_arch = "x86_64")]
-    if matches!(level(), Level::Avx2 | Level::Avx512) {
+    if matches!(isa(), Isa::Avx2 | Isa::Avx512) {
         // SAFETY: AVX2 is present (AVX-512 CPUs have it too), and the
         // lengths were checked just above.
         unsafe { avx2::transpose(x, x_rows, n_in, rows, xt) };
@@ -374,56 +365,35 @@ pub(crate) fn transpose_tiles(
     }
 }
 
-/// Which vector extensions the CPU has, checked once.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Level {
-    Avx512,
-    Avx2,
-    Base,
-}
-
 /// The instruction set of the process ([`fast_kernels::isa`]: the widest
 /// the CPU has, or the one `MVPM_ISA` names), so that the learner's
 /// products and these kernels always take the same path.
-pub(crate) fn level() -> Level {
+pub(crate) fn isa() -> Isa {
     #[cfg(test)]
-    if let Some(level) = FORCED.get() {
-        return level;
+    if let Some(isa) = FORCED.get() {
+        return isa;
     }
-    match fast_kernels::isa() {
-        fast_kernels::Isa::Avx512 => Level::Avx512,
-        fast_kernels::Isa::Avx2 => Level::Avx2,
-        fast_kernels::Isa::Portable => Level::Base,
-    }
+    fast_kernels::isa()
 }
 
 #[cfg(test)]
 thread_local! {
-    static FORCED: std::cell::Cell<Option<Level>> = const { std::cell::Cell::new(None) };
+    static FORCED: std::cell::Cell<Option<Isa>> = const { std::cell::Cell::new(None) };
 }
 
-/// Every level this CPU can run, the process's first.
+/// Every instruction set this CPU can run, the process's first.
 #[cfg(test)]
-pub(crate) fn available_levels() -> Vec<Level> {
-    let mut levels = vec![level()];
-    for isa in fast_kernels::Isa::available() {
-        let other = match isa {
-            fast_kernels::Isa::Avx512 => Level::Avx512,
-            fast_kernels::Isa::Avx2 => Level::Avx2,
-            fast_kernels::Isa::Portable => Level::Base,
-        };
-        if !levels.contains(&other) {
-            levels.push(other);
-        }
-    }
-    levels
+pub(crate) fn available_isas() -> Vec<Isa> {
+    let mut isas = vec![isa()];
+    isas.extend(Isa::available().into_iter().filter(|&other| other != isa()));
+    isas
 }
 
-/// Runs `f` with every kernel of this thread on `level` (one the CPU has).
+/// Runs `f` with every kernel of this thread on `isa` (one the CPU has).
 #[cfg(test)]
-pub(crate) fn with_level<R>(level: Level, f: impl FnOnce() -> R) -> R {
-    assert!(available_levels().contains(&level), "this CPU cannot run {level:?}");
-    let previous = FORCED.replace(Some(level));
+pub(crate) fn with_isa<R>(isa: Isa, f: impl FnOnce() -> R) -> R {
+    assert!(isa.is_supported(), "this CPU cannot run {isa}");
+    let previous = FORCED.replace(Some(isa));
     let result = f();
     FORCED.set(previous);
     result
@@ -452,12 +422,12 @@ macro_rules! dispatched {
                 unsafe fn avx2($($arg: $ty),*) {
                     $imp($($arg),*)
                 }
-                match level() {
-                    // SAFETY: the CPU has AVX-512F/VL and FMA (checked by `level`).
-                    Level::Avx512 => return unsafe { avx512($($arg),*) },
-                    // SAFETY: the CPU has AVX2 and FMA (checked by `level`).
-                    Level::Avx2 => return unsafe { avx2($($arg),*) },
-                    Level::Base => {}
+                match isa() {
+                    // SAFETY: the CPU has AVX-512F/VL and FMA (checked by `isa`).
+                    Isa::Avx512 => return unsafe { avx512($($arg),*) },
+                    // SAFETY: the CPU has AVX2 and FMA (checked by `isa`).
+                    Isa::Avx2 => return unsafe { avx2($($arg),*) },
+                    Isa::Portable => {}
                 }
             }
             $imp($($arg),*)
@@ -500,22 +470,22 @@ pub(crate) fn narrow_forward(
     out: &mut [f32],
 ) {
     #[cfg(target_arch = "x86_64")]
-    if level() == Level::Avx512 {
+    if isa() == Isa::Avx512 {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
-        // SAFETY: AVX-512F is present (checked by `level`), and every load
+        // SAFETY: AVX-512F is present (checked by `isa`), and every load
         // and store below stays within the slices (checked just above).
         unsafe { avx512::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
         return;
     }
     #[cfg(target_arch = "x86_64")]
-    if level() == Level::Avx2 {
+    if isa() == Isa::Avx2 {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
         assert!(g.n_out <= 16 && g.width >= 16);
-        // SAFETY: AVX2 and FMA are present (checked by `level`), and every
+        // SAFETY: AVX2 and FMA are present (checked by `isa`), and every
         // load and store stays within the slices (checked just above).
         unsafe { avx2::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
         return;
@@ -547,7 +517,7 @@ pub(crate) fn narrow_backward(
     d_fused: &mut [f32],
 ) {
     #[cfg(target_arch = "x86_64")]
-    if level() == Level::Avx512 {
+    if isa() == Isa::Avx512 {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(
@@ -558,7 +528,7 @@ pub(crate) fn narrow_backward(
         return;
     }
     #[cfg(target_arch = "x86_64")]
-    if level() == Level::Avx2 {
+    if isa() == Isa::Avx2 {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(
@@ -615,12 +585,12 @@ pub(crate) fn multiversion<K: Kernel>(kernel: K) {
         unsafe fn avx2<K: Kernel>(kernel: K) {
             kernel.run()
         }
-        match level() {
-            // SAFETY: the CPU has AVX-512F/VL and FMA (checked by `level`).
-            Level::Avx512 => unsafe { avx512(kernel) },
-            // SAFETY: the CPU has AVX2 and FMA (checked by `level`).
-            Level::Avx2 => unsafe { avx2(kernel) },
-            Level::Base => kernel.run(),
+        match isa() {
+            // SAFETY: the CPU has AVX-512F/VL and FMA (checked by `isa`).
+            Isa::Avx512 => unsafe { avx512(kernel) },
+            // SAFETY: the CPU has AVX2 and FMA (checked by `isa`).
+            Isa::Avx2 => unsafe { avx2(kernel) },
+            Isa::Portable => kernel.run(),
         }
     }
     #[cfg(not(target_arch = "x86_64"))]
