@@ -25,8 +25,16 @@ from __future__ import annotations
 from typing import Any, Optional
 
 import numpy as np
-from gymnasium import spaces
-from pettingzoo import ParallelEnv
+
+try:
+    from gymnasium import spaces
+    from pettingzoo import ParallelEnv
+except ImportError as missing:  # installed without the extra
+    raise ImportError(
+        f"mvpm.pettingzoo needs PettingZoo and Gymnasium ({missing}); "
+        'install them with: pip install "./python[pettingzoo]" '
+        '(or: pip install "mvpm[pettingzoo]")'
+    ) from missing
 
 from . import N_ACTIONS, Env
 

@@ -54,7 +54,10 @@ impl PyActor {
         map: Option<PathBuf>,
     ) -> PyResult<(PyActor, String, usize, Bound<'py, PyAny>)> {
         let run = runner::train::ResolvedRun::load(&run_dir).map_err(anyhow_error)?;
-        let map = map.unwrap_or_else(|| PathBuf::from(&run.run.map));
+        // The map the run kept (the one it trained on, from any working
+        // directory), else the path it was given.
+        let kept = run_dir.join(runner::train::MAP_FILE);
+        let map = map.unwrap_or_else(|| if kept.exists() { kept } else { PathBuf::from(&run.run.map) });
         let args = runner::args::EnvArgs::for_map(map.clone(), run.run.n_agents);
         let built = runner::policies::build(&args, Algorithm::Learner(run.learner.algo), Some(&run_dir))
             .map_err(anyhow_error)?;

@@ -55,3 +55,16 @@ def test_pettingzoo_rewards_add_up_to_the_team_reward():
     _, team, *_ = shared.step(actions)
     total = sum(rewards.values())
     assert all(abs(v - total) < 1e-3 * max(1.0, abs(total)) for v in team.values())
+
+
+def test_without_the_extra_the_import_error_names_the_install_line(monkeypatch):
+    # `None` in sys.modules makes `import gymnasium` raise ImportError, as
+    # it does after a plain `pip install ./python`.
+    import importlib
+    import sys
+
+    monkeypatch.setitem(sys.modules, "gymnasium", None)
+    monkeypatch.delitem(sys.modules, "mvpm.pettingzoo", raising=False)
+    with pytest.raises(ImportError, match=r'pip install "\./python\[pettingzoo\]"'):
+        importlib.import_module("mvpm.pettingzoo")
+    monkeypatch.delitem(sys.modules, "mvpm.pettingzoo", raising=False)

@@ -1,7 +1,7 @@
 //! The `darp` planner: DARP regions, STC cycles, detours for lost cells.
 
 use env_grid::seeding::{Stream, stream_rng};
-use env_grid::{Action, Env, Grid};
+use env_grid::{Action, Env, Grid, World};
 
 use crate::darp::{
     DarpOutcome, DarpParams, MegaGrid, Tiling, divide, grow, origins, region_components, spread_seeds,
@@ -23,6 +23,10 @@ pub struct DarpPlan {
     pub cycles: Vec<Vec<Vec<u32>>>,
     /// Per agent: the closed walk it follows forever (cycles, joins and detours).
     pub routes: Vec<Vec<u32>>,
+    /// Per agent with a piece of a shared tour: the piece's nearer end,
+    /// where it joins its route (so that one pass along the piece sees all
+    /// of it). Other agents join their route at its nearest cell.
+    pub entries: Vec<Option<u32>>,
 }
 
 /// Shape of the group grid a plan was made on.
@@ -106,40 +110,162 @@ fn close_loop(grid: &Grid, route: &mut Vec<u32>) {
     }
 }
 
-/// A depth-first walk through every free cell reachable from `start`,
-/// backtracking along the tree, as a closed loop.
-fn depth_first_tour(grid: &Grid, start: u32) -> Vec<u32> {
-    let mut seen = vec![false; grid.n_cells()];
-    let mut tour = vec![start];
-    let mut stack = vec![start];
-    seen[start as usize] = true;
-    while let Some(&cell) = stack.last() {
+/// A closed walk from `start` from which every free cell reachable from it
+/// is seen: the Euler tour (down and back up every edge) of a spanning tree
+/// of the reachable cells, with every leaf whose footprint the rest of the
+/// tree also sees pruned away, repeatedly. On one-cell corridors between
+/// one-cell walls a corridor's last cells are seen from before its end, and
+/// the footprint reaches across the walls, so the tour is far shorter than
+/// one through every cell.
+fn seeing_tour(world: &World, start: u32) -> Vec<u32> {
+    let grid = world.grid();
+    let n_cells = grid.n_cells();
+    // Breadth-first spanning tree over straight moves.
+    let mut parent = vec![u32::MAX; n_cells];
+    let mut order = vec![start];
+    parent[start as usize] = start;
+    let mut next = 0;
+    while next < order.len() {
+        let cell = order[next];
+        next += 1;
         let (row, col) = grid.position(cell);
-        let next = grid
-            .available(row, col)
-            .iter()
-            .filter(|a| !a.is_diagonal())
-            .filter_map(|a| grid.apply(cell, a))
-            .find(|&n| !seen[n as usize]);
-        match next {
-            Some(n) => {
-                seen[n as usize] = true;
-                stack.push(n);
-                tour.push(n);
+        for action in grid.available(row, col).iter().filter(|a| !a.is_diagonal()) {
+            if let Some(n) = grid.apply(cell, action)
+                && parent[n as usize] == u32::MAX
+            {
+                parent[n as usize] = cell;
+                order.push(n);
             }
-            None => {
-                stack.pop();
-                if let Some(&back) = stack.last() {
-                    tour.push(back);
-                }
+        }
+    }
+    // What a cell's footprint sees that matters: free cells (obstacles in
+    // the footprint need no one's eye).
+    let n_info =
+        order.iter().flat_map(|&c| world.footprint_indices(c).iter()).max().map_or(0, |&m| m as usize + 1);
+    let mut free = vec![false; n_info];
+    for &cell in grid.free_cells() {
+        if let Some(slot) = free.get_mut(world.info_index(cell)) {
+            *slot = true;
+        }
+    }
+    let sees = |cell: u32| world.footprint_indices(cell).iter().copied().filter(|&i| free[i as usize]);
+    let mut seen_by = vec![0u32; n_info];
+    for &cell in &order {
+        for i in sees(cell) {
+            seen_by[i as usize] += 1;
+        }
+    }
+    let mut children = vec![0u32; n_cells];
+    for &cell in &order[1..] {
+        children[parent[cell as usize] as usize] += 1;
+    }
+    // Prune leaves (deepest first) while the rest of the tree sees all they see.
+    let mut kept = vec![false; n_cells];
+    for &cell in &order {
+        kept[cell as usize] = true;
+    }
+    let mut leaves: Vec<u32> =
+        order.iter().copied().filter(|&c| c != start && children[c as usize] == 0).collect();
+    while let Some(leaf) = leaves.pop() {
+        if sees(leaf).any(|i| seen_by[i as usize] < 2) {
+            continue;
+        }
+        kept[leaf as usize] = false;
+        for i in sees(leaf) {
+            seen_by[i as usize] -= 1;
+        }
+        let up = parent[leaf as usize];
+        children[up as usize] -= 1;
+        if up != start && children[up as usize] == 0 {
+            leaves.push(up);
+        }
+    }
+    // The Euler tour of what is kept, children in breadth-first order.
+    let mut kids: Vec<Vec<u32>> = vec![Vec::new(); n_cells];
+    for &cell in &order[1..] {
+        if kept[cell as usize] {
+            kids[parent[cell as usize] as usize].push(cell);
+        }
+    }
+    let mut tour = vec![start];
+    let mut stack = vec![(start, 0usize)];
+    while let Some((cell, k)) = stack.last_mut() {
+        let cell = *cell;
+        if let Some(&child) = kids[cell as usize].get(*k) {
+            *k += 1;
+            tour.push(child);
+            stack.push((child, 0));
+        } else {
+            stack.pop();
+            if let Some(&(back, _)) = stack.last() {
+                tour.push(back);
             }
         }
     }
     // The walk ends back at the start; the loop closes there.
-    if tour.len() > 1 && tour.last() == Some(&start) {
+    if tour.len() > 1 {
         tour.pop();
     }
     tour
+}
+
+/// Routes for `agents` (those DARP gave no region) that share the
+/// patrol of the seeing tour from the first one's cell: the closed tour cut
+/// into as many consecutive pieces of equal length (each at least two
+/// cells), each walked forth and back by one agent. Of a few placements of the cuts, and with pieces given
+/// nearest first, the one whose slowest agent (its walk to its piece plus
+/// one pass along it) finishes first.
+fn shared_tour(env: &Env, agents: &[usize]) -> Vec<Vec<u32>> {
+    let world = env.world();
+    let grid = world.grid();
+    let cells = env.agent_cells();
+    let tour = seeing_tour(world, cells[agents[0]]);
+    let n = agents.len();
+    if tour.len() < 2 * n {
+        return agents.iter().map(|_| tour.clone()).collect();
+    }
+    let from: Vec<Vec<u32>> = agents.iter().map(|&a| distances(grid, cells[a])).collect();
+    let len = tour.len();
+    let mut best: Option<(usize, Vec<Vec<u32>>)> = None;
+    const PLACEMENTS: usize = 8;
+    for shift in (0..PLACEMENTS).map(|p| p * len / (n * PLACEMENTS)) {
+        let pieces: Vec<Vec<u32>> = (0..n)
+            .map(|k| (k * len / n..(k + 1) * len / n).map(|i| tour[(i + shift) % len]).collect())
+            .collect();
+        let mut pairs = Vec::with_capacity(n * n);
+        for (p, cells) in pieces.iter().enumerate() {
+            for (k, dist) in from.iter().enumerate() {
+                let ends = [cells[0], cells[cells.len() - 1]];
+                let approach = ends.iter().map(|&c| dist[c as usize]).min().unwrap_or(u32::MAX);
+                pairs.push((approach as usize + cells.len(), p, k));
+            }
+        }
+        pairs.sort_unstable();
+        let (mut owner, mut taken, mut slowest) = (vec![usize::MAX; n], vec![false; n], 0);
+        for (cost, p, k) in pairs {
+            if owner[p] == usize::MAX && !taken[k] {
+                owner[p] = k;
+                taken[k] = true;
+                slowest = slowest.max(cost);
+            }
+        }
+        if best.as_ref().is_none_or(|(b, _)| slowest < *b) {
+            let mut routes = vec![Vec::new(); n];
+            for (p, mut cells) in pieces.into_iter().enumerate() {
+                // Entered at its nearer end, then forth and back: the piece,
+                // then reversed to its second cell.
+                let dist = &from[owner[p]];
+                if dist[cells[cells.len() - 1] as usize] < dist[cells[0] as usize] {
+                    cells.reverse();
+                }
+                let mut route = cells.clone();
+                route.extend(cells.iter().rev().skip(1).take(cells.len().saturating_sub(2)));
+                routes[owner[p]] = route;
+            }
+            best = Some((slowest, routes));
+        }
+    }
+    best.map(|(_, routes)| routes).unwrap_or_default()
 }
 
 fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan {
@@ -203,7 +329,7 @@ fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan
             }
         }
     }
-    let Some((_, Candidate { outcome, regions, cycles, routes })) = best else {
+    let Some((_, Candidate { outcome, regions, cycles, routes, entries })) = best else {
         unreachable!("at least one division is tried")
     };
     DarpPlan {
@@ -218,6 +344,7 @@ fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan
         regions,
         cycles,
         routes,
+        entries,
     }
 }
 
@@ -259,6 +386,7 @@ struct Candidate {
     regions: Vec<Vec<Vec<usize>>>,
     cycles: Vec<Vec<Vec<u32>>>,
     routes: Vec<Vec<u32>>,
+    entries: Vec<Option<u32>>,
 }
 
 fn routes_of(env: &Env, mega: &MegaGrid, tiling: &Tiling, outcome: DarpOutcome) -> Candidate {
@@ -276,16 +404,26 @@ fn routes_of(env: &Env, mega: &MegaGrid, tiling: &Tiling, outcome: DarpOutcome) 
                 push_stitched(grid, &mut route, cell);
             }
         }
-        if route.is_empty() {
-            route = depth_first_tour(grid, env.agent_cells()[agent]);
-        }
         close_loop(grid, &mut route);
         regions.push(components);
         cycles.push(agent_cycles);
         routes.push(route);
     }
+    // Agents DARP gave no region (more agents than usable groups, or a map
+    // of one-cell corridors with none) share one tour that sees every cell
+    // they can reach, each patrolling a piece of it.
+    let regionless: Vec<usize> = (0..n_agents).filter(|&a| routes[a].is_empty()).collect();
+    let mut shared = vec![false; n_agents];
+    if !regionless.is_empty() {
+        for (agent, route) in regionless.iter().zip(shared_tour(env, &regionless)) {
+            routes[*agent] = route;
+            close_loop(grid, &mut routes[*agent]);
+            shared[*agent] = true;
+        }
+    }
     add_detours(env, &mut routes);
-    Candidate { outcome, regions, cycles, routes }
+    let entries = (0..n_agents).map(|agent| shared[agent].then(|| routes[agent][0])).collect();
+    Candidate { outcome, regions, cycles, routes, entries }
 }
 
 /// Attaches every free cell no route sees to the nearest route, which then
@@ -399,7 +537,8 @@ impl Policy for DarpPolicy {
         for (agent, slot) in actions.iter_mut().enumerate() {
             let cell = env.agent_cells()[agent];
             let route = &plan.routes[agent];
-            if self.cursors[agent].is_none() {
+            let entry = plan.entries[agent];
+            if self.cursors[agent].is_none() && entry.is_none_or(|e| e == cell) {
                 let p = self.position_on_route[agent][cell as usize];
                 if p != u32::MAX {
                     self.cursors[agent] = Some(p as usize);
@@ -420,11 +559,15 @@ impl Policy for DarpPolicy {
                         }
                     }
                 }
-                None => {
-                    // Not on the route yet: a shortest path to its nearest cell.
-                    let on_route = &self.position_on_route[agent];
-                    self.paths.toward_nearest(grid, cell, |c| on_route[c as usize] != u32::MAX)
-                }
+                // Not on the route yet: a shortest path to its entry, or to
+                // its nearest cell.
+                None => match entry {
+                    Some(entry) => self.paths.toward_nearest(grid, cell, |c| c == entry),
+                    None => {
+                        let on_route = &self.position_on_route[agent];
+                        self.paths.toward_nearest(grid, cell, |c| on_route[c as usize] != u32::MAX)
+                    }
+                },
             };
         }
         Ok(())

@@ -9,7 +9,7 @@ mod common;
 use std::sync::Arc;
 
 use baselines_classic::DarpPolicy;
-use common::{play, text_world};
+use common::{Mix, maze, play, render, text_world};
 use env_grid::Env;
 use mvpm_policy::{ClassicAlgorithm, Policy};
 use proptest::prelude::*;
@@ -45,88 +45,6 @@ fn carve(height: usize, width: usize, steps: &[(usize, u8)]) -> String {
         text.push('\n');
     }
     text
-}
-
-/// SplitMix64, for the generators below (one proptest seed, a whole map).
-struct Mix(u64);
-
-impl Mix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
-
-fn render(height: usize, width: usize, free: &[bool]) -> String {
-    let mut text = String::new();
-    for r in 0..height {
-        for c in 0..width {
-            text.push(if free[r * width + c] { '.' } else { '#' });
-        }
-        text.push('\n');
-    }
-    text
-}
-
-/// A perfect maze (one path between any two places) of `rows × cols` maze
-/// cells with corridors `wide` cells wide and walls one cell thick, by a
-/// randomised depth-first search.
-fn maze(rows: usize, cols: usize, wide: usize, seed: u64) -> String {
-    let mut rng = Mix(seed);
-    let pitch = wide + 1;
-    let (height, width) = (rows * pitch - 1, cols * pitch - 1);
-    let mut free = vec![false; height * width];
-    let open_block = |free: &mut Vec<bool>, r0: usize, c0: usize, h: usize, w: usize| {
-        for r in r0..r0 + h {
-            for c in c0..c0 + w {
-                free[r * width + c] = true;
-            }
-        }
-    };
-    let mut visited = vec![false; rows * cols];
-    let mut stack = vec![0usize];
-    visited[0] = true;
-    open_block(&mut free, 0, 0, wide, wide);
-    while let Some(&cell) = stack.last() {
-        let (r, c) = (cell / cols, cell % cols);
-        let mut next = Vec::new();
-        if r > 0 && !visited[cell - cols] {
-            next.push(cell - cols);
-        }
-        if r + 1 < rows && !visited[cell + cols] {
-            next.push(cell + cols);
-        }
-        if c > 0 && !visited[cell - 1] {
-            next.push(cell - 1);
-        }
-        if c + 1 < cols && !visited[cell + 1] {
-            next.push(cell + 1);
-        }
-        if next.is_empty() {
-            stack.pop();
-            continue;
-        }
-        let n = next[rng.below(next.len())];
-        let (nr, nc) = (n / cols, n % cols);
-        visited[n] = true;
-        open_block(&mut free, nr * pitch, nc * pitch, wide, wide);
-        // The wall between the two maze cells.
-        let (wr, wc, h, w) = if nr != r {
-            (r.max(nr) * pitch - 1, c * pitch, 1, wide)
-        } else {
-            (r * pitch, c.max(nc) * pitch - 1, wide, 1)
-        };
-        open_block(&mut free, wr, wc, h, w);
-        stack.push(n);
-    }
-    render(height, width, &free)
 }
 
 /// Rooms of `room` cells square behind one-cell walls, with a door of one

@@ -154,16 +154,24 @@ impl KanConfig {
         KanConfig { grid_eps, ..self }
     }
 
+    /// The largest spline order: the bases kernels keep k+1 values per input on the stack.
+    pub const MAX_SPLINE_ORDER: usize = crate::bases::MAX_NONZERO - 1;
+
+    /// The largest grid: far past any KAN in use (5 to 10 intervals), and
+    /// small enough that a layer's knots, bases and least-squares
+    /// initialisation stay proportionate to its inputs and outputs.
+    pub const MAX_GRID_SIZE: usize = 1000;
+
     /// Checks every field; the message names the field.
     pub fn validate(&self) -> Result<(), KanError> {
         let fail = |m: String| Err(KanError::Config(m));
-        if self.grid_size == 0 {
-            return fail("grid_size must be at least 1".into());
+        if !(1..=Self::MAX_GRID_SIZE).contains(&self.grid_size) {
+            return fail(format!("grid_size must be in 1..={}, got {}", Self::MAX_GRID_SIZE, self.grid_size));
         }
-        if self.spline_order > crate::bases::MAX_NONZERO - 1 {
+        if self.spline_order > Self::MAX_SPLINE_ORDER {
             return fail(format!(
                 "spline_order must be at most {}, got {}",
-                crate::bases::MAX_NONZERO - 1,
+                Self::MAX_SPLINE_ORDER,
                 self.spline_order
             ));
         }

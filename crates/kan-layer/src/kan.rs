@@ -74,8 +74,19 @@ impl Kan {
         let mut tensors = self.tensors();
         let n = json.len();
         tensors.insert(META_TENSOR.into(), Tensor::from_vec(json, n, &Device::Cpu)?);
-        candle_core::safetensors::save(&tensors, path)
-            .map_err(|e| KanError::File { path: path.into(), message: e.to_string() })
+        let file_error = |message: String| KanError::File { path: path.into(), message };
+        // safetensors writes through a private temporary file (mode 0600)
+        // renamed over `path`; the file keeps the mode it has, or the one a
+        // new file gets under the user's umask.
+        let mode = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .and_then(|file| file.metadata())
+            .map_err(|e| file_error(e.to_string()))?
+            .permissions();
+        candle_core::safetensors::save(&tensors, path).map_err(|e| file_error(e.to_string()))?;
+        std::fs::set_permissions(path, mode).map_err(|e| file_error(e.to_string()))
     }
 
     /// The network a [`Kan::save`] file holds, on `device`, with variables of

@@ -275,3 +275,37 @@ fn errors_convert_both_ways() {
     let var = Var::zeros(1, DType::F32, &Device::Cpu).unwrap();
     assert_eq!(var.elem_count(), 1);
 }
+
+#[cfg(unix)]
+#[test]
+fn a_saved_network_gets_the_mode_of_any_new_file() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = scratch("mode");
+    let varmap = VarMap::new();
+    let vb = VarBuilder::from_varmap(&varmap, DType::F32, &Device::Cpu);
+    let kan = Kan::init(&config(), &WIDTHS, vb.pp("kan"), &mut ChaCha8Rng::seed_from_u64(1)).unwrap();
+    let (saved, plain) = (dir.join("kan.safetensors"), dir.join("plain.txt"));
+    kan.save(&saved).unwrap();
+    std::fs::write(&plain, b"x").unwrap();
+    let mode = |p: &PathBuf| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode(&saved), mode(&plain), "safetensors' private temporary mode leaked");
+    // A file the user chose a mode for keeps it.
+    std::fs::set_permissions(&saved, std::fs::Permissions::from_mode(0o640)).unwrap();
+    kan.save(&saved).unwrap();
+    assert_eq!(mode(&saved), 0o640);
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn grids_past_the_bound_are_refused_and_large_ones_initialise_quickly() {
+    let err = KanConfig::new().with_grid_size(10_000).validate().unwrap_err();
+    assert!(err.to_string().contains("grid_size must be in 1..=1000"), "{err}");
+    // The largest grid initialises without the dense least squares' cubic
+    // cost (which took minutes at this size).
+    let varmap = VarMap::new();
+    let vb = VarBuilder::from_varmap(&varmap, DType::F32, &Device::Cpu);
+    let big = KanConfig::new().with_grid_size(KanConfig::MAX_GRID_SIZE);
+    let kan = Kan::init(&big, &[16, 4], vb.pp("kan"), &mut ChaCha8Rng::seed_from_u64(2)).unwrap();
+    let x = Tensor::rand(-1f32, 1f32, (5, 16), &Device::Cpu).unwrap();
+    assert!(to_vec(&kan.forward(&x).unwrap()).iter().all(|v| v.is_finite()));
+}

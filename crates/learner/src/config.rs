@@ -97,6 +97,9 @@ impl LearnerConfig {
         Ok(())
     }
 
+    /// The most greedy episodes of one evaluation during training.
+    pub const MAX_EVAL_EPISODES: u32 = 100_000;
+
     /// Checks the ranges serde cannot.
     pub fn validate(&self) -> Result<(), LearnerError> {
         let t = &self.train;
@@ -122,6 +125,13 @@ impl LearnerConfig {
         if !(0.0..=1.0).contains(&t.epsilon_start) || !(0.0..=1.0).contains(&t.epsilon_finish) {
             return bad("train.epsilon_start and train.epsilon_finish must be in [0, 1]");
         }
+        if t.eval_episodes > Self::MAX_EVAL_EPISODES {
+            return bad(&format!(
+                "train.eval_episodes must be at most {}, got {}",
+                Self::MAX_EVAL_EPISODES,
+                t.eval_episodes
+            ));
+        }
         if t.target_update_interval == 0 {
             return bad("train.target_update_interval must be at least 1");
         }
@@ -136,6 +146,20 @@ impl LearnerConfig {
         }
         if self.agent.kan_layers < 1 {
             return bad("agent.kan_layers must be at least 1");
+        }
+        let kan = kan_layer::KanConfig::MAX_GRID_SIZE;
+        if !(1..=kan).contains(&self.agent.kan_grid_size) {
+            return bad(&format!(
+                "agent.kan_grid_size must be in 1..={kan}, got {}",
+                self.agent.kan_grid_size
+            ));
+        }
+        let order = kan_layer::KanConfig::MAX_SPLINE_ORDER;
+        if self.agent.kan_spline_order > order {
+            return bad(&format!(
+                "agent.kan_spline_order must be at most {order}, got {}",
+                self.agent.kan_spline_order
+            ));
         }
         if self.agent.kan_width == Some(0) {
             return bad("agent.kan_width must be positive");

@@ -14,6 +14,10 @@ pub enum LearnerError {
         "training diverged at update {update} (after {env_steps} environment steps): the {what} is {value}; lower train.lr or check the reward scale"
     )]
     Diverged { update: u64, env_steps: u64, what: &'static str, value: f64 },
+    /// The stop hook asked for a stop inside a batch (see
+    /// `Trainer::set_stop`); the trainer is mid-batch and must be dropped.
+    #[error("stopped inside the batch that began after {episodes} episodes")]
+    Stopped { episodes: u64 },
     #[error(transparent)]
     Env(#[from] env_grid::EnvError),
     #[error(transparent)]

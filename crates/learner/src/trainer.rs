@@ -133,6 +133,8 @@ pub struct Trainer {
     /// whenever they are read.
     fast: Option<FastEngine>,
     q: Vec<f32>,
+    /// Polled between environment steps and updates (see [`Trainer::set_stop`]).
+    stop: Option<fn() -> bool>,
 }
 
 impl std::fmt::Debug for Trainer {
@@ -202,6 +204,7 @@ impl Trainer {
             chosen: vec![0; config.train.n_envs * n_agents],
             fast: None,
             q: Vec::new(),
+            stop: None,
             config,
         };
         trainer.update_target()?;
@@ -281,6 +284,23 @@ impl Trainer {
     /// goes, and returns one row per episode; the last row carries a greedy
     /// evaluation when one was due (every `train.eval_interval` steps and at
     /// the end of training).
+    /// Makes [`train_batch`](Self::train_batch) poll `stop` before every
+    /// environment step, update and evaluation step, and return
+    /// [`LearnerError::Stopped`] as soon as it says so: a batch can take
+    /// minutes (a large map, many updates), a stop should take
+    /// milliseconds. A stopped trainer is mid-batch and is dropped; its
+    /// last checkpoint is where training continues, exactly.
+    pub fn set_stop(&mut self, stop: fn() -> bool) {
+        self.stop = Some(stop);
+    }
+
+    fn check_stop(&self, episodes: u64) -> Result<(), LearnerError> {
+        match self.stop {
+            Some(stop) if stop() => Err(LearnerError::Stopped { episodes }),
+            _ => Ok(()),
+        }
+    }
+
     pub fn train_batch(&mut self) -> Result<Vec<EpisodeRow>, LearnerError> {
         let n_envs = self.batch.n_envs();
         let n_agents = self.batch.n_agents();
@@ -298,6 +318,7 @@ impl Trainer {
         let (update_interval, ready) = (t.update_interval, t.learning_starts.max(t.batch_size));
         let mut step = 0usize;
         loop {
+            self.check_stop(self.episodes)?;
             let epsilon = self.config.train.epsilon(self.env_steps);
             self.choose_actions(epsilon)?;
             let done = self.batch.step(&self.actions, &mut self.buffers)?;
@@ -318,6 +339,7 @@ impl Trainer {
             while self.pending_update_steps >= update_interval {
                 self.pending_update_steps -= update_interval;
                 if self.replay.len() >= ready {
+                    self.check_stop(self.episodes)?;
                     stats.add(self.update()?);
                 }
             }
@@ -343,7 +365,7 @@ impl Trainer {
         self.episodes += n_envs as u64;
         let eval_due = self.env_steps >= self.next_eval_at || self.is_done();
         if eval_due && self.config.train.eval_episodes > 0 {
-            let eval = self.evaluate()?;
+            let eval = self.evaluate(self.episodes - n_envs as u64)?;
             if let Some(last) = rows.last_mut() {
                 last.eval = Some(eval);
             }
@@ -483,18 +505,25 @@ impl Trainer {
 
     /// Greedy episodes on their own environment: they never enter the
     /// buffer or the step count.
-    fn evaluate(&mut self) -> Result<MeanMetrics, LearnerError> {
+    fn evaluate(&mut self, batch_start: u64) -> Result<MeanMetrics, LearnerError> {
         let n_episodes = self.config.train.eval_episodes;
         let mut actor = GreedyActor::default();
         let agent = self.agent.as_ref();
         let mut fast = self.fast.as_mut();
         let mut episodes = Vec::with_capacity(n_episodes as usize);
         for j in 0..n_episodes {
-            let index = 1 + self.evaluations * u64::from(n_episodes) + u64::from(j);
-            let seed = indexed_rng(self.seed, Stream::Evaluation, index).next_u64();
+            // The same episodes at every evaluation: the points of a
+            // learning curve differ by the policy alone, and a run extended
+            // past its budget evaluates as a fresh run of the longer budget.
+            let seed = indexed_rng(self.seed, Stream::Evaluation, 1 + u64::from(j)).next_u64();
             self.eval_env.reset(seed);
             let mut actions = vec![env_grid::Action::Stay; self.eval_env.n_agents()];
             while !self.eval_env.is_done() {
+                if let Some(stop) = self.stop
+                    && stop()
+                {
+                    return Err(LearnerError::Stopped { episodes: batch_start });
+                }
                 actor.act(
                     &self.eval_env,
                     |obs, rows, q| match fast.as_deref_mut() {

@@ -26,6 +26,26 @@ pub fn algorithm() -> impl TypedValueParser<Value = Algorithm> {
     PossibleValuesParser::new(values).try_map(|name| name.parse::<Algorithm>())
 }
 
+/// Refuses a count flag outside `min..=max`, naming it: the bounds keep
+/// what a count allocates or schedules (a seed per episode, a process per
+/// job) far inside the machine, and say so before anything starts.
+pub fn check_count(flag: &str, value: u64, min: u64, max: u64) -> anyhow::Result<()> {
+    if value < min {
+        anyhow::bail!("{flag} must be at least {min}");
+    }
+    if value > max {
+        anyhow::bail!("{flag} must be at most {max}, got {value}");
+    }
+    Ok(())
+}
+
+/// The most evaluation episodes of one `mvpm eval` (a day of the largest paper map).
+pub const MAX_EPISODES: u64 = 1_000_000;
+/// The most training seeds of one experiment.
+pub const MAX_SEEDS: u64 = 1000;
+/// The most runs an experiment starts side by side.
+pub const MAX_JOBS: u64 = 1024;
+
 /// Which map and environment: shared by every subcommand that builds one.
 #[derive(Debug, Clone, Args)]
 // Numeric flags accept a leading '-' so that `--agents -3` is reported as a

@@ -107,20 +107,25 @@ pub fn with_config_file(base: &EnvConfig, file: &Path, map: &Path) -> Result<(En
     config.validate().with_context(|| format!("{}: [env]", file.display()))?;
     // Compared as serialised, so a key the file sets to the value the base
     // already had (one serialisation leaves out at its default) is no change.
-    let mut changed = Vec::new();
-    changed_keys(&before, &Table::try_from(&config)?, "", &mut changed);
+    let changed = changed_keys(&before, &Table::try_from(&config)?);
     Ok((config, changed))
 }
 
-/// The dotted keys whose values differ between two tables.
-fn changed_keys(a: &Table, b: &Table, prefix: &str, out: &mut Vec<String>) {
+/// The dotted keys whose values differ between two tables, sorted.
+pub fn changed_keys(a: &Table, b: &Table) -> Vec<String> {
+    let mut out = Vec::new();
+    walk_changes(a, b, "", &mut out);
+    out
+}
+
+fn walk_changes(a: &Table, b: &Table, prefix: &str, out: &mut Vec<String>) {
     let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
     keys.sort();
     keys.dedup();
     for key in keys {
         let path = if prefix.is_empty() { key.clone() } else { format!("{prefix}.{key}") };
         match (a.get(key), b.get(key)) {
-            (Some(Value::Table(x)), Some(Value::Table(y))) => changed_keys(x, y, &path, out),
+            (Some(Value::Table(x)), Some(Value::Table(y))) => walk_changes(x, y, &path, out),
             (x, y) if x != y => out.push(path),
             _ => {}
         }

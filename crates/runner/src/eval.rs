@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::Args;
 use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, EpisodeMetrics};
@@ -156,9 +156,7 @@ fn evaluate(env: &mut env_grid::Env, policy: &mut dyn Policy, seeds: &[u64]) -> 
 }
 
 pub fn run(args: &EvalArgs) -> Result<()> {
-    if args.episodes == 0 {
-        bail!("--episodes must be at least 1");
-    }
+    crate::args::check_count("--episodes", u64::from(args.episodes), 1, crate::args::MAX_EPISODES)?;
     let built = crate::policies::build(&args.env, args.policy.algo, args.policy.checkpoint.as_deref())?;
     let (mut env, mut policy) = (built.env, built.policy);
     let seeds = episode_seeds(args.seed, args.episodes);

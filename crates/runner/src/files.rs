@@ -66,6 +66,27 @@ pub fn sweep_temps(dir: &Path) -> Result<usize> {
     Ok(removed)
 }
 
+/// Creates directory `path` and its parents. Where `path` or one of its
+/// parents exists and is not a directory (a regular file, a dangling
+/// symbolic link), the error says so and names it, rather than the
+/// system's "File exists".
+pub fn create_dir(path: &Path) -> Result<()> {
+    for ancestor in path.ancestors().filter(|a| !a.as_os_str().is_empty()) {
+        if let Ok(meta) = fs::symlink_metadata(ancestor) {
+            if !ancestor.is_dir() {
+                let what = if meta.file_type().is_symlink() {
+                    "a symbolic link to no directory"
+                } else {
+                    "not a directory"
+                };
+                bail!("{} exists and is {what}; choose another path", ancestor.display());
+            }
+            break;
+        }
+    }
+    fs::create_dir_all(path).with_context(|| format!("cannot create {}", path.display()))
+}
+
 /// Flushes a file or directory to the disk.
 fn sync(path: &Path) -> std::io::Result<()> {
     File::open(path)?.sync_all()

@@ -1,6 +1,9 @@
 //! What a run would allocate, estimated from its configuration before
 //! anything is allocated, against the memory the machine has: a refusal
-//! with the figure beats an abort from a failed allocation.
+//! with the figure beats an abort from a failed allocation, and a run that
+//! takes every last byte leaves the machine swapping. So a run may use at
+//! most 80 % of the available memory unless `MVPM_MEMORY_LIMIT` sets the
+//! figure by hand.
 
 use std::fmt::Write as _;
 
@@ -10,18 +13,49 @@ use anyhow::{Result, bail};
 /// bytes or with a K, M, G or T suffix (powers of 1000).
 pub const LIMIT_VAR: &str = "MVPM_MEMORY_LIMIT";
 
-/// Bytes a run may use: `MVPM_MEMORY_LIMIT` when set, else the machine's
-/// available memory (`MemAvailable` of /proc/meminfo), else no limit.
-pub fn limit() -> Result<Option<u128>> {
+/// The environment variable that stands for the machine's available
+/// memory (`MemAvailable` of /proc/meminfo otherwise): for a container
+/// whose limit /proc does not show, and for tests.
+pub const AVAILABLE_VAR: &str = "MVPM_MEMORY_AVAILABLE";
+
+/// The share of the available memory a run may take: the rest is the
+/// margin for the estimate's error, the page cache and the other processes.
+pub const HEADROOM_FRACTION: f64 = 0.8;
+
+/// What a run may use, and where the figure comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Limit {
+    pub bytes: u128,
+    /// "8.0 GB MVPM_MEMORY_LIMIT", "19.0 GB allowed (80 % of 23.8 GB available)".
+    pub source: String,
+}
+
+/// Bytes a run may use: `MVPM_MEMORY_LIMIT` when set, else 80 % of the
+/// machine's available memory, else no limit.
+pub fn limit() -> Result<Option<Limit>> {
     if let Ok(text) = std::env::var(LIMIT_VAR) {
-        return parse_size(&text).map(Some);
+        let bytes = parse_size(&text)?;
+        return Ok(Some(Limit { bytes, source: format!("{} {LIMIT_VAR}", human(bytes)) }));
     }
-    let Ok(meminfo) = std::fs::read_to_string("/proc/meminfo") else { return Ok(None) };
-    let available = meminfo.lines().find_map(|line| {
-        let kib = line.strip_prefix("MemAvailable:")?.trim().strip_suffix("kB")?.trim();
-        kib.parse::<u128>().ok().map(|k| k * 1024)
-    });
-    Ok(available)
+    let available = match std::env::var(AVAILABLE_VAR) {
+        Ok(text) => Some(parse_size(&text)?),
+        Err(_) => std::fs::read_to_string("/proc/meminfo").ok().and_then(|meminfo| {
+            meminfo.lines().find_map(|line| {
+                let kib = line.strip_prefix("MemAvailable:")?.trim().strip_suffix("kB")?.trim();
+                kib.parse::<u128>().ok().map(|k| k * 1024)
+            })
+        }),
+    };
+    Ok(available.map(|available| {
+        let bytes = (available as f64 * HEADROOM_FRACTION) as u128;
+        let source = format!(
+            "{} allowed ({:.0} % of {} available)",
+            human(bytes),
+            HEADROOM_FRACTION * 100.0,
+            human(available)
+        );
+        Limit { bytes, source }
+    }))
 }
 
 /// "12.5G", "800M", "1000000" → bytes.
@@ -34,7 +68,9 @@ pub fn parse_size(text: &str) -> Result<u128> {
                 'M' => 1e6,
                 'G' => 1e9,
                 'T' => 1e12,
-                _ => bail!("{LIMIT_VAR}={text}: expected bytes, or a number with K, M, G or T"),
+                _ => bail!(
+                    "{text}: expected bytes, or a number with K, M, G or T ({LIMIT_VAR}, {AVAILABLE_VAR})"
+                ),
             };
             (&text[..at], scale)
         }
@@ -42,7 +78,7 @@ pub fn parse_size(text: &str) -> Result<u128> {
     };
     match number.trim().parse::<f64>() {
         Ok(n) if n.is_finite() && n >= 0.0 => Ok((n * scale) as u128),
-        _ => bail!("{LIMIT_VAR}={text}: expected bytes, or a number with K, M, G or T"),
+        _ => bail!("{text}: expected bytes, or a number with K, M, G or T ({LIMIT_VAR}, {AVAILABLE_VAR})"),
     }
 }
 
@@ -66,20 +102,20 @@ pub struct Part {
 }
 
 /// Refuses when the parts add up to more than the limit, naming the
-/// largest part, its figure and what to lower.
-pub fn check(parts: &[Part]) -> Result<()> {
-    let Some(limit) = limit()? else { return Ok(()) };
+/// largest part, its figure and what to lower. Returns the total and the
+/// limit, for the line a large run prints before it allocates.
+pub fn check(parts: &[Part]) -> Result<(u128, Option<Limit>)> {
+    let limit = limit()?;
     let total: u128 = parts.iter().map(|p| p.bytes).sum();
-    if total <= limit {
-        return Ok(());
-    }
-    let Some(largest) = parts.iter().max_by_key(|p| p.bytes) else { return Ok(()) };
+    let Some(allowed) = limit.as_ref().filter(|l| total > l.bytes) else { return Ok((total, limit)) };
+    let Some(largest) = parts.iter().max_by_key(|p| p.bytes) else { return Ok((total, limit)) };
     let mut message = format!("{} needs {}", largest.what, human(largest.bytes));
     if parts.len() > 1 {
         let _ = write!(message, " of the {} this run needs", human(total));
     }
-    let source = if std::env::var(LIMIT_VAR).is_ok() { LIMIT_VAR } else { "available" };
-    bail!("{message}; {} {source}: lower {}", human(limit), largest.lower)
+    let more =
+        if std::env::var(LIMIT_VAR).is_ok() { String::new() } else { format!(" (or set {LIMIT_VAR})") };
+    bail!("{message}; {}: lower {}{more}", allowed.source, largest.lower)
 }
 
 #[cfg(test)]

@@ -5,13 +5,14 @@ use std::path::Path;
 use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
-use env_grid::{Env, World};
+use env_grid::{Env, EnvConfig, World};
 use learner::LearnedPolicy;
 use mvpm_policy::{Algorithm, Policy};
+use toml::Table;
 
 use crate::args::EnvArgs;
 use crate::config::{build_env, load_grid};
-use crate::train::{ResolvedRun, latest_checkpoint, load_tensors};
+use crate::train::{ResolvedRun, first_differing_row, latest_checkpoint, load_tensors, trained_map};
 
 /// Model cost of a learned policy (paper Fig. 13).
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
@@ -65,34 +66,7 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
             }
             let latest =
                 latest_checkpoint(dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
-            let mut env_config = run.env.clone();
-            if let Some(file) = &env_args.config {
-                let (config, changed) = crate::config::with_config_file(&env_config, file, &env_args.map)?;
-                if !changed.is_empty() {
-                    crate::note!(
-                        "{}: changes {} of the environment {} was trained on",
-                        file.display(),
-                        changed.join(", "),
-                        dir.display()
-                    );
-                }
-                env_config = config;
-            }
-            if let Some(reward) = env_args.reward {
-                env_config.reward = reward;
-            }
-            if let Some(model) = env_args.intruders {
-                env_config.intruders.model = model;
-            }
-            env_config.validate().with_context(|| format!("the environment of {}", dir.display()))?;
-            if !same_file(Path::new(&run.run.map), &env_args.map) {
-                crate::note!(
-                    "{} was trained on {} and is evaluated on {} (a test of how it generalises)",
-                    dir.display(),
-                    run.run.map,
-                    env_args.map.display()
-                );
-            }
+            let env_config = evaluation_env(dir, &run, env_args)?;
             let map = env_args.map.display().to_string();
             let world =
                 Arc::new(World::new(load_grid(&env_args.map)?, env_config).with_context(|| map.clone())?);
@@ -116,10 +90,81 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
     }
 }
 
-/// Whether two paths name the same file (by canonical path when both exist).
-fn same_file(a: &Path, b: &Path) -> bool {
-    match (a.canonicalize(), b.canonicalize()) {
-        (Ok(a), Ok(b)) => a == b,
-        _ => a == b,
+/// The environment a checkpoint is evaluated on: the one it was trained
+/// on, with what the command line sets on top (`--config`'s keys,
+/// `--reward`, `--intruders`). Every setting that differs from training
+/// gets a note naming its source, and one line lists the settings taken
+/// from the checkpoint that the command line alone would have set
+/// otherwise (another map's own horizon, a profile the flags leave out).
+fn evaluation_env(dir: &Path, run: &ResolvedRun, env_args: &EnvArgs) -> Result<EnvConfig> {
+    let trained = &run.env;
+    let mut env_config = trained.clone();
+    let mut sources: Vec<(String, String)> = Vec::new();
+    if let Some(file) = &env_args.config {
+        let (config, changed) = crate::config::with_config_file(&env_config, file, &env_args.map)?;
+        sources.extend(changed.into_iter().map(|key| (key, file.display().to_string())));
+        env_config = config;
     }
+    if let Some(reward) = env_args.reward {
+        env_config.reward = reward;
+        sources.push(("reward".into(), "--reward".into()));
+    }
+    if let Some(model) = env_args.intruders {
+        env_config.intruders.model = model;
+        sources.push(("intruders.model".into(), "--intruders".into()));
+    }
+    env_config.validate().with_context(|| format!("the environment of {}", dir.display()))?;
+    let (was, now) = (Table::try_from(trained)?, Table::try_from(&env_config)?);
+    for key in crate::config::changed_keys(&was, &now) {
+        let source = sources.iter().find(|(k, _)| *k == key).map_or("the command line", |(_, s)| s.as_str());
+        crate::note!(
+            "{source} changes {key} to {} ({} was trained with {})",
+            show(&now, &key),
+            dir.display(),
+            show(&was, &key)
+        );
+    }
+    // What the flags would give without the checkpoint: the evaluated map's
+    // own defaults, --config and the flags.
+    if let Ok(alone) = crate::config::env_config(env_args) {
+        let alone = Table::try_from(&alone)?;
+        let kept: Vec<String> = crate::config::changed_keys(&alone, &now)
+            .into_iter()
+            .map(|key| {
+                format!("{key} = {} (the map and flags alone give {})", show(&now, &key), show(&alone, &key))
+            })
+            .collect();
+        if !kept.is_empty() {
+            crate::note!(
+                "from the checkpoint {}: {}; a --config [env] table sets them",
+                dir.display(),
+                kept.join(", ")
+            );
+        }
+    }
+    let given = std::fs::read(&env_args.map).ok();
+    let differs = match (trained_map(dir, &run.run), &given) {
+        (Some((trained, _)), Some(given)) => first_differing_row(&trained, given).is_some(),
+        _ => true,
+    };
+    if differs {
+        crate::note!(
+            "{} was trained on {} and is evaluated on {} (a test of how it generalises)",
+            dir.display(),
+            run.run.map,
+            env_args.map.display()
+        );
+    }
+    Ok(env_config)
+}
+
+/// The value at dotted `key` of a table, as TOML writes it ("(unset)" when absent).
+fn show(table: &Table, key: &str) -> String {
+    let mut node = Some(table);
+    let mut value = None;
+    for part in key.split('.') {
+        value = node.and_then(|t| t.get(part));
+        node = value.and_then(toml::Value::as_table);
+    }
+    value.map_or_else(|| "(unset)".into(), toml::Value::to_string)
 }

@@ -2,131 +2,15 @@
 //! from two processes in one directory to a flipped byte in a checkpoint,
 //! checked end to end on the `mvpm` binary, each bounded in time.
 
+mod support;
+
 use std::fs;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use std::process::{Command, Stdio};
+use std::time::Duration;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn mvpm() -> Command {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_mvpm"));
-    cmd.current_dir(workspace()).env_remove("MVPM_MEMORY_LIMIT").env_remove("RAYON_NUM_THREADS");
-    cmd
-}
-
-fn run(args: &[&str]) -> Output {
-    mvpm().args(args).output().expect("mvpm runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// Fails with one line, never a panic; returns it.
-fn fails(args: &[&str]) -> String {
-    let out = run(args);
-    let text = stderr(&out);
-    assert!(!out.status.success(), "mvpm {args:?} succeeded: {text}");
-    assert_ne!(out.status.code(), Some(101), "mvpm {args:?} panicked: {text}");
-    assert!(!text.contains("panicked"), "{text}");
-    text.lines().last().unwrap_or_default().to_string()
-}
-
-fn succeeds(args: &[&str]) -> String {
-    let out = run(args);
-    assert!(out.status.success(), "mvpm {args:?} failed: {}", stderr(&out));
-    stderr(&out)
-}
-
-/// A 10×10 map with T = 50 in `dir`: (map path, env config path).
-fn tiny(dir: &Path) -> (String, String) {
-    let map = dir.join("tiny.txt");
-    fs::write(&map, "..........\n..........\n...####...\n..........\n..........\n......#...\n......#...\n..........\n..........\n..........\n").unwrap();
-    let env = dir.join("env.toml");
-    fs::write(&env, "[env]\nhorizon = 50\n").unwrap();
-    (map.to_str().unwrap().into(), env.to_str().unwrap().into())
-}
-
-const TINY_SETS: [&str; 8] = [
-    "train.n_envs=2",
-    "train.buffer_transitions=400",
-    "train.learning_starts=64",
-    "train.batch_size=32",
-    "train.checkpoint_interval=100",
-    "train.eval_interval=0",
-    "train.eval_episodes=1",
-    "train.epsilon_anneal_steps=200",
-];
-
-/// `mvpm train` arguments of a tiny VDN run of `steps` steps into `out`;
-/// a `--set` in `extra` replaces the tiny setting of its key.
-fn train_args(map: &str, env: &str, out: &Path, steps: u64, extra: &[&str]) -> Vec<String> {
-    let mut args: Vec<String> = ["train", "--algo", "vdn", "--map", map, "--agents", "2", "--config", env]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let key = |set: &str| set.split('=').next().unwrap_or_default().to_string();
-    let overridden: Vec<String> = extra.windows(2).filter(|w| w[0] == "--set").map(|w| key(w[1])).collect();
-    for set in TINY_SETS.iter().map(|s| s.to_string()).chain([format!("train.env_steps={steps}")]) {
-        if !overridden.contains(&key(&set)) {
-            args.push("--set".into());
-            args.push(set);
-        }
-    }
-    args.extend(["--out".into(), out.to_str().unwrap().into()]);
-    args.extend(extra.iter().map(|s| s.to_string()));
-    args
-}
-
-fn refs(args: &[String]) -> Vec<&str> {
-    args.iter().map(String::as_str).collect()
-}
-
-fn wait_for(what: &str, limit: Duration, mut ready: impl FnMut() -> bool) {
-    let start = Instant::now();
-    while !ready() {
-        assert!(start.elapsed() < limit, "timed out waiting for {what}");
-        std::thread::sleep(Duration::from_millis(20));
-    }
-}
-
-fn wait_child(child: &mut Child, limit: Duration) -> std::process::ExitStatus {
-    let start = Instant::now();
-    loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            return status;
-        }
-        if start.elapsed() > limit {
-            let _ = child.kill();
-            panic!("process {} did not end within {limit:?}", child.id());
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-}
-
-/// Processes whose command line mentions `needle` (Linux).
-fn processes_with(needle: &str) -> Vec<u32> {
-    let mut found = Vec::new();
-    for entry in fs::read_dir("/proc").unwrap().flatten() {
-        let Ok(pid) = entry.file_name().to_string_lossy().parse::<u32>() else { continue };
-        let Ok(cmdline) = fs::read(entry.path().join("cmdline")) else { continue };
-        let text = String::from_utf8_lossy(&cmdline).replace('\0', " ");
-        if text.contains(needle) && pid != std::process::id() {
-            found.push(pid);
-        }
-    }
-    found
-}
-
-#[allow(unsafe_code)]
-fn signal(pid: u32, signal: i32) {
-    // SAFETY: kill has no memory-safety preconditions.
-    unsafe { libc::kill(pid as libc::pid_t, signal) };
-}
+use support::*;
 
 /// An experiment that runs for a while: map2, 3 agents, smoke budgets raised.
 fn slow_experiment(out: &Path, extra: &[&str]) -> Command {

@@ -26,8 +26,12 @@
 //! nearest to it (a breadth-first search over legal moves from all routes at
 //! once), and that route makes a detour there and back at the attachment
 //! point, in cycle order. Agents without a region (more agents than usable
-//! mega cells, or a map of one-cell corridors with none) patrol a
-//! depth-first tour of every free cell instead. Because every free cell is
+//! mega cells, or a map of one-cell corridors with none) share one tour
+//! instead: the Euler tour of a spanning tree of the free cells, pruned of
+//! the leaves the rest of the tree sees, cut into one piece per agent, each
+//! entered at its nearer end and walked forth and back (on a 49 × 49 maze of
+//! one-cell corridors each agent doing the whole tour on its own saw 63 %
+//! of the cells in T = 1000, the pieces see all of them; `tests/mazes.rs`). Because every free cell is
 //! either seen from a viewpoint on some route or attached to one by a
 //! detour, a lap of the routes sees the whole map, on any map
 //! (`tests/any_map.rs`: random caves, perfect mazes of 1- and 2-wide

@@ -41,7 +41,7 @@ use clap::Args;
 use mvpm_policy::Algorithm;
 use serde::{Deserialize, Serialize};
 
-use crate::args::{EnvArgs, algorithm, named};
+use crate::args::{EnvArgs, MAX_JOBS, MAX_SEEDS, algorithm, check_count, named};
 use crate::files::{DirLock, create_or_read, sweep_temps};
 use crate::signals::{self, Interrupted};
 use grid::{Run, Shard, resolve_map};
@@ -153,13 +153,11 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     }
     let algorithms = if args.algos.is_empty() { Algorithm::table().collect() } else { args.algos.clone() };
     let shard = args.shard.as_deref().map_or(Ok(Shard::ALL), Shard::parse)?;
-    if args.jobs == Some(0) {
-        bail!("--jobs must be at least 1");
+    if let Some(jobs) = args.jobs {
+        check_count("--jobs", jobs as u64, 1, MAX_JOBS)?;
     }
     let seeds = args.seeds.unwrap_or(plan.default_seeds);
-    if seeds == 0 {
-        bail!("--seeds must be at least 1");
-    }
+    check_count("--seeds", seeds, 1, MAX_SEEDS)?;
     let spec = Spec {
         map: map_name,
         map_path: map_path.display().to_string(),
@@ -182,7 +180,7 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
 fn prepare(dir: &Path, spec: &Spec, env: toml::Table) -> Result<()> {
     for sub in ["train", "eval"] {
         let path = dir.join(sub);
-        fs::create_dir_all(&path).with_context(|| format!("cannot create {}", path.display()))?;
+        crate::files::create_dir(&path)?;
     }
     let spec_path = dir.join("experiment.toml");
     if let Some(existing) = create_or_read(&spec_path, toml::to_string(spec)?.as_bytes())? {
@@ -250,7 +248,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
     if args.check {
         return check(&dir, &spec, shard);
     }
-    fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    crate::files::create_dir(&dir)?;
     // One process per shard of a directory; shards of one experiment run side by side.
     let lock_path = dir.join(format!(".lock-shard-{}-of-{}", shard.index, shard.count));
     let _lock = match DirLock::try_acquire(&lock_path)? {

@@ -260,7 +260,7 @@ fn run_one(
             }
             super::status::clear_unrecoverable(dir, run)?;
         }
-        fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+        crate::files::create_dir(&out)?;
         let log_path = out.join("train.log");
         let log = fs::OpenOptions::new()
             .create(true)

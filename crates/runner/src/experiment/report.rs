@@ -62,6 +62,10 @@ pub(super) struct Row {
     pub(super) paper_coverage_rate: Option<f64>,
     pub(super) paper_catch_rate: Option<f64>,
     pub(super) paper_catch_step: Option<f64>,
+    /// Runs of this algorithm not finished yet, left out of the row (a
+    /// partial report); absent when every run is in.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) missing: Vec<String>,
 }
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
@@ -84,7 +88,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     let spec = Spec::load(&spec_path)?;
     let runs = spec.grid();
     let mut by_algorithm: BTreeMap<RunKind, Vec<(Run, EvalFile)>> = BTreeMap::new();
-    let mut missing = Vec::new();
+    let mut missing: BTreeMap<RunKind, Vec<String>> = BTreeMap::new();
     for run in &runs {
         let path = run.eval_path(dir);
         match fs::read_to_string(&path) {
@@ -93,14 +97,24 @@ pub fn report(args: &ReportArgs) -> Result<()> {
                     .with_context(|| format!("{} is malformed", path.display()))?;
                 by_algorithm.entry(run.kind).or_default().push((*run, file));
             }
-            Err(_) => missing.push(run.id()),
+            Err(_) => missing.entry(run.kind).or_default().push(run.id()),
         }
     }
-    if !missing.is_empty() {
-        crate::note!("report: {} run(s) not finished yet, left out: {}", missing.len(), missing.join(", "));
+    let all_missing: Vec<String> = missing.values().flatten().cloned().collect();
+    if !all_missing.is_empty() {
+        crate::note!(
+            "report: {} run(s) not finished yet, left out: {}",
+            all_missing.len(),
+            all_missing.join(", ")
+        );
     }
     let mut rows = Vec::new();
-    for (&kind, files) in &by_algorithm {
+    // The derived order of RunKind is the tables' order.
+    let kinds: std::collections::BTreeSet<RunKind> =
+        by_algorithm.keys().chain(missing.keys()).copied().collect();
+    let no_files = Vec::new();
+    for kind in kinds {
+        let files = by_algorithm.get(&kind).unwrap_or(&no_files);
         let episodes: Vec<&EpisodeSummary> = files.iter().flat_map(|(_, f)| f.per_episode.iter()).collect();
         let est = |f: &dyn Fn(&EpisodeSummary) -> Option<f64>| {
             Estimate::of(&episodes.iter().filter_map(|e| f(e)).collect::<Vec<_>>())
@@ -127,15 +141,16 @@ pub fn report(args: &ReportArgs) -> Result<()> {
             catch_step_ci95: cs.map(|e| e.ci95),
             mean_idleness_mean: idle.map(|e| e.mean),
             mean_idleness_ci95: idle.map(|e| e.ci95),
-            decision_us: files.iter().map(|(_, f)| f.decision_us).sum::<f64>() / files.len() as f64,
+            decision_us: files.iter().map(|(_, f)| f.decision_us).sum::<f64>() / files.len().max(1) as f64,
             agent_params: files.first().and_then(|(_, f)| f.model.as_ref().map(|m| m.agent_params)),
             paper_total_reward: paper[0],
             paper_coverage_rate: paper[1],
             paper_catch_rate: paper[2],
             paper_catch_step: paper[3],
+            missing: missing.remove(&kind).unwrap_or_default(),
         });
     }
-    write_summaries(dir, &spec, &rows)?;
+    write_summaries(dir, &spec, &rows, runs.len())?;
     figures::training(dir, &by_algorithm)?;
     figures::model_cost(dir, &by_algorithm)?;
     figures::episodes(dir, &spec, &by_algorithm)?;
@@ -150,14 +165,20 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(String::new, |x| format!("{x:.digits$}"))
 }
 
-fn write_summaries(dir: &Path, spec: &Spec, rows: &[Row]) -> Result<()> {
+/// Writes summary.csv, .json and .md. A partial report (some runs not
+/// finished) says so in each: rows list their missing runs (`missing` in
+/// the JSON, a `missing_runs` column in the CSV, a line in the Markdown),
+/// and an algorithm none of whose runs finished has a row with 0 runs.
+fn write_summaries(dir: &Path, spec: &Spec, rows: &[Row], n_runs: usize) -> Result<()> {
+    let partial = rows.iter().any(|r| !r.missing.is_empty());
     let mut csv = String::from(
-        "algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,coverage_rate_ci95,catch_rate_mean,catch_rate_ci95,catch_step_mean,catch_step_ci95,mean_idleness_mean,mean_idleness_ci95,decision_us,agent_params,paper_total_reward,paper_coverage_rate,paper_catch_rate,paper_catch_step\n",
+        "algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,coverage_rate_ci95,catch_rate_mean,catch_rate_ci95,catch_step_mean,catch_step_ci95,mean_idleness_mean,mean_idleness_ci95,decision_us,agent_params,paper_total_reward,paper_coverage_rate,paper_catch_rate,paper_catch_step",
     );
+    csv.push_str(if partial { ",missing_runs\n" } else { "\n" });
     for r in rows {
         let o = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
         csv.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.algorithm,
             r.runs,
             r.episodes,
@@ -178,6 +199,11 @@ fn write_summaries(dir: &Path, spec: &Spec, rows: &[Row]) -> Result<()> {
             o(r.paper_catch_rate),
             o(r.paper_catch_step),
         ));
+        if partial {
+            csv.push(',');
+            csv.push_str(&r.missing.join(" "));
+        }
+        csv.push('\n');
     }
     write_atomic(&dir.join("summary.csv"), csv.as_bytes())?;
     write_atomic(&dir.join("summary.json"), serde_json::to_string_pretty(rows)?.as_bytes())?;
@@ -198,6 +224,14 @@ fn write_summaries(dir: &Path, spec: &Spec, rows: &[Row]) -> Result<()> {
         spec.eval_episodes,
         spec.eval_seed
     );
+    if partial {
+        let missing: Vec<&str> = rows.iter().flat_map(|r| r.missing.iter().map(String::as_str)).collect();
+        md.push_str(&format!(
+            "**Partial report:** {} of {n_runs} runs are not finished and are left out: {}.\n\n",
+            missing.len(),
+            missing.join(", ")
+        ));
+    }
     md.push_str("| algorithm | episodes | total reward | coverage rate | catch rate | catch step | mean idleness | paper reward | paper coverage | paper catch rate | paper catch step |\n");
     md.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for r in rows {

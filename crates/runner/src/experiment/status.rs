@@ -57,13 +57,25 @@ pub fn todo(dir: &Path, spec: &Spec, run: &Run) -> Option<String> {
 }
 
 /// Before training a run again: a training directory none of whose
-/// checkpoints verifies cannot be resumed, so it is cleared to start over.
+/// checkpoints can be resumed from (none verifies, or none has its replay
+/// buffer and the metrics rows it accounts for) is cleared to start over.
 pub fn clear_unrecoverable(dir: &Path, run: &Run) -> Result<()> {
     let out = run.train_dir(dir);
     let found = train::checkpoint_dirs(&out)?;
-    if found.is_empty() || found.iter().any(|c| train::verify_checkpoint(c).is_ok()) {
+    if found.is_empty() {
         return Ok(());
     }
-    crate::note!("{}: no checkpoint verifies; training it again from scratch", out.display());
+    let mut why = String::new();
+    for checkpoint in &found {
+        match train::resumable(&out, checkpoint) {
+            Ok(()) => return Ok(()),
+            Err(err) if why.is_empty() => why = format!("{err:#}"),
+            Err(_) => {}
+        }
+    }
+    crate::note!(
+        "{}: no checkpoint can be resumed from ({why}); training it again from scratch",
+        out.display()
+    );
     fs::remove_dir_all(&out).with_context(|| format!("cannot remove {}", out.display()))
 }

@@ -136,8 +136,11 @@ fn load_dir(dir: &Path) -> Result<(CellSpec, Vec<Row>)> {
     let summary_path = dir.join("summary.json");
     let text = fs::read_to_string(&summary_path)
         .with_context(|| format!("cannot read {}", summary_path.display()))?;
-    let rows: Vec<Row> =
+    let mut rows: Vec<Row> =
         serde_json::from_str(&text).with_context(|| format!("{} is malformed", summary_path.display()))?;
+    // An algorithm none of whose runs finished has nothing to show, and
+    // must not hide its row from another directory of the same cell.
+    rows.retain(|row| row.runs > 0);
     Ok((spec, rows))
 }
 
@@ -219,7 +222,7 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
     }
     claims_by_outcome(&mut md, &checked)?;
     if let Some(out) = out {
-        fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+        crate::files::create_dir(&out)?;
         let mut pictures = Vec::new();
         for profile in &profiles {
             for metric in [Metric::TotalReward, Metric::CatchRate] {

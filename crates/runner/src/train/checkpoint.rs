@@ -38,10 +38,30 @@ impl MetricsPrefix {
         MetricsPrefix { bytes: text.len() as u64, rows, crc32: crc32fast::hash(text) }
     }
 
-    /// Rewrites `path` to exactly this prefix (atomically), or says why it
-    /// cannot: the file is shorter, or its first bytes are not those recorded.
-    pub fn restore(&self, path: &Path) -> Result<()> {
+    /// Whether `path` holds exactly this prefix and nothing after it (a
+    /// finished run's metrics); the error says how it differs.
+    pub fn check_whole(&self, path: &Path) -> Result<()> {
         let text = fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+        if text.len() as u64 != self.bytes || crc32fast::hash(&text) != self.crc32 {
+            let rows = MetricsPrefix::of(&text).rows;
+            bail!(
+                "{} holds {rows} rows ({} bytes) but the last checkpoint accounts for {} rows ({} bytes): the file was cut or changed",
+                path.display(),
+                text.len(),
+                self.rows,
+                self.bytes
+            );
+        }
+        Ok(())
+    }
+
+    /// Whether `path` starts with this prefix (what [`restore`](Self::restore)
+    /// needs), without changing it.
+    pub fn check_start(&self, path: &Path) -> Result<()> {
+        self.check_text(path, &fs::read(path).with_context(|| format!("cannot read {}", path.display()))?)
+    }
+
+    fn check_text(&self, path: &Path, text: &[u8]) -> Result<()> {
         let n = self.bytes as usize;
         if text.len() < n {
             bail!(
@@ -58,6 +78,15 @@ impl MetricsPrefix {
                 self.rows
             );
         }
+        Ok(())
+    }
+
+    /// Rewrites `path` to exactly this prefix (atomically), or says why it
+    /// cannot: the file is shorter, or its first bytes are not those recorded.
+    pub fn restore(&self, path: &Path) -> Result<()> {
+        let text = fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+        self.check_text(path, &text)?;
+        let n = self.bytes as usize;
         if text.len() > n {
             // Rows written after the checkpoint are produced again.
             write_atomic(path, &text[..n])?;
@@ -180,15 +209,19 @@ pub fn save_checkpoint(
     wall_s: f64,
 ) -> Result<PathBuf> {
     let root = dir.join("checkpoints");
-    fs::create_dir_all(&root).with_context(|| format!("cannot create {}", root.display()))?;
+    crate::files::create_dir(&root)?;
     let name = format!("{:012}", trainer.env_steps());
     let final_dir = root.join(&name);
     write_atomic_with(&final_dir, |tmp| {
         fs::create_dir(tmp)?;
-        let tensors = trainer.checkpoint_tensors()?;
-        candle_core::safetensors::save(tensors.as_map(), tmp.join("model.safetensors"))?;
         let state = CheckpointState { trainer: trainer.state(), metrics, wall_s };
         fs::write(tmp.join("state.json"), serde_json::to_string_pretty(&state)?)?;
+        let tensors = trainer.checkpoint_tensors()?;
+        let model = tmp.join("model.safetensors");
+        candle_core::safetensors::save(tensors.as_map(), &model)?;
+        // safetensors writes through a private temporary file (mode 0600);
+        // the model gets the mode every other file gets under the user's umask.
+        fs::set_permissions(&model, fs::metadata(tmp.join("state.json"))?.permissions())?;
         let mut replay = BufWriter::new(fs::File::create(tmp.join(REPLAY))?);
         trainer.replay().write_to(&mut replay)?;
         replay.flush()?;
@@ -203,6 +236,17 @@ pub fn save_checkpoint(
     Ok(final_dir)
 }
 
+/// Whether training can continue from `checkpoint` of run `dir`: it
+/// verifies, still has its replay buffer, and `metrics.csv` starts with
+/// the rows it accounts for. The error says what is missing.
+pub fn resumable(dir: &Path, checkpoint: &Path) -> Result<()> {
+    verify(checkpoint)?;
+    if !checkpoint.join(REPLAY).exists() {
+        bail!("{} has no replay buffer (dropped when the run finished)", checkpoint.display());
+    }
+    read_state(checkpoint)?.metrics.check_start(&dir.join("metrics.csv"))
+}
+
 /// Drops the replay buffer from a finished run's checkpoint (its bulk, not
 /// needed to evaluate) and rewrites the manifest without it.
 pub fn drop_replay(checkpoint: &Path) -> Result<()> {
@@ -214,11 +258,34 @@ pub fn drop_replay(checkpoint: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The tensors of a checkpoint (verify it first).
+/// The tensors of a checkpoint (verify it first). A NaN or infinite value
+/// is refused, naming the tensor: the manifest only proves the file is the
+/// one written, and a diverged or hand-edited model must not be evaluated
+/// or trained on as if it were sound.
 pub fn load_tensors(checkpoint: &Path) -> Result<CheckpointTensors> {
     let path = checkpoint.join("model.safetensors");
     let tensors = candle_core::safetensors::load(&path, &Device::Cpu)
         .with_context(|| format!("cannot read {}", path.display()))?;
+    let mut names: Vec<&String> = tensors.keys().collect();
+    names.sort();
+    for name in names {
+        let tensor = &tensors[name];
+        if !tensor.dtype().is_float() {
+            continue;
+        }
+        let values = tensor
+            .flatten_all()
+            .and_then(|t| t.to_dtype(candle_core::DType::F64))
+            .and_then(|t| t.to_vec1::<f64>())
+            .with_context(|| format!("cannot read tensor {name} of {}", path.display()))?;
+        if let Some(at) = values.iter().position(|v| !v.is_finite()) {
+            bail!(
+                "{}: tensor {name} holds a non-finite value ({} at index {at}); refusing to use it",
+                path.display(),
+                values[at]
+            );
+        }
+    }
     Ok(CheckpointTensors::from_map(tensors))
 }
 

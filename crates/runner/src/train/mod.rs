@@ -34,10 +34,10 @@ use crate::files::{DirLock, sweep_temps, write_atomic};
 use crate::signals::{self, Interrupted};
 use checkpoint::{MetricsPrefix, checkpoints, drop_replay, read_state, restore, save_checkpoint, verify};
 pub use checkpoint::{
-    checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, verify as verify_checkpoint,
+    checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, resumable, verify as verify_checkpoint,
 };
 use progress::Progress;
-pub use resolve::ResolvedRun;
+pub use resolve::{MAP_FILE, ResolvedRun, first_differing_row, trained_map};
 
 #[derive(Debug, Args)]
 pub struct TrainArgs {
@@ -75,7 +75,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let grid = load_grid(&args.env.map)?;
     let world = Arc::new(World::new(grid, resolved.env.clone()).with_context(|| resolved.run.map.clone())?);
     preflight::check(&resolved.learner, &world, args.env.agents)?;
-    fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    crate::files::create_dir(&out)?;
     let _lock = DirLock::acquire_dir(out)?;
     sweep_temps(out)?;
     sweep_temps(&out.join("checkpoints"))?;
@@ -96,19 +96,37 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     }
     let mut trainer = Trainer::new(resolved.learner.clone(), world, args.env.agents, args.seed)
         .with_context(|| format!("--agents {} on {}", args.env.agents, resolved.run.map))?;
+    // Building the networks and reading a checkpoint can take a while on a
+    // large map: a stop asked for meanwhile is honoured before training.
+    if signals::received().is_some() {
+        return Err(stopped(format!("{} stopped before training began", out.display())));
+    }
     report_sizes(&trainer, &resolved)?;
     let wall_offset = resume_point(&mut trainer, out)?;
+    if signals::received().is_some() {
+        return Err(stopped(format!("{} stopped before training went on", out.display())));
+    }
     train_to_budget(args, &resolved, &mut trainer, wall_offset)?;
     finish(args, &trainer)
 }
 
-/// Writes `config.toml` for a new run, or checks the stored one: the same
-/// config, or (with `--resume`) only a larger `train.env_steps`, which
-/// extends the run. Any other difference is refused, naming the key.
+/// The error of a run stopped by the signal received, saying where it stands.
+fn stopped(what: String) -> anyhow::Error {
+    Interrupted { signal: signals::received().unwrap_or(libc::SIGTERM), what }.into()
+}
+
+/// Writes `config.toml` (and the map's copy, `map.txt`) for a new run, or
+/// checks the stored one: the same map contents under whatever path, the
+/// same config, or (with `--resume`) only a larger `train.env_steps`, which
+/// extends the run. Any other difference is refused, naming the key or the
+/// first differing row of the map.
 fn settle_config(args: &TrainArgs, resolved: &ResolvedRun) -> Result<()> {
     let out = &args.out;
     let config_path = out.join("config.toml");
+    let map_text = fs::read(&args.env.map)
+        .with_context(|| format!("cannot read map file {}", args.env.map.display()))?;
     if !config_path.exists() {
+        write_atomic(&out.join(MAP_FILE), &map_text)?;
         return write_atomic(&config_path, resolved.to_toml()?.as_bytes());
     }
     if !args.resume {
@@ -118,17 +136,41 @@ fn settle_config(args: &TrainArgs, resolved: &ResolvedRun) -> Result<()> {
         );
     }
     let stored = ResolvedRun::load(out)?;
-    if stored == *resolved {
+    match trained_map(out, &stored.run) {
+        Some((trained, source)) => {
+            if let Some((row, was, now)) = first_differing_row(&trained, &map_text) {
+                bail!(
+                    "--map {}: row {row} is `{now}` but the run in {} was trained with `{was}` there ({source}); refusing to resume on another map (choose another --out)",
+                    args.env.map.display(),
+                    out.display()
+                );
+            }
+        }
+        None => note!(
+            "{}: the run keeps no copy of its map and {} is not readable: the map's contents cannot be checked",
+            out.display(),
+            stored.run.map
+        ),
+    }
+    // The map is the same file whatever its path is spelled: the stored
+    // spelling stays, and a run from before copies were kept gets one.
+    let mut given = resolved.clone();
+    given.run.map.clone_from(&stored.run.map);
+    given.run.map_crc32 = stored.run.map_crc32;
+    if !out.join(MAP_FILE).exists() {
+        write_atomic(&out.join(MAP_FILE), &map_text)?;
+    }
+    if stored == given {
         return Ok(());
     }
-    let (old, new) = (stored.learner.train.env_steps, resolved.learner.train.env_steps);
+    let (old, new) = (stored.learner.train.env_steps, given.learner.train.env_steps);
     let mut extended = stored.clone();
     extended.learner.train.env_steps = new;
-    if extended == *resolved && new > old {
+    if extended == given && new > old {
         note!("{}: extending the run from {old} to {new} environment steps", out.display());
-        return write_atomic(&config_path, resolved.to_toml()?.as_bytes());
+        return write_atomic(&config_path, extended.to_toml()?.as_bytes());
     }
-    let (key, was, now) = resolve::first_difference(&stored.to_table()?, &resolved.to_table()?)
+    let (key, was, now) = resolve::first_difference(&stored.to_table()?, &given.to_table()?)
         .unwrap_or_else(|| ("config".into(), "?".into(), "?".into()));
     let hint = if key == "train.env_steps" { " (a finished run can be extended, not shortened)" } else { "" };
     bail!(
@@ -138,17 +180,19 @@ fn settle_config(args: &TrainArgs, resolved: &ResolvedRun) -> Result<()> {
 }
 
 /// Whether a run with `DONE` really is finished: its newest checkpoint
-/// verifies and holds the whole budget. The error says why not.
+/// verifies and holds the whole budget, and `metrics.csv` is exactly the
+/// rows that checkpoint accounts for. The error says why not.
 pub fn finished(dir: &Path, budget: u64) -> Result<()> {
     let Some(newest) = checkpoints(dir)?.into_iter().next() else {
         bail!("DONE is there but no checkpoint is");
     };
     verify(&newest)?;
-    let steps = read_state(&newest)?.trainer.env_steps;
+    let state = read_state(&newest)?;
+    let steps = state.trainer.env_steps;
     if steps < budget {
         bail!("its last checkpoint holds {steps} of the {budget} environment steps");
     }
-    Ok(())
+    state.metrics.check_whole(&dir.join("metrics.csv"))
 }
 
 /// Restores `trainer` from the newest checkpoint that verifies (falling back
@@ -164,7 +208,12 @@ fn resume_point(trainer: &mut Trainer, out: &Path) -> Result<f64> {
     }
     let mut failures = Vec::new();
     for checkpoint in &found {
-        let attempt = verify(checkpoint).and_then(|()| restore(trainer, checkpoint));
+        // The metrics are checked before the trainer is touched, so a
+        // checkpoint whose rows were cut away falls back to an older one.
+        let attempt = verify(checkpoint)
+            .and_then(|()| read_state(checkpoint))
+            .and_then(|state| state.metrics.check_start(&metrics_path))
+            .and_then(|()| restore(trainer, checkpoint));
         match attempt {
             Ok(state) => {
                 state.metrics.restore(&metrics_path)?;
@@ -202,8 +251,26 @@ fn train_to_budget(
     let start = Instant::now();
     let mut last_checkpoint = trainer.env_steps();
     let interval = resolved.learner.train.checkpoint_interval.max(1);
+    trainer.set_stop(|| signals::received().is_some());
     while !trainer.is_done() {
-        let rows = trainer.train_batch()?;
+        let rows = match trainer.train_batch() {
+            Ok(rows) => rows,
+            Err(learner::LearnerError::Stopped { .. }) => {
+                // Mid-batch: the partial batch is abandoned, and the last
+                // checkpoint (with the rows it accounts for) is where
+                // `--resume` continues, exactly.
+                let from = if checkpoints(out)?.is_empty() {
+                    "starts it afresh (no checkpoint yet)".to_string()
+                } else {
+                    format!("continues from its last checkpoint, at {last_checkpoint} environment steps")
+                };
+                return Err(stopped(format!(
+                    "{} stopped inside a batch; `mvpm train ... --resume` {from}",
+                    out.display()
+                )));
+            }
+            Err(err) => return Err(err.into()),
+        };
         let wall_s = wall_offset + start.elapsed().as_secs_f64();
         let text: String = rows.iter().map(|row| csv_row(row, wall_s)).collect();
         metrics.write_all(text.as_bytes()).and_then(|()| metrics.flush()).with_context(write_error)?;

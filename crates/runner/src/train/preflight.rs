@@ -43,7 +43,7 @@ pub fn check(config: &LearnerConfig, world: &World, n_agents: usize) -> Result<(
             "train.buffer_transitions",
         )
     };
-    memory::check(&[
+    let (total, limit) = memory::check(&[
         Part { what, bytes: replay, lower },
         Part {
             what: format!("the networks ({} agent parameters, {mixer_params} mixer)", agent_params),
@@ -56,5 +56,14 @@ pub fn check(config: &LearnerConfig, world: &World, n_agents: usize) -> Result<(
             lower: "train.batch_size",
         },
         Part { what: format!("{} environments", t.n_envs), bytes: envs, lower: "train.n_envs" },
-    ])
+    ])?;
+    // Allocating (and zeroing) gigabytes takes a while: say so first.
+    if total >= LARGE {
+        let of = limit.map_or_else(String::new, |l| format!(" of {}", l.source));
+        crate::note!("allocating about {}{of}", memory::human(total));
+    }
+    Ok(())
 }
+
+/// Runs past this size say what they allocate before they do.
+const LARGE: u128 = 1_000_000_000;

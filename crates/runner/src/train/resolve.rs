@@ -27,9 +27,47 @@ pub fn default_config(algo: LearnerAlgorithm) -> &'static str {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunInfo {
+    /// The map file as given to `--map` (where it was, not what it held:
+    /// that is `map.txt` of the run directory).
     pub map: String,
+    /// CRC-32 of the map file's bytes when training started (absent from
+    /// runs made before the map was kept).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map_crc32: Option<u32>,
     pub n_agents: usize,
+    /// TOML integers are i64: a seed above `i64::MAX` is stored as a string.
+    #[serde(with = "seed_in_toml")]
     pub seed: u64,
+}
+
+/// Every u64 is a seed (`--seed 18446744073709551615` as well), but TOML
+/// has no integers above `i64::MAX`: those are written as decimal strings,
+/// and both forms are read back.
+mod seed_in_toml {
+    use serde::{Deserialize, Deserializer, Serializer, de::Error};
+
+    pub fn serialize<S: Serializer>(seed: &u64, out: S) -> Result<S::Ok, S::Error> {
+        match i64::try_from(*seed) {
+            Ok(fits) => out.serialize_i64(fits),
+            Err(_) => out.serialize_str(&seed.to_string()),
+        }
+    }
+
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Stored {
+        Integer(u64),
+        Text(String),
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(input: D) -> Result<u64, D::Error> {
+        match Stored::deserialize(input)? {
+            Stored::Integer(seed) => Ok(seed),
+            Stored::Text(text) => {
+                text.parse().map_err(|_| D::Error::custom(format!("seed `{text}` is not a u64")))
+            }
+        }
+    }
 }
 
 /// A resolved run config: what `config.toml` holds.
@@ -67,6 +105,36 @@ impl ResolvedRun {
             .map_err(|e| anyhow::anyhow!("{}: [run]: {}", path.display(), e.message().trim()))?;
         Ok(ResolvedRun { learner, env, run })
     }
+}
+
+/// The copy of the map a run keeps beside its `config.toml`.
+pub const MAP_FILE: &str = "map.txt";
+
+/// The map run `dir` was trained on: its kept copy, or (for a run made
+/// before copies were kept) the file its `[run] map` names, when readable.
+pub fn trained_map(dir: &Path, run: &RunInfo) -> Option<(Vec<u8>, String)> {
+    let kept = dir.join(MAP_FILE);
+    match std::fs::read(&kept) {
+        Ok(bytes) => Some((bytes, kept.display().to_string())),
+        Err(_) => std::fs::read(&run.map).ok().map(|bytes| (bytes, run.map.clone())),
+    }
+}
+
+/// The first row (1-based) where two maps differ, with both rows; `None`
+/// when they hold the same rows (line endings and trailing blanks aside).
+pub fn first_differing_row(a: &[u8], b: &[u8]) -> Option<(usize, String, String)> {
+    let rows = |bytes: &[u8]| -> Vec<String> {
+        let text = String::from_utf8_lossy(bytes);
+        let mut rows: Vec<String> = text.lines().map(|l| l.trim_end().to_string()).collect();
+        while rows.last().is_some_and(String::is_empty) {
+            rows.pop();
+        }
+        rows
+    };
+    let (a, b) = (rows(a), rows(b));
+    let n = a.len().max(b.len());
+    let at = |rows: &[String], i: usize| rows.get(i).cloned().unwrap_or_else(|| "(no row)".into());
+    (0..n).find(|&i| a.get(i) != b.get(i)).map(|i| (i + 1, at(&a, i), at(&b, i)))
 }
 
 /// `--set table.key=value`: the value is read as TOML, or as a string when
@@ -149,7 +217,12 @@ fn build(args: &TrainArgs, mut table: Table) -> Result<ResolvedRun> {
     Ok(ResolvedRun {
         learner,
         env,
-        run: RunInfo { map: args.env.map.display().to_string(), n_agents: args.env.agents, seed: args.seed },
+        run: RunInfo {
+            map: args.env.map.display().to_string(),
+            map_crc32: std::fs::read(&args.env.map).ok().map(|bytes| crc32fast::hash(&bytes)),
+            n_agents: args.env.agents,
+            seed: args.seed,
+        },
     })
 }
 
@@ -227,6 +300,24 @@ mod tests {
         let err = check_sets(&sets(&["algo=vdn"]), LearnerAlgorithm::Qmix).unwrap_err();
         assert!(err.to_string().contains("--algo qmix"));
         check_sets(&sets(&["algo=qmix", "train.lr=0.1"]), LearnerAlgorithm::Qmix).unwrap();
+    }
+
+    #[test]
+    fn every_u64_seed_round_trips_through_toml() {
+        for seed in [0, 7, i64::MAX as u64, i64::MAX as u64 + 1, u64::MAX] {
+            let info = RunInfo { map: "maps/map2.txt".into(), map_crc32: Some(7), n_agents: 3, seed };
+            let text = toml::to_string(&info).unwrap();
+            assert_eq!(toml::from_str::<RunInfo>(&text).unwrap(), info, "{text}");
+        }
+        let small = RunInfo { map: "m".into(), map_crc32: None, n_agents: 1, seed: 5 };
+        assert!(toml::to_string(&small).unwrap().contains("seed = 5"));
+    }
+
+    #[test]
+    fn maps_compare_by_rows() {
+        assert_eq!(first_differing_row(b"..#\n...\n", b"..#\r\n...   \n\n"), None);
+        assert_eq!(first_differing_row(b"..#\n...\n", b"..#\n.#.\n"), Some((2, "...".into(), ".#.".into())));
+        assert_eq!(first_differing_row(b"..\n", b"..\n..\n"), Some((2, "(no row)".into(), "..".into())));
     }
 
     #[test]
