@@ -110,6 +110,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     finish(args, &trainer)
 }
 
+/// The largest replay buffer written in a checkpoint on the way out of a
+/// stop (about a second of writing and flushing).
+const QUICK_CHECKPOINT_BYTES: usize = 64 << 20;
+
 /// The error of a run stopped by the signal received, saying where it stands.
 fn stopped(what: String) -> anyhow::Error {
     Interrupted { signal: signals::received().unwrap_or(libc::SIGTERM), what }.into()
@@ -277,21 +281,22 @@ fn train_to_budget(
         progress.update(trainer.env_steps(), rows.last());
         let interrupted = signals::received();
         let due = trainer.is_done() || trainer.env_steps() - last_checkpoint >= interval;
-        if due || (interrupted.is_some() && trainer.env_steps() > last_checkpoint) {
+        // On the way out a checkpoint is written only when it is quick to
+        // write: a stop must take seconds, and a replay buffer of gigabytes
+        // takes longer to flush (the last checkpoint stays the resume point).
+        let quick = trainer.replay().heap_bytes() <= QUICK_CHECKPOINT_BYTES;
+        if due || (interrupted.is_some() && quick && trainer.env_steps() > last_checkpoint) {
             let prefix = MetricsPrefix::of(&fs::read(&metrics_path).with_context(write_error)?);
             save_checkpoint(trainer, out, prefix, wall_s)?;
             last_checkpoint = trainer.env_steps();
         }
         if let Some(signal) = interrupted {
-            return Err(Interrupted {
-                signal,
-                what: format!(
-                    "{} checkpointed at {} environment steps; `mvpm train ... --resume` continues it",
-                    out.display(),
-                    trainer.env_steps()
-                ),
-            }
-            .into());
+            let what = if last_checkpoint == trainer.env_steps() {
+                format!("{} checkpointed at {last_checkpoint} environment steps", out.display())
+            } else {
+                format!("{} stopped; its last checkpoint is at {last_checkpoint} environment steps", out.display())
+            };
+            return Err(Interrupted { signal, what: format!("{what}; `mvpm train ... --resume` continues it") }.into());
         }
     }
     progress.finish();
