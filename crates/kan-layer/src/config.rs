@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use candle_core::{DType, Device};
+
 use crate::KanError;
 
 /// The activation of the base branch, SiLU in efficient-kan.
@@ -222,5 +224,32 @@ impl KanConfig {
         let h = (hi - lo) / self.grid_size as f64;
         let k = self.spline_order as i64;
         (-k..=self.grid_size as i64 + k).map(|i| i as f64 * h + lo).collect()
+    }
+}
+
+/// The checks every constructor makes before touching a tensor.
+pub(crate) fn check_build(
+    config: &KanConfig,
+    widths: &[usize],
+    dtype: DType,
+    device: &Device,
+) -> Result<(), KanError> {
+    config.validate()?;
+    if widths.len() < 2 {
+        return Err(KanError::Widths {
+            widths: widths.to_vec(),
+            reason: "a KAN needs at least two widths (input and output)",
+        });
+    }
+    if widths.contains(&0) {
+        return Err(KanError::Widths { widths: widths.to_vec(), reason: "every width must be at least 1" });
+    }
+    if !matches!(dtype, DType::F32 | DType::F64) {
+        return Err(KanError::UnsupportedDtype(dtype));
+    }
+    match device {
+        Device::Cpu => Ok(()),
+        Device::Cuda(_) => Err(KanError::UnsupportedDevice("CUDA".into())),
+        Device::Metal(_) => Err(KanError::UnsupportedDevice("Metal".into())),
     }
 }

@@ -8,33 +8,7 @@ use candle_core::{CpuStorage, CustomOp1, Layout, Result, Shape, Tensor};
 
 use crate::BaseActivation;
 use crate::bases::{LayerKnots, MAX_NONZERO};
-
-/// Runs `work(first_row, xs, out)` over row blocks of `xs` ([rows, n_in]) and
-/// `out` ([rows, out_width]), on several threads when the batch is large
-/// enough to pay for them; a single decision stays on the calling thread.
-pub(crate) fn for_row_blocks<T: Sync, U: Send>(
-    xs: &[T],
-    out: &mut [U],
-    n_in: usize,
-    out_width: usize,
-    work: impl Fn(&[T], &mut [U]) + Sync,
-) {
-    let rows = xs.len() / n_in.max(1);
-    let n_threads =
-        if xs.len() >= 16_384 { candle_core::utils::get_num_threads().clamp(1, rows.max(1)) } else { 1 };
-    if n_threads == 1 {
-        work(xs, out);
-        return;
-    }
-    let rows_per_thread = rows.div_ceil(n_threads);
-    std::thread::scope(|scope| {
-        let blocks = xs.chunks(rows_per_thread * n_in).zip(out.chunks_mut(rows_per_thread * out_width));
-        for (x_block, out_block) in blocks {
-            let work = &work;
-            scope.spawn(move || work(x_block, out_block));
-        }
-    });
-}
+use crate::layout::for_row_blocks;
 
 /// The fused feature op: x [batch, in] → [batch, in, G+k+1], per input the
 /// base activation followed by the G+k B-spline bases, of which at most k+1
@@ -94,7 +68,7 @@ impl CustomOp1 for KanFeatures {
         };
         let out = match storage {
             CpuStorage::F32(v) => CpuStorage::F32(
-                crate::simd::uniform_cubic_features(&self.knots, self.activation, &v[start..end])
+                crate::cubic::uniform_cubic_features(&self.knots, self.activation, &v[start..end])
                     .unwrap_or_else(|| self.fill(&v[start..end], f64::from, |x| x as f32)),
             ),
             CpuStorage::F64(v) => CpuStorage::F64(self.fill(&v[start..end], |x| x, |x| x)),

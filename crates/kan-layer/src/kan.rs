@@ -8,7 +8,7 @@ use candle_nn::VarBuilder;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::linear::check_build;
+use crate::config::check_build;
 use crate::{KanConfig, KanError, KanLinear, KanLinearSnapshot};
 
 /// The name of the tensor in a [`Kan::save`] file that holds the config and

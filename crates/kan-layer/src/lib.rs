@@ -17,11 +17,13 @@
 
 mod bases;
 mod config;
+mod cubic;
 mod error;
 mod features;
 mod fit;
 mod kan;
 mod kernel;
+mod layout;
 mod linear;
 mod product;
 #[allow(unsafe_code)]

@@ -2,11 +2,12 @@
 
 use std::sync::Mutex;
 
-use candle_core::{D, DType, Device, Module, Tensor, Var};
+use candle_core::{D, DType, Module, Tensor, Var};
 use candle_nn::{Init, VarBuilder};
 use rand::Rng;
 
 use crate::bases::LayerKnots;
+use crate::config::check_build;
 use crate::features::{KanFeatures, fused_features, reference_features};
 use crate::fit::{curve_to_coeff, dense_bases, kaiming_uniform};
 use crate::kernel::KanKernel;
@@ -65,33 +66,6 @@ impl Clone for KanLinear {
 
 /// Where a constructor's variables come from: shape and name to variable.
 type VarSource<'a> = dyn Fn(Vec<usize>, &str) -> Result<Var, KanError> + 'a;
-
-/// The checks every constructor makes before touching a tensor.
-pub(crate) fn check_build(
-    config: &KanConfig,
-    widths: &[usize],
-    dtype: DType,
-    device: &Device,
-) -> Result<(), KanError> {
-    config.validate()?;
-    if widths.len() < 2 {
-        return Err(KanError::Widths {
-            widths: widths.to_vec(),
-            reason: "a KAN needs at least two widths (input and output)",
-        });
-    }
-    if widths.contains(&0) {
-        return Err(KanError::Widths { widths: widths.to_vec(), reason: "every width must be at least 1" });
-    }
-    if !matches!(dtype, DType::F32 | DType::F64) {
-        return Err(KanError::UnsupportedDtype(dtype));
-    }
-    match device {
-        Device::Cpu => Ok(()),
-        Device::Cuda(_) => Err(KanError::UnsupportedDevice("CUDA".into())),
-        Device::Metal(_) => Err(KanError::UnsupportedDevice("Metal".into())),
-    }
-}
 
 impl KanLinear {
     /// The layer whose tensors `vb` holds (a VarMap, safetensors, tensors

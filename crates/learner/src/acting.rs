@@ -24,6 +24,16 @@ pub fn masked_argmax(q: &[f32], avail: &[u8], out: &mut [u32]) {
     }
 }
 
+/// Double Q-learning's bootstrap values: per row (`rows × 9` inputs), the
+/// target network's value of the action the online network ranks best
+/// among the available ones.
+pub fn double_q_values(next_online: &[f32], next_target: &[f32], next_avail: &[u8]) -> Vec<f32> {
+    let rows = next_online.len() / N_ACTIONS;
+    let mut best = vec![0u32; rows];
+    masked_argmax(next_online, next_avail, &mut best);
+    best.iter().enumerate().map(|(row, &a)| next_target[row * N_ACTIONS + a as usize]).collect()
+}
+
 /// Action values of a batch of observations as a flat `rows × 9` vector.
 pub(crate) fn q_values(agent: &dyn AgentNetwork, obs: &[f32], rows: usize) -> candle_core::Result<Vec<f32>> {
     let obs_len = obs.len() / rows.max(1);

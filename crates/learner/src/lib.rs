@@ -37,11 +37,13 @@ mod checkpoint;
 mod config;
 mod error;
 mod fast;
+mod learners;
 mod policy;
 mod replay;
+mod stats;
 mod trainer;
 
-pub use acting::masked_argmax;
+pub use acting::{double_q_values, masked_argmax};
 pub use adam::Adam;
 pub use agent::{
     AgentNetwork, KanAgent, MlpAgent, agent_widths, build_agent, kan_config, kan_params, mlp_params,
@@ -52,4 +54,6 @@ pub use error::LearnerError;
 pub use mvpm_policy::LearnerAlgorithm;
 pub use policy::LearnedPolicy;
 pub use replay::{ReplayBuffer, ReplayShape, Sample};
-pub use trainer::{EpisodeRow, RngState, Trainer, TrainerState, UpdateStats, double_q_values};
+pub use learners::NetworkSizes;
+pub use stats::UpdateStats;
+pub use trainer::{EpisodeRow, RngState, Trainer, TrainerState};

@@ -83,17 +83,25 @@ fn targets_are_copied_every_interval() {
     config.train.learning_starts = usize::MAX;
     let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
     trainer.train_batch().unwrap();
-    let obs = candle_core::Tensor::ones(
-        (3, trainer.agent().unwrap().widths()[0]),
-        candle_core::DType::F32,
-        &candle_core::Device::Cpu,
-    )
-    .unwrap();
+    // The online and target agents hold the same weights (names past the
+    // `online.` / `target.` prefix).
     let same = |t: &Trainer| {
-        let a = t.agent().unwrap().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
-        let b =
-            t.target_agent().unwrap().forward(&obs).unwrap().flatten_all().unwrap().to_vec1::<f32>().unwrap();
-        a == b
+        let tensors = t.checkpoint_tensors().unwrap();
+        let values = |network: &str| {
+            let mut named: Vec<(String, Vec<f32>)> = tensors
+                .as_map()
+                .iter()
+                .filter_map(|(name, tensor)| {
+                    let rest = name.strip_prefix(network)?.strip_prefix(".agent.")?;
+                    Some((rest.to_string(), tensor.flatten_all().unwrap().to_vec1::<f32>().unwrap()))
+                })
+                .collect();
+            named.sort_by(|a, b| a.0.cmp(&b.0));
+            named
+        };
+        let (online, target) = (values("online"), values("target"));
+        assert!(!online.is_empty());
+        online == target
     };
     assert!(same(&trainer), "targets start as copies");
     trainer.update().unwrap();

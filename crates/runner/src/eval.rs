@@ -8,9 +8,9 @@ use env_grid::seeding::{Stream, stream_rng};
 use env_grid::{Action, EpisodeMetrics};
 use mvpm_policy::Policy;
 use rand::RngCore;
-use serde::Serialize;
 
 use crate::args::{EnvArgs, PolicyArgs};
+use crate::layout::{EpisodeSummary, Estimate, EvalRecord};
 
 #[derive(Debug, Args)]
 pub struct EvalArgs {
@@ -30,89 +30,6 @@ pub struct EvalArgs {
     /// With --json: add the first episode's final entropy map (for plots).
     #[arg(long, requires = "json")]
     pub entropy_map: bool,
-}
-
-/// Mean and half-width of the 95% confidence interval (1.96·s/√n).
-#[derive(Debug, Clone, Copy, Serialize)]
-pub struct Estimate {
-    pub mean: f64,
-    pub ci95: f64,
-}
-
-impl Estimate {
-    /// `None` when no episode defined the value (no intruder spawned or was caught).
-    pub fn of(values: &[f64]) -> Option<Estimate> {
-        let n = values.len();
-        if n == 0 {
-            return None;
-        }
-        let mean = values.iter().sum::<f64>() / n as f64;
-        let ci95 = if n < 2 {
-            0.0
-        } else {
-            let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
-            1.96 * (var / n as f64).sqrt()
-        };
-        Some(Estimate { mean, ci95 })
-    }
-}
-
-#[derive(Serialize)]
-struct EvalRecord {
-    algorithm: &'static str,
-    map: String,
-    n_agents: usize,
-    episodes: u32,
-    seed: u64,
-    total_reward: Option<Estimate>,
-    coverage_rate: Option<Estimate>,
-    catch_rate: Option<Estimate>,
-    catch_step: Option<Estimate>,
-    mean_idleness: Option<Estimate>,
-    max_idleness: Option<Estimate>,
-    mean_lambda: Option<Estimate>,
-    /// Mean wall time of one team decision (all agents), microseconds.
-    decision_us: f64,
-    /// Parameters and memory of a learned policy.
-    model: Option<crate::policies::ModelCost>,
-    height: usize,
-    width: usize,
-    /// Every episode's metrics, in seed order (for pooling over seeds).
-    per_episode: Vec<EpisodeSummary>,
-    /// Final e(λ) per map cell (row-major, 0 on obstacles) of the first episode.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    entropy_map: Option<Vec<f64>>,
-}
-
-/// One evaluation episode in an eval file: the subset of
-/// [`EpisodeMetrics`] the reports aggregate, and the seed that replays it.
-/// This is the files' schema, so it changes only with them.
-#[derive(Debug, Clone, Serialize, serde::Deserialize)]
-pub struct EpisodeSummary {
-    /// The episode's seed: `mvpm rollout --seed` / `mvpm render --seed` replay it.
-    /// (Absent from files written before it was recorded.)
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub seed: Option<u64>,
-    pub total_reward: f64,
-    pub coverage_rate: f64,
-    pub catch_rate: Option<f64>,
-    pub catch_step: Option<f64>,
-    pub mean_idleness: f64,
-    pub max_idleness: u32,
-}
-
-impl EpisodeSummary {
-    pub fn of(seed: u64, m: &EpisodeMetrics) -> EpisodeSummary {
-        EpisodeSummary {
-            seed: Some(seed),
-            total_reward: m.total_reward,
-            coverage_rate: m.coverage_rate,
-            catch_rate: m.catch_rate,
-            catch_step: m.mean_catch_step,
-            mean_idleness: m.mean_idleness,
-            max_idleness: m.max_idleness,
-        }
-    }
 }
 
 /// The seeds of evaluation episodes: the same for every algorithm given `seed`.
@@ -166,7 +83,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         Estimate::of(&all.iter().filter_map(|m| f(m)).collect::<Vec<_>>())
     };
     let record = EvalRecord {
-        algorithm: policy.name(),
+        algorithm: policy.name().to_string(),
         map: args.env.map.display().to_string(),
         n_agents: env.n_agents(),
         episodes: args.episodes,
@@ -225,15 +142,6 @@ fn print_table(out: &mut impl Write, record: &EvalRecord) -> std::io::Result<()>
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn estimate_of_constant_has_zero_width() {
-        let e = Estimate::of(&[2.0, 2.0, 2.0]).unwrap();
-        assert_eq!((e.mean, e.ci95), (2.0, 0.0));
-        assert!(Estimate::of(&[]).is_none());
-        let e = Estimate::of(&[1.0, 3.0]).unwrap();
-        assert!((e.ci95 - 1.96 * (2.0f64 / 2.0).sqrt()).abs() < 1e-12);
-    }
 
     #[test]
     fn seeds_are_shared_and_distinct() {

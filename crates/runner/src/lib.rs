@@ -26,6 +26,7 @@ pub mod config;
 pub mod eval;
 pub mod experiment;
 pub mod files;
+pub mod layout;
 pub mod memory;
 pub mod plots;
 pub mod policies;

@@ -11,19 +11,9 @@ use mvpm_policy::{Algorithm, Policy};
 use toml::Table;
 
 use crate::args::EnvArgs;
+pub use crate::layout::ModelCost;
 use crate::config::{build_env, load_grid};
 use crate::train::{ResolvedRun, first_differing_row, latest_checkpoint, load_tensors, trained_map};
-
-/// Model cost of a learned policy (paper Fig. 13).
-#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
-pub struct ModelCost {
-    /// Trained parameters of the agent network (the part that decides).
-    pub agent_params: usize,
-    /// Trained parameters of the mixer (training only).
-    pub mixer_params: usize,
-    /// Bytes of the agent network's f32 parameters.
-    pub agent_bytes: usize,
-}
 
 pub struct Built {
     pub env: Env,

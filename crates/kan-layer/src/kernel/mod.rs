@@ -19,8 +19,72 @@
 //! a fixed order, so every path, and every thread count, gives the same bits.
 
 use crate::bases::{LayerKnots, MAX_NONZERO};
-use crate::simd::{self, CompactFeatures, OFF_GRID, uniform_cubic_compact};
+use crate::cubic::uniform_cubic_compact;
+use crate::layout::{CompactFeatures, Geometry, OFF_GRID};
+use crate::simd::{self, Kernel, multiversion};
 use crate::{BaseActivation, KanConfig, KanError};
+
+/// Defines a [`Kernel`]: a struct of a kernel function's arguments whose
+/// `run` calls it, so that [`multiversion`] compiles the function once per
+/// instruction set.
+macro_rules! kernel_call {
+    ($(#[$doc:meta])* $name:ident { $($arg:ident: $ty:ty),* $(,)? } => $imp:path) => {
+        $(#[$doc])*
+        pub(crate) struct $name<'a> {
+            $(pub(crate) $arg: $ty),*
+        }
+
+        impl Kernel for $name<'_> {
+            #[inline(always)]
+            fn run(self) {
+                let $name { $($arg),* } = self;
+                $imp($($arg),*)
+            }
+        }
+    };
+}
+
+kernel_call! {
+    /// [`forward_block_impl`]'s call.
+    ForwardBlock {
+        g: Geometry, n_in: usize, rows: usize, k1: usize, len: usize,
+        fused: &'a [f32], act: &'a [f32], first: &'a [i32], values: &'a [f32], out: &'a mut [f32],
+    } => forward_block_impl
+}
+
+kernel_call! {
+    /// [`backward_block_impl`]'s call.
+    BackwardBlock {
+        g: Geometry, n_in: usize, rows: usize, k1: usize, len: usize,
+        fused: &'a [f32], act: &'a [f32], dact: &'a [f32], first: &'a [i32], values: &'a [f32],
+        derivs: &'a [f32], dy: &'a [f32], d_fused: &'a mut [f32], dxt: &'a mut [f32],
+    } => backward_block_impl
+}
+
+kernel_call! {
+    /// [`narrow_forward_impl`]'s call (the portable narrow forward pass).
+    NarrowForward {
+        g: Geometry, n_in: usize, rows: usize, k1: usize, nb: usize, len: usize,
+        fused: &'a [f32], act: &'a [f32], first: &'a [i32], values: &'a [f32], out: &'a mut [f32],
+    } => narrow_forward_impl
+}
+
+kernel_call! {
+    /// [`narrow_backward_impl`]'s call (the portable narrow weight gradient).
+    NarrowBackward {
+        g: Geometry, n_in: usize, rows: usize, k1: usize, nb: usize, len: usize,
+        act: &'a [f32], first: &'a [i32], values: &'a [f32], dyt: &'a [f32], d_fused: &'a mut [f32],
+    } => narrow_backward_impl
+}
+
+kernel_call! {
+    /// [`narrow_dx_impl`]'s call.
+    NarrowDx {
+        g: Geometry, n_in: usize, rows: usize, padded: usize, n_out: usize, k1: usize, len: usize,
+        fused: &'a [f32], dact: &'a [f32], first: &'a [i32], derivs: &'a [f32], dy: &'a [f32],
+        dxt: &'a mut [f32],
+    } => narrow_dx_impl
+}
 
 /// Rows per block: the block's outputs (128 × 64 floats) stay in L1.
 pub(crate) const BLOCK_ROWS: usize = 128;
@@ -85,36 +149,12 @@ pub struct KanScratch {
     out: Vec<f32>,
 }
 
-/// The fused weight's geometry.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Geometry {
-    /// Outputs (unpadded).
-    pub(crate) n_out: usize,
-    /// Weight rows per input: the base row, k zero rows, G + k spline rows, k zero rows.
-    pub(crate) rows_per_input: usize,
-    /// Outputs padded to whole vectors.
-    pub(crate) width: usize,
-    pub(crate) order: usize,
-}
-
-impl Geometry {
-    /// Offset of input `i`'s block.
-    pub(crate) fn input(self, i: usize) -> usize {
-        i * self.rows_per_input * self.width
-    }
-
-    /// Row of basis `basis` (0-based) within an input's block.
-    pub(crate) fn basis_row(self, basis: usize) -> usize {
-        1 + self.order + basis
-    }
-}
-
 impl KanKernel {
     /// The kernels of a layer of `config` with `n_in` inputs, `n_out`
     /// outputs and knots `grid` ([in, G+2k+1] row-major, as the layer's
     /// `grid` tensor holds them).
     pub fn new(config: &KanConfig, n_in: usize, n_out: usize, grid: &[f32]) -> Result<Self, KanError> {
-        crate::linear::check_build(
+        crate::config::check_build(
             config,
             &[n_in, n_out],
             candle_core::DType::F32,
@@ -291,12 +331,14 @@ impl KanKernel {
                 out.clear();
                 out.resize(padded * g.width, 0.0);
                 if self.is_narrow() {
-                    let nb = self.n_bases();
-                    simd::narrow_forward(
-                        g, n_in, padded, k1, nb, c.len, fused, &c.act, &c.first, &c.values, out,
-                    );
+                    let (nb, len, act, first, values) = (self.n_bases(), c.len, &c.act, &c.first, &c.values);
+                    if !simd::narrow_forward(g, n_in, padded, k1, nb, len, fused, act, first, values, out) {
+                        let rows = padded;
+                        multiversion(NarrowForward { g, n_in, rows, k1, nb, len, fused, act, first, values, out });
+                    }
                 } else {
-                    simd::forward_block(g, n_in, r, k1, c.len, fused, &c.act, &c.first, &c.values, out);
+                    let (len, act, first, values) = (c.len, &c.act[..], &c.first[..], &c.values[..]);
+                    multiversion(ForwardBlock { g, n_in, rows: r, k1, len, fused, act, first, values, out });
                 }
                 for (y_row, out_row) in y[start * n_out..(start + r) * n_out]
                     .chunks_exact_mut(n_out)
@@ -364,14 +406,15 @@ impl KanKernel {
                         out[o * padded + row] = v;
                     }
                 }
-                simd::narrow_backward(
-                    g, n_in, padded, k1, nb, c.len, &c.act, &c.first, &c.values, out, d_fused,
-                );
+                let (len, act, first, values, dyt) = (c.len, &c.act[..], &c.first[..], &c.values[..], &out[..]);
+                if !simd::narrow_backward(g, n_in, padded, k1, nb, len, act, first, values, dyt, d_fused) {
+                    let rows = padded;
+                    multiversion(NarrowBackward { g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused });
+                }
                 if dx.is_some() {
-                    simd::narrow_dx(
-                        g, n_in, r, padded, n_out, k1, c.len, fused, &c.dact, &c.first, &c.derivs, dy_block,
-                        xt,
-                    );
+                    let (dact, derivs, dy, dxt) = (&c.dact[..], &c.derivs[..], dy_block, &mut xt[..]);
+                    let rows = r;
+                    multiversion(NarrowDx { g, n_in, rows, padded, n_out, k1, len, fused, dact, first, derivs, dy, dxt });
                 }
             } else {
                 for (out_row, dy_row) in out.chunks_exact_mut(g.width).zip(dy_block.chunks_exact(n_out)) {
@@ -379,10 +422,11 @@ impl KanKernel {
                 }
                 // dL/dx lands input-major in `xt` (the inputs are no longer needed).
                 let dxt: &mut [f32] = if dx.is_some() { xt } else { &mut [] };
-                simd::backward_block(
-                    g, n_in, r, k1, c.len, fused, &c.act, &c.dact, &c.first, &c.values, &c.derivs, out,
-                    d_fused, dxt,
-                );
+                let (len, act, dact, first) = (c.len, &c.act[..], &c.dact[..], &c.first[..]);
+                let (values, derivs, dy) = (&c.values[..], &c.derivs[..], &out[..]);
+                multiversion(BackwardBlock {
+                    g, n_in, rows: r, k1, len, fused, act, dact, first, values, derivs, dy, d_fused, dxt,
+                });
             }
             if let Some(dx) = dx.as_deref_mut() {
                 for (row, dx_row) in dx[start * n_in..(start + r) * n_in].chunks_exact_mut(n_in).enumerate() {
@@ -463,8 +507,8 @@ fn lanes_mut<const W: usize>(v: &mut [f32], at: usize) -> &mut [f32; W] {
 mod narrow;
 mod wide;
 
-pub(crate) use narrow::{basis_range, narrow_backward_impl, narrow_dx_impl, narrow_forward_impl, strip_rows};
-pub(crate) use wide::{backward_block_impl, forward_block_impl};
+use narrow::{narrow_backward_impl, narrow_dx_impl, narrow_forward_impl};
+use wide::{backward_block_impl, forward_block_impl};
 
 #[cfg(test)]
 mod tests {

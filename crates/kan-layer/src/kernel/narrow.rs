@@ -2,6 +2,7 @@
 //! with few of them, skipping the bases no row of a strip touches.
 
 use super::*;
+use crate::layout::{basis_range, strip_rows};
 
 /// Basis `j`'s values over `S` rows: each row's value of its `m`-th nonzero
 /// basis where `j = first + m`, else 0.
@@ -28,33 +29,6 @@ pub(super) fn basis_lanes<const S: usize>(
     out
 }
 
-/// Rows of a strip: 32 for up to 8 outputs where the block's rows allow,
-/// else 16. Every instruction set's narrow kernels add over these strips
-/// (the weight gradient sums its per-lane partial sums of one strip), so
-/// they all follow this one rule.
-pub(crate) fn strip_rows(n_out: usize, rows: usize) -> usize {
-    if n_out <= 8 && rows % 32 == 0 { 32 } else { 16 }
-}
-
-/// The bases that are nonzero for some row of a strip (`first` of each
-/// row): the others add exact zeros, so skipping them changes no bit.
-#[inline(always)]
-pub(crate) fn basis_range(first: &[i32], k1: usize, nb: usize) -> std::ops::Range<usize> {
-    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
-    for &f in first {
-        if f != OFF_GRID {
-            lo = lo.min(f);
-            hi = hi.max(f);
-        }
-    }
-    if lo > hi {
-        return 0..0;
-    }
-    let start = lo.max(0) as usize;
-    let end = (hi + k1 as i32).clamp(0, nb as i32) as usize;
-    start..end.max(start)
-}
-
 /// y += a·b over `S` lanes.
 #[inline(always)]
 pub(super) fn fma_lanes<const S: usize>(y: &mut [f32; S], a: &[f32; S], b: f32) {
@@ -73,7 +47,7 @@ pub(super) fn lanes_i32<const S: usize>(v: &[i32], at: usize) -> &[i32; S] {
 /// every input, 16 or 32 rows × up to 16 outputs at a time.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn narrow_forward_impl(
+pub(super) fn narrow_forward_impl(
     g: Geometry,
     n_in: usize,
     rows: usize,
@@ -149,7 +123,7 @@ pub(super) fn narrow_forward_strips<const NO: usize, const S: usize>(
 /// padding rows), as per-lane partial sums added up in a fixed order.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn narrow_backward_impl(
+pub(super) fn narrow_backward_impl(
     g: Geometry,
     n_in: usize,
     rows: usize,
@@ -228,7 +202,7 @@ pub(super) fn narrow_backward_strips<const NO: usize, const S: usize>(
 /// (`n_in × padded`): per entry Σ_o dy_o·(act'·w₀ₒ + Σₘ B'ₘ·wₘₒ).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn narrow_dx_impl(
+pub(super) fn narrow_dx_impl(
     g: Geometry,
     n_in: usize,
     rows: usize,

@@ -6,7 +6,7 @@ use super::*;
 /// `out` (`rows × width`) += the layer's outputs of a block, input by input.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn forward_block_impl(
+pub(super) fn forward_block_impl(
     g: Geometry,
     n_in: usize,
     rows: usize,
@@ -89,7 +89,7 @@ pub(super) fn forward_panel<const W: usize>(
 /// `dxt`, dL/dx input-major into it (`n_in × rows`).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn backward_block_impl(
+pub(super) fn backward_block_impl(
     g: Geometry,
     n_in: usize,
     rows: usize,

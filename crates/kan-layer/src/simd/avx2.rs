@@ -11,12 +11,12 @@
 
 use std::arch::x86_64::*;
 
-use crate::kernel::{Geometry, strip_rows};
+use crate::layout::{Geometry, strip_rows};
 
 /// Rows a vector holds.
 const LANES: usize = 8;
 
-/// [`basis_range`](crate::kernel::basis_range) of the `strip` (16 or 32) entries from `first`,
+/// [`basis_range`](crate::layout::basis_range) of the `strip` (16 or 32) entries from `first`,
 /// in vector registers: the least and greatest `first` of the rows on the
 /// grid.
 ///
@@ -27,7 +27,7 @@ const LANES: usize = 8;
 unsafe fn strip_range(first: *const i32, strip: usize, k1: usize, nb: usize) -> std::ops::Range<usize> {
     // SAFETY: the contract.
     unsafe {
-        let off_grid = _mm256_set1_epi32(crate::simd::OFF_GRID);
+        let off_grid = _mm256_set1_epi32(crate::layout::OFF_GRID);
         let (mut lo, mut hi) = (_mm256_set1_epi32(i32::MAX), _mm256_set1_epi32(i32::MIN));
         for v in 0..strip / LANES {
             let f = _mm256_loadu_si256(first.add(LANES * v).cast());
@@ -40,7 +40,7 @@ unsafe fn strip_range(first: *const i32, strip: usize, k1: usize, nb: usize) -> 
         _mm256_storeu_si256(hi_lanes.as_mut_ptr().cast(), hi);
         let (lo, hi) =
             (lo_lanes.into_iter().min().unwrap_or(i32::MAX), hi_lanes.into_iter().max().unwrap_or(i32::MIN));
-        if lo > hi || hi == crate::simd::OFF_GRID {
+        if lo > hi || hi == crate::layout::OFF_GRID {
             return 0..0;
         }
         let start = lo.max(0) as usize;

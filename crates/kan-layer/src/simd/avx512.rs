@@ -6,7 +6,7 @@
 
 use std::arch::x86_64::*;
 
-use crate::kernel::Geometry;
+use crate::layout::Geometry;
 
 /// # Safety
 ///
@@ -103,7 +103,7 @@ unsafe fn strips<const NO: usize, const V: usize>(
                     }
                 }
                 let strip = std::slice::from_raw_parts(first.add(e0), 16 * V);
-                for j in crate::kernel::basis_range(strip, k1, nb) {
+                for j in crate::layout::basis_range(strip, k1, nb) {
                     let feature = basis::<V>(j as i32, k1, &f, values, len, e0);
                     let wj = block.add(g.basis_row(j) * w);
                     for o in 0..NO {
@@ -195,7 +195,7 @@ unsafe fn backward_strips<const NO: usize, const V: usize>(
                         a
                     } else {
                         let strip = std::slice::from_raw_parts(first.add(e0), 16 * V);
-                        if !crate::kernel::basis_range(strip, k1, nb).contains(&(feature_index - 1)) {
+                        if !crate::layout::basis_range(strip, k1, nb).contains(&(feature_index - 1)) {
                             continue;
                         }
                         let mut f = [_mm512_setzero_si512(); V];

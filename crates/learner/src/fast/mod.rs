@@ -34,7 +34,7 @@ use crate::acting::masked_argmax;
 use crate::agent::{agent_widths, kan_config};
 use crate::config::{AgentKind, LearnerConfig};
 use crate::replay::Sample;
-use crate::trainer::UpdateStats;
+use crate::stats::UpdateStats;
 use kan::{KanActs, KanBuffers, KanNet};
 pub(crate) use layout::Layout;
 use mixer::{FastMixer, MixerActs, MixerBuffers};

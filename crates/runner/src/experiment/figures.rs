@@ -3,7 +3,6 @@
 //! final entropy map (Fig. 12) per algorithm.
 
 use std::collections::BTreeMap;
-use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
@@ -12,13 +11,13 @@ use mvpm_policy::LearnerAlgorithm;
 
 use super::Spec;
 use super::grid::{Run, RunKind};
-use super::report::EvalFile;
+use crate::layout::{EvalRecord, METRICS_FILE, MetricsRow};
 use crate::args::EnvArgs;
 use crate::plots;
 
 /// Training curves (Fig. 11): per learner, episode return and greedy
 /// evaluation return against environment steps, averaged over seeds.
-pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalFile)>>) -> Result<()> {
+pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>) -> Result<()> {
     let mut train_series = Vec::new();
     let mut eval_series = Vec::new();
     let mut coverage_series = Vec::new();
@@ -27,24 +26,15 @@ pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalFile)
         let mut returns: BTreeMap<u64, (f64, f64, usize)> = BTreeMap::new();
         let mut evals: BTreeMap<u64, (f64, usize)> = BTreeMap::new();
         for (run, _) in files.iter().filter(|(r, _)| r.kind.learner().is_some()) {
-            let path = run.train_dir(dir).join("metrics.csv");
-            let Ok(text) = fs::read_to_string(&path) else { continue };
-            for line in text.lines().skip(1) {
-                let f: Vec<&str> = line.split(',').collect();
-                if f.len() < 13 {
-                    continue;
-                }
-                let (Ok(steps), Ok(ret), Ok(cov)) =
-                    (f[0].parse::<u64>(), f[2].parse::<f64>(), f[3].parse::<f64>())
-                else {
-                    continue;
-                };
-                let e = returns.entry(steps).or_default();
-                e.0 += ret;
-                e.1 += cov;
+            let path = run.train_dir(dir).join(METRICS_FILE);
+            let Ok(rows) = MetricsRow::read(&path) else { continue };
+            for row in rows {
+                let e = returns.entry(row.env_steps).or_default();
+                e.0 += row.episode_return;
+                e.1 += row.coverage;
                 e.2 += 1;
-                if let Ok(er) = f[10].parse::<f64>() {
-                    let e = evals.entry(steps).or_default();
+                if let Some(er) = row.eval_return {
+                    let e = evals.entry(row.env_steps).or_default();
                     e.0 += er;
                     e.1 += 1;
                 }
@@ -87,7 +77,7 @@ pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalFile)
 }
 
 /// Model cost (Fig. 13): parameters, memory and decision time of QMIX and KAN-Mix.
-pub fn model_cost(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalFile)>>) -> Result<()> {
+pub fn model_cost(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>) -> Result<()> {
     let mut models = Vec::new();
     let (mut params, mut memory, mut decision, mut mixer) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (kind, files) in by_algorithm {
@@ -124,7 +114,7 @@ pub fn model_cost(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalFil
 pub fn episodes(
     dir: &Path,
     spec: &Spec,
-    by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalFile)>>,
+    by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>,
 ) -> Result<()> {
     let seed = crate::eval::episode_seeds(spec.eval_seed, 1)[0];
     for (kind, files) in by_algorithm {

@@ -8,15 +8,13 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use serde::{Deserialize, Serialize};
 
 use super::Spec;
 use super::figures;
 use super::grid::{Run, RunKind};
 use super::paper::paper_row;
-use crate::eval::{EpisodeSummary, Estimate};
 use crate::files::write_atomic;
-use crate::policies::ModelCost;
+use crate::layout::{EpisodeSummary, Estimate, EvalRecord, SummaryRow};
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
@@ -30,42 +28,6 @@ pub struct ReportArgs {
     /// With --tables: write tables.md and the plots into this directory.
     #[arg(long, value_name = "DIR", requires = "tables")]
     pub out: Option<PathBuf>,
-}
-
-/// What the report reads of an evaluation file.
-#[derive(Deserialize)]
-pub struct EvalFile {
-    pub decision_us: f64,
-    pub model: Option<ModelCost>,
-    pub per_episode: Vec<EpisodeSummary>,
-}
-
-/// One row of the summary (`summary.json` holds a list of them).
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub(super) struct Row {
-    pub(super) algorithm: String,
-    pub(super) runs: usize,
-    pub(super) episodes: usize,
-    pub(super) total_reward_mean: Option<f64>,
-    pub(super) total_reward_ci95: Option<f64>,
-    pub(super) coverage_rate_mean: Option<f64>,
-    pub(super) coverage_rate_ci95: Option<f64>,
-    pub(super) catch_rate_mean: Option<f64>,
-    pub(super) catch_rate_ci95: Option<f64>,
-    pub(super) catch_step_mean: Option<f64>,
-    pub(super) catch_step_ci95: Option<f64>,
-    pub(super) mean_idleness_mean: Option<f64>,
-    pub(super) mean_idleness_ci95: Option<f64>,
-    pub(super) decision_us: f64,
-    pub(super) agent_params: Option<usize>,
-    pub(super) paper_total_reward: Option<f64>,
-    pub(super) paper_coverage_rate: Option<f64>,
-    pub(super) paper_catch_rate: Option<f64>,
-    pub(super) paper_catch_step: Option<f64>,
-    /// Runs of this algorithm not finished yet, left out of the row (a
-    /// partial report); absent when every run is in.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub(super) missing: Vec<String>,
 }
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
@@ -87,13 +49,13 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     let spec_path = dir.join("experiment.toml");
     let spec = Spec::load(&spec_path)?;
     let runs = spec.grid();
-    let mut by_algorithm: BTreeMap<RunKind, Vec<(Run, EvalFile)>> = BTreeMap::new();
+    let mut by_algorithm: BTreeMap<RunKind, Vec<(Run, EvalRecord)>> = BTreeMap::new();
     let mut missing: BTreeMap<RunKind, Vec<String>> = BTreeMap::new();
     for run in &runs {
         let path = run.eval_path(dir);
         match fs::read_to_string(&path) {
             Ok(text) => {
-                let file: EvalFile = serde_json::from_str(&text)
+                let file: EvalRecord = serde_json::from_str(&text)
                     .with_context(|| format!("{} is malformed", path.display()))?;
                 by_algorithm.entry(run.kind).or_default().push((*run, file));
             }
@@ -127,7 +89,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
             est(&|e| Some(e.mean_idleness)),
         );
         let paper = paper_row(&spec.map, spec.n_agents, kind);
-        rows.push(Row {
+        rows.push(SummaryRow {
             algorithm: kind.label(),
             runs: files.len(),
             episodes: episodes.len(),
@@ -169,41 +131,11 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
 /// finished) says so in each: rows list their missing runs (`missing` in
 /// the JSON, a `missing_runs` column in the CSV, a line in the Markdown),
 /// and an algorithm none of whose runs finished has a row with 0 runs.
-fn write_summaries(dir: &Path, spec: &Spec, rows: &[Row], n_runs: usize) -> Result<()> {
+fn write_summaries(dir: &Path, spec: &Spec, rows: &[SummaryRow], n_runs: usize) -> Result<()> {
     let partial = rows.iter().any(|r| !r.missing.is_empty());
-    let mut csv = String::from(
-        "algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,coverage_rate_ci95,catch_rate_mean,catch_rate_ci95,catch_step_mean,catch_step_ci95,mean_idleness_mean,mean_idleness_ci95,decision_us,agent_params,paper_total_reward,paper_coverage_rate,paper_catch_rate,paper_catch_step",
-    );
-    csv.push_str(if partial { ",missing_runs\n" } else { "\n" });
+    let mut csv = SummaryRow::csv_header(partial);
     for r in rows {
-        let o = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
-        csv.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            r.algorithm,
-            r.runs,
-            r.episodes,
-            o(r.total_reward_mean),
-            o(r.total_reward_ci95),
-            o(r.coverage_rate_mean),
-            o(r.coverage_rate_ci95),
-            o(r.catch_rate_mean),
-            o(r.catch_rate_ci95),
-            o(r.catch_step_mean),
-            o(r.catch_step_ci95),
-            o(r.mean_idleness_mean),
-            o(r.mean_idleness_ci95),
-            r.decision_us,
-            r.agent_params.map_or_else(String::new, |p| p.to_string()),
-            o(r.paper_total_reward),
-            o(r.paper_coverage_rate),
-            o(r.paper_catch_rate),
-            o(r.paper_catch_step),
-        ));
-        if partial {
-            csv.push(',');
-            csv.push_str(&r.missing.join(" "));
-        }
-        csv.push('\n');
+        csv.push_str(&r.csv_line(partial));
     }
     write_atomic(&dir.join("summary.csv"), csv.as_bytes())?;
     write_atomic(&dir.join("summary.json"), serde_json::to_string_pretty(rows)?.as_bytes())?;

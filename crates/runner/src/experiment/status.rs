@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 
 use super::Spec;
 use super::grid::Run;
-use super::report::EvalFile;
+use crate::layout::EvalRecord;
 use crate::train;
 
 /// Whether a learner run's training is finished and intact.
@@ -37,7 +37,7 @@ fn evaluation_problem(dir: &Path, run: &Run) -> Option<String> {
         Ok(text) => text,
         Err(_) => return Some(format!("{} is missing", path.display())),
     };
-    serde_json::from_str::<EvalFile>(&text).err().map(|e| format!("{} is unreadable ({e})", path.display()))
+    serde_json::from_str::<EvalRecord>(&text).err().map(|e| format!("{} is unreadable ({e})", path.display()))
 }
 
 /// `None` when the run is done; else `Some` of what is broken and will be

@@ -23,7 +23,7 @@ use mvpm_policy::Algorithm;
 use serde::Deserialize;
 
 use super::paper::{paper_ablation_row, paper_table_row};
-use super::report::Row;
+use crate::layout::SummaryRow as Row;
 use crate::files::write_atomic;
 use crate::plots::{self, AgentSeries};
 

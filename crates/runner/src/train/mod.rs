@@ -24,13 +24,12 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use env_grid::World;
-use learner::{
-    AgentKind, EpisodeRow, LearnerAlgorithm, Trainer, agent_widths, kan_config, kan_params, mlp_params,
-};
+use learner::{AgentKind, LearnerAlgorithm, Trainer, agent_widths, kan_config, kan_params, mlp_params};
 
 use crate::args::{EnvArgs, named};
 use crate::config::load_grid;
 use crate::files::{DirLock, sweep_temps, write_atomic};
+use crate::layout::{METRICS_FILE, MetricsRow};
 use crate::signals::{self, Interrupted};
 use checkpoint::{MetricsPrefix, checkpoints, drop_replay, read_state, restore, save_checkpoint, verify};
 pub use checkpoint::{
@@ -65,8 +64,6 @@ pub struct TrainArgs {
     #[arg(long)]
     pub drop_final_replay: bool,
 }
-
-const METRICS_HEADER: &str = "env_steps,episode,return,coverage,loss,grad_norm,td_error_abs,q_taken_mean,epsilon,wall_s,eval_return,eval_coverage,eval_catch_rate\n";
 
 pub fn run(args: &TrainArgs) -> Result<()> {
     signals::install()?;
@@ -204,10 +201,10 @@ pub fn finished(dir: &Path, budget: u64) -> Result<()> {
 /// for; with no checkpoint, starts `metrics.csv` afresh. Returns the
 /// training wall time already spent.
 fn resume_point(trainer: &mut Trainer, out: &Path) -> Result<f64> {
-    let metrics_path = out.join("metrics.csv");
+    let metrics_path = out.join(METRICS_FILE);
     let found = checkpoints(out)?;
     if found.is_empty() {
-        write_atomic(&metrics_path, METRICS_HEADER.as_bytes())?;
+        write_atomic(&metrics_path, MetricsRow::header().as_bytes())?;
         return Ok(0.0);
     }
     let mut failures = Vec::new();
@@ -247,7 +244,7 @@ fn train_to_budget(
     wall_offset: f64,
 ) -> Result<()> {
     let out = &args.out;
-    let metrics_path = out.join("metrics.csv");
+    let metrics_path = out.join(METRICS_FILE);
     let write_error = || format!("cannot write {}", metrics_path.display());
     let mut metrics = fs::OpenOptions::new().append(true).open(&metrics_path).with_context(write_error)?;
     let label = format!("{} seed {}", resolved.learner.algo.name(), args.seed);
@@ -276,7 +273,7 @@ fn train_to_budget(
             Err(err) => return Err(err.into()),
         };
         let wall_s = wall_offset + start.elapsed().as_secs_f64();
-        let text: String = rows.iter().map(|row| csv_row(row, wall_s)).collect();
+        let text: String = rows.iter().map(|row| MetricsRow::of(row, wall_s).to_line()).collect();
         metrics.write_all(text.as_bytes()).and_then(|()| metrics.flush()).with_context(write_error)?;
         progress.update(trainer.env_steps(), rows.last());
         let interrupted = signals::received();
@@ -323,8 +320,8 @@ fn finish(args: &TrainArgs, trainer: &Trainer) -> Result<()> {
 }
 
 fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()> {
-    let (agent_net, mixer) = (trainer.agent()?, trainer.mixer()?);
-    let obs_len = agent_net.widths()[0];
+    let sizes = trainer.network_sizes();
+    let obs_len = sizes.agent_widths[0];
     let agent = &resolved.learner.agent;
     let mlp = mlp_params(&agent_widths(AgentKind::Mlp, agent, obs_len));
     let kan_widths = agent_widths(AgentKind::Kan, agent, obs_len);
@@ -332,38 +329,11 @@ fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()>
     note!(
         "{}: agent {:?} ({} parameters; MLP agent {mlp}, KAN agent {kan_widths:?} {kan}), mixer {} parameters, replay {:.1} MB ({} bytes per transition)",
         resolved.learner.algo.name(),
-        agent_net.widths(),
-        agent_net.n_params(),
-        mixer.n_params(),
+        sizes.agent_widths,
+        sizes.agent_params,
+        sizes.mixer_params,
         trainer.replay().heap_bytes() as f64 / 1e6,
         trainer.replay().shape().bytes_per_transition(),
     );
     Ok(())
-}
-
-fn opt(v: Option<f64>) -> String {
-    v.map_or_else(String::new, |x| format!("{x}"))
-}
-
-fn csv_row(row: &EpisodeRow, wall_s: f64) -> String {
-    let (er, ec, ecr) = match &row.eval {
-        Some(e) => (Some(e.total_reward), Some(e.coverage_rate), e.catch_rate),
-        None => (None, None, None),
-    };
-    format!(
-        "{},{},{},{},{},{},{},{},{},{:.3},{},{},{}\n",
-        row.env_steps,
-        row.episode,
-        row.episode_return,
-        row.coverage,
-        opt(row.loss),
-        opt(row.grad_norm),
-        opt(row.td_error_abs),
-        opt(row.q_taken_mean),
-        row.epsilon,
-        wall_s,
-        opt(er),
-        opt(ec),
-        opt(ecr),
-    )
 }

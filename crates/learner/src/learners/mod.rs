@@ -1,0 +1,222 @@
+//! The `Learner` seam: what an update path does, behind one trait, so the
+//! trainer keeps the episode loop, the replay buffer and the counters and
+//! asks one object for action values, updates, target copies and the
+//! tensors of a checkpoint.
+//!
+//! Two implementations: [`ReferenceLearner`], candle's networks and
+//! autograd (what the fast path is tested against), and [`FastLearner`],
+//! the hand-written passes over flat buffers of [`crate::fast`]. Both start
+//! from the same candle networks drawn from the weight-init stream, name
+//! their tensors the same way, and so load each other's checkpoints.
+//! [`build`] is the one place that picks between them. A recipe option
+//! (a new target, a schedule) is written once in the trainer, or once per
+//! learner behind this trait.
+
+mod fast;
+mod reference;
+
+use candle_core::{Device, Var};
+use candle_nn::VarMap;
+use qmix_mixer::Mixer;
+use rand_chacha::ChaCha8Rng;
+
+use crate::LearnerError;
+use crate::agent::{AgentNetwork, build_agent};
+use crate::checkpoint::{AGENT, CheckpointTensors, MIXER, sorted_vars};
+use crate::config::{LearnerConfig, TrainConfig};
+use crate::replay::Sample;
+use crate::stats::UpdateStats;
+pub(crate) use fast::FastLearner;
+pub(crate) use reference::ReferenceLearner;
+
+/// An update path: the online and target networks and their optimiser.
+pub(crate) trait Learner: Send {
+    /// Writes the online agent's action values (`rows × 9`) of `rows`
+    /// observations (`rows × obs_len`) into `q`.
+    fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) -> Result<(), LearnerError>;
+
+    /// One double-Q TD step on `sample`: loss, gradients, clipping, Adam.
+    /// A non-finite loss or gradient norm is [`LearnerError::Diverged`]
+    /// with the update and step counters left 0 (the trainer fills them).
+    fn update(&mut self, sample: &Sample, train: &TrainConfig) -> Result<UpdateStats, LearnerError>;
+
+    /// Copies the online networks into the targets.
+    fn update_target(&mut self) -> Result<(), LearnerError>;
+
+    /// Online and target networks and the optimiser's moments, named for a
+    /// checkpoint (the same names on both paths).
+    fn export(&self) -> Result<CheckpointTensors, LearnerError>;
+
+    /// Loads what [`export`](Self::export) wrote, with the optimiser's step count.
+    fn import(&mut self, tensors: &CheckpointTensors, adam_steps: u64) -> Result<(), LearnerError>;
+
+    /// Optimiser steps taken (Adam's bias correction depends on it).
+    fn adam_steps(&self) -> u64;
+
+    /// Whether this is the fast path.
+    fn is_fast(&self) -> bool {
+        false
+    }
+
+    /// Test access to the concrete learner.
+    #[cfg(test)]
+    fn as_any_mut(&mut self) -> &mut dyn std::any::Any;
+}
+
+/// What the networks' shapes depend on.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NetworkShapes {
+    pub obs_len: usize,
+    pub state_len: usize,
+    pub n_agents: usize,
+}
+
+/// Widths and parameter counts of the networks a trainer built.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NetworkSizes {
+    /// The agent network's layer widths, input first.
+    pub agent_widths: Vec<usize>,
+    /// Trained parameters of the agent network.
+    pub agent_params: usize,
+    /// Trained parameters of the mixer (0 for IQL).
+    pub mixer_params: usize,
+}
+
+/// The learner `config` asks for: the fast path where `train.fast` is set
+/// and pays on this CPU, else candle's reference; its networks drawn from
+/// `rng` (the weight-init stream), the targets copies of them.
+pub(crate) fn build(
+    config: &LearnerConfig,
+    shapes: NetworkShapes,
+    rng: &mut ChaCha8Rng,
+) -> Result<(Box<dyn Learner>, NetworkSizes), LearnerError> {
+    let reference = ReferenceLearner::new(config, shapes, rng)?;
+    let sizes = reference.sizes();
+    if config.train.fast && fast_path_pays() {
+        return Ok((Box::new(FastLearner::from_reference(config, shapes, reference)?), sizes));
+    }
+    Ok((Box::new(reference), sizes))
+}
+
+/// Whether `train.fast` takes the fast path on this machine: everywhere its
+/// products are fused in hardware (AVX-512, AVX2, aarch64, or a build for
+/// a CPU with FMA), or where `MVPM_ISA` asks for a path by name. An x86-64
+/// CPU without FMA would run the fast path's multiply-adds in software,
+/// slower than candle's reference, so it gets the reference.
+fn fast_path_pays() -> bool {
+    fast_kernels::isa().fuses_in_hardware() || fast_kernels::Isa::is_forced()
+}
+
+/// An agent network and a mixer, with the var map holding both.
+pub(crate) struct Networks {
+    pub agent: Box<dyn AgentNetwork>,
+    pub mixer: Box<dyn Mixer>,
+    pub vars: VarMap,
+}
+
+/// An agent network and a mixer of `config`'s kinds, drawn from `rng` into a
+/// fresh var map (agent first, then mixer).
+pub(crate) fn build_networks(
+    config: &LearnerConfig,
+    shapes: NetworkShapes,
+    rng: &mut ChaCha8Rng,
+) -> Result<Networks, LearnerError> {
+    let device = Device::Cpu;
+    let vars = VarMap::new();
+    let agent = build_agent(config.agent_kind(), &config.agent, shapes.obs_len, &vars, AGENT, &device, rng)?;
+    let mixer = qmix_mixer::build(
+        config.mixer_kind(),
+        &config.mixer,
+        shapes.n_agents,
+        shapes.state_len,
+        &vars,
+        MIXER,
+        &device,
+        rng,
+    )?;
+    Ok(Networks { agent, mixer, vars })
+}
+
+/// (online, target) variable pairs, in name order, for the target copies.
+pub(crate) fn paired_vars(online: &VarMap, target: &VarMap) -> Result<Vec<(Var, Var)>, LearnerError> {
+    let (online, target) = (sorted_vars(online)?, sorted_vars(target)?);
+    if online.len() != target.len() || online.iter().zip(&target).any(|((a, _), (b, _))| a != b) {
+        return Err(LearnerError::Config("online and target networks hold different variables".into()));
+    }
+    Ok(online.into_iter().zip(target).map(|((_, a), (_, b))| (a, b)).collect())
+}
+
+/// What the networks say they train (a KAN's knot grids are buffers), named
+/// as the var map names them, for the optimiser's checkpoint.
+pub(crate) fn named_trainable(
+    agent: &dyn AgentNetwork,
+    mixer: &dyn Mixer,
+    vars: &VarMap,
+) -> Result<Vec<(String, Var)>, LearnerError> {
+    let trainable: std::collections::HashSet<_> =
+        agent.trainable_vars()?.iter().chain(&mixer.trainable_vars()?).map(|v| v.id()).collect();
+    let named: Vec<(String, Var)> =
+        sorted_vars(vars)?.into_iter().filter(|(_, var)| trainable.contains(&var.id())).collect();
+    if named.len() != trainable.len() {
+        return Err(LearnerError::Config(format!(
+            "{} trainable variables are not in the var map the networks were built into",
+            trainable.len() - named.len()
+        )));
+    }
+    Ok(named)
+}
+
+/// A diverged update as a learner reports it (the trainer adds its counters).
+pub(crate) fn diverged(what: &'static str, value: f64) -> LearnerError {
+    LearnerError::Diverged { update: 0, env_steps: 0, what, value }
+}
+
+/// What [`both_paths`] measured on each path: statistics, named gradients
+/// of every trained variable, and the online agent's action values.
+#[cfg(test)]
+pub(crate) struct PathComparison {
+    pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
+    pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
+}
+
+/// `sample` differentiated by `reference` and by a fast engine made from
+/// its networks, without a step on either.
+#[cfg(test)]
+pub(crate) fn both_paths(
+    reference: &ReferenceLearner,
+    config: &LearnerConfig,
+    shapes: NetworkShapes,
+    sample: &Sample,
+) -> Result<PathComparison, LearnerError> {
+    let (reference_stats, grads) = reference.gradients(sample, config.train.gamma)?;
+    let trainable = named_trainable(reference.agent.as_ref(), reference.mixer.as_ref(), &reference.online_vars)?;
+    let mut reference_grads = Vec::new();
+    for (name, var) in &trainable {
+        let grad = grads.get(var.as_tensor()).map(|g| g.flatten_all()?.to_vec1::<f32>()).transpose()?;
+        reference_grads.push((name.clone(), grad.unwrap_or_else(|| vec![0.0; var.elem_count()])));
+    }
+    let rows = sample.actions.len();
+    let reference_q = crate::acting::q_values(reference.agent.as_ref(), &sample.obs, rows)?;
+    let NetworkShapes { obs_len, state_len, n_agents } = shapes;
+    let mut engine = crate::fast::FastEngine::new(
+        config,
+        obs_len,
+        state_len,
+        n_agents,
+        &reference.online_vars,
+        &reference.target_vars,
+    )?;
+    let fast_stats =
+        engine.gradients(sample, config.train.gamma as f32).map_err(|d| diverged(d.what, d.value))?;
+    let mut fast_grads = Vec::new();
+    for (name, tensor) in engine.gradient_tensors()? {
+        fast_grads.push((name, tensor.flatten_all()?.to_vec1::<f32>()?));
+    }
+    let mut fast_q = Vec::new();
+    engine.q_values(&sample.obs, rows, &mut fast_q);
+    let reference_norm = reference.grad_norm(&grads)?;
+    Ok(PathComparison {
+        reference: (UpdateStats { grad_norm: reference_norm, ..reference_stats }, reference_grads, reference_q),
+        fast: (fast_stats, fast_grads, fast_q),
+    })
+}

@@ -1,0 +1,378 @@
+//! Every on-disk format the runner writes, one type per format, written
+//! and read here alone: the rows of `metrics.csv` (read by column name),
+//! evaluation files, summary rows, and the names of a run directory's
+//! files. The scripts ask the binary (`mvpm experiment --print-dir`,
+//! `mvpm report --json`) rather than spelling these again.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use env_grid::EpisodeMetrics;
+use learner::EpisodeRow;
+use serde::{Deserialize, Serialize};
+
+/// Model cost of a learned policy (paper Fig. 13).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct ModelCost {
+    /// Trained parameters of the agent network (the part that decides).
+    pub agent_params: usize,
+    /// Trained parameters of the mixer (training only).
+    pub mixer_params: usize,
+    /// Bytes of the agent network's f32 parameters.
+    pub agent_bytes: usize,
+}
+
+/// A training run's metrics: one row per training episode.
+pub const METRICS_FILE: &str = "metrics.csv";
+
+/// One row of `metrics.csv`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MetricsRow {
+    /// Environment steps of training after the episode's batch.
+    pub env_steps: u64,
+    /// The episode's index.
+    pub episode: u64,
+    /// Σ_t team reward of the ε-greedy episode.
+    pub episode_return: f64,
+    /// Its coverage rate.
+    pub coverage: f64,
+    /// Means over the batch's updates (empty before the first).
+    pub loss: Option<f64>,
+    /// See [`loss`](Self::loss).
+    pub grad_norm: Option<f64>,
+    /// See [`loss`](Self::loss).
+    pub td_error_abs: Option<f64>,
+    /// See [`loss`](Self::loss).
+    pub q_taken_mean: Option<f64>,
+    /// ε at the end of the episode.
+    pub epsilon: f64,
+    /// Training wall time so far, seconds.
+    pub wall_s: f64,
+    /// The greedy evaluation run after this episode, when one was due.
+    pub eval_return: Option<f64>,
+    /// See [`eval_return`](Self::eval_return).
+    pub eval_coverage: Option<f64>,
+    /// See [`eval_return`](Self::eval_return) (empty when no intruder spawned).
+    pub eval_catch_rate: Option<f64>,
+}
+
+impl MetricsRow {
+    /// The columns, in order.
+    pub const COLUMNS: [&'static str; 13] = [
+        "env_steps",
+        "episode",
+        "return",
+        "coverage",
+        "loss",
+        "grad_norm",
+        "td_error_abs",
+        "q_taken_mean",
+        "epsilon",
+        "wall_s",
+        "eval_return",
+        "eval_coverage",
+        "eval_catch_rate",
+    ];
+
+    /// The header line, newline included.
+    pub fn header() -> String {
+        format!("{}\n", Self::COLUMNS.join(","))
+    }
+
+    /// The row of a trainer's episode at training wall time `wall_s`.
+    pub fn of(row: &EpisodeRow, wall_s: f64) -> MetricsRow {
+        let eval = row.eval.as_ref();
+        MetricsRow {
+            env_steps: row.env_steps,
+            episode: row.episode,
+            episode_return: row.episode_return,
+            coverage: row.coverage,
+            loss: row.loss,
+            grad_norm: row.grad_norm,
+            td_error_abs: row.td_error_abs,
+            q_taken_mean: row.q_taken_mean,
+            epsilon: row.epsilon,
+            wall_s,
+            eval_return: eval.map(|e| e.total_reward),
+            eval_coverage: eval.map(|e| e.coverage_rate),
+            eval_catch_rate: eval.and_then(|e| e.catch_rate),
+        }
+    }
+
+    /// The row as a line of the file (wall time to the millisecond), newline included.
+    pub fn to_line(&self) -> String {
+        let opt = |v: Option<f64>| v.map_or_else(String::new, |x| format!("{x}"));
+        format!(
+            "{},{},{},{},{},{},{},{},{},{:.3},{},{},{}\n",
+            self.env_steps,
+            self.episode,
+            self.episode_return,
+            self.coverage,
+            opt(self.loss),
+            opt(self.grad_norm),
+            opt(self.td_error_abs),
+            opt(self.q_taken_mean),
+            self.epsilon,
+            self.wall_s,
+            opt(self.eval_return),
+            opt(self.eval_coverage),
+            opt(self.eval_catch_rate),
+        )
+    }
+
+    /// The rows of a metrics file, read by column name; a line cut short (a
+    /// run killed mid-write) ends the rows.
+    pub fn read(path: &Path) -> Result<Vec<MetricsRow>> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let mut lines = text.lines();
+        let header = lines.next().unwrap_or_default();
+        let at: HashMap<&str, usize> = header.split(',').enumerate().map(|(i, name)| (name, i)).collect();
+        let mut index = [0usize; 13];
+        for (slot, name) in index.iter_mut().zip(Self::COLUMNS) {
+            *slot = *at.get(name).with_context(|| format!("{}: no column `{name}`", path.display()))?;
+        }
+        let mut rows = Vec::new();
+        for line in lines {
+            let fields: Vec<&str> = line.split(',').collect();
+            let field = |k: usize| fields.get(index[k]).copied();
+            let number = |k: usize| field(k).and_then(|f| f.parse::<f64>().ok());
+            let optional = |k: usize| match field(k) {
+                Some("") => Some(None),
+                Some(f) => f.parse::<f64>().ok().map(Some),
+                None => None,
+            };
+            let row = (|| {
+                Some(MetricsRow {
+                    env_steps: field(0)?.parse().ok()?,
+                    episode: field(1)?.parse().ok()?,
+                    episode_return: number(2)?,
+                    coverage: number(3)?,
+                    loss: optional(4)?,
+                    grad_norm: optional(5)?,
+                    td_error_abs: optional(6)?,
+                    q_taken_mean: optional(7)?,
+                    epsilon: number(8)?,
+                    wall_s: number(9)?,
+                    eval_return: optional(10)?,
+                    eval_coverage: optional(11)?,
+                    eval_catch_rate: optional(12)?,
+                })
+            })();
+            match row {
+                Some(row) => rows.push(row),
+                None if fields.len() < Self::COLUMNS.len() => break,
+                None => bail!("{}: malformed row `{line}`", path.display()),
+            }
+        }
+        Ok(rows)
+    }
+}
+
+/// Mean and half-width of the 95% confidence interval (1.96·s/√n).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Estimate {
+    pub mean: f64,
+    pub ci95: f64,
+}
+
+impl Estimate {
+    /// `None` when no episode defined the value (no intruder spawned or was caught).
+    pub fn of(values: &[f64]) -> Option<Estimate> {
+        let n = values.len();
+        if n == 0 {
+            return None;
+        }
+        let mean = values.iter().sum::<f64>() / n as f64;
+        let ci95 = if n < 2 {
+            0.0
+        } else {
+            let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+            1.96 * (var / n as f64).sqrt()
+        };
+        Some(Estimate { mean, ci95 })
+    }
+}
+
+/// An evaluation file (`mvpm eval --json`, `eval/<run>.json` of an
+/// experiment): written by `eval`, read by `report` and the experiment's
+/// status, one type for both.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct EvalRecord {
+    pub algorithm: String,
+    pub map: String,
+    pub n_agents: usize,
+    pub episodes: u32,
+    pub seed: u64,
+    pub total_reward: Option<Estimate>,
+    pub coverage_rate: Option<Estimate>,
+    pub catch_rate: Option<Estimate>,
+    pub catch_step: Option<Estimate>,
+    pub mean_idleness: Option<Estimate>,
+    pub max_idleness: Option<Estimate>,
+    pub mean_lambda: Option<Estimate>,
+    /// Mean wall time of one team decision (all agents), microseconds.
+    pub decision_us: f64,
+    /// Parameters and memory of a learned policy.
+    pub model: Option<ModelCost>,
+    pub height: usize,
+    pub width: usize,
+    /// Every episode's metrics, in seed order (for pooling over seeds).
+    pub per_episode: Vec<EpisodeSummary>,
+    /// Final e(λ) per map cell (row-major, 0 on obstacles) of the first episode.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub entropy_map: Option<Vec<f64>>,
+}
+
+/// One evaluation episode in an eval file: the subset of
+/// [`EpisodeMetrics`] the reports aggregate, and the seed that replays it.
+/// This is the files' schema, so it changes only with them.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct EpisodeSummary {
+    /// The episode's seed: `mvpm rollout --seed` / `mvpm render --seed` replay it.
+    /// (Absent from files written before it was recorded.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    pub total_reward: f64,
+    pub coverage_rate: f64,
+    pub catch_rate: Option<f64>,
+    pub catch_step: Option<f64>,
+    pub mean_idleness: f64,
+    pub max_idleness: u32,
+}
+
+impl EpisodeSummary {
+    pub fn of(seed: u64, m: &EpisodeMetrics) -> EpisodeSummary {
+        EpisodeSummary {
+            seed: Some(seed),
+            total_reward: m.total_reward,
+            coverage_rate: m.coverage_rate,
+            catch_rate: m.catch_rate,
+            catch_step: m.mean_catch_step,
+            mean_idleness: m.mean_idleness,
+            max_idleness: m.max_idleness,
+        }
+    }
+}
+
+
+/// One row of an experiment's summary: one algorithm, mean ± 95 % CI over
+/// runs × episodes, the paper's numbers beside (`summary.json` holds a
+/// list of them; `summary.csv` the same columns).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SummaryRow {
+    pub algorithm: String,
+    pub runs: usize,
+    pub episodes: usize,
+    pub total_reward_mean: Option<f64>,
+    pub total_reward_ci95: Option<f64>,
+    pub coverage_rate_mean: Option<f64>,
+    pub coverage_rate_ci95: Option<f64>,
+    pub catch_rate_mean: Option<f64>,
+    pub catch_rate_ci95: Option<f64>,
+    pub catch_step_mean: Option<f64>,
+    pub catch_step_ci95: Option<f64>,
+    pub mean_idleness_mean: Option<f64>,
+    pub mean_idleness_ci95: Option<f64>,
+    pub decision_us: f64,
+    pub agent_params: Option<usize>,
+    pub paper_total_reward: Option<f64>,
+    pub paper_coverage_rate: Option<f64>,
+    pub paper_catch_rate: Option<f64>,
+    pub paper_catch_step: Option<f64>,
+    /// Runs of this algorithm not finished yet, left out of the row (a
+    /// partial report); absent when every run is in.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub missing: Vec<String>,
+}
+
+impl SummaryRow {
+    /// `summary.csv`'s header line; `missing_runs` is the last column of a
+    /// partial report only.
+    pub fn csv_header(partial: bool) -> String {
+        let missing = if partial { ",missing_runs" } else { "" };
+        format!("algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,coverage_rate_ci95,catch_rate_mean,catch_rate_ci95,catch_step_mean,catch_step_ci95,mean_idleness_mean,mean_idleness_ci95,decision_us,agent_params,paper_total_reward,paper_coverage_rate,paper_catch_rate,paper_catch_step{missing}\n")
+    }
+
+    /// The row as a line of `summary.csv` (see [`csv_header`](Self::csv_header)).
+    pub fn csv_line(&self, partial: bool) -> String {
+        let r = self;
+        let mut csv = String::new();
+        let o = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
+        csv.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.algorithm,
+            r.runs,
+            r.episodes,
+            o(r.total_reward_mean),
+            o(r.total_reward_ci95),
+            o(r.coverage_rate_mean),
+            o(r.coverage_rate_ci95),
+            o(r.catch_rate_mean),
+            o(r.catch_rate_ci95),
+            o(r.catch_step_mean),
+            o(r.catch_step_ci95),
+            o(r.mean_idleness_mean),
+            o(r.mean_idleness_ci95),
+            r.decision_us,
+            r.agent_params.map_or_else(String::new, |p| p.to_string()),
+            o(r.paper_total_reward),
+            o(r.paper_coverage_rate),
+            o(r.paper_catch_rate),
+            o(r.paper_catch_step),
+        ));
+        if partial {
+            csv.push(',');
+            csv.push_str(&r.missing.join(" "));
+        }
+        csv.push('\n');
+        csv
+    }
+}
+
+impl EvalRecord {
+    /// Reads an evaluation file.
+    pub fn read(path: &Path) -> Result<EvalRecord> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        serde_json::from_str(&text).with_context(|| format!("{} is malformed", path.display()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn estimate_of_constant_has_zero_width() {
+        let e = Estimate::of(&[2.0, 2.0, 2.0]).unwrap();
+        assert_eq!((e.mean, e.ci95), (2.0, 0.0));
+        assert!(Estimate::of(&[]).is_none());
+        let e = Estimate::of(&[1.0, 3.0]).unwrap();
+        assert!((e.ci95 - 1.96 * (2.0f64 / 2.0).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn metrics_rows_round_trip_by_name() {
+        let row = MetricsRow {
+            env_steps: 800,
+            episode: 7,
+            episode_return: 12.5,
+            coverage: 0.25,
+            loss: None,
+            grad_norm: Some(1.5),
+            td_error_abs: Some(0.125),
+            q_taken_mean: Some(-2.0),
+            epsilon: 0.05,
+            wall_s: 1.23456,
+            eval_return: Some(30.0),
+            eval_coverage: Some(0.5),
+            eval_catch_rate: None,
+        };
+        assert_eq!(row.to_line(), "800,7,12.5,0.25,,1.5,0.125,-2,0.05,1.235,30,0.5,\n");
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join(METRICS_FILE);
+        std::fs::write(&path, format!("{}{}800,8,1", MetricsRow::header(), row.to_line())).unwrap();
+        let read = MetricsRow::read(&path).unwrap();
+        assert_eq!(read, vec![MetricsRow { wall_s: 1.235, ..row }], "the cut last line ends the rows");
+    }
+}
