@@ -10,6 +10,8 @@
 #   scripts/collect-results.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/lib.sh
+cargo build --release -q -p runner --bin mvpm
 
 times=runs/grid-times.csv
 [ -f "$times" ] || { echo "collect-results: no $times yet (run scripts/full-grid-local.sh)" >&2; exit 1; }
@@ -18,18 +20,15 @@ mkdir -p "$out"
 header="cell,profile,seconds,status,machine,train_seconds,note"
 [ -f "$out/grid-times.csv" ] || echo "$header" > "$out/grid-times.csv"
 machine="$(nproc) cores $(uname -m)"
-# Training time summed over a cell's runs: the last wall_s (column 10) of each
-# run's metrics.csv, which its checkpoints carry across resumes, so it is the
-# one time a resumed cell still has.
+# Training time summed over a cell's runs (`mvpm report --json`: the last
+# wall_s of each run's metrics, which its checkpoints carry across resumes,
+# so it is the one time a resumed cell still has), in whole seconds.
 train_seconds() {
-  awk -F, 'FNR > 1 { last[FILENAME] = $10 } END { for (f in last) total += last[f]; printf "%d", total }' \
-    "$1"/train/*/metrics.csv
+  report_field train_seconds target/release/mvpm "$1" | python3 -c 'import sys; print(int(float(sys.stdin.read())))'
 }
 tail -n +2 "$times" | while IFS=, read -r cell profile seconds status note; do
   [ "$status" = 0 ] || continue
-  suffix=""
-  [ "$profile" = spec ] || suffix="-$profile"
-  src="runs/$cell-quick$suffix"
+  src=$(spec_field dir target/release/mvpm "${cell%-a*}" --agents "${cell##*-a}" --seeds 3 --ablation --profile "$profile")
   dst="$out/$profile/$cell"
   [ -f "$src/summary.json" ] || continue
   mkdir -p "$dst"

@@ -13,6 +13,7 @@
 #   cargo xtask experiment map2 --agents 6 --seeds 3 --ablation --profile paper-fit
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/lib.sh
 
 maps=map2,map1,map3
 agents=6,3,9
@@ -36,8 +37,7 @@ cp target/release/mvpm runs/bin/mvpm
 for map in ${maps//,/ }; do
   for n in ${agents//,/ }; do
     for profile in ${profiles//,/ }; do
-      dir="runs/$map-a$n-quick"
-      [ "$profile" = spec ] || dir="$dir-$profile"
+      dir=$(spec_field dir runs/bin/mvpm "$map" --agents "$n" --seeds 3 --ablation --profile "$profile")
       # A cell that had checkpoints already is resumed: its seconds are only
       # this sitting's share.
       resumed=""

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPEC §13's check of the paper-fit profile: the random team on every cell of
-# the paper's grid, 1000 episodes each (evaluation seed 20250101), beside the
+# the paper's grid, 1000 episodes each (the experiments' evaluation seed), beside the
 # paper's random rows (Tables 2-4) and the profile's predictions where §13
 # gives them. Prints a Markdown table (docs/REPRODUCTION.md holds its output).
 #
@@ -9,6 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 episodes=${1:-1000}
 cargo build --release -q -p runner --bin mvpm
+. scripts/lib.sh
+seed=$(spec_field spec.eval_seed target/release/mvpm map2 --agents 3)
 echo "| map | agents | profile | total reward | coverage rate | catch rate | catch step | paper (Tables 2–4) | §13's prediction |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for map in map1 map2 map3; do
@@ -17,7 +19,7 @@ for map in map1 map2 map3; do
       config=()
       [ "$profile" = paper-fit ] && config=(--config configs/paper-fit.toml)
       target/release/mvpm eval --map "maps/$map.txt" --agents "$n" --algo random --episodes "$episodes" \
-        --seed 20250101 "${config[@]}" --json |
+        --seed "$seed" "${config[@]}" --json |
         python3 -c "
 import csv, json, sys
 d = json.load(sys.stdin)

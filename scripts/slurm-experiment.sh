@@ -54,8 +54,9 @@ if [[ ! -x $MVPM ]]; then
     exit 2
 fi
 
-name=$(basename "$MAP" .txt)-a$AGENTS-$PRESET
-[[ $PROFILE == spec ]] || name=$name-$PROFILE
+# sbatch runs a copy of this script from its spool, in --chdir (the checkout).
+. scripts/lib.sh
+name=$(spec_field name "$MVPM" "$MAP" --agents "$AGENTS" --preset "$PRESET" --profile "$PROFILE")
 out=${MVPM_RUNS:-runs}/$name
 
 # mvpm reads SLURM_CPUS_PER_TASK to size its threads; one run at a time per task.

@@ -89,7 +89,10 @@ done
 say "one-node Slurm up on $host ($cpus CPUs)"
 
 export MVPM_RUNS=$work/runs
-dir=$MVPM_RUNS/map2-a3-smoke
+. scripts/lib.sh
+name2=$(spec_field name "$MVPM" map2 --agents 3 --preset smoke)
+name1=$(spec_field name "$MVPM" map1 --agents 3 --preset smoke)
+dir=$MVPM_RUNS/$name2
 wait_queue() {
     for _ in $(seq 1800); do
         [[ -z $(squeue -h -o %i) ]] && return 0
@@ -104,7 +107,7 @@ say "$submitted"
 array=$(sed -n 's/.*shards \([0-9]*\),.*/\1/p' <<<"$submitted")
 # 2. Cancel shard 1 once it has started a run.
 for _ in $(seq 600); do
-    grep -q "started" "$MVPM_RUNS/logs/map2-a3-smoke/shard-1.log" 2>/dev/null && break
+    grep -q "started" "$MVPM_RUNS/logs/$name2/shard-1.log" 2>/dev/null && break
     sleep 0.05
 done
 scancel "${array}_1"
@@ -142,13 +145,13 @@ say "cancelled shard resubmitted, every summary equal to a single machine's"
 # task checkpoints, requeues itself and finishes on its second start.
 submitted=$(scripts/slurm-submit.sh map1 3 smoke 1 spec "" --cpus-per-task=1 --mem=1G)
 array=$(sed -n 's/.*shards \([0-9]*\),.*/\1/p' <<<"$submitted")
-log=$MVPM_RUNS/logs/map1-a3-smoke/shard-0.log
+log=$MVPM_RUNS/logs/$name1/shard-0.log
 for _ in $(seq 600); do grep -q "started" "$log" 2>/dev/null && break; sleep 0.05; done
 scancel --batch --signal=USR1 "${array}_0"
 wait_queue
 grep -q "requeueing" "$log" || { say "the warned task did not requeue itself:"; cat "$log"; exit 1; }
-"$MVPM" experiment map1 --agents 3 --preset smoke --out "$MVPM_RUNS/map1-a3-smoke" --check
-[[ -s $MVPM_RUNS/map1-a3-smoke/summary.json ]] || { say "no report after the requeued task"; exit 1; }
+"$MVPM" experiment map1 --agents 3 --preset smoke --out "$MVPM_RUNS/$name1" --check
+[[ -s $MVPM_RUNS/$name1/summary.json ]] || { say "no report after the requeued task"; exit 1; }
 say "a warned task requeued itself and finished"
 
 # 6. Submitting without a built binary says how to build one.

@@ -11,17 +11,17 @@ MAP=${1:?$usage} AGENTS=${2:?$usage} PRESET=${3:?$usage} SHARDS=${4:?$usage} PRO
 ARRAY=${6:-}
 shift $(($# < 6 ? $# : 6))
 [[ -n $ARRAY ]] || ARRAY=0-$((SHARDS - 1))
-name=$(basename "$MAP" .txt)-a$AGENTS-$PRESET
-[[ $PROFILE == spec ]] || name=$name-$PROFILE
 # slurmd opens the log files before the job starts: their directory must exist.
 runs=${MVPM_RUNS:-runs}
-logs=$runs/logs/$name
-mkdir -p "$logs"
 MVPM=${MVPM:-target/release/mvpm}
 if [[ ! -x $MVPM ]]; then
     echo "slurm-submit: no mvpm binary at $PWD/$MVPM: run \`cargo build --release -p runner\` first (or set MVPM)" >&2
     exit 2
 fi
+. "$(dirname "$0")/lib.sh"
+name=$(spec_field name "$MVPM" "$MAP" --agents "$AGENTS" --preset "$PRESET" --profile "$PROFILE")
+logs=$runs/logs/$name
+mkdir -p "$logs"
 array=$(sbatch --parsable --chdir="$PWD" --array="$ARRAY" --job-name="mvpm-$name" \
     --output="$logs/shard-%a.log" --open-mode=append "$@" scripts/slurm-experiment.sh "$MAP" "$AGENTS" "$PRESET" "$SHARDS" "$PROFILE")
 report=$(sbatch --parsable --chdir="$PWD" --dependency=afterok:"$array" --kill-on-invalid-dep=yes \

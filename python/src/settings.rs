@@ -3,7 +3,7 @@
 //! then a config file's `[env]`, then the keywords), through the runner's
 //! own loaders so every error reads as on the command line.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use env_grid::{EnvConfig, Grid, World};
@@ -11,39 +11,36 @@ use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use serde::Deserialize;
+use runner::env_source::{EnvLayer, EnvSource, MapSource};
 use toml::{Table, Value};
 
 use crate::{anyhow_error, value_error};
 
 /// The paper's maps, compiled in so `Env("map2")` works from any directory.
-pub(crate) const PAPER_MAPS: [(&str, &str); 3] = [
-    ("map1", include_str!("../../maps/map1.txt")),
-    ("map2", include_str!("../../maps/map2.txt")),
-    ("map3", include_str!("../../maps/map3.txt")),
-];
+pub(crate) use runner::env_source::PAPER_MAPS;
 
 /// A map argument: a paper map's name, a path, map text, or a 2-D array
-/// whose non-zero entries are obstacles. Returns the grid and the path whose
-/// file name picks the per-map defaults of `configs/maps.toml`.
-pub(crate) fn load_map(map: &Bound<'_, PyAny>) -> PyResult<(Grid, PathBuf, String)> {
+/// whose non-zero entries are obstacles. Returns the grid, where it came
+/// from (whose name picks the per-map defaults of `configs/maps.toml`) and
+/// what messages call it.
+pub(crate) fn load_map(map: &Bound<'_, PyAny>) -> PyResult<(Grid, MapSource, String)> {
     if let Ok(text) = map.extract::<String>() {
-        if let Some((name, text)) = PAPER_MAPS.iter().find(|(name, _)| *name == text) {
-            let grid = Grid::parse(text, &format!("maps/{name}.txt")).map_err(value_error)?;
-            return Ok((grid, PathBuf::from(format!("{name}.txt")), name.to_string()));
-        }
-        if text.contains('\n') {
-            let grid = Grid::parse(&text, "<map text>").map_err(value_error)?;
-            return Ok((grid, PathBuf::from("<map text>"), "<map text>".into()));
-        }
-        let path = PathBuf::from(&text);
-        let grid = runner::config::load_grid(&path).map_err(anyhow_error)?;
-        return Ok((grid, path, text));
+        let source = if let Some((name, _)) = PAPER_MAPS.iter().find(|(name, _)| *name == text) {
+            MapSource::Paper(name)
+        } else if text.contains('\n') {
+            MapSource::Text { name: "<map text>".into(), text: text.clone() }
+        } else {
+            MapSource::File(PathBuf::from(&text))
+        };
+        let grid = source.grid().map_err(anyhow_error)?;
+        let name = source.label();
+        return Ok((grid, source, name));
     }
     if let Ok(path) = map.extract::<PathBuf>() {
-        let grid = runner::config::load_grid(&path).map_err(anyhow_error)?;
-        let name = path.display().to_string();
-        return Ok((grid, path, name));
+        let source = MapSource::File(path);
+        let grid = source.grid().map_err(anyhow_error)?;
+        let name = source.label();
+        return Ok((grid, source, name));
     }
     let array = map.getattr("__array__").is_ok().then(|| {
         let numpy = map.py().import("numpy")?;
@@ -61,7 +58,7 @@ pub(crate) fn load_map(map: &Bound<'_, PyAny>) -> PyResult<(Grid, PathBuf, Strin
         }
         let obstacle: Vec<bool> = array.as_array().iter().copied().collect();
         let grid = Grid::from_obstacles(shape[0], shape[1], obstacle, &[]).map_err(value_error)?;
-        return Ok((grid, PathBuf::from("<grid>"), "<grid>".into()));
+        return Ok((grid, MapSource::Text { name: "<grid>".into(), text: String::new() }, "<grid>".into()));
     }
     Err(PyValueError::new_err(
         "map: expected a paper map's name (map1, map2, map3), a path, map text or a 2-D obstacle array",
@@ -110,24 +107,18 @@ pub(crate) fn to_toml(key: &str, value: &Bound<'_, PyAny>) -> PyResult<Value> {
     )))
 }
 
-/// The environment config for `map_path`: the map's defaults, then the
-/// `[env]` of `config` (a TOML file), then the keyword settings, each a key
+/// The environment config for `map`: the map's defaults, then the `[env]`
+/// (and `[map.<name>]`) of `config` (a TOML file; any other table is an
+/// error, as on the command line), then the keyword settings, each a key
 /// of the `[env]` table (`intruders` may be a model's name alone).
 pub(crate) fn env_config(
-    map_path: &Path,
+    map: &MapSource,
     config: Option<PathBuf>,
     settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<EnvConfig> {
-    let mut table = runner::config::map_defaults(map_path).map_err(anyhow_error)?;
-    let mut origin = "keyword settings".to_string();
+    let mut layers = Vec::new();
     if let Some(file) = &config {
-        let mut file_table = runner::config::read_toml(file).map_err(anyhow_error)?;
-        // A profile may hold learner tables too; only the environment's apply.
-        file_table.retain(|k, _| k == "env" || k == "map");
-        let overrides = runner::config::env_tables(file_table, map_path)
-            .map_err(|e| anyhow_error(e.context(file.display().to_string())))?;
-        runner::config::merge(&mut table, overrides);
-        origin = format!("{} and the keyword settings", file.display());
+        layers.push(EnvLayer::file(file, map).map_err(anyhow_error)?);
     }
     if let Some(settings) = settings {
         let mut overrides = Table::new();
@@ -146,16 +137,10 @@ pub(crate) fn env_config(
             };
             overrides.insert(key, value);
         }
-        runner::config::merge(&mut table, overrides);
+        layers.push(EnvLayer::keys("keyword settings", overrides));
     }
-    let config = EnvConfig::deserialize(Value::Table(table)).map_err(|e| {
-        PyValueError::new_err(format!(
-            "{origin}: {}",
-            e.message().split_whitespace().collect::<Vec<_>>().join(" ")
-        ))
-    })?;
-    config.validate().map_err(|e| PyValueError::new_err(format!("{origin}: {e}")))?;
-    Ok(config)
+    let source = EnvSource { map: map.clone(), layers };
+    source.resolve().map_err(anyhow_error)
 }
 
 /// The world an `Env(map, ..., config, **settings)` call describes; no map
@@ -166,11 +151,11 @@ pub(crate) fn world(
     config: Option<PathBuf>,
     settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<(Arc<World>, String)> {
-    let (grid, path, name) = match map {
+    let (grid, source, name) = match map {
         Some(map) => load_map(map)?,
         None => load_map(&"map2".into_pyobject(py)?.into_any())?,
     };
-    let config = env_config(&path, config, settings)?;
+    let config = env_config(&source, config, settings)?;
     let world = World::new(grid, config).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
     Ok((Arc::new(world), name))
 }

@@ -111,4 +111,3 @@ pub(crate) fn for_row_blocks<T: Sync, U: Send>(
         }
     });
 }
-

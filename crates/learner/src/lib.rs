@@ -51,9 +51,9 @@ pub use agent::{
 pub use checkpoint::{CheckpointTensors, Network};
 pub use config::{AgentConfig, AgentKind, LearnerConfig, TrainConfig};
 pub use error::LearnerError;
+pub use learners::NetworkSizes;
 pub use mvpm_policy::LearnerAlgorithm;
 pub use policy::LearnedPolicy;
 pub use replay::{ReplayBuffer, ReplayShape, Sample};
-pub use learners::NetworkSizes;
 pub use stats::UpdateStats;
 pub use trainer::{EpisodeRow, RngState, Trainer, TrainerState};

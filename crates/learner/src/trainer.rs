@@ -351,7 +351,9 @@ impl Trainer {
         self.replay.sample(t.batch_size, &mut self.replay_rng, &mut self.sample);
         let (update, env_steps) = (self.updates + 1, self.env_steps);
         let stats = self.learner.update(&self.sample, t).map_err(|err| match err {
-            LearnerError::Diverged { what, value, .. } => LearnerError::Diverged { update, env_steps, what, value },
+            LearnerError::Diverged { what, value, .. } => {
+                LearnerError::Diverged { update, env_steps, what, value }
+            }
             other => other,
         })?;
         self.updates += 1;

@@ -10,6 +10,8 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use env_grid::{IntruderModel, RewardKind};
 use mvpm_policy::Algorithm;
 
+use crate::env_source::{EnvLayer, EnvSource, MapSource};
+
 /// A parser for an enum whose names strum lists: `--help` and errors offer
 /// the names, and the value parses with the enum's own `FromStr`.
 pub fn named<T>() -> impl TypedValueParser<Value = T>
@@ -69,6 +71,39 @@ pub struct EnvArgs {
 }
 
 impl EnvArgs {
+    /// The environment these flags describe: the map, `--config`'s `[env]`
+    /// (and `[map.<name>]`), then `--reward` and `--intruders`.
+    pub fn source(&self) -> anyhow::Result<EnvSource> {
+        self.source_with(Vec::new())
+    }
+
+    /// [`source`](Self::source) with `extra` layers between `--config` and
+    /// the flags (a learner config's `[env]`, an experiment's profile).
+    pub fn source_with(&self, extra: Vec<EnvLayer>) -> anyhow::Result<EnvSource> {
+        let map = MapSource::from_arg(&self.map)?;
+        let mut layers = Vec::new();
+        if let Some(file) = &self.config {
+            layers.push(EnvLayer::file(file, &map)?);
+        }
+        layers.extend(extra);
+        if let Some(reward) = self.reward {
+            layers.push(EnvLayer::key("--reward", "reward", toml::Value::try_from(reward)?));
+        }
+        if let Some(model) = self.intruders {
+            layers.push(EnvLayer::key("--intruders", "intruders.model", toml::Value::try_from(model)?));
+        }
+        Ok(EnvSource { map, layers })
+    }
+
+    /// The environment the flags describe: map, config and agents, validated,
+    /// with errors naming the map file or the flag.
+    pub fn build_env(&self) -> anyhow::Result<env_grid::Env> {
+        use anyhow::Context;
+        let world = self.source()?.world()?;
+        env_grid::Env::new(world, self.agents)
+            .with_context(|| format!("--agents {} on {}", self.agents, self.map.display()))
+    }
+
     /// The flags of a map file with every other setting at its default.
     pub fn for_map(map: PathBuf, agents: usize) -> EnvArgs {
         EnvArgs { map, agents, config: None, reward: None, intruders: None }

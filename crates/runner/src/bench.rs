@@ -14,7 +14,6 @@ use serde::Serialize;
 use strum::VariantArray;
 
 use crate::args::{EnvArgs, named};
-use crate::config::build_env;
 
 #[derive(Debug, Args)]
 pub struct BenchEnvArgs {
@@ -47,7 +46,7 @@ pub fn run_env(args: &BenchEnvArgs) -> Result<()> {
     if args.steps == 0 {
         bail!("--steps must be at least 1");
     }
-    let mut env = build_env(&args.env)?;
+    let mut env = args.env.build_env()?;
     let n_agents = env.n_agents();
     let mut policy = RandomPolicy::default();
     let mut actions = vec![Action::Stay; n_agents];
@@ -169,7 +168,7 @@ pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
     if args.algos.is_empty() {
         bail!("--algos names no learner");
     }
-    let env = build_env(&args.env)?;
+    let env = args.env.build_env()?;
     let world = env.world().clone();
     let (isa, cpu) = (fast_kernels::isa(), cpu_name());
     // `main` pinned RAYON_NUM_THREADS before any thread existed.

@@ -74,20 +74,49 @@ fn evaluate(env: &mut env_grid::Env, policy: &mut dyn Policy, seeds: &[u64]) -> 
 
 pub fn run(args: &EvalArgs) -> Result<()> {
     crate::args::check_count("--episodes", u64::from(args.episodes), 1, crate::args::MAX_EPISODES)?;
-    let built = crate::policies::build(&args.env, args.policy.algo, args.policy.checkpoint.as_deref())?;
+    let record = record(
+        &args.env,
+        args.policy.algo,
+        args.policy.checkpoint.as_deref(),
+        args.episodes,
+        args.seed,
+        args.entropy_map,
+    )?;
+    let mut out = std::io::stdout().lock();
+    if args.json {
+        writeln!(out, "{}", serde_json::to_string(&record)?)
+    } else {
+        print_table(&mut out, &record)
+    }
+    .context("writing the evaluation to stdout")
+}
+
+/// An evaluation of `algorithm` on the environment `env_args` describe
+/// (a learner from the latest checkpoint of run directory `checkpoint`):
+/// `episodes` episodes from `seed`, with the first episode's final entropy
+/// map when asked.
+pub fn record(
+    env_args: &EnvArgs,
+    algorithm: mvpm_policy::Algorithm,
+    checkpoint: Option<&std::path::Path>,
+    episodes: u32,
+    seed: u64,
+    entropy_map: bool,
+) -> Result<EvalRecord> {
+    let built = crate::policies::build(env_args, algorithm, checkpoint)?;
     let (mut env, mut policy) = (built.env, built.policy);
-    let seeds = episode_seeds(args.seed, args.episodes);
+    let seeds = episode_seeds(seed, episodes);
     let evaluation = evaluate(&mut env, policy.as_mut(), &seeds)?;
     let all: Vec<&EpisodeMetrics> = evaluation.episodes.iter().map(|(_, m)| m).collect();
     let column = |f: &dyn Fn(&EpisodeMetrics) -> Option<f64>| {
         Estimate::of(&all.iter().filter_map(|m| f(m)).collect::<Vec<_>>())
     };
-    let record = EvalRecord {
+    Ok(EvalRecord {
         algorithm: policy.name().to_string(),
-        map: args.env.map.display().to_string(),
+        map: env_args.map.display().to_string(),
         n_agents: env.n_agents(),
-        episodes: args.episodes,
-        seed: args.seed,
+        episodes,
+        seed,
         total_reward: column(&|m| Some(m.total_reward)),
         coverage_rate: column(&|m| Some(m.coverage_rate)),
         catch_rate: column(&|m| m.catch_rate),
@@ -99,16 +128,9 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         model: built.cost,
         height: env.world().grid().height(),
         width: env.world().grid().width(),
-        entropy_map: args.entropy_map.then_some(evaluation.first_entropy_map),
+        entropy_map: entropy_map.then_some(evaluation.first_entropy_map),
         per_episode: evaluation.episodes.iter().map(|(seed, m)| EpisodeSummary::of(*seed, m)).collect(),
-    };
-    let mut out = std::io::stdout().lock();
-    if args.json {
-        writeln!(out, "{}", serde_json::to_string(&record)?)
-    } else {
-        print_table(&mut out, &record)
-    }
-    .context("writing the evaluation to stdout")
+    })
 }
 
 fn print_table(out: &mut impl Write, record: &EvalRecord) -> std::io::Result<()> {

@@ -124,7 +124,8 @@ impl MetricsRow {
     /// The rows of a metrics file, read by column name; a line cut short (a
     /// run killed mid-write) ends the rows.
     pub fn read(path: &Path) -> Result<Vec<MetricsRow>> {
-        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
         let mut lines = text.lines();
         let header = lines.next().unwrap_or_default();
         let at: HashMap<&str, usize> = header.split(',').enumerate().map(|(i, name)| (name, i)).collect();
@@ -255,7 +256,6 @@ impl EpisodeSummary {
     }
 }
 
-
 /// One row of an experiment's summary: one algorithm, mean ± 95 % CI over
 /// runs × episodes, the paper's numbers beside (`summary.json` holds a
 /// list of them; `summary.csv` the same columns).
@@ -291,7 +291,9 @@ impl SummaryRow {
     /// partial report only.
     pub fn csv_header(partial: bool) -> String {
         let missing = if partial { ",missing_runs" } else { "" };
-        format!("algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,coverage_rate_ci95,catch_rate_mean,catch_rate_ci95,catch_step_mean,catch_step_ci95,mean_idleness_mean,mean_idleness_ci95,decision_us,agent_params,paper_total_reward,paper_coverage_rate,paper_catch_rate,paper_catch_step{missing}\n")
+        format!(
+            "algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,coverage_rate_ci95,catch_rate_mean,catch_rate_ci95,catch_step_mean,catch_step_ci95,mean_idleness_mean,mean_idleness_ci95,decision_us,agent_params,paper_total_reward,paper_coverage_rate,paper_catch_rate,paper_catch_step{missing}\n"
+        )
     }
 
     /// The row as a line of `summary.csv` (see [`csv_header`](Self::csv_header)).
@@ -333,7 +335,8 @@ impl SummaryRow {
 impl EvalRecord {
     /// Reads an evaluation file.
     pub fn read(path: &Path) -> Result<EvalRecord> {
-        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
         serde_json::from_str(&text).with_context(|| format!("{} is malformed", path.display()))
     }
 }

@@ -23,6 +23,7 @@ pub mod args;
 pub mod bench;
 pub mod cli;
 pub mod config;
+pub mod env_source;
 pub mod eval;
 pub mod experiment;
 pub mod files;

@@ -12,7 +12,6 @@ use toml::Table;
 
 use crate::args::EnvArgs;
 pub use crate::layout::ModelCost;
-use crate::config::{build_env, load_grid};
 use crate::train::{ResolvedRun, first_differing_row, latest_checkpoint, load_tensors, trained_map};
 
 pub struct Built {
@@ -41,7 +40,7 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
             if checkpoint.is_some() {
                 bail!("--checkpoint applies to learned algorithms only, not {}", algorithm.name());
             }
-            Ok(Built { env: build_env(env_args)?, policy: baselines_classic::policy(algorithm), cost: None })
+            Ok(Built { env: env_args.build_env()?, policy: baselines_classic::policy(algorithm), cost: None })
         }
         Algorithm::Learner(algo) => {
             let Some(dir) = checkpoint else {
@@ -57,9 +56,9 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
             let latest =
                 latest_checkpoint(dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
             let env_config = evaluation_env(dir, &run, env_args)?;
-            let map = env_args.map.display().to_string();
-            let world =
-                Arc::new(World::new(load_grid(&env_args.map)?, env_config).with_context(|| map.clone())?);
+            let source = env_args.source()?;
+            let map = source.map.label();
+            let world = Arc::new(World::new(source.map.grid()?, env_config).with_context(|| map.clone())?);
             let env = Env::new(world, env_args.agents)
                 .with_context(|| format!("--agents {} on {map}", env_args.agents))?;
             let tensors = load_tensors(&latest)?;
@@ -88,35 +87,21 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
 /// otherwise (another map's own horizon, a profile the flags leave out).
 fn evaluation_env(dir: &Path, run: &ResolvedRun, env_args: &EnvArgs) -> Result<EnvConfig> {
     let trained = &run.env;
-    let mut env_config = trained.clone();
-    let mut sources: Vec<(String, String)> = Vec::new();
-    if let Some(file) = &env_args.config {
-        let (config, changed) = crate::config::with_config_file(&env_config, file, &env_args.map)?;
-        sources.extend(changed.into_iter().map(|key| (key, file.display().to_string())));
-        env_config = config;
-    }
-    if let Some(reward) = env_args.reward {
-        env_config.reward = reward;
-        sources.push(("reward".into(), "--reward".into()));
-    }
-    if let Some(model) = env_args.intruders {
-        env_config.intruders.model = model;
-        sources.push(("intruders.model".into(), "--intruders".into()));
-    }
-    env_config.validate().with_context(|| format!("the environment of {}", dir.display()))?;
+    let source = env_args.source()?;
+    let (env_config, sources) =
+        source.resolve_over(trained).with_context(|| format!("the environment of {}", dir.display()))?;
     let (was, now) = (Table::try_from(trained)?, Table::try_from(&env_config)?);
-    for key in crate::config::changed_keys(&was, &now) {
-        let source = sources.iter().find(|(k, _)| *k == key).map_or("the command line", |(_, s)| s.as_str());
+    for (key, origin) in &sources {
         crate::note!(
-            "{source} changes {key} to {} ({} was trained with {})",
-            show(&now, &key),
+            "{origin} changes {key} to {} ({} was trained with {})",
+            show(&now, key),
             dir.display(),
-            show(&was, &key)
+            show(&was, key)
         );
     }
     // What the flags would give without the checkpoint: the evaluated map's
     // own defaults, --config and the flags.
-    if let Ok(alone) = crate::config::env_config(env_args) {
+    if let Ok(alone) = source.resolve() {
         let alone = Table::try_from(&alone)?;
         let kept: Vec<String> = crate::config::changed_keys(&alone, &now)
             .into_iter()
@@ -132,7 +117,7 @@ fn evaluation_env(dir: &Path, run: &ResolvedRun, env_args: &EnvArgs) -> Result<E
             );
         }
     }
-    let given = std::fs::read(&env_args.map).ok();
+    let given = source.map.bytes().ok();
     let differs = match (trained_map(dir, &run.run), &given) {
         (Some((trained, _)), Some(given)) => first_differing_row(&trained, given).is_some(),
         _ => true,
@@ -150,11 +135,5 @@ fn evaluation_env(dir: &Path, run: &ResolvedRun, env_args: &EnvArgs) -> Result<E
 
 /// The value at dotted `key` of a table, as TOML writes it ("(unset)" when absent).
 fn show(table: &Table, key: &str) -> String {
-    let mut node = Some(table);
-    let mut value = None;
-    for part in key.split('.') {
-        value = node.and_then(|t| t.get(part));
-        node = value.and_then(toml::Value::as_table);
-    }
-    value.map_or_else(|| "(unset)".into(), toml::Value::to_string)
+    crate::env_source::lookup(table, key).map_or_else(|| "(unset)".into(), toml::Value::to_string)
 }

@@ -334,7 +334,19 @@ impl KanKernel {
                     let (nb, len, act, first, values) = (self.n_bases(), c.len, &c.act, &c.first, &c.values);
                     if !simd::narrow_forward(g, n_in, padded, k1, nb, len, fused, act, first, values, out) {
                         let rows = padded;
-                        multiversion(NarrowForward { g, n_in, rows, k1, nb, len, fused, act, first, values, out });
+                        multiversion(NarrowForward {
+                            g,
+                            n_in,
+                            rows,
+                            k1,
+                            nb,
+                            len,
+                            fused,
+                            act,
+                            first,
+                            values,
+                            out,
+                        });
                     }
                 } else {
                     let (len, act, first, values) = (c.len, &c.act[..], &c.first[..], &c.values[..]);
@@ -406,15 +418,42 @@ impl KanKernel {
                         out[o * padded + row] = v;
                     }
                 }
-                let (len, act, first, values, dyt) = (c.len, &c.act[..], &c.first[..], &c.values[..], &out[..]);
+                let (len, act, first, values, dyt) =
+                    (c.len, &c.act[..], &c.first[..], &c.values[..], &out[..]);
                 if !simd::narrow_backward(g, n_in, padded, k1, nb, len, act, first, values, dyt, d_fused) {
                     let rows = padded;
-                    multiversion(NarrowBackward { g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused });
+                    multiversion(NarrowBackward {
+                        g,
+                        n_in,
+                        rows,
+                        k1,
+                        nb,
+                        len,
+                        act,
+                        first,
+                        values,
+                        dyt,
+                        d_fused,
+                    });
                 }
                 if dx.is_some() {
                     let (dact, derivs, dy, dxt) = (&c.dact[..], &c.derivs[..], dy_block, &mut xt[..]);
                     let rows = r;
-                    multiversion(NarrowDx { g, n_in, rows, padded, n_out, k1, len, fused, dact, first, derivs, dy, dxt });
+                    multiversion(NarrowDx {
+                        g,
+                        n_in,
+                        rows,
+                        padded,
+                        n_out,
+                        k1,
+                        len,
+                        fused,
+                        dact,
+                        first,
+                        derivs,
+                        dy,
+                        dxt,
+                    });
                 }
             } else {
                 for (out_row, dy_row) in out.chunks_exact_mut(g.width).zip(dy_block.chunks_exact(n_out)) {
@@ -425,7 +464,20 @@ impl KanKernel {
                 let (len, act, dact, first) = (c.len, &c.act[..], &c.dact[..], &c.first[..]);
                 let (values, derivs, dy) = (&c.values[..], &c.derivs[..], &out[..]);
                 multiversion(BackwardBlock {
-                    g, n_in, rows: r, k1, len, fused, act, dact, first, values, derivs, dy, d_fused, dxt,
+                    g,
+                    n_in,
+                    rows: r,
+                    k1,
+                    len,
+                    fused,
+                    act,
+                    dact,
+                    first,
+                    values,
+                    derivs,
+                    dy,
+                    d_fused,
+                    dxt,
                 });
             }
             if let Some(dx) = dx.as_deref_mut() {

@@ -164,7 +164,6 @@ pub(crate) fn narrow_forward(
     false
 }
 
-
 /// The narrow backward pass's weight gradient in intrinsics, like
 /// [`narrow_forward`]: `true` when it ran.
 #[allow(clippy::too_many_arguments)]
@@ -209,12 +208,10 @@ pub(crate) fn narrow_backward(
     false
 }
 
-
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
-
 
 /// A kernel call with its arguments, whose `run` is `#[inline(always)]`,
 /// so that [`multiversion`] can compile it once per instruction set.

@@ -189,7 +189,8 @@ pub(crate) fn both_paths(
     sample: &Sample,
 ) -> Result<PathComparison, LearnerError> {
     let (reference_stats, grads) = reference.gradients(sample, config.train.gamma)?;
-    let trainable = named_trainable(reference.agent.as_ref(), reference.mixer.as_ref(), &reference.online_vars)?;
+    let trainable =
+        named_trainable(reference.agent.as_ref(), reference.mixer.as_ref(), &reference.online_vars)?;
     let mut reference_grads = Vec::new();
     for (name, var) in &trainable {
         let grad = grads.get(var.as_tensor()).map(|g| g.flatten_all()?.to_vec1::<f32>()).transpose()?;
@@ -216,7 +217,11 @@ pub(crate) fn both_paths(
     engine.q_values(&sample.obs, rows, &mut fast_q);
     let reference_norm = reference.grad_norm(&grads)?;
     Ok(PathComparison {
-        reference: (UpdateStats { grad_norm: reference_norm, ..reference_stats }, reference_grads, reference_q),
+        reference: (
+            UpdateStats { grad_norm: reference_norm, ..reference_stats },
+            reference_grads,
+            reference_q,
+        ),
         fast: (fast_stats, fast_grads, fast_q),
     })
 }

@@ -7,7 +7,9 @@ use qmix_mixer::Mixer;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::{Learner, NetworkShapes, NetworkSizes, Networks, build_networks, diverged, named_trainable, paired_vars};
+use super::{
+    Learner, NetworkShapes, NetworkSizes, Networks, build_networks, diverged, named_trainable, paired_vars,
+};
 use crate::LearnerError;
 use crate::acting::{double_q_values, q_values};
 use crate::adam::Adam;
@@ -45,7 +47,8 @@ impl ReferenceLearner {
         let Networks { agent: target_agent, mixer: target_mixer, vars: target_vars } =
             build_networks(config, shapes, &mut scratch)?;
         let var_pairs = paired_vars(&online_vars, &target_vars)?;
-        let adam = Adam::new(named_trainable(agent.as_ref(), mixer.as_ref(), &online_vars)?, config.train.lr)?;
+        let adam =
+            Adam::new(named_trainable(agent.as_ref(), mixer.as_ref(), &online_vars)?, config.train.lr)?;
         let mut learner = ReferenceLearner {
             agent,
             mixer,

@@ -11,8 +11,8 @@ use mvpm_policy::LearnerAlgorithm;
 
 use super::Spec;
 use super::grid::{Run, RunKind};
-use crate::layout::{EvalRecord, METRICS_FILE, MetricsRow};
 use crate::args::EnvArgs;
+use crate::layout::{EvalRecord, METRICS_FILE, MetricsRow};
 use crate::plots;
 
 /// Training curves (Fig. 11): per learner, episode return and greedy

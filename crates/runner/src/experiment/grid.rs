@@ -129,22 +129,6 @@ impl Shard {
     }
 }
 
-/// A map name in `maps/` or a map file: its name (the file stem) and path.
-pub fn resolve_map(map: &str) -> Result<(String, PathBuf)> {
-    let as_path = PathBuf::from(map);
-    let path = if as_path.is_file() {
-        as_path
-    } else {
-        let named = Path::new("maps").join(format!("{map}.txt"));
-        if !named.is_file() {
-            bail!("map `{map}`: neither a file nor a name in maps/ ({} does not exist)", named.display());
-        }
-        named
-    };
-    let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("map").to_string();
-    Ok((name, path))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -42,9 +42,10 @@ use mvpm_policy::Algorithm;
 use serde::{Deserialize, Serialize};
 
 use crate::args::{EnvArgs, MAX_JOBS, MAX_SEEDS, algorithm, check_count, named};
+use crate::env_source::{EnvLayer, MapSource};
 use crate::files::{DirLock, create_or_read, sweep_temps};
 use crate::signals::{self, Interrupted};
-use grid::{Run, Shard, resolve_map};
+use grid::{Run, Shard};
 use preset::{Budget, Preset, Profile};
 pub use report::{ReportArgs, report};
 
@@ -82,6 +83,11 @@ pub struct ExperimentArgs {
     /// (listing them), for scripts that resubmit what is missing.
     #[arg(long)]
     pub check: bool,
+    /// Run nothing: print the experiment as JSON (its run directory, map,
+    /// evaluation seed and episodes, algorithms, runs and budget), for
+    /// scripts that need what the binary decides.
+    #[arg(long, conflicts_with = "check")]
+    pub print_spec: bool,
 }
 
 /// What `experiment.toml` records: the whole grid and every budget, so a
@@ -137,16 +143,15 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     if args.agents == 0 {
         bail!("--agents must be at least 1");
     }
-    let (map_name, map_path) = resolve_map(&args.map)?;
-    let grid = crate::config::load_grid(&map_path)?;
+    let map = MapSource::from_arg(Path::new(&args.map))?;
+    let (map_name, map_path) = (map.name(), PathBuf::from(map.label()));
+    let grid = map.grid()?;
     if args.agents > grid.n_free() {
         bail!("--agents {} exceeds the {} free cells of {}", args.agents, grid.n_free(), map_path.display());
     }
     let mut env = args.profile.env_overrides(&map_path)?;
-    let profiled = crate::config::env_config_with(
-        &EnvArgs::for_map(map_path.clone(), args.agents),
-        Some((env.clone(), format!("profile {}", args.profile.name()))),
-    )?;
+    let profile = EnvLayer::keys(format!("profile {}", args.profile.name()), env.clone());
+    let profiled = EnvArgs::for_map(map_path.clone(), args.agents).source_with(vec![profile])?.resolve()?;
     let plan = args.preset.plan(profiled.horizon);
     if let Some(horizon) = plan.horizon {
         env.insert("horizon".into(), toml::Value::Integer(i64::from(horizon)));
@@ -248,6 +253,12 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
     if args.check {
         return check(&dir, &spec, shard);
     }
+    if args.print_spec {
+        let runs: Vec<String> = shard.take(&spec.grid()).iter().map(Run::id).collect();
+        let printed = serde_json::json!({ "dir": dir, "name": spec.dir_name(), "spec": spec, "runs": runs });
+        println!("{}", serde_json::to_string_pretty(&printed)?);
+        return Ok(());
+    }
     crate::files::create_dir(&dir)?;
     // One process per shard of a directory; shards of one experiment run side by side.
     let lock_path = dir.join(format!(".lock-shard-{}-of-{}", shard.index, shard.count));
@@ -301,7 +312,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         bail!("{} run(s) failed: {}", outcome.failures.len(), outcome.failures.join("; "));
     }
     if all.iter().all(|r| status::todo(&dir, &spec, r).is_none()) {
-        report(&ReportArgs { dir: Some(dir), tables: Vec::new(), out: None })
+        report(&ReportArgs { dir: Some(dir), tables: Vec::new(), out: None, json: false, episodes: None })
     } else {
         let busy = if outcome.busy.is_empty() {
             String::new()

@@ -224,7 +224,8 @@ fn monitor(
 /// "env_steps/budget" of a learner run from its metrics.csv.
 fn progress_of(dir: &Path, spec: &Spec, id: &str) -> String {
     let metrics = dir.join("train").join(id).join(crate::layout::METRICS_FILE);
-    let steps = crate::layout::MetricsRow::read(&metrics).ok().and_then(|rows| rows.last().map(|r| r.env_steps));
+    let steps =
+        crate::layout::MetricsRow::read(&metrics).ok().and_then(|rows| rows.last().map(|r| r.env_steps));
     let budget = spec.budget.env_steps;
     match steps {
         Some(s) => format!("{s}/{budget} steps"),

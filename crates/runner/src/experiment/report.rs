@@ -14,7 +14,7 @@ use super::figures;
 use super::grid::{Run, RunKind};
 use super::paper::paper_row;
 use crate::files::write_atomic;
-use crate::layout::{EpisodeSummary, Estimate, EvalRecord, SummaryRow};
+use crate::layout::{EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsRow, SummaryRow};
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
@@ -28,6 +28,16 @@ pub struct ReportArgs {
     /// With --tables: write tables.md and the plots into this directory.
     #[arg(long, value_name = "DIR", requires = "tables")]
     pub out: Option<PathBuf>,
+    /// With DIR: print the summary as JSON on stdout instead of Markdown
+    /// (rows, the runs left out, the training seconds summed over the
+    /// runs' metrics), after writing the files as usual.
+    #[arg(long, conflicts_with = "tables")]
+    pub json: bool,
+    /// With DIR: evaluate every finished run again on this many episodes
+    /// (from the experiment's evaluation seed; a learner from its latest
+    /// checkpoint) and print the pooled rows, writing nothing.
+    #[arg(long, value_name = "E", conflicts_with = "tables")]
+    pub episodes: Option<u32>,
 }
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
@@ -55,8 +65,11 @@ pub fn report(args: &ReportArgs) -> Result<()> {
         let path = run.eval_path(dir);
         match fs::read_to_string(&path) {
             Ok(text) => {
-                let file: EvalRecord = serde_json::from_str(&text)
+                let mut file: EvalRecord = serde_json::from_str(&text)
                     .with_context(|| format!("{} is malformed", path.display()))?;
+                if let Some(episodes) = args.episodes {
+                    file = reevaluate(dir, &spec, run, episodes)?;
+                }
                 by_algorithm.entry(run.kind).or_default().push((*run, file));
             }
             Err(_) => missing.entry(run.kind).or_default().push(run.id()),
@@ -70,6 +83,70 @@ pub fn report(args: &ReportArgs) -> Result<()> {
             all_missing.join(", ")
         );
     }
+    let rows = summary_rows(&spec, &by_algorithm, missing);
+    if args.episodes.is_some() {
+        // A re-evaluation is printed, not written.
+        return print_json(&serde_json::json!({ "rows": rows, "missing": all_missing }));
+    }
+    write_summaries(dir, &spec, &rows, runs.len())?;
+    figures::training(dir, &by_algorithm)?;
+    figures::model_cost(dir, &by_algorithm)?;
+    figures::episodes(dir, &spec, &by_algorithm)?;
+    crate::note!("report: wrote {}/summary.md, summary.csv, summary.json and the plots", dir.display());
+    if args.json {
+        let train_seconds: f64 = runs
+            .iter()
+            .filter(|run| run.kind.learner().is_some())
+            .filter_map(|run| {
+                MetricsRow::read(&run.train_dir(dir).join(METRICS_FILE)).ok()?.last().map(|r| r.wall_s)
+            })
+            .sum();
+        return print_json(&serde_json::json!({
+            "rows": rows,
+            "missing": all_missing,
+            "train_seconds": train_seconds,
+        }));
+    }
+    let summary = fs::read_to_string(dir.join("summary.md"))?;
+    std::io::Write::write_all(&mut std::io::stdout(), summary.as_bytes())
+        .context("writing the summary to stdout")?;
+    Ok(())
+}
+
+fn print_json(value: &serde_json::Value) -> Result<()> {
+    let text = format!("{}\n", serde_json::to_string_pretty(value)?);
+    std::io::Write::write_all(&mut std::io::stdout(), text.as_bytes())
+        .context("writing the summary to stdout")
+}
+
+/// `run` of the experiment in `dir` evaluated again on `episodes` episodes
+/// from the experiment's evaluation seed, as the experiment evaluates it
+/// (a learner on its run's environment, a planner on `env.toml`).
+fn reevaluate(dir: &Path, spec: &Spec, run: &Run, episodes: u32) -> Result<EvalRecord> {
+    crate::args::check_count("--episodes", u64::from(episodes), 1, crate::args::MAX_EPISODES)?;
+    let mut env_args = crate::args::EnvArgs::for_map(PathBuf::from(&spec.map_path), spec.n_agents);
+    let checkpoint = run.kind.learner().map(|_| run.train_dir(dir));
+    if checkpoint.is_none() {
+        env_args.config = Some(dir.join("env.toml"));
+    }
+    crate::eval::record(
+        &env_args,
+        run.kind.algorithm(),
+        checkpoint.as_deref(),
+        episodes,
+        spec.eval_seed,
+        false,
+    )
+    .with_context(|| format!("evaluating {} again", run.id()))
+}
+
+/// One row per algorithm: mean ± 95 % CI over its runs' episodes pooled,
+/// the paper's numbers beside, and the runs left out.
+fn summary_rows(
+    spec: &Spec,
+    by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>,
+    mut missing: BTreeMap<RunKind, Vec<String>>,
+) -> Vec<SummaryRow> {
     let mut rows = Vec::new();
     // The derived order of RunKind is the tables' order.
     let kinds: std::collections::BTreeSet<RunKind> =
@@ -112,15 +189,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
             missing: missing.remove(&kind).unwrap_or_default(),
         });
     }
-    write_summaries(dir, &spec, &rows, runs.len())?;
-    figures::training(dir, &by_algorithm)?;
-    figures::model_cost(dir, &by_algorithm)?;
-    figures::episodes(dir, &spec, &by_algorithm)?;
-    crate::note!("report: wrote {}/summary.md, summary.csv, summary.json and the plots", dir.display());
-    let summary = fs::read_to_string(dir.join("summary.md"))?;
-    std::io::Write::write_all(&mut std::io::stdout(), summary.as_bytes())
-        .context("writing the summary to stdout")?;
-    Ok(())
+    rows
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {

@@ -23,8 +23,8 @@ use mvpm_policy::Algorithm;
 use serde::Deserialize;
 
 use super::paper::{paper_ablation_row, paper_table_row};
-use crate::layout::SummaryRow as Row;
 use crate::files::write_atomic;
+use crate::layout::SummaryRow as Row;
 use crate::plots::{self, AgentSeries};
 
 /// The paper's maps and team sizes (Tables 2–4).

@@ -27,7 +27,7 @@ use env_grid::World;
 use learner::{AgentKind, LearnerAlgorithm, Trainer, agent_widths, kan_config, kan_params, mlp_params};
 
 use crate::args::{EnvArgs, named};
-use crate::config::load_grid;
+use crate::env_source::MapSource;
 use crate::files::{DirLock, sweep_temps, write_atomic};
 use crate::layout::{METRICS_FILE, MetricsRow};
 use crate::signals::{self, Interrupted};
@@ -69,14 +69,15 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     signals::install()?;
     let resolved = resolve::resolve(args)?;
     let out = &args.out;
-    let grid = load_grid(&args.env.map)?;
+    let map = MapSource::from_arg(&args.env.map)?;
+    let grid = map.grid()?;
     let world = Arc::new(World::new(grid, resolved.env.clone()).with_context(|| resolved.run.map.clone())?);
     preflight::check(&resolved.learner, &world, args.env.agents)?;
     crate::files::create_dir(&out)?;
     let _lock = DirLock::acquire_dir(out)?;
     sweep_temps(out)?;
     sweep_temps(&out.join("checkpoints"))?;
-    settle_config(args, &resolved)?;
+    settle_config(args, &resolved, &map.bytes()?)?;
     let budget = resolved.learner.train.env_steps;
     if args.resume && out.join("DONE").exists() {
         match finished(out, budget) {
@@ -121,13 +122,11 @@ fn stopped(what: String) -> anyhow::Error {
 /// same config, or (with `--resume`) only a larger `train.env_steps`, which
 /// extends the run. Any other difference is refused, naming the key or the
 /// first differing row of the map.
-fn settle_config(args: &TrainArgs, resolved: &ResolvedRun) -> Result<()> {
+fn settle_config(args: &TrainArgs, resolved: &ResolvedRun, map_text: &[u8]) -> Result<()> {
     let out = &args.out;
     let config_path = out.join("config.toml");
-    let map_text = fs::read(&args.env.map)
-        .with_context(|| format!("cannot read map file {}", args.env.map.display()))?;
     if !config_path.exists() {
-        write_atomic(&out.join(MAP_FILE), &map_text)?;
+        write_atomic(&out.join(MAP_FILE), map_text)?;
         return write_atomic(&config_path, resolved.to_toml()?.as_bytes());
     }
     if !args.resume {
@@ -139,7 +138,7 @@ fn settle_config(args: &TrainArgs, resolved: &ResolvedRun) -> Result<()> {
     let stored = ResolvedRun::load(out)?;
     match trained_map(out, &stored.run) {
         Some((trained, source)) => {
-            if let Some((row, was, now)) = first_differing_row(&trained, &map_text) {
+            if let Some((row, was, now)) = first_differing_row(&trained, map_text) {
                 bail!(
                     "--map {}: row {row} is `{now}` but the run in {} was trained with `{was}` there ({source}); refusing to resume on another map (choose another --out)",
                     args.env.map.display(),
@@ -159,7 +158,7 @@ fn settle_config(args: &TrainArgs, resolved: &ResolvedRun) -> Result<()> {
     given.run.map.clone_from(&stored.run.map);
     given.run.map_crc32 = stored.run.map_crc32;
     if !out.join(MAP_FILE).exists() {
-        write_atomic(&out.join(MAP_FILE), &map_text)?;
+        write_atomic(&out.join(MAP_FILE), map_text)?;
     }
     if stored == given {
         return Ok(());
@@ -291,9 +290,16 @@ fn train_to_budget(
             let what = if last_checkpoint == trainer.env_steps() {
                 format!("{} checkpointed at {last_checkpoint} environment steps", out.display())
             } else {
-                format!("{} stopped; its last checkpoint is at {last_checkpoint} environment steps", out.display())
+                format!(
+                    "{} stopped; its last checkpoint is at {last_checkpoint} environment steps",
+                    out.display()
+                )
             };
-            return Err(Interrupted { signal, what: format!("{what}; `mvpm train ... --resume` continues it") }.into());
+            return Err(Interrupted {
+                signal,
+                what: format!("{what}; `mvpm train ... --resume` continues it"),
+            }
+            .into());
         }
     }
     progress.finish();

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use toml::{Table, Value};
 
 use super::TrainArgs;
-use crate::config::{env_config_with, merge, read_toml};
+use crate::config::{merge, read_toml};
 
 /// The compiled-in default config of each learner (`configs/<algo>.toml`).
 pub fn default_config(algo: LearnerAlgorithm) -> &'static str {
@@ -208,18 +208,20 @@ fn build(args: &TrainArgs, mut table: Table) -> Result<ResolvedRun> {
     let env_keys = ["env", "map"].map(|k| (k.to_string(), table.remove(k)));
     let env_only: Table = env_keys.into_iter().filter_map(|(k, v)| v.map(|v| (k, v))).collect();
     let env_table = crate::config::env_tables(env_only, &args.env.map)?;
+    let layer = crate::env_source::EnvLayer::keys("", env_table);
     let learner = LearnerConfig::deserialize(Value::Table(table))
         .map_err(|e| anyhow::anyhow!("{}", e.message().split_whitespace().collect::<Vec<_>>().join(" ")))?;
     learner.validate()?;
     // The --config file is among the layers, [env] included.
     let env_args = crate::args::EnvArgs { config: None, ..args.env.clone() };
-    let env = env_config_with(&env_args, Some((env_table, String::new())))?;
+    let source = env_args.source_with(vec![layer])?;
+    let env = source.resolve()?;
     Ok(ResolvedRun {
         learner,
         env,
         run: RunInfo {
-            map: args.env.map.display().to_string(),
-            map_crc32: std::fs::read(&args.env.map).ok().map(|bytes| crc32fast::hash(&bytes)),
+            map: source.map.label(),
+            map_crc32: source.map.bytes().ok().map(|bytes| crc32fast::hash(&bytes)),
             n_agents: args.env.agents,
             seed: args.seed,
         },
