@@ -53,13 +53,13 @@ impl PyActor {
         run_dir: PathBuf,
         map: Option<PathBuf>,
     ) -> PyResult<(PyActor, String, usize, Bound<'py, PyAny>)> {
-        let run = runner::train::ResolvedRun::load(&run_dir).map_err(anyhow_error)?;
+        let run = runner::ResolvedRun::load(&run_dir).map_err(anyhow_error)?;
         // The map the run kept (the one it trained on, from any working
         // directory), else the path it was given.
-        let kept = run_dir.join(runner::train::MAP_FILE);
+        let kept = run_dir.join(runner::MAP_FILE);
         let map = map.unwrap_or_else(|| if kept.exists() { kept } else { PathBuf::from(&run.run.map) });
-        let args = runner::args::EnvArgs::for_map(map.clone(), run.run.n_agents);
-        let built = runner::policies::build(&args, Algorithm::Learner(run.learner.algo), Some(&run_dir))
+        let args = runner::EnvArgs::for_map(map.clone(), run.run.n_agents);
+        let built = runner::build_policy(&args, Algorithm::Learner(run.learner.algo), Some(&run_dir))
             .map_err(anyhow_error)?;
         let settings = serde_json::to_value(built.env.world().config())
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;

@@ -92,7 +92,7 @@ pub(crate) fn step_info<'py>(py: Python<'py>, env: &env_grid::Env) -> PyResult<B
     let info = PyDict::new(py);
     let events = env.events();
     info.set_item("t", env.t())?;
-    info.set_item("spawned", runner::rollout::spawned(env))?;
+    info.set_item("spawned", runner::spawned(env))?;
     info.set_item("caught", events.caught.clone())?;
     info.set_item("left", events.left.clone())?;
     info.set_item("missed", events.missed.clone())?;

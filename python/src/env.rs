@@ -191,7 +191,7 @@ impl PyEnv {
 
     /// Live intruders as `[id, row, col]` rows.
     fn intruders(&self) -> Vec<[u64; 3]> {
-        runner::rollout::live_intruders(&self.env)
+        runner::live_intruders(&self.env)
     }
 
     /// The episode's metrics so far (SPEC §8), as `mvpm eval` reports them.
@@ -223,8 +223,8 @@ impl PyEnv {
             metrics.coverage_rate,
             metrics.total_reward
         );
-        let pixels = runner::plots::trajectories_rgb(grid, &self.paths, &caption).map_err(anyhow_error)?;
-        let (width, height) = runner::plots::map_picture_size(grid);
+        let pixels = runner::trajectories_rgb(grid, &self.paths, &caption).map_err(anyhow_error)?;
+        let (width, height) = runner::map_picture_size(grid);
         Ok(PyArray1::from_vec(py, pixels).reshape([height as usize, width as usize, 3])?)
     }
 

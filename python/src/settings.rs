@@ -11,13 +11,13 @@ use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use runner::env_source::{EnvLayer, EnvSource, MapSource};
+use runner::{EnvLayer, EnvSource, MapSource};
 use toml::{Table, Value};
 
 use crate::{anyhow_error, value_error};
 
 /// The paper's maps, compiled in so `Env("map2")` works from any directory.
-pub(crate) use runner::env_source::PAPER_MAPS;
+pub(crate) use runner::PAPER_MAPS;
 
 /// A map argument: a paper map's name, a path, map text, or a 2-D array
 /// whose non-zero entries are obstacles. Returns the grid, where it came

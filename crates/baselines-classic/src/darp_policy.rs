@@ -15,7 +15,9 @@ use crate::paths::{Bfs, move_between, shortest_path};
 /// What the planner decided at reset.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DarpPlan {
+    /// The groups it was made on.
     pub mega: MegaGridSummary,
+    /// DARP's division of the groups.
     pub outcome: DarpOutcome,
     /// Per agent: its region's mega cells as 4-connected components.
     pub regions: Vec<Vec<Vec<usize>>>,
@@ -32,10 +34,13 @@ pub struct DarpPlan {
 /// Shape of the group grid a plan was made on.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct MegaGridSummary {
+    /// Groups per column.
     pub height: usize,
+    /// Groups per row.
     pub width: usize,
     /// Cells per side of a unit (a group is 2·unit cells wide).
     pub unit: usize,
+    /// Per group: whether DARP divides it.
     pub usable: Vec<bool>,
     /// The tiling the groups are made of.
     pub tiling: Tiling,
@@ -64,6 +69,7 @@ pub struct DarpPolicy {
 }
 
 impl DarpPolicy {
+    /// The planner with DARP parameters `params`.
     pub fn with_params(params: DarpParams) -> DarpPolicy {
         DarpPolicy { params, ..DarpPolicy::default() }
     }
@@ -80,6 +86,7 @@ impl DarpPolicy {
         DarpPolicy { params, scale: DarpScale::Cell, ..DarpPolicy::default() }
     }
 
+    /// The size of the units its cycles visit.
     pub fn scale(&self) -> DarpScale {
         self.scale
     }

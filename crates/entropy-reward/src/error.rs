@@ -4,6 +4,8 @@ use thiserror::Error;
 
 /// What can go wrong when building an [`InfoMap`](crate::InfoMap).
 #[derive(Debug, Error, Clone, PartialEq)]
+// Each variant\'s #[error] message says what it and its fields are.
+#[allow(missing_docs)]
 pub enum InfoError {
     /// The horizon T must be at least one step.
     #[error("horizon must be at least 1 step, got {0}")]

@@ -24,6 +24,7 @@
 //!
 //! This crate does no IO and depends on no tensor library.
 
+#![deny(missing_docs)]
 #![forbid(unsafe_code)]
 // Library code reports failures as errors; unwrap stays in tests.
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]

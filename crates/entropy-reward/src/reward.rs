@@ -38,6 +38,7 @@ pub trait RewardModel {
 /// g = e(λ_before) − e(0) = e(λ_before).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct EntropyReward {
+    /// The entropy of one cell the reward counts.
     pub entropy: Entropy,
 }
 
@@ -62,6 +63,7 @@ pub struct TabulatedEntropyReward {
 }
 
 impl TabulatedEntropyReward {
+    /// The model with `entropy` on an information map of `params`.
     pub fn new(entropy: Entropy, params: InfoParams) -> Self {
         let table =
             (0..=params.saturation_age()).map(|age| entropy.value(params.lambda_of_age(age))).collect();
@@ -106,7 +108,9 @@ impl RewardModel for CoverageReward {
 #[strum(serialize_all = "snake_case")]
 pub enum RewardKind {
     #[default]
+    /// The information entropy removed (type 1).
     Entropy,
+    /// Newly covered cells (type 2).
     Coverage,
 }
 

@@ -6,14 +6,23 @@ use std::fmt;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 #[repr(u8)]
 pub enum Action {
+    /// Stay in place.
     Stay = 0,
+    /// One row up.
     Up = 1,
+    /// Up and right (diagonal).
     UpRight = 2,
+    /// One column right.
     Right = 3,
+    /// Down and right (diagonal).
     DownRight = 4,
+    /// One row down.
     Down = 5,
+    /// Down and left (diagonal).
     DownLeft = 6,
+    /// One column left.
     Left = 7,
+    /// Up and left (diagonal).
     UpLeft = 8,
 }
 
@@ -21,6 +30,7 @@ pub enum Action {
 pub const N_ACTIONS: usize = 9;
 
 impl Action {
+    /// Every action, in index order.
     pub const ALL: [Action; N_ACTIONS] = [
         Action::Stay,
         Action::Up,
@@ -38,6 +48,7 @@ impl Action {
         Action::ALL.get(usize::from(index)).copied()
     }
 
+    /// The action's index (0–8), as observations and networks number it.
     pub fn index(self) -> u8 {
         self as u8
     }
@@ -57,6 +68,7 @@ impl Action {
         }
     }
 
+    /// Whether it moves diagonally.
     pub fn is_diagonal(self) -> bool {
         let (dr, dc) = self.delta();
         dr != 0 && dc != 0
@@ -79,22 +91,27 @@ impl ActionMask {
     /// Only `Stay`, which is always available.
     pub const STAY_ONLY: ActionMask = ActionMask(1);
 
+    /// The mask with bit i set for each available action of index i.
     pub fn from_bits(bits: u16) -> ActionMask {
         ActionMask(bits & ((1 << N_ACTIONS) - 1))
     }
 
+    /// Bit i set for each available action of index i.
     pub fn bits(self) -> u16 {
         self.0
     }
 
+    /// Marks `action` available.
     pub fn insert(&mut self, action: Action) {
         self.0 |= 1 << action.index();
     }
 
+    /// Whether `action` is available.
     pub fn contains(self, action: Action) -> bool {
         self.0 & (1 << action.index()) != 0
     }
 
+    /// How many actions are available.
     pub fn count(self) -> u32 {
         self.0.count_ones()
     }
@@ -116,6 +133,7 @@ impl ActionMask {
         }
     }
 
+    /// The available actions, in index order.
     pub fn iter(self) -> impl Iterator<Item = Action> {
         Action::ALL.into_iter().filter(move |a| self.contains(*a))
     }

@@ -29,6 +29,7 @@ pub struct EnvBatch {
 }
 
 impl EnvBatch {
+    /// `n_envs` environments of `n_agents` agents each on `world`.
     pub fn new(world: Arc<World>, n_agents: usize, n_envs: usize) -> Result<EnvBatch, EnvError> {
         if n_envs == 0 {
             return Err(EnvError::Config("an environment batch needs at least one environment".into()));
@@ -38,22 +39,27 @@ impl EnvBatch {
         Ok(EnvBatch { envs, actions: Vec::with_capacity(n_agents) })
     }
 
+    /// Environments in the batch.
     pub fn n_envs(&self) -> usize {
         self.envs.len()
     }
 
+    /// Agents in each environment.
     pub fn n_agents(&self) -> usize {
         self.envs[0].n_agents()
     }
 
+    /// Length of one agent's observation.
     pub fn obs_len(&self) -> usize {
         self.envs[0].obs_len()
     }
 
+    /// Length of one environment's global state.
     pub fn state_len(&self) -> usize {
         self.envs[0].state_len()
     }
 
+    /// The environments, in batch order.
     pub fn envs(&self) -> &[Env] {
         &self.envs
     }

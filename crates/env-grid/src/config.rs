@@ -36,6 +36,7 @@ pub struct EnvConfig {
     #[serde(default)]
     pub occlusion: bool,
     #[serde(default)]
+    /// How intruders move, spawn and live.
     pub intruders: IntruderConfig,
     /// Where an `iid` intruder is drawn from (SPEC §13).
     #[serde(default, skip_serializing_if = "is_default")]
@@ -51,8 +52,10 @@ pub struct EnvConfig {
     #[serde(default, skip_serializing_if = "is_default")]
     pub spawn_in_view: SpawnInView,
     #[serde(default)]
+    /// What an agent's observation holds.
     pub observation: ObsConfig,
     #[serde(default)]
+    /// What the global state (the mixer's input) holds.
     pub state: StateConfig,
 }
 

@@ -1,4 +1,4 @@
-//! The world shared by environments, and one environment stepping through an episode.
+//! One environment stepping through an episode on a [`World`].
 
 use std::sync::Arc;
 
@@ -9,131 +9,13 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::intruder::{Intruder, SupportCells};
 use crate::metrics::Totals;
-use crate::observation::{BlockLayout, PooledMeans};
+use crate::observation::PooledMeans;
 use crate::seeding::{Stream, indexed_rng, stream_rng};
-use crate::sensor::FootprintTable;
+use crate::world::World;
 use crate::{
-    Action, ActionMask, EnvConfig, EnvError, EpisodeMetrics, Grid, IntruderModel, IntruderSpawn, N_ACTIONS,
-    ObsLayout, SpawnInView,
+    Action, ActionMask, EnvError, EpisodeMetrics, IntruderModel, IntruderSpawn, N_ACTIONS, ObsLayout,
+    SpawnInView,
 };
-
-/// A map with its configuration and everything derived from them once:
-/// sensor footprints from every cell and the padded cell layout. Shared,
-/// read-only, by every environment on that map.
-#[derive(Debug)]
-pub struct World {
-    grid: Grid,
-    config: EnvConfig,
-    /// Padding around the map in the information map's layout, so that an
-    /// observation window never needs bounds checks.
-    pad: usize,
-    stride: usize,
-    info_kinds: Vec<CellKind>,
-    footprints: FootprintTable,
-    /// `pooling[0]` at the state's block size; `pooling[obs_pool]` for the
-    /// observation's global map (the same entry when the sizes agree).
-    pooling: Vec<BlockLayout>,
-    obs_pool: usize,
-    /// Information-map index of every map cell (saves a division per lookup).
-    info_of_cell: Vec<u32>,
-}
-
-impl World {
-    pub fn new(grid: Grid, config: EnvConfig) -> Result<World, EnvError> {
-        config.validate()?;
-        let pad = if config.observation.window { config.observation.window_radius as usize } else { 0 };
-        let stride = grid.width() + 2 * pad;
-        let padded_h = grid.height() + 2 * pad;
-        let mut info_kinds = vec![CellKind::Outside; stride * padded_h];
-        for row in 0..grid.height() {
-            for col in 0..grid.width() {
-                info_kinds[(row + pad) * stride + col + pad] =
-                    if grid.is_free(row, col) { CellKind::Free } else { CellKind::Obstacle };
-            }
-        }
-        let footprints = FootprintTable::new(&grid, config.sensor_radius, config.occlusion, |r, c| {
-            ((r + pad) * stride + c + pad) as u32
-        });
-        let n_info = info_kinds.len();
-        let index = |r: usize, c: usize| (r + pad) * stride + c + pad;
-        let (h, w) = (grid.height(), grid.width());
-        let state_pool = config.state.pool as usize;
-        let global_pool = config.observation.global_pool as usize;
-        let mut pooling = vec![BlockLayout::new(state_pool, h, w, n_info, index)];
-        let obs_pool = if global_pool == state_pool {
-            0
-        } else {
-            pooling.push(BlockLayout::new(global_pool, h, w, n_info, index));
-            1
-        };
-        let info_of_cell = (0..grid.n_cells() as u32)
-            .map(|cell| {
-                let (r, c) = grid.position(cell);
-                index(r, c) as u32
-            })
-            .collect();
-        Ok(World { grid, config, pad, stride, info_kinds, footprints, pooling, obs_pool, info_of_cell })
-    }
-
-    pub fn grid(&self) -> &Grid {
-        &self.grid
-    }
-
-    pub fn config(&self) -> &EnvConfig {
-        &self.config
-    }
-
-    /// The cells an agent at (row, col) sees, as (row, col), in row-major order.
-    pub fn footprint(&self, row: usize, col: usize) -> Vec<(usize, usize)> {
-        let cell = (row * self.grid.width() + col) as u32;
-        self.footprints.get(cell).iter().map(|&i| self.map_position(i as usize)).collect()
-    }
-
-    /// The information-map index of map cell `cell` (`row * width + col`),
-    /// for reading λ through [`Env::info`].
-    #[inline]
-    pub fn info_index(&self, cell: u32) -> usize {
-        self.info_of_cell[cell as usize] as usize
-    }
-
-    /// The sensor footprint from map cell `cell`, as information-map indices
-    /// (empty on obstacles). No allocation: planners call it per candidate move.
-    #[inline]
-    pub fn footprint_indices(&self, cell: u32) -> &[u32] {
-        self.footprints.get(cell)
-    }
-
-    fn map_position(&self, info_index: usize) -> (usize, usize) {
-        (info_index / self.stride - self.pad, info_index % self.stride - self.pad)
-    }
-
-    /// Floats of one agent's observation for a team of `n_agents`.
-    pub fn obs_len(&self, n_agents: usize) -> usize {
-        ObsLayout::new(&self.config.observation, self.grid.height(), self.grid.width(), n_agents).len()
-    }
-
-    /// Floats of the global state for a team of `n_agents`.
-    pub fn state_len(&self, n_agents: usize) -> usize {
-        2 * self.pooling[0].n_blocks() + 2 * n_agents
-    }
-
-    /// About the heap bytes one environment of `n_agents` on this world
-    /// takes (see [`Env::heap_bytes`]), to estimate before building many.
-    pub fn env_bytes(&self, n_agents: usize) -> usize {
-        let cells = self.info_kinds.len();
-        let blocks: usize = self.pooling.iter().map(BlockLayout::n_blocks).sum();
-        // Per information-map cell: kind, step last seen, S_c, union slot, saturation links.
-        cells * (1 + 4 + 4 + 4 + 8) + blocks * 48 + n_agents * (self.footprints.max_len() * 8 + 64) + 4096
-    }
-
-    /// Bytes of the derived tables (footprints, layout), shared by all environments.
-    pub fn heap_bytes(&self) -> usize {
-        self.footprints.heap_bytes()
-            + self.info_kinds.capacity() * size_of::<CellKind>()
-            + self.pooling.iter().map(|p| p.n_blocks() * 8 + self.info_kinds.len() * 4).sum::<usize>()
-            + self.info_of_cell.capacity() * size_of::<u32>()
-    }
-}
 
 /// What one step returned.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -147,15 +29,20 @@ pub struct StepOutcome {
 /// An intruder that appeared in the last step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SpawnEvent {
+    /// The intruder's id.
     pub id: u32,
+    /// Its row.
     pub row: usize,
+    /// Its column.
     pub col: usize,
 }
 
 /// The intruder events of the last step.
 #[derive(Debug, Clone, Default)]
 pub struct StepEvents {
+    /// Intruders spawned this step.
     pub spawned: Vec<SpawnEvent>,
+    /// Ids of the intruders caught this step.
     pub caught: Vec<u32>,
     /// Intruders that left uncaught after their lifetime.
     pub left: Vec<u32>,
@@ -457,10 +344,12 @@ impl Env {
         }
     }
 
+    /// The world this environment runs on.
     pub fn world(&self) -> &Arc<World> {
         &self.world
     }
 
+    /// Agents of the team.
     pub fn n_agents(&self) -> usize {
         self.n_agents
     }
@@ -470,10 +359,12 @@ impl Env {
         self.info.t()
     }
 
+    /// The episode length T.
     pub fn horizon(&self) -> u32 {
         self.world.config.horizon
     }
 
+    /// Whether the episode reached its horizon.
     pub fn is_done(&self) -> bool {
         self.info.t() >= self.world.config.horizon
     }

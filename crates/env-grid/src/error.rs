@@ -8,6 +8,8 @@ use crate::Action;
 /// A map file that cannot be loaded. Every message names the file, and the
 /// line and column (1-based, as in the file) where that makes sense.
 #[derive(Debug, Error, Clone, PartialEq, Eq)]
+// Each variant\'s #[error] message says what it and its fields are.
+#[allow(missing_docs)]
 pub enum MapError {
     #[error("{origin}:{line}:{column}: unknown character {found:?} (expected '.', '#' or 'S')")]
     UnknownChar { origin: String, line: usize, column: usize, found: char },
@@ -37,6 +39,8 @@ pub enum MapError {
 
 /// An environment that cannot be built or stepped.
 #[derive(Debug, Error, Clone, PartialEq)]
+// Each variant\'s #[error] message says what it and its fields are.
+#[allow(missing_docs)]
 pub enum EnvError {
     #[error("invalid environment config: {0}")]
     Config(String),

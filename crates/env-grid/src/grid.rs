@@ -201,18 +201,22 @@ impl Grid {
         dr == 0 || dc == 0 || (free(dr, 0) && free(0, dc))
     }
 
+    /// Rows.
     pub fn height(&self) -> usize {
         self.height
     }
 
+    /// Columns.
     pub fn width(&self) -> usize {
         self.width
     }
 
+    /// Cells, free and obstacle (height × width).
     pub fn n_cells(&self) -> usize {
         self.height * self.width
     }
 
+    /// Free cells.
     pub fn n_free(&self) -> usize {
         self.free_cells.len()
     }

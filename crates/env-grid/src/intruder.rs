@@ -80,6 +80,7 @@ impl IntruderModel {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct IntruderConfig {
+    /// How an intruder moves.
     pub model: IntruderModel,
     /// Probability that one intruder spawns in a step (default 0.01).
     pub spawn_prob: f64,
@@ -140,6 +141,7 @@ impl SupportCells<'_> {
 /// shift another's.
 #[derive(Debug, Clone)]
 pub struct Intruder {
+    /// Its id, unique within the episode.
     pub id: u32,
     /// Map cell, `row * width + col`.
     pub cell: u32,

@@ -26,6 +26,7 @@
 //!
 //! This crate does no IO: maps are parsed from text the caller has read.
 
+#![deny(missing_docs)]
 #![forbid(unsafe_code)]
 // Library code reports failures as errors; unwrap stays in tests.
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
@@ -41,15 +42,17 @@ mod metrics;
 pub mod observation;
 pub mod seeding;
 mod sensor;
+mod world;
 
 pub use action::{Action, ActionMask, N_ACTIONS};
 pub use batch::{BatchBuffers, EnvBatch};
 pub use config::{EnvConfig, MAX_RADIUS, StateConfig};
-pub use env::{Env, SpawnEvent, StepEvents, StepOutcome, World};
+pub use env::{Env, SpawnEvent, StepEvents, StepOutcome};
 pub use error::{EnvError, MapError};
 pub use grid::{Grid, MAX_CELLS};
 pub use intruder::{Intruder, IntruderConfig, IntruderModel, IntruderSpawn, IntruderSupport, SpawnInView};
 pub use metrics::{EpisodeMetrics, MeanMetrics};
 pub use observation::{ObsConfig, ObsLayout};
+pub use world::World;
 
 pub use entropy_reward::{Entropy, RewardKind};

@@ -11,7 +11,9 @@ pub struct EpisodeMetrics {
     pub total_reward: f64,
     /// Free cells seen at least once / free cells.
     pub coverage_rate: f64,
+    /// Intruders spawned in the episode.
     pub spawned: u32,
+    /// Intruders caught in the episode.
     pub caught: u32,
     /// Intruders that left uncaught after their lifetime, or were drawn
     /// inside the team's view at their spawn under `spawn_in_view = "miss"`.

@@ -38,11 +38,17 @@ pub struct ObsConfig {
     pub window_radius: u32,
     /// Block size k of the pooled global λ map.
     pub global_pool: u32,
+    /// The local window of coverage and λ.
     pub window: bool,
+    /// The pooled global λ map.
     pub global_map: bool,
+    /// The agent's own position.
     pub own_position: bool,
+    /// The other agents' positions.
     pub other_positions: bool,
+    /// The agent's last action (one-hot).
     pub last_action: bool,
+    /// The agent's id (one-hot).
     pub agent_id: bool,
 }
 
@@ -64,12 +70,19 @@ impl Default for ObsConfig {
 /// Where each part of an observation lies; empty ranges for parts switched off.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsLayout {
+    /// Where the window's coverage values lie in the observation.
     pub window_coverage: Range<usize>,
+    /// Where the window's λ values lie.
     pub window_lambda: Range<usize>,
+    /// Where the pooled global λ map lies.
     pub global_lambda: Range<usize>,
+    /// Where the own position lies.
     pub own_position: Range<usize>,
+    /// Where the other agents' positions lie.
     pub other_positions: Range<usize>,
+    /// Where the last action lies.
     pub last_action: Range<usize>,
+    /// Where the agent id lies.
     pub agent_id: Range<usize>,
     /// Side 2w+1 of the window.
     pub window_side: usize,
@@ -77,6 +90,7 @@ pub struct ObsLayout {
 }
 
 impl ObsLayout {
+    /// The layout of `config` on a `height × width` map with `n_agents` agents.
     pub fn new(config: &ObsConfig, height: usize, width: usize, n_agents: usize) -> Self {
         let side = 2 * config.window_radius as usize + 1;
         let pool = config.global_pool.max(1) as usize;
@@ -114,6 +128,7 @@ impl ObsLayout {
         self.len
     }
 
+    /// Whether the observation holds nothing.
     pub fn is_empty(&self) -> bool {
         self.len == 0
     }

@@ -27,7 +27,7 @@ pub fn masked_argmax(q: &[f32], avail: &[u8], out: &mut [u32]) {
 /// Double Q-learning's bootstrap values: per row (`rows × 9` inputs), the
 /// target network's value of the action the online network ranks best
 /// among the available ones.
-pub fn double_q_values(next_online: &[f32], next_target: &[f32], next_avail: &[u8]) -> Vec<f32> {
+pub(crate) fn double_q_values(next_online: &[f32], next_target: &[f32], next_avail: &[u8]) -> Vec<f32> {
     let rows = next_online.len() / N_ACTIONS;
     let mut best = vec![0u32; rows];
     masked_argmax(next_online, next_avail, &mut best);
@@ -91,6 +91,25 @@ pub(crate) fn module_forward(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn double_q_takes_the_target_value_of_the_online_choice() {
+        // Row 0: online prefers action 2, but it is unavailable, so action 5
+        // (next best available) is chosen and the target's value of 5 is used.
+        let mut online = vec![0f32; 2 * N_ACTIONS];
+        let mut target = vec![0f32; 2 * N_ACTIONS];
+        let mut avail = vec![1u8; 2 * N_ACTIONS];
+        online[2] = 9.0;
+        online[5] = 3.0;
+        avail[2] = 0;
+        target[5] = -1.5;
+        target[2] = 100.0;
+        // Row 1: online prefers 7; the target's own maximum (action 0) is ignored.
+        online[N_ACTIONS + 7] = 1.0;
+        target[N_ACTIONS + 7] = 0.25;
+        target[N_ACTIONS] = 50.0;
+        assert_eq!(double_q_values(&online, &target, &avail), vec![-1.5, 0.25]);
+    }
 
     #[test]
     fn argmax_skips_unavailable_actions() {

@@ -14,6 +14,7 @@ use crate::LearnerError;
 use crate::checkpoint::lookup;
 
 #[derive(Debug)]
+/// Adam over named candle variables with global gradient-norm clipping; its moments go into checkpoints.
 pub struct Adam {
     /// Parameters sorted by name, so sums over them are taken in a fixed order.
     params: Vec<(String, Var)>,
@@ -27,6 +28,7 @@ pub struct Adam {
 }
 
 impl Adam {
+    /// An optimiser over `params` (name, variable) with learning rate `lr`.
     pub fn new(mut params: Vec<(String, Var)>, lr: f64) -> candle_core::Result<Adam> {
         params.sort_by(|a, b| a.0.cmp(&b.0));
         let zeros = |v: &Var| v.as_tensor().zeros_like();
@@ -35,10 +37,12 @@ impl Adam {
         Ok(Adam { params, first_moment, second_moment, step: 0, lr, beta1: 0.9, beta2: 0.999, eps: 1e-8 })
     }
 
+    /// The variables it trains, with their names.
     pub fn params(&self) -> &[(String, Var)] {
         &self.params
     }
 
+    /// Steps taken (its bias correction depends on it).
     pub fn steps_taken(&self) -> u64 {
         self.step
     }

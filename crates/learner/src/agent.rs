@@ -8,7 +8,7 @@ use rand::Rng;
 use seeded_init::{linear, linear_params, linear_vars};
 
 use crate::LearnerError;
-use crate::config::{AgentConfig, AgentKind};
+use crate::config::{AgentConfig, AgentKind, LearnerConfig};
 
 /// Maps a batch of observations `(rows, obs_len)` to action values `(rows, 9)`.
 ///
@@ -16,6 +16,7 @@ use crate::config::{AgentConfig, AgentKind};
 /// last action), so a whole team, or a whole replay batch of teams, is one
 /// forward call.
 pub trait AgentNetwork: std::fmt::Debug + Send + Sync {
+    /// Action values `[rows, 9]` of observations `[rows, obs_len]`.
     fn forward(&self, obs: &Tensor) -> candle_core::Result<Tensor>;
 
     /// Trainable parameters.
@@ -211,6 +212,48 @@ mod tests {
             assert_eq!(net.n_params(), trained, "{kind:?}");
             let out = net.forward(&Tensor::zeros((5, 40), DType::F32, &Device::Cpu).unwrap()).unwrap();
             assert_eq!(out.dims(), &[5, N_ACTIONS]);
+        }
+    }
+}
+
+/// The networks a config builds, counted without building them.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NetworkEstimate {
+    /// The agent network's widths, input first.
+    pub agent_widths: Vec<usize>,
+    /// Its trained parameters.
+    pub agent_params: usize,
+    /// The mixer's trained parameters (0 for IQL).
+    pub mixer_params: usize,
+    /// The MLP agent's parameters for the same observations (the KAN's
+    /// width is matched to it).
+    pub mlp_agent_params: usize,
+    /// The KAN agent's widths for the same observations.
+    pub kan_agent_widths: Vec<usize>,
+    /// The KAN agent's parameters.
+    pub kan_agent_params: usize,
+}
+
+impl LearnerConfig {
+    /// The networks this config builds for observations of `obs_len` and
+    /// states of `state_len`, without building them: what a preflight
+    /// estimates memory from and a run's first line reports.
+    pub fn network_estimate(&self, obs_len: usize, state_len: usize, n_agents: usize) -> NetworkEstimate {
+        let widths = agent_widths(self.agent_kind(), &self.agent, obs_len);
+        let mlp_widths = agent_widths(AgentKind::Mlp, &self.agent, obs_len);
+        let kan_widths = agent_widths(AgentKind::Kan, &self.agent, obs_len);
+        let kan = kan_params(&kan_config(&self.agent), &kan_widths);
+        let mlp = mlp_params(&mlp_widths);
+        NetworkEstimate {
+            agent_params: match self.agent_kind() {
+                AgentKind::Mlp => mlp,
+                AgentKind::Kan => kan,
+            },
+            agent_widths: widths,
+            mixer_params: qmix_mixer::mixer_params(self.mixer_kind(), &self.mixer, n_agents, state_len),
+            mlp_agent_params: mlp,
+            kan_agent_widths: kan_widths,
+            kan_agent_params: kan,
         }
     }
 }

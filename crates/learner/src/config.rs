@@ -44,17 +44,6 @@ impl LearnerConfig {
         }
     }
 
-    /// Trained parameters of (agent network, mixer) for observations of
-    /// `obs_len` and states of `state_len`, without building them.
-    pub fn network_params(&self, obs_len: usize, state_len: usize, n_agents: usize) -> (usize, usize) {
-        let widths = crate::agent_widths(self.agent_kind(), &self.agent, obs_len);
-        let agent = match self.agent_kind() {
-            AgentKind::Mlp => crate::mlp_params(&widths),
-            AgentKind::Kan => crate::kan_params(&crate::kan_config(&self.agent), &widths),
-        };
-        (agent, qmix_mixer::mixer_params(self.mixer_kind(), &self.mixer, n_agents, state_len))
-    }
-
     /// The mixer the algorithm trains through.
     pub fn mixer_kind(&self) -> MixerKind {
         match self.algo {
@@ -185,9 +174,13 @@ pub struct TrainConfig {
     pub buffer_transitions: usize,
     /// Transitions in the buffer before updates begin.
     pub learning_starts: usize,
+    /// Adam's learning rate.
     pub lr: f64,
+    /// The discount γ.
     pub gamma: f64,
+    /// ε at the start of training.
     pub epsilon_start: f64,
+    /// ε after `epsilon_anneal_steps`.
     pub epsilon_finish: f64,
     /// Environment steps over which ε falls linearly from start to finish.
     pub epsilon_anneal_steps: u64,
@@ -251,7 +244,9 @@ impl TrainConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum AgentKind {
+    /// pymarl's [in, 64, 64, 9] ReLU network.
     Mlp,
+    /// A KAN of efficient-kan layers (the paper's KAN-Mix agent).
     Kan,
 }
 

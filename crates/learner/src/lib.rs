@@ -27,6 +27,7 @@
 //! [`ReplayBuffer::write_to`]) resumes to exactly the run that was never
 //! interrupted. This crate does no file IO: the runner decides where bytes go.
 
+#![deny(missing_docs)]
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 #![forbid(unsafe_code)]
 
@@ -43,11 +44,9 @@ mod replay;
 mod stats;
 mod trainer;
 
-pub use acting::{double_q_values, masked_argmax};
+pub use acting::masked_argmax;
 pub use adam::Adam;
-pub use agent::{
-    AgentNetwork, KanAgent, MlpAgent, agent_widths, build_agent, kan_config, kan_params, mlp_params,
-};
+pub use agent::{AgentNetwork, KanAgent, MlpAgent, NetworkEstimate, build_agent};
 pub use checkpoint::{CheckpointTensors, Network};
 pub use config::{AgentConfig, AgentKind, LearnerConfig, TrainConfig};
 pub use error::LearnerError;

@@ -80,6 +80,7 @@ impl LearnedPolicy {
         Ok(LearnedPolicy { name, agent, frozen, fast: None, actor: GreedyActor::default() })
     }
 
+    /// The agent network that decides.
     pub fn agent(&self) -> &dyn AgentNetwork {
         self.agent.as_ref()
     }

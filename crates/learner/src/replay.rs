@@ -28,9 +28,13 @@ use crate::LearnerError;
 /// The shapes a buffer is built for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ReplayShape {
+    /// Agents of the team.
     pub n_agents: usize,
+    /// Length of one agent's observation.
     pub obs_len: usize,
+    /// Length of the global state.
     pub state_len: usize,
+    /// The episode length T.
     pub horizon: usize,
 }
 
@@ -46,9 +50,11 @@ impl ReplayShape {
 pub struct Sample {
     /// `batch × n_agents × obs_len`.
     pub obs: Vec<f32>,
+    /// The observations after the step, like `obs`.
     pub next_obs: Vec<f32>,
     /// `batch × state_len`.
     pub state: Vec<f32>,
+    /// The state after the step, like `state`.
     pub next_state: Vec<f32>,
     /// `batch × n_agents`.
     pub actions: Vec<u32>,
@@ -59,6 +65,7 @@ pub struct Sample {
 }
 
 #[derive(Debug, Clone)]
+/// Whole episodes of transitions, preallocated, observations and states stored as f16, sampled uniformly.
 pub struct ReplayBuffer {
     shape: ReplayShape,
     n_slots: usize,
@@ -116,10 +123,12 @@ impl ReplayBuffer {
         slots * (steps * per_step + shape.horizon as u128 * per_transition + 4)
     }
 
+    /// The shape of its transitions.
     pub fn shape(&self) -> ReplayShape {
         self.shape
     }
 
+    /// Episode slots it holds.
     pub fn n_slots(&self) -> usize {
         self.n_slots
     }
@@ -129,6 +138,7 @@ impl ReplayBuffer {
         self.lens.iter().map(|&l| l as usize).sum()
     }
 
+    /// Whether no transition was written yet.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

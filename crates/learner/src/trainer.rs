@@ -25,14 +25,19 @@ use crate::stats::{StatsMean, UpdateStats};
 pub struct EpisodeRow {
     /// Environment steps of training after this episode's batch.
     pub env_steps: u64,
+    /// The episode's index in the run.
     pub episode: u64,
     /// Σ_t team reward of the episode.
     pub episode_return: f64,
+    /// The episode's coverage rate.
     pub coverage: f64,
     /// Means over the updates made while this episode's batch ran (`None`: no update yet).
     pub loss: Option<f64>,
+    /// See `loss`.
     pub grad_norm: Option<f64>,
+    /// See `loss`.
     pub td_error_abs: Option<f64>,
+    /// See `loss`.
     pub q_taken_mean: Option<f64>,
     /// ε at the end of the episode.
     pub epsilon: f64,
@@ -44,7 +49,9 @@ pub struct EpisodeRow {
 /// A ChaCha generator's position, enough to continue its stream exactly.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RngState {
+    /// The generator's 32-byte seed.
     pub seed: Vec<u8>,
+    /// Its stream.
     pub stream: u64,
     /// The 128-bit word position, in decimal (JSON numbers stop at 64 bits).
     pub word_pos: String,
@@ -72,17 +79,27 @@ impl RngState {
 /// Everything a checkpoint holds besides tensors and the replay buffer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrainerState {
+    /// The learner trained.
     pub algo: LearnerAlgorithm,
+    /// The run's seed.
     pub seed: u64,
+    /// Environment steps of training so far.
     pub env_steps: u64,
+    /// Training episodes so far.
     pub episodes: u64,
+    /// Updates so far.
     pub updates: u64,
+    /// Greedy evaluations so far.
     pub evaluations: u64,
     /// Environment steps not yet turned into updates.
     pub pending_update_steps: u64,
+    /// The step count at which the next evaluation is due.
     pub next_eval_at: u64,
+    /// Optimiser steps taken.
     pub adam_steps: u64,
+    /// The exploration stream's position.
     pub exploration_rng: RngState,
+    /// The replay-sampling stream's position.
     pub replay_rng: RngState,
 }
 
@@ -173,18 +190,22 @@ impl Trainer {
         })
     }
 
+    /// The learner's configuration.
     pub fn config(&self) -> &LearnerConfig {
         &self.config
     }
 
+    /// Environment steps of training so far.
     pub fn env_steps(&self) -> u64 {
         self.env_steps
     }
 
+    /// Training episodes so far.
     pub fn episodes(&self) -> u64 {
         self.episodes
     }
 
+    /// Updates so far.
     pub fn updates(&self) -> u64 {
         self.updates
     }
@@ -211,6 +232,7 @@ impl Trainer {
         Ok(q)
     }
 
+    /// The replay buffer.
     pub fn replay(&self) -> &ReplayBuffer {
         &self.replay
     }

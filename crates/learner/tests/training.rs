@@ -1,11 +1,11 @@
-//! The learners end to end on a tiny map: the TD target, target copies,
+//! The learners end to end on a tiny map: target copies,
 //! resuming from a checkpoint, and that QMIX and KAN-Mix actually learn.
 
 use std::sync::Arc;
 
 use baselines_classic::RandomPolicy;
-use env_grid::{Action, Env, EnvConfig, Grid, N_ACTIONS, World};
-use learner::{LearnerAlgorithm, LearnerConfig, Trainer, double_q_values};
+use env_grid::{Action, Env, EnvConfig, Grid, World};
+use learner::{LearnerAlgorithm, LearnerConfig, Trainer};
 use mvpm_policy::Policy;
 
 /// 10×10 with a wall, two agents, T = 50.
@@ -55,25 +55,6 @@ fn score(policy: &mut dyn Policy, seeds: &[u64]) -> f64 {
         total += env.metrics().total_reward;
     }
     total / seeds.len() as f64
-}
-
-#[test]
-fn double_q_takes_the_target_value_of_the_online_choice() {
-    // Row 0: online prefers action 2, but it is unavailable, so action 5
-    // (next best available) is chosen and the target's value of 5 is used.
-    let mut online = vec![0f32; 2 * N_ACTIONS];
-    let mut target = vec![0f32; 2 * N_ACTIONS];
-    let mut avail = vec![1u8; 2 * N_ACTIONS];
-    online[2] = 9.0;
-    online[5] = 3.0;
-    avail[2] = 0;
-    target[5] = -1.5;
-    target[2] = 100.0;
-    // Row 1: online prefers 7; the target's own maximum (action 0) is ignored.
-    online[N_ACTIONS + 7] = 1.0;
-    target[N_ACTIONS + 7] = 0.25;
-    target[N_ACTIONS] = 50.0;
-    assert_eq!(double_q_values(&online, &target, &avail), vec![-1.5, 0.25]);
 }
 
 #[test]

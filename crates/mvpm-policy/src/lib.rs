@@ -15,6 +15,7 @@
 //!
 //! This crate does no IO and knows nothing of tensors.
 
+#![deny(missing_docs)]
 #![forbid(unsafe_code)]
 
 mod algorithm;

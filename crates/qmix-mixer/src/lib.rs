@@ -20,6 +20,7 @@
 //! Weights are initialised from the caller's random number generator
 //! (through `seeded-init`) because candle's CPU generator cannot be seeded.
 
+#![deny(missing_docs)]
 #![forbid(unsafe_code)]
 #![cfg_attr(not(test), warn(clippy::unwrap_used))]
 

@@ -101,6 +101,7 @@ pub fn build(
 /// IQL: no mixing; each agent's value is its own output column.
 #[derive(Debug, Clone, Copy)]
 pub struct NoMixer {
+    /// Agents whose values are mixed.
     pub n_agents: usize,
 }
 

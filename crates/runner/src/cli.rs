@@ -10,6 +10,9 @@ use crate::render::RenderArgs;
 use crate::rollout::RolloutArgs;
 use crate::train::TrainArgs;
 
+// clap turns doc comments into `--help` text, so the command line's types
+// are documented by their attributes and their variants' help.
+#[allow(missing_docs)]
 #[derive(Debug, Parser)]
 #[command(name = "mvpm", version, about = "Multi-agent visibility-based persistent monitoring")]
 pub struct Cli {
@@ -17,6 +20,7 @@ pub struct Cli {
     pub command: Command,
 }
 
+#[allow(missing_docs)]
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run one episode and print it as JSON Lines.
@@ -36,6 +40,7 @@ pub enum Command {
     Bench(BenchCommand),
 }
 
+#[allow(missing_docs)]
 #[derive(Debug, Subcommand)]
 pub enum BenchCommand {
     /// Environment steps per second: one environment, one thread, random

@@ -173,7 +173,9 @@ impl MetricsRow {
 /// Mean and half-width of the 95% confidence interval (1.96·s/√n).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Estimate {
+    /// The mean.
     pub mean: f64,
+    /// Half the width of its 95 % confidence interval.
     pub ci95: f64,
 }
 
@@ -200,23 +202,37 @@ impl Estimate {
 /// status, one type for both.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct EvalRecord {
+    /// The algorithm evaluated.
     pub algorithm: String,
+    /// The map, as given.
     pub map: String,
+    /// Agents of the team.
     pub n_agents: usize,
+    /// Evaluation episodes.
     pub episodes: u32,
+    /// The seed the episodes' seeds derive from.
     pub seed: u64,
+    /// Σ_t team reward of an episode.
     pub total_reward: Option<Estimate>,
+    /// Share of free cells seen at least once.
     pub coverage_rate: Option<Estimate>,
+    /// Share of intruders caught (episodes where one spawned).
     pub catch_rate: Option<Estimate>,
+    /// Step of a catch after the intruder's spawn (episodes with a catch).
     pub catch_step: Option<Estimate>,
+    /// Mean steps since a free cell was last seen.
     pub mean_idleness: Option<Estimate>,
+    /// The longest such idleness.
     pub max_idleness: Option<Estimate>,
+    /// Mean existence probability λ over the free cells.
     pub mean_lambda: Option<Estimate>,
     /// Mean wall time of one team decision (all agents), microseconds.
     pub decision_us: f64,
     /// Parameters and memory of a learned policy.
     pub model: Option<ModelCost>,
+    /// Map rows.
     pub height: usize,
+    /// Map columns.
     pub width: usize,
     /// Every episode's metrics, in seed order (for pooling over seeds).
     pub per_episode: Vec<EpisodeSummary>,
@@ -234,15 +250,22 @@ pub struct EpisodeSummary {
     /// (Absent from files written before it was recorded.)
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
+    /// Σ_t team reward.
     pub total_reward: f64,
+    /// Share of free cells seen at least once.
     pub coverage_rate: f64,
+    /// Share of intruders caught (none when none spawned).
     pub catch_rate: Option<f64>,
+    /// Mean step of a catch after the spawn (none without a catch).
     pub catch_step: Option<f64>,
+    /// Mean idleness of the free cells.
     pub mean_idleness: f64,
+    /// The longest idleness.
     pub max_idleness: u32,
 }
 
 impl EpisodeSummary {
+    /// The summary of episode `seed`'s metrics.
     pub fn of(seed: u64, m: &EpisodeMetrics) -> EpisodeSummary {
         EpisodeSummary {
             seed: Some(seed),
@@ -261,24 +284,43 @@ impl EpisodeSummary {
 /// list of them; `summary.csv` the same columns).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SummaryRow {
+    /// The row's algorithm label (`kan-mix-coverage` for the Table 5 ablation).
     pub algorithm: String,
+    /// Runs pooled into the row.
     pub runs: usize,
+    /// Episodes pooled into the row.
     pub episodes: usize,
+    /// Mean total reward.
     pub total_reward_mean: Option<f64>,
+    /// Its 95 % CI half-width.
     pub total_reward_ci95: Option<f64>,
+    /// Mean coverage rate.
     pub coverage_rate_mean: Option<f64>,
+    /// Its 95 % CI half-width.
     pub coverage_rate_ci95: Option<f64>,
+    /// Mean catch rate.
     pub catch_rate_mean: Option<f64>,
+    /// Its 95 % CI half-width.
     pub catch_rate_ci95: Option<f64>,
+    /// Mean catch step.
     pub catch_step_mean: Option<f64>,
+    /// Its 95 % CI half-width.
     pub catch_step_ci95: Option<f64>,
+    /// Mean idleness.
     pub mean_idleness_mean: Option<f64>,
+    /// Its 95 % CI half-width.
     pub mean_idleness_ci95: Option<f64>,
+    /// Mean wall time of one team decision, microseconds.
     pub decision_us: f64,
+    /// Parameters of a learner's agent network.
     pub agent_params: Option<usize>,
+    /// The paper's total reward (Tables 2–4).
     pub paper_total_reward: Option<f64>,
+    /// The paper's coverage rate.
     pub paper_coverage_rate: Option<f64>,
+    /// The paper's catch rate.
     pub paper_catch_rate: Option<f64>,
+    /// The paper's catch step.
     pub paper_catch_step: Option<f64>,
     /// Runs of this algorithm not finished yet, left out of the row (a
     /// partial report); absent when every run is in.

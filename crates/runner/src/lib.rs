@@ -1,12 +1,17 @@
-//! The `mvpm` runner as a library: the command-line front end's modules,
-//! shared by the `mvpm` binary and the Python extension (`python/`), which
-//! loads maps, configs and checkpoints and draws pictures exactly as the
-//! command line does.
+//! The `mvpm` runner as a library: the command line ([`Cli`], [`run`]) for
+//! the `mvpm` binary, and for the Python extension (`python/`) what it
+//! needs to load maps, configs and checkpoints and draw pictures exactly
+//! as the command line does: [`EnvSource`] (one way to build an
+//! environment), [`ResolvedRun`] (a training run's `config.toml`),
+//! [`build_policy`] (any algorithm, a learner from its checkpoint), and the
+//! episode pictures. [`layout`] holds every on-disk format the runner
+//! writes. The rest is private to the binary.
 //!
 //! Only this crate (and `xtask`) touches the filesystem and the terminal; the
 //! library crates below it receive text and structs. Errors are `anyhow`
 //! errors whose chain names the file, line or flag at fault.
 
+#![deny(missing_docs)]
 #![deny(unsafe_code)]
 
 /// A line on stderr that can never end the run: progress and notes go to a
@@ -19,22 +24,46 @@ macro_rules! note {
     }};
 }
 
-pub mod args;
-pub mod bench;
-pub mod cli;
-pub mod config;
-pub mod env_source;
-pub mod eval;
-pub mod experiment;
-pub mod files;
+mod args;
+mod bench;
+mod cli;
+mod config;
+mod env_source;
+mod eval;
+mod experiment;
+mod files;
 pub mod layout;
-pub mod memory;
-pub mod plots;
-pub mod policies;
-pub mod render;
-pub mod rollout;
-pub mod signals;
-pub mod train;
+mod memory;
+mod plots;
+mod policies;
+mod render;
+mod rollout;
+mod signals;
+mod train;
+
+pub use args::EnvArgs;
+pub use cli::{BenchCommand, Cli, Command};
+pub use env_source::{EnvLayer, EnvSource, MapSource, PAPER_MAPS};
+pub use plots::{map_picture_size, trajectories_rgb};
+pub use policies::{Built, ModelCost, build as build_policy};
+pub use rollout::{live_intruders, spawned};
+pub use signals::Interrupted;
+pub use train::{MAP_FILE, ResolvedRun, RunInfo};
+
+/// Runs one subcommand of the command line (what `mvpm` does after
+/// parsing its flags). A stop by a signal is an [`Interrupted`] error.
+pub fn run(command: Command) -> anyhow::Result<()> {
+    match command {
+        Command::Rollout(args) => rollout::run(&args),
+        Command::Eval(args) => eval::run(&args),
+        Command::Train(args) => train::run(&args),
+        Command::Render(args) => render::run(&args),
+        Command::Experiment(args) => experiment::run(&args),
+        Command::Report(args) => experiment::report(&args),
+        Command::Bench(BenchCommand::Env(args)) => bench::run_env(&args),
+        Command::Bench(BenchCommand::Update(args)) => bench::run_update(&args),
+    }
+}
 
 use std::sync::OnceLock;
 

@@ -12,9 +12,6 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-use runner::cli::{BenchCommand, Command};
-use runner::{bench, cli, eval, experiment, render, rollout, signals, train};
-
 fn main() -> ExitCode {
     let user = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).filter(|&n| n > 0);
     runner::set_user_threads(user);
@@ -26,7 +23,7 @@ fn main() -> ExitCode {
         eprintln!("mvpm: {err}");
         return ExitCode::from(2);
     }
-    let cli = match cli::Cli::try_parse() {
+    let cli = match runner::Cli::try_parse() {
         Ok(cli) => cli,
         Err(err) => {
             use clap::error::ErrorKind;
@@ -48,23 +45,14 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let outcome = match cli.command {
-        Command::Rollout(args) => rollout::run(&args),
-        Command::Eval(args) => eval::run(&args),
-        Command::Train(args) => train::run(&args),
-        Command::Render(args) => render::run(&args),
-        Command::Experiment(args) => experiment::run(&args),
-        Command::Report(args) => experiment::report(&args),
-        Command::Bench(BenchCommand::Env(args)) => bench::run_env(&args),
-        Command::Bench(BenchCommand::Update(args)) => bench::run_update(&args),
-    };
+    let outcome = runner::run(cli.command);
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) if is_broken_pipe(&err) => ExitCode::SUCCESS,
         Err(err) => {
             let message = format!("{err:#}").replace('\n', " ");
             let _ = writeln!(std::io::stderr(), "mvpm: {message}");
-            match err.downcast_ref::<signals::Interrupted>() {
+            match err.downcast_ref::<runner::Interrupted>() {
                 Some(interrupted) => ExitCode::from(128u8.saturating_add(interrupted.signal as u8)),
                 None => ExitCode::FAILURE,
             }

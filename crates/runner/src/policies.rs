@@ -14,9 +14,13 @@ use crate::args::EnvArgs;
 pub use crate::layout::ModelCost;
 use crate::train::{ResolvedRun, first_differing_row, latest_checkpoint, load_tensors, trained_map};
 
+/// An environment and the policy that acts in it.
 pub struct Built {
+    /// The environment.
     pub env: Env,
+    /// The policy.
     pub policy: Box<dyn Policy>,
+    /// A learned policy's parameters and memory.
     pub cost: Option<ModelCost>,
 }
 

@@ -48,7 +48,9 @@ pub fn name(signal: i32) -> &'static str {
 /// exits with 128 + the signal's number, as a shell reports it.
 #[derive(Debug)]
 pub struct Interrupted {
+    /// The signal's number.
     pub signal: i32,
+    /// Where the command stands, for the message.
     pub what: String,
 }
 

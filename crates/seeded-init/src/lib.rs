@@ -6,6 +6,7 @@
 //! the same network. The mixers of `qmix-mixer` and the learner's MLP agent
 //! both draw their layers here.
 
+#![deny(missing_docs)]
 #![forbid(unsafe_code)]
 
 use candle_core::{DType, Device, Tensor, Var};

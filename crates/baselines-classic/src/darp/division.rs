@@ -13,6 +13,7 @@ use super::MegaGrid;
 /// Iteration budget and constants of the division.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DarpParams {
+    /// Iterations before the division stops unconverged.
     pub max_iterations: u32,
     /// Iterations between relaxations of the balance threshold by one cell.
     pub relax_every: u32,
@@ -45,9 +46,11 @@ impl Default for DarpParams {
 pub struct DarpOutcome {
     /// Per mega cell: the agent owning it (`None` when not usable).
     pub assignment: Vec<Option<usize>>,
+    /// Iterations run.
     pub iterations: u32,
     /// The balance threshold in force when it stopped.
     pub threshold: usize,
+    /// Whether every region was connected and balanced within the threshold.
     pub converged: bool,
 }
 

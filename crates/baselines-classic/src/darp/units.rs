@@ -14,6 +14,7 @@ pub struct Tiling {
     pub unit: usize,
     /// Units per column and per row (blocks cut by the map's border count).
     pub height: usize,
+    /// Units per row.
     pub width: usize,
     /// Cells the unit grid is shifted up and left by (the first row and
     /// column of units may be cut short).
@@ -114,7 +115,9 @@ impl Tiling {
 /// of the tiling).
 #[derive(Debug, Clone)]
 pub struct MegaGrid {
+    /// Groups per column.
     pub height: usize,
+    /// Groups per row.
     pub width: usize,
     /// Cells per side of a unit (a group is 2·unit cells wide).
     pub unit: usize,
@@ -195,6 +198,7 @@ impl MegaGrid {
         mega
     }
 
+    /// Groups DARP divides.
     pub fn n_usable(&self) -> usize {
         self.usable.iter().filter(|&&u| u).count()
     }

@@ -225,14 +225,17 @@ impl InfoMap {
         self.t as u32
     }
 
+    /// The parameters λ grows and is capped by.
     pub fn params(&self) -> InfoParams {
         self.params
     }
 
+    /// Cells of the padded layout (free, obstacle and border alike).
     pub fn n_cells(&self) -> usize {
         self.kinds.len()
     }
 
+    /// What each cell of the layout is.
     pub fn kinds(&self) -> &[CellKind] {
         &self.kinds
     }
@@ -284,6 +287,7 @@ impl InfoMap {
         self.coverage_state[cell] != 0.0
     }
 
+    /// Free cells of the map.
     pub fn n_free(&self) -> u32 {
         self.n_free
     }

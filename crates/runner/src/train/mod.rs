@@ -24,7 +24,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use env_grid::World;
-use learner::{AgentKind, LearnerAlgorithm, Trainer, agent_widths, kan_config, kan_params, mlp_params};
+use learner::{LearnerAlgorithm, Trainer};
 
 use crate::args::{EnvArgs, named};
 use crate::env_source::MapSource;
@@ -32,11 +32,9 @@ use crate::files::{DirLock, sweep_temps, write_atomic};
 use crate::layout::{METRICS_FILE, MetricsRow};
 use crate::signals::{self, Interrupted};
 use checkpoint::{MetricsPrefix, checkpoints, drop_replay, read_state, restore, save_checkpoint, verify};
-pub use checkpoint::{
-    checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, resumable, verify as verify_checkpoint,
-};
+pub use checkpoint::{checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, resumable};
 use progress::Progress;
-pub use resolve::{MAP_FILE, ResolvedRun, first_differing_row, trained_map};
+pub use resolve::{MAP_FILE, ResolvedRun, RunInfo, first_differing_row, trained_map};
 
 #[derive(Debug, Args)]
 pub struct TrainArgs {
@@ -327,11 +325,10 @@ fn finish(args: &TrainArgs, trainer: &Trainer) -> Result<()> {
 
 fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()> {
     let sizes = trainer.network_sizes();
-    let obs_len = sizes.agent_widths[0];
-    let agent = &resolved.learner.agent;
-    let mlp = mlp_params(&agent_widths(AgentKind::Mlp, agent, obs_len));
-    let kan_widths = agent_widths(AgentKind::Kan, agent, obs_len);
-    let kan = kan_params(&kan_config(agent), &kan_widths);
+    let shape = trainer.replay().shape();
+    let estimate = resolved.learner.network_estimate(shape.obs_len, shape.state_len, shape.n_agents);
+    let (mlp, kan_widths, kan) =
+        (estimate.mlp_agent_params, estimate.kan_agent_widths, estimate.kan_agent_params);
     note!(
         "{}: agent {:?} ({} parameters; MLP agent {mlp}, KAN agent {kan_widths:?} {kan}), mixer {} parameters, replay {:.1} MB ({} bytes per transition)",
         resolved.learner.algo.name(),

@@ -4,7 +4,7 @@
 
 use anyhow::Result;
 use env_grid::World;
-use learner::{LearnerConfig, ReplayBuffer, ReplayShape, agent_widths};
+use learner::{LearnerConfig, ReplayBuffer, ReplayShape};
 
 use crate::memory::{self, Part};
 
@@ -18,8 +18,9 @@ pub fn check(config: &LearnerConfig, world: &World, n_agents: usize) -> Result<(
     let (h, w) = (world.grid().height(), world.grid().width());
     let shape = ReplayShape { n_agents, obs_len, state_len, horizon };
     let replay = ReplayBuffer::bytes_for(shape, t.buffer_transitions, t.n_envs);
-    let widths = agent_widths(config.agent_kind(), &config.agent, obs_len);
-    let (agent_params, mixer_params) = config.network_params(obs_len, state_len, n_agents);
+    let estimate = config.network_estimate(obs_len, state_len, n_agents);
+    let (widths, agent_params, mixer_params) =
+        (estimate.agent_widths, estimate.agent_params, estimate.mixer_params);
     let (agent_params, mixer_params) = (agent_params as u128, mixer_params as u128);
     // Online and target networks, gradients and Adam's two moments.
     let networks = (agent_params + mixer_params) * 4 * 5;

@@ -34,6 +34,7 @@ pub struct RunInfo {
     /// runs made before the map was kept).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub map_crc32: Option<u32>,
+    /// Agents of the team.
     pub n_agents: usize,
     /// TOML integers are i64: a seed above `i64::MAX` is stored as a string.
     #[serde(with = "seed_in_toml")]
@@ -73,8 +74,11 @@ mod seed_in_toml {
 /// A resolved run config: what `config.toml` holds.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResolvedRun {
+    /// The learner's tables.
     pub learner: LearnerConfig,
+    /// `[env]`: the environment it trained on.
     pub env: EnvConfig,
+    /// `[run]`: where the run came from.
     pub run: RunInfo,
 }
 
@@ -87,6 +91,7 @@ impl ResolvedRun {
         Ok(table)
     }
 
+    /// The run as `config.toml` text.
     pub fn to_toml(&self) -> Result<String> {
         Ok(toml::to_string(&self.to_table()?)?)
     }
