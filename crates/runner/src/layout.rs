@@ -12,6 +12,8 @@ use env_grid::EpisodeMetrics;
 use learner::EpisodeRow;
 use serde::{Deserialize, Serialize};
 
+use crate::experiment::grid::RunKind;
+
 /// Model cost of a learned policy (paper Fig. 13).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct ModelCost {
@@ -284,8 +286,9 @@ impl EpisodeSummary {
 /// list of them; `summary.csv` the same columns).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SummaryRow {
-    /// The row's algorithm label (`kan-mix-coverage` for the Table 5 ablation).
-    pub algorithm: String,
+    /// The row's algorithm, written as its label (`kan-mix-coverage` for the
+    /// Table 5 ablation).
+    pub algorithm: RunKind,
     /// Runs pooled into the row.
     pub runs: usize,
     /// Episodes pooled into the row.

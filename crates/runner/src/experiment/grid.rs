@@ -46,6 +46,60 @@ impl RunKind {
             RunKind::Classic(_) => None,
         }
     }
+
+    /// The run kind of a [`label`](Self::label).
+    pub fn from_label(label: &str) -> Option<RunKind> {
+        if let Ok(classic) = label.parse::<ClassicAlgorithm>() {
+            return Some(RunKind::Classic(classic));
+        }
+        if let Ok(algo) = label.parse::<LearnerAlgorithm>() {
+            return Some(RunKind::Learner { algo, reward: RewardKind::Entropy });
+        }
+        let (algo, reward) = label.rsplit_once('-')?;
+        Some(RunKind::Learner { algo: algo.parse().ok()?, reward: reward.parse().ok()? })
+    }
+
+    /// The entropy-reward run of a learner.
+    pub const fn learner_run(algo: LearnerAlgorithm) -> RunKind {
+        RunKind::Learner { algo, reward: RewardKind::Entropy }
+    }
+
+    /// The paper's name of its row in Tables 2–4 (none for `greedy`, which
+    /// is beyond the paper, or a learner trained with another reward).
+    pub fn paper_label(self) -> Option<&'static str> {
+        match self {
+            RunKind::Learner { reward, .. } if reward != RewardKind::Entropy => None,
+            RunKind::Classic(ClassicAlgorithm::Random) => Some("Random"),
+            RunKind::Classic(ClassicAlgorithm::Gbnn) => Some("GBNN"),
+            RunKind::Classic(ClassicAlgorithm::Darp | ClassicAlgorithm::DarpCell) => Some("DARP"),
+            RunKind::Classic(ClassicAlgorithm::Greedy) => None,
+            RunKind::Learner { algo: LearnerAlgorithm::Iql, .. } => Some("IQL"),
+            RunKind::Learner { algo: LearnerAlgorithm::Vdn, .. } => Some("VDN"),
+            RunKind::Learner { algo: LearnerAlgorithm::Qmix, .. } => Some("QMIX"),
+            RunKind::Learner { algo: LearnerAlgorithm::KanMix, .. } => Some("KAN-Mix"),
+        }
+    }
+}
+
+impl std::fmt::Display for RunKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.label())
+    }
+}
+
+/// Written and read as its label (`kan-mix`, `kan-mix-coverage`), as the
+/// summaries name their rows.
+impl serde::Serialize for RunKind {
+    fn serialize<S: serde::Serializer>(&self, out: S) -> Result<S::Ok, S::Error> {
+        out.serialize_str(&self.label())
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for RunKind {
+    fn deserialize<D: serde::Deserializer<'de>>(input: D) -> Result<RunKind, D::Error> {
+        let label = String::deserialize(input)?;
+        RunKind::from_label(&label).ok_or_else(|| serde::de::Error::custom(format!("no algorithm `{label}`")))
+    }
 }
 
 /// One run of the grid.
@@ -132,6 +186,14 @@ impl Shard {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn labels_round_trip() {
+        for run in grid(&Algorithm::table().collect::<Vec<_>>(), 1, true) {
+            assert_eq!(RunKind::from_label(&run.kind.label()), Some(run.kind));
+        }
+        assert_eq!(RunKind::from_label("nope"), None);
+    }
 
     #[test]
     fn shards_partition_the_grid() {

@@ -24,7 +24,7 @@
 //! n-th run of the grid, for a cluster's job array.
 
 mod figures;
-mod grid;
+pub(crate) mod grid;
 mod paper;
 mod pool;
 mod preset;

@@ -167,7 +167,7 @@ fn summary_rows(
         );
         let paper = paper_row(&spec.map, spec.n_agents, kind);
         rows.push(SummaryRow {
-            algorithm: kind.label(),
+            algorithm: kind,
             runs: files.len(),
             episodes: episodes.len(),
             total_reward_mean: tr.map(|e| e.mean),

@@ -19,10 +19,12 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use mvpm_policy::Algorithm;
+use env_grid::RewardKind;
+use mvpm_policy::{Algorithm, ClassicAlgorithm, LearnerAlgorithm};
 use serde::Deserialize;
 
-use super::paper::{paper_ablation_row, paper_table_row};
+use super::grid::RunKind;
+use super::paper::{paper_ablation_row, paper_row};
 use crate::files::write_atomic;
 use crate::layout::SummaryRow as Row;
 use crate::plots::{self, AgentSeries};
@@ -31,7 +33,18 @@ use crate::plots::{self, AgentSeries};
 const MAPS: [&str; 3] = ["map1", "map2", "map3"];
 const AGENTS: [usize; 3] = [3, 6, 9];
 /// Rows of Tables 2–4 in the paper's order, `greedy` (ours alone) last.
-const ALGORITHMS: [&str; 8] = ["random", "gbnn", "darp", "iql", "vdn", "qmix", "kan-mix", "greedy"];
+const RANDOM: RunKind = RunKind::Classic(ClassicAlgorithm::Random);
+const GBNN: RunKind = RunKind::Classic(ClassicAlgorithm::Gbnn);
+const DARP: RunKind = RunKind::Classic(ClassicAlgorithm::Darp);
+const GREEDY: RunKind = RunKind::Classic(ClassicAlgorithm::Greedy);
+const IQL: RunKind = RunKind::learner_run(LearnerAlgorithm::Iql);
+const VDN: RunKind = RunKind::learner_run(LearnerAlgorithm::Vdn);
+const QMIX: RunKind = RunKind::learner_run(LearnerAlgorithm::Qmix);
+const KAN_MIX: RunKind = RunKind::learner_run(LearnerAlgorithm::KanMix);
+const KAN_MIX_COVERAGE: RunKind =
+    RunKind::Learner { algo: LearnerAlgorithm::KanMix, reward: RewardKind::Coverage };
+/// The rows of Tables 2–4, in their order (ours beyond the paper's last).
+const ALGORITHMS: [RunKind; 8] = [RANDOM, GBNN, DARP, IQL, VDN, QMIX, KAN_MIX, GREEDY];
 const PROFILES: [&str; 2] = ["spec", "paper-fit"];
 
 #[derive(Debug, Deserialize)]
@@ -121,9 +134,9 @@ impl Metric {
 #[derive(Debug)]
 struct Cell {
     dirs: Vec<(PathBuf, CellSpec)>,
-    rows: BTreeMap<String, Row>,
+    rows: BTreeMap<RunKind, Row>,
     /// The directory each row came from.
-    origin: BTreeMap<String, PathBuf>,
+    origin: BTreeMap<RunKind, PathBuf>,
 }
 
 /// One experiment directory: what it asked for and its summary rows.
@@ -145,8 +158,8 @@ fn load_dir(dir: &Path) -> Result<(CellSpec, Vec<Row>)> {
 }
 
 impl Cell {
-    fn value(&self, algorithm: &str, metric: Metric) -> Option<Value> {
-        self.rows.get(algorithm).and_then(|r| metric.of(r))
+    fn value(&self, algorithm: RunKind, metric: Metric) -> Option<Value> {
+        self.rows.get(&algorithm).and_then(|r| metric.of(r))
     }
 }
 
@@ -178,8 +191,8 @@ pub fn tables(dirs: &[PathBuf], out: Option<&Path>, command: &str) -> Result<Str
                     spec.profile
                 );
             }
-            cell.origin.insert(row.algorithm.clone(), dir.clone());
-            cell.rows.insert(row.algorithm.clone(), row);
+            cell.origin.insert(row.algorithm, dir.clone());
+            cell.rows.insert(row.algorithm, row);
         }
         cell.dirs.push((dir.clone(), spec));
     }
@@ -253,7 +266,7 @@ fn tables_2_to_4(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
         )?;
         for algorithm in ALGORITHMS {
             for n in AGENTS {
-                let paper = paper_table_row(map, n, algorithm);
+                let paper = paper_row(map, n, algorithm);
                 let mut line = format!("| {algorithm} | {n} |");
                 for metric in Metric::ALL {
                     let ours = ours_text(cell(map, n), algorithm, metric);
@@ -276,7 +289,9 @@ fn table_5(md: &mut String, cell: &CellOf<'_>) -> Result<()> {
     )?;
     for map in MAPS {
         for n in AGENTS {
-            for (reward, algorithm) in [("entropy", "kan-mix"), ("coverage", "kan-mix-coverage")] {
+            for (reward, algorithm) in
+                [(RewardKind::Entropy, KAN_MIX), (RewardKind::Coverage, KAN_MIX_COVERAGE)]
+            {
                 let paper = paper_ablation_row(map, n, reward);
                 let mut line = format!("| {map} | {n} | {reward} |");
                 for metric in [Metric::Coverage, Metric::CatchRate, Metric::CatchStep] {
@@ -327,12 +342,12 @@ struct CellClaims {
     /// coverage reward on coverage (Table 5).
     versus: [Verdict; 4],
     /// GBNN and DARP: full coverage and fewer catches than KAN-Mix.
-    classic: Vec<(&'static str, Verdict)>,
+    classic: Vec<(RunKind, Verdict)>,
     /// The algorithm with the most total reward, and that reward.
-    best: Option<(String, f64)>,
+    best: Option<(RunKind, f64)>,
     /// The planners whose total reward is above every learner's in the
     /// cell, each with the two numbers.
-    planners_above_learners: Vec<(&'static str, String)>,
+    planners_above_learners: Vec<(RunKind, String)>,
     /// Whether the cell's learners have run (KAN-Mix stands for them; a
     /// planners-only directory has none).
     learners_run: bool,
@@ -358,50 +373,50 @@ const VERSUS_CLAIMS: [&str; 4] = [
 ];
 const CLASSIC_CLAIM: &str = "classic planners: full coverage, fewer catches than KAN-Mix";
 const MARKS: [&str; 5] = ["✓", "≈", "=", "✗", "↯"];
-const LEARNERS: [&str; 4] = ["iql", "vdn", "qmix", "kan-mix"];
-const PLANNERS: [&str; 3] = ["gbnn", "darp", "greedy"];
+const LEARNERS: [RunKind; 4] = [IQL, VDN, QMIX, KAN_MIX];
+const PLANNERS: [RunKind; 3] = [GBNN, DARP, GREEDY];
 /// The planners of the paper's claim: full coverage, fewer catches.
-const FULL_COVERAGE_PLANNERS: [&str; 2] = ["gbnn", "darp"];
+const FULL_COVERAGE_PLANNERS: [RunKind; 2] = [GBNN, DARP];
 
 fn cell_claims(c: &Cell, map: &str, n: usize) -> CellClaims {
-    let versus = |a: &str, b: &str, metric: Metric, paper: [Option<f64>; 2]| {
-        if c.rows.contains_key(a) && c.rows.contains_key(b) {
+    let versus = |a: RunKind, b: RunKind, metric: Metric, paper: [Option<f64>; 2]| {
+        if c.rows.contains_key(&a) && c.rows.contains_key(&b) {
             claim(c.value(a, metric), c.value(b, metric), paper, metric.digits())
         } else {
             Verdict::unmarked("not run")
         }
     };
-    let kan_paper = paper_table_row(map, n, "kan-mix");
-    let qmix_paper = paper_table_row(map, n, "qmix");
+    let kan_paper = paper_row(map, n, KAN_MIX);
+    let qmix_paper = paper_row(map, n, QMIX);
     let both = |m: Metric| [kan_paper[m.index()], qmix_paper[m.index()]];
     let reward_paper = [
-        paper_ablation_row(map, n, "entropy")[Metric::Coverage.index()],
-        paper_ablation_row(map, n, "coverage")[Metric::Coverage.index()],
+        paper_ablation_row(map, n, RewardKind::Entropy)[Metric::Coverage.index()],
+        paper_ablation_row(map, n, RewardKind::Coverage)[Metric::Coverage.index()],
     ];
     let best_learner = LEARNERS
         .iter()
-        .filter_map(|a| c.value(a, Metric::TotalReward).map(|v| (*a, v.mean)))
+        .filter_map(|&a| c.value(a, Metric::TotalReward).map(|v| (a, v.mean)))
         .max_by(|x, y| x.1.total_cmp(&y.1));
     let planners_above_learners = best_learner.map_or_else(Vec::new, |(learner, best)| {
         PLANNERS
             .iter()
             .filter_map(|p| {
-                let mean = c.value(p, Metric::TotalReward)?.mean;
+                let mean = c.value(*p, Metric::TotalReward)?.mean;
                 (mean > best).then(|| (*p, format!("{mean:.1} vs {learner} {best:.1}")))
             })
             .collect()
     });
     CellClaims {
         versus: [
-            versus("kan-mix", "qmix", Metric::TotalReward, both(Metric::TotalReward)),
-            versus("kan-mix", "qmix", Metric::Coverage, both(Metric::Coverage)),
-            versus("kan-mix", "qmix", Metric::CatchRate, both(Metric::CatchRate)),
-            versus("kan-mix", "kan-mix-coverage", Metric::Coverage, reward_paper),
+            versus(KAN_MIX, QMIX, Metric::TotalReward, both(Metric::TotalReward)),
+            versus(KAN_MIX, QMIX, Metric::Coverage, both(Metric::Coverage)),
+            versus(KAN_MIX, QMIX, Metric::CatchRate, both(Metric::CatchRate)),
+            versus(KAN_MIX, KAN_MIX_COVERAGE, Metric::Coverage, reward_paper),
         ],
         classic: classic_claim(c, map, n),
         best: most_reward(c),
         planners_above_learners,
-        learners_run: c.rows.contains_key("kan-mix"),
+        learners_run: c.rows.contains_key(&KAN_MIX),
     }
 }
 
@@ -507,10 +522,11 @@ fn claims_by_outcome(md: &mut String, checked: &[(&str, CheckedGrid)]) -> Result
                 grouped(verdicts)
             )?;
         }
-        let mut best: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+        // By label, so the list reads in alphabetical order.
+        let mut best: BTreeMap<String, Vec<String>> = BTreeMap::new();
         for (map, n, c) in &run {
             if let Some((algorithm, mean)) = &c.best {
-                best.entry(algorithm).or_default().push(format!("{map} × {n} ({mean:.1})"));
+                best.entry(algorithm.label()).or_default().push(format!("{map} × {n} ({mean:.1})"));
             }
         }
         let best: Vec<String> =
@@ -542,11 +558,11 @@ fn claims_by_outcome(md: &mut String, checked: &[(&str, CheckedGrid)]) -> Result
 /// The algorithm of a cell with the highest mean total reward and that
 /// reward (KAN-Mix with the coverage reward left out: its reward is another
 /// quantity).
-fn most_reward(c: &Cell) -> Option<(String, f64)> {
+fn most_reward(c: &Cell) -> Option<(RunKind, f64)> {
     c.rows
         .keys()
-        .filter(|a| a.as_str() != "kan-mix-coverage")
-        .filter_map(|a| c.value(a, Metric::TotalReward).map(|v| (a.clone(), v.mean)))
+        .filter(|&&a| a != KAN_MIX_COVERAGE)
+        .filter_map(|&a| c.value(a, Metric::TotalReward).map(|v| (a, v.mean)))
         .max_by(|x, y| x.1.total_cmp(&y.1))
 }
 
@@ -565,8 +581,8 @@ fn tally(marks: &[&str]) -> String {
 
 /// Our value of `metric` for `algorithm` in a cell, `n/a` where the row has
 /// none (no intruder caught) and `not run` where the row is missing.
-fn ours_text(cell: Option<&Cell>, algorithm: &str, metric: Metric) -> String {
-    match cell.and_then(|c| c.rows.get(algorithm)) {
+fn ours_text(cell: Option<&Cell>, algorithm: RunKind, metric: Metric) -> String {
+    match cell.and_then(|c| c.rows.get(&algorithm)) {
         Some(row) => metric.of(row).map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
         None => "not run".into(),
     }
@@ -601,9 +617,9 @@ fn claim(a: Option<Value>, b: Option<Value>, paper: [Option<f64>; 2], digits: us
 
 /// For GBNN and DARP: full coverage (≥ 0.999) and a lower catch rate than
 /// KAN-Mix, each as its verdict (unmarked where KAN-Mix has not run).
-fn classic_claim(c: &Cell, map: &str, n: usize) -> Vec<(&'static str, Verdict)> {
-    let kan = c.value("kan-mix", Metric::CatchRate);
-    let kan_paper = paper_table_row(map, n, "kan-mix")[Metric::CatchRate.index()];
+fn classic_claim(c: &Cell, map: &str, n: usize) -> Vec<(RunKind, Verdict)> {
+    let kan = c.value(KAN_MIX, Metric::CatchRate);
+    let kan_paper = paper_row(map, n, KAN_MIX)[Metric::CatchRate.index()];
     let mut parts = Vec::new();
     for planner in FULL_COVERAGE_PLANNERS {
         let (Some(cov), Some(catch)) =
@@ -618,7 +634,7 @@ fn classic_claim(c: &Cell, map: &str, n: usize) -> Vec<(&'static str, Verdict)> 
             match kan {
                 Some(k) => {
                     let mark = if full && catch.mean < k.mean { "✓" } else { "✗" };
-                    let planner_paper = paper_table_row(map, n, planner);
+                    let planner_paper = paper_row(map, n, planner);
                     let paper = match (
                         planner_paper[Metric::Coverage.index()],
                         planner_paper[Metric::CatchRate.index()],
@@ -649,7 +665,7 @@ fn plot(path: &Path, cells: &BTreeMap<Key, Cell>, profile: &str, metric: Metric)
     let mut panels = Vec::new();
     for map in MAPS {
         let mut series = Vec::new();
-        for (color, algorithm) in ALGORITHMS.iter().enumerate() {
+        for (color, &algorithm) in ALGORITHMS.iter().enumerate() {
             let ours: Vec<(f64, f64)> = AGENTS
                 .iter()
                 .filter_map(|&n| {
@@ -659,7 +675,7 @@ fn plot(path: &Path, cells: &BTreeMap<Key, Cell>, profile: &str, metric: Metric)
                 .collect();
             let paper: Vec<(f64, f64)> = AGENTS
                 .iter()
-                .filter_map(|&n| Some((n as f64, paper_table_row(map, n, algorithm)[metric.index()]?)))
+                .filter_map(|&n| Some((n as f64, paper_row(map, n, algorithm)[metric.index()]?)))
                 .collect();
             if !ours.is_empty() {
                 series.push(AgentSeries { name: algorithm.to_string(), color, points: ours, paper: false });
