@@ -12,25 +12,21 @@
 //! - [`GbnnPolicy`]: the Glasius bio-inspired neural network; a cell's input
 //!   is the value of the footprint seen from it (never-seen cells first, seen
 //!   ones growing with λ), so the activity field keeps patrolling.
-//! - [`DarpPolicy`]: DARP divides the map's 2×2 mega cells into one
-//!   connected, balanced region per agent ([`darp`]); each agent loops a
-//!   Spanning Tree Coverage cycle of its region, with detours to the cells
-//!   the coarse graining lost.
+//! - [`DarpPolicy`]: DARP divides the map's 2×2 groups of sensing blocks
+//!   (one footprint each, SPEC §14) into one connected, balanced region per
+//!   agent ([`darp`]); each agent loops a Spanning Tree Coverage cycle
+//!   through its blocks' viewpoints, with detours to the cells the coarse
+//!   graining lost, and agents left without a region (one-cell corridors,
+//!   where no group is usable) share a tour that sees every cell.
+//!   [`DarpPolicy::cell`] is SPEC §10's variant on 2×2 mega cells of map cells.
 //! - [`GreedyPolicy`]: agents plan one after another; each takes the move
 //!   whose footprint removes the most entropy, not counting cells a teammate
 //!   already claimed this step, and heads by shortest path for the most
 //!   valuable cell when no move gains anything.
 //!
-//! What to expect of first coverage within the horizon T (50 evaluation
-//! episodes per case, `mvpm eval --episodes 10 --seed 0..4`): every planner
-//! but random sees every cell of map1 and map2 with 3, 6 and 9 agents in
-//! every episode. map3's T = 400 is short for 2,380 cells: `greedy` reaches
-//! full coverage in 47 of 50 episodes with 3 agents (worst 0.9945) and
-//! `gbnn` averages 0.974 there, both in every episode with 6 and 9; `darp`
-//! also covers every cell with 6 and 9 agents, but its STC loops take one
-//! step per cell of a region, ~800 steps for a third of map3, so with 3
-//! agents it ends at about 0.64. Given enough time, every planner but random
-//! sees every cell of any valid map (`tests/any_map.rs`).
+//! Given enough time, every planner but random sees every cell of any
+//! valid map (`tests/any_map.rs`, `tests/mazes.rs`); how much of it they see
+//! within the paper maps' horizons is measured in docs/BENCHMARKS.md.
 //!
 //! Randomness comes from the exploration stream of the episode seed, so a
 //! policy's draws never disturb the environment's.

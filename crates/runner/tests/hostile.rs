@@ -228,18 +228,7 @@ fn an_extended_run_evaluates_as_a_fresh_run_of_its_length() {
 fn a_partial_report_says_which_runs_are_missing() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("exp");
-    succeeds(&[
-        "experiment",
-        "map2",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "random,gbnn",
-        "--out",
-        s(&out),
-    ]);
+    succeeds(&refs(&smoke("random,gbnn", s(&out))));
     fs::remove_file(out.join("eval/gbnn.json")).unwrap();
     succeeds(&["report", s(&out)]);
     let md = fs::read_to_string(out.join("summary.md")).unwrap();
@@ -252,18 +241,7 @@ fn a_partial_report_says_which_runs_are_missing() {
     let gbnn = json.as_array().unwrap().iter().find(|r| r["algorithm"] == "gbnn").unwrap();
     assert_eq!(gbnn["missing"], serde_json::json!(["gbnn"]));
     // Complete again: no trace of the note.
-    succeeds(&[
-        "experiment",
-        "map2",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "random,gbnn",
-        "--out",
-        s(&out),
-    ]);
+    succeeds(&refs(&smoke("random,gbnn", s(&out))));
     assert!(!fs::read_to_string(out.join("summary.md")).unwrap().contains("Partial"));
     assert!(!fs::read_to_string(out.join("summary.csv")).unwrap().contains("missing_runs"));
 }

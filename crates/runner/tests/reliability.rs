@@ -42,33 +42,11 @@ fn a_second_experiment_in_one_directory_is_refused_and_nothing_breaks() {
     wait_for("the first experiment's lock", Duration::from_secs(20), || {
         fs::read_to_string(out.join(".lock-shard-0-of-1")).is_ok_and(|t| t.trim() == first.id().to_string())
     });
-    let line = fails(&[
-        "experiment",
-        "map2",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "vdn,qmix",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let line = fails(&refs(&smoke("vdn,qmix", out.to_str().unwrap())));
     assert!(line.contains(&format!("is in use by process {}", first.id())), "{line}");
     assert!(wait_child(&mut first, Duration::from_secs(120)).success());
     // Rerunning finds everything done and intact.
-    let again = succeeds(&[
-        "experiment",
-        "map2",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "vdn,qmix",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let again = succeeds(&refs(&smoke("vdn,qmix", out.to_str().unwrap())));
     assert!(again.contains("2 already done, 0 to go"), "{again}");
     // Shards of one experiment run side by side on disjoint runs.
     let shards = dir.path().join("shards");
@@ -97,18 +75,7 @@ fn killing_the_experiment_alone_stops_its_children() {
         assert!(!status.success(), "{kind}: the experiment reports that it was stopped");
         wait_for("the children to end", Duration::from_secs(30), || processes_with(&marker).is_empty());
         // And the next run resumes what was left.
-        let rerun = succeeds(&[
-            "experiment",
-            "map2",
-            "--agents",
-            "3",
-            "--preset",
-            "smoke",
-            "--algos",
-            "vdn,qmix",
-            "--out",
-            &marker,
-        ]);
+        let rerun = succeeds(&refs(&smoke("vdn,qmix", &marker)));
         assert!(rerun.contains("report: wrote"), "{kind}: {rerun}");
     }
 }
@@ -351,18 +318,7 @@ fn a_report_on_a_full_disk_leaves_no_truncated_picture() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("exp");
     let o = out.to_str().unwrap();
-    succeeds(&[
-        "experiment",
-        "map2",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "random,gbnn",
-        "--out",
-        o,
-    ]);
+    succeeds(&refs(&smoke("random,gbnn", &o)));
     let picture = out.join("trajectories_gbnn.png");
     let whole = fs::read(&picture).unwrap();
     // 8 KB: the summaries fit, a picture does not.

@@ -258,28 +258,11 @@ fn check_sets(sets: &[String], algo: LearnerAlgorithm) -> Result<()> {
 /// The first key whose value differs between two configs, as
 /// (`table.key`, stored, given); `None` when they are equal.
 pub fn first_difference(stored: &Table, given: &Table) -> Option<(String, String, String)> {
-    fn walk(a: &Table, b: &Table, prefix: &str) -> Option<(String, String, String)> {
-        let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
-        keys.sort();
-        keys.dedup();
-        for key in keys {
-            let path = if prefix.is_empty() { key.clone() } else { format!("{prefix}.{key}") };
-            match (a.get(key), b.get(key)) {
-                (Some(Value::Table(x)), Some(Value::Table(y))) => {
-                    if let Some(found) = walk(x, y, &path) {
-                        return Some(found);
-                    }
-                }
-                (x, y) if x != y => {
-                    let show = |v: Option<&Value>| v.map_or_else(|| "(absent)".to_string(), Value::to_string);
-                    return Some((path, show(x), show(y)));
-                }
-                _ => {}
-            }
-        }
-        None
-    }
-    walk(stored, given, "")
+    let key = crate::config::changed_keys(stored, given).into_iter().next()?;
+    let show = |table: &Table| {
+        crate::env_source::lookup(table, &key).map_or_else(|| "(absent)".to_string(), Value::to_string)
+    };
+    Some((key.clone(), show(stored), show(given)))
 }
 
 #[cfg(test)]

@@ -128,3 +128,12 @@ pub fn signal(pid: u32, signal: i32) {
     // SAFETY: kill has no memory-safety preconditions.
     unsafe { libc::kill(pid as libc::pid_t, signal) };
 }
+
+/// `mvpm experiment` arguments of the smoke preset on map2 with 3 agents,
+/// the algorithms `algos` (comma-separated), into `out`.
+pub fn smoke(algos: &str, out: &str) -> Vec<String> {
+    ["experiment", "map2", "--agents", "3", "--preset", "smoke", "--algos", algos, "--out", out]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
