@@ -23,6 +23,8 @@
 //! cores split between them (`RAYON_NUM_THREADS`); `--shard i/n` takes every
 //! n-th run of the grid, for a cluster's job array.
 
+mod cells;
+mod claims;
 mod figures;
 pub(crate) mod grid;
 mod paper;
