@@ -385,3 +385,29 @@ fn checkpoint_files_share_one_mode() {
         assert_eq!(mode(name), expected, "{name}: {:o} against state.json's {expected:o}", mode(name));
     }
 }
+
+#[test]
+fn the_papers_top_models_protocol_is_beside_the_all_seeds_mean() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let mut args = smoke("random,iql", s(&out));
+    args.extend(["--seeds".into(), "3".into()]);
+    succeeds(&refs(&args));
+    let text = run(&["report", s(&out), "--top", "34", "--json"]);
+    assert!(text.status.success(), "{}", stderr(&text));
+    let json: serde_json::Value = serde_json::from_slice(&text.stdout).unwrap();
+    let episodes = |rows: &serde_json::Value, algo: &str| {
+        rows.as_array().unwrap().iter().find(|r| r["algorithm"] == algo).unwrap()["episodes"]
+            .as_u64()
+            .unwrap()
+    };
+    // Smoke runs evaluate 2 episodes each: all 3 seeds, or the best 2 (34 % of 3, rounded up).
+    assert_eq!((episodes(&json["rows"], "iql"), episodes(&json["top_rows"], "iql")), (6, 4));
+    assert_eq!(episodes(&json["top_rows"], "random"), episodes(&json["rows"], "random"));
+    let md = fs::read_to_string(out.join("summary.md")).unwrap();
+    let (all, top) =
+        md.split_once("## The paper's protocol: the top 34 % of the models by total reward").unwrap();
+    assert!(all.contains("| iql | 6 |") && top.contains("| iql | 4 |"), "{md}");
+    let line = fails(&["report", s(&out), "--top", "0"]);
+    assert!(line.contains("--top must be a percentage in (0, 100]"), "{line}");
+}

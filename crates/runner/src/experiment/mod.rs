@@ -314,7 +314,14 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         bail!("{} run(s) failed: {}", outcome.failures.len(), outcome.failures.join("; "));
     }
     if all.iter().all(|r| status::todo(&dir, &spec, r).is_none()) {
-        report(&ReportArgs { dir: Some(dir), tables: Vec::new(), out: None, json: false, episodes: None })
+        report(&ReportArgs {
+            dir: Some(dir),
+            tables: Vec::new(),
+            out: None,
+            json: false,
+            episodes: None,
+            top: None,
+        })
     } else {
         let busy = if outcome.busy.is_empty() {
             String::new()

@@ -10,7 +10,8 @@ use strum::{Display, EnumString, IntoStaticStr, VariantNames};
 pub enum Preset {
     /// The whole pipeline in about a minute (CI): tiny budgets, T = 100.
     Smoke,
-    /// map2 with 6 agents in under an hour on two cores; the learners visibly learn.
+    /// map2 with 6 agents in under an hour on two cores; the learners visibly
+    /// learn; every run evaluated on 100 episodes.
     Quick,
     /// The paper's Table 1: 25K training episodes, 10K test episodes.
     Paper,
@@ -140,7 +141,10 @@ impl Preset {
                     checkpoint_interval: 32_000,
                 },
                 default_seeds: 2,
-                eval_episodes: 10,
+                // Enough to separate teams whose means differ by a few
+                // percent (10 left every CI overlapping); evaluation is
+                // greedy decisions only, cheap beside the training.
+                eval_episodes: 100,
                 horizon: None,
             },
             Preset::Paper => PresetPlan {

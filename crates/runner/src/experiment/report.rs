@@ -38,6 +38,12 @@ pub struct ReportArgs {
     /// checkpoint) and print the pooled rows, writing nothing.
     #[arg(long, value_name = "E", conflicts_with = "tables")]
     pub episodes: Option<u32>,
+    /// With DIR: also the paper's protocol, "the top P % of the models by
+    /// total reward are tested": per learner, its runs ranked by their mean
+    /// total reward and the best P % of them (at least one) pooled, in a
+    /// second table of summary.md beside the all-seeds one, never instead.
+    #[arg(long, value_name = "P", conflicts_with = "tables")]
+    pub top: Option<f64>,
 }
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
@@ -88,7 +94,16 @@ pub fn report(args: &ReportArgs) -> Result<()> {
         // A re-evaluation is printed, not written.
         return print_json(&serde_json::json!({ "rows": rows, "missing": all_missing }));
     }
-    write_summaries(dir, &spec, &rows, runs.len())?;
+    let top = match args.top {
+        Some(percent) => {
+            if !(percent > 0.0 && percent <= 100.0) {
+                anyhow::bail!("--top must be a percentage in (0, 100], got {percent}");
+            }
+            Some((percent, summary_rows(&spec, &top_runs(&by_algorithm, percent), BTreeMap::new())))
+        }
+        None => None,
+    };
+    write_summaries(dir, &spec, &rows, runs.len(), top.as_ref().map(|(p, rows)| (*p, rows.as_slice())))?;
     figures::training(dir, &by_algorithm)?;
     figures::model_cost(dir, &by_algorithm)?;
     figures::episodes(dir, &spec, &by_algorithm)?;
@@ -101,11 +116,16 @@ pub fn report(args: &ReportArgs) -> Result<()> {
                 MetricsRow::read(&run.train_dir(dir).join(METRICS_FILE)).ok()?.last().map(|r| r.wall_s)
             })
             .sum();
-        return print_json(&serde_json::json!({
+        let mut printed = serde_json::json!({
             "rows": rows,
             "missing": all_missing,
             "train_seconds": train_seconds,
-        }));
+        });
+        if let Some((percent, top)) = &top {
+            printed["top_percent"] = serde_json::json!(percent);
+            printed["top_rows"] = serde_json::json!(top);
+        }
+        return print_json(&printed);
     }
     let summary = fs::read_to_string(dir.join("summary.md"))?;
     std::io::Write::write_all(&mut std::io::stdout(), summary.as_bytes())
@@ -117,6 +137,24 @@ fn print_json(value: &serde_json::Value) -> Result<()> {
     let text = format!("{}\n", serde_json::to_string_pretty(value)?);
     std::io::Write::write_all(&mut std::io::stdout(), text.as_bytes())
         .context("writing the summary to stdout")
+}
+
+/// Per algorithm, its best `percent` % of runs by mean total reward (at
+/// least one; ties keep the grid's order).
+fn top_runs(
+    by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>,
+    percent: f64,
+) -> BTreeMap<RunKind, Vec<(Run, EvalRecord)>> {
+    by_algorithm
+        .iter()
+        .map(|(&kind, files)| {
+            let keep = ((files.len() as f64 * percent / 100.0).ceil() as usize).clamp(1, files.len().max(1));
+            let mut ranked: Vec<&(Run, EvalRecord)> = files.iter().collect();
+            let reward = |f: &EvalRecord| f.total_reward.map_or(f64::NEG_INFINITY, |e| e.mean);
+            ranked.sort_by(|a, b| reward(&b.1).total_cmp(&reward(&a.1)));
+            (kind, ranked.into_iter().take(keep).cloned().collect())
+        })
+        .collect()
 }
 
 /// `run` of the experiment in `dir` evaluated again on `episodes` episodes
@@ -200,7 +238,41 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
 /// finished) says so in each: rows list their missing runs (`missing` in
 /// the JSON, a `missing_runs` column in the CSV, a line in the Markdown),
 /// and an algorithm none of whose runs finished has a row with 0 runs.
-fn write_summaries(dir: &Path, spec: &Spec, rows: &[SummaryRow], n_runs: usize) -> Result<()> {
+/// The summary's Markdown table of `rows`.
+fn markdown_table(rows: &[SummaryRow]) -> String {
+    let pm = |m: Option<f64>, h: Option<f64>, d: usize| match (m, h) {
+        (Some(m), Some(h)) => format!("{m:.d$} ± {h:.d$}"),
+        _ => "n/a".into(),
+    };
+    let mut table = String::new();
+    table.push_str("| algorithm | episodes | total reward | coverage rate | catch rate | catch step | mean idleness | paper reward | paper coverage | paper catch rate | paper catch step |\n");
+    table.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    for r in rows {
+        table.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            r.algorithm,
+            r.episodes,
+            pm(r.total_reward_mean, r.total_reward_ci95, 1),
+            pm(r.coverage_rate_mean, r.coverage_rate_ci95, 3),
+            pm(r.catch_rate_mean, r.catch_rate_ci95, 3),
+            pm(r.catch_step_mean, r.catch_step_ci95, 1),
+            pm(r.mean_idleness_mean, r.mean_idleness_ci95, 1),
+            fmt_opt(r.paper_total_reward, 1),
+            fmt_opt(r.paper_coverage_rate, 3),
+            fmt_opt(r.paper_catch_rate, 3),
+            fmt_opt(r.paper_catch_step, 0),
+        ));
+    }
+    table
+}
+
+fn write_summaries(
+    dir: &Path,
+    spec: &Spec,
+    rows: &[SummaryRow],
+    n_runs: usize,
+    top: Option<(f64, &[SummaryRow])>,
+) -> Result<()> {
     let partial = rows.iter().any(|r| !r.missing.is_empty());
     let mut csv = SummaryRow::csv_header(partial);
     for r in rows {
@@ -208,10 +280,6 @@ fn write_summaries(dir: &Path, spec: &Spec, rows: &[SummaryRow], n_runs: usize) 
     }
     write_atomic(&dir.join("summary.csv"), csv.as_bytes())?;
     write_atomic(&dir.join("summary.json"), serde_json::to_string_pretty(rows)?.as_bytes())?;
-    let pm = |m: Option<f64>, h: Option<f64>, d: usize| match (m, h) {
-        (Some(m), Some(h)) => format!("{m:.d$} ± {h:.d$}"),
-        _ => "n/a".into(),
-    };
     let profile = match spec.profile {
         super::preset::Profile::Spec => String::new(),
         other => format!(", profile {other} (SPEC §13)"),
@@ -233,23 +301,12 @@ fn write_summaries(dir: &Path, spec: &Spec, rows: &[SummaryRow], n_runs: usize) 
             missing.join(", ")
         ));
     }
-    md.push_str("| algorithm | episodes | total reward | coverage rate | catch rate | catch step | mean idleness | paper reward | paper coverage | paper catch rate | paper catch step |\n");
-    md.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
-    for r in rows {
+    md.push_str(&markdown_table(rows));
+    if let Some((percent, top)) = top {
         md.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            r.algorithm,
-            r.episodes,
-            pm(r.total_reward_mean, r.total_reward_ci95, 1),
-            pm(r.coverage_rate_mean, r.coverage_rate_ci95, 3),
-            pm(r.catch_rate_mean, r.catch_rate_ci95, 3),
-            pm(r.catch_step_mean, r.catch_step_ci95, 1),
-            pm(r.mean_idleness_mean, r.mean_idleness_ci95, 1),
-            fmt_opt(r.paper_total_reward, 1),
-            fmt_opt(r.paper_coverage_rate, 3),
-            fmt_opt(r.paper_catch_rate, 3),
-            fmt_opt(r.paper_catch_step, 0),
+            "\n## The paper's protocol: the top {percent} % of the models by total reward\n\nPer learner, its runs ranked by mean total reward and the best {percent} % of them (at least one) pooled; the planners' rows are their one run. This table is beside the all-seeds table above, not instead of it: a best-of-seeds figure is biased upwards.\n\n"
         ));
+        md.push_str(&markdown_table(top));
     }
     md.push_str("\nThe paper reports no total reward for GBNN and DARP; `greedy` is beyond the paper. `kan-mix-coverage` (with `--ablation`) is KAN-Mix trained and scored with the coverage reward, beside Table 5's coverage row.\n");
     write_atomic(&dir.join("summary.md"), md.as_bytes())
