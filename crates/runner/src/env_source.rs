@@ -111,7 +111,8 @@ impl MapSource {
     pub fn grid(&self) -> Result<Grid> {
         match self {
             MapSource::File(path) => load_grid(path),
-            other => Ok(Grid::parse_bytes(&other.bytes()?, &format!("maps/{}.txt", other.name()))?),
+            MapSource::Paper(name) => Ok(Grid::parse_bytes(&self.bytes()?, &format!("maps/{name}.txt"))?),
+            MapSource::Text { name, .. } => Ok(Grid::parse_bytes(&self.bytes()?, name)?),
         }
     }
 
@@ -261,6 +262,13 @@ mod tests {
         assert_eq!(EnvSource { map: source, layers: vec![] }.resolve().unwrap().horizon, 400);
         let err = MapSource::from_arg(Path::new("map9")).unwrap_err().to_string();
         assert!(err.contains("not a paper map's name (map1, map2, map3)"), "{err}");
+    }
+
+    #[test]
+    fn map_text_errors_name_the_text() {
+        let text = MapSource::Text { name: "<map text>".into(), text: "....\n.x..\n".into() };
+        let err = text.grid().unwrap_err().to_string();
+        assert!(err.starts_with("<map text>:2:2:"), "{err}");
     }
 
     #[test]

@@ -254,6 +254,92 @@ fn curves_at(
     Ok(())
 }
 
+/// One learner's curve: per x, the mean over seeds and its 95 % CI half-width.
+#[derive(Debug, Clone)]
+pub struct BandSeries {
+    pub name: String,
+    pub points: Vec<(f64, f64, f64)>,
+}
+
+/// Learning curves with their 95 % CI bands, and horizontal reference lines
+/// (the planners' returns), into a PNG.
+pub fn bands(
+    path: &Path,
+    series: &[BandSeries],
+    references: &[(String, f64)],
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+) -> Result<()> {
+    write_atomic_with(path, |tmp| bands_at(tmp, series, references, title, x_label, y_label))
+}
+
+fn bands_at(
+    path: &Path,
+    series: &[BandSeries],
+    references: &[(String, f64)],
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+) -> Result<()> {
+    register_font();
+    let (mut x_max, mut y_min, mut y_max) = (1f64, f64::INFINITY, f64::NEG_INFINITY);
+    for &(x, mean, ci) in series.iter().flat_map(|s| s.points.iter()) {
+        x_max = x_max.max(x);
+        y_min = y_min.min(mean - ci);
+        y_max = y_max.max(mean + ci);
+    }
+    for &(_, y) in references {
+        y_min = y_min.min(y);
+        y_max = y_max.max(y);
+    }
+    if !y_min.is_finite() {
+        (y_min, y_max) = (0.0, 1.0);
+    }
+    let pad = ((y_max - y_min) * 0.05).max(1e-6);
+    let root = BitMapBackend::new(path, (800, 500)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0f64..x_max, (y_min - pad)..(y_max + pad))
+        .map_err(err)?;
+    chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(err)?;
+    for (i, band) in series.iter().enumerate() {
+        let c = color(i);
+        let mut outline: Vec<(f64, f64)> = band.points.iter().map(|&(x, m, ci)| (x, m + ci)).collect();
+        outline.extend(band.points.iter().rev().map(|&(x, m, ci)| (x, m - ci)));
+        if band.points.len() > 1 {
+            chart.draw_series(std::iter::once(Polygon::new(outline, c.mix(0.18).filled()))).map_err(err)?;
+        }
+        chart
+            .draw_series(LineSeries::new(band.points.iter().map(|&(x, m, _)| (x, m)), c.stroke_width(2)))
+            .map_err(err)?
+            .label(band.name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    for (k, (name, y)) in references.iter().enumerate() {
+        let c = color(series.len() + k);
+        let line = [(0.0, *y), (x_max, *y)];
+        chart
+            .draw_series(DashedLineSeries::new(line, 8, 6, c.stroke_width(2)))
+            .map_err(err)?
+            .label(name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)?;
+    Ok(())
+}
+
 /// One line of [`by_agent_count`]: a metric at 3, 6 and 9 agents.
 #[derive(Debug, Clone)]
 pub struct AgentSeries {

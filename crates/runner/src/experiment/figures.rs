@@ -7,24 +7,57 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use env_grid::RewardKind;
-use mvpm_policy::LearnerAlgorithm;
+use mvpm_policy::{ClassicAlgorithm, LearnerAlgorithm};
 
 use super::Spec;
 use super::grid::{Run, RunKind};
 use crate::args::EnvArgs;
-use crate::layout::{EvalRecord, METRICS_FILE, MetricsRow};
+use crate::layout::{Estimate, EvalRecord, METRICS_FILE, MetricsRow};
 use crate::plots;
 
-/// Training curves (Fig. 11): per learner, episode return and greedy
-/// evaluation return against environment steps, averaged over seeds.
-pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>) -> Result<()> {
+/// Where a learner's greedy-evaluation return stops rising, by the plateau
+/// criterion of [`plateau`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plateau {
+    /// The learner's row label.
+    pub learner: String,
+    /// The environment steps at which the criterion first held.
+    pub at: Option<u64>,
+    /// The last evaluation's steps.
+    pub last: u64,
+}
+
+/// The plateau criterion on evaluations `(steps, one value per seed)` in
+/// step order: the first evaluation from the sixth on at which the mean of
+/// the last three evaluations (all seeds pooled) lies within the 95 % CI of
+/// the three before them. Returns its steps.
+pub fn plateau(evals: &[(u64, Vec<f64>)]) -> Option<u64> {
+    (5..evals.len()).find_map(|i| {
+        let pooled = |range: std::ops::Range<usize>| -> Vec<f64> {
+            evals[range].iter().flat_map(|(_, v)| v.iter().copied()).collect()
+        };
+        let before = Estimate::of(&pooled(i - 5..i - 2))?;
+        let last = Estimate::of(&pooled(i - 2..i + 1))?;
+        ((last.mean - before.mean).abs() <= before.ci95).then_some(evals[i].0)
+    })
+}
+
+/// Training curves (Fig. 11): per learner, the ε-greedy episode return and
+/// coverage averaged over seeds, and the greedy-evaluation return as its
+/// mean over seeds with a 95 % CI band, beside the planners' returns
+/// (greedy, GBNN, DARP) as horizontal lines. Returns each learner's plateau.
+pub fn training(
+    dir: &Path,
+    by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>,
+) -> Result<Vec<Plateau>> {
     let mut train_series = Vec::new();
     let mut eval_series = Vec::new();
     let mut coverage_series = Vec::new();
+    let mut plateaus = Vec::new();
     for (kind, files) in by_algorithm {
         let name = kind.label();
         let mut returns: BTreeMap<u64, (f64, f64, usize)> = BTreeMap::new();
-        let mut evals: BTreeMap<u64, (f64, usize)> = BTreeMap::new();
+        let mut evals: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
         for (run, _) in files.iter().filter(|(r, _)| r.kind.learner().is_some()) {
             let path = run.train_dir(dir).join(METRICS_FILE);
             let Ok(rows) = MetricsRow::read(&path) else { continue };
@@ -34,9 +67,7 @@ pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecor
                 e.1 += row.coverage;
                 e.2 += 1;
                 if let Some(er) = row.eval_return {
-                    let e = evals.entry(row.env_steps).or_default();
-                    e.0 += er;
-                    e.1 += 1;
+                    evals.entry(row.env_steps).or_default().push(er);
                 }
             }
         }
@@ -47,10 +78,15 @@ pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecor
             .push((name.clone(), returns.iter().map(|(&s, &(r, _, n))| (s as f64, r / n as f64)).collect()));
         coverage_series
             .push((name.clone(), returns.iter().map(|(&s, &(_, c, n))| (s as f64, c / n as f64)).collect()));
-        eval_series.push((name, evals.iter().map(|(&s, &(r, n))| (s as f64, r / n as f64)).collect()));
+        let points =
+            evals.iter().filter_map(|(&s, v)| Estimate::of(v).map(|e| (s as f64, e.mean, e.ci95))).collect();
+        eval_series.push(plots::BandSeries { name: name.clone(), points });
+        let evals: Vec<(u64, Vec<f64>)> = evals.into_iter().collect();
+        let last = evals.last().map_or(0, |(s, _)| *s);
+        plateaus.push(Plateau { learner: name, at: plateau(&evals), last });
     }
     if train_series.is_empty() {
-        return Ok(());
+        return Ok(plateaus);
     }
     plots::curves(
         &dir.join("training_return.png"),
@@ -66,14 +102,27 @@ pub fn training(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecor
         "environment steps",
         "coverage rate",
     )?;
-    plots::curves(
+    // The planners' returns on the experiment's evaluation episodes.
+    let references: Vec<(String, f64)> =
+        [ClassicAlgorithm::Greedy, ClassicAlgorithm::Gbnn, ClassicAlgorithm::Darp]
+            .into_iter()
+            .filter_map(|algo| {
+                let files = by_algorithm.get(&RunKind::Classic(algo))?;
+                let means: Vec<f64> =
+                    files.iter().filter_map(|(_, f)| f.total_reward.map(|e| e.mean)).collect();
+                (!means.is_empty())
+                    .then(|| (algo.name().to_string(), means.iter().sum::<f64>() / means.len() as f64))
+            })
+            .collect();
+    plots::bands(
         &dir.join("eval_return.png"),
         &eval_series,
-        "Greedy evaluation return during training",
+        &references,
+        "Greedy evaluation return during training (mean over seeds, 95 % CI)",
         "environment steps",
         "return",
     )?;
-    Ok(())
+    Ok(plateaus)
 }
 
 /// Model cost (Fig. 13): parameters, memory and decision time of QMIX and KAN-Mix.
@@ -130,4 +179,22 @@ pub fn episodes(
         crate::render::write_pictures(dir, &kind.label(), &env, &record)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_plateau_is_where_the_last_three_evaluations_stop_leaving_the_ci_of_the_three_before() {
+        let evals = |means: &[f64]| -> Vec<(u64, Vec<f64>)> {
+            means.iter().enumerate().map(|(i, &m)| (1000 * (i as u64 + 1), vec![m - 1.0, m + 1.0])).collect()
+        };
+        // Rising by 10 per evaluation, then flat from the seventh.
+        let rising = evals(&[10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 70.0, 70.0, 70.0, 70.0, 70.0]);
+        assert_eq!(plateau(&rising), Some(11_000));
+        assert_eq!(plateau(&rising[..8]), None, "still rising");
+        assert_eq!(plateau(&evals(&[5.0; 6])), Some(6000));
+        assert_eq!(plateau(&evals(&[5.0; 5])), None, "too few evaluations");
+    }
 }

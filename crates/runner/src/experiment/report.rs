@@ -103,8 +103,9 @@ pub fn report(args: &ReportArgs) -> Result<()> {
         }
         None => None,
     };
-    write_summaries(dir, &spec, &rows, runs.len(), top.as_ref().map(|(p, rows)| (*p, rows.as_slice())))?;
-    figures::training(dir, &by_algorithm)?;
+    let plateaus = figures::training(dir, &by_algorithm)?;
+    let top = top.as_ref().map(|(p, rows)| (*p, rows.as_slice()));
+    write_summaries(dir, &spec, &rows, runs.len(), top, &plateaus)?;
     figures::model_cost(dir, &by_algorithm)?;
     figures::episodes(dir, &spec, &by_algorithm)?;
     crate::note!("report: wrote {}/summary.md, summary.csv, summary.json and the plots", dir.display());
@@ -272,6 +273,7 @@ fn write_summaries(
     rows: &[SummaryRow],
     n_runs: usize,
     top: Option<(f64, &[SummaryRow])>,
+    plateaus: &[figures::Plateau],
 ) -> Result<()> {
     let partial = rows.iter().any(|r| !r.missing.is_empty());
     let mut csv = SummaryRow::csv_header(partial);
@@ -302,6 +304,19 @@ fn write_summaries(
         ));
     }
     md.push_str(&markdown_table(rows));
+    if !plateaus.is_empty() {
+        let each: Vec<String> = plateaus
+            .iter()
+            .map(|p| match p.at {
+                Some(at) => format!("{} at {at} steps", p.learner),
+                None => format!("{} not by {} steps", p.learner, p.last),
+            })
+            .collect();
+        md.push_str(&format!(
+            "\nPlateau of the greedy-evaluation return during training (`eval_return.png`; reached where the mean of the last three evaluations, seeds pooled, lies within the 95 % CI of the three before): {}.\n",
+            each.join(", ")
+        ));
+    }
     if let Some((percent, top)) = top {
         md.push_str(&format!(
             "\n## The paper's protocol: the top {percent} % of the models by total reward\n\nPer learner, its runs ranked by mean total reward and the best {percent} % of them (at least one) pooled; the planners' rows are their one run. This table is beside the all-seeds table above, not instead of it: a best-of-seeds figure is biased upwards.\n\n"
