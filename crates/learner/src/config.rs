@@ -121,6 +121,12 @@ impl LearnerConfig {
                 t.eval_episodes
             ));
         }
+        if !(t.target_tau > 0.0 && t.target_tau <= 1.0) {
+            return bad("train.target_tau must be in (0, 1] (1: hard target copies)");
+        }
+        if !(t.reward_scale.is_finite() && t.reward_scale > 0.0) {
+            return bad("train.reward_scale must be positive and finite");
+        }
         if t.target_update_interval == 0 {
             return bad("train.target_update_interval must be at least 1");
         }
@@ -203,6 +209,20 @@ pub struct TrainConfig {
     /// A CPU whose fast kernels could only fuse in software (x86-64 without
     /// FMA) gets the reference either way: see `Trainer::is_fast`.
     pub fast: bool,
+    /// Soft (Polyak) target updates: after every update the targets move
+    /// to τ·online + (1 − τ)·target. 1, the paper's recipe: hard copies
+    /// every `target_update_interval` updates instead.
+    #[serde(skip_serializing_if = "is_one")]
+    pub target_tau: f64,
+    /// The factor rewards are multiplied by before they enter the TD
+    /// targets (paper-fit's rewards are small); returns in `metrics.csv`
+    /// and every evaluation stay unscaled.
+    #[serde(skip_serializing_if = "is_one")]
+    pub reward_scale: f64,
+}
+
+fn is_one(x: &f64) -> bool {
+    *x == 1.0
 }
 
 impl Default for TrainConfig {
@@ -225,6 +245,8 @@ impl Default for TrainConfig {
             eval_episodes: 2,
             checkpoint_interval: 20_000,
             fast: true,
+            target_tau: 1.0,
+            reward_scale: 1.0,
         }
     }
 }

@@ -279,14 +279,17 @@ impl Trainer {
             let epsilon = self.config.train.epsilon(self.env_steps);
             self.choose_actions(epsilon)?;
             let done = self.batch.step(&self.actions, &mut self.buffers)?;
+            let scale = self.config.train.reward_scale as f32;
             for (k, episode_return) in returns.iter_mut().enumerate() {
                 let reward = self.buffers.team_rewards[k];
                 *episode_return += f64::from(reward);
+                // Only the TD targets see the scale (1 leaves the bits alone).
+                let stored = if scale == 1.0 { reward } else { reward * scale };
                 self.replay.write_transition(
                     self.slots[k],
                     step,
                     &self.actions[k * n_agents..(k + 1) * n_agents],
-                    reward,
+                    stored,
                 );
             }
             step += 1;
@@ -379,7 +382,9 @@ impl Trainer {
             other => other,
         })?;
         self.updates += 1;
-        if self.updates.is_multiple_of(t.target_update_interval) {
+        if t.target_tau < 1.0 {
+            self.learner.soft_update_target(t.target_tau)?;
+        } else if self.updates.is_multiple_of(t.target_update_interval) {
             self.update_target()?;
         }
         Ok(stats)

@@ -179,3 +179,64 @@ fn qmix_and_kan_mix_beat_random_and_their_untrained_selves() {
         );
     }
 }
+
+/// The `agent.` tensors of one network of a checkpoint, by name past the prefix.
+fn agent_tensors(t: &Trainer, network: &str) -> Vec<(String, Vec<f32>)> {
+    let tensors = t.checkpoint_tensors().unwrap();
+    let mut named: Vec<(String, Vec<f32>)> = tensors
+        .as_map()
+        .iter()
+        .filter_map(|(name, tensor)| {
+            let rest = name.strip_prefix(network)?.strip_prefix(".agent.")?;
+            Some((rest.to_string(), tensor.flatten_all().unwrap().to_vec1::<f32>().unwrap()))
+        })
+        .collect();
+    named.sort_by(|a, b| a.0.cmp(&b.0));
+    named
+}
+
+#[test]
+fn soft_targets_move_a_share_of_the_way_after_every_update_on_both_paths() {
+    for fast in [true, false] {
+        let mut config = tiny_config(LearnerAlgorithm::Qmix, 400);
+        config.train.fast = fast;
+        config.train.learning_starts = usize::MAX;
+        config.train.target_tau = 0.25;
+        let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+        trainer.train_batch().unwrap();
+        let before = agent_tensors(&trainer, "target");
+        trainer.update().unwrap();
+        let (online, target) = (agent_tensors(&trainer, "online"), agent_tensors(&trainer, "target"));
+        assert_ne!(online, target, "fast {fast}: a soft update is not a copy");
+        for ((name, o), ((_, t), (_, b))) in online.iter().zip(target.iter().zip(&before)) {
+            for ((&o, &t), &b) in o.iter().zip(t).zip(b) {
+                assert_eq!(t, o * 0.25 + b * 0.75, "fast {fast}: {name}");
+            }
+        }
+    }
+    let mut config = tiny_config(LearnerAlgorithm::Qmix, 400);
+    config.train.target_tau = 0.0;
+    assert!(config.validate().unwrap_err().to_string().contains("train.target_tau"));
+}
+
+#[test]
+fn the_reward_scale_reaches_the_td_targets_only() {
+    let trained = |scale: f64| {
+        let mut config = tiny_config(LearnerAlgorithm::Vdn, 400);
+        config.train.learning_starts = usize::MAX;
+        config.train.reward_scale = scale;
+        let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+        let rows = trainer.train_batch().unwrap();
+        let mut sample = learner::Sample::default();
+        trainer.replay().sample(
+            64,
+            &mut <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1),
+            &mut sample,
+        );
+        (rows, sample.rewards)
+    };
+    let ((rows, plain), (scaled_rows, scaled)) = (trained(1.0), trained(4.0));
+    assert_eq!(rows, scaled_rows, "returns and metrics stay unscaled");
+    assert!(plain.iter().any(|&r| r != 0.0));
+    assert_eq!(scaled, plain.iter().map(|r| r * 4.0).collect::<Vec<_>>());
+}

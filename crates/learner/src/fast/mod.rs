@@ -253,6 +253,15 @@ impl FastEngine {
         self.target.copy_from_slice(&self.params);
     }
 
+    /// target ← online·τ + target·keep (keep = 1 − τ), each product
+    /// rounded in f32 as candle's affine rounds it, so both paths move the
+    /// targets to the same bits.
+    pub fn soft_update_target(&mut self, tau: f32, keep: f32) {
+        for (target, &online) in self.target.iter_mut().zip(&self.params) {
+            *target = online * tau + *target * keep;
+        }
+    }
+
     /// Greedy-able action values of `rows` observations with the online agent.
     pub fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) {
         let params = &self.params[..self.agent_len];

@@ -50,6 +50,11 @@ impl Learner for FastLearner {
         Ok(())
     }
 
+    fn soft_update_target(&mut self, tau: f64) -> Result<(), LearnerError> {
+        self.engine.soft_update_target(tau as f32, (1.0 - tau) as f32);
+        Ok(())
+    }
+
     fn export(&self) -> Result<CheckpointTensors, LearnerError> {
         self.engine.export(&self.online_vars, &self.target_vars)?;
         let mut out = CheckpointTensors::default();

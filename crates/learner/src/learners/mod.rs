@@ -43,6 +43,9 @@ pub(crate) trait Learner: Send {
     /// Copies the online networks into the targets.
     fn update_target(&mut self) -> Result<(), LearnerError>;
 
+    /// Moves the targets towards the online networks: τ·online + (1 − τ)·target.
+    fn soft_update_target(&mut self, tau: f64) -> Result<(), LearnerError>;
+
     /// Online and target networks and the optimiser's moments, named for a
     /// checkpoint (the same names on both paths).
     fn export(&self) -> Result<CheckpointTensors, LearnerError>;

@@ -151,6 +151,14 @@ impl Learner for ReferenceLearner {
         Ok(())
     }
 
+    fn soft_update_target(&mut self, tau: f64) -> Result<(), LearnerError> {
+        for (online, target) in &self.var_pairs {
+            let mixed = ((online.as_tensor() * tau)? + (target.as_tensor() * (1.0 - tau))?)?;
+            target.set(&mixed)?;
+        }
+        Ok(())
+    }
+
     fn export(&self) -> Result<CheckpointTensors, LearnerError> {
         let mut out = CheckpointTensors::default();
         out.insert_network(Network::Online, &self.online_vars)?;
