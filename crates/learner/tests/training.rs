@@ -67,20 +67,7 @@ fn targets_are_copied_every_interval() {
     // The online and target agents hold the same weights (names past the
     // `online.` / `target.` prefix).
     let same = |t: &Trainer| {
-        let tensors = t.checkpoint_tensors().unwrap();
-        let values = |network: &str| {
-            let mut named: Vec<(String, Vec<f32>)> = tensors
-                .as_map()
-                .iter()
-                .filter_map(|(name, tensor)| {
-                    let rest = name.strip_prefix(network)?.strip_prefix(".agent.")?;
-                    Some((rest.to_string(), tensor.flatten_all().unwrap().to_vec1::<f32>().unwrap()))
-                })
-                .collect();
-            named.sort_by(|a, b| a.0.cmp(&b.0));
-            named
-        };
-        let (online, target) = (values("online"), values("target"));
+        let (online, target) = (agent_tensors(t, "online"), agent_tensors(t, "target"));
         assert!(!online.is_empty());
         online == target
     };

@@ -17,27 +17,13 @@ fn s(path: &Path) -> &str {
     path.to_str().unwrap()
 }
 
-/// The rows of a metrics file without the wall-time column (which differs
-/// between any two runs by nature).
-fn rows_but_wall(path: &Path) -> Vec<String> {
-    fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| {
-            l.split(',').enumerate().filter(|(k, _)| *k != 9).map(|(_, f)| f).collect::<Vec<_>>().join(",")
-        })
-        .collect()
+/// The rows of a metrics file without the wall-time column.
+fn metrics_but_wall(path: &Path) -> Vec<String> {
+    rows_but_wall(&fs::read_to_string(path).unwrap())
 }
 
 fn newest_checkpoint(run: &Path) -> PathBuf {
-    let mut found: Vec<PathBuf> = fs::read_dir(run.join("checkpoints"))
-        .unwrap()
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.is_dir() && !p.file_name().unwrap().to_string_lossy().starts_with('.'))
-        .collect();
-    found.sort();
-    found.pop().unwrap()
+    checkpoint_dirs(run).pop().unwrap()
 }
 
 #[test]
@@ -70,7 +56,7 @@ fn a_finished_run_is_done_only_while_its_files_verify() {
     succeeds(&refs(&train_args(&map, &env, &out, 400, &[])));
     let metrics = out.join("metrics.csv");
     let whole = fs::read(&metrics).unwrap();
-    let intact = rows_but_wall(&metrics);
+    let intact = metrics_but_wall(&metrics);
     // Cut to the rows the older checkpoint accounts for and a bit: resume
     // rebuilds the rest from that checkpoint, exactly.
     let lines: Vec<&[u8]> = whole.split_inclusive(|&b| b == b'\n').collect();
@@ -79,7 +65,7 @@ fn a_finished_run_is_done_only_while_its_files_verify() {
     let text = succeeds(&refs(&train_args(&map, &env, &out, 400, &["--resume"])));
     assert!(text.contains("metrics.csv holds") && text.contains("continuing"), "{text}");
     assert!(!text.contains("already done"), "{text}");
-    assert_eq!(rows_but_wall(&metrics), intact);
+    assert_eq!(metrics_but_wall(&metrics), intact);
     // Cut below every checkpoint: refused, saying why.
     fs::write(&metrics, &whole[..whole.len() / 3]).unwrap();
     let line = fails(&refs(&train_args(&map, &env, &out, 400, &["--resume"])));
@@ -104,14 +90,14 @@ fn an_experiment_retrains_a_finished_run_whose_metrics_were_cut() {
     ];
     succeeds(&args);
     let metrics = out.join("train/iql-s0/metrics.csv");
-    let intact = rows_but_wall(&metrics);
+    let intact = metrics_but_wall(&metrics);
     let text = fs::read_to_string(&metrics).unwrap();
     let three: String = text.lines().take(4).map(|l| format!("{l}\n")).collect();
     fs::write(&metrics, three).unwrap();
     let rerun = succeeds(&args);
     assert!(rerun.contains("train/iql-s0") && rerun.contains("training again"), "{rerun}");
     assert!(!rerun.contains("2 already done"), "{rerun}");
-    assert_eq!(rows_but_wall(&metrics), intact, "retrained to the same rows");
+    assert_eq!(metrics_but_wall(&metrics), intact, "retrained to the same rows");
 }
 
 #[test]
@@ -211,7 +197,8 @@ fn an_extended_run_evaluates_as_a_fresh_run_of_its_length() {
     succeeds(&refs(&train_args(&map, &env, &extended, 200, &[])));
     succeeds(&refs(&train_args(&map, &env, &extended, 400, &["--resume"])));
     succeeds(&refs(&train_args(&map, &env, &fresh, 400, &[])));
-    let (a, b) = (rows_but_wall(&extended.join("metrics.csv")), rows_but_wall(&fresh.join("metrics.csv")));
+    let (a, b) =
+        (metrics_but_wall(&extended.join("metrics.csv")), metrics_but_wall(&fresh.join("metrics.csv")));
     assert_eq!(a.len(), b.len());
     // Every row is the same but the old end's, which the extended run also
     // evaluated (its eval columns are the documented difference).
@@ -276,7 +263,7 @@ fn a_stop_mid_batch_ends_within_two_seconds_and_resumes_exactly() {
     assert!(latency < Duration::from_secs(2), "the stop took {latency:?}");
     assert!(!stopped.join("DONE").exists());
     succeeds(&refs(&train_args(&map, s(&env), &stopped, 6000, &[&sets[..], &["--resume"]].concat())));
-    assert_eq!(rows_but_wall(&stopped.join("metrics.csv")), rows_but_wall(&whole.join("metrics.csv")));
+    assert_eq!(metrics_but_wall(&stopped.join("metrics.csv")), metrics_but_wall(&whole.join("metrics.csv")));
     let model = |run: &Path| fs::read(newest_checkpoint(run).join("model.safetensors")).unwrap();
     assert_eq!(model(&stopped), model(&whole));
 }

@@ -6,7 +6,7 @@ mod support;
 
 use std::fs;
 use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
@@ -110,17 +110,7 @@ fn damaged_checkpoints_are_caught_and_resume_falls_back() {
     let out = dir.path().join("run");
     succeeds(&refs(&train_args(&map, &env, &out, 400, &[])));
     let done = fs::read_to_string(out.join("metrics.csv")).unwrap();
-    let checkpoints = |out: &Path| {
-        let mut found: Vec<PathBuf> = fs::read_dir(out.join("checkpoints"))
-            .unwrap()
-            .flatten()
-            .map(|e| e.path())
-            .filter(|p| p.is_dir() && !p.file_name().unwrap().to_string_lossy().starts_with('.'))
-            .collect();
-        found.sort();
-        found
-    };
-    let kept = checkpoints(&out);
+    let kept = checkpoint_dirs(&out);
     assert_eq!(kept.len(), 2, "the newest two are kept");
     let flip = |path: &Path| {
         let mut bytes = fs::read(path).unwrap();
@@ -151,7 +141,7 @@ fn damaged_checkpoints_are_caught_and_resume_falls_back() {
     assert_eq!(fs::read_to_string(out.join("metrics.csv")).unwrap(), strip_wall(&done, &out));
     // A flipped byte in the replay buffer: caught the same way.
     fs::remove_file(out.join("DONE")).unwrap();
-    flip(&checkpoints(&out)[1].join("replay.bin"));
+    flip(&checkpoint_dirs(&out)[1].join("replay.bin"));
     let text = succeeds(&refs(&train_args(&map, &env, &out, 400, &["--resume"])));
     assert!(text.contains("replay.bin fails its checksum"), "{text}");
 }
@@ -160,19 +150,7 @@ fn damaged_checkpoints_are_caught_and_resume_falls_back() {
 /// the rerun in `out`, which differs by nature.
 fn strip_wall(done: &str, out: &Path) -> String {
     let now = fs::read_to_string(out.join("metrics.csv")).unwrap();
-    let wall = |text: &str| -> Vec<String> {
-        text.lines()
-            .map(|l| {
-                l.split(',')
-                    .enumerate()
-                    .filter(|(k, _)| *k != 9)
-                    .map(|(_, f)| f)
-                    .collect::<Vec<_>>()
-                    .join(",")
-            })
-            .collect()
-    };
-    assert_eq!(wall(done), wall(&now), "the same rows but for wall time");
+    assert_eq!(rows_but_wall(done), rows_but_wall(&now), "the same rows but for wall time");
     now
 }
 

@@ -137,3 +137,25 @@ pub fn smoke(algos: &str, out: &str) -> Vec<String> {
         .map(|s| s.to_string())
         .collect()
 }
+
+/// The rows of a metrics file's text without the wall-time column (which
+/// differs between any two runs by nature).
+pub fn rows_but_wall(text: &str) -> Vec<String> {
+    text.lines()
+        .map(|l| {
+            l.split(',').enumerate().filter(|(k, _)| *k != 9).map(|(_, f)| f).collect::<Vec<_>>().join(",")
+        })
+        .collect()
+}
+
+/// The checkpoint directories of run `run`, oldest first.
+pub fn checkpoint_dirs(run: &Path) -> Vec<PathBuf> {
+    let mut found: Vec<PathBuf> = fs::read_dir(run.join("checkpoints"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_dir() && !p.file_name().unwrap().to_string_lossy().starts_with('.'))
+        .collect();
+    found.sort();
+    found
+}
