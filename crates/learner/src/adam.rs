@@ -58,6 +58,11 @@ impl Adam {
         Ok(total.sqrt())
     }
 
+    /// Sets the learning rate of the steps that follow (a schedule's).
+    pub fn set_lr(&mut self, lr: f64) {
+        self.lr = lr;
+    }
+
     /// One step with gradients scaled so their global norm is at most
     /// `max_norm`; returns the norm before clipping.
     pub fn clipped_step(&mut self, grads: &GradStore, max_norm: f64) -> candle_core::Result<f64> {

@@ -127,6 +127,18 @@ impl LearnerConfig {
         if !(t.reward_scale.is_finite() && t.reward_scale > 0.0) {
             return bad("train.reward_scale must be positive and finite");
         }
+        if !(1..=TrainConfig::MAX_N_STEP).contains(&t.n_step) {
+            return bad(&format!(
+                "train.n_step must be in 1..={}, got {}",
+                TrainConfig::MAX_N_STEP,
+                t.n_step
+            ));
+        }
+        if let Some(finish) = t.lr_finish
+            && !(finish > 0.0 && finish.is_finite())
+        {
+            return bad("train.lr_finish must be positive");
+        }
         if t.target_update_interval == 0 {
             return bad("train.target_update_interval must be at least 1");
         }
@@ -219,10 +231,44 @@ pub struct TrainConfig {
     /// and every evaluation stay unscaled.
     #[serde(skip_serializing_if = "is_one")]
     pub reward_scale: f64,
+    /// Steps per TD return: the target of (s_t, a_t) is
+    /// Σ_{k<n} γᵏ·r_{t+k} + γⁿ·Q(s_{t+n}), fewer steps where the stored
+    /// episode ends first. 1, the paper's recipe: one-step double Q.
+    #[serde(skip_serializing_if = "is_one_step")]
+    pub n_step: usize,
+    /// The learning rate at the end of the budget: absent, `lr` throughout
+    /// (the paper's); given, `lr` decays to it over `env_steps` along
+    /// `lr_schedule`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lr_finish: Option<f64>,
+    /// The shape of the decay to `lr_finish`.
+    #[serde(skip_serializing_if = "LrSchedule::is_linear")]
+    pub lr_schedule: LrSchedule,
 }
 
 fn is_one(x: &f64) -> bool {
     *x == 1.0
+}
+
+fn is_one_step(n: &usize) -> bool {
+    *n == 1
+}
+
+/// How the learning rate falls from `lr` to `lr_finish` over the budget.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LrSchedule {
+    /// In a straight line.
+    #[default]
+    Linear,
+    /// Along half a cosine: slowly at first and at the end.
+    Cosine,
+}
+
+impl LrSchedule {
+    fn is_linear(&self) -> bool {
+        *self == LrSchedule::Linear
+    }
 }
 
 impl Default for TrainConfig {
@@ -247,6 +293,9 @@ impl Default for TrainConfig {
             fast: true,
             target_tau: 1.0,
             reward_scale: 1.0,
+            n_step: 1,
+            lr_finish: None,
+            lr_schedule: LrSchedule::Linear,
         }
     }
 }
@@ -260,6 +309,21 @@ impl TrainConfig {
         let frac = (env_steps as f64 / self.epsilon_anneal_steps as f64).min(1.0);
         self.epsilon_start + (self.epsilon_finish - self.epsilon_start) * frac
     }
+
+    /// The learning rate after `env_steps` steps of training.
+    pub fn lr_at(&self, env_steps: u64) -> f64 {
+        let Some(finish) = self.lr_finish else { return self.lr };
+        let frac = (env_steps as f64 / self.env_steps.max(1) as f64).min(1.0);
+        match self.lr_schedule {
+            LrSchedule::Linear => self.lr + (finish - self.lr) * frac,
+            LrSchedule::Cosine => {
+                finish + (self.lr - finish) * 0.5 * (1.0 + (std::f64::consts::PI * frac).cos())
+            }
+        }
+    }
+
+    /// Steps per return a TD target may span at most.
+    pub const MAX_N_STEP: usize = 1000;
 }
 
 /// Which agent network.
@@ -312,6 +376,26 @@ mod tests {
         assert_eq!(t.epsilon(0), 1.0);
         assert!((t.epsilon(50) - 0.525).abs() < 1e-12);
         assert!((t.epsilon(1000) - 0.05).abs() < 1e-12);
+    }
+
+    #[test]
+    fn learning_rates_decay_to_the_finish_over_the_budget() {
+        let constant = TrainConfig { env_steps: 100, ..TrainConfig::default() };
+        assert_eq!((constant.lr_at(0), constant.lr_at(1000)), (1e-3, 1e-3));
+        let linear = TrainConfig { lr_finish: Some(1e-4), ..constant.clone() };
+        assert_eq!(linear.lr_at(0), 1e-3);
+        assert!((linear.lr_at(50) - 5.5e-4).abs() < 1e-15);
+        assert!((linear.lr_at(100) - 1e-4).abs() < 1e-15 && linear.lr_at(500) == linear.lr_at(100));
+        let cosine = TrainConfig { lr_schedule: LrSchedule::Cosine, ..linear.clone() };
+        assert!((cosine.lr_at(50) - 5.5e-4).abs() < 1e-15, "the midpoint is shared");
+        assert!(cosine.lr_at(10) > linear.lr_at(10) && cosine.lr_at(90) < linear.lr_at(90));
+        assert!((cosine.lr_at(100) - 1e-4).abs() < 1e-15);
+        let mut config = LearnerConfig::new(LearnerAlgorithm::Qmix);
+        config.train.lr_finish = Some(0.0);
+        assert!(config.validate().unwrap_err().to_string().contains("train.lr_finish"));
+        config.train.lr_finish = None;
+        config.train.n_step = 0;
+        assert!(config.validate().unwrap_err().to_string().contains("train.n_step must be in 1..=1000"));
     }
 
     #[test]

@@ -60,8 +60,30 @@ pub struct Sample {
     pub actions: Vec<u32>,
     /// `batch × n_agents × 9`, 1 where the action is available after the step.
     pub next_avail: Vec<u8>,
-    /// `batch` team rewards.
+    /// `batch` returns: the team reward, or with n-step returns
+    /// Σₖ γᵏ·r_{t+k} over the m ≤ n steps the sample spans.
     pub rewards: Vec<f32>,
+    /// `batch` discounts of the bootstrap: γᵐ, m the steps the sample spans
+    /// (γ with 1-step returns).
+    pub discounts: Vec<f32>,
+}
+
+/// How a sample's return is formed: `n_step` rewards discounted by `gamma`,
+/// then the bootstrap from the observation n steps on (fewer where the
+/// episode's stored steps end first).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Returns {
+    /// Steps per return (1: one-step TD).
+    pub n_step: usize,
+    /// The discount γ.
+    pub gamma: f64,
+}
+
+impl Returns {
+    /// One-step returns with discount `gamma`.
+    pub fn one_step(gamma: f64) -> Returns {
+        Returns { n_step: 1, gamma }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -182,8 +204,10 @@ impl ReplayBuffer {
         self.lens[slot] = self.lens[slot].max(t as u32 + 1);
     }
 
-    /// `batch` transitions drawn uniformly (with replacement) into `out`.
-    pub fn sample(&self, batch: usize, rng: &mut impl Rng, out: &mut Sample) {
+    /// `batch` transitions drawn uniformly (with replacement) into `out`,
+    /// with returns as `returns` says. The draws do not depend on `returns`:
+    /// the same generator picks the same transitions for every n.
+    pub fn sample(&self, batch: usize, returns: Returns, rng: &mut impl Rng, out: &mut Sample) {
         let s = self.shape;
         let obs_len = s.n_agents * s.obs_len;
         let avail_len = s.n_agents * N_ACTIONS;
@@ -194,6 +218,7 @@ impl ReplayBuffer {
         out.actions.resize(batch * s.n_agents, 0);
         out.next_avail.resize(batch * avail_len, 0);
         out.rewards.resize(batch, 0.0);
+        out.discounts.resize(batch, returns.gamma as f32);
         if self.is_empty() {
             return;
         }
@@ -207,17 +232,21 @@ impl ReplayBuffer {
                     break (slot, t);
                 }
             };
+            // The bootstrap lies m steps on: n, or fewer where the slot's
+            // stored steps end (the episode's end, or the step being played).
+            let m = returns.n_step.max(1).min(self.lens[slot] as usize - t);
             let at = slot * (s.horizon + 1) + t;
+            let next = at + m;
             self.obs[at * obs_len..(at + 1) * obs_len]
                 .convert_to_f32_slice(&mut out.obs[b * obs_len..(b + 1) * obs_len]);
-            self.obs[(at + 1) * obs_len..(at + 2) * obs_len]
+            self.obs[next * obs_len..(next + 1) * obs_len]
                 .convert_to_f32_slice(&mut out.next_obs[b * obs_len..(b + 1) * obs_len]);
             self.state[at * s.state_len..(at + 1) * s.state_len]
                 .convert_to_f32_slice(&mut out.state[b * s.state_len..(b + 1) * s.state_len]);
-            self.state[(at + 1) * s.state_len..(at + 2) * s.state_len]
+            self.state[next * s.state_len..(next + 1) * s.state_len]
                 .convert_to_f32_slice(&mut out.next_state[b * s.state_len..(b + 1) * s.state_len]);
             out.next_avail[b * avail_len..(b + 1) * avail_len]
-                .copy_from_slice(&self.avail[(at + 1) * avail_len..(at + 2) * avail_len]);
+                .copy_from_slice(&self.avail[next * avail_len..(next + 1) * avail_len]);
             let step = slot * s.horizon + t;
             for (dst, &a) in out.actions[b * s.n_agents..(b + 1) * s.n_agents]
                 .iter_mut()
@@ -225,7 +254,19 @@ impl ReplayBuffer {
             {
                 *dst = u32::from(a);
             }
-            out.rewards[b] = self.rewards[step];
+            if m == 1 {
+                // The one-step sample keeps the stored reward's bits.
+                out.rewards[b] = self.rewards[step];
+                out.discounts[b] = returns.gamma as f32;
+            } else {
+                let (mut total, mut discount) = (0f64, 1f64);
+                for &reward in &self.rewards[step..step + m] {
+                    total += discount * f64::from(reward);
+                    discount *= returns.gamma;
+                }
+                out.rewards[b] = total as f32;
+                out.discounts[b] = discount as f32;
+            }
         }
     }
 
@@ -368,7 +409,7 @@ mod tests {
         assert_eq!(buffer.len(), 8);
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
         let mut sample = Sample::default();
-        buffer.sample(64, &mut rng, &mut sample);
+        buffer.sample(64, Returns::one_step(0.99), &mut rng, &mut sample);
         for b in 0..64 {
             // Episode 0 was overwritten by episode 2.
             let v = sample.rewards[b];
@@ -384,6 +425,34 @@ mod tests {
     }
 
     #[test]
+    fn n_step_samples_sum_discounted_rewards_up_to_the_stored_steps() {
+        let buffer = filled();
+        let (mut one, mut three) = (Sample::default(), Sample::default());
+        let returns = Returns { n_step: 3, gamma: 0.5 };
+        buffer.sample(64, Returns::one_step(0.5), &mut rand_chacha::ChaCha8Rng::seed_from_u64(9), &mut one);
+        buffer.sample(64, returns, &mut rand_chacha::ChaCha8Rng::seed_from_u64(9), &mut three);
+        // The same transitions are drawn whatever n is.
+        assert_eq!((&one.obs, &one.actions), (&three.obs, &three.actions));
+        let horizon = shape().horizon;
+        let mut shortened = 0;
+        for b in 0..64 {
+            let v = one.rewards[b];
+            let t = (v * 64.0).round() as usize % 10;
+            let m = 3.min(horizon - t);
+            shortened += usize::from(m < 3);
+            let expected: f64 =
+                (0..m).map(|k| 0.5f64.powi(k as i32) * (f64::from(v) + k as f64 / 64.0)).sum();
+            assert_eq!(three.rewards[b], expected as f32, "t = {t}");
+            assert_eq!(three.discounts[b], 0.5f32.powi(m as i32));
+            assert_eq!(three.next_obs[b * 6], v + m as f32 / 64.0);
+            assert_eq!(three.next_state[b * 2], v + m as f32 / 64.0);
+            assert_eq!(three.next_avail[b * 18 + (t + m) % N_ACTIONS], 1);
+            assert_eq!(one.discounts[b], 0.5);
+        }
+        assert!(shortened > 0, "some draws lie within n steps of the episode's end");
+    }
+
+    #[test]
     fn write_then_read_round_trips() {
         let buffer = filled();
         let mut bytes = Vec::new();
@@ -391,8 +460,8 @@ mod tests {
         let mut restored = ReplayBuffer::new(shape(), 8, 1);
         restored.read_from(&mut bytes.as_slice()).unwrap();
         let (mut a, mut b) = (Sample::default(), Sample::default());
-        buffer.sample(32, &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut a);
-        restored.sample(32, &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut b);
+        buffer.sample(32, Returns::one_step(0.99), &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut a);
+        restored.sample(32, Returns::one_step(0.99), &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut b);
         assert_eq!((a.obs, a.actions, a.rewards), (b.obs, b.actions, b.rewards));
         assert_eq!(restored.begin_episode(), buffer.clone().begin_episode());
         let mut wrong = ReplayBuffer::new(ReplayShape { obs_len: 4, ..shape() }, 8, 1);

@@ -17,7 +17,7 @@ use crate::checkpoint::CheckpointTensors;
 use crate::config::LearnerConfig;
 use crate::learners::{self, Learner, NetworkShapes, NetworkSizes};
 use crate::policy::LearnedPolicy;
-use crate::replay::{ReplayBuffer, ReplayShape, Sample};
+use crate::replay::{ReplayBuffer, ReplayShape, Returns, Sample};
 use crate::stats::{StatsMean, UpdateStats};
 
 /// One finished training episode (a row of `metrics.csv`).
@@ -373,9 +373,11 @@ impl Trainer {
     /// One TD update on a replay batch; returns its statistics.
     pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
         let t = &self.config.train;
-        self.replay.sample(t.batch_size, &mut self.replay_rng, &mut self.sample);
+        let returns = Returns { n_step: t.n_step, gamma: t.gamma };
+        self.replay.sample(t.batch_size, returns, &mut self.replay_rng, &mut self.sample);
+        let lr = t.lr_at(self.env_steps);
         let (update, env_steps) = (self.updates + 1, self.env_steps);
-        let stats = self.learner.update(&self.sample, t).map_err(|err| match err {
+        let stats = self.learner.update(&self.sample, t, lr).map_err(|err| match err {
             LearnerError::Diverged { what, value, .. } => {
                 LearnerError::Diverged { update, env_steps, what, value }
             }
@@ -487,7 +489,9 @@ impl Trainer {
     /// (see [`learners::both_paths`]). The trainer must be on the reference path.
     pub(crate) fn both_paths(&mut self, seed: u64) -> Result<learners::PathComparison, LearnerError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        self.replay.sample(self.config.train.batch_size, &mut rng, &mut self.sample);
+        let t = &self.config.train;
+        let returns = Returns { n_step: t.n_step, gamma: t.gamma };
+        self.replay.sample(t.batch_size, returns, &mut rng, &mut self.sample);
         let shapes = NetworkShapes {
             obs_len: self.batch.obs_len(),
             state_len: self.batch.state_len(),

@@ -217,6 +217,7 @@ fn the_reward_scale_reaches_the_td_targets_only() {
         let mut sample = learner::Sample::default();
         trainer.replay().sample(
             64,
+            learner::Returns::one_step(0.99),
             &mut <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1),
             &mut sample,
         );
@@ -226,4 +227,45 @@ fn the_reward_scale_reaches_the_td_targets_only() {
     assert_eq!(rows, scaled_rows, "returns and metrics stay unscaled");
     assert!(plain.iter().any(|&r| r != 0.0));
     assert_eq!(scaled, plain.iter().map(|r| r * 4.0).collect::<Vec<_>>());
+}
+
+#[test]
+fn a_scheduled_learning_rate_reaches_adam_on_both_paths() {
+    for fast in [true, false] {
+        let after_one_update = |lr: f64, lr_finish: Option<f64>| {
+            let mut config = tiny_config(LearnerAlgorithm::Qmix, 400);
+            config.train.fast = fast;
+            config.train.learning_starts = usize::MAX;
+            (config.train.lr, config.train.lr_finish) = (lr, lr_finish);
+            let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+            // 200 of the 400 steps: a linear decay is half way.
+            trainer.train_batch().unwrap();
+            assert_eq!(trainer.env_steps(), 200);
+            trainer.update().unwrap();
+            agent_tensors(&trainer, "online")
+        };
+        let scheduled = after_one_update(1e-3, Some(1e-4));
+        assert_eq!(scheduled, after_one_update(5.5e-4, None), "fast {fast}");
+        assert_ne!(scheduled, after_one_update(1e-3, None), "fast {fast}");
+    }
+}
+
+#[test]
+fn n_step_returns_change_what_both_paths_learn() {
+    for fast in [true, false] {
+        let trained = |n_step: usize| {
+            let mut config = tiny_config(LearnerAlgorithm::KanMix, 400);
+            config.train.fast = fast;
+            config.train.n_step = n_step;
+            let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+            while !trainer.is_done() {
+                trainer.train_batch().unwrap();
+            }
+            assert!(trainer.updates() > 0);
+            agent_tensors(&trainer, "online")
+        };
+        let (one, three) = (trained(1), trained(3));
+        assert!(three.iter().all(|(_, w)| w.iter().all(|v| v.is_finite())), "fast {fast}");
+        assert_ne!(one, three, "fast {fast}: the 3-step targets are not the 1-step ones");
+    }
 }

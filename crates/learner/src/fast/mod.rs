@@ -272,14 +272,8 @@ impl FastEngine {
     /// mixer, the TD loss through the online mixer, gradients, the global
     /// norm clip and Adam. Returns the statistics, or the non-finite value
     /// that stopped it (nothing changes then).
-    pub fn update(
-        &mut self,
-        sample: &Sample,
-        gamma: f32,
-        lr: f64,
-        max_norm: f64,
-    ) -> Result<UpdateStats, Diverged> {
-        let stats = self.gradients(sample, gamma)?;
+    pub fn update(&mut self, sample: &Sample, lr: f64, max_norm: f64) -> Result<UpdateStats, Diverged> {
+        let stats = self.gradients(sample)?;
         if !stats.grad_norm.is_finite() {
             return Err(Diverged { what: "gradient norm", value: stats.grad_norm });
         }
@@ -288,7 +282,7 @@ impl FastEngine {
     }
 
     /// The loss of `sample` and its gradient (into `self.grads`), without a step.
-    pub fn gradients(&mut self, sample: &Sample, gamma: f32) -> Result<UpdateStats, Diverged> {
+    pub fn gradients(&mut self, sample: &Sample) -> Result<UpdateStats, Diverged> {
         let (n, batch) = (self.n_agents, sample.rewards.len());
         let rows = batch * n;
         let n_out = self.mixer.n_outputs();
@@ -369,7 +363,7 @@ impl FastEngine {
         let (mut loss, mut td_abs) = (0f64, 0f64);
         b.dq_tot.clear();
         for (j, &q_tot) in b.q_tot.iter().enumerate() {
-            let target = sample.rewards[j / n_out] + gamma * b.target_tot[j];
+            let target = sample.rewards[j / n_out] + sample.discounts[j / n_out] * b.target_tot[j];
             let td = q_tot - target;
             loss += f64::from(td) * f64::from(td);
             td_abs += f64::from(td.abs());

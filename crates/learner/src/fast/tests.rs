@@ -1,5 +1,6 @@
 //! The fast path against candle's autograd: action values, loss and the
-//! gradient of every trained variable, for every agent network × mixer.
+//! gradient of every trained variable, for every agent network × mixer,
+//! with one-step and n-step returns.
 
 use std::sync::Arc;
 
@@ -28,8 +29,9 @@ fn world() -> Arc<World> {
 
 /// A reference-path trainer whose buffer holds one batch of episodes and
 /// which never updated (so weights are the seed's draw).
-fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64) -> Trainer {
+fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64, n_step: usize) -> Trainer {
     let mut config = LearnerConfig::new(algo);
+    config.train.n_step = n_step;
     config.train.fast = false;
     config.train.n_envs = 2;
     config.train.batch_size = 16;
@@ -51,8 +53,8 @@ fn assert_close(what: &str, fast: &[f32], reference: &[f32]) {
     }
 }
 
-fn compare(algo: LearnerAlgorithm, n_agents: usize, seed: u64, sample_seed: u64) {
-    let mut trainer = filled(algo, n_agents, seed);
+fn compare(algo: LearnerAlgorithm, n_agents: usize, seed: u64, sample_seed: u64, n_step: usize) {
+    let mut trainer = filled(algo, n_agents, seed, n_step);
     let both = trainer.both_paths(sample_seed).unwrap();
     let (ref_stats, ref_grads, ref_q) = both.reference;
     let (fast_stats, fast_grads, fast_q) = both.fast;
@@ -85,22 +87,22 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 6, ..ProptestConfig::default() })]
 
     #[test]
-    fn iql_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
-        compare(LearnerAlgorithm::Iql, n_agents, seed, sample);
+    fn iql_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
+        compare(LearnerAlgorithm::Iql, n_agents, seed, sample, n_step);
     }
 
     #[test]
-    fn vdn_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
-        compare(LearnerAlgorithm::Vdn, n_agents, seed, sample);
+    fn vdn_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
+        compare(LearnerAlgorithm::Vdn, n_agents, seed, sample, n_step);
     }
 
     #[test]
-    fn qmix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
-        compare(LearnerAlgorithm::Qmix, n_agents, seed, sample);
+    fn qmix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
+        compare(LearnerAlgorithm::Qmix, n_agents, seed, sample, n_step);
     }
 
     #[test]
-    fn kan_mix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4) {
-        compare(LearnerAlgorithm::KanMix, n_agents, seed, sample);
+    fn kan_mix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
+        compare(LearnerAlgorithm::KanMix, n_agents, seed, sample, n_step);
     }
 }

@@ -39,10 +39,8 @@ impl Learner for FastLearner {
         Ok(())
     }
 
-    fn update(&mut self, sample: &Sample, train: &TrainConfig) -> Result<UpdateStats, LearnerError> {
-        self.engine
-            .update(sample, train.gamma as f32, train.lr, train.grad_norm_clip)
-            .map_err(|d| diverged(d.what, d.value))
+    fn update(&mut self, sample: &Sample, train: &TrainConfig, lr: f64) -> Result<UpdateStats, LearnerError> {
+        self.engine.update(sample, lr, train.grad_norm_clip).map_err(|d| diverged(d.what, d.value))
     }
 
     fn update_target(&mut self) -> Result<(), LearnerError> {

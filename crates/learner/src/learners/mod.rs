@@ -35,10 +35,11 @@ pub(crate) trait Learner: Send {
     /// observations (`rows × obs_len`) into `q`.
     fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) -> Result<(), LearnerError>;
 
-    /// One double-Q TD step on `sample`: loss, gradients, clipping, Adam.
+    /// One double-Q TD step on `sample`: loss, gradients, clipping, Adam
+    /// with learning rate `lr` (the schedule's, at the trainer's step).
     /// A non-finite loss or gradient norm is [`LearnerError::Diverged`]
     /// with the update and step counters left 0 (the trainer fills them).
-    fn update(&mut self, sample: &Sample, train: &TrainConfig) -> Result<UpdateStats, LearnerError>;
+    fn update(&mut self, sample: &Sample, train: &TrainConfig, lr: f64) -> Result<UpdateStats, LearnerError>;
 
     /// Copies the online networks into the targets.
     fn update_target(&mut self) -> Result<(), LearnerError>;
@@ -191,7 +192,7 @@ pub(crate) fn both_paths(
     shapes: NetworkShapes,
     sample: &Sample,
 ) -> Result<PathComparison, LearnerError> {
-    let (reference_stats, grads) = reference.gradients(sample, config.train.gamma)?;
+    let (reference_stats, grads) = reference.gradients(sample)?;
     let trainable =
         named_trainable(reference.agent.as_ref(), reference.mixer.as_ref(), &reference.online_vars)?;
     let mut reference_grads = Vec::new();
@@ -210,8 +211,7 @@ pub(crate) fn both_paths(
         &reference.online_vars,
         &reference.target_vars,
     )?;
-    let fast_stats =
-        engine.gradients(sample, config.train.gamma as f32).map_err(|d| diverged(d.what, d.value))?;
+    let fast_stats = engine.gradients(sample).map_err(|d| diverged(d.what, d.value))?;
     let mut fast_grads = Vec::new();
     for (name, tensor) in engine.gradient_tensors()? {
         fast_grads.push((name, tensor.flatten_all()?.to_vec1::<f32>()?));

@@ -77,7 +77,6 @@ impl ReferenceLearner {
     pub(super) fn gradients(
         &self,
         sample: &Sample,
-        gamma: f64,
     ) -> Result<(UpdateStats, candle_core::backprop::GradStore), LearnerError> {
         let NetworkShapes { obs_len, state_len, n_agents } = self.shapes;
         let batch = sample.rewards.len();
@@ -90,6 +89,7 @@ impl ReferenceLearner {
         let next_state = Tensor::from_slice(&s.next_state, (batch, state_len), &device)?;
         let actions = Tensor::from_slice(&s.actions, (rows, 1), &device)?;
         let rewards = Tensor::from_slice(&s.rewards, (batch, 1), &device)?;
+        let discounts = Tensor::from_slice(&s.discounts, (batch, 1), &device)?;
 
         // Double Q: the online network picks the next action among the
         // available ones, the target network values it.
@@ -103,7 +103,7 @@ impl ReferenceLearner {
         let target_tot = self.target_mixer.mix(&target_q, &next_state)?.detach();
         // Episodes end only at the time limit, which is not a terminal state
         // of the task, so every target bootstraps.
-        let targets = rewards.broadcast_add(&(target_tot * gamma)?)?.detach();
+        let targets = rewards.broadcast_add(&target_tot.broadcast_mul(&discounts)?)?.detach();
 
         let q_taken = self.agent.forward(&obs)?.gather(&actions, 1)?.reshape((batch, n_agents))?;
         let q_tot = self.mixer.mix(&q_taken, &state)?;
@@ -134,8 +134,9 @@ impl Learner for ReferenceLearner {
         Ok(())
     }
 
-    fn update(&mut self, sample: &Sample, train: &TrainConfig) -> Result<UpdateStats, LearnerError> {
-        let (stats, grads) = self.gradients(sample, train.gamma)?;
+    fn update(&mut self, sample: &Sample, train: &TrainConfig, lr: f64) -> Result<UpdateStats, LearnerError> {
+        self.adam.set_lr(lr);
+        let (stats, grads) = self.gradients(sample)?;
         let grad_norm = self.adam.grad_norm(&grads)?;
         if !grad_norm.is_finite() {
             return Err(diverged("gradient norm", grad_norm));
