@@ -33,9 +33,10 @@ use crate::LearnerError;
 use crate::acting::masked_argmax;
 use crate::agent::{agent_widths, kan_config};
 use crate::config::{AgentKind, LearnerConfig};
+use crate::learners::NetworkShapes;
 use crate::replay::Sample;
 use crate::stats::UpdateStats;
-use kan::{KanActs, KanBuffers, KanNet};
+use kan::{KanActs, KanBuffers, KanFused, KanNet};
 pub(crate) use layout::Layout;
 use mixer::{FastMixer, MixerActs, MixerBuffers};
 use mlp::{Mlp, MlpActs};
@@ -58,8 +59,8 @@ pub(crate) struct AgentBuffers {
     kan: KanBuffers,
     kan_acts: KanActs,
     /// The KAN's fused weights of the online and target parameters.
-    kan_fused: Vec<Vec<f32>>,
-    kan_fused_target: Vec<Vec<f32>>,
+    kan_fused: KanFused,
+    kan_fused_target: KanFused,
     /// Which online parameters `kan_fused` was built from (`None`: stale).
     kan_fused_version: Option<u64>,
 }
@@ -84,6 +85,21 @@ pub(crate) fn fast_agent(
 }
 
 impl FastAgent {
+    /// Lets the agent compute what depends only on observation columns
+    /// `shared` once per group of `group` consecutive rows that agree there
+    /// (a KAN's first layer; an MLP's first product does not split, so it
+    /// ignores this).
+    pub fn share_columns(
+        &mut self,
+        shared: std::ops::Range<usize>,
+        group: usize,
+    ) -> Result<(), LearnerError> {
+        match self {
+            FastAgent::Mlp(_) => Ok(()),
+            FastAgent::Kan(kan) => kan.share_columns(shared, group),
+        }
+    }
+
     /// Action values (`rows × 9`) of `rows` observations with parameters
     /// `params` at `version` (fused KAN weights are rebuilt only when the
     /// version changes).
@@ -151,15 +167,16 @@ impl FastEngine {
     /// networks the trainer built, named `agent.*` and `mixer.*`).
     pub fn new(
         config: &LearnerConfig,
-        obs_len: usize,
-        state_len: usize,
-        n_agents: usize,
+        shapes: NetworkShapes,
         online: &VarMap,
         target: &VarMap,
     ) -> Result<FastEngine, LearnerError> {
+        let NetworkShapes { obs_len, state_len, n_agents, shared_obs } = shapes;
         let mut layout = Layout::default();
         let get = var_getter(online);
-        let agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
+        let mut agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
+        // Decisions and updates see the agents of a transition as consecutive rows.
+        agent.share_columns(shared_obs.0..shared_obs.1, n_agents)?;
         let agent_len = layout.len();
         let mixer = FastMixer::new(
             config.mixer_kind(),

@@ -26,9 +26,8 @@ impl FastLearner {
         shapes: NetworkShapes,
         reference: ReferenceLearner,
     ) -> Result<FastLearner, LearnerError> {
-        let NetworkShapes { obs_len, state_len, n_agents } = shapes;
         let (online_vars, target_vars) = (reference.online_vars, reference.target_vars);
-        let engine = FastEngine::new(config, obs_len, state_len, n_agents, &online_vars, &target_vars)?;
+        let engine = FastEngine::new(config, shapes, &online_vars, &target_vars)?;
         Ok(FastLearner { engine, online_vars, target_vars })
     }
 }

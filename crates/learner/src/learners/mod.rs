@@ -73,6 +73,10 @@ pub(crate) struct NetworkShapes {
     pub obs_len: usize,
     pub state_len: usize,
     pub n_agents: usize,
+    /// The observation columns [start, end) every agent of a transition
+    /// sees alike (the pooled global λ map), which the fast KAN computes
+    /// once per transition.
+    pub shared_obs: (usize, usize),
 }
 
 /// Widths and parameter counts of the networks a trainer built.
@@ -202,15 +206,8 @@ pub(crate) fn both_paths(
     }
     let rows = sample.actions.len();
     let reference_q = crate::acting::q_values(reference.agent.as_ref(), &sample.obs, rows)?;
-    let NetworkShapes { obs_len, state_len, n_agents } = shapes;
-    let mut engine = crate::fast::FastEngine::new(
-        config,
-        obs_len,
-        state_len,
-        n_agents,
-        &reference.online_vars,
-        &reference.target_vars,
-    )?;
+    let mut engine =
+        crate::fast::FastEngine::new(config, shapes, &reference.online_vars, &reference.target_vars)?;
     let fast_stats = engine.gradients(sample).map_err(|d| diverged(d.what, d.value))?;
     let mut fast_grads = Vec::new();
     for (name, tensor) in engine.gradient_tensors()? {

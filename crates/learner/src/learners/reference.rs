@@ -78,7 +78,7 @@ impl ReferenceLearner {
         &self,
         sample: &Sample,
     ) -> Result<(UpdateStats, candle_core::backprop::GradStore), LearnerError> {
-        let NetworkShapes { obs_len, state_len, n_agents } = self.shapes;
+        let NetworkShapes { obs_len, state_len, n_agents, .. } = self.shapes;
         let batch = sample.rewards.len();
         let rows = batch * n_agents;
         let s = sample;
