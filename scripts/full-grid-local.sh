@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The paper's full grid on one machine: maps 1-3 x 3, 6 and 9 agents, all
 # eight algorithms plus KAN-Mix with the coverage reward (--ablation), at the
-# quick preset with 3 training seeds, under both profiles (SPEC section 13).
+# quick preset (or --preset's) with 3 training seeds, under both profiles
+# (SPEC section 13).
 # Resumable: run it again and finished runs are skipped, interrupted ones
 # resume from their checkpoints. Each cell's wall time is appended to
-# runs/grid-times.csv (cell, profile, seconds, exit status, and `resumed`
-# where it had started in an earlier sitting).
+# runs/grid-times.csv (runs/grid-times-<preset>.csv for another preset:
+# cell, profile, seconds, exit status, and `resumed` where it had started in
+# an earlier sitting).
 #
-#   scripts/full-grid-local.sh [--maps map1,map2,map3] [--agents 3,6,9] [--profiles spec,paper-fit]
+#   scripts/full-grid-local.sh [--maps map1,map2,map3] [--agents 3,6,9] [--profiles spec,paper-fit] [--preset standard]
 #
 # One cell by hand is one command, e.g.
 #   cargo xtask experiment map2 --agents 6 --seeds 3 --ablation --profile paper-fit
@@ -18,17 +20,20 @@ cd "$(dirname "$0")/.."
 maps=map2,map1,map3
 agents=6,3,9
 profiles=spec,paper-fit
+preset=quick
 while [ $# -gt 0 ]; do
   case "$1" in
     --maps) maps=$2; shift 2 ;;
     --agents) agents=$2; shift 2 ;;
     --profiles) profiles=$2; shift 2 ;;
+    --preset) preset=$2; shift 2 ;;
     *) echo "full-grid-local: unknown argument $1" >&2; exit 2 ;;
   esac
 done
 
 mkdir -p runs/bin
 times=runs/grid-times.csv
+[ "$preset" = quick ] || times=runs/grid-times-$preset.csv
 [ -f "$times" ] || echo "cell,profile,seconds,status" > "$times"
 # One binary for the whole grid, so editing the sources while it runs
 # changes nothing (cargo xtask would rebuild before every cell).
@@ -37,14 +42,14 @@ cp target/release/mvpm runs/bin/mvpm
 for map in ${maps//,/ }; do
   for n in ${agents//,/ }; do
     for profile in ${profiles//,/ }; do
-      dir=$(spec_field dir runs/bin/mvpm "$map" --agents "$n" --seeds 3 --ablation --profile "$profile")
+      dir=$(spec_field dir runs/bin/mvpm "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" --preset "$preset")
       # A cell that had checkpoints already is resumed: its seconds are only
       # this sitting's share.
       resumed=""
       if compgen -G "$dir/train/*/checkpoints" > /dev/null; then resumed=resumed; fi
       start=$(date +%s)
       status=0
-      runs/bin/mvpm experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" || status=$?
+      runs/bin/mvpm experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" --preset "$preset" || status=$?
       echo "$map-a$n,$profile,$(( $(date +%s) - start )),$status,$resumed" >> "$times"
     done
   done

@@ -7,7 +7,7 @@
 //! - `cargo xtask mvpm ARGS...` — build `mvpm` in release and run it with ARGS
 //!   (for example `cargo xtask mvpm rollout --map maps/map2.txt --agents 6 --seed 3`).
 //! - `cargo xtask bench-env` — `mvpm bench env` on map2 with 3, 6 and 9 agents.
-//! - `cargo xtask experiment MAP --agents N [--preset smoke|quick|paper]
+//! - `cargo xtask experiment MAP --agents N [--preset smoke|quick|standard|long|paper]
 //!   [--algos a,b,..] [--seeds K] [--ablation] [--out DIR] [--shard i/n]` —
 //!   `mvpm experiment`: every algorithm trained and evaluated, resumably.
 //! - `cargo xtask report DIR` — `mvpm report`: the summary tables and plots
@@ -24,7 +24,7 @@ const USAGE: &str = "usage: cargo xtask <task> [args...]
 tasks:
   mvpm ARGS...   build the release mvpm binary and run it with ARGS
   bench-env      mvpm bench env on maps/map2.txt with 3, 6 and 9 agents
-  experiment MAP --agents N [--preset smoke|quick|paper] [--algos a,b,..] [--seeds K]
+  experiment MAP --agents N [--preset smoke|quick|standard|long|paper] [--algos a,b,..] [--seeds K]
                  [--ablation] [--out DIR] [--shard i/n] [--jobs J]
                  train and evaluate every algorithm on MAP (a name in maps/ or a file)
   report DIR     rebuild an experiment's summary tables and plots";

@@ -13,8 +13,17 @@ pub enum Preset {
     /// map2 with 6 agents in under an hour on two cores; the learners visibly
     /// learn; every run evaluated on 100 episodes.
     Quick,
-    /// The paper's Table 1: 25K training episodes, 10K test episodes.
+    /// The paper's Table 1 (25K training episodes, 10K test episodes) with
+    /// the paper's recipe as written: one-step double Q, hard target copies,
+    /// a constant learning rate (the learners' defaults).
     Paper,
+    /// The recipe that learned best in the ablation (docs/ABLATIONS.md),
+    /// trained to the plateau the quick curves show, at a cost that keeps
+    /// the 18-cell grid at 3 seeds within about 15 hours on two cores.
+    Standard,
+    /// `standard`'s recipe four times as long, for the cells whose curves
+    /// still rise at `standard`'s end (map2 × 6 under both profiles).
+    Long,
 }
 
 /// The environment semantics an experiment runs under (SPEC §13): the SPEC's
@@ -70,6 +79,10 @@ pub struct Budget {
     pub eval_interval: u64,
     pub eval_episodes: u32,
     pub checkpoint_interval: u64,
+    /// Recipe keys (`table.key=value`) set for every learner beyond the
+    /// budget; empty: the learners' own defaults (the paper's recipe).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub recipe: Vec<String>,
 }
 
 impl Budget {
@@ -89,7 +102,10 @@ impl Budget {
             ("eval_episodes", self.eval_episodes.to_string()),
             ("checkpoint_interval", self.checkpoint_interval.to_string()),
         ]);
-        sets.into_iter().map(|(key, value)| format!("train.{key}={value}")).collect()
+        let mut sets: Vec<String> =
+            sets.into_iter().map(|(key, value)| format!("train.{key}={value}")).collect();
+        sets.extend(self.recipe.iter().cloned());
+        sets
     }
 }
 
@@ -124,6 +140,7 @@ impl Preset {
                     eval_interval: 0,
                     eval_episodes: 1,
                     checkpoint_interval: 400,
+                    recipe: Vec::new(),
                 },
                 default_seeds: 1,
                 eval_episodes: 2,
@@ -139,6 +156,7 @@ impl Preset {
                     eval_interval: 16_000,
                     eval_episodes: 2,
                     checkpoint_interval: 32_000,
+                    recipe: Vec::new(),
                 },
                 default_seeds: 2,
                 // Enough to separate teams whose means differ by a few
@@ -157,15 +175,64 @@ impl Preset {
                     eval_interval: 250 * u64::from(horizon),
                     eval_episodes: 10,
                     checkpoint_interval: 250 * u64::from(horizon),
+                    recipe: Vec::new(),
                 },
                 default_seeds: 3,
                 // 10K test episodes over the seeds.
                 eval_episodes: 3_334,
                 horizon: None,
             },
+            Preset::Standard => PresetPlan {
+                budget: Budget {
+                    env_steps: STANDARD_STEPS,
+                    n_envs: Some(8),
+                    buffer_transitions: Some(100_000),
+                    learning_starts: None,
+                    epsilon_anneal_steps: Some(STANDARD_EPSILON_ANNEAL),
+                    eval_interval: 25_000,
+                    eval_episodes: 4,
+                    checkpoint_interval: 50_000,
+                    recipe: standard_recipe(),
+                },
+                default_seeds: 3,
+                eval_episodes: 100,
+                horizon: None,
+            },
+            Preset::Long => PresetPlan {
+                budget: Budget {
+                    env_steps: 4 * STANDARD_STEPS,
+                    n_envs: Some(8),
+                    buffer_transitions: Some(200_000),
+                    learning_starts: None,
+                    epsilon_anneal_steps: Some(STANDARD_EPSILON_ANNEAL),
+                    eval_interval: 50_000,
+                    eval_episodes: 4,
+                    checkpoint_interval: 100_000,
+                    recipe: standard_recipe(),
+                },
+                default_seeds: 3,
+                eval_episodes: 100,
+                horizon: None,
+            },
         }
     }
 }
+
+/// `standard`'s budget per learner: past every plateau the quick curves
+/// showed on map2 × 6 (96K–192K steps) with room, and the whole grid
+/// (216 runs) within about 15 hours two at a time.
+const STANDARD_STEPS: u64 = 400_000;
+
+/// Steps over which ε falls under `standard` and `long`.
+const STANDARD_EPSILON_ANNEAL: u64 = 100_000;
+
+/// The recipe `standard` and `long` train with: the levers that helped in
+/// the ablation (docs/ABLATIONS.md, map2 × 6 paper-fit, 3 seeds).
+fn standard_recipe() -> Vec<String> {
+    STANDARD_RECIPE.iter().map(|s| s.to_string()).collect()
+}
+
+const STANDARD_RECIPE: &[&str] = &["train.lr_finish=0.0001"];
 
 #[cfg(test)]
 mod tests {
@@ -190,5 +257,14 @@ mod tests {
         assert!(sets.contains(&"train.n_envs=8".to_string()));
         assert!(!sets.iter().any(|s| s.starts_with("train.learning_starts")));
         assert_eq!(Preset::Paper.plan(400).budget.env_steps, 10_000_000);
+        assert!(Preset::Paper.plan(400).budget.recipe.is_empty(), "the paper's recipe is the defaults");
+        let standard = Preset::Standard.plan(1000).budget.train_sets();
+        for key in STANDARD_RECIPE {
+            assert!(standard.contains(&key.to_string()), "{key}");
+        }
+        assert_eq!(
+            Preset::Long.plan(1000).budget.env_steps,
+            4 * Preset::Standard.plan(1000).budget.env_steps
+        );
     }
 }
