@@ -35,7 +35,9 @@ variants=(
   "soft-target|qmix|train.target_tau=0.01"
   "reward-0.1|qmix|train.reward_scale=0.1"
   "eps-15k|qmix|train.epsilon_anneal_steps=15000"
-  "mlp-128|qmix|agent.hidden=[128,128]"
+  "mlp-112|qmix|agent.hidden=[112,112]"
+  "iql-paper|iql|"
+  "iql-own-reward|iql|train.agent_rewards=true"
   "kan-paper|kan-mix|"
   "kan-width-14|kan-mix|agent.kan_width=14"
 )

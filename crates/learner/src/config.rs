@@ -139,6 +139,9 @@ impl LearnerConfig {
         {
             return bad("train.lr_finish must be positive");
         }
+        if t.agent_rewards && self.algo != LearnerAlgorithm::Iql {
+            return bad("train.agent_rewards applies to IQL only (a mixer learns from the team reward)");
+        }
         if t.target_update_interval == 0 {
             return bad("train.target_update_interval must be at least 1");
         }
@@ -244,6 +247,10 @@ pub struct TrainConfig {
     /// The shape of the decay to `lr_finish`.
     #[serde(skip_serializing_if = "LrSchedule::is_linear")]
     pub lr_schedule: LrSchedule,
+    /// IQL only: each agent learns from its own share of the team reward
+    /// (the cells it newly sees) instead of the team's whole reward.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub agent_rewards: bool,
 }
 
 fn is_one(x: &f64) -> bool {
@@ -296,6 +303,7 @@ impl Default for TrainConfig {
             n_step: 1,
             lr_finish: None,
             lr_schedule: LrSchedule::Linear,
+            agent_rewards: false,
         }
     }
 }

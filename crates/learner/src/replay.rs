@@ -36,12 +36,18 @@ pub struct ReplayShape {
     pub state_len: usize,
     /// The episode length T.
     pub horizon: usize,
+    /// Rewards stored per transition: 1 (the team's) or `n_agents` (each
+    /// agent's own, for IQL with `train.agent_rewards`).
+    pub reward_width: usize,
 }
 
 impl ReplayShape {
     /// Bytes stored per transition (see the module docs).
     pub fn bytes_per_transition(&self) -> usize {
-        2 * self.n_agents * self.obs_len + 2 * self.state_len + (N_ACTIONS + 1) * self.n_agents + 4
+        2 * self.n_agents * self.obs_len
+            + 2 * self.state_len
+            + (N_ACTIONS + 1) * self.n_agents
+            + 4 * self.reward_width
     }
 }
 
@@ -60,8 +66,8 @@ pub struct Sample {
     pub actions: Vec<u32>,
     /// `batch × n_agents × 9`, 1 where the action is available after the step.
     pub next_avail: Vec<u8>,
-    /// `batch` returns: the team reward, or with n-step returns
-    /// Σₖ γᵏ·r_{t+k} over the m ≤ n steps the sample spans.
+    /// `batch × reward_width` returns: the team reward (or each agent's),
+    /// or with n-step returns Σₖ γᵏ·r_{t+k} over the m ≤ n steps the sample spans.
     pub rewards: Vec<f32>,
     /// `batch` discounts of the bootstrap: γᵐ, m the steps the sample spans
     /// (γ with 1-step returns).
@@ -118,7 +124,7 @@ impl ReplayBuffer {
             state: vec![f16::ZERO; n_slots * steps * shape.state_len],
             avail: vec![0; n_slots * steps * shape.n_agents * N_ACTIONS],
             actions: vec![0; n_slots * shape.horizon * shape.n_agents],
-            rewards: vec![0.0; n_slots * shape.horizon],
+            rewards: vec![0.0; n_slots * shape.horizon * shape.reward_width],
             lens: vec![0; n_slots],
             used_slots: 0,
             next_slot: 0,
@@ -141,7 +147,7 @@ impl ReplayBuffer {
         let steps = shape.horizon as u128 + 1;
         let per_step = 2 * (shape.n_agents * shape.obs_len + shape.state_len) as u128
             + (shape.n_agents * N_ACTIONS) as u128;
-        let per_transition = shape.n_agents as u128 + 4;
+        let per_transition = shape.n_agents as u128 + 4 * shape.reward_width as u128;
         slots * (steps * per_step + shape.horizon as u128 * per_transition + 4)
     }
 
@@ -194,13 +200,14 @@ impl ReplayBuffer {
         self.avail[at * s.n_agents * N_ACTIONS..(at + 1) * s.n_agents * N_ACTIONS].copy_from_slice(avail);
     }
 
-    /// Records the transition from step `t` of `slot`: its actions and team
-    /// reward; the inputs at `t + 1` follow with [`write_step_inputs`](Self::write_step_inputs).
-    pub fn write_transition(&mut self, slot: usize, t: usize, actions: &[u8], reward: f32) {
+    /// Records the transition from step `t` of `slot`: its actions and
+    /// rewards (`reward_width` of them); the inputs at `t + 1` follow with
+    /// [`write_step_inputs`](Self::write_step_inputs).
+    pub fn write_transition(&mut self, slot: usize, t: usize, actions: &[u8], rewards: &[f32]) {
         let s = self.shape;
         let at = slot * s.horizon + t;
         self.actions[at * s.n_agents..(at + 1) * s.n_agents].copy_from_slice(actions);
-        self.rewards[at] = reward;
+        self.rewards[at * s.reward_width..(at + 1) * s.reward_width].copy_from_slice(rewards);
         self.lens[slot] = self.lens[slot].max(t as u32 + 1);
     }
 
@@ -217,7 +224,8 @@ impl ReplayBuffer {
         out.next_state.resize(batch * s.state_len, 0.0);
         out.actions.resize(batch * s.n_agents, 0);
         out.next_avail.resize(batch * avail_len, 0);
-        out.rewards.resize(batch, 0.0);
+        let width = s.reward_width;
+        out.rewards.resize(batch * width, 0.0);
         out.discounts.resize(batch, returns.gamma as f32);
         if self.is_empty() {
             return;
@@ -254,18 +262,21 @@ impl ReplayBuffer {
             {
                 *dst = u32::from(a);
             }
+            let rewards = &mut out.rewards[b * width..(b + 1) * width];
             if m == 1 {
                 // The one-step sample keeps the stored reward's bits.
-                out.rewards[b] = self.rewards[step];
+                rewards.copy_from_slice(&self.rewards[step * width..(step + 1) * width]);
                 out.discounts[b] = returns.gamma as f32;
             } else {
-                let (mut total, mut discount) = (0f64, 1f64);
-                for &reward in &self.rewards[step..step + m] {
-                    total += discount * f64::from(reward);
-                    discount *= returns.gamma;
+                for (column, total_out) in rewards.iter_mut().enumerate() {
+                    let (mut total, mut discount) = (0f64, 1f64);
+                    for k in step..step + m {
+                        total += discount * f64::from(self.rewards[k * width + column]);
+                        discount *= returns.gamma;
+                    }
+                    *total_out = total as f32;
                 }
-                out.rewards[b] = total as f32;
-                out.discounts[b] = discount as f32;
+                out.discounts[b] = (0..m).fold(1f64, |discount, _| discount * returns.gamma) as f32;
             }
         }
     }
@@ -292,8 +303,8 @@ impl ReplayBuffer {
         w.write_all(&bytes)?;
         w.write_all(&self.avail[..used * steps * s.n_agents * N_ACTIONS])?;
         w.write_all(&self.actions[..used * s.horizon * s.n_agents])?;
-        let mut rewards = Vec::with_capacity(used * s.horizon * 4);
-        for r in &self.rewards[..used * s.horizon] {
+        let mut rewards = Vec::with_capacity(used * s.horizon * s.reward_width * 4);
+        for r in &self.rewards[..used * s.horizon * s.reward_width] {
             rewards.extend_from_slice(&r.to_le_bytes());
         }
         w.write_all(&rewards)?;
@@ -339,7 +350,7 @@ impl ReplayBuffer {
         read_f16(r, &mut self.state[..used * steps * s.state_len])?;
         r.read_exact(&mut self.avail[..used * steps * s.n_agents * N_ACTIONS])?;
         r.read_exact(&mut self.actions[..used * s.horizon * s.n_agents])?;
-        let mut bytes = vec![0u8; used * s.horizon * 4];
+        let mut bytes = vec![0u8; used * s.horizon * s.reward_width * 4];
         r.read_exact(&mut bytes)?;
         for (x, b) in self.rewards.iter_mut().zip(bytes.chunks_exact(4)) {
             *x = f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
@@ -380,7 +391,7 @@ mod tests {
     use rand::SeedableRng;
 
     fn shape() -> ReplayShape {
-        ReplayShape { n_agents: 2, obs_len: 3, state_len: 2, horizon: 4 }
+        ReplayShape { n_agents: 2, obs_len: 3, state_len: 2, horizon: 4, reward_width: 1 }
     }
 
     fn filled() -> ReplayBuffer {
@@ -395,7 +406,7 @@ mod tests {
                 avail[t % N_ACTIONS] = 1;
                 buffer.write_step_inputs(slot, t, &obs, &[v, -v], &avail);
                 if t < s.horizon {
-                    buffer.write_transition(slot, t, &[t as u8, 8 - t as u8], v);
+                    buffer.write_transition(slot, t, &[t as u8, 8 - t as u8], &[v]);
                 }
             }
         }
@@ -453,6 +464,37 @@ mod tests {
     }
 
     #[test]
+    fn agents_own_rewards_are_stored_and_summed_column_by_column() {
+        let s = ReplayShape { reward_width: 2, ..shape() };
+        let mut buffer = ReplayBuffer::new(s, 8, 1);
+        let slot = buffer.begin_episode();
+        for t in 0..=s.horizon {
+            buffer.write_step_inputs(slot, t, &[t as f32; 6], &[0.0, 0.0], &[1; 18]);
+            if t < s.horizon {
+                buffer.write_transition(slot, t, &[0, 1], &[t as f32, 10.0 * t as f32]);
+            }
+        }
+        let mut sample = Sample::default();
+        let returns = Returns { n_step: 2, gamma: 0.5 };
+        buffer.sample(16, returns, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3), &mut sample);
+        assert_eq!(sample.rewards.len(), 32);
+        for b in 0..16 {
+            let t = sample.obs[b * 6] as usize;
+            let m = 2.min(s.horizon - t);
+            let own =
+                |scale: f32| (0..m).map(|k| 0.5f32.powi(k as i32) * scale * (t + k) as f32).sum::<f32>();
+            assert_eq!(sample.rewards[b * 2..b * 2 + 2], [own(1.0), own(10.0)], "t = {t}");
+        }
+        let mut bytes = Vec::new();
+        buffer.write_to(&mut bytes).unwrap();
+        let mut restored = ReplayBuffer::new(s, 8, 1);
+        restored.read_from(&mut bytes.as_slice()).unwrap();
+        let mut again = Sample::default();
+        restored.sample(16, returns, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3), &mut again);
+        assert_eq!(again.rewards, sample.rewards);
+    }
+
+    #[test]
     fn write_then_read_round_trips() {
         let buffer = filled();
         let mut bytes = Vec::new();
@@ -495,7 +537,8 @@ mod tests {
 
     #[test]
     fn documented_bytes_per_transition() {
-        let s = ReplayShape { n_agents: 6, obs_len: 369, state_len: 212, horizon: 1000 };
+        let s = ReplayShape { n_agents: 6, obs_len: 369, state_len: 212, horizon: 1000, reward_width: 1 };
         assert_eq!(s.bytes_per_transition(), 4916);
+        assert_eq!(ReplayShape { reward_width: 6, ..s }.bytes_per_transition(), 4936);
     }
 }

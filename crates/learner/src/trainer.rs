@@ -128,6 +128,8 @@ pub struct Trainer {
     slots: Vec<usize>,
     chosen: Vec<u32>,
     q: Vec<f32>,
+    /// One transition's rewards as the replay stores them.
+    stored_rewards: Vec<f32>,
     /// Polled between environment steps and updates (see [`Trainer::set_stop`]).
     stop: Option<fn() -> bool>,
 }
@@ -162,7 +164,8 @@ impl Trainer {
         let shapes = NetworkShapes { obs_len, state_len, n_agents, shared_obs: (shared.start, shared.end) };
         let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
         let (learner, sizes) = learners::build(&config, shapes, &mut init_rng)?;
-        let shape = ReplayShape { n_agents, obs_len, state_len, horizon };
+        let reward_width = if t.agent_rewards { n_agents } else { 1 };
+        let shape = ReplayShape { n_agents, obs_len, state_len, horizon, reward_width };
         let replay = ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs);
         let buffers = batch.buffers();
         Ok(Trainer {
@@ -186,6 +189,7 @@ impl Trainer {
             slots: Vec::new(),
             chosen: vec![0; config.train.n_envs * n_agents],
             q: Vec::new(),
+            stored_rewards: Vec::new(),
             stop: None,
             config,
         })
@@ -281,11 +285,18 @@ impl Trainer {
             self.choose_actions(epsilon)?;
             let done = self.batch.step(&self.actions, &mut self.buffers)?;
             let scale = self.config.train.reward_scale as f32;
+            let own = self.config.train.agent_rewards;
             for (k, episode_return) in returns.iter_mut().enumerate() {
                 let reward = self.buffers.team_rewards[k];
                 *episode_return += f64::from(reward);
+                let rewards = match own {
+                    true => &self.buffers.agent_rewards[k * n_agents..(k + 1) * n_agents],
+                    false => std::slice::from_ref(&self.buffers.team_rewards[k]),
+                };
                 // Only the TD targets see the scale (1 leaves the bits alone).
-                let stored = if scale == 1.0 { reward } else { reward * scale };
+                let stored = &mut self.stored_rewards;
+                stored.clear();
+                stored.extend(rewards.iter().map(|&r| if scale == 1.0 { r } else { r * scale }));
                 self.replay.write_transition(
                     self.slots[k],
                     step,

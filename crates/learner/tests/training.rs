@@ -269,3 +269,27 @@ fn n_step_returns_change_what_both_paths_learn() {
         assert_ne!(one, three, "fast {fast}: the 3-step targets are not the 1-step ones");
     }
 }
+
+#[test]
+fn iql_agents_can_learn_from_their_own_rewards_on_both_paths() {
+    for fast in [true, false] {
+        let trained = |own: bool| {
+            let mut config = tiny_config(LearnerAlgorithm::Iql, 400);
+            config.train.fast = fast;
+            config.train.agent_rewards = own;
+            let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+            let mut rows = Vec::new();
+            while !trainer.is_done() {
+                rows.extend(trainer.train_batch().unwrap());
+            }
+            (rows.iter().map(|r| r.episode_return).collect::<Vec<_>>(), agent_tensors(&trainer, "online"))
+        };
+        let ((team_returns, team), (own_returns, own)) = (trained(false), trained(true));
+        // The first batch ran before any update: the same episodes, the same team returns.
+        assert_eq!(team_returns[..4], own_returns[..4], "fast {fast}");
+        assert_ne!(team, own, "fast {fast}: own rewards are other TD targets");
+    }
+    let mut config = tiny_config(LearnerAlgorithm::Qmix, 400);
+    config.train.agent_rewards = true;
+    assert!(config.validate().unwrap_err().to_string().contains("IQL only"));
+}

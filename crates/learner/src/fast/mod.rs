@@ -300,7 +300,7 @@ impl FastEngine {
 
     /// The loss of `sample` and its gradient (into `self.grads`), without a step.
     pub fn gradients(&mut self, sample: &Sample) -> Result<UpdateStats, Diverged> {
-        let (n, batch) = (self.n_agents, sample.rewards.len());
+        let (n, batch) = (self.n_agents, sample.discounts.len());
         let rows = batch * n;
         let n_out = self.mixer.n_outputs();
         let agent_len = self.agent_len;
@@ -379,8 +379,11 @@ impl FastEngine {
         let count = (batch * n_out) as f64;
         let (mut loss, mut td_abs) = (0f64, 0f64);
         b.dq_tot.clear();
+        // One reward per mixer output (IQL's agents with their own rewards) or one per transition.
+        let per_output = sample.rewards.len() == b.q_tot.len();
         for (j, &q_tot) in b.q_tot.iter().enumerate() {
-            let target = sample.rewards[j / n_out] + sample.discounts[j / n_out] * b.target_tot[j];
+            let reward = sample.rewards[if per_output { j } else { j / n_out }];
+            let target = reward + sample.discounts[j / n_out] * b.target_tot[j];
             let td = q_tot - target;
             loss += f64::from(td) * f64::from(td);
             td_abs += f64::from(td.abs());

@@ -32,6 +32,8 @@ fn world() -> Arc<World> {
 fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64, n_step: usize) -> Trainer {
     let mut config = LearnerConfig::new(algo);
     config.train.n_step = n_step;
+    // IQL's agents learn from their own rewards on odd seeds.
+    config.train.agent_rewards = algo == LearnerAlgorithm::Iql && seed % 2 == 1;
     config.train.fast = false;
     config.train.n_envs = 2;
     config.train.batch_size = 16;

@@ -79,7 +79,7 @@ impl ReferenceLearner {
         sample: &Sample,
     ) -> Result<(UpdateStats, candle_core::backprop::GradStore), LearnerError> {
         let NetworkShapes { obs_len, state_len, n_agents, .. } = self.shapes;
-        let batch = sample.rewards.len();
+        let batch = sample.discounts.len();
         let rows = batch * n_agents;
         let s = sample;
         let device = Device::Cpu;
@@ -88,7 +88,7 @@ impl ReferenceLearner {
         let state = Tensor::from_slice(&s.state, (batch, state_len), &device)?;
         let next_state = Tensor::from_slice(&s.next_state, (batch, state_len), &device)?;
         let actions = Tensor::from_slice(&s.actions, (rows, 1), &device)?;
-        let rewards = Tensor::from_slice(&s.rewards, (batch, 1), &device)?;
+        let rewards = Tensor::from_slice(&s.rewards, (batch, s.rewards.len() / batch.max(1)), &device)?;
         let discounts = Tensor::from_slice(&s.discounts, (batch, 1), &device)?;
 
         // Double Q: the online network picks the next action among the
