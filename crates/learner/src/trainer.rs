@@ -160,8 +160,7 @@ impl Trainer {
         let eval_env = Env::new(Arc::clone(&world), n_agents)?;
         let (obs_len, state_len) = (batch.obs_len(), batch.state_len());
         let horizon = world.config().horizon as usize;
-        let shared = eval_env.obs_layout().global_lambda.clone();
-        let shapes = NetworkShapes { obs_len, state_len, n_agents, shared_obs: (shared.start, shared.end) };
+        let shapes = NetworkShapes::of(eval_env.obs_layout(), obs_len, state_len, n_agents);
         let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
         let (learner, sizes) = learners::build(&config, shapes, &mut init_rng)?;
         let reward_width = if t.agent_rewards { n_agents } else { 1 };
@@ -504,13 +503,9 @@ impl Trainer {
         let t = &self.config.train;
         let returns = Returns { n_step: t.n_step, gamma: t.gamma };
         self.replay.sample(t.batch_size, returns, &mut rng, &mut self.sample);
-        let shared = self.eval_env.obs_layout().global_lambda.clone();
-        let shapes = NetworkShapes {
-            obs_len: self.batch.obs_len(),
-            state_len: self.batch.state_len(),
-            n_agents: self.batch.n_agents(),
-            shared_obs: (shared.start, shared.end),
-        };
+        let (obs_len, state_len, n_agents) =
+            (self.batch.obs_len(), self.batch.state_len(), self.batch.n_agents());
+        let shapes = NetworkShapes::of(self.eval_env.obs_layout(), obs_len, state_len, n_agents);
         let reference = self
             .learner
             .as_any_mut()

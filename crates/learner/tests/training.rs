@@ -293,3 +293,29 @@ fn iql_agents_can_learn_from_their_own_rewards_on_both_paths() {
     config.train.agent_rewards = true;
     assert!(config.validate().unwrap_err().to_string().contains("IQL only"));
 }
+
+#[test]
+fn the_fast_kan_follows_the_reference_through_updates_and_target_copies() {
+    // Several updates with a target copy every other one: the fast path's
+    // cached fused weights (online and target) must follow every change.
+    let trained = |fast: bool| {
+        let mut config = tiny_config(LearnerAlgorithm::KanMix, 400);
+        config.train.fast = fast;
+        config.train.learning_starts = usize::MAX;
+        config.train.target_update_interval = 2;
+        let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+        trainer.train_batch().unwrap();
+        let losses: Vec<f64> = (0..7).map(|_| trainer.update().unwrap().loss).collect();
+        (losses, agent_tensors(&trainer, "target"))
+    };
+    let ((fast_losses, fast), (reference_losses, reference)) = (trained(true), trained(false));
+    for (a, b) in fast_losses.iter().zip(&reference_losses) {
+        assert!((a - b).abs() <= 1e-3 * b.abs().max(1e-6), "losses {fast_losses:?} vs {reference_losses:?}");
+    }
+    for ((name, a), (_, b)) in fast.iter().zip(&reference) {
+        let scale = b.iter().fold(1e-6f32, |m, v| m.max(v.abs()));
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() <= 1e-3 * scale, "target {name}: {x} vs {y}");
+        }
+    }
+}

@@ -490,6 +490,75 @@ impl KanKernel {
         }
     }
 
+    /// The edge functions of every input at one value `x`: writes
+    /// `values[i · out + o]`, what input i holding `x` adds to output o
+    /// (the layer's output at a row is the sum of these over its inputs).
+    /// A caller whose inputs take few distinct values (one-hot codes, cell
+    /// states) can look a row's output up instead of evaluating it.
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape.
+    pub fn edge_values(&self, x: f32, fused: &[f32], values: &mut [f32], scratch: &mut KanScratch) {
+        let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
+        assert!(fused.len() == self.fused_len() && values.len() == n_in * n_out);
+        let (len, k1) = self.prepare_constant(x, scratch);
+        let c = &scratch.compact;
+        for (i, out) in values.chunks_exact_mut(n_out).enumerate() {
+            let (e, block) = (i * SHORT, &fused[g.input(i)..g.input(i + 1)]);
+            for (o, v) in out.iter_mut().enumerate() {
+                let mut sum = c.act[e] * block[o];
+                if let Some(row) = spline_rows(g, c.first[e]) {
+                    for m in 0..k1 {
+                        sum = c.values[m * len + e].mul_add(block[(row + m) * g.width + o], sum);
+                    }
+                }
+                *v = sum;
+            }
+        }
+    }
+
+    /// The backward pass of [`edge_values`](Self::edge_values): **adds**
+    /// to `d_fused` the gradient of Σᵢ Σₒ `dy[i · out + o]` · (edge value
+    /// of input i at `x`, output o). With `dy[i]` the summed output
+    /// gradients of the rows whose input i holds `x`, that is those rows'
+    /// share of [`backward`](Self::backward)'s weight gradient.
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape.
+    pub fn edge_backward(&self, x: f32, dy: &[f32], d_fused: &mut [f32], scratch: &mut KanScratch) {
+        let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
+        assert!(d_fused.len() == self.fused_len() && dy.len() == n_in * n_out);
+        let (len, k1) = self.prepare_constant(x, scratch);
+        let c = &scratch.compact;
+        for (i, dy) in dy.chunks_exact(n_out).enumerate() {
+            let (e, block) = (i * SHORT, &mut d_fused[g.input(i)..g.input(i + 1)]);
+            let row = spline_rows(g, c.first[e]);
+            for (o, &d) in dy.iter().enumerate() {
+                block[o] += c.act[e] * d;
+                if let Some(row) = row {
+                    for m in 0..k1 {
+                        block[(row + m) * g.width + o] += c.values[m * len + e] * d;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The compact features of one row holding `x` on every input (padded
+    /// to a short strip, so entry `i · SHORT` is input i's); returns the
+    /// features' length and the nonzero bases per input.
+    fn prepare_constant(&self, x: f32, scratch: &mut KanScratch) -> (usize, usize) {
+        let row = std::mem::take(&mut scratch.out);
+        let mut row = row;
+        row.clear();
+        row.resize(self.n_in(), x);
+        self.prepare(&row, 1, SHORT, false, scratch);
+        scratch.out = row;
+        (scratch.compact.len, self.knots.order + 1)
+    }
+
     /// Transposes a block of inputs into `scratch.xt` (`n_in × rows`, rows
     /// past `x`'s padded with zeros) and computes their compact features.
     fn prepare(&self, x: &[f32], x_rows: usize, rows: usize, derivs: bool, scratch: &mut KanScratch) {
@@ -669,6 +738,51 @@ mod tests {
             kernel.forward(&x, &fused, &mut y, &mut KanScratch::default());
             for (got, want) in y.iter().zip(reference(&kernel, &x, &base, &spline)) {
                 assert!((f64::from(*got) - want).abs() <= 1e-5 * (1.0 + want.abs()), "{got} vs {want}");
+            }
+        }
+    }
+
+    #[test]
+    fn edge_values_and_their_gradient_are_the_layer_at_one_value() {
+        let (n_in, n_out) = (6, 7);
+        let config = KanConfig::new();
+        let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+        let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
+        let nb = config.n_bases();
+        let value = |i: usize, salt: usize| (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0;
+        let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
+        let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
+        let mut fused = vec![0f32; kernel.fused_len()];
+        kernel.fuse(&base, &spline, None, &mut fused);
+        let mut scratch = KanScratch::default();
+        // Inside the grid, at a knot, and off it.
+        for x in [0.0f32, 0.5, 1.0, -0.37, 3.0] {
+            let mut edges = vec![0f32; n_in * n_out];
+            kernel.edge_values(x, &fused, &mut edges, &mut scratch);
+            // One row holding x everywhere is the sum of its edges.
+            let mut y = vec![0f32; n_out];
+            kernel.forward(&vec![x; n_in], &fused, &mut y, &mut scratch);
+            for o in 0..n_out {
+                let sum: f32 = (0..n_in).map(|i| edges[i * n_out + o]).sum();
+                assert!((sum - y[o]).abs() <= 1e-5 * (1.0 + y[o].abs()), "x = {x}: {sum} vs {}", y[o]);
+            }
+            // Input 2 alone: a layer whose other inputs have zero weights.
+            let only = |w: &[f32], per: usize| -> Vec<f32> {
+                w.iter().enumerate().map(|(k, &v)| if (k / per) % n_in == 2 { v } else { 0.0 }).collect()
+            };
+            let (base2, spline2) = (only(&base, 1), only(&spline, nb));
+            for (o, want) in reference(&kernel, &vec![x; n_in], &base2, &spline2).into_iter().enumerate() {
+                assert!((f64::from(edges[2 * n_out + o]) - want).abs() <= 1e-5 * (1.0 + want.abs()));
+            }
+            // The gradient of one row's outputs is the edges' with every input's dy that row's.
+            let dy: Vec<f32> = (0..n_out).map(|o| value(o, 11)).collect();
+            let mut d_rows = vec![0f32; kernel.fused_len()];
+            kernel.backward(&vec![x; n_in], &fused, &dy, &mut d_rows, None, &mut scratch);
+            let mut d_edges = vec![0f32; kernel.fused_len()];
+            let per_input: Vec<f32> = (0..n_in).flat_map(|_| dy.iter().copied()).collect();
+            kernel.edge_backward(x, &per_input, &mut d_edges, &mut scratch);
+            for (a, b) in d_edges.iter().zip(&d_rows) {
+                assert!((a - b).abs() <= 1e-6 * (1.0 + b.abs()), "x = {x}: {a} vs {b}");
             }
         }
     }

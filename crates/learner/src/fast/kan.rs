@@ -5,13 +5,22 @@
 //!
 //! A KAN layer is a sum over its inputs (each input's edge functions add
 //! into every output), so the first layer can be cut by columns and the
-//! parts summed. [`KanNet::share_columns`] does that for the columns every
-//! agent of a transition observes alike (the pooled global λ map): their
-//! part is computed once per transition and added to each agent's row, and
-//! its weight gradient is taken once from the agents' summed output
-//! gradients. Rows whose shared columns turn out to differ are computed
-//! row by row, so the result never depends on that promise; only the
-//! rounding order changes (the sum is re-associated).
+//! parts summed. [`KanNet::split_first_layer`] cuts it three ways:
+//! - the columns every agent of a transition observes alike (the pooled
+//!   global λ map): their part is computed once per transition and added to
+//!   each agent's row, its weight gradient taken once from the agents'
+//!   summed output gradients;
+//! - the columns that hold one of a few values (cell states 0, ½, 1, one-hot
+//!   codes): their edge functions at those values are tabulated after every
+//!   weight change, a row's part is looked up, and the gradient is the
+//!   table's, weighted by the summed output gradients of the rows holding
+//!   each value;
+//! - the rest, computed row by row.
+//!
+//! Rows whose shared columns differ, or whose discrete columns hold another
+//! value, are computed row by row, so the result never rests on what the
+//! environment promises; only the rounding order changes (the sum is
+//! re-associated).
 
 use std::ops::Range;
 
@@ -50,69 +59,138 @@ impl Layer {
 #[derive(Debug, Clone)]
 pub(crate) struct KanNet {
     layers: Vec<Layer>,
-    /// The first layer cut into the columns a transition's agents share and the rest.
+    /// The first layer cut into parts by columns.
     split: Option<Split>,
-    /// What the first layer's kernels are built from (for [`share_columns`](Self::share_columns)).
+    /// What the first layer's kernels are built from (for [`split_first_layer`](Self::split_first_layer)).
     config: KanConfig,
     first_grid: Vec<f32>,
 }
 
-/// The first layer as two kernels over disjoint columns of its input.
+/// The values a discrete column may hold: a cell state (0 unseen, ½ seen
+/// free, 1 seen obstacle) or a one-hot code.
+const DISCRETE_VALUES: [f32; 3] = [0.0, 0.5, 1.0];
+
+/// Outputs per table entry: the first layer's, padded to whole 8-lane
+/// vectors so a row's lookups add whole vectors.
+fn padded_outputs(n_out: usize) -> usize {
+    n_out.div_ceil(8) * 8
+}
+
+/// Adds into `out` (`n_out` values) the table entries `entry(column, code)`
+/// of a row's discrete columns, 8 outputs at a time in registers.
+#[inline(always)]
+fn add_entries(
+    out: &mut [f32],
+    codes: &[u8],
+    padded: usize,
+    entry: impl Fn(usize, u8) -> usize,
+    table: &[f32],
+) {
+    for chunk in 0..padded / 8 {
+        let mut acc = [0f32; 8];
+        for (column, &code) in codes.iter().enumerate() {
+            let at = entry(column, code) + chunk * 8;
+            let values: &[f32; 8] = table[at..at + 8].try_into().unwrap_or(&[0.0; 8]);
+            for k in 0..8 {
+                acc[k] += values[k];
+            }
+        }
+        let lanes = out.len().saturating_sub(chunk * 8).min(8);
+        for (v, a) in out[chunk * 8..chunk * 8 + lanes].iter_mut().zip(acc) {
+            *v += a;
+        }
+    }
+}
+
+/// The index of `x` in [`DISCRETE_VALUES`] (by bits: −0 is not coded), or
+/// [`NOT_CODED`].
+#[inline(always)]
+fn discrete_code(x: f32) -> u8 {
+    match x.to_bits() {
+        0 => 0,
+        0x3f00_0000 => 1,
+        0x3f80_0000 => 2,
+        _ => NOT_CODED,
+    }
+}
+
+/// The code of a value not in [`DISCRETE_VALUES`].
+const NOT_CODED: u8 = u8::MAX;
+
+/// Whether `a` and `b` hold the same bits (no early exit, so it vectorises).
+#[inline(always)]
+fn same_bits(a: &[f32], b: &[f32]) -> bool {
+    a.iter().zip(b).fold(0u32, |diff, (x, y)| diff | (x.to_bits() ^ y.to_bits())) == 0
+}
+
+/// A part of the first layer: a kernel over some of its input columns.
+#[derive(Debug, Clone)]
+struct Part {
+    /// The columns, as runs in order.
+    runs: Vec<Range<usize>>,
+    kernel: KanKernel,
+}
+
+impl Part {
+    fn columns(&self) -> impl Iterator<Item = usize> + Clone + '_ {
+        self.runs.iter().flat_map(|run| run.clone())
+    }
+
+    fn width(&self) -> usize {
+        self.runs.iter().map(|run| run.len()).sum()
+    }
+
+    /// `x` (`rows × n_in`) at this part's columns into `out`.
+    fn gather(&self, x: &[f32], n_in: usize, out: &mut Vec<f32>) {
+        out.clear();
+        for row in x.chunks_exact(n_in) {
+            for run in &self.runs {
+                out.extend_from_slice(&row[run.clone()]);
+            }
+        }
+    }
+}
+
+/// The first layer cut into disjoint parts by columns (see the module docs).
 #[derive(Debug, Clone)]
 struct Split {
-    /// The input columns every row of a group holds alike.
-    shared: Range<usize>,
+    /// Computed row by row.
+    own: Option<Part>,
+    /// Computed once per group of `group` rows.
+    shared: Option<Part>,
+    /// Looked up.
+    discrete: Option<Part>,
     /// Rows per group: the agents of one transition.
     group: usize,
-    /// Over the other columns, in order.
-    own: KanKernel,
-    /// Over `shared`.
-    common: KanKernel,
-    /// The other columns, in order.
-    own_columns: Vec<usize>,
 }
 
-/// Fuses the part of `layer` over input columns `columns` for `kernel`,
-/// gathering its parameters into `gather` first.
-#[allow(clippy::too_many_arguments)]
-fn fuse_part(
-    layer: &Layer,
-    kernel: &KanKernel,
-    columns: impl Iterator<Item = usize> + Clone,
-    base: &[f32],
-    spline: &[f32],
-    scaler: Option<&[f32]>,
-    gather: &mut [Vec<f32>; 3],
-    out: &mut Vec<f32>,
-) {
-    let (n_out, n_in, nb) = (layer.n_out, layer.n_in, layer.n_bases);
-    let [g_base, g_spline, g_scaler] = gather;
-    gather_columns(base, n_out, n_in, 1, columns.clone(), g_base);
-    gather_columns(spline, n_out, n_in, nb, columns.clone(), g_spline);
-    if let Some(scaler) = scaler {
-        gather_columns(scaler, n_out, n_in, 1, columns, g_scaler);
-    }
-    out.resize(kernel.fused_len(), 0.0);
-    kernel.fuse(g_base, g_spline, scaler.map(|_| &g_scaler[..]), out);
-}
-
-/// Every layer's fused weight (with a split first layer: its own part)
-/// and, with a split, the first layer's shared part.
+/// Every layer's fused weight (with a split first layer: its own part's)
+/// and, with a split, its other parts' and the discrete part's table.
 #[derive(Debug, Default)]
 pub(crate) struct KanFused {
     layers: Vec<Vec<f32>>,
-    common: Vec<f32>,
+    shared: Vec<f32>,
+    discrete: Vec<f32>,
+    /// The discrete part's edge values: [value][column][output, padded
+    /// to [`padded_outputs`]].
+    table: Vec<f32>,
+    edges: Vec<f32>,
     /// Gathered parameters of one part (base, spline, scaler).
     gather: [Vec<f32>; 3],
+    scratch: KanScratch,
 }
 
-/// The first layer's input cut into its two parts.
+/// The first layer's input cut into its parts.
 #[derive(Debug, Default)]
 struct SplitInputs {
     own: Vec<f32>,
-    common: Vec<f32>,
-    /// Whether `common` holds one row per group (else one per row).
+    shared: Vec<f32>,
+    /// Whether `shared` holds one row per group (else one per row).
     grouped: bool,
+    discrete: Vec<f32>,
+    /// `discrete` as indices into [`DISCRETE_VALUES`], when every value is one.
+    codes: Vec<u8>,
+    coded: bool,
 }
 
 /// What a training forward keeps for the backward pass.
@@ -133,9 +211,32 @@ pub(crate) struct KanBuffers {
     dx: Vec<f32>,
     d_fused: Vec<f32>,
     split: SplitInputs,
-    common_out: [Vec<f32>; 2],
+    part_out: [Vec<f32>; 2],
     /// Gradients of one part's base, spline and scaler, and its gathered spline and scaler.
     part_grads: [Vec<f32>; 5],
+    /// Summed output gradients per discrete value and column (padded), and one row's.
+    value_grads: [Vec<f32>; 2],
+}
+
+/// Fuses `part` of `layer`, gathering its parameters into `gather` first.
+fn fuse_part(
+    layer: &Layer,
+    part: &Part,
+    base: &[f32],
+    spline: &[f32],
+    scaler: Option<&[f32]>,
+    gather: &mut [Vec<f32>; 3],
+    out: &mut Vec<f32>,
+) {
+    let (n_out, n_in, nb) = (layer.n_out, layer.n_in, layer.n_bases);
+    let [g_base, g_spline, g_scaler] = gather;
+    gather_columns(base, n_out, n_in, 1, part.columns(), g_base);
+    gather_columns(spline, n_out, n_in, nb, part.columns(), g_spline);
+    if let Some(scaler) = scaler {
+        gather_columns(scaler, n_out, n_in, 1, part.columns(), g_scaler);
+    }
+    out.resize(part.kernel.fused_len(), 0.0);
+    part.kernel.fuse(g_base, g_spline, scaler.map(|_| &g_scaler[..]), out);
 }
 
 /// Appends columns `columns` of `src` (`[n_out, n_in, per]` row-major) to `dst`, as `[n_out, |columns|, per]`.
@@ -214,33 +315,61 @@ impl KanNet {
         Ok(KanNet { layers, split: None, config: *config, first_grid })
     }
 
-    /// Computes the first layer's part over input columns `shared` once per
-    /// group of `group` consecutive rows whose values there are equal (the
-    /// agents of one transition and its pooled map); nothing changes for an
-    /// empty range, a group of one, or a range that is the whole input.
-    pub fn share_columns(&mut self, shared: Range<usize>, group: usize) -> Result<(), LearnerError> {
+    /// Cuts the first layer into the part over columns `shared` (computed
+    /// once per group of `group` consecutive rows that agree there: the
+    /// agents of one transition), the part over the `discrete` runs of
+    /// columns (looked up where they hold 0, ½ or 1), and the rest. A cut
+    /// into fewer than two parts leaves the layer whole.
+    pub fn split_first_layer(
+        &mut self,
+        shared: Range<usize>,
+        discrete: &[Range<usize>],
+        group: usize,
+    ) -> Result<(), LearnerError> {
         let (config, grid) = (&self.config, &self.first_grid);
         let first = &self.layers[0];
-        let n_in = first.n_in;
-        if shared.is_empty() || group < 2 || shared.end > n_in || shared.len() == n_in {
-            self.split = None;
-            return Ok(());
+        let (n_in, n_out) = (first.n_in, first.n_out);
+        // 0: own, 1: shared, 2: discrete.
+        let mut kind = vec![0u8; n_in];
+        if group >= 2 {
+            for c in shared.filter(|&c| c < n_in) {
+                kind[c] = 1;
+            }
+        }
+        for c in discrete.iter().flat_map(|run| run.clone()) {
+            if c < n_in && kind[c] == 0 {
+                kind[c] = 2;
+            }
         }
         let knots = config.n_knots();
-        let rows = |columns: &mut dyn Iterator<Item = usize>| -> Vec<f32> {
-            columns.flat_map(|c| grid[c * knots..(c + 1) * knots].iter().copied()).collect()
+        let part = |which: u8| -> Result<Option<Part>, LearnerError> {
+            let mut runs: Vec<Range<usize>> = Vec::new();
+            for c in (0..n_in).filter(|&c| kind[c] == which) {
+                match runs.last_mut() {
+                    Some(run) if run.end == c => run.end += 1,
+                    _ => runs.push(c..c + 1),
+                }
+            }
+            if runs.is_empty() {
+                return Ok(None);
+            }
+            let rows: Vec<f32> = runs
+                .iter()
+                .flat_map(|run| run.clone())
+                .flat_map(|c| grid[c * knots..(c + 1) * knots].iter().copied())
+                .collect();
+            let width = runs.iter().map(|run| run.len()).sum();
+            Ok(Some(Part { runs, kernel: KanKernel::new(config, width, n_out, &rows)? }))
         };
-        let own_columns: Vec<usize> = (0..shared.start).chain(shared.end..n_in).collect();
-        let own =
-            KanKernel::new(config, own_columns.len(), first.n_out, &rows(&mut own_columns.iter().copied()))?;
-        let common = KanKernel::new(config, shared.len(), first.n_out, &rows(&mut shared.clone()))?;
-        self.split = Some(Split { shared, group, own, common, own_columns });
+        let split = Split { own: part(0)?, shared: part(1)?, discrete: part(2)?, group };
+        let parts = [split.own.is_some(), split.shared.is_some(), split.discrete.is_some()];
+        self.split = (parts.iter().filter(|&&p| p).count() >= 2).then_some(split);
         Ok(())
     }
 
     /// Builds every layer's fused weight from `params`.
     pub fn fuse(&self, params: &[f32], fused: &mut KanFused) {
-        let KanFused { layers, common, gather } = fused;
+        let KanFused { layers, shared, discrete, table, edges, gather, scratch } = fused;
         layers.resize_with(self.layers.len(), Vec::new);
         for (l, (layer, fused)) in self.layers.iter().zip(layers.iter_mut()).enumerate() {
             let (base, spline) =
@@ -248,18 +377,33 @@ impl KanNet {
             let scaler = layer.scaled.then(|| &params[layer.scaler()..layer.end()]);
             match (&self.split, l) {
                 (Some(split), 0) => {
-                    let own = split.own_columns.iter().copied();
-                    fuse_part(layer, &split.own, own, base, spline, scaler, gather, fused);
-                    fuse_part(
-                        layer,
-                        &split.common,
-                        split.shared.clone(),
-                        base,
-                        spline,
-                        scaler,
-                        gather,
-                        common,
-                    );
+                    let parts = [
+                        (&split.own, &mut *fused),
+                        (&split.shared, &mut *shared),
+                        (&split.discrete, &mut *discrete),
+                    ];
+                    for (part, out) in parts {
+                        if let Some(part) = part {
+                            fuse_part(layer, part, base, spline, scaler, gather, out);
+                        }
+                    }
+                    if let Some(part) = &split.discrete {
+                        let (width, n_out) = (part.width(), layer.n_out);
+                        let padded = padded_outputs(n_out);
+                        table.clear();
+                        table.resize(DISCRETE_VALUES.len() * width * padded, 0.0);
+                        edges.resize(width * n_out, 0.0);
+                        for (&value, entries) in
+                            DISCRETE_VALUES.iter().zip(table.chunks_exact_mut(width * padded))
+                        {
+                            part.kernel.edge_values(value, discrete, edges, scratch);
+                            for (entry, edge) in
+                                entries.chunks_exact_mut(padded).zip(edges.chunks_exact(n_out))
+                            {
+                                entry[..n_out].copy_from_slice(edge);
+                            }
+                        }
+                    }
                 }
                 _ => {
                     fused.resize(layer.kernel.fused_len(), 0.0);
@@ -280,12 +424,13 @@ impl KanNet {
         ys: &mut [&mut Vec<f32>],
         kernel: &mut KanScratch,
         inputs: &mut SplitInputs,
-        common_out: &mut [Vec<f32>; 2],
+        part_out: &mut [Vec<f32>; 2],
     ) {
         let (n, first) = (fused.len(), &self.layers[0]);
         assert!(n <= 2 && ys.len() == n, "one output per weight, at most two");
         let n_out = first.n_out;
         for y in ys.iter_mut() {
+            y.clear();
             y.resize(rows * n_out, 0.0);
         }
         let weights = |part: fn(&KanFused) -> &[f32]| -> [&[f32]; 2] {
@@ -304,28 +449,44 @@ impl KanNet {
             return;
         };
         split_inputs(split, first.n_in, x, rows, inputs);
-        let common_rows = if inputs.grouped { rows / split.group } else { rows };
-        {
-            let mut views: [&mut [f32]; 2] = [&mut [], &mut []];
-            for (v, y) in views.iter_mut().zip(ys.iter_mut()) {
-                *v = &mut y[..];
-            }
-            split.own.forward_many(&inputs.own, &weights(|f| &f.layers[0])[..n], &mut views[..n], kernel);
-        }
-        let [c0, c1] = common_out;
-        c0.resize(common_rows * n_out, 0.0);
-        c1.resize(common_rows * n_out, 0.0);
-        let mut views: [&mut [f32]; 2] = [&mut c0[..], &mut c1[..]];
-        split.common.forward_many(&inputs.common, &weights(|f| &f.common)[..n], &mut views[..n], kernel);
-        let per_row = if inputs.grouped { split.group } else { 1 };
-        for (y, common) in ys.iter_mut().zip([&*c0, &*c1]) {
-            for (rows_of_group, common_row) in
-                y.chunks_exact_mut(per_row * n_out).zip(common.chunks_exact(n_out))
-            {
-                for row in rows_of_group.chunks_exact_mut(n_out) {
-                    for (v, c) in row.iter_mut().zip(common_row) {
-                        *v += c;
+        // The kernels write their part into `part_out`, which is then added
+        // to each row (to each of its group's rows for the shared part).
+        let mut add_part = |part: &Part, x: &[f32], part_rows: usize, w: [&[f32]; 2], per_row: usize| {
+            let [p0, p1] = &mut *part_out;
+            p0.resize(part_rows * n_out, 0.0);
+            p1.resize(part_rows * n_out, 0.0);
+            let mut views: [&mut [f32]; 2] = [&mut p0[..], &mut p1[..]];
+            part.kernel.forward_many(x, &w[..n], &mut views[..n], kernel);
+            for (y, out) in ys.iter_mut().zip([&*p0, &*p1]) {
+                for (rows_of_group, out_row) in
+                    y.chunks_exact_mut(per_row * n_out).zip(out.chunks_exact(n_out))
+                {
+                    for row in rows_of_group.chunks_exact_mut(n_out) {
+                        for (v, o) in row.iter_mut().zip(out_row) {
+                            *v += o;
+                        }
                     }
+                }
+            }
+        };
+        if let Some(part) = &split.own {
+            add_part(part, &inputs.own, rows, weights(|f| &f.layers[0]), 1);
+        }
+        if let Some(part) = &split.shared {
+            let (part_rows, per_row) =
+                if inputs.grouped { (rows / split.group, split.group) } else { (rows, 1) };
+            add_part(part, &inputs.shared, part_rows, weights(|f| &f.shared), per_row);
+        }
+        if let Some(part) = &split.discrete {
+            if !inputs.coded {
+                add_part(part, &inputs.discrete, rows, weights(|f| &f.discrete), 1);
+                return;
+            }
+            let (width, padded) = (part.width(), padded_outputs(n_out));
+            let entry = |column: usize, code: u8| (usize::from(code) * width + column) * padded;
+            for (y, fused) in ys.iter_mut().zip(fused) {
+                for (row, codes) in y.chunks_exact_mut(n_out).zip(inputs.codes.chunks_exact(width)) {
+                    add_entries(row, codes, padded, entry, &fused.table);
                 }
             }
         }
@@ -342,11 +503,11 @@ impl KanNet {
         q: &mut Vec<f32>,
     ) {
         let mut first = std::mem::take(&mut buffers.pair[0]);
-        let KanBuffers { kernel, split, common_out, .. } = buffers;
+        let KanBuffers { kernel, split, part_out, .. } = buffers;
         if self.layers.len() == 1 {
-            self.first_layer(&[fused], x, rows, &mut [q], kernel, split, common_out);
+            self.first_layer(&[fused], x, rows, &mut [q], kernel, split, part_out);
         } else {
-            self.first_layer(&[fused], x, rows, &mut [&mut first], kernel, split, common_out);
+            self.first_layer(&[fused], x, rows, &mut [&mut first], kernel, split, part_out);
             self.infer_from(1, fused, &first, rows, buffers, q);
         }
         buffers.pair[0] = first;
@@ -400,8 +561,8 @@ impl KanNet {
         q_target: &mut Vec<f32>,
     ) {
         let [mut a, mut b] = std::mem::take(&mut buffers.pair);
-        let KanBuffers { kernel, split, common_out, .. } = buffers;
-        self.first_layer(&[online, target], x, rows, &mut [&mut a, &mut b], kernel, split, common_out);
+        let KanBuffers { kernel, split, part_out, .. } = buffers;
+        self.first_layer(&[online, target], x, rows, &mut [&mut a, &mut b], kernel, split, part_out);
         if self.layers.len() == 1 {
             q_online.clone_from(&a);
             q_target.clone_from(&b);
@@ -423,8 +584,8 @@ impl KanNet {
     ) {
         let n = self.layers.len();
         acts.outputs.resize_with(n, Vec::new);
-        let KanBuffers { kernel, common_out, .. } = buffers;
-        self.first_layer(&[fused], x, rows, &mut [&mut acts.outputs[0]], kernel, &mut acts.split, common_out);
+        let KanBuffers { kernel, part_out, .. } = buffers;
+        self.first_layer(&[fused], x, rows, &mut [&mut acts.outputs[0]], kernel, &mut acts.split, part_out);
         for (l, layer) in self.layers.iter().enumerate().skip(1) {
             let (before, after) = acts.outputs.split_at_mut(l);
             let out = &mut after[0];
@@ -497,7 +658,8 @@ impl KanNet {
     /// The first layer's weight gradients given `buffers.dy` (its output
     /// gradient) when it is split: the own part from every row, the shared
     /// part from each group's summed output gradients (its features are the
-    /// same on every row of the group).
+    /// same on every row of the group), the discrete part from the output
+    /// gradients summed per value and column.
     #[allow(clippy::too_many_arguments)]
     fn split_backward(
         &self,
@@ -511,49 +673,88 @@ impl KanNet {
     ) {
         let layer = &self.layers[0];
         let n_out = layer.n_out;
-        let KanBuffers { kernel, dy, dx: dy_common, d_fused, part_grads, .. } = buffers;
-        d_fused.clear();
-        d_fused.resize(split.own.fused_len(), 0.0);
-        split.own.backward(&inputs.own, &fused.layers[0], dy, d_fused, None, kernel);
-        let own = split.own_columns.iter().copied();
-        unfuse_part(layer, &split.own, own, params, d_fused, part_grads, grads);
-
-        dy_common.clear();
-        if inputs.grouped {
-            for group in dy.chunks_exact(split.group * n_out) {
-                let at = dy_common.len();
-                dy_common.extend_from_slice(&group[..n_out]);
-                for row in group.chunks_exact(n_out).skip(1) {
-                    for (d, v) in dy_common[at..].iter_mut().zip(row) {
-                        *d += v;
+        let KanBuffers { kernel, dy, dx: dy_shared, d_fused, part_grads, value_grads, .. } = buffers;
+        if let Some(part) = &split.own {
+            d_fused.clear();
+            d_fused.resize(part.kernel.fused_len(), 0.0);
+            part.kernel.backward(&inputs.own, &fused.layers[0], dy, d_fused, None, kernel);
+            unfuse_part(layer, part, params, d_fused, part_grads, grads);
+        }
+        if let Some(part) = &split.shared {
+            dy_shared.clear();
+            if inputs.grouped {
+                for group in dy.chunks_exact(split.group * n_out) {
+                    let at = dy_shared.len();
+                    dy_shared.extend_from_slice(&group[..n_out]);
+                    for row in group.chunks_exact(n_out).skip(1) {
+                        for (d, v) in dy_shared[at..].iter_mut().zip(row) {
+                            *d += v;
+                        }
                     }
                 }
+            } else {
+                dy_shared.extend_from_slice(&dy[..rows * n_out]);
             }
-        } else {
-            dy_common.extend_from_slice(&dy[..rows * n_out]);
+            d_fused.clear();
+            d_fused.resize(part.kernel.fused_len(), 0.0);
+            part.kernel.backward(&inputs.shared, &fused.shared, dy_shared, d_fused, None, kernel);
+            unfuse_part(layer, part, params, d_fused, part_grads, grads);
         }
-        d_fused.clear();
-        d_fused.resize(split.common.fused_len(), 0.0);
-        split.common.backward(&inputs.common, &fused.common, dy_common, d_fused, None, kernel);
-        unfuse_part(layer, &split.common, split.shared.clone(), params, d_fused, part_grads, grads);
+        if let Some(part) = &split.discrete {
+            d_fused.clear();
+            d_fused.resize(part.kernel.fused_len(), 0.0);
+            if inputs.coded {
+                let (width, padded) = (part.width(), padded_outputs(n_out));
+                let [sums, row] = value_grads;
+                sums.clear();
+                sums.resize(DISCRETE_VALUES.len() * width * padded, 0.0);
+                row.clear();
+                row.resize(padded, 0.0);
+                for (dy_row, codes) in dy.chunks_exact(n_out).zip(inputs.codes.chunks_exact(width)) {
+                    row[..n_out].copy_from_slice(dy_row);
+                    for (column, &code) in codes.iter().enumerate() {
+                        let at = (usize::from(code) * width + column) * padded;
+                        for (chunk, d) in sums[at..at + padded].chunks_exact_mut(8).zip(row.chunks_exact(8)) {
+                            let (chunk, d): (&mut [f32; 8], &[f32; 8]) =
+                                match (chunk.try_into(), d.try_into()) {
+                                    (Ok(chunk), Ok(d)) => (chunk, d),
+                                    _ => continue,
+                                };
+                            for k in 0..8 {
+                                chunk[k] += d[k];
+                            }
+                        }
+                    }
+                }
+                for (&value, sums) in DISCRETE_VALUES.iter().zip(sums.chunks_exact(width * padded)) {
+                    // edge_backward wants the sums unpadded; `row` holds them now.
+                    row.clear();
+                    for entry in sums.chunks_exact(padded) {
+                        row.extend_from_slice(&entry[..n_out]);
+                    }
+                    part.kernel.edge_backward(value, row, d_fused, kernel);
+                }
+            } else {
+                part.kernel.backward(&inputs.discrete, &fused.discrete, dy, d_fused, None, kernel);
+            }
+            unfuse_part(layer, part, params, d_fused, part_grads, grads);
+        }
     }
 }
 
 /// Adds into `grads` (at `layer`'s variables) the parameter gradients of
-/// the part of `layer` over input columns `columns`, given the gradient
-/// `d_fused` of its fused weight.
+/// `part` of `layer`, given the gradient `d_fused` of its fused weight.
 fn unfuse_part(
     layer: &Layer,
-    kernel: &KanKernel,
-    columns: impl Iterator<Item = usize> + Clone,
+    part: &Part,
     params: &[f32],
     d_fused: &[f32],
-    part: &mut [Vec<f32>; 5],
+    buffers: &mut [Vec<f32>; 5],
     grads: &mut [f32],
 ) {
     let (n_out, n_in, nb) = (layer.n_out, layer.n_in, layer.n_bases);
-    let width = columns.clone().count();
-    let [d_base, d_spline, d_scaler, spline, scaler] = part;
+    let width = part.width();
+    let [d_base, d_spline, d_scaler, spline, scaler] = buffers;
     for (buffer, len) in
         [(&mut *d_base, n_out * width), (&mut *d_spline, n_out * width * nb), (&mut *d_scaler, n_out * width)]
     {
@@ -561,40 +762,54 @@ fn unfuse_part(
         buffer.resize(len, 0.0);
     }
     if layer.scaled {
-        gather_columns(&params[layer.spline()..layer.scaler()], n_out, n_in, nb, columns.clone(), spline);
-        gather_columns(&params[layer.scaler()..layer.end()], n_out, n_in, 1, columns.clone(), scaler);
-        kernel.unfuse_grad(d_fused, d_base, d_spline, Some((&spline[..], &scaler[..], &mut d_scaler[..])));
+        gather_columns(&params[layer.spline()..layer.scaler()], n_out, n_in, nb, part.columns(), spline);
+        gather_columns(&params[layer.scaler()..layer.end()], n_out, n_in, 1, part.columns(), scaler);
+        part.kernel.unfuse_grad(
+            d_fused,
+            d_base,
+            d_spline,
+            Some((&spline[..], &scaler[..], &mut d_scaler[..])),
+        );
     } else {
-        kernel.unfuse_grad(d_fused, d_base, d_spline, None);
+        part.kernel.unfuse_grad(d_fused, d_base, d_spline, None);
     }
     let (base_at, spline_at, scaler_at, end) = (layer.base, layer.spline(), layer.scaler(), layer.end());
-    scatter_add_columns(d_base, n_out, n_in, 1, columns.clone(), &mut grads[base_at..spline_at]);
-    scatter_add_columns(d_spline, n_out, n_in, nb, columns.clone(), &mut grads[spline_at..scaler_at]);
+    scatter_add_columns(d_base, n_out, n_in, 1, part.columns(), &mut grads[base_at..spline_at]);
+    scatter_add_columns(d_spline, n_out, n_in, nb, part.columns(), &mut grads[spline_at..scaler_at]);
     if layer.scaled {
-        scatter_add_columns(d_scaler, n_out, n_in, 1, columns, &mut grads[scaler_at..end]);
+        scatter_add_columns(d_scaler, n_out, n_in, 1, part.columns(), &mut grads[scaler_at..end]);
     }
 }
 
-/// Cuts the first layer's input `x` (`rows × n_in`) into its own columns
-/// and its shared ones, the latter once per group when every row of each
-/// group holds the same values there.
+/// Cuts the first layer's input `x` (`rows × n_in`) into its parts: the
+/// shared columns once per group when every row of each group holds the
+/// same values there, the discrete ones coded when every value is one of
+/// [`DISCRETE_VALUES`].
 fn split_inputs(split: &Split, n_in: usize, x: &[f32], rows: usize, inputs: &mut SplitInputs) {
-    let shared = split.shared.clone();
-    inputs.own.clear();
-    for row in x.chunks_exact(n_in) {
-        inputs.own.extend_from_slice(&row[..shared.start]);
-        inputs.own.extend_from_slice(&row[shared.end..]);
+    if let Some(part) = &split.own {
+        part.gather(x, n_in, &mut inputs.own);
     }
-    let group = split.group;
-    inputs.grouped = rows.is_multiple_of(group)
-        && x.chunks_exact(n_in * group).all(|rows_of_group| {
-            let first = &rows_of_group[shared.clone()];
-            rows_of_group.chunks_exact(n_in).skip(1).all(|row| row[shared.clone()] == *first)
-        });
-    inputs.common.clear();
-    let step = if inputs.grouped { n_in * group } else { n_in };
-    for chunk in x.chunks_exact(step) {
-        inputs.common.extend_from_slice(&chunk[shared.clone()]);
+    if let Some(part) = &split.shared {
+        let group = split.group;
+        inputs.grouped = rows.is_multiple_of(group)
+            && x.chunks_exact(n_in * group).all(|rows_of_group| {
+                let (first, rest) = rows_of_group.split_at(n_in);
+                rest.chunks_exact(n_in)
+                    .all(|row| part.runs.iter().all(|run| same_bits(&row[run.clone()], &first[run.clone()])))
+            });
+        inputs.shared.clear();
+        let step = if inputs.grouped { n_in * group } else { n_in };
+        for chunk in x.chunks_exact(step) {
+            for run in &part.runs {
+                inputs.shared.extend_from_slice(&chunk[run.clone()]);
+            }
+        }
+    }
+    if let Some(part) = &split.discrete {
+        part.gather(x, n_in, &mut inputs.discrete);
+        inputs.codes.clear();
+        inputs.codes.extend(inputs.discrete.iter().map(|&v| discrete_code(v)));
+        inputs.coded = inputs.codes.iter().fold(0u8, |any, &code| any | u8::from(code == NOT_CODED)) == 0;
     }
 }
 
@@ -603,7 +818,8 @@ mod tests {
     use super::*;
 
     /// A [12, 7, 9] KAN on random parameters, and its twin whose first
-    /// layer computes columns 3..8 once per group of 3 rows.
+    /// layer computes columns 3..8 once per group of 3 rows and looks
+    /// columns 0 and 9..12 up.
     fn nets() -> (KanNet, KanNet, Vec<f32>) {
         let config = KanConfig::new();
         let knots: Vec<f32> = config.uniform_knots().iter().map(|&t| t as f32).collect();
@@ -617,7 +833,7 @@ mod tests {
         let mut layout = Layout::default();
         let plain = KanNet::new(&config, &widths, "agent", &mut layout, &get).unwrap();
         let mut split = plain.clone();
-        split.share_columns(3..8, 3).unwrap();
+        split.split_first_layer(3..8, &[0..1, 9..12], 3).unwrap();
         assert!(split.split.is_some());
         let mut state = 7u64;
         let params = (0..layout.len())
@@ -649,9 +865,17 @@ mod tests {
                 tail[3..8].copy_from_slice(&head[group * 36 + 3..group * 36 + 8]);
             }
         }
+        // Columns 0 and 9..12 hold cell states and codes.
+        for (k, v) in x.iter_mut().enumerate() {
+            if matches!(k % 12, 0 | 9..=11) {
+                *v = [0.0, 0.5, 1.0][k * 7 % 3];
+            }
+        }
         let mut disagree = x.clone();
         disagree[12 + 4] += 0.25;
-        for (x, grouped) in [(&x, true), (&disagree, false)] {
+        let mut uncoded = x.clone();
+        uncoded[24 + 10] = 0.3;
+        for (x, grouped, coded) in [(&x, true, true), (&disagree, false, true), (&uncoded, true, false)] {
             let (mut fused_plain, mut fused_split) = (KanFused::default(), KanFused::default());
             plain.fuse(&params, &mut fused_plain);
             split.fuse(&params, &mut fused_split);
@@ -659,7 +883,7 @@ mod tests {
             let (mut q_plain, mut q_split) = (Vec::new(), Vec::new());
             plain.infer(&fused_plain, x, rows, &mut b_plain, &mut q_plain);
             split.infer(&fused_split, x, rows, &mut b_split, &mut q_split);
-            assert_eq!(b_split.split.grouped, grouped);
+            assert_eq!((b_split.split.grouped, b_split.split.coded), (grouped, coded));
             close("infer", &q_split, &q_plain);
             let (mut t_plain, mut t_split) = (Vec::new(), Vec::new());
             plain.infer_pair(&fused_plain, &fused_plain, x, rows, &mut b_plain, &mut q_plain, &mut t_plain);

@@ -63,6 +63,8 @@ pub(crate) struct AgentBuffers {
     kan_fused_target: KanFused,
     /// Which online parameters `kan_fused` was built from (`None`: stale).
     kan_fused_version: Option<u64>,
+    /// Whether `kan_fused_target` was built from the current target parameters.
+    kan_fused_target_fresh: bool,
 }
 
 /// The agent network of `config` for observations of `obs_len`, with its
@@ -86,17 +88,18 @@ pub(crate) fn fast_agent(
 
 impl FastAgent {
     /// Lets the agent compute what depends only on observation columns
-    /// `shared` once per group of `group` consecutive rows that agree there
-    /// (a KAN's first layer; an MLP's first product does not split, so it
-    /// ignores this).
-    pub fn share_columns(
+    /// `shared` once per group of `group` consecutive rows that agree there,
+    /// and look up what the `discrete` columns add (a KAN's first layer; an
+    /// MLP's first product does not split, so it ignores this).
+    pub fn split_columns(
         &mut self,
         shared: std::ops::Range<usize>,
+        discrete: &[std::ops::Range<usize>],
         group: usize,
     ) -> Result<(), LearnerError> {
         match self {
             FastAgent::Mlp(_) => Ok(()),
-            FastAgent::Kan(kan) => kan.share_columns(shared, group),
+            FastAgent::Kan(kan) => kan.split_first_layer(shared, discrete, group),
         }
     }
 
@@ -171,12 +174,13 @@ impl FastEngine {
         online: &VarMap,
         target: &VarMap,
     ) -> Result<FastEngine, LearnerError> {
-        let NetworkShapes { obs_len, state_len, n_agents, shared_obs } = shapes;
+        let NetworkShapes { obs_len, state_len, n_agents, shared_obs, discrete_obs } = shapes;
         let mut layout = Layout::default();
         let get = var_getter(online);
         let mut agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
         // Decisions and updates see the agents of a transition as consecutive rows.
-        agent.share_columns(shared_obs.0..shared_obs.1, n_agents)?;
+        let discrete = discrete_obs.map(|(start, end)| start..end);
+        agent.split_columns(shared_obs.0..shared_obs.1, &discrete, n_agents)?;
         let agent_len = layout.len();
         let mixer = FastMixer::new(
             config.mixer_kind(),
@@ -263,17 +267,20 @@ impl FastEngine {
     fn invalidate(&mut self) {
         self.acting.kan_fused_version = None;
         self.buffers.agent.kan_fused_version = None;
+        self.buffers.agent.kan_fused_target_fresh = false;
     }
 
     /// Copies the online parameters into the target.
     pub fn update_target(&mut self) {
         self.target.copy_from_slice(&self.params);
+        self.buffers.agent.kan_fused_target_fresh = false;
     }
 
     /// target ← online·τ + target·keep (keep = 1 − τ), each product
     /// rounded in f32 as candle's affine rounds it, so both paths move the
     /// targets to the same bits.
     pub fn soft_update_target(&mut self, tau: f32, keep: f32) {
+        self.buffers.agent.kan_fused_target_fresh = false;
         for (target, &online) in self.target.iter_mut().zip(&self.params) {
             *target = online * tau + *target * keep;
         }
@@ -304,7 +311,7 @@ impl FastEngine {
         let rows = batch * n;
         let n_out = self.mixer.n_outputs();
         let agent_len = self.agent_len;
-        let FastEngine { agent, mixer, params, target, grads, buffers: b, .. } = self;
+        let FastEngine { agent, mixer, params, target, grads, buffers: b, steps, .. } = self;
         // The agent's variables come first; the mixer's offsets are absolute.
         let (online_agent, target_agent) = (&params[..agent_len], &target[..agent_len]);
         let (online_mixer, target_mixer) = (&params[..], &target[..]);
@@ -323,8 +330,15 @@ impl FastEngine {
                 &mut b.next_target,
             ),
             FastAgent::Kan(kan) => {
-                kan.fuse(online_agent, &mut b.agent.kan_fused);
-                kan.fuse(target_agent, &mut b.agent.kan_fused_target);
+                // The targets change only when copied, the online weights after every step.
+                if b.agent.kan_fused_version != Some(*steps) {
+                    kan.fuse(online_agent, &mut b.agent.kan_fused);
+                    b.agent.kan_fused_version = Some(*steps);
+                }
+                if !b.agent.kan_fused_target_fresh {
+                    kan.fuse(target_agent, &mut b.agent.kan_fused_target);
+                    b.agent.kan_fused_target_fresh = true;
+                }
                 kan.infer_pair(
                     &b.agent.kan_fused,
                     &b.agent.kan_fused_target,
