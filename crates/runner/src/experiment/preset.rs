@@ -223,11 +223,16 @@ impl Preset {
 /// (216 runs) within about 15 hours two at a time.
 const STANDARD_STEPS: u64 = 400_000;
 
-/// Steps over which ε falls under `standard` and `long`.
-const STANDARD_EPSILON_ANNEAL: u64 = 100_000;
+/// Steps over which ε falls under `standard` and `long`: the ablation's
+/// faster anneal (15K of 100K steps beat 40K on 3 of 3 seeds).
+const STANDARD_EPSILON_ANNEAL: u64 = 20_000;
 
 /// The recipe `standard` and `long` train with: the levers that helped in
-/// the ablation (docs/ABLATIONS.md, map2 × 6 paper-fit, 3 seeds).
+/// the ablation (docs/ABLATIONS.md, map2 × 6 paper-fit, 3 seeds): the
+/// learning rate falling linearly to a tenth over the budget (+111 total
+/// reward for QMIX, every seed better). n-step returns, a doubled
+/// update-to-data ratio, Polyak targets, reward scaling and a wider MLP
+/// all did worse there.
 fn standard_recipe() -> Vec<String> {
     STANDARD_RECIPE.iter().map(|s| s.to_string()).collect()
 }
