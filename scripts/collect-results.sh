@@ -7,15 +7,26 @@
 # docs/results/tables.md, its plots and REPRODUCTION's generated blocks from
 # everything committed there (scripts/build-docs.sh).
 #
-#   scripts/collect-results.sh
+# With --preset P (not quick), the cells of `full-grid-local.sh --preset P`
+# (runs/grid-times-P.csv) go to docs/results/P/<profile>/<map>-a<N>/ instead,
+# with their own tables (docs/results/P/tables.md), so the quick results
+# stay beside them.
+#
+#   scripts/collect-results.sh [--preset standard]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/lib.sh
+preset=quick
+case "${1:-}" in
+  --preset) preset=$2 ;;
+  "") ;;
+  *) echo "collect-results: unknown argument $1" >&2; exit 2 ;;
+esac
 cargo build --release -q -p runner --bin mvpm
 
-times=runs/grid-times.csv
+times=runs/grid-times.csv out=docs/results
+[ "$preset" = quick ] || { times=runs/grid-times-$preset.csv; out=docs/results/$preset; }
 [ -f "$times" ] || { echo "collect-results: no $times yet (run scripts/full-grid-local.sh)" >&2; exit 1; }
-out=docs/results
 mkdir -p "$out"
 header="cell,profile,seconds,status,machine,train_seconds,note"
 [ -f "$out/grid-times.csv" ] || echo "$header" > "$out/grid-times.csv"
@@ -28,7 +39,7 @@ train_seconds() {
 }
 tail -n +2 "$times" | while IFS=, read -r cell profile seconds status note; do
   [ "$status" = 0 ] || continue
-  src=$(spec_field dir target/release/mvpm "${cell%-a*}" --agents "${cell##*-a}" --seeds 3 --ablation --profile "$profile")
+  src=$(spec_field dir target/release/mvpm "${cell%-a*}" --agents "${cell##*-a}" --seeds 3 --ablation --profile "$profile" --preset "$preset")
   dst="$out/$profile/$cell"
   [ -f "$src/summary.json" ] || continue
   mkdir -p "$dst"
@@ -39,6 +50,12 @@ tail -n +2 "$times" | while IFS=, read -r cell profile seconds status note; do
   grep -q "^$cell,$profile," "$out/grid-times.csv" ||
     echo "$cell,$profile,$seconds,$status,$machine,$(train_seconds "$src"),$note" >> "$out/grid-times.csv"
 done
+if [ "$preset" != quick ]; then
+  # shellcheck disable=SC2046
+  target/release/mvpm report --tables $(ls -d "$out"/*/map*-a*) --out "$out" > /dev/null
+  echo "collect-results: $(ls -d "$out"/*/map*-a* | wc -l) $preset cells in $out, tables in $out/tables.md"
+  exit 0
+fi
 # The classic planners' cells (scripts/classic-grid.sh) stand in where the
 # full cell has not run yet, in <map>-a<N>-classic/.
 for src in runs/classic/*/map*-a*; do

@@ -550,8 +550,8 @@ impl KanKernel {
     /// to a short strip, so entry `i · SHORT` is input i's); returns the
     /// features' length and the nonzero bases per input.
     fn prepare_constant(&self, x: f32, scratch: &mut KanScratch) -> (usize, usize) {
-        let row = std::mem::take(&mut scratch.out);
-        let mut row = row;
+        // `out` is free between passes: it holds the row.
+        let mut row = std::mem::take(&mut scratch.out);
         row.clear();
         row.resize(self.n_in(), x);
         self.prepare(&row, 1, SHORT, false, scratch);
