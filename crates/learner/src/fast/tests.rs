@@ -64,8 +64,10 @@ fn compare(algo: LearnerAlgorithm, n_agents: usize, seed: u64, sample_seed: u64,
     let rel = |a: f64, b: f64| (a - b).abs() <= 1e-5 * b.abs().max(1e-6);
     assert!(rel(fast_stats.loss, ref_stats.loss), "loss {} vs {}", fast_stats.loss, ref_stats.loss);
     assert!(rel(fast_stats.td_error_abs, ref_stats.td_error_abs), "|td| {:?} vs {:?}", fast_stats, ref_stats);
+    // A mean of values of both signs can lie near 0: its error is the values' (each within 1e-5).
+    let q_scale = f64::from(ref_q.iter().fold(0f32, |m, v| m.max(v.abs())));
     assert!(
-        rel(fast_stats.q_taken_mean, ref_stats.q_taken_mean),
+        (fast_stats.q_taken_mean - ref_stats.q_taken_mean).abs() <= 1e-5 * q_scale.max(1e-6),
         "q taken {:?} vs {:?}",
         fast_stats,
         ref_stats
