@@ -7,6 +7,7 @@ use std::sync::Once;
 use anyhow::{Result, anyhow};
 use env_grid::Grid;
 use ndarray::ArrayView2;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
@@ -135,11 +136,7 @@ fn agent_paths(chart: &mut Chart<'_, '_>, paths: &[Vec<(usize, usize)>]) -> Resu
     Ok(())
 }
 
-type Chart<'a, 'b> = ChartContext<
-    'a,
-    BitMapBackend<'b>,
-    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
->;
+type Chart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 fn obstacles(chart: &mut Chart<'_, '_>, grid: &Grid) -> Result<()> {
     let mut cells = Vec::new();
@@ -213,10 +210,26 @@ fn curves_at(
     x_label: &str,
     y_label: &str,
 ) -> Result<()> {
-    register_font();
-    let points = series.iter().flat_map(|(_, p)| p.iter());
+    let points = series.iter().flat_map(|(_, p)| p.iter().copied());
+    let (x_max, y_range) = bounds(points);
+    line_chart(path, title, x_label, y_label, x_max, y_range, |chart| {
+        for (i, (name, pts)) in series.iter().enumerate() {
+            let c = color(i);
+            chart
+                .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(name.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        }
+        Ok(())
+    })
+}
+
+/// The axes of a line chart of `points`: x from 0 to the largest x (at
+/// least 1), y over the points' range padded by 5 % (0..1 when empty).
+fn bounds(points: impl Iterator<Item = (f64, f64)>) -> (f64, std::ops::Range<f64>) {
     let (mut x_max, mut y_min, mut y_max) = (1f64, f64::INFINITY, f64::NEG_INFINITY);
-    for &(x, y) in points {
+    for (x, y) in points {
         x_max = x_max.max(x);
         y_min = y_min.min(y);
         y_max = y_max.max(y);
@@ -225,6 +238,23 @@ fn curves_at(
         (y_min, y_max) = (0.0, 1.0);
     }
     let pad = ((y_max - y_min) * 0.05).max(1e-6);
+    (x_max, (y_min - pad)..(y_max + pad))
+}
+
+type LineChart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// An 800 × 500 chart with a caption, labelled axes and a legend at the
+/// lower right; `draw` adds the series.
+fn line_chart(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    x_max: f64,
+    y_range: std::ops::Range<f64>,
+    draw: impl FnOnce(&mut LineChart<'_, '_>) -> Result<()>,
+) -> Result<()> {
+    register_font();
     let root = BitMapBackend::new(path, (800, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
@@ -232,17 +262,10 @@ fn curves_at(
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .build_cartesian_2d(0f64..x_max, (y_min - pad)..(y_max + pad))
+        .build_cartesian_2d(0f64..x_max, y_range)
         .map_err(err)?;
     chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(err)?;
-    for (i, (name, pts)) in series.iter().enumerate() {
-        let c = color(i);
-        chart
-            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
-            .map_err(err)?
-            .label(name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
+    draw(&mut chart)?;
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))
@@ -282,62 +305,36 @@ fn bands_at(
     x_label: &str,
     y_label: &str,
 ) -> Result<()> {
-    register_font();
-    let (mut x_max, mut y_min, mut y_max) = (1f64, f64::INFINITY, f64::NEG_INFINITY);
-    for &(x, mean, ci) in series.iter().flat_map(|s| s.points.iter()) {
-        x_max = x_max.max(x);
-        y_min = y_min.min(mean - ci);
-        y_max = y_max.max(mean + ci);
-    }
-    for &(_, y) in references {
-        y_min = y_min.min(y);
-        y_max = y_max.max(y);
-    }
-    if !y_min.is_finite() {
-        (y_min, y_max) = (0.0, 1.0);
-    }
-    let pad = ((y_max - y_min) * 0.05).max(1e-6);
-    let root = BitMapBackend::new(path, (800, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0f64..x_max, (y_min - pad)..(y_max + pad))
-        .map_err(err)?;
-    chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(err)?;
-    for (i, band) in series.iter().enumerate() {
-        let c = color(i);
-        let mut outline: Vec<(f64, f64)> = band.points.iter().map(|&(x, m, ci)| (x, m + ci)).collect();
-        outline.extend(band.points.iter().rev().map(|&(x, m, ci)| (x, m - ci)));
-        if band.points.len() > 1 {
-            chart.draw_series(std::iter::once(Polygon::new(outline, c.mix(0.18).filled()))).map_err(err)?;
+    let band_edges =
+        series.iter().flat_map(|s| s.points.iter()).flat_map(|&(x, m, ci)| [(x, m - ci), (x, m + ci)]);
+    let (x_max, y_range) = bounds(band_edges.chain(references.iter().map(|&(_, y)| (0.0, y))));
+    line_chart(path, title, x_label, y_label, x_max, y_range, |chart| {
+        for (i, band) in series.iter().enumerate() {
+            let c = color(i);
+            let mut outline: Vec<(f64, f64)> = band.points.iter().map(|&(x, m, ci)| (x, m + ci)).collect();
+            outline.extend(band.points.iter().rev().map(|&(x, m, ci)| (x, m - ci)));
+            if band.points.len() > 1 {
+                chart
+                    .draw_series(std::iter::once(Polygon::new(outline, c.mix(0.18).filled())))
+                    .map_err(err)?;
+            }
+            chart
+                .draw_series(LineSeries::new(band.points.iter().map(|&(x, m, _)| (x, m)), c.stroke_width(2)))
+                .map_err(err)?
+                .label(band.name.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         }
-        chart
-            .draw_series(LineSeries::new(band.points.iter().map(|&(x, m, _)| (x, m)), c.stroke_width(2)))
-            .map_err(err)?
-            .label(band.name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
-    for (k, (name, y)) in references.iter().enumerate() {
-        let c = color(series.len() + k);
-        let line = [(0.0, *y), (x_max, *y)];
-        chart
-            .draw_series(DashedLineSeries::new(line, 8, 6, c.stroke_width(2)))
-            .map_err(err)?
-            .label(name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
-        .map_err(err)?;
-    root.present().map_err(err)?;
-    Ok(())
+        for (k, (name, y)) in references.iter().enumerate() {
+            let c = color(series.len() + k);
+            let line = [(0.0, *y), (x_max, *y)];
+            chart
+                .draw_series(DashedLineSeries::new(line, 8, 6, c.stroke_width(2)))
+                .map_err(err)?
+                .label(name.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
+        }
+        Ok(())
+    })
 }
 
 /// One line of [`by_agent_count`]: a metric at 3, 6 and 9 agents.

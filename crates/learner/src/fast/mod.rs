@@ -162,7 +162,6 @@ pub(crate) struct FastEngine {
     steps: u64,
     n_agents: usize,
     buffers: UpdateBuffers,
-    acting: AgentBuffers,
 }
 
 impl FastEngine {
@@ -204,7 +203,6 @@ impl FastEngine {
             steps: 0,
             n_agents,
             buffers: UpdateBuffers::default(),
-            acting: AgentBuffers::default(),
         };
         engine.import(online, target)?;
         Ok(engine)
@@ -265,7 +263,6 @@ impl FastEngine {
     }
 
     fn invalidate(&mut self) {
-        self.acting.kan_fused_version = None;
         self.buffers.agent.kan_fused_version = None;
         self.buffers.agent.kan_fused_target_fresh = false;
     }
@@ -289,7 +286,9 @@ impl FastEngine {
     /// Greedy-able action values of `rows` observations with the online agent.
     pub fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) {
         let params = &self.params[..self.agent_len];
-        self.agent.infer(params, self.steps, obs, rows, &mut self.acting, q);
+        // The update's buffers: its fused online weights serve decisions at
+        // the same version, so each weight change is fused once.
+        self.agent.infer(params, self.steps, obs, rows, &mut self.buffers.agent, q);
     }
 
     /// One TD update on `sample`: double-Q targets through the target
