@@ -330,6 +330,17 @@ impl TrainConfig {
         }
     }
 
+    /// How the replay forms a sample's return: `n_step` rewards discounted by `gamma`.
+    pub fn returns(&self) -> crate::Returns {
+        crate::Returns { n_step: self.n_step, gamma: self.gamma }
+    }
+
+    /// Rewards the replay stores per transition for a team of `n_agents`:
+    /// each agent's with `agent_rewards`, else the team's one.
+    pub fn reward_width(&self, n_agents: usize) -> usize {
+        if self.agent_rewards { n_agents } else { 1 }
+    }
+
     /// Steps per return a TD target may span at most.
     pub const MAX_N_STEP: usize = 1000;
 }

@@ -268,6 +268,8 @@ impl ReplayBuffer {
                 rewards.copy_from_slice(&self.rewards[step * width..(step + 1) * width]);
                 out.discounts[b] = returns.gamma as f32;
             } else {
+                // γᵐ, as each column's sum leaves its running discount.
+                let mut bootstrap = 1f64;
                 for (column, total_out) in rewards.iter_mut().enumerate() {
                     let (mut total, mut discount) = (0f64, 1f64);
                     for k in step..step + m {
@@ -275,8 +277,9 @@ impl ReplayBuffer {
                         discount *= returns.gamma;
                     }
                     *total_out = total as f32;
+                    bootstrap = discount;
                 }
-                out.discounts[b] = (0..m).fold(1f64, |discount, _| discount * returns.gamma) as f32;
+                out.discounts[b] = bootstrap as f32;
             }
         }
     }

@@ -17,7 +17,7 @@ use crate::checkpoint::CheckpointTensors;
 use crate::config::LearnerConfig;
 use crate::learners::{self, Learner, NetworkShapes, NetworkSizes};
 use crate::policy::LearnedPolicy;
-use crate::replay::{ReplayBuffer, ReplayShape, Returns, Sample};
+use crate::replay::{ReplayBuffer, ReplayShape, Sample};
 use crate::stats::{StatsMean, UpdateStats};
 
 /// One finished training episode (a row of `metrics.csv`).
@@ -163,8 +163,8 @@ impl Trainer {
         let shapes = NetworkShapes::of(eval_env.obs_layout(), obs_len, state_len, n_agents);
         let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
         let (learner, sizes) = learners::build(&config, shapes, &mut init_rng)?;
-        let reward_width = if t.agent_rewards { n_agents } else { 1 };
-        let shape = ReplayShape { n_agents, obs_len, state_len, horizon, reward_width };
+        let shape =
+            ReplayShape { n_agents, obs_len, state_len, horizon, reward_width: t.reward_width(n_agents) };
         let replay = ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs);
         let buffers = batch.buffers();
         Ok(Trainer {
@@ -384,8 +384,7 @@ impl Trainer {
     /// One TD update on a replay batch; returns its statistics.
     pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
         let t = &self.config.train;
-        let returns = Returns { n_step: t.n_step, gamma: t.gamma };
-        self.replay.sample(t.batch_size, returns, &mut self.replay_rng, &mut self.sample);
+        self.replay.sample(t.batch_size, t.returns(), &mut self.replay_rng, &mut self.sample);
         let lr = t.lr_at(self.env_steps);
         let (update, env_steps) = (self.updates + 1, self.env_steps);
         let stats = self.learner.update(&self.sample, t, lr).map_err(|err| match err {
@@ -501,8 +500,7 @@ impl Trainer {
     pub(crate) fn both_paths(&mut self, seed: u64) -> Result<learners::PathComparison, LearnerError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let t = &self.config.train;
-        let returns = Returns { n_step: t.n_step, gamma: t.gamma };
-        self.replay.sample(t.batch_size, returns, &mut rng, &mut self.sample);
+        self.replay.sample(t.batch_size, t.returns(), &mut rng, &mut self.sample);
         let (obs_len, state_len, n_agents) =
             (self.batch.obs_len(), self.batch.state_len(), self.batch.n_agents());
         let shapes = NetworkShapes::of(self.eval_env.obs_layout(), obs_len, state_len, n_agents);

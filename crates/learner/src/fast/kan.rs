@@ -140,12 +140,12 @@ impl Part {
         self.runs.iter().map(|run| run.len()).sum()
     }
 
-    /// `x` (`rows × n_in`) at this part's columns into `out`.
-    fn gather(&self, x: &[f32], n_in: usize, out: &mut Vec<f32>) {
+    /// Every `every`-th row of `x` (`rows × n_in`) at this part's columns into `out`.
+    fn gather(&self, x: &[f32], n_in: usize, every: usize, out: &mut Vec<f32>) {
         out.clear();
-        for row in x.chunks_exact(n_in) {
+        for rows in x.chunks_exact(n_in * every) {
             for run in &self.runs {
-                out.extend_from_slice(&row[run.clone()]);
+                out.extend_from_slice(&rows[run.clone()]);
             }
         }
     }
@@ -787,7 +787,7 @@ fn unfuse_part(
 /// [`DISCRETE_VALUES`].
 fn split_inputs(split: &Split, n_in: usize, x: &[f32], rows: usize, inputs: &mut SplitInputs) {
     if let Some(part) = &split.own {
-        part.gather(x, n_in, &mut inputs.own);
+        part.gather(x, n_in, 1, &mut inputs.own);
     }
     if let Some(part) = &split.shared {
         let group = split.group;
@@ -797,16 +797,10 @@ fn split_inputs(split: &Split, n_in: usize, x: &[f32], rows: usize, inputs: &mut
                 rest.chunks_exact(n_in)
                     .all(|row| part.runs.iter().all(|run| same_bits(&row[run.clone()], &first[run.clone()])))
             });
-        inputs.shared.clear();
-        let step = if inputs.grouped { n_in * group } else { n_in };
-        for chunk in x.chunks_exact(step) {
-            for run in &part.runs {
-                inputs.shared.extend_from_slice(&chunk[run.clone()]);
-            }
-        }
+        part.gather(x, n_in, if inputs.grouped { group } else { 1 }, &mut inputs.shared);
     }
     if let Some(part) = &split.discrete {
-        part.gather(x, n_in, &mut inputs.discrete);
+        part.gather(x, n_in, 1, &mut inputs.discrete);
         inputs.codes.clear();
         inputs.codes.extend(inputs.discrete.iter().map(|&v| discrete_code(v)));
         inputs.coded = inputs.codes.iter().fold(0u8, |any, &code| any | u8::from(code == NOT_CODED)) == 0;
