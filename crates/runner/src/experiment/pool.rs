@@ -278,7 +278,7 @@ fn run_one(
             .arg(&out)
             .arg("--resume")
             .arg("--drop-final-replay");
-        for set in spec.budget.train_sets() {
+        for set in spec.budget.train_sets(algo) {
             cmd.arg("--set").arg(set);
         }
         if reward != RewardKind::default() {

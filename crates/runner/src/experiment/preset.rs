@@ -1,5 +1,8 @@
 //! The experiment presets and the training budget each gives a learner.
 
+use std::fmt;
+
+use mvpm_policy::LearnerAlgorithm;
 use serde::{Deserialize, Serialize};
 use strum::{Display, EnumString, IntoStaticStr, VariantNames};
 
@@ -79,16 +82,74 @@ pub struct Budget {
     pub eval_interval: u64,
     pub eval_episodes: u32,
     pub checkpoint_interval: u64,
-    /// Recipe keys (`table.key=value`) set for every learner beyond the
-    /// budget; empty: the learners' own defaults (the paper's recipe).
+    /// Recipe keys set beyond the budget, for every learner or for one;
+    /// empty: the learners' own defaults (the paper's recipe).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub recipe: Vec<String>,
+    pub recipe: Vec<RecipeKey>,
+}
+
+/// One recipe key of a preset: `table.key=value` for every learner, or
+/// `<learner>:table.key=value` for that learner only (a key such as
+/// `train.agent_rewards` that only IQL accepts). Written in
+/// `experiment.toml` as that one string, so a record shows what each
+/// learner was given.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
+pub struct RecipeKey {
+    /// The learner it is for; `None`: every learner.
+    pub learner: Option<LearnerAlgorithm>,
+    /// The `--set` argument, `table.key=value`.
+    pub set: String,
+}
+
+impl RecipeKey {
+    /// Whether `algo` trains with this key.
+    pub fn applies_to(&self, algo: LearnerAlgorithm) -> bool {
+        self.learner.is_none_or(|learner| learner == algo)
+    }
+}
+
+impl TryFrom<String> for RecipeKey {
+    type Error = String;
+
+    fn try_from(text: String) -> Result<Self, String> {
+        let (learner, set) = match text.split_once(':') {
+            Some((name, set)) => {
+                let learner = name.parse::<LearnerAlgorithm>().map_err(|_| {
+                    let names = <LearnerAlgorithm as VariantNames>::VARIANTS.join(", ");
+                    format!("recipe key `{text}`: `{name}` is not a learner (expected one of: {names})")
+                })?;
+                (Some(learner), set)
+            }
+            None => (None, text.as_str()),
+        };
+        match set.split_once('=') {
+            Some((key, _)) if key.contains('.') => Ok(RecipeKey { learner, set: set.to_string() }),
+            _ => Err(format!("recipe key `{text}` is not `[learner:]table.key=value`")),
+        }
+    }
+}
+
+impl From<RecipeKey> for String {
+    fn from(key: RecipeKey) -> String {
+        key.to_string()
+    }
+}
+
+impl fmt::Display for RecipeKey {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.learner {
+            Some(learner) => write!(f, "{}:{}", learner.name(), self.set),
+            None => f.write_str(&self.set),
+        }
+    }
 }
 
 impl Budget {
-    /// The `--set train.KEY=VALUE` arguments that give a `mvpm train` child
-    /// this budget (the command line is the boundary between the processes).
-    pub fn train_sets(&self) -> Vec<String> {
+    /// The `--set table.KEY=VALUE` arguments that give a `mvpm train` child
+    /// of `algo` this budget and recipe (the command line is the boundary
+    /// between the processes).
+    pub fn train_sets(&self, algo: LearnerAlgorithm) -> Vec<String> {
         let mut sets = vec![("env_steps", self.env_steps.to_string())];
         let optional = [
             ("n_envs", self.n_envs.map(|v| v.to_string())),
@@ -104,7 +165,7 @@ impl Budget {
         ]);
         let mut sets: Vec<String> =
             sets.into_iter().map(|(key, value)| format!("train.{key}={value}")).collect();
-        sets.extend(self.recipe.iter().cloned());
+        sets.extend(self.recipe.iter().filter(|key| key.applies_to(algo)).map(|key| key.set.clone()));
         sets
     }
 }
@@ -230,14 +291,18 @@ const STANDARD_EPSILON_ANNEAL: u64 = 20_000;
 /// The recipe `standard` and `long` train with: the levers that helped in
 /// the ablation (docs/ABLATIONS.md, map2 × 6 paper-fit, 3 seeds): the
 /// learning rate falling linearly to a tenth over the budget (+111 total
-/// reward for QMIX, every seed better). n-step returns, a doubled
+/// reward for QMIX, every seed better) and, for IQL, each agent's own
+/// reward (+388, every seed better). n-step returns, a doubled
 /// update-to-data ratio, Polyak targets, reward scaling and a wider MLP
 /// all did worse there.
-fn standard_recipe() -> Vec<String> {
-    STANDARD_RECIPE.iter().map(|s| s.to_string()).collect()
+fn standard_recipe() -> Vec<RecipeKey> {
+    STANDARD_RECIPE.iter().map(|s| RecipeKey::try_from(s.to_string()).expect("a recipe key")).collect()
 }
 
-const STANDARD_RECIPE: &[&str] = &["train.lr_finish=0.0001"];
+/// The learning rate falling linearly to a tenth (+111 for QMIX), and IQL's
+/// agents each learning from their own share of the reward (+388; the
+/// mixers learn from the team's by construction).
+const STANDARD_RECIPE: &[&str] = &["train.lr_finish=0.0001", "iql:train.agent_rewards=true"];
 
 #[cfg(test)]
 mod tests {
@@ -257,19 +322,42 @@ mod tests {
 
     #[test]
     fn budgets_become_train_sets() {
-        let sets = Preset::Quick.plan(1000).budget.train_sets();
+        use LearnerAlgorithm::{Iql, KanMix};
+        let sets = Preset::Quick.plan(1000).budget.train_sets(KanMix);
         assert_eq!(sets[0], "train.env_steps=160000");
         assert!(sets.contains(&"train.n_envs=8".to_string()));
         assert!(!sets.iter().any(|s| s.starts_with("train.learning_starts")));
         assert_eq!(Preset::Paper.plan(400).budget.env_steps, 10_000_000);
         assert!(Preset::Paper.plan(400).budget.recipe.is_empty(), "the paper's recipe is the defaults");
-        let standard = Preset::Standard.plan(1000).budget.train_sets();
-        for key in STANDARD_RECIPE {
-            assert!(standard.contains(&key.to_string()), "{key}");
+        let standard = Preset::Standard.plan(1000).budget;
+        let (kan_sets, iql_sets) = (standard.train_sets(KanMix), standard.train_sets(Iql));
+        for sets in [&kan_sets, &iql_sets] {
+            assert!(sets.contains(&"train.lr_finish=0.0001".to_string()));
         }
+        assert!(iql_sets.contains(&"train.agent_rewards=true".to_string()));
+        assert!(!kan_sets.iter().any(|s| s.contains("agent_rewards")), "only IQL takes its own reward");
         assert_eq!(
             Preset::Long.plan(1000).budget.env_steps,
             4 * Preset::Standard.plan(1000).budget.env_steps
         );
+    }
+
+    #[test]
+    fn recipe_keys_read_back_as_written() {
+        for text in STANDARD_RECIPE {
+            let key = RecipeKey::try_from(text.to_string()).unwrap();
+            assert_eq!(String::from(key), *text);
+        }
+        let budget = Preset::Standard.plan(1000).budget;
+        let written = toml::to_string(&budget).unwrap();
+        assert!(written.contains("\"iql:train.agent_rewards=true\""), "{written}");
+        assert_eq!(toml::from_str::<Budget>(&written).unwrap(), budget);
+        for bad in ["dqn:train.n_step=3", "train.n_step", "n_step=3", "qmix:"] {
+            let error = RecipeKey::try_from(bad.to_string()).unwrap_err();
+            assert!(error.contains(bad), "{error}");
+        }
+        let bad = written.replace("iql:", "dqn:");
+        let error = toml::from_str::<Budget>(&bad).unwrap_err().to_string();
+        assert!(error.contains("`dqn` is not a learner"), "{error}");
     }
 }
