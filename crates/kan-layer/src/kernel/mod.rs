@@ -420,7 +420,9 @@ impl KanKernel {
                 }
                 let (len, act, first, values, dyt) =
                     (c.len, &c.act[..], &c.first[..], &c.values[..], &out[..]);
-                if !simd::narrow_backward(g, n_in, padded, k1, nb, len, act, first, values, dyt, d_fused) {
+                if !simd::narrow_backward(
+                    g, n_in, padded, k1, nb, len, act, first, values, dyt, dy_block, d_fused,
+                ) {
                     let rows = padded;
                     multiversion(NarrowBackward {
                         g,

@@ -195,6 +195,97 @@ unsafe fn sub_strip<const NO: usize, const K1: usize>(
     }
 }
 
+/// The forward pass of a layer of at most 8 outputs with each row's outputs
+/// in one vector: row by row, an input adds its base activation's and its
+/// k + 1 nonzero bases' weight rows, and nothing else. Eight outputs fill a
+/// vector exactly, where the strips (rows in the lanes) would add every
+/// basis the strip touches, zeros included, after blending each from the
+/// compact values; on AVX2 that is about three times the work. The sums are
+/// the strips' own chains: the terms the strips add that are missing here
+/// are products with a zero feature (or with a pad row's zero weight), which
+/// leave a sum unchanged, so the bits are the same.
+///
+/// # Safety
+///
+/// AVX2 and FMA must be present; the slices must hold what
+/// `narrow_forward` checks, `g.n_out ≤ 8`, and `out` must be zero.
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+pub(super) unsafe fn forward_rows(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    // SAFETY: forwarded contract.
+    unsafe {
+        if k1 == 4 {
+            rows_of::<4>(g, n_in, rows, k1, len, fused, act, first, values, out)
+        } else {
+            rows_of::<0>(g, n_in, rows, k1, len, fused, act, first, values, out)
+        }
+    }
+}
+
+/// [`forward_rows`] with the order known (`K1` = k + 1; 0: `k1`'s).
+///
+/// # Safety
+///
+/// As [`forward_rows`].
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn rows_of<const K1: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    let k1 = if K1 > 0 { K1 } else { k1 };
+    let w = g.width;
+    // The weight row of basis 0; `first` ≥ −k, so a row's first basis row
+    // is ≥ 1 and its last ≤ the pad rows' end.
+    let row_of_basis_0 = g.basis_row(0) as isize;
+    let (act, first, values, fused, out) =
+        (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr(), out.as_mut_ptr());
+    // SAFETY: every offset stays within the slices (the caller's checks).
+    unsafe {
+        // Input by input, so that its weight rows (a few hundred bytes)
+        // stay in L1 and the compact features are read in order; each
+        // row's sum waits in `out` (zero on entry) between inputs.
+        for i in 0..n_in {
+            let block = fused.add(g.input(i));
+            let w0 = _mm256_loadu_ps(block);
+            let e0 = i * rows;
+            for r in 0..rows {
+                let e = e0 + r;
+                let y = out.add(r * w);
+                let mut sum = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), w0, _mm256_loadu_ps(y));
+                let f = *first.add(e);
+                if f != crate::layout::OFF_GRID {
+                    let weights = block.offset((row_of_basis_0 + f as isize) * w as isize);
+                    for m in 0..k1 {
+                        let value = _mm256_broadcast_ss(&*values.add(m * len + e));
+                        sum = _mm256_fmadd_ps(value, _mm256_loadu_ps(weights.add(m * w)), sum);
+                    }
+                }
+                _mm256_storeu_ps(y, sum);
+            }
+        }
+    }
+}
+
 /// # Safety
 ///
 /// AVX2 and FMA must be present; the slices must hold what
@@ -237,6 +328,83 @@ pub(super) unsafe fn backward(
         (n, _) if n <= 8 => go!(8, 2),
         (n, _) if n <= 12 => go!(12, 2),
         _ => go!(16, 2),
+    }
+}
+
+/// Weight rows (1 + G + 3k for an order-k spline) [`backward_rows`]
+/// keeps partial sums for; layers with more take the strips.
+pub(super) const MAX_ROWS_PER_INPUT: usize = 24;
+
+/// The weight gradient of a layer of at most 8 outputs with each row's
+/// output gradient in one vector: row by row, an input's base activation
+/// and its k + 1 nonzero bases each add feature · dy to a partial sum of
+/// the row's lane (its place in its strip), where the strips multiply every
+/// basis the strip touches, zeros included, after blending it. The partial
+/// sums are the strips' own, added over the strips in the same order and
+/// then over the lanes in the same order, so the bits are the same (what
+/// the strips add beyond this is products with zero).
+///
+/// # Safety
+///
+/// AVX2 and FMA must be present; the slices must hold what
+/// `narrow_backward` checks, `dy` `real_rows × n_out` floats (row-major),
+/// `real_rows ≤ rows`, `g.n_out ≤ 8` and `g.rows_per_input ≤`
+/// [`MAX_ROWS_PER_INPUT`].
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+pub(super) unsafe fn backward_rows(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    real_rows: usize,
+    k1: usize,
+    nb: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dy: &[f32],
+    d_fused: &mut [f32],
+) {
+    let (w, n_out, per_input) = (g.width, g.n_out, g.rows_per_input);
+    let strip = strip_rows(n_out, rows);
+    // One partial sum per lane and weight row, the pad rows included: a
+    // basis off either end of the grid lands there and is never read.
+    let mut partial = [_mm256_setzero_ps(); 32 * MAX_ROWS_PER_INPUT];
+    let row_of_basis_0 = g.basis_row(0) as isize;
+    let (act, first, values, dy) = (act.as_ptr(), first.as_ptr(), values.as_ptr(), dy.as_ptr());
+    // SAFETY: every offset stays within the slices and `partial` (the
+    // caller's checks; a row's weight rows lie within its input's).
+    unsafe {
+        let lane_ids = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+        let mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(n_out as i32), lane_ids);
+        for i in 0..n_in {
+            partial[..strip * per_input].fill(_mm256_setzero_ps());
+            let e0 = i * rows;
+            for r in 0..real_rows {
+                let e = e0 + r;
+                let d = _mm256_maskload_ps(dy.add(r * n_out), mask);
+                let lane = partial.as_mut_ptr().add((r % strip) * per_input);
+                *lane = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), d, *lane);
+                let f = *first.add(e);
+                if f != crate::layout::OFF_GRID {
+                    let sums = lane.offset(row_of_basis_0 + f as isize);
+                    for m in 0..k1 {
+                        let value = _mm256_broadcast_ss(&*values.add(m * len + e));
+                        *sums.add(m) = _mm256_fmadd_ps(value, d, *sums.add(m));
+                    }
+                }
+            }
+            let d_block = d_fused.as_mut_ptr().add(g.input(i));
+            for row in std::iter::once(0).chain((0..nb).map(|j| g.basis_row(j))) {
+                let mut sum = partial[row];
+                for lane in 1..strip {
+                    sum = _mm256_add_ps(sum, partial[lane * per_input + row]);
+                }
+                let at = d_block.add(row * w);
+                _mm256_storeu_ps(at, _mm256_add_ps(_mm256_loadu_ps(at), sum));
+            }
+        }
     }
 }
 

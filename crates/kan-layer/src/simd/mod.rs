@@ -155,6 +155,11 @@ pub(crate) fn narrow_forward(
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
         assert!(g.n_out <= 16 && g.width >= 16);
+        if g.n_out <= 8 {
+            // SAFETY: as below; at most 8 outputs (just checked).
+            unsafe { avx2::forward_rows(g, n_in, rows, k1, len, fused, act, first, values, out) };
+            return true;
+        }
         // SAFETY: AVX2 and FMA are present (checked by `isa`), and every
         // load and store stays within the slices (checked just above).
         unsafe { avx2::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
@@ -165,7 +170,9 @@ pub(crate) fn narrow_forward(
 }
 
 /// The narrow backward pass's weight gradient in intrinsics, like
-/// [`narrow_forward`]: `true` when it ran.
+/// [`narrow_forward`]: `true` when it ran. `dyt` is the block's output
+/// gradient output-major (`width × rows`, zero past the block's rows), `dy`
+/// the same row-major (`real rows × n_out`); each kernel reads its own.
 #[allow(clippy::too_many_arguments)]
 #[must_use]
 pub(crate) fn narrow_backward(
@@ -179,6 +186,7 @@ pub(crate) fn narrow_backward(
     first: &[i32],
     values: &[f32],
     dyt: &[f32],
+    dy: &[f32],
     d_fused: &mut [f32],
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
@@ -200,11 +208,20 @@ pub(crate) fn narrow_backward(
             lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
         );
         assert!(g.n_out <= 16 && g.width >= 16);
+        if g.n_out <= 8 && g.rows_per_input <= avx2::MAX_ROWS_PER_INPUT {
+            let real_rows = dy.len() / g.n_out;
+            assert!(dy.len() == real_rows * g.n_out && real_rows <= rows);
+            // SAFETY: as in `narrow_forward`; the shape and `dy` just checked.
+            unsafe {
+                avx2::backward_rows(g, n_in, rows, real_rows, k1, nb, len, act, first, values, dy, d_fused)
+            };
+            return true;
+        }
         // SAFETY: as in `narrow_forward`.
         unsafe { avx2::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
         return true;
     }
-    let _ = (g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused);
+    let _ = (g, n_in, rows, k1, nb, len, act, first, values, dyt, dy, d_fused);
     false
 }
 
