@@ -35,5 +35,5 @@ pub use config::{BaseActivation, KanConfig};
 pub use error::KanError;
 pub use features::{features, reference_features};
 pub use kan::{Kan, KanSnapshot, META_TENSOR};
-pub use kernel::{KanKernel, KanScratch};
+pub use kernel::{KanFeatures, KanKernel, KanScratch};
 pub use linear::{KanLinear, KanLinearSnapshot};

@@ -149,6 +149,20 @@ pub struct KanScratch {
     out: Vec<f32>,
 }
 
+/// The compact features of one input batch, kept by
+/// [`KanKernel::forward_keep`] so that [`KanKernel::backward_kept`] on the
+/// same batch needs neither the input nor a second pass over it (a first
+/// layer's backward, which wants no input gradient, needs nothing else of
+/// the input). Reused across calls, it stops allocating once it has held
+/// the largest batch.
+#[derive(Debug, Default, Clone)]
+pub struct KanFeatures {
+    /// One per block of [`BLOCK_ROWS`] rows.
+    blocks: Vec<CompactFeatures>,
+    rows: usize,
+    n_in: usize,
+}
+
 impl KanKernel {
     /// The kernels of a layer of `config` with `n_in` inputs, `n_out`
     /// outputs and knots `grid` ([in, G+2k+1] row-major, as the layer's
@@ -313,6 +327,34 @@ impl KanKernel {
     /// When a slice's length does not match the layer's shape, or the
     /// numbers of weights and outputs differ.
     pub fn forward_many(&self, x: &[f32], fused: &[&[f32]], ys: &mut [&mut [f32]], scratch: &mut KanScratch) {
+        self.forward_blocks(x, fused, ys, scratch, None);
+    }
+
+    /// [`forward_many`](Self::forward_many), keeping the features of `x` in
+    /// `kept` for [`backward_kept`](Self::backward_kept).
+    ///
+    /// # Panics
+    ///
+    /// As [`forward_many`](Self::forward_many).
+    pub fn forward_keep(
+        &self,
+        x: &[f32],
+        fused: &[&[f32]],
+        ys: &mut [&mut [f32]],
+        scratch: &mut KanScratch,
+        kept: &mut KanFeatures,
+    ) {
+        self.forward_blocks(x, fused, ys, scratch, Some(kept));
+    }
+
+    fn forward_blocks(
+        &self,
+        x: &[f32],
+        fused: &[&[f32]],
+        ys: &mut [&mut [f32]],
+        scratch: &mut KanScratch,
+        mut kept: Option<&mut KanFeatures>,
+    ) {
         let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
         let rows = x.len() / n_in;
         assert_eq!(fused.len(), ys.len(), "one output per fused weight");
@@ -321,12 +363,28 @@ impl KanKernel {
             assert!(y.len() == rows * n_out && f.len() == self.fused_len());
         }
         let k1 = self.knots.order + 1;
-        for start in (0..rows).step_by(BLOCK_ROWS) {
+        if let Some(kept) = kept.as_deref_mut() {
+            kept.blocks.resize_with(rows.div_ceil(BLOCK_ROWS), CompactFeatures::default);
+            (kept.rows, kept.n_in) = (rows, n_in);
+        }
+        for (block, start) in (0..rows).step_by(BLOCK_ROWS).enumerate() {
             let r = (rows - start).min(BLOCK_ROWS);
             let padded = self.padded_rows(r);
-            self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, false, scratch);
-            let KanScratch { compact, out, .. } = scratch;
-            let c = &*compact;
+            let x_block = &x[start * n_in..(start + r) * n_in];
+            // Kept features are computed in place: each kept buffer only
+            // ever holds its own block, so it stops growing.
+            let KanScratch { compact, out, xt } = scratch;
+            let compact = match kept.as_deref_mut() {
+                Some(kept) => {
+                    self.prepare_into(x_block, r, padded, false, xt, &mut kept.blocks[block]);
+                    &kept.blocks[block]
+                }
+                None => {
+                    self.prepare_into(x_block, r, padded, false, xt, compact);
+                    &*compact
+                }
+            };
+            let c = compact;
             for (fused, y) in fused.iter().zip(ys.iter_mut()) {
                 out.clear();
                 out.resize(padded * g.width, 0.0);
@@ -390,27 +448,71 @@ impl KanKernel {
         fused: &[f32],
         dy: &[f32],
         d_fused: &mut [f32],
-        mut dx: Option<&mut [f32]>,
+        dx: Option<&mut [f32]>,
         scratch: &mut KanScratch,
     ) {
+        let rows = x.len() / self.n_in();
+        assert!(x.len() == rows * self.n_in());
+        self.backward_blocks(Some(x), rows, fused, dy, d_fused, dx, scratch, None);
+    }
+
+    /// [`backward`](Self::backward) without the input gradient, on the
+    /// batch whose features `kept` holds ([`forward_keep`](Self::forward_keep)
+    /// of this kernel): **adds** dL/d fused to `d_fused`.
+    ///
+    /// # Panics
+    ///
+    /// When a slice's length does not match the layer's shape or `kept`'s
+    /// batch.
+    pub fn backward_kept(
+        &self,
+        kept: &KanFeatures,
+        fused: &[f32],
+        dy: &[f32],
+        d_fused: &mut [f32],
+        scratch: &mut KanScratch,
+    ) {
+        assert_eq!(kept.n_in, self.n_in(), "features kept by a layer of another width");
+        self.backward_blocks(None, kept.rows, fused, dy, d_fused, None, scratch, Some(kept));
+    }
+
+    /// The backward pass over blocks whose features come from `x` or, when
+    /// `x` is `None`, from `kept`.
+    #[allow(clippy::too_many_arguments)]
+    fn backward_blocks(
+        &self,
+        x: Option<&[f32]>,
+        rows: usize,
+        fused: &[f32],
+        dy: &[f32],
+        d_fused: &mut [f32],
+        mut dx: Option<&mut [f32]>,
+        scratch: &mut KanScratch,
+        kept: Option<&KanFeatures>,
+    ) {
         let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
-        let rows = x.len() / n_in;
-        assert!(x.len() == rows * n_in && dy.len() == rows * n_out);
+        assert_eq!(dy.len(), rows * n_out, "dy length");
         assert!(fused.len() == self.fused_len() && d_fused.len() == self.fused_len());
         if let Some(dx) = dx.as_deref() {
             assert_eq!(dx.len(), rows * n_in, "dx length");
         }
         let k1 = self.knots.order + 1;
         let nb = self.n_bases();
-        for start in (0..rows).step_by(BLOCK_ROWS) {
+        for (block, start) in (0..rows).step_by(BLOCK_ROWS).enumerate() {
             let r = (rows - start).min(BLOCK_ROWS);
             let padded = self.padded_rows(r);
-            self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, dx.is_some(), scratch);
+            if let Some(x) = x {
+                self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, dx.is_some(), scratch);
+            }
             let KanScratch { compact, out, xt } = scratch;
+            let compact = match (x, kept) {
+                (None, Some(kept)) => &kept.blocks[block],
+                _ => &*compact,
+            };
             let dy_block = &dy[start * n_out..(start + r) * n_out];
             out.clear();
             out.resize(padded * g.width, 0.0);
-            let c = &*compact;
+            let c = compact;
             if self.is_narrow() {
                 // dy output-major (`width × padded`), zero in the padding rows.
                 for (row, dy_row) in dy_block.chunks_exact(n_out).enumerate() {
@@ -564,8 +666,21 @@ impl KanKernel {
     /// Transposes a block of inputs into `scratch.xt` (`n_in × rows`, rows
     /// past `x`'s padded with zeros) and computes their compact features.
     fn prepare(&self, x: &[f32], x_rows: usize, rows: usize, derivs: bool, scratch: &mut KanScratch) {
-        let n_in = self.n_in();
         let KanScratch { xt, compact, .. } = scratch;
+        self.prepare_into(x, x_rows, rows, derivs, xt, compact);
+    }
+
+    /// [`prepare`](Self::prepare) into `compact`, through `xt`.
+    fn prepare_into(
+        &self,
+        x: &[f32],
+        x_rows: usize,
+        rows: usize,
+        derivs: bool,
+        xt: &mut Vec<f32>,
+        compact: &mut CompactFeatures,
+    ) {
+        let n_in = self.n_in();
         xt.clear();
         xt.resize(rows * n_in, 0.0);
         simd::transpose(x, x_rows, n_in, rows, xt);
@@ -716,6 +831,44 @@ mod tests {
                     "{isa} differs from {} on [{n_in}, {n_out}] x {rows} rows, order {order}",
                     isas[0]
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn kept_features_give_the_backward_of_the_input() {
+        // Several blocks, a short last one; then a smaller batch in the same buffers.
+        for (n_in, n_out, rows) in [(37, 7, 300), (5, 33, 130), (9, 7, 20)] {
+            let config = KanConfig::new();
+            let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+            let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
+            let nb = config.n_bases();
+            let value = |i: usize, salt: usize| (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0;
+            let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
+            let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
+            let mut fused = vec![0f32; kernel.fused_len()];
+            kernel.fuse(&base, &spline, None, &mut fused);
+            let (mut scratch, mut kept) = (KanScratch::default(), KanFeatures::default());
+            for rows in [rows, rows / 3 + 1] {
+                let x: Vec<f32> = (0..rows * n_in).map(|i| ((i * 13 % 41) as f32 - 20.0) / 16.0).collect();
+                let dy: Vec<f32> = (0..rows * n_out).map(|i| value(i, 11)).collect();
+                let (mut y, mut y_kept) = (vec![0f32; rows * n_out], vec![0f32; rows * n_out]);
+                kernel.forward(&x, &fused, &mut y, &mut scratch);
+                kernel.forward_keep(&x, &[&fused], &mut [&mut y_kept], &mut scratch, &mut kept);
+                assert_eq!(y, y_kept, "keeping changes no output");
+                // Another batch through the same scratch in between.
+                let other = vec![0.25f32; 3 * n_in];
+                kernel.forward(&other, &fused, &mut vec![0f32; 3 * n_out], &mut scratch);
+                let (mut d_input, mut d_kept) =
+                    (vec![0f32; kernel.fused_len()], vec![0f32; kernel.fused_len()]);
+                kernel.backward(&x, &fused, &dy, &mut d_input, None, &mut scratch);
+                kernel.backward_kept(&kept, &fused, &dy, &mut d_kept, &mut scratch);
+                let bits = |v: &[f32]| v.iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&d_input), bits(&d_kept), "[{n_in}, {n_out}] x {rows}");
+                // The kept features are still there for a second backward.
+                let mut again = vec![0f32; kernel.fused_len()];
+                kernel.backward_kept(&kept, &fused, &dy, &mut again, &mut scratch);
+                assert_eq!(bits(&again), bits(&d_kept));
             }
         }
     }

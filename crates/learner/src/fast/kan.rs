@@ -25,7 +25,7 @@
 use std::ops::Range;
 
 use candle_core::Tensor;
-use kan_layer::{KanConfig, KanKernel, KanScratch};
+use kan_layer::{KanConfig, KanFeatures, KanKernel, KanScratch};
 
 use super::layout::Layout;
 use crate::LearnerError;
@@ -191,6 +191,10 @@ struct SplitInputs {
     /// `discrete` as indices into [`DISCRETE_VALUES`], when every value is one.
     codes: Vec<u8>,
     coded: bool,
+    /// The own and shared parts' features, kept by a training forward for
+    /// the backward on the same batch.
+    own_features: KanFeatures,
+    shared_features: KanFeatures,
 }
 
 /// What a training forward keeps for the backward pass.
@@ -414,7 +418,8 @@ impl KanNet {
     }
 
     /// The first layer at `x` (`rows × in`) with each weight of `fused`
-    /// into the output of the same index (at most two).
+    /// into the output of the same index (at most two); with `keep`, the
+    /// kernel parts' features stay in `inputs` for [`backward`](Self::backward).
     #[allow(clippy::too_many_arguments)]
     fn first_layer(
         &self,
@@ -425,6 +430,7 @@ impl KanNet {
         kernel: &mut KanScratch,
         inputs: &mut SplitInputs,
         part_out: &mut [Vec<f32>; 2],
+        keep: bool,
     ) {
         let (n, first) = (fused.len(), &self.layers[0]);
         assert!(n <= 2 && ys.len() == n, "one output per weight, at most two");
@@ -451,12 +457,20 @@ impl KanNet {
         split_inputs(split, first.n_in, x, rows, inputs);
         // The kernels write their part into `part_out`, which is then added
         // to each row (to each of its group's rows for the shared part).
-        let mut add_part = |part: &Part, x: &[f32], part_rows: usize, w: [&[f32]; 2], per_row: usize| {
+        let mut add_part = |part: &Part,
+                            x: &[f32],
+                            part_rows: usize,
+                            w: [&[f32]; 2],
+                            per_row: usize,
+                            kept: Option<&mut KanFeatures>| {
             let [p0, p1] = &mut *part_out;
             p0.resize(part_rows * n_out, 0.0);
             p1.resize(part_rows * n_out, 0.0);
             let mut views: [&mut [f32]; 2] = [&mut p0[..], &mut p1[..]];
-            part.kernel.forward_many(x, &w[..n], &mut views[..n], kernel);
+            match kept {
+                Some(kept) => part.kernel.forward_keep(x, &w[..n], &mut views[..n], kernel, kept),
+                None => part.kernel.forward_many(x, &w[..n], &mut views[..n], kernel),
+            }
             for (y, out) in ys.iter_mut().zip([&*p0, &*p1]) {
                 for (rows_of_group, out_row) in
                     y.chunks_exact_mut(per_row * n_out).zip(out.chunks_exact(n_out))
@@ -470,16 +484,18 @@ impl KanNet {
             }
         };
         if let Some(part) = &split.own {
-            add_part(part, &inputs.own, rows, weights(|f| &f.layers[0]), 1);
+            let kept = keep.then_some(&mut inputs.own_features);
+            add_part(part, &inputs.own, rows, weights(|f| &f.layers[0]), 1, kept);
         }
         if let Some(part) = &split.shared {
             let (part_rows, per_row) =
                 if inputs.grouped { (rows / split.group, split.group) } else { (rows, 1) };
-            add_part(part, &inputs.shared, part_rows, weights(|f| &f.shared), per_row);
+            let kept = keep.then_some(&mut inputs.shared_features);
+            add_part(part, &inputs.shared, part_rows, weights(|f| &f.shared), per_row, kept);
         }
         if let Some(part) = &split.discrete {
             if !inputs.coded {
-                add_part(part, &inputs.discrete, rows, weights(|f| &f.discrete), 1);
+                add_part(part, &inputs.discrete, rows, weights(|f| &f.discrete), 1, None);
                 return;
             }
             let (width, padded) = (part.width(), padded_outputs(n_out));
@@ -505,9 +521,9 @@ impl KanNet {
         let mut first = std::mem::take(&mut buffers.pair[0]);
         let KanBuffers { kernel, split, part_out, .. } = buffers;
         if self.layers.len() == 1 {
-            self.first_layer(&[fused], x, rows, &mut [q], kernel, split, part_out);
+            self.first_layer(&[fused], x, rows, &mut [q], kernel, split, part_out, false);
         } else {
-            self.first_layer(&[fused], x, rows, &mut [&mut first], kernel, split, part_out);
+            self.first_layer(&[fused], x, rows, &mut [&mut first], kernel, split, part_out, false);
             self.infer_from(1, fused, &first, rows, buffers, q);
         }
         buffers.pair[0] = first;
@@ -562,7 +578,7 @@ impl KanNet {
     ) {
         let [mut a, mut b] = std::mem::take(&mut buffers.pair);
         let KanBuffers { kernel, split, part_out, .. } = buffers;
-        self.first_layer(&[online, target], x, rows, &mut [&mut a, &mut b], kernel, split, part_out);
+        self.first_layer(&[online, target], x, rows, &mut [&mut a, &mut b], kernel, split, part_out, false);
         if self.layers.len() == 1 {
             q_online.clone_from(&a);
             q_target.clone_from(&b);
@@ -585,7 +601,16 @@ impl KanNet {
         let n = self.layers.len();
         acts.outputs.resize_with(n, Vec::new);
         let KanBuffers { kernel, part_out, .. } = buffers;
-        self.first_layer(&[fused], x, rows, &mut [&mut acts.outputs[0]], kernel, &mut acts.split, part_out);
+        self.first_layer(
+            &[fused],
+            x,
+            rows,
+            &mut [&mut acts.outputs[0]],
+            kernel,
+            &mut acts.split,
+            part_out,
+            true,
+        );
         for (l, layer) in self.layers.iter().enumerate().skip(1) {
             let (before, after) = acts.outputs.split_at_mut(l);
             let out = &mut after[0];
@@ -656,7 +681,8 @@ impl KanNet {
     }
 
     /// The first layer's weight gradients given `buffers.dy` (its output
-    /// gradient) when it is split: the own part from every row, the shared
+    /// gradient) when it is split (the kernel parts from the features the
+    /// training forward kept): the own part from every row, the shared
     /// part from each group's summed output gradients (its features are the
     /// same on every row of the group), the discrete part from the output
     /// gradients summed per value and column.
@@ -677,7 +703,7 @@ impl KanNet {
         if let Some(part) = &split.own {
             d_fused.clear();
             d_fused.resize(part.kernel.fused_len(), 0.0);
-            part.kernel.backward(&inputs.own, &fused.layers[0], dy, d_fused, None, kernel);
+            part.kernel.backward_kept(&inputs.own_features, &fused.layers[0], dy, d_fused, kernel);
             unfuse_part(layer, part, params, d_fused, part_grads, grads);
         }
         if let Some(part) = &split.shared {
@@ -697,7 +723,7 @@ impl KanNet {
             }
             d_fused.clear();
             d_fused.resize(part.kernel.fused_len(), 0.0);
-            part.kernel.backward(&inputs.shared, &fused.shared, dy_shared, d_fused, None, kernel);
+            part.kernel.backward_kept(&inputs.shared_features, &fused.shared, dy_shared, d_fused, kernel);
             unfuse_part(layer, part, params, d_fused, part_grads, grads);
         }
         if let Some(part) = &split.discrete {
