@@ -835,19 +835,32 @@ mod tests {
         }
     }
 
+    /// Weights and inputs on a coarse lattice in [−1, 1].
+    fn small_value(i: usize, salt: usize) -> f32 {
+        (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0
+    }
+
+    /// A layer on uniform knots of spline order `order`, its base and
+    /// spline weights from [`small_value`], and their fused weight (written
+    /// over NaNs, so a fuse that misses an entry shows).
+    fn layer(n_in: usize, n_out: usize, order: usize) -> (KanKernel, Vec<f32>, Vec<f32>, Vec<f32>) {
+        let config = KanConfig::new().with_spline_order(order);
+        let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+        let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
+        let nb = config.n_bases();
+        let base: Vec<f32> = (0..n_out * n_in).map(|i| small_value(i, 3)).collect();
+        let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| small_value(i, 5)).collect();
+        let mut fused = vec![f32::NAN; kernel.fused_len()];
+        kernel.fuse(&base, &spline, None, &mut fused);
+        (kernel, base, spline, fused)
+    }
+
     #[test]
     fn kept_features_give_the_backward_of_the_input() {
         // Several blocks, a short last one; then a smaller batch in the same buffers.
         for (n_in, n_out, rows) in [(37, 7, 300), (5, 33, 130), (9, 7, 20)] {
-            let config = KanConfig::new();
-            let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
-            let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
-            let nb = config.n_bases();
-            let value = |i: usize, salt: usize| (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0;
-            let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
-            let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
-            let mut fused = vec![0f32; kernel.fused_len()];
-            kernel.fuse(&base, &spline, None, &mut fused);
+            let (kernel, _, _, fused) = layer(n_in, n_out, 3);
+            let value = small_value;
             let (mut scratch, mut kept) = (KanScratch::default(), KanFeatures::default());
             for rows in [rows, rows / 3 + 1] {
                 let x: Vec<f32> = (0..rows * n_in).map(|i| ((i * 13 % 41) as f32 - 20.0) / 16.0).collect();
@@ -878,15 +891,7 @@ mod tests {
         for (n_in, n_out, rows, order) in
             [(3, 2, 1, 3), (5, 7, 49, 3), (4, 33, 100, 2), (2, 1, 97, 1), (3, 17, 33, 4)]
         {
-            let config = KanConfig::new().with_spline_order(order);
-            let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
-            let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
-            let nb = config.n_bases();
-            let value = |i: usize, salt: usize| (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0;
-            let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
-            let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
-            let mut fused = vec![f32::NAN; kernel.fused_len()];
-            kernel.fuse(&base, &spline, None, &mut fused);
+            let (kernel, base, spline, fused) = layer(n_in, n_out, order);
             // Inputs sweep past both ends of the extended grid.
             let x: Vec<f32> = (0..rows * n_in).map(|i| ((i * 13 % 41) as f32 - 20.0) / 8.0).collect();
             let mut y = vec![f32::NAN; rows * n_out];
@@ -900,15 +905,8 @@ mod tests {
     #[test]
     fn edge_values_and_their_gradient_are_the_layer_at_one_value() {
         let (n_in, n_out) = (6, 7);
-        let config = KanConfig::new();
-        let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
-        let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
-        let nb = config.n_bases();
-        let value = |i: usize, salt: usize| (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0;
-        let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
-        let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
-        let mut fused = vec![0f32; kernel.fused_len()];
-        kernel.fuse(&base, &spline, None, &mut fused);
+        let (kernel, base, spline, fused) = layer(n_in, n_out, 3);
+        let (nb, value) = (kernel.n_bases(), small_value);
         let mut scratch = KanScratch::default();
         // Inside the grid, at a knot, and off it.
         for x in [0.0f32, 0.5, 1.0, -0.37, 3.0] {
