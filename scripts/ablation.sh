@@ -40,6 +40,9 @@ variants=(
   "iql-own-reward|iql|train.agent_rewards=true"
   "kan-paper|kan-mix|"
   "kan-width-14|kan-mix|agent.kan_width=14"
+  "kan-lr-linear|kan-mix|train.lr_finish=0.0001"
+  "kan-lr-cosine|kan-mix|train.lr_finish=0.0001 train.lr_schedule=cosine"
+  "kan-lr-1e-5|kan-mix|train.lr_finish=0.00001"
 )
 # Every run: the quick preset's batch, replay and evaluation, scaled to the budget.
 # A variant's own setting of one of these keys replaces it.
