@@ -163,6 +163,15 @@ pub struct KanFeatures {
     n_in: usize,
 }
 
+/// Where a backward pass's compact features come from.
+#[derive(Clone, Copy)]
+enum FeaturesOf<'a> {
+    /// Computed block by block from the input (`rows × in`).
+    Input(&'a [f32]),
+    /// Kept by [`KanKernel::forward_keep`].
+    Kept(&'a KanFeatures),
+}
+
 impl KanKernel {
     /// The kernels of a layer of `config` with `n_in` inputs, `n_out`
     /// outputs and knots `grid` ([in, G+2k+1] row-major, as the layer's
@@ -374,7 +383,7 @@ impl KanKernel {
             // Kept features are computed in place: each kept buffer only
             // ever holds its own block, so it stops growing.
             let KanScratch { compact, out, xt } = scratch;
-            let compact = match kept.as_deref_mut() {
+            let c = match kept.as_deref_mut() {
                 Some(kept) => {
                     self.prepare_into(x_block, r, padded, false, xt, &mut kept.blocks[block]);
                     &kept.blocks[block]
@@ -384,7 +393,6 @@ impl KanKernel {
                     &*compact
                 }
             };
-            let c = compact;
             for (fused, y) in fused.iter().zip(ys.iter_mut()) {
                 out.clear();
                 out.resize(padded * g.width, 0.0);
@@ -453,7 +461,7 @@ impl KanKernel {
     ) {
         let rows = x.len() / self.n_in();
         assert!(x.len() == rows * self.n_in());
-        self.backward_blocks(Some(x), rows, fused, dy, d_fused, dx, scratch, None);
+        self.backward_blocks(FeaturesOf::Input(x), rows, fused, dy, d_fused, dx, scratch);
     }
 
     /// [`backward`](Self::backward) without the input gradient, on the
@@ -473,22 +481,20 @@ impl KanKernel {
         scratch: &mut KanScratch,
     ) {
         assert_eq!(kept.n_in, self.n_in(), "features kept by a layer of another width");
-        self.backward_blocks(None, kept.rows, fused, dy, d_fused, None, scratch, Some(kept));
+        self.backward_blocks(FeaturesOf::Kept(kept), kept.rows, fused, dy, d_fused, None, scratch);
     }
 
-    /// The backward pass over blocks whose features come from `x` or, when
-    /// `x` is `None`, from `kept`.
+    /// The backward pass over blocks whose features come from `features`.
     #[allow(clippy::too_many_arguments)]
     fn backward_blocks(
         &self,
-        x: Option<&[f32]>,
+        features: FeaturesOf<'_>,
         rows: usize,
         fused: &[f32],
         dy: &[f32],
         d_fused: &mut [f32],
         mut dx: Option<&mut [f32]>,
         scratch: &mut KanScratch,
-        kept: Option<&KanFeatures>,
     ) {
         let (n_in, n_out, g) = (self.n_in(), self.n_out, self.geometry());
         assert_eq!(dy.len(), rows * n_out, "dy length");
@@ -501,18 +507,17 @@ impl KanKernel {
         for (block, start) in (0..rows).step_by(BLOCK_ROWS).enumerate() {
             let r = (rows - start).min(BLOCK_ROWS);
             let padded = self.padded_rows(r);
-            if let Some(x) = x {
+            if let FeaturesOf::Input(x) = features {
                 self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, dx.is_some(), scratch);
             }
             let KanScratch { compact, out, xt } = scratch;
-            let compact = match (x, kept) {
-                (None, Some(kept)) => &kept.blocks[block],
-                _ => &*compact,
+            let c = match features {
+                FeaturesOf::Input(_) => &*compact,
+                FeaturesOf::Kept(kept) => &kept.blocks[block],
             };
             let dy_block = &dy[start * n_out..(start + r) * n_out];
             out.clear();
             out.resize(padded * g.width, 0.0);
-            let c = compact;
             if self.is_narrow() {
                 // dy output-major (`width × padded`), zero in the padding rows.
                 for (row, dy_row) in dy_block.chunks_exact(n_out).enumerate() {
