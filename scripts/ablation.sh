@@ -36,6 +36,7 @@ variants=(
   "reward-0.1|qmix|train.reward_scale=0.1"
   "eps-15k|qmix|train.epsilon_anneal_steps=15000"
   "mlp-112|qmix|agent.hidden=[112,112]"
+  "per|qmix|train.priority_alpha=0.6"
   "iql-paper|iql|"
   "iql-own-reward|iql|train.agent_rewards=true"
   "kan-paper|kan-mix|"
@@ -43,6 +44,7 @@ variants=(
   "kan-lr-linear|kan-mix|train.lr_finish=0.0001"
   "kan-lr-cosine|kan-mix|train.lr_finish=0.0001 train.lr_schedule=cosine"
   "kan-lr-1e-5|kan-mix|train.lr_finish=0.00001"
+  "kan-per|kan-mix|train.priority_alpha=0.6"
 )
 # Every run: the quick preset's batch, replay and evaluation, scaled to the budget.
 # A variant's own setting of one of these keys replaces it.

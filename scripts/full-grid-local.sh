@@ -9,7 +9,11 @@
 # cell, profile, seconds, exit status, and `resumed` where it had started in
 # an earlier sitting).
 #
-#   scripts/full-grid-local.sh [--maps map1,map2,map3] [--agents 3,6,9] [--profiles spec,paper-fit] [--preset standard]
+#   scripts/full-grid-local.sh [--maps map1,map2,map3] [--agents 3,6,9] [--profiles spec,paper-fit] [--preset standard] [--mvpm PATH]
+#
+# Without --mvpm it builds the release runner once and copies it to
+# runs/bin/mvpm; with --mvpm it runs that binary and builds nothing (a grid
+# spread over sittings stays on one binary while the sources change).
 #
 # One cell by hand is one command, e.g.
 #   cargo xtask experiment map2 --agents 6 --seeds 3 --ablation --profile paper-fit
@@ -21,12 +25,14 @@ maps=map2,map1,map3
 agents=6,3,9
 profiles=spec,paper-fit
 preset=quick
+mvpm=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --maps) maps=$2; shift 2 ;;
     --agents) agents=$2; shift 2 ;;
     --profiles) profiles=$2; shift 2 ;;
     --preset) preset=$2; shift 2 ;;
+    --mvpm) mvpm=$2; shift 2 ;;
     *) echo "full-grid-local: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -37,19 +43,23 @@ times=runs/grid-times.csv
 [ -f "$times" ] || echo "cell,profile,seconds,status" > "$times"
 # One binary for the whole grid, so editing the sources while it runs
 # changes nothing (cargo xtask would rebuild before every cell).
-cargo build --release -p runner --bin mvpm
-cp target/release/mvpm runs/bin/mvpm
+if [ -z "$mvpm" ]; then
+  cargo build --release -p runner --bin mvpm
+  cp target/release/mvpm runs/bin/mvpm
+  mvpm=runs/bin/mvpm
+fi
+[ -x "$mvpm" ] || { echo "full-grid-local: $mvpm is not an executable" >&2; exit 2; }
 for map in ${maps//,/ }; do
   for n in ${agents//,/ }; do
     for profile in ${profiles//,/ }; do
-      dir=$(spec_field dir runs/bin/mvpm "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" --preset "$preset")
+      dir=$(spec_field dir "$mvpm" "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" --preset "$preset")
       # A cell that had checkpoints already is resumed: its seconds are only
       # this sitting's share.
       resumed=""
       if compgen -G "$dir/train/*/checkpoints" > /dev/null; then resumed=resumed; fi
       start=$(date +%s)
       status=0
-      runs/bin/mvpm experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" --preset "$preset" || status=$?
+      "$mvpm" experiment "$map" --agents "$n" --seeds 3 --ablation --profile "$profile" --preset "$preset" || status=$?
       echo "$map-a$n,$profile,$(( $(date +%s) - start )),$status,$resumed" >> "$times"
     done
   done

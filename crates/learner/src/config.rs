@@ -139,6 +139,12 @@ impl LearnerConfig {
         {
             return bad("train.lr_finish must be positive");
         }
+        if !(0.0..=1.0).contains(&t.priority_alpha) {
+            return bad("train.priority_alpha must be in [0, 1] (0: uniform replay)");
+        }
+        if !(0.0..=1.0).contains(&t.priority_beta) {
+            return bad("train.priority_beta must be in [0, 1]");
+        }
         if t.agent_rewards && self.algo != LearnerAlgorithm::Iql {
             return bad("train.agent_rewards applies to IQL only (a mixer learns from the team reward)");
         }
@@ -251,6 +257,24 @@ pub struct TrainConfig {
     /// (the cells it newly sees) instead of the team's whole reward.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub agent_rewards: bool,
+    /// Prioritised replay's exponent α: transitions are drawn with
+    /// probability ∝ (|TD error| + 10⁻⁶)^α. 0, the paper's recipe: uniform
+    /// draws.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub priority_alpha: f64,
+    /// Prioritised replay's importance-sampling exponent β at the start of
+    /// training; it rises linearly to 1 over `env_steps` (Schaul et al.).
+    /// Unused with uniform draws.
+    #[serde(skip_serializing_if = "is_default_beta")]
+    pub priority_beta: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+fn is_default_beta(x: &f64) -> bool {
+    *x == TrainConfig::DEFAULT_PRIORITY_BETA
 }
 
 fn is_one(x: &f64) -> bool {
@@ -304,6 +328,8 @@ impl Default for TrainConfig {
             lr_finish: None,
             lr_schedule: LrSchedule::Linear,
             agent_rewards: false,
+            priority_alpha: 0.0,
+            priority_beta: TrainConfig::DEFAULT_PRIORITY_BETA,
         }
     }
 }
@@ -343,6 +369,21 @@ impl TrainConfig {
 
     /// Steps per return a TD target may span at most.
     pub const MAX_N_STEP: usize = 1000;
+
+    /// β at the start of training (Schaul et al.'s 0.4).
+    pub const DEFAULT_PRIORITY_BETA: f64 = 0.4;
+
+    /// Whether the replay draws by priority.
+    pub fn is_prioritised(&self) -> bool {
+        self.priority_alpha > 0.0
+    }
+
+    /// The importance-sampling exponent after `env_steps` steps: from
+    /// `priority_beta` up to 1 at the end of the budget.
+    pub fn priority_beta_at(&self, env_steps: u64) -> f64 {
+        let frac = (env_steps as f64 / self.env_steps.max(1) as f64).min(1.0);
+        self.priority_beta + (1.0 - self.priority_beta) * frac
+    }
 }
 
 /// Which agent network.
@@ -415,6 +456,26 @@ mod tests {
         config.train.lr_finish = None;
         config.train.n_step = 0;
         assert!(config.validate().unwrap_err().to_string().contains("train.n_step must be in 1..=1000"));
+    }
+
+    #[test]
+    fn priorities_are_off_by_default_and_beta_rises_to_one() {
+        let t = TrainConfig { env_steps: 100, ..TrainConfig::default() };
+        assert!(!t.is_prioritised());
+        // The paper's recipe writes no priority keys, so its configs read back unchanged.
+        let written = toml::to_string(&t).unwrap();
+        assert!(!written.contains("priority"), "{written}");
+        let t = TrainConfig { priority_alpha: 0.6, ..t };
+        assert!(t.is_prioritised() && toml::to_string(&t).unwrap().contains("priority_alpha = 0.6"));
+        assert_eq!(t.priority_beta_at(0), 0.4);
+        assert!((t.priority_beta_at(50) - 0.7).abs() < 1e-15);
+        assert_eq!((t.priority_beta_at(100), t.priority_beta_at(1000)), (1.0, 1.0));
+        let mut config = LearnerConfig::new(LearnerAlgorithm::KanMix);
+        config.train.priority_alpha = 1.5;
+        assert!(config.validate().unwrap_err().to_string().contains("train.priority_alpha"));
+        config.train.priority_alpha = 0.6;
+        config.train.priority_beta = -0.1;
+        assert!(config.validate().unwrap_err().to_string().contains("train.priority_beta"));
     }
 
     #[test]

@@ -15,6 +15,15 @@
 //!
 //! (plus one extra observation, state and mask per episode): 4,916 bytes
 //! for 6 agents on map2 (L = 369, S = 212).
+//!
+//! Sampling is uniform over the stored transitions (the paper's recipe), or
+//! proportional to priorities (Schaul et al., "Prioritized Experience
+//! Replay", 2016) in a buffer built by [`ReplayBuffer::prioritised`]: a
+//! transition is drawn with probability pᵢ^α / Σ p^α, where pᵢ is its last
+//! absolute TD error (new transitions enter at the largest priority seen),
+//! and the sample carries the importance weights (N·P(i))^−β / maxⱼ of the
+//! batch that undo the bias. The priorities live in a sum tree of f64,
+//! 16 bytes per transition of capacity, rounded up to a power of two.
 
 use std::io::{Read, Write};
 
@@ -72,6 +81,12 @@ pub struct Sample {
     /// `batch` discounts of the bootstrap: γᵐ, m the steps the sample spans
     /// (γ with 1-step returns).
     pub discounts: Vec<f32>,
+    /// `batch` importance weights of a prioritised draw (at most 1); empty
+    /// for a uniform one, whose transitions all weigh 1.
+    pub weights: Vec<f32>,
+    /// Where each drawn transition is stored, for
+    /// [`ReplayBuffer::update_priorities`] (filled by prioritised draws only).
+    pub indices: Vec<u32>,
 }
 
 /// How a sample's return is formed: `n_step` rewards discounted by `gamma`,
@@ -107,9 +122,86 @@ pub struct ReplayBuffer {
     /// Slots ever used (a prefix of the ring).
     used_slots: usize,
     next_slot: usize,
+    /// The sum tree of a prioritised buffer.
+    priorities: Option<Priorities>,
 }
 
 const MAGIC: &[u8; 8] = b"MVPMRPL1";
+/// Tags the priorities a prioritised buffer writes after the transitions.
+const PRIORITY_MAGIC: &[u8; 8] = b"MVPMPRI1";
+
+/// The priorities of a prioritised buffer: a binary sum tree whose leaves,
+/// one per transition (slot · horizon + t), hold pᵢ^α, 0 where nothing is
+/// stored, so a draw never lands on an empty place.
+#[derive(Debug, Clone)]
+struct Priorities {
+    alpha: f64,
+    /// Leaves: a power of two at least the transitions the ring holds.
+    n_leaves: usize,
+    /// `2 · n_leaves` nodes; node k's children are 2k and 2k + 1, the root is 1.
+    tree: Vec<f64>,
+    /// The largest priority (before α) any transition was given, which new
+    /// transitions enter at so each is replayed at least once soon.
+    max_priority: f64,
+}
+
+impl Priorities {
+    /// Added to every |TD error| so no stored transition becomes undrawable.
+    const FLOOR: f64 = 1e-6;
+
+    fn new(alpha: f64, transitions: usize) -> Priorities {
+        let n_leaves = transitions.max(1).next_power_of_two();
+        Priorities { alpha, n_leaves, tree: vec![0.0; 2 * n_leaves], max_priority: 1.0 }
+    }
+
+    fn bytes_for(transitions: usize) -> u128 {
+        2 * transitions.max(1).next_power_of_two() as u128 * 8
+    }
+
+    fn total(&self) -> f64 {
+        self.tree[1]
+    }
+
+    fn leaf(&self, index: usize) -> f64 {
+        self.tree[self.n_leaves + index]
+    }
+
+    /// Sets leaf `index` to `value` (already raised to α) and its ancestors
+    /// to the sums of their children, recomputed rather than adjusted so no
+    /// rounding drift builds up over millions of updates.
+    fn set(&mut self, index: usize, value: f64) {
+        let mut node = self.n_leaves + index;
+        self.tree[node] = value;
+        while node > 1 {
+            node /= 2;
+            self.tree[node] = self.tree[2 * node] + self.tree[2 * node + 1];
+        }
+    }
+
+    /// Gives leaf `index` the priority of a TD error of `td_abs`.
+    fn set_td_error(&mut self, index: usize, td_abs: f64) {
+        let priority = td_abs + Self::FLOOR;
+        self.max_priority = self.max_priority.max(priority);
+        self.set(index, priority.powf(self.alpha));
+    }
+
+    /// The leaf where the running sum of leaves passes `mass` (in
+    /// [0, total)): a child holding nothing is never entered, so rounding at
+    /// a boundary cannot pick an empty place.
+    fn find(&self, mut mass: f64) -> usize {
+        let mut node = 1;
+        while node < self.n_leaves {
+            let (left, right) = (self.tree[2 * node], self.tree[2 * node + 1]);
+            if (mass < left || right <= 0.0) && left > 0.0 {
+                node *= 2;
+            } else {
+                mass -= left;
+                node = 2 * node + 1;
+            }
+        }
+        node - self.n_leaves
+    }
+}
 
 impl ReplayBuffer {
     /// Room for `capacity` transitions, rounded up to whole episodes and to at
@@ -128,7 +220,22 @@ impl ReplayBuffer {
             lens: vec![0; n_slots],
             used_slots: 0,
             next_slot: 0,
+            priorities: None,
         }
+    }
+
+    /// Like [`new`](Self::new), drawing transitions in proportion to their
+    /// priorities raised to `alpha` (see the module docs); `alpha` 0 draws
+    /// uniformly through the tree.
+    pub fn prioritised(shape: ReplayShape, capacity: usize, min_slots: usize, alpha: f64) -> ReplayBuffer {
+        let mut buffer = ReplayBuffer::new(shape, capacity, min_slots);
+        buffer.priorities = Some(Priorities::new(alpha, buffer.n_slots * shape.horizon));
+        buffer
+    }
+
+    /// Whether draws follow priorities.
+    pub fn is_prioritised(&self) -> bool {
+        self.priorities.is_some()
     }
 
     fn slots_for(capacity: usize, horizon: usize, min_slots: usize) -> usize {
@@ -141,14 +248,16 @@ impl ReplayBuffer {
         Self::slots_for(capacity, horizon, min_slots).saturating_mul(horizon)
     }
 
-    /// Bytes a buffer built with these arguments allocates, without building it.
-    pub fn bytes_for(shape: ReplayShape, capacity: usize, min_slots: usize) -> u128 {
-        let slots = Self::slots_for(capacity, shape.horizon, min_slots) as u128;
+    /// Bytes a buffer built with these arguments allocates, without
+    /// building it (`prioritised`: with its sum tree).
+    pub fn bytes_for(shape: ReplayShape, capacity: usize, min_slots: usize, prioritised: bool) -> u128 {
+        let slots = Self::slots_for(capacity, shape.horizon, min_slots);
         let steps = shape.horizon as u128 + 1;
         let per_step = 2 * (shape.n_agents * shape.obs_len + shape.state_len) as u128
             + (shape.n_agents * N_ACTIONS) as u128;
         let per_transition = shape.n_agents as u128 + 4 * shape.reward_width as u128;
-        slots * (steps * per_step + shape.horizon as u128 * per_transition + 4)
+        let tree = if prioritised { Priorities::bytes_for(slots.saturating_mul(shape.horizon)) } else { 0 };
+        slots as u128 * (steps * per_step + shape.horizon as u128 * per_transition + 4) + tree
     }
 
     /// The shape of its transitions.
@@ -178,6 +287,7 @@ impl ReplayBuffer {
             + self.avail.len()
             + self.actions.len()
             + self.rewards.len() * 4
+            + self.priorities.as_ref().map_or(0, |p| p.tree.len() * 8)
     }
 
     /// Claims the next slot of the ring for a new episode, overwriting the oldest.
@@ -185,6 +295,12 @@ impl ReplayBuffer {
         let slot = self.next_slot;
         self.next_slot = (self.next_slot + 1) % self.n_slots;
         self.used_slots = self.used_slots.max(slot + 1);
+        if let Some(priorities) = &mut self.priorities {
+            // The overwritten episode's transitions can no longer be drawn.
+            for t in 0..self.lens[slot] as usize {
+                priorities.set(slot * self.shape.horizon + t, 0.0);
+            }
+        }
         self.lens[slot] = 0;
         slot
     }
@@ -209,12 +325,38 @@ impl ReplayBuffer {
         self.actions[at * s.n_agents..(at + 1) * s.n_agents].copy_from_slice(actions);
         self.rewards[at * s.reward_width..(at + 1) * s.reward_width].copy_from_slice(rewards);
         self.lens[slot] = self.lens[slot].max(t as u32 + 1);
+        if let Some(priorities) = &mut self.priorities {
+            let value = priorities.max_priority.powf(priorities.alpha);
+            priorities.set(at, value);
+        }
     }
 
-    /// `batch` transitions drawn uniformly (with replacement) into `out`,
-    /// with returns as `returns` says. The draws do not depend on `returns`:
-    /// the same generator picks the same transitions for every n.
-    pub fn sample(&self, batch: usize, returns: Returns, rng: &mut impl Rng, out: &mut Sample) {
+    /// Gives the transitions of the last prioritised draw (`sample.indices`)
+    /// the priorities of their new absolute TD errors `td_abs` (one per
+    /// transition). Nothing happens for a uniform buffer.
+    pub fn update_priorities(&mut self, indices: &[u32], td_abs: &[f32]) {
+        let Some(priorities) = &mut self.priorities else { return };
+        for (&index, &td) in indices.iter().zip(td_abs) {
+            // Only stored transitions carry a priority.
+            if priorities.leaf(index as usize) > 0.0 {
+                priorities.set_td_error(index as usize, f64::from(td));
+            }
+        }
+    }
+
+    /// `batch` transitions drawn (with replacement) into `out`, uniformly or,
+    /// in a prioritised buffer, by priority with importance weights of
+    /// exponent `importance_beta` (ignored by a uniform buffer); returns as
+    /// `returns` says. The draws do not depend on `returns`: the same
+    /// generator picks the same transitions for every n.
+    pub fn sample(
+        &self,
+        batch: usize,
+        returns: Returns,
+        importance_beta: f64,
+        rng: &mut impl Rng,
+        out: &mut Sample,
+    ) {
         let s = self.shape;
         let obs_len = s.n_agents * s.obs_len;
         let avail_len = s.n_agents * N_ACTIONS;
@@ -227,17 +369,33 @@ impl ReplayBuffer {
         let width = s.reward_width;
         out.rewards.resize(batch * width, 0.0);
         out.discounts.resize(batch, returns.gamma as f32);
+        out.weights.clear();
+        out.indices.clear();
         if self.is_empty() {
             return;
         }
+        let stored = self.len() as f64;
         for b in 0..batch {
-            // Slots are equally long once full; rejecting steps a slot has not
-            // reached yet keeps the draw uniform over transitions.
-            let (slot, t) = loop {
-                let slot = rng.random_range(0..self.used_slots);
-                let t = rng.random_range(0..s.horizon);
-                if t < self.lens[slot] as usize {
-                    break (slot, t);
+            let (slot, t) = match &self.priorities {
+                None => loop {
+                    // Slots are equally long once full; rejecting steps a slot
+                    // has not reached yet keeps the draw uniform over transitions.
+                    let slot = rng.random_range(0..self.used_slots);
+                    let t = rng.random_range(0..s.horizon);
+                    if t < self.lens[slot] as usize {
+                        break (slot, t);
+                    }
+                },
+                Some(priorities) => {
+                    // Stratified: one draw from each of `batch` equal shares of
+                    // the total priority, as Schaul et al. do.
+                    let total = priorities.total();
+                    let mass = (b as f64 + rng.random::<f64>()) * total / batch as f64;
+                    let index = priorities.find(mass.min(total));
+                    let probability = priorities.leaf(index) / total;
+                    out.weights.push((stored * probability).powf(-importance_beta) as f32);
+                    out.indices.push(index as u32);
+                    (index / s.horizon, index % s.horizon)
                 }
             };
             // The bootstrap lies m steps on: n, or fewer where the slot's
@@ -282,6 +440,13 @@ impl ReplayBuffer {
                 out.discounts[b] = bootstrap as f32;
             }
         }
+        // Weights relative to the batch's largest, so they only ever shrink a step.
+        let largest = out.weights.iter().copied().fold(0f32, f32::max);
+        if largest > 0.0 {
+            for w in &mut out.weights {
+                *w /= largest;
+            }
+        }
     }
 
     /// Writes the used part of the buffer (for a checkpoint).
@@ -313,6 +478,16 @@ impl ReplayBuffer {
         w.write_all(&rewards)?;
         for l in &self.lens {
             w.write_all(&l.to_le_bytes())?;
+        }
+        if let Some(priorities) = &self.priorities {
+            // The leaves of the used slots; the sums are rebuilt on reading.
+            w.write_all(PRIORITY_MAGIC)?;
+            w.write_all(&priorities.max_priority.to_le_bytes())?;
+            let mut bytes = Vec::with_capacity(used * s.horizon * 8);
+            for index in 0..used * s.horizon {
+                bytes.extend_from_slice(&priorities.leaf(index).to_le_bytes());
+            }
+            w.write_all(&bytes)?;
         }
         Ok(())
     }
@@ -378,6 +553,37 @@ impl ReplayBuffer {
         {
             return Err(bad(format!("action {a} is not one of the {N_ACTIONS}")));
         }
+        if let Some(priorities) = &mut self.priorities {
+            let mut magic = [0u8; 8];
+            r.read_exact(&mut magic)
+                .map_err(|_| bad("this run draws by priority but the buffer holds no priorities".into()))?;
+            if &magic != PRIORITY_MAGIC {
+                return Err(bad("the priorities are not tagged as priorities".into()));
+            }
+            let mut b = [0u8; 8];
+            r.read_exact(&mut b)?;
+            let max_priority = f64::from_le_bytes(b);
+            if !(max_priority.is_finite() && max_priority > 0.0) {
+                return Err(bad(format!("largest priority {max_priority} is not positive")));
+            }
+            let mut bytes = vec![0u8; used * s.horizon * 8];
+            r.read_exact(&mut bytes)?;
+            let mut fresh = Priorities::new(priorities.alpha, priorities.n_leaves);
+            fresh.max_priority = max_priority;
+            for (index, b) in bytes.chunks_exact(8).enumerate() {
+                let value = f64::from_le_bytes(b.try_into().expect("8 bytes"));
+                // Stored transitions need a positive priority, empty places 0.
+                let stored = index % s.horizon < self.lens[index / s.horizon] as usize;
+                if !value.is_finite() || value < 0.0 || stored != (value > 0.0) {
+                    return Err(bad(format!("priority {value} of transition {index} is out of place")));
+                }
+                fresh.tree[fresh.n_leaves + index] = value;
+            }
+            for node in (1..fresh.n_leaves).rev() {
+                fresh.tree[node] = fresh.tree[2 * node] + fresh.tree[2 * node + 1];
+            }
+            *priorities = fresh;
+        }
         let mut rest = [0u8; 1];
         if r.read(&mut rest)? != 0 {
             return Err(bad("trailing bytes after the buffer".into()));
@@ -398,8 +604,12 @@ mod tests {
     }
 
     fn filled() -> ReplayBuffer {
+        fill(ReplayBuffer::new(shape(), 8, 1))
+    }
+
+    /// Three episodes into `buffer`'s two slots (the third overwrites the first).
+    fn fill(mut buffer: ReplayBuffer) -> ReplayBuffer {
         let s = shape();
-        let mut buffer = ReplayBuffer::new(s, 8, 1);
         for episode in 0..3 {
             let slot = buffer.begin_episode();
             for t in 0..=s.horizon {
@@ -423,7 +633,7 @@ mod tests {
         assert_eq!(buffer.len(), 8);
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
         let mut sample = Sample::default();
-        buffer.sample(64, Returns::one_step(0.99), &mut rng, &mut sample);
+        buffer.sample(64, Returns::one_step(0.99), 1.0, &mut rng, &mut sample);
         for b in 0..64 {
             // Episode 0 was overwritten by episode 2.
             let v = sample.rewards[b];
@@ -443,8 +653,14 @@ mod tests {
         let buffer = filled();
         let (mut one, mut three) = (Sample::default(), Sample::default());
         let returns = Returns { n_step: 3, gamma: 0.5 };
-        buffer.sample(64, Returns::one_step(0.5), &mut rand_chacha::ChaCha8Rng::seed_from_u64(9), &mut one);
-        buffer.sample(64, returns, &mut rand_chacha::ChaCha8Rng::seed_from_u64(9), &mut three);
+        buffer.sample(
+            64,
+            Returns::one_step(0.5),
+            1.0,
+            &mut rand_chacha::ChaCha8Rng::seed_from_u64(9),
+            &mut one,
+        );
+        buffer.sample(64, returns, 1.0, &mut rand_chacha::ChaCha8Rng::seed_from_u64(9), &mut three);
         // The same transitions are drawn whatever n is.
         assert_eq!((&one.obs, &one.actions), (&three.obs, &three.actions));
         let horizon = shape().horizon;
@@ -479,7 +695,7 @@ mod tests {
         }
         let mut sample = Sample::default();
         let returns = Returns { n_step: 2, gamma: 0.5 };
-        buffer.sample(16, returns, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3), &mut sample);
+        buffer.sample(16, returns, 1.0, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3), &mut sample);
         assert_eq!(sample.rewards.len(), 32);
         for b in 0..16 {
             let t = sample.obs[b * 6] as usize;
@@ -493,7 +709,7 @@ mod tests {
         let mut restored = ReplayBuffer::new(s, 8, 1);
         restored.read_from(&mut bytes.as_slice()).unwrap();
         let mut again = Sample::default();
-        restored.sample(16, returns, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3), &mut again);
+        restored.sample(16, returns, 1.0, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3), &mut again);
         assert_eq!(again.rewards, sample.rewards);
     }
 
@@ -505,8 +721,20 @@ mod tests {
         let mut restored = ReplayBuffer::new(shape(), 8, 1);
         restored.read_from(&mut bytes.as_slice()).unwrap();
         let (mut a, mut b) = (Sample::default(), Sample::default());
-        buffer.sample(32, Returns::one_step(0.99), &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut a);
-        restored.sample(32, Returns::one_step(0.99), &mut rand_chacha::ChaCha8Rng::seed_from_u64(5), &mut b);
+        buffer.sample(
+            32,
+            Returns::one_step(0.99),
+            1.0,
+            &mut rand_chacha::ChaCha8Rng::seed_from_u64(5),
+            &mut a,
+        );
+        restored.sample(
+            32,
+            Returns::one_step(0.99),
+            1.0,
+            &mut rand_chacha::ChaCha8Rng::seed_from_u64(5),
+            &mut b,
+        );
         assert_eq!((a.obs, a.actions, a.rewards), (b.obs, b.actions, b.rewards));
         assert_eq!(restored.begin_episode(), buffer.clone().begin_episode());
         let mut wrong = ReplayBuffer::new(ReplayShape { obs_len: 4, ..shape() }, 8, 1);
@@ -536,6 +764,133 @@ mod tests {
         assert!(restored.read_from(&mut longer.as_slice()).is_err());
         // used_slots = 0 with transitions recorded: refused (sampling would panic).
         assert!(damage(8 + 5 * 8, 0).is_err());
+    }
+
+    /// `filled`'s episodes in a buffer drawing by priority^`alpha`.
+    fn filled_prioritised(alpha: f64) -> ReplayBuffer {
+        let mut bytes = Vec::new();
+        filled().write_to(&mut bytes).unwrap();
+        // A uniform buffer's file lacks the priorities a prioritised one needs.
+        assert!(ReplayBuffer::prioritised(shape(), 8, 1, alpha).read_from(&mut bytes.as_slice()).is_err());
+        fill(ReplayBuffer::prioritised(shape(), 8, 1, alpha))
+    }
+
+    #[test]
+    fn prioritised_draws_follow_the_priorities_and_the_weights_undo_them() {
+        let mut buffer = filled_prioritised(1.0);
+        assert!(buffer.is_prioritised() && !filled().is_prioritised());
+        // Transition i gets |TD error| i: index 0 almost never, index 7 seven times index 1.
+        let all: Vec<u32> = (0..8).collect();
+        buffer.update_priorities(&all, &all.iter().map(|&i| i as f32).collect::<Vec<_>>());
+        let mut sample = Sample::default();
+        let mut counts = [0usize; 8];
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for _ in 0..200 {
+            buffer.sample(64, Returns::one_step(0.9), 1.0, &mut rng, &mut sample);
+            assert_eq!((sample.weights.len(), sample.indices.len()), (64, 64));
+            for (b, &index) in sample.indices.iter().enumerate() {
+                counts[index as usize] += 1;
+                // The drawn transition is the one at `index` (episode 1 in slot 1, 2 in slot 0).
+                let (slot, t) = (index as usize / 4, index as usize % 4);
+                let episode = if slot == 0 { 2 } else { 1 };
+                assert_eq!(sample.rewards[b], (episode * 10 + t) as f32 / 64.0);
+            }
+            // β = 1: weight × priority is the same for every draw of the batch,
+            // and the batch's largest weight is 1.
+            let products: Vec<f64> = sample
+                .indices
+                .iter()
+                .zip(&sample.weights)
+                .map(|(&i, &w)| f64::from(w) * (f64::from(i) + 1e-6))
+                .collect();
+            let first = products[0];
+            assert!(products.iter().all(|p| (p - first).abs() <= 1e-5 * first), "{products:?}");
+            assert_eq!(sample.weights.iter().copied().fold(0f32, f32::max), 1.0);
+        }
+        let total: f64 = (0..8).map(|i| i as f64 + 1e-6).sum();
+        assert_eq!(counts[0], 0);
+        for (i, &count) in counts.iter().enumerate().skip(1) {
+            let expected = 200.0 * 64.0 * i as f64 / total;
+            assert!(
+                (count as f64 - expected).abs() < 0.1 * expected,
+                "index {i}: {count} draws, {expected:.0} expected"
+            );
+        }
+        // β = 0: no correction, every weight 1.
+        buffer.sample(64, Returns::one_step(0.9), 0.0, &mut rng, &mut sample);
+        assert!(sample.weights.iter().all(|&w| w == 1.0));
+    }
+
+    #[test]
+    fn new_transitions_enter_at_the_largest_priority_and_overwritten_ones_leave() {
+        let mut buffer = filled_prioritised(1.0);
+        buffer.update_priorities(&[1, 2], &[5.0, 0.5]);
+        // Slot 0 is claimed again: none of its transitions can be drawn until written.
+        let slot = buffer.begin_episode();
+        assert_eq!(slot, 1);
+        let mut sample = Sample::default();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        buffer.sample(256, Returns::one_step(0.9), 1.0, &mut rng, &mut sample);
+        assert!(sample.indices.iter().all(|&i| i < 4), "drawn from the claimed slot");
+        buffer.write_step_inputs(slot, 0, &[0.0; 6], &[0.0, 0.0], &[1; 18]);
+        buffer.write_transition(slot, 0, &[0, 1], &[0.0]);
+        buffer.write_step_inputs(slot, 1, &[0.0; 6], &[0.0, 0.0], &[1; 18]);
+        // The new transition (index 4) weighs in at 5, as the largest priority seen does.
+        let mut drawn = 0;
+        for _ in 0..100 {
+            buffer.sample(16, Returns::one_step(0.9), 1.0, &mut rng, &mut sample);
+            drawn += sample.indices.iter().filter(|&&i| i == 4).count();
+        }
+        let expected = 1600.0 * 5.0 / (5.0 + 0.5 + 1.0 + 1.0 + 5.0);
+        assert!((drawn as f64 - expected).abs() < 0.15 * expected, "{drawn} vs {expected}");
+    }
+
+    #[test]
+    fn priorities_round_trip_and_damaged_ones_are_refused() {
+        let mut buffer = filled_prioritised(0.6);
+        buffer.update_priorities(&[0, 3, 5], &[2.0, 0.25, 9.0]);
+        let mut bytes = Vec::new();
+        buffer.write_to(&mut bytes).unwrap();
+        let mut restored = ReplayBuffer::prioritised(shape(), 8, 1, 0.6);
+        restored.read_from(&mut bytes.as_slice()).unwrap();
+        let (mut a, mut b) = (Sample::default(), Sample::default());
+        buffer.sample(
+            32,
+            Returns::one_step(0.9),
+            0.5,
+            &mut rand_chacha::ChaCha8Rng::seed_from_u64(5),
+            &mut a,
+        );
+        restored.sample(
+            32,
+            Returns::one_step(0.9),
+            0.5,
+            &mut rand_chacha::ChaCha8Rng::seed_from_u64(5),
+            &mut b,
+        );
+        assert_eq!((&a.indices, &a.weights, &a.obs), (&b.indices, &b.weights, &b.obs));
+        // New transitions still enter at the largest priority, 9.
+        buffer.update_priorities(&[5], &[1.0]);
+        restored.update_priorities(&[5], &[1.0]);
+        let (mut x, mut y) = (buffer.clone(), restored);
+        for buffer in [&mut x, &mut y] {
+            let slot = buffer.begin_episode();
+            buffer.write_transition(slot, 0, &[0, 1], &[0.0]);
+        }
+        x.sample(32, Returns::one_step(0.9), 0.5, &mut rand_chacha::ChaCha8Rng::seed_from_u64(6), &mut a);
+        y.sample(32, Returns::one_step(0.9), 0.5, &mut rand_chacha::ChaCha8Rng::seed_from_u64(6), &mut b);
+        assert_eq!((&a.indices, &a.weights), (&b.indices, &b.weights));
+        // A uniform buffer refuses them (trailing bytes); a negative or misplaced priority is refused.
+        assert!(ReplayBuffer::new(shape(), 8, 1).read_from(&mut bytes.as_slice()).is_err());
+        let leaves_at = bytes.len() - 8 * 8;
+        for (index, value) in [(0, -1.0f64), (1, 0.0), (2, f64::NAN)] {
+            let mut copy = bytes.clone();
+            copy[leaves_at + 8 * index..leaves_at + 8 * index + 8].copy_from_slice(&value.to_le_bytes());
+            let mut damaged = ReplayBuffer::prioritised(shape(), 8, 1, 0.6);
+            assert!(damaged.read_from(&mut copy.as_slice()).is_err(), "priority {value} at {index}");
+        }
+        let mut short = ReplayBuffer::prioritised(shape(), 8, 1, 0.6);
+        assert!(short.read_from(&mut &bytes[..bytes.len() - 1]).is_err());
     }
 
     #[test]

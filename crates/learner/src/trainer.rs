@@ -130,6 +130,8 @@ pub struct Trainer {
     q: Vec<f32>,
     /// One transition's rewards as the replay stores them.
     stored_rewards: Vec<f32>,
+    /// The last update's absolute TD errors, one per sampled transition.
+    td_errors: Vec<f32>,
     /// Polled between environment steps and updates (see [`Trainer::set_stop`]).
     stop: Option<fn() -> bool>,
 }
@@ -165,7 +167,10 @@ impl Trainer {
         let (learner, sizes) = learners::build(&config, shapes, &mut init_rng)?;
         let shape =
             ReplayShape { n_agents, obs_len, state_len, horizon, reward_width: t.reward_width(n_agents) };
-        let replay = ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs);
+        let replay = match t.is_prioritised() {
+            true => ReplayBuffer::prioritised(shape, t.buffer_transitions, t.n_envs, t.priority_alpha),
+            false => ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs),
+        };
         let buffers = batch.buffers();
         Ok(Trainer {
             seed,
@@ -189,6 +194,7 @@ impl Trainer {
             chosen: vec![0; config.train.n_envs * n_agents],
             q: Vec::new(),
             stored_rewards: Vec::new(),
+            td_errors: Vec::new(),
             stop: None,
             config,
         })
@@ -384,15 +390,18 @@ impl Trainer {
     /// One TD update on a replay batch; returns its statistics.
     pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
         let t = &self.config.train;
-        self.replay.sample(t.batch_size, t.returns(), &mut self.replay_rng, &mut self.sample);
+        let beta = t.priority_beta_at(self.env_steps);
+        self.replay.sample(t.batch_size, t.returns(), beta, &mut self.replay_rng, &mut self.sample);
         let lr = t.lr_at(self.env_steps);
         let (update, env_steps) = (self.updates + 1, self.env_steps);
-        let stats = self.learner.update(&self.sample, t, lr).map_err(|err| match err {
-            LearnerError::Diverged { what, value, .. } => {
-                LearnerError::Diverged { update, env_steps, what, value }
-            }
-            other => other,
-        })?;
+        let stats =
+            self.learner.update(&self.sample, t, lr, &mut self.td_errors).map_err(|err| match err {
+                LearnerError::Diverged { what, value, .. } => {
+                    LearnerError::Diverged { update, env_steps, what, value }
+                }
+                other => other,
+            })?;
+        self.replay.update_priorities(&self.sample.indices, &self.td_errors);
         self.updates += 1;
         if t.target_tau < 1.0 {
             self.learner.soft_update_target(t.target_tau)?;
@@ -495,12 +504,18 @@ impl Trainer {
 
 #[cfg(test)]
 impl Trainer {
+    /// The replay buffer, to set priorities by hand.
+    pub(crate) fn replay_mut(&mut self) -> &mut ReplayBuffer {
+        &mut self.replay
+    }
+
     /// One replay batch drawn with `seed`, differentiated on both paths
     /// (see [`learners::both_paths`]). The trainer must be on the reference path.
     pub(crate) fn both_paths(&mut self, seed: u64) -> Result<learners::PathComparison, LearnerError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let t = &self.config.train;
-        self.replay.sample(t.batch_size, t.returns(), &mut rng, &mut self.sample);
+        let beta = t.priority_beta_at(self.env_steps);
+        self.replay.sample(t.batch_size, t.returns(), beta, &mut rng, &mut self.sample);
         let (obs_len, state_len, n_agents) =
             (self.batch.obs_len(), self.batch.state_len(), self.batch.n_agents());
         let shapes = NetworkShapes::of(self.eval_env.obs_layout(), obs_len, state_len, n_agents);

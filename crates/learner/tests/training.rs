@@ -80,6 +80,40 @@ fn targets_are_copied_every_interval() {
     assert!(same(&trainer), "the third update copies the online network into the target");
 }
 
+/// Trains `config` to its budget in one go and again with a checkpoint
+/// restored halfway; asserts the rows and every tensor are the same bits.
+fn assert_resume_reproduces(config: &LearnerConfig, what: &str) {
+    let mut whole = Trainer::new(config.clone(), world(), 2, 9).unwrap();
+    let mut rows = Vec::new();
+    while !whole.is_done() {
+        rows.extend(whole.train_batch().unwrap());
+    }
+
+    let mut first = Trainer::new(config.clone(), world(), 2, 9).unwrap();
+    let mut resumed_rows = Vec::new();
+    while first.env_steps() < config.train.env_steps / 2 {
+        resumed_rows.extend(first.train_batch().unwrap());
+    }
+    let tensors = first.checkpoint_tensors().unwrap();
+    let state = first.state();
+    let mut replay = Vec::new();
+    first.replay().write_to(&mut replay).unwrap();
+    drop(first);
+
+    let mut second = Trainer::new(config.clone(), world(), 2, 9).unwrap();
+    second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
+    while !second.is_done() {
+        resumed_rows.extend(second.train_batch().unwrap());
+    }
+    assert_eq!(rows, resumed_rows, "{what}");
+    let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
+    for (name, t) in a.as_map() {
+        let u = &b.as_map()[name];
+        let diff = (t - u).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+        assert_eq!(diff, 0.0, "{what}: tensor {name}");
+    }
+}
+
 #[test]
 fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
     // On both paths: the fast one (the default) and candle's autograd.
@@ -91,35 +125,31 @@ fn resuming_from_a_checkpoint_reproduces_the_uninterrupted_run() {
     ] {
         let mut config = tiny_config(algo, 1_200);
         config.train.fast = fast;
-        let mut whole = Trainer::new(config.clone(), world(), 2, 9).unwrap();
-        let mut rows = Vec::new();
-        while !whole.is_done() {
-            rows.extend(whole.train_batch().unwrap());
-        }
+        assert_resume_reproduces(&config, &format!("{} (fast {fast})", algo.name()));
+    }
+}
 
-        let mut first = Trainer::new(config.clone(), world(), 2, 9).unwrap();
-        let mut resumed_rows = Vec::new();
-        while first.env_steps() < 600 {
-            resumed_rows.extend(first.train_batch().unwrap());
-        }
-        let tensors = first.checkpoint_tensors().unwrap();
-        let state = first.state();
-        let mut replay = Vec::new();
-        first.replay().write_to(&mut replay).unwrap();
-        drop(first);
-
-        let mut second = Trainer::new(config, world(), 2, 9).unwrap();
-        second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
-        while !second.is_done() {
-            resumed_rows.extend(second.train_batch().unwrap());
-        }
-        assert_eq!(rows, resumed_rows, "{} (fast {fast})", algo.name());
-        let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
-        for (name, t) in a.as_map() {
-            let u = &b.as_map()[name];
-            let diff = (t - u).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
-            assert_eq!(diff, 0.0, "{} (fast {fast}) tensor {name}", algo.name());
-        }
+#[test]
+fn prioritised_replay_changes_what_both_paths_learn_and_resumes_exactly() {
+    for (algo, fast) in [(LearnerAlgorithm::KanMix, true), (LearnerAlgorithm::Vdn, false)] {
+        let trained = |alpha: f64| {
+            let mut config = tiny_config(algo, 800);
+            config.train.fast = fast;
+            config.train.priority_alpha = alpha;
+            let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+            while !trainer.is_done() {
+                trainer.train_batch().unwrap();
+            }
+            assert!(trainer.replay().is_prioritised() == (alpha > 0.0));
+            agent_tensors(&trainer, "online")
+        };
+        let (uniform, prioritised) = (trained(0.0), trained(0.6));
+        assert!(prioritised.iter().all(|(_, w)| w.iter().all(|v| v.is_finite())), "fast {fast}");
+        assert_ne!(uniform, prioritised, "{} fast {fast}: prioritised draws are other batches", algo.name());
+        let mut config = tiny_config(algo, 800);
+        config.train.fast = fast;
+        config.train.priority_alpha = 0.6;
+        assert_resume_reproduces(&config, &format!("{} prioritised (fast {fast})", algo.name()));
     }
 }
 
@@ -218,6 +248,7 @@ fn the_reward_scale_reaches_the_td_targets_only() {
         trainer.replay().sample(
             64,
             learner::Returns::one_step(0.99),
+            1.0,
             &mut <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1),
             &mut sample,
         );

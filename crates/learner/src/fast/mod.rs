@@ -143,6 +143,8 @@ struct UpdateBuffers {
     dq_tot: Vec<f32>,
     d_qs: Vec<f32>,
     best: Vec<u32>,
+    /// Each transition's mean absolute TD error of the last loss.
+    td_errors: Vec<f32>,
 }
 
 /// The networks, their targets and Adam's moments as flat buffers.
@@ -291,6 +293,12 @@ impl FastEngine {
         self.agent.infer(params, self.steps, obs, rows, &mut self.buffers.agent, q);
     }
 
+    /// Each transition's mean absolute TD error (over the mixer's outputs)
+    /// in the last loss computed.
+    pub fn td_errors(&self) -> &[f32] {
+        &self.buffers.td_errors
+    }
+
     /// One TD update on `sample`: double-Q targets through the target
     /// mixer, the TD loss through the online mixer, gradients, the global
     /// norm clip and Adam. Returns the statistics, or the non-finite value
@@ -392,15 +400,28 @@ impl FastEngine {
         let count = (batch * n_out) as f64;
         let (mut loss, mut td_abs) = (0f64, 0f64);
         b.dq_tot.clear();
+        b.td_errors.clear();
+        b.td_errors.resize(batch, 0.0);
         // One reward per mixer output (IQL's agents with their own rewards) or one per transition.
         let per_output = sample.rewards.len() == b.q_tot.len();
         for (j, &q_tot) in b.q_tot.iter().enumerate() {
             let reward = sample.rewards[if per_output { j } else { j / n_out }];
             let target = reward + sample.discounts[j / n_out] * b.target_tot[j];
             let td = q_tot - target;
-            loss += f64::from(td) * f64::from(td);
+            b.td_errors[j / n_out] += td.abs();
+            if sample.weights.is_empty() {
+                loss += f64::from(td) * f64::from(td);
+                b.dq_tot.push(2.0 * td / count as f32);
+            } else {
+                // Prioritised replay's importance weight scales the transition's squared error.
+                let weight = sample.weights[j / n_out];
+                loss += f64::from(weight) * f64::from(td) * f64::from(td);
+                b.dq_tot.push(2.0 * weight * td / count as f32);
+            }
             td_abs += f64::from(td.abs());
-            b.dq_tot.push(2.0 * td / count as f32);
+        }
+        for td in &mut b.td_errors {
+            *td /= n_out as f32;
         }
         let loss = loss / count;
         if !loss.is_finite() {

@@ -1,6 +1,6 @@
 //! The fast path against candle's autograd: action values, loss and the
 //! gradient of every trained variable, for every agent network × mixer,
-//! with one-step and n-step returns.
+//! with one-step and n-step returns, uniform and prioritised draws.
 
 use std::sync::Arc;
 
@@ -29,9 +29,10 @@ fn world() -> Arc<World> {
 
 /// A reference-path trainer whose buffer holds one batch of episodes and
 /// which never updated (so weights are the seed's draw).
-fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64, n_step: usize) -> Trainer {
+fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64, n_step: usize, prioritised: bool) -> Trainer {
     let mut config = LearnerConfig::new(algo);
     config.train.n_step = n_step;
+    config.train.priority_alpha = if prioritised { 0.6 } else { 0.0 };
     // IQL's agents learn from their own rewards on odd seeds.
     config.train.agent_rewards = algo == LearnerAlgorithm::Iql && seed % 2 == 1;
     config.train.fast = false;
@@ -55,12 +56,29 @@ fn assert_close(what: &str, fast: &[f32], reference: &[f32]) {
     }
 }
 
-fn compare(algo: LearnerAlgorithm, n_agents: usize, seed: u64, sample_seed: u64, n_step: usize) {
-    let mut trainer = filled(algo, n_agents, seed, n_step);
+/// Both paths on one sample of a freshly filled buffer; `prioritised` draws
+/// it by unequal priorities, so its transitions carry unequal weights.
+fn compare(
+    algo: LearnerAlgorithm,
+    n_agents: usize,
+    seed: u64,
+    sample_seed: u64,
+    n_step: usize,
+    prioritised: bool,
+) {
+    let mut trainer = filled(algo, n_agents, seed, n_step, prioritised);
+    if prioritised {
+        // Unequal priorities, so the draws carry unequal importance weights.
+        let indices: Vec<u32> = (0..1_000).collect();
+        let td: Vec<f32> =
+            indices.iter().map(|&i| ((i as u64 * 7 + sample_seed) % 13) as f32 / 4.0).collect();
+        trainer.replay_mut().update_priorities(&indices, &td);
+    }
     let both = trainer.both_paths(sample_seed).unwrap();
-    let (ref_stats, ref_grads, ref_q) = both.reference;
-    let (fast_stats, fast_grads, fast_q) = both.fast;
+    let (ref_stats, ref_grads, ref_q, ref_td) = both.reference;
+    let (fast_stats, fast_grads, fast_q, fast_td) = both.fast;
     assert_close("action values", &fast_q, &ref_q);
+    assert_close("|TD error| per transition", &fast_td, &ref_td);
     let rel = |a: f64, b: f64| (a - b).abs() <= 1e-5 * b.abs().max(1e-6);
     assert!(rel(fast_stats.loss, ref_stats.loss), "loss {} vs {}", fast_stats.loss, ref_stats.loss);
     assert!(rel(fast_stats.td_error_abs, ref_stats.td_error_abs), "|td| {:?} vs {:?}", fast_stats, ref_stats);
@@ -91,22 +109,22 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 6, ..ProptestConfig::default() })]
 
     #[test]
-    fn iql_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
-        compare(LearnerAlgorithm::Iql, n_agents, seed, sample, n_step);
+    fn iql_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
+        compare(LearnerAlgorithm::Iql, n_agents, seed, sample, n_step, prioritised);
     }
 
     #[test]
-    fn vdn_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
-        compare(LearnerAlgorithm::Vdn, n_agents, seed, sample, n_step);
+    fn vdn_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
+        compare(LearnerAlgorithm::Vdn, n_agents, seed, sample, n_step, prioritised);
     }
 
     #[test]
-    fn qmix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
-        compare(LearnerAlgorithm::Qmix, n_agents, seed, sample, n_step);
+    fn qmix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
+        compare(LearnerAlgorithm::Qmix, n_agents, seed, sample, n_step, prioritised);
     }
 
     #[test]
-    fn kan_mix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5) {
-        compare(LearnerAlgorithm::KanMix, n_agents, seed, sample, n_step);
+    fn kan_mix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
+        compare(LearnerAlgorithm::KanMix, n_agents, seed, sample, n_step, prioritised);
     }
 }

@@ -38,8 +38,18 @@ impl Learner for FastLearner {
         Ok(())
     }
 
-    fn update(&mut self, sample: &Sample, train: &TrainConfig, lr: f64) -> Result<UpdateStats, LearnerError> {
-        self.engine.update(sample, lr, train.grad_norm_clip).map_err(|d| diverged(d.what, d.value))
+    fn update(
+        &mut self,
+        sample: &Sample,
+        train: &TrainConfig,
+        lr: f64,
+        td_errors: &mut Vec<f32>,
+    ) -> Result<UpdateStats, LearnerError> {
+        let stats =
+            self.engine.update(sample, lr, train.grad_norm_clip).map_err(|d| diverged(d.what, d.value))?;
+        td_errors.clear();
+        td_errors.extend_from_slice(self.engine.td_errors());
+        Ok(stats)
     }
 
     fn update_target(&mut self) -> Result<(), LearnerError> {

@@ -35,11 +35,21 @@ pub(crate) trait Learner: Send {
     /// observations (`rows × obs_len`) into `q`.
     fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) -> Result<(), LearnerError>;
 
-    /// One double-Q TD step on `sample`: loss, gradients, clipping, Adam
-    /// with learning rate `lr` (the schedule's, at the trainer's step).
-    /// A non-finite loss or gradient norm is [`LearnerError::Diverged`]
-    /// with the update and step counters left 0 (the trainer fills them).
-    fn update(&mut self, sample: &Sample, train: &TrainConfig, lr: f64) -> Result<UpdateStats, LearnerError>;
+    /// One double-Q TD step on `sample`: loss (each transition's squared TD
+    /// errors weighted by `sample.weights` where it has them), gradients,
+    /// clipping, Adam with learning rate `lr` (the schedule's, at the
+    /// trainer's step). Writes each transition's mean absolute TD error
+    /// into `td_errors` (`batch` of them, the priorities of prioritised
+    /// replay). A non-finite loss or gradient norm is
+    /// [`LearnerError::Diverged`] with the update and step counters left 0
+    /// (the trainer fills them).
+    fn update(
+        &mut self,
+        sample: &Sample,
+        train: &TrainConfig,
+        lr: f64,
+        td_errors: &mut Vec<f32>,
+    ) -> Result<UpdateStats, LearnerError>;
 
     /// Copies the online networks into the targets.
     fn update_target(&mut self) -> Result<(), LearnerError>;
@@ -203,11 +213,12 @@ pub(crate) fn diverged(what: &'static str, value: f64) -> LearnerError {
 }
 
 /// What [`both_paths`] measured on each path: statistics, named gradients
-/// of every trained variable, and the online agent's action values.
+/// of every trained variable, the online agent's action values, and each
+/// transition's absolute TD error.
 #[cfg(test)]
 pub(crate) struct PathComparison {
-    pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
-    pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>),
+    pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
+    pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
 }
 
 /// `sample` differentiated by `reference` and by a fast engine made from
@@ -219,7 +230,8 @@ pub(crate) fn both_paths(
     shapes: NetworkShapes,
     sample: &Sample,
 ) -> Result<PathComparison, LearnerError> {
-    let (reference_stats, grads) = reference.gradients(sample)?;
+    let mut reference_td = Vec::new();
+    let (reference_stats, grads) = reference.gradients(sample, Some(&mut reference_td))?;
     let trainable =
         named_trainable(reference.agent.as_ref(), reference.mixer.as_ref(), &reference.online_vars)?;
     let mut reference_grads = Vec::new();
@@ -244,7 +256,8 @@ pub(crate) fn both_paths(
             UpdateStats { grad_norm: reference_norm, ..reference_stats },
             reference_grads,
             reference_q,
+            reference_td,
         ),
-        fast: (fast_stats, fast_grads, fast_q),
+        fast: (fast_stats, fast_grads, fast_q, engine.td_errors().to_vec()),
     })
 }

@@ -73,10 +73,12 @@ impl ReferenceLearner {
     }
 
     /// The loss on `sample` and its gradients, through candle's autograd
-    /// (`grad_norm` left 0).
+    /// (`grad_norm` left 0); each transition's mean absolute TD error into
+    /// `td_errors` when asked.
     pub(super) fn gradients(
         &self,
         sample: &Sample,
+        td_errors: Option<&mut Vec<f32>>,
     ) -> Result<(UpdateStats, candle_core::backprop::GradStore), LearnerError> {
         let NetworkShapes { obs_len, state_len, n_agents, .. } = self.shapes;
         let batch = sample.discounts.len();
@@ -108,7 +110,15 @@ impl ReferenceLearner {
         let q_taken = self.agent.forward(&obs)?.gather(&actions, 1)?.reshape((batch, n_agents))?;
         let q_tot = self.mixer.mix(&q_taken, &state)?;
         let td = (q_tot - targets)?;
-        let loss = td.sqr()?.mean_all()?;
+        let loss = if s.weights.is_empty() {
+            td.sqr()?.mean_all()?
+        } else {
+            let weights = Tensor::from_slice(&s.weights, (batch, 1), &device)?;
+            td.sqr()?.broadcast_mul(&weights)?.mean_all()?
+        };
+        if let Some(td_errors) = td_errors {
+            *td_errors = td.abs()?.mean(1)?.to_vec1::<f32>()?;
+        }
         let stats = UpdateStats {
             loss: f64::from(loss.to_scalar::<f32>()?),
             grad_norm: 0.0,
@@ -134,9 +144,15 @@ impl Learner for ReferenceLearner {
         Ok(())
     }
 
-    fn update(&mut self, sample: &Sample, train: &TrainConfig, lr: f64) -> Result<UpdateStats, LearnerError> {
+    fn update(
+        &mut self,
+        sample: &Sample,
+        train: &TrainConfig,
+        lr: f64,
+        td_errors: &mut Vec<f32>,
+    ) -> Result<UpdateStats, LearnerError> {
         self.adam.set_lr(lr);
-        let (stats, grads) = self.gradients(sample)?;
+        let (stats, grads) = self.gradients(sample, Some(td_errors))?;
         let grad_norm = self.adam.grad_norm(&grads)?;
         if !grad_norm.is_finite() {
             return Err(diverged("gradient norm", grad_norm));

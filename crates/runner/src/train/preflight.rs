@@ -17,7 +17,7 @@ pub fn check(config: &LearnerConfig, world: &World, n_agents: usize) -> Result<(
     config.check_updates_possible(horizon)?;
     let (h, w) = (world.grid().height(), world.grid().width());
     let shape = ReplayShape { n_agents, obs_len, state_len, horizon, reward_width: t.reward_width(n_agents) };
-    let replay = ReplayBuffer::bytes_for(shape, t.buffer_transitions, t.n_envs);
+    let replay = ReplayBuffer::bytes_for(shape, t.buffer_transitions, t.n_envs, t.is_prioritised());
     let estimate = config.network_estimate(obs_len, state_len, n_agents);
     let (widths, agent_params, mixer_params) =
         (estimate.agent_widths, estimate.agent_params, estimate.mixer_params);
