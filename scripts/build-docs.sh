@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Rebuilds what the documentation generates from the committed results:
 # docs/results/tables.md and its plots (`mvpm report --tables` over every
-# docs/results/<profile>/<map>-a<N>/), and the blocks docs/REPRODUCTION.md
-# quotes between its markers (`<!-- NAME: source -->` ... `<!-- /NAME -->`):
-# the random check, the cells-run table with its total, the claims by
-# outcome of tables.md and the per-cell reading of the paper-fit catch check.
+# docs/results/<profile>/<map>-a<N>/), docs/results/standard/tables.md the
+# same way over the cells trained at `standard`, with the quick cells as
+# `--before` (which claims changed with training), and the blocks
+# docs/REPRODUCTION.md quotes between its markers (`<!-- NAME: source -->`
+# ... `<!-- /NAME -->`): the random check, the cells-run table with its
+# total, the claims by outcome of tables.md, the claims before and after of
+# standard/tables.md and the per-cell reading of the paper-fit catch check.
 # scripts/collect-results.sh runs it after copying finished cells.
 #
 #   scripts/build-docs.sh           # rewrite them in place
@@ -37,6 +40,15 @@ target/release/mvpm report --tables $(ls -d "$src"/*/map*-a*) --out "$out" > /de
 # The document names the command that made it; a check's scratch output
 # names the committed one.
 if $check; then sed -i "s#--out $out\`#--out $src\`#" "$out/tables.md"; fi
+# The cells trained at `standard`, each claim beside the quick grid's.
+standard=""
+if compgen -G "$src/standard/*/map*-a*" > /dev/null; then
+  standard=$out/standard
+  # shellcheck disable=SC2046
+  target/release/mvpm report --tables $(ls -d "$src"/standard/*/map*-a*) \
+    --before $(ls -d "$src"/*/map*-a*) --out "$standard" > /dev/null
+  if $check; then sed -i "s#--out $standard\`#--out $src/standard\`#" "$standard/tables.md"; fi
+fi
 splice() {
   local name=$1 content=$2
   grep -q "^<!-- $name" "$doc" || return 0
@@ -103,14 +115,21 @@ fi
 awk '/^<!-- \/claims-by-outcome -->/ { keep = 0 } keep; /^<!-- claims-by-outcome -->/ { keep = 1 }' \
   "$out/tables.md" > "$table"
 splice claims-by-outcome "$table"
+if [ -n "$standard" ]; then
+  awk '/^<!-- \/claims-changed -->/ { keep = 0 } keep; /^<!-- claims-changed -->/ { keep = 1 }' \
+    "$standard/tables.md" > "$table"
+  splice claims-changed "$table"
+fi
 rm -f "$table"
 if $check; then
-  for pair in "$out/tables.md:$src/tables.md" "$doc:docs/REPRODUCTION.md"; do
+  pairs=("$out/tables.md:$src/tables.md" "$doc:docs/REPRODUCTION.md")
+  [ -z "$standard" ] || pairs+=("$standard/tables.md:$src/standard/tables.md")
+  for pair in "${pairs[@]}"; do
     if ! cmp -s "${pair%%:*}" "${pair#*:}"; then
       echo "build-docs: ${pair#*:} is not what the committed results give (run scripts/build-docs.sh); the difference:" >&2
       diff "${pair#*:}" "${pair%%:*}" | head -20 >&2 || true
       exit 1
     fi
   done
-  echo "build-docs: $src/tables.md and docs/REPRODUCTION.md are what the committed results give"
+  echo "build-docs: $src/tables.md${standard:+, $src/standard/tables.md} and docs/REPRODUCTION.md are what the committed results give"
 fi

@@ -50,6 +50,12 @@ tail -n +2 "$times" | while IFS=, read -r cell profile seconds status note; do
   grep -q "^$cell,$profile," "$out/grid-times.csv" ||
     echo "$cell,$profile,$seconds,$status,$machine,$(train_seconds "$src"),$note" >> "$out/grid-times.csv"
 done
+if [ "$preset" = standard ]; then
+  # Its tables, with the claims beside the quick grid's, and REPRODUCTION's blocks.
+  scripts/build-docs.sh
+  echo "collect-results: $(ls -d "$out"/*/map*-a* | wc -l) $preset cells in $out, tables in $out/tables.md"
+  exit 0
+fi
 if [ "$preset" != quick ]; then
   # shellcheck disable=SC2046
   target/release/mvpm report --tables $(ls -d "$out"/*/map*-a*) --out "$out" > /dev/null

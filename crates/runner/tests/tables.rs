@@ -116,3 +116,63 @@ fn bad_table_directories_fail_in_one_line() {
     );
     assert!(fails(&["report", "--out", "x"]).contains("--tables"));
 }
+
+#[test]
+fn before_lists_each_claim_that_changed_with_training_and_each_that_stayed() {
+    // An earlier training of the same cell in which KAN-Mix earned far more
+    // than QMIX (here it earns less), everything else alike.
+    let spec = fixture("spec/map2-a6");
+    let before = tempfile::tempdir().unwrap();
+    std::fs::copy(Path::new(&spec).join("experiment.toml"), before.path().join("experiment.toml")).unwrap();
+    let summary = std::fs::read_to_string(Path::new(&spec).join("summary.json")).unwrap();
+    let mut rows: Vec<serde_json::Value> = serde_json::from_str(&summary).unwrap();
+    for row in &mut rows {
+        if row["algorithm"] == "kan-mix" {
+            row["total_reward_mean"] = serde_json::json!(2000.0);
+        }
+    }
+    std::fs::write(before.path().join("summary.json"), serde_json::to_string(&rows).unwrap()).unwrap();
+    let before_dir = before.path().display().to_string();
+
+    let o = mvpm(&["report", "--tables", &spec, "--before", &before_dir]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        md.contains(&format!("`mvpm report --tables {spec} --before {before_dir}`")),
+        "the command is in it"
+    );
+    let changed = md
+        .split("<!-- claims-changed -->")
+        .nth(1)
+        .and_then(|rest| rest.split("<!-- /claims-changed -->").next())
+        .expect("the before-and-after block");
+    assert!(changed.contains("**Profile `spec`**, 1 in both: map2 × 6."), "{changed}");
+    let line = |name: &str| {
+        changed
+            .lines()
+            .find(|l| l.starts_with(&format!("- **{name}**: ")))
+            .unwrap_or_else(|| panic!("{name}"))
+    };
+    // 2000.0 vs 777.4 before (✓), 706.8 vs 777.4 now (✗ within the CIs).
+    assert_eq!(
+        line("KAN-Mix > QMIX, total reward"),
+        "- **KAN-Mix > QMIX, total reward**: changed on 1: map2 × 6 ✓ → ✗ (2000.0 vs 777.4 → 706.8 vs 777.4); \
+         the same on 0: none."
+    );
+    assert!(line("KAN-Mix > QMIX, coverage").contains("changed on 0: none; the same on 1: map2 × 6 "));
+    assert!(
+        line("kan-mix > gbnn, total reward (our target)")
+            .starts_with("- **kan-mix > gbnn, total reward (our target)**: changed on 1: map2 × 6 ✓ → ")
+    );
+    assert!(line("qmix > darp, total reward (our target)").contains("the same on 1"));
+    assert!(changed.contains("- **Most total reward of ours**: map2 × 6 kan-mix 2000.0 → "), "{changed}");
+    // The learners against the planners are in the by-outcome block too, without a paper number.
+    let by_outcome = md.split("<!-- claims-by-outcome -->").nth(1).unwrap();
+    assert!(
+        by_outcome.contains("- **kan-mix > gbnn, total reward** (our target, not a claim of the paper): ")
+    );
+    // Without --before there is no such section.
+    let plain = String::from_utf8(mvpm(&["report", "--tables", &spec]).stdout).unwrap();
+    assert!(!plain.contains("claims-changed"));
+    assert!(fails(&["report", "--before", &spec]).contains("--tables"));
+}

@@ -49,6 +49,10 @@ pub(super) struct CellClaims {
     pub(super) versus: [Verdict; 4],
     /// GBNN and DARP: full coverage and fewer catches than KAN-Mix.
     pub(super) classic: Vec<(RunKind, Verdict)>,
+    /// KAN-Mix and QMIX against GBNN and DARP in total reward, in
+    /// [`LEARNER_TARGETS`]' order: our target, not the paper's claim (it
+    /// reports no reward for its planners).
+    pub(super) learners_vs_planners: [Verdict; 4],
     /// The algorithm with the most total reward, and that reward.
     pub(super) best: Option<(RunKind, f64)>,
     /// The planners whose total reward is above every learner's in the
@@ -77,6 +81,10 @@ pub(super) const VERSUS_CLAIMS: [&str; 4] = [
     "KAN-Mix > QMIX, catch rate",
     "entropy > coverage reward, coverage (Table 5)",
 ];
+/// A learner against a planner in total reward: the learned teams should at
+/// least match the planners the paper compares them with.
+pub(super) const LEARNER_TARGETS: [(RunKind, RunKind); 4] =
+    [(KAN_MIX, GBNN), (KAN_MIX, DARP), (QMIX, GBNN), (QMIX, DARP)];
 pub(super) const CLASSIC_CLAIM: &str = "classic planners: full coverage, fewer catches than KAN-Mix";
 pub(super) const MARKS: [&str; 5] = ["✓", "≈", "=", "✗", "↯"];
 pub(super) const LEARNERS: [RunKind; 4] = [IQL, VDN, QMIX, KAN_MIX];
@@ -120,6 +128,8 @@ pub(super) fn cell_claims(c: &Cell, map: &str, n: usize) -> CellClaims {
             versus(KAN_MIX, KAN_MIX_COVERAGE, Metric::Coverage, reward_paper),
         ],
         classic: classic_claim(c, map, n),
+        learners_vs_planners: LEARNER_TARGETS
+            .map(|(learner, planner)| versus(learner, planner, Metric::TotalReward, [None, None])),
         best: most_reward(c),
         planners_above_learners,
         learners_run: c.rows.contains_key(&KAN_MIX),
@@ -228,6 +238,16 @@ pub(super) fn claims_by_outcome(md: &mut String, checked: &[(&str, CheckedGrid)]
                 grouped(verdicts)
             )?;
         }
+        for (target_no, (learner, planner)) in LEARNER_TARGETS.iter().enumerate() {
+            let verdicts =
+                run.iter().map(|(map, n, c)| (*map, *n, &c.learners_vs_planners[target_no])).collect();
+            writeln!(
+                md,
+                "- **{} > {planner}, total reward** (our target, not a claim of the paper): {}.",
+                learner.label(),
+                grouped(verdicts)
+            )?;
+        }
         // By label, so the list reads in alphabetical order.
         let mut best: BTreeMap<String, Vec<String>> = BTreeMap::new();
         for (map, n, c) in &run {
@@ -258,6 +278,90 @@ pub(super) fn claims_by_outcome(md: &mut String, checked: &[(&str, CheckedGrid)]
         writeln!(md, "- **A planner earns more total reward than every learner**: {}.", above.join("; "))?;
     }
     writeln!(md, "<!-- /claims-by-outcome -->")?;
+    Ok(())
+}
+
+/// Each claim's verdict on the cells of `now` that `before` (an earlier
+/// training of the same cells, e.g. the quick grid against `standard`) has
+/// too: per claim, the cells whose mark changed, from which to which, and
+/// those where it stayed, each with both trainings' numbers. Between
+/// markers, for docs/REPRODUCTION.md.
+pub(super) fn claims_changed(
+    md: &mut String,
+    now: &[(&str, CheckedGrid)],
+    before: &[(&str, CheckedGrid)],
+) -> Result<()> {
+    writeln!(md, "\n## The claims, before and after more training\n")?;
+    writeln!(
+        md,
+        "Each claim on the cells both these tables and `--before`'s have (the earlier training): where its mark \
+         changed, `before → now` with our two numbers of each, and where it stayed.\n"
+    )?;
+    writeln!(md, "<!-- claims-changed -->")?;
+    for (profile, grid) in now {
+        let Some((_, earlier)) = before.iter().find(|(p, _)| p == profile) else { continue };
+        let pairs: Vec<(&str, usize, &CellClaims, &CellClaims)> = grid
+            .iter()
+            .zip(earlier)
+            .filter_map(|((map, n, now), (_, _, then))| match (now, then) {
+                (Some(now), Some(then)) if now.learners_run && then.learners_run => {
+                    Some((*map, *n, now, then))
+                }
+                _ => None,
+            })
+            .collect();
+        if pairs.is_empty() {
+            continue;
+        }
+        let cells: Vec<String> = pairs.iter().map(|(map, n, _, _)| format!("{map} × {n}")).collect();
+        writeln!(md, "\n**Profile `{profile}`**, {} in both: {}.\n", cells.len(), cells.join(", "))?;
+        let line =
+            |md: &mut String, name: &str, pick: &dyn Fn(&CellClaims) -> Option<&Verdict>| -> Result<()> {
+                let (mut changed, mut same) = (Vec::new(), Vec::new());
+                for (map, n, now, then) in &pairs {
+                    let (Some(v), Some(w)) = (pick(now), pick(then)) else { continue };
+                    let (Some(mark), Some(was)) = (v.mark, w.mark) else { continue };
+                    if mark == was {
+                        same.push(format!("{map} × {n} {mark} ({} → {})", w.ours, v.ours));
+                    } else {
+                        changed.push(format!("{map} × {n} {was} → {mark} ({} → {})", w.ours, v.ours));
+                    }
+                }
+                let list =
+                    |cells: &[String]| if cells.is_empty() { "none".to_string() } else { cells.join(", ") };
+                writeln!(
+                    md,
+                    "- **{name}**: changed on {}: {}; the same on {}: {}.",
+                    changed.len(),
+                    list(&changed),
+                    same.len(),
+                    list(&same)
+                )?;
+                Ok(())
+            };
+        for (claim_no, name) in VERSUS_CLAIMS.iter().enumerate() {
+            line(md, name, &|c| Some(&c.versus[claim_no]))?;
+        }
+        for planner in FULL_COVERAGE_PLANNERS {
+            let name = format!("{planner}: full coverage, fewer catches than KAN-Mix");
+            line(md, &name, &|c| c.classic.iter().find(|(p, _)| *p == planner).map(|(_, v)| v))?;
+        }
+        for (target_no, (learner, planner)) in LEARNER_TARGETS.iter().enumerate() {
+            let name = format!("{} > {planner}, total reward (our target)", learner.label());
+            line(md, &name, &|c| Some(&c.learners_vs_planners[target_no]))?;
+        }
+        let best: Vec<String> = pairs
+            .iter()
+            .map(|(map, n, now, then)| {
+                let text = |c: &CellClaims| {
+                    c.best.as_ref().map_or_else(|| "n/a".to_string(), |(a, mean)| format!("{a} {mean:.1}"))
+                };
+                format!("{map} × {n} {} → {}", text(then), text(now))
+            })
+            .collect();
+        writeln!(md, "- **Most total reward of ours**: {}.", best.join(", "))?;
+    }
+    writeln!(md, "<!-- /claims-changed -->")?;
     Ok(())
 }
 

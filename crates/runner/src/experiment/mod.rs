@@ -317,6 +317,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         report(&ReportArgs {
             dir: Some(dir),
             tables: Vec::new(),
+            before: Vec::new(),
             out: None,
             json: false,
             episodes: None,

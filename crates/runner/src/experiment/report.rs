@@ -28,6 +28,12 @@ pub struct ReportArgs {
     /// With --tables: write tables.md and the plots into this directory.
     #[arg(long, value_name = "DIR", requires = "tables")]
     pub out: Option<PathBuf>,
+    /// With --tables: experiment directories of an earlier training of some
+    /// of the same cells (the quick grid beside `standard`'s): a last
+    /// section lists, per claim, the cells whose mark changed and those
+    /// where it stayed.
+    #[arg(long, value_name = "DIR", num_args = 1.., requires = "tables")]
+    pub before: Vec<PathBuf>,
     /// With DIR: print the summary as JSON on stdout instead of Markdown
     /// (rows, the runs left out, the training seconds summed over the
     /// runs' metrics), after writing the files as usual.
@@ -54,10 +60,17 @@ pub fn report(args: &ReportArgs) -> Result<()> {
             command.push(' ');
             command.push_str(&dir.display().to_string());
         }
+        if !args.before.is_empty() {
+            command.push_str(" --before");
+            for dir in &args.before {
+                command.push(' ');
+                command.push_str(&dir.display().to_string());
+            }
+        }
         if let Some(out) = &args.out {
             command.push_str(&format!(" --out {}", out.display()));
         }
-        let md = super::tables::tables(&args.tables, args.out.as_deref(), &command)?;
+        let md = super::tables::tables(&args.tables, &args.before, args.out.as_deref(), &command)?;
         std::io::Write::write_all(&mut std::io::stdout(), md.as_bytes())
             .context("writing the tables to stdout")?;
         return Ok(());
