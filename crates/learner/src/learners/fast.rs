@@ -1,9 +1,13 @@
 //! The fast path behind the `Learner` seam: [`FastEngine`]'s flat buffers
 //! do the acting and the updates; the candle var maps it started from stay
-//! as the shapes and names of a checkpoint's tensors.
+//! as the shapes and names of a checkpoint's tensors. For the tests,
+//! `both_paths` differentiates one sample on this path and on the
+//! reference (here, so the seam's module never imports the fast engine).
 
 use candle_nn::VarMap;
 
+#[cfg(test)]
+use super::named_trainable;
 use super::{Learner, NetworkShapes, ReferenceLearner, diverged};
 use crate::LearnerError;
 use crate::checkpoint::{ADAM, CheckpointTensors, Network, load_vars};
@@ -90,4 +94,53 @@ impl Learner for FastLearner {
     fn as_any_mut(&mut self) -> &mut dyn std::any::Any {
         self
     }
+}
+
+/// What [`both_paths`] measured on each path: statistics, named gradients
+/// of every trained variable, the online agent's action values, and each
+/// transition's absolute TD error.
+#[cfg(test)]
+pub(crate) struct PathComparison {
+    pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
+    pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
+}
+
+/// `sample` differentiated by `reference` and by a fast engine made from
+/// its networks, without a step on either.
+#[cfg(test)]
+pub(crate) fn both_paths(
+    reference: &ReferenceLearner,
+    config: &LearnerConfig,
+    shapes: NetworkShapes,
+    sample: &Sample,
+) -> Result<PathComparison, LearnerError> {
+    let mut reference_td = Vec::new();
+    let (reference_stats, grads) = reference.gradients(sample, Some(&mut reference_td))?;
+    let trainable =
+        named_trainable(reference.agent.as_ref(), reference.mixer.as_ref(), &reference.online_vars)?;
+    let mut reference_grads = Vec::new();
+    for (name, var) in &trainable {
+        let grad = grads.get(var.as_tensor()).map(|g| g.flatten_all()?.to_vec1::<f32>()).transpose()?;
+        reference_grads.push((name.clone(), grad.unwrap_or_else(|| vec![0.0; var.elem_count()])));
+    }
+    let rows = sample.actions.len();
+    let reference_q = crate::acting::q_values(reference.agent.as_ref(), &sample.obs, rows)?;
+    let mut engine = FastEngine::new(config, shapes, &reference.online_vars, &reference.target_vars)?;
+    let fast_stats = engine.gradients(sample).map_err(|d| diverged(d.what, d.value))?;
+    let mut fast_grads = Vec::new();
+    for (name, tensor) in engine.gradient_tensors()? {
+        fast_grads.push((name, tensor.flatten_all()?.to_vec1::<f32>()?));
+    }
+    let mut fast_q = Vec::new();
+    engine.q_values(&sample.obs, rows, &mut fast_q);
+    let reference_norm = reference.grad_norm(&grads)?;
+    Ok(PathComparison {
+        reference: (
+            UpdateStats { grad_norm: reference_norm, ..reference_stats },
+            reference_grads,
+            reference_q,
+            reference_td,
+        ),
+        fast: (fast_stats, fast_grads, fast_q, engine.td_errors().to_vec()),
+    })
 }

@@ -27,6 +27,8 @@ use crate::config::{LearnerConfig, TrainConfig};
 use crate::replay::Sample;
 use crate::stats::UpdateStats;
 pub(crate) use fast::FastLearner;
+#[cfg(test)]
+pub(crate) use fast::{PathComparison, both_paths};
 pub(crate) use reference::ReferenceLearner;
 
 /// An update path: the online and target networks and their optimiser.
@@ -210,54 +212,4 @@ pub(crate) fn named_trainable(
 /// A diverged update as a learner reports it (the trainer adds its counters).
 pub(crate) fn diverged(what: &'static str, value: f64) -> LearnerError {
     LearnerError::Diverged { update: 0, env_steps: 0, what, value }
-}
-
-/// What [`both_paths`] measured on each path: statistics, named gradients
-/// of every trained variable, the online agent's action values, and each
-/// transition's absolute TD error.
-#[cfg(test)]
-pub(crate) struct PathComparison {
-    pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
-    pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
-}
-
-/// `sample` differentiated by `reference` and by a fast engine made from
-/// its networks, without a step on either.
-#[cfg(test)]
-pub(crate) fn both_paths(
-    reference: &ReferenceLearner,
-    config: &LearnerConfig,
-    shapes: NetworkShapes,
-    sample: &Sample,
-) -> Result<PathComparison, LearnerError> {
-    let mut reference_td = Vec::new();
-    let (reference_stats, grads) = reference.gradients(sample, Some(&mut reference_td))?;
-    let trainable =
-        named_trainable(reference.agent.as_ref(), reference.mixer.as_ref(), &reference.online_vars)?;
-    let mut reference_grads = Vec::new();
-    for (name, var) in &trainable {
-        let grad = grads.get(var.as_tensor()).map(|g| g.flatten_all()?.to_vec1::<f32>()).transpose()?;
-        reference_grads.push((name.clone(), grad.unwrap_or_else(|| vec![0.0; var.elem_count()])));
-    }
-    let rows = sample.actions.len();
-    let reference_q = crate::acting::q_values(reference.agent.as_ref(), &sample.obs, rows)?;
-    let mut engine =
-        crate::fast::FastEngine::new(config, shapes, &reference.online_vars, &reference.target_vars)?;
-    let fast_stats = engine.gradients(sample).map_err(|d| diverged(d.what, d.value))?;
-    let mut fast_grads = Vec::new();
-    for (name, tensor) in engine.gradient_tensors()? {
-        fast_grads.push((name, tensor.flatten_all()?.to_vec1::<f32>()?));
-    }
-    let mut fast_q = Vec::new();
-    engine.q_values(&sample.obs, rows, &mut fast_q);
-    let reference_norm = reference.grad_norm(&grads)?;
-    Ok(PathComparison {
-        reference: (
-            UpdateStats { grad_norm: reference_norm, ..reference_stats },
-            reference_grads,
-            reference_q,
-            reference_td,
-        ),
-        fast: (fast_stats, fast_grads, fast_q, engine.td_errors().to_vec()),
-    })
 }
