@@ -7,6 +7,7 @@
 use fast_kernels::{Mat, gemm};
 
 use super::layout::Layout;
+use super::mlp::{relu_passes, relu_value};
 use qmix_mixer::MixerKind;
 
 /// Where QMIX's variables lie.
@@ -230,7 +231,7 @@ impl Qmix {
             for (i, v) in row.iter_mut().enumerate() {
                 // ReLU on the hidden layers of the three two-layer hypernetworks.
                 if !(b1_at..wf_at).contains(&i) {
-                    *v = v.max(0.0);
+                    *v = relu_value(*v);
                 }
             }
         }
@@ -308,15 +309,8 @@ impl Qmix {
         dv.resize(batch, 0.0);
         d_qs.clear();
         d_qs.resize(batch * n, 0.0);
-        let sign = |x: f32| {
-            if x > 0.0 {
-                1.0
-            } else if x < 0.0 {
-                -1.0
-            } else {
-                0.0
-            }
-        };
+        // |x|' as candle's reference takes it: +1 at 0 too.
+        let sign = |x: f32| if x >= 0.0 { 1.0 } else { -1.0 };
         for b in 0..batch {
             let dq = dq_tot[b];
             dv[b] = dq;
@@ -373,7 +367,7 @@ impl Qmix {
             // Through the ReLU (its output is `first`).
             for b in 0..batch {
                 for c in column..column + n_in {
-                    if first[b * f + c] <= 0.0 {
+                    if !relu_passes(first[b * f + c]) {
                         d_first[b * f + c] = 0.0;
                     }
                 }

@@ -207,7 +207,7 @@ impl Mlp {
             let ((w, n_in, n_out), b) = self.layer(l);
             // Through the ReLU.
             for (d, &h) in delta.iter_mut().zip(&acts.outputs[l]) {
-                if h <= 0.0 {
+                if !relu_passes(h) {
                     *d = 0.0;
                 }
             }
@@ -284,8 +284,44 @@ fn add_bias(out: &mut [f32], bias: &[f32]) {
     }
 }
 
+/// ReLU in place, with negative inputs written as −0.0, so that a backward
+/// pass reading only the outputs can tell a unit cut off (input < 0:
+/// derivative 0) from one exactly at the kink (input = 0: derivative 1,
+/// candle's convention, which the reference path follows). A −0.0 leaves
+/// every sum it enters unchanged.
 pub(crate) fn relu(x: &mut [f32]) {
     for v in x {
-        *v = v.max(0.0);
+        *v = relu_value(*v);
+    }
+}
+
+/// One ReLU output (see [`relu`]).
+pub(crate) fn relu_value(v: f32) -> f32 {
+    if v < 0.0 { -0.0 } else { v }
+}
+
+/// Whether a ReLU whose output is `h` passes the gradient on: its input
+/// was not negative (see [`relu`]).
+pub(crate) fn relu_passes(h: f32) -> bool {
+    !h.is_sign_negative()
+}
+
+#[cfg(test)]
+mod tests {
+    use candle_core::{Device, Tensor, Var};
+
+    use super::{relu, relu_passes};
+
+    #[test]
+    fn relu_passes_the_gradient_where_candle_does_at_the_kink_too() {
+        let inputs = [-2.0f32, -1e-30, 0.0, 1e-30, 3.0];
+        let x = Var::from_tensor(&Tensor::new(&inputs, &Device::Cpu).unwrap()).unwrap();
+        let grads = x.as_tensor().relu().unwrap().sum_all().unwrap().backward().unwrap();
+        let candle: Vec<f32> = grads.get(x.as_tensor()).unwrap().to_vec1().unwrap();
+        let mut outputs = inputs;
+        relu(&mut outputs);
+        let ours: Vec<f32> = outputs.iter().map(|&h| if relu_passes(h) { 1.0 } else { 0.0 }).collect();
+        assert_eq!(ours, candle, "derivative 1 at an input of exactly 0");
+        assert_eq!(outputs.map(f32::abs), [0.0, 0.0, 0.0, 1e-30, 3.0], "the values are ReLU's");
     }
 }
