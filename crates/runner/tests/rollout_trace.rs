@@ -403,6 +403,43 @@ fn eval_json_has_every_metric_with_a_ci() {
 }
 
 #[test]
+fn report_pool_pools_the_episodes_of_eval_files_and_refuses_a_mix() {
+    let dir = tempfile::tempdir().unwrap();
+    let eval = |algo: &str, seed: &str| {
+        let args = ["eval", "--algo", algo, "--map", "maps/map3.txt", "--agents", "3", "--episodes", "3"];
+        let out = rollout(&[&args[..], &["--seed", seed, "--json"]].concat());
+        let path = dir.path().join(format!("{algo}-{seed}.json"));
+        std::fs::write(&path, &out).unwrap();
+        (path.display().to_string(), serde_json::from_str::<Value>(out.trim()).unwrap())
+    };
+    let ((a, first), (b, second)) = (eval("greedy", "2"), eval("greedy", "3"));
+    let row: Value = serde_json::from_str(rollout(&["report", "--json", "--pool", &a, &b]).trim()).unwrap();
+    let rewards: Vec<f64> = [&first, &second]
+        .iter()
+        .flat_map(|r| {
+            r["per_episode"].as_array().unwrap().iter().map(|e| e["total_reward"].as_f64().unwrap())
+        })
+        .collect();
+    let n = rewards.len() as f64;
+    let mean = rewards.iter().sum::<f64>() / n;
+    let sd = (rewards.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    assert_eq!(
+        (row["algorithm"].as_str(), row["runs"].as_u64(), row["episodes"].as_u64()),
+        (Some("greedy"), Some(2), Some(6))
+    );
+    assert!((row["total_reward_mean"].as_f64().unwrap() - mean).abs() < 1e-9 * mean.abs());
+    assert!((row["total_reward_ci95"].as_f64().unwrap() - 1.96 * sd / n.sqrt()).abs() < 1e-9 * sd);
+    let markdown = rollout(&["report", "--pool", &a, &b]);
+    assert!(markdown.lines().any(|l| l.starts_with("| greedy | 6 | ")), "{markdown}");
+    // Two algorithms are not one row.
+    let (c, _) = eval("random", "2");
+    let o = mvpm(&["report", "--pool", &a, &c]);
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert!(!o.status.success() && o.status.code() != Some(101) && stderr.lines().count() == 1, "{stderr}");
+    assert!(stderr.contains("is random on maps/map3.txt with 3 agents"), "{stderr}");
+}
+
+#[test]
 fn same_arguments_same_bytes() {
     let args = ["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "42", "--steps", "200"];
     assert_eq!(rollout(&args), rollout(&args));

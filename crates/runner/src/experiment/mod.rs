@@ -318,6 +318,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
             dir: Some(dir),
             tables: Vec::new(),
             before: Vec::new(),
+            pool: Vec::new(),
             out: None,
             json: false,
             episodes: None,

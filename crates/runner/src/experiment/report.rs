@@ -19,8 +19,14 @@ use crate::layout::{EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsR
 #[derive(Debug, Args)]
 pub struct ReportArgs {
     /// An experiment's run directory: rebuild its summary and plots.
-    #[arg(required_unless_present = "tables", conflicts_with = "tables")]
+    #[arg(required_unless_present_any = ["tables", "pool"], conflicts_with_all = ["tables", "pool"])]
     pub dir: Option<PathBuf>,
+    /// Evaluation files (`mvpm eval --json`) of one algorithm on one map and
+    /// team, e.g. an ablation's seeds: their episodes pooled into one
+    /// summary row (mean ± 95 % CI), printed as Markdown or, with --json,
+    /// as the row's JSON. Writes nothing.
+    #[arg(long, value_name = "EVAL_JSON", num_args = 1.., conflicts_with = "tables")]
+    pub pool: Vec<PathBuf>,
     /// Experiment directories (or their committed summaries): one document of
     /// the paper's Tables 2-5, ours beside the paper's, and the claims checked.
     #[arg(long, value_name = "DIR", num_args = 1..)]
@@ -34,7 +40,7 @@ pub struct ReportArgs {
     /// where it stayed.
     #[arg(long, value_name = "DIR", num_args = 1.., requires = "tables")]
     pub before: Vec<PathBuf>,
-    /// With DIR: print the summary as JSON on stdout instead of Markdown
+    /// With DIR or --pool: print the summary as JSON on stdout instead of Markdown
     /// (rows, the runs left out, the training seconds summed over the
     /// runs' metrics), after writing the files as usual.
     #[arg(long, conflicts_with = "tables")]
@@ -54,6 +60,9 @@ pub struct ReportArgs {
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
 pub fn report(args: &ReportArgs) -> Result<()> {
+    if !args.pool.is_empty() {
+        return pool(&args.pool, args.json);
+    }
     let Some(dir) = &args.dir else {
         let mut command = String::from("mvpm report --tables");
         for dir in &args.tables {
@@ -206,42 +215,94 @@ fn summary_rows(
     let no_files = Vec::new();
     for kind in kinds {
         let files = by_algorithm.get(&kind).unwrap_or(&no_files);
-        let episodes: Vec<&EpisodeSummary> = files.iter().flat_map(|(_, f)| f.per_episode.iter()).collect();
-        let est = |f: &dyn Fn(&EpisodeSummary) -> Option<f64>| {
-            Estimate::of(&episodes.iter().filter_map(|e| f(e)).collect::<Vec<_>>())
-        };
-        let (tr, cov, cr, cs, idle) = (
-            est(&|e| Some(e.total_reward)),
-            est(&|e| Some(e.coverage_rate)),
-            est(&|e| e.catch_rate),
-            est(&|e| e.catch_step),
-            est(&|e| Some(e.mean_idleness)),
-        );
-        let paper = paper_row(&spec.map, spec.n_agents, kind);
-        rows.push(SummaryRow {
-            algorithm: kind,
-            runs: files.len(),
-            episodes: episodes.len(),
-            total_reward_mean: tr.map(|e| e.mean),
-            total_reward_ci95: tr.map(|e| e.ci95),
-            coverage_rate_mean: cov.map(|e| e.mean),
-            coverage_rate_ci95: cov.map(|e| e.ci95),
-            catch_rate_mean: cr.map(|e| e.mean),
-            catch_rate_ci95: cr.map(|e| e.ci95),
-            catch_step_mean: cs.map(|e| e.mean),
-            catch_step_ci95: cs.map(|e| e.ci95),
-            mean_idleness_mean: idle.map(|e| e.mean),
-            mean_idleness_ci95: idle.map(|e| e.ci95),
-            decision_us: files.iter().map(|(_, f)| f.decision_us).sum::<f64>() / files.len().max(1) as f64,
-            agent_params: files.first().and_then(|(_, f)| f.model.as_ref().map(|m| m.agent_params)),
-            paper_total_reward: paper[0],
-            paper_coverage_rate: paper[1],
-            paper_catch_rate: paper[2],
-            paper_catch_step: paper[3],
-            missing: missing.remove(&kind).unwrap_or_default(),
-        });
+        let files: Vec<&EvalRecord> = files.iter().map(|(_, f)| f).collect();
+        rows.push(pooled_row(
+            kind,
+            &spec.map,
+            spec.n_agents,
+            &files,
+            missing.remove(&kind).unwrap_or_default(),
+        ));
     }
     rows
+}
+
+/// The evaluation files `paths` (one algorithm, map and team) pooled into
+/// one row, printed.
+fn pool(paths: &[PathBuf], json: bool) -> Result<()> {
+    let files = paths.iter().map(|p| EvalRecord::read(p)).collect::<Result<Vec<_>>>()?;
+    let first = &files[0];
+    for (path, file) in paths.iter().zip(&files) {
+        if (&file.algorithm, &file.map, file.n_agents) != (&first.algorithm, &first.map, first.n_agents) {
+            anyhow::bail!(
+                "--pool: {} is {} on {} with {} agents, {} is {} on {} with {}",
+                path.display(),
+                file.algorithm,
+                file.map,
+                file.n_agents,
+                paths[0].display(),
+                first.algorithm,
+                first.map,
+                first.n_agents
+            );
+        }
+    }
+    let kind = RunKind::from_label(&first.algorithm)
+        .with_context(|| format!("{}: no algorithm `{}`", paths[0].display(), first.algorithm))?;
+    // The paper's row is looked up by the map's name (`maps/map2.txt` is map2).
+    let map =
+        Path::new(&first.map).file_stem().map_or(first.map.clone(), |s| s.to_string_lossy().into_owned());
+    let row = pooled_row(kind, &map, first.n_agents, &files.iter().collect::<Vec<_>>(), Vec::new());
+    if json {
+        return print_json(&serde_json::to_value(&row)?);
+    }
+    std::io::Write::write_all(&mut std::io::stdout(), markdown_table(&[row]).as_bytes())
+        .context("writing the row to stdout")
+}
+
+/// One summary row: the episodes of `files` pooled, mean ± 95 % CI per
+/// metric, the paper's numbers for `kind` on `map` × `n_agents` beside.
+fn pooled_row(
+    kind: RunKind,
+    map: &str,
+    n_agents: usize,
+    files: &[&EvalRecord],
+    missing: Vec<String>,
+) -> SummaryRow {
+    let episodes: Vec<&EpisodeSummary> = files.iter().flat_map(|f| f.per_episode.iter()).collect();
+    let est = |f: &dyn Fn(&EpisodeSummary) -> Option<f64>| {
+        Estimate::of(&episodes.iter().filter_map(|e| f(e)).collect::<Vec<_>>())
+    };
+    let (tr, cov, cr, cs, idle) = (
+        est(&|e| Some(e.total_reward)),
+        est(&|e| Some(e.coverage_rate)),
+        est(&|e| e.catch_rate),
+        est(&|e| e.catch_step),
+        est(&|e| Some(e.mean_idleness)),
+    );
+    let paper = paper_row(map, n_agents, kind);
+    SummaryRow {
+        algorithm: kind,
+        runs: files.len(),
+        episodes: episodes.len(),
+        total_reward_mean: tr.map(|e| e.mean),
+        total_reward_ci95: tr.map(|e| e.ci95),
+        coverage_rate_mean: cov.map(|e| e.mean),
+        coverage_rate_ci95: cov.map(|e| e.ci95),
+        catch_rate_mean: cr.map(|e| e.mean),
+        catch_rate_ci95: cr.map(|e| e.ci95),
+        catch_step_mean: cs.map(|e| e.mean),
+        catch_step_ci95: cs.map(|e| e.ci95),
+        mean_idleness_mean: idle.map(|e| e.mean),
+        mean_idleness_ci95: idle.map(|e| e.ci95),
+        decision_us: files.iter().map(|f| f.decision_us).sum::<f64>() / files.len().max(1) as f64,
+        agent_params: files.first().and_then(|f| f.model.as_ref().map(|m| m.agent_params)),
+        paper_total_reward: paper[0],
+        paper_coverage_rate: paper[1],
+        paper_catch_rate: paper[2],
+        paper_catch_step: paper[3],
+        missing,
+    }
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
