@@ -37,6 +37,7 @@ variants=(
   "eps-15k|qmix|train.epsilon_anneal_steps=15000"
   "mlp-112|qmix|agent.hidden=[112,112]"
   "per|qmix|train.priority_alpha=0.6"
+  "keep-best|qmix|train.keep_best=true train.eval_interval=10000"
   "iql-paper|iql|"
   "iql-own-reward|iql|train.agent_rewards=true"
   "kan-paper|kan-mix|"
@@ -45,6 +46,7 @@ variants=(
   "kan-lr-cosine|kan-mix|train.lr_finish=0.0001 train.lr_schedule=cosine"
   "kan-lr-1e-5|kan-mix|train.lr_finish=0.00001"
   "kan-per|kan-mix|train.priority_alpha=0.6"
+  "kan-keep-best|kan-mix|train.keep_best=true train.eval_interval=10000"
 )
 # Every run: the quick preset's batch, replay and evaluation, scaled to the budget.
 # A variant's own setting of one of these keys replaces it.

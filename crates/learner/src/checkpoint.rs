@@ -1,6 +1,8 @@
 //! How a training checkpoint names its tensors, kept in this one place:
 //! the online networks under `online.`, the target networks under
-//! `target.`, Adam's moments under `adam.m.` and `adam.v.`; inside a
+//! `target.`, the online networks of the best greedy evaluation so far
+//! (`train.keep_best`) under `best.`, Adam's moments under `adam.m.` and
+//! `adam.v.`; inside a
 //! network, the agent under `agent.` and the mixer under `mixer.`.
 //! Everything else (the runner's evaluator, model-cost reports) asks
 //! [`CheckpointTensors`] instead of spelling a prefix.
@@ -26,6 +28,9 @@ pub enum Network {
     Online,
     /// The slowly copied targets of the TD update.
     Target,
+    /// The online networks as they were at the best in-training greedy
+    /// evaluation (`train.keep_best`), which a policy then acts with.
+    Best,
 }
 
 impl Network {
@@ -33,6 +38,7 @@ impl Network {
         match self {
             Network::Online => "online.",
             Network::Target => "target.",
+            Network::Best => "best.",
         }
     }
 }
@@ -72,6 +78,24 @@ impl CheckpointTensors {
 
     pub(crate) fn extend(&mut self, tensors: HashMap<String, Tensor>) {
         self.tensors.extend(tensors);
+    }
+
+    /// Whether it holds tensors of network `network`.
+    pub fn has(&self, network: Network) -> bool {
+        self.tensors.keys().any(|name| name.starts_with(network.prefix()))
+    }
+
+    /// The tensors of network `from`, named as network `to`.
+    pub(crate) fn network_as(&self, from: Network, to: Network) -> CheckpointTensors {
+        let tensors = self
+            .tensors
+            .iter()
+            .filter_map(|(name, t)| {
+                let rest = name.strip_prefix(from.prefix())?;
+                Some((format!("{}{rest}", to.prefix()), t.clone()))
+            })
+            .collect();
+        CheckpointTensors { tensors }
     }
 }
 

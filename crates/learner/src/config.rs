@@ -145,6 +145,9 @@ impl LearnerConfig {
         if !(0.0..=1.0).contains(&t.priority_beta) {
             return bad("train.priority_beta must be in [0, 1]");
         }
+        if t.keep_best && t.eval_episodes == 0 {
+            return bad("train.keep_best needs greedy evaluations to choose from: set train.eval_episodes");
+        }
         if t.agent_rewards && self.algo != LearnerAlgorithm::Iql {
             return bad("train.agent_rewards applies to IQL only (a mixer learns from the team reward)");
         }
@@ -267,6 +270,12 @@ pub struct TrainConfig {
     /// Unused with uniform draws.
     #[serde(skip_serializing_if = "is_default_beta")]
     pub priority_beta: f64,
+    /// Keep the online networks of the best in-training greedy evaluation
+    /// (`eval_episodes` episodes every `eval_interval` steps, on seeds of
+    /// their own) and act with them after training: a checkpoint holds them
+    /// beside the online ones. `false`, the paper's: act with the last.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub keep_best: bool,
 }
 
 fn is_zero(x: &f64) -> bool {
@@ -330,6 +339,7 @@ impl Default for TrainConfig {
             agent_rewards: false,
             priority_alpha: 0.0,
             priority_beta: TrainConfig::DEFAULT_PRIORITY_BETA,
+            keep_best: false,
         }
     }
 }

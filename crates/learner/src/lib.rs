@@ -55,4 +55,4 @@ pub use mvpm_policy::LearnerAlgorithm;
 pub use policy::LearnedPolicy;
 pub use replay::{ReplayBuffer, ReplayShape, Returns, Sample};
 pub use stats::UpdateStats;
-pub use trainer::{EpisodeRow, RngState, Trainer, TrainerState};
+pub use trainer::{BestEval, EpisodeRow, RngState, Trainer, TrainerState};

@@ -43,7 +43,8 @@ impl std::fmt::Debug for LearnedPolicy {
 
 impl LearnedPolicy {
     /// The online agent network of a training checkpoint, for a learner of
-    /// `config` with observations of `obs_len`.
+    /// `config` with observations of `obs_len`: with `train.keep_best`, the
+    /// one of its best greedy evaluation, where the checkpoint holds one.
     pub fn from_checkpoint(
         config: &LearnerConfig,
         obs_len: usize,
@@ -61,7 +62,11 @@ impl LearnedPolicy {
             &Device::Cpu,
             &mut rng,
         )?;
-        load_vars(&varmap, checkpoint, Network::Online)?;
+        let network = match config.train.keep_best && checkpoint.has(Network::Best) {
+            true => Network::Best,
+            false => Network::Online,
+        };
+        load_vars(&varmap, checkpoint, network)?;
         let mut policy = LearnedPolicy::new(config.algo.name(), agent)?;
         if config.train.fast {
             let mut layout = Layout::default();

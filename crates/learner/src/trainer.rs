@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::LearnerError;
 use crate::acting::{GreedyActor, masked_argmax};
-use crate::checkpoint::CheckpointTensors;
+use crate::checkpoint::{CheckpointTensors, Network};
 use crate::config::LearnerConfig;
 use crate::learners::{self, Learner, NetworkShapes, NetworkSizes};
 use crate::policy::LearnedPolicy;
@@ -101,6 +101,19 @@ pub struct TrainerState {
     pub exploration_rng: RngState,
     /// The replay-sampling stream's position.
     pub replay_rng: RngState,
+    /// With `train.keep_best`: the best greedy evaluation so far, whose
+    /// networks the checkpoint's tensors hold as [`Network::Best`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub best_eval: Option<BestEval>,
+}
+
+/// The in-training greedy evaluation a `train.keep_best` run acts with.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BestEval {
+    /// Environment steps of training when it ran.
+    pub env_steps: u64,
+    /// Its mean total reward.
+    pub eval_return: f64,
 }
 
 /// Trains one learner on one world.
@@ -132,6 +145,9 @@ pub struct Trainer {
     stored_rewards: Vec<f32>,
     /// The last update's absolute TD errors, one per sampled transition.
     td_errors: Vec<f32>,
+    /// With `train.keep_best`: the best evaluation so far and its online
+    /// networks, named as [`Network::Best`].
+    best: Option<(BestEval, CheckpointTensors)>,
     /// Polled between environment steps and updates (see [`Trainer::set_stop`]).
     stop: Option<fn() -> bool>,
 }
@@ -195,6 +211,7 @@ impl Trainer {
             q: Vec::new(),
             stored_rewards: Vec::new(),
             td_errors: Vec::new(),
+            best: None,
             stop: None,
             config,
         })
@@ -343,6 +360,12 @@ impl Trainer {
         let eval_due = self.env_steps >= self.next_eval_at || self.is_done();
         if eval_due && self.config.train.eval_episodes > 0 {
             let eval = self.evaluate(self.episodes - n_envs as u64)?;
+            if self.config.train.keep_best
+                && self.best.as_ref().is_none_or(|(b, _)| eval.total_reward > b.eval_return)
+            {
+                let best = BestEval { env_steps: self.env_steps, eval_return: eval.total_reward };
+                self.best = Some((best, self.learner.export()?.network_as(Network::Online, Network::Best)));
+            }
             if let Some(last) = rows.last_mut() {
                 last.eval = Some(eval);
             }
@@ -450,9 +473,20 @@ impl Trainer {
         LearnedPolicy::from_checkpoint(&self.config, self.batch.obs_len(), &self.checkpoint_tensors()?)
     }
 
-    /// Networks, targets and optimiser moments, named for a safetensors file.
+    /// Networks, targets and optimiser moments (and with `train.keep_best`
+    /// the best evaluation's networks), named for a safetensors file.
     pub fn checkpoint_tensors(&self) -> Result<CheckpointTensors, LearnerError> {
-        self.learner.export()
+        let mut tensors = self.learner.export()?;
+        if let Some((_, best)) = &self.best {
+            tensors.extend(best.as_map().clone());
+        }
+        Ok(tensors)
+    }
+
+    /// With `train.keep_best`: the best greedy evaluation so far, whose
+    /// networks [`policy`](Self::policy) acts with.
+    pub fn best_eval(&self) -> Option<BestEval> {
+        self.best.as_ref().map(|(b, _)| *b)
     }
 
     /// Counters and generator positions.
@@ -469,6 +503,7 @@ impl Trainer {
             adam_steps: self.learner.adam_steps(),
             exploration_rng: RngState::of(&self.exploration_rng),
             replay_rng: RngState::of(&self.replay_rng),
+            best_eval: self.best_eval(),
         }
     }
 
@@ -489,6 +524,15 @@ impl Trainer {
             )));
         }
         self.learner.import(tensors, state.adam_steps)?;
+        self.best = match state.best_eval {
+            Some(best) if tensors.has(Network::Best) => {
+                Some((best, tensors.network_as(Network::Best, Network::Best)))
+            }
+            Some(_) => {
+                return Err(LearnerError::Checkpoint("the best evaluation's networks are missing".into()));
+            }
+            None => None,
+        };
         self.replay.read_from(replay)?;
         self.env_steps = state.env_steps;
         self.episodes = state.episodes;

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use baselines_classic::RandomPolicy;
 use env_grid::{Action, Env, EnvConfig, Grid, World};
-use learner::{LearnerAlgorithm, LearnerConfig, Trainer};
+use learner::{CheckpointTensors, LearnedPolicy, LearnerAlgorithm, LearnerConfig, TrainConfig, Trainer};
 use mvpm_policy::Policy;
 
 /// 10×10 with a wall, two agents, T = 50.
@@ -151,6 +151,75 @@ fn prioritised_replay_changes_what_both_paths_learn_and_resumes_exactly() {
         config.train.priority_alpha = 0.6;
         assert_resume_reproduces(&config, &format!("{} prioritised (fast {fast})", algo.name()));
     }
+}
+
+/// The tensors of a checkpoint under `prefix`, by the rest of their names.
+fn network(tensors: &CheckpointTensors, prefix: &str) -> Vec<(String, Vec<f32>)> {
+    let mut out: Vec<(String, Vec<f32>)> = tensors
+        .as_map()
+        .iter()
+        .filter_map(|(name, t)| {
+            let rest = name.strip_prefix(prefix)?;
+            Some((rest.to_string(), t.flatten_all().unwrap().to_vec1::<f32>().unwrap()))
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
+#[test]
+fn keep_best_acts_with_the_networks_of_the_best_greedy_evaluation_and_resumes_exactly() {
+    for fast in [true, false] {
+        let mut config = tiny_config(LearnerAlgorithm::Qmix, 1_200);
+        config.train.fast = fast;
+        config.train.keep_best = true;
+        config.train.eval_interval = 200;
+        config.train.eval_episodes = 2;
+        let mut trainer = Trainer::new(config.clone(), world(), 2, 9).unwrap();
+        // The online networks after every evaluation, and its return.
+        let mut evaluated = Vec::new();
+        while !trainer.is_done() {
+            let rows = trainer.train_batch().unwrap();
+            if let Some(eval) = rows.last().and_then(|r| r.eval) {
+                let online = network(&trainer.checkpoint_tensors().unwrap(), "online.");
+                evaluated.push((trainer.env_steps(), eval.total_reward, online));
+            }
+        }
+        assert!(evaluated.len() >= 5, "{} evaluations", evaluated.len());
+        // The first of the best returns is the one kept.
+        let best = evaluated.iter().fold(&evaluated[0], |b, e| if e.1 > b.1 { e } else { b });
+        let kept = trainer.best_eval().unwrap();
+        assert_eq!((kept.env_steps, kept.eval_return), (best.0, best.1), "fast {fast}");
+        let checkpoint = trainer.checkpoint_tensors().unwrap();
+        let best_networks = network(&checkpoint, "best.");
+        assert_eq!(best_networks, best.2, "fast {fast}: the best evaluation's online networks");
+        let last = evaluated.last().unwrap();
+        // On this seed the best evaluation is not the last, so the kept networks are not the final ones.
+        assert!(best.0 < last.0 && best_networks != last.2, "fast {fast}: best at {}, last at {}", best.0, last.0);
+        // The policy acts with them: as a policy of the last networks would, had they been the best.
+        let mut swapped = checkpoint.as_map().clone();
+        for (name, tensor) in checkpoint.as_map() {
+            if let Some(rest) = name.strip_prefix("best.") {
+                swapped.insert(format!("online.{rest}"), tensor.clone());
+            }
+        }
+        let swapped = CheckpointTensors::from_map(swapped);
+        let plain = LearnerConfig {
+            train: TrainConfig { keep_best: false, ..config.train.clone() },
+            ..config.clone()
+        };
+        let seeds = [3, 4];
+        let mut kept_policy =
+            LearnedPolicy::from_checkpoint(&config, trainer.replay().shape().obs_len, &checkpoint).unwrap();
+        let mut reference =
+            LearnedPolicy::from_checkpoint(&plain, trainer.replay().shape().obs_len, &swapped).unwrap();
+        assert_eq!(score(&mut kept_policy, &seeds), score(&mut reference, &seeds), "fast {fast}");
+        assert_resume_reproduces(&config, &format!("keep_best (fast {fast})"));
+    }
+    let mut config = tiny_config(LearnerAlgorithm::Vdn, 400);
+    config.train.keep_best = true;
+    config.train.eval_episodes = 0;
+    assert!(config.validate().unwrap_err().to_string().contains("train.keep_best"));
 }
 
 #[test]

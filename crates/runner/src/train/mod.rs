@@ -310,6 +310,14 @@ fn train_to_budget(
 fn finish(args: &TrainArgs, trainer: &Trainer) -> Result<()> {
     let out = &args.out;
     write_atomic(&out.join("DONE"), format!("env_steps = {}\n", trainer.env_steps()).as_bytes())?;
+    if let Some(best) = trainer.best_eval() {
+        note!(
+            "{}: acts with the networks of its best greedy evaluation, at {} steps (return {:.1})",
+            out.display(),
+            best.env_steps,
+            best.eval_return
+        );
+    }
     if args.drop_final_replay {
         let mut found = checkpoints(out)?.into_iter();
         if let Some(newest) = found.next() {
