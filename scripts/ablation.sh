@@ -47,6 +47,8 @@ variants=(
   "kan-lr-1e-5|kan-mix|train.lr_finish=0.00001"
   "kan-per|kan-mix|train.priority_alpha=0.6"
   "kan-keep-best|kan-mix|train.keep_best=true train.eval_interval=10000"
+  "kan-grid-3|kan-mix|agent.kan_grid_size=3"
+  "kan-grid-10|kan-mix|agent.kan_grid_size=10"
 )
 # Every run: the quick preset's batch, replay and evaluation, scaled to the budget.
 # A variant's own setting of one of these keys replaces it.

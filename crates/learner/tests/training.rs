@@ -195,7 +195,12 @@ fn keep_best_acts_with_the_networks_of_the_best_greedy_evaluation_and_resumes_ex
         assert_eq!(best_networks, best.2, "fast {fast}: the best evaluation's online networks");
         let last = evaluated.last().unwrap();
         // On this seed the best evaluation is not the last, so the kept networks are not the final ones.
-        assert!(best.0 < last.0 && best_networks != last.2, "fast {fast}: best at {}, last at {}", best.0, last.0);
+        assert!(
+            best.0 < last.0 && best_networks != last.2,
+            "fast {fast}: best at {}, last at {}",
+            best.0,
+            last.0
+        );
         // The policy acts with them: as a policy of the last networks would, had they been the best.
         let mut swapped = checkpoint.as_map().clone();
         for (name, tensor) in checkpoint.as_map() {
@@ -220,6 +225,36 @@ fn keep_best_acts_with_the_networks_of_the_best_greedy_evaluation_and_resumes_ex
     config.train.keep_best = true;
     config.train.eval_episodes = 0;
     assert!(config.validate().unwrap_err().to_string().contains("train.keep_best"));
+}
+
+#[test]
+fn greedy_evaluations_leave_training_unchanged() {
+    // keep_best's premise: how often the greedy team is evaluated (and
+    // whether its networks are kept) changes nothing the training computes.
+    for fast in [true, false] {
+        let trained = |eval_interval: u64, keep_best: bool| {
+            let mut config = tiny_config(LearnerAlgorithm::KanMix, 800);
+            config.train.fast = fast;
+            config.train.eval_interval = eval_interval;
+            config.train.eval_episodes = 2;
+            config.train.keep_best = keep_best;
+            let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
+            let mut rows = Vec::new();
+            while !trainer.is_done() {
+                rows.extend(
+                    trainer
+                        .train_batch()
+                        .unwrap()
+                        .into_iter()
+                        .map(|r| learner::EpisodeRow { eval: None, ..r }),
+                );
+            }
+            (rows, network(&trainer.checkpoint_tensors().unwrap(), "online."))
+        };
+        let rare = trained(0, false);
+        assert_eq!(rare, trained(200, false), "fast {fast}");
+        assert_eq!(rare, trained(200, true), "fast {fast}");
+    }
 }
 
 #[test]
