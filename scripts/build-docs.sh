@@ -6,8 +6,9 @@
 # `--before` (which claims changed with training), and the blocks
 # docs/REPRODUCTION.md quotes between its markers (`<!-- NAME: source -->`
 # ... `<!-- /NAME -->`): the random check, the cells-run table with its
-# total, the claims by outcome of tables.md, the claims before and after of
-# standard/tables.md and the per-cell reading of the paper-fit catch check.
+# total, the claims by outcome of tables.md, the claims and total rewards
+# before and after of standard/tables.md and the per-cell reading of the
+# paper-fit catch check.
 # scripts/collect-results.sh runs it after copying finished cells.
 #
 #   scripts/build-docs.sh           # rewrite them in place
@@ -119,6 +120,9 @@ if [ -n "$standard" ]; then
   awk '/^<!-- \/claims-changed -->/ { keep = 0 } keep; /^<!-- claims-changed -->/ { keep = 1 }' \
     "$standard/tables.md" > "$table"
   splice claims-changed "$table"
+  awk '/^<!-- \/totals-before-after -->/ { keep = 0 } keep; /^<!-- totals-before-after -->/ { keep = 1 }' \
+    "$standard/tables.md" > "$table"
+  splice totals-before-after "$table"
 fi
 rm -f "$table"
 if $check; then

@@ -166,6 +166,16 @@ fn before_lists_each_claim_that_changed_with_training_and_each_that_stayed() {
     );
     assert!(line("qmix > darp, total reward (our target)").contains("the same on 1"));
     assert!(changed.contains("- **Most total reward of ours**: map2 × 6 kan-mix 2000.0 → "), "{changed}");
+    // Every algorithm's total reward, before → now, between markers of their own.
+    let totals = md
+        .split("<!-- totals-before-after -->")
+        .nth(1)
+        .and_then(|rest| rest.split("<!-- /totals-before-after -->").next())
+        .expect("the totals block");
+    assert!(totals.contains("| algorithm | map2 × 6 |"), "{totals}");
+    let kan = totals.lines().find(|l| l.starts_with("| kan-mix |")).expect("KAN-Mix's row");
+    assert!(kan.starts_with("| kan-mix | 2000.0 ± ") && kan.contains(" → 706.8 ± "), "{kan}");
+    assert!(totals.lines().any(|l| l.starts_with("| kan-mix-coverage (its coverage rate) |")));
     // The learners against the planners are in the by-outcome block too, without a paper number.
     let by_outcome = md.split("<!-- claims-by-outcome -->").nth(1).unwrap();
     assert!(

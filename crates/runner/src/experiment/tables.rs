@@ -73,7 +73,9 @@ pub fn tables(dirs: &[PathBuf], before: &[PathBuf], out: Option<&Path>, command:
     }
     claims_by_outcome(&mut md, &checked)?;
     if !before.is_empty() {
-        claims_changed(&mut md, &checked, &checked_profiles(&load_cells(before)?))?;
+        let before_cells = load_cells(before)?;
+        claims_changed(&mut md, &checked, &checked_profiles(&before_cells))?;
+        totals_before_after(&mut md, &cells, &before_cells)?;
     }
     if let Some(out) = out {
         crate::files::create_dir(&out)?;
@@ -124,6 +126,56 @@ fn load_cells(dirs: &[PathBuf]) -> Result<BTreeMap<Key, Cell>> {
         cell.dirs.push((dir.clone(), spec));
     }
     Ok(cells)
+}
+
+/// Every algorithm's total reward on each cell both trainings have, before
+/// → now, one table per profile: the effect of training, row by row.
+/// Between markers, for docs/REPRODUCTION.md.
+fn totals_before_after(
+    md: &mut String,
+    now: &BTreeMap<Key, Cell>,
+    before: &BTreeMap<Key, Cell>,
+) -> Result<()> {
+    writeln!(md, "\n## Total reward before and after more training\n")?;
+    writeln!(md, "<!-- totals-before-after -->")?;
+    for profile in PROFILES {
+        let both: Vec<(&Key, &Cell, &Cell)> = now
+            .iter()
+            .filter(|((p, _, _), cell)| p == profile && cell.rows.contains_key(&KAN_MIX))
+            .filter_map(|(key, cell)| {
+                Some((key, cell, before.get(key).filter(|b| b.rows.contains_key(&KAN_MIX))?))
+            })
+            .collect();
+        if both.is_empty() {
+            continue;
+        }
+        writeln!(md, "\n**Profile `{profile}`** (mean ± 95 % CI, earlier training → this one):\n")?;
+        let heads: Vec<String> = both.iter().map(|((_, map, n), _, _)| format!("{map} × {n}")).collect();
+        writeln!(md, "| algorithm | {} |", heads.join(" | "))?;
+        writeln!(md, "| --- |{}", " --- |".repeat(heads.len()))?;
+        for algorithm in ALGORITHMS.iter().copied().chain([KAN_MIX_COVERAGE]) {
+            // The coverage-reward team's reward is another quantity: its coverage stands in (Table 5).
+            let metric = if algorithm == KAN_MIX_COVERAGE { Metric::Coverage } else { Metric::TotalReward };
+            let entries: Vec<String> = both
+                .iter()
+                .map(|(_, cell, earlier)| {
+                    format!(
+                        "{} → {}",
+                        ours_text(Some(earlier), algorithm, metric),
+                        ours_text(Some(cell), algorithm, metric)
+                    )
+                })
+                .collect();
+            let label = if algorithm == KAN_MIX_COVERAGE {
+                format!("{algorithm} (its coverage rate)")
+            } else {
+                algorithm.label()
+            };
+            writeln!(md, "| {label} | {} |", entries.join(" | "))?;
+        }
+    }
+    writeln!(md, "<!-- /totals-before-after -->")?;
+    Ok(())
 }
 
 /// Each profile's claims, checked on every cell of the grid.
