@@ -1,6 +1,7 @@
-//! The training loop: ε-greedy rollouts over an environment batch, replay,
-//! double-Q TD updates through the mixer, hard target updates, greedy
-//! evaluations, and checkpoints that resume bit for bit.
+//! The training loop: ε-greedy rollouts over an environment batch, replay
+//! (uniform or prioritised), double-Q TD updates through the mixer, target
+//! updates, greedy evaluations (with `train.keep_best`, the best one's
+//! networks kept to act with), and checkpoints that resume bit for bit.
 
 use std::sync::Arc;
 
