@@ -35,14 +35,14 @@ pub struct ReportArgs {
     #[arg(long, value_name = "DIR", requires = "tables")]
     pub out: Option<PathBuf>,
     /// With --tables: experiment directories of an earlier training of some
-    /// of the same cells (the quick grid beside `standard`'s): a last
-    /// section lists, per claim, the cells whose mark changed and those
-    /// where it stayed.
+    /// of the same cells (the quick grid beside `standard`'s): two last
+    /// sections list, per claim, the cells whose mark changed and those
+    /// where it stayed, and every algorithm's total reward before → now.
     #[arg(long, value_name = "DIR", num_args = 1.., requires = "tables")]
     pub before: Vec<PathBuf>,
-    /// With DIR or --pool: print the summary as JSON on stdout instead of Markdown
-    /// (rows, the runs left out, the training seconds summed over the
-    /// runs' metrics), after writing the files as usual.
+    /// With DIR or --pool: print JSON on stdout instead of Markdown (DIR:
+    /// the rows, the runs left out and the training seconds summed over the
+    /// runs' metrics, after writing the files as usual; --pool: the row).
     #[arg(long, conflicts_with = "tables")]
     pub json: bool,
     /// With DIR: evaluate every finished run again on this many episodes
