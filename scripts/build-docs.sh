@@ -113,16 +113,18 @@ if [ -f "$src/paper-fit-catch.md" ]; then
   } > "$table"
   splice catch-summary "$table"
 fi
-awk '/^<!-- \/claims-by-outcome -->/ { keep = 0 } keep; /^<!-- claims-by-outcome -->/ { keep = 1 }' \
-  "$out/tables.md" > "$table"
-splice claims-by-outcome "$table"
+# Copies block NAME (between its markers) of a generated document into
+# REPRODUCTION's block of the same name.
+quote() {
+  local name=$1 source=$2
+  awk -v name="$name" '$0 == "<!-- /" name " -->" { keep = 0 } keep; $0 == "<!-- " name " -->" { keep = 1 }' \
+    "$source" > "$table"
+  splice "$name" "$table"
+}
+quote claims-by-outcome "$out/tables.md"
 if [ -n "$standard" ]; then
-  awk '/^<!-- \/claims-changed -->/ { keep = 0 } keep; /^<!-- claims-changed -->/ { keep = 1 }' \
-    "$standard/tables.md" > "$table"
-  splice claims-changed "$table"
-  awk '/^<!-- \/totals-before-after -->/ { keep = 0 } keep; /^<!-- totals-before-after -->/ { keep = 1 }' \
-    "$standard/tables.md" > "$table"
-  splice totals-before-after "$table"
+  quote claims-changed "$standard/tables.md"
+  quote totals-before-after "$standard/tables.md"
 fi
 rm -f "$table"
 if $check; then

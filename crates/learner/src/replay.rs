@@ -149,13 +149,18 @@ impl Priorities {
     /// Added to every |TD error| so no stored transition becomes undrawable.
     const FLOOR: f64 = 1e-6;
 
+    /// Leaves for `transitions`: the next power of two.
+    fn leaves_for(transitions: usize) -> usize {
+        transitions.max(1).next_power_of_two()
+    }
+
     fn new(alpha: f64, transitions: usize) -> Priorities {
-        let n_leaves = transitions.max(1).next_power_of_two();
+        let n_leaves = Self::leaves_for(transitions);
         Priorities { alpha, n_leaves, tree: vec![0.0; 2 * n_leaves], max_priority: 1.0 }
     }
 
     fn bytes_for(transitions: usize) -> u128 {
-        2 * transitions.max(1).next_power_of_two() as u128 * 8
+        2 * Self::leaves_for(transitions) as u128 * 8
     }
 
     fn total(&self) -> f64 {

@@ -9,6 +9,15 @@ fn fixture(cell: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tables").join(cell).display().to_string()
 }
 
+/// The generated block `name` of a document: what lies between its markers
+/// (what scripts/build-docs.sh copies into docs/REPRODUCTION.md).
+fn block<'a>(md: &'a str, name: &str) -> &'a str {
+    md.split(&format!("<!-- {name} -->"))
+        .nth(1)
+        .and_then(|rest| rest.split(&format!("<!-- /{name} -->")).next())
+        .unwrap_or_else(|| panic!("no block {name}"))
+}
+
 fn mvpm(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_mvpm")).args(args).output().expect("mvpm runs")
 }
@@ -59,11 +68,7 @@ fn tables_hold_every_cell_ours_beside_the_papers() {
     // The claims by outcome: each claim's cells grouped by mark, with the
     // paper's numbers for the same comparison, between the markers that
     // scripts/build-docs.sh copies into docs/REPRODUCTION.md.
-    let by_outcome = md
-        .split("<!-- claims-by-outcome -->")
-        .nth(1)
-        .and_then(|rest| rest.split("<!-- /claims-by-outcome -->").next())
-        .expect("the by-outcome block");
+    let by_outcome = block(&md, "claims-by-outcome");
     assert!(by_outcome.contains("**Profile `spec`**, 1 cell with learners (not run: map1 × 3,"));
     let spec_block = by_outcome.split("**Profile `paper-fit`**").next().unwrap();
     let reward_line = spec_block
@@ -141,11 +146,7 @@ fn before_lists_each_claim_that_changed_with_training_and_each_that_stayed() {
         md.contains(&format!("`mvpm report --tables {spec} --before {before_dir}`")),
         "the command is in it"
     );
-    let changed = md
-        .split("<!-- claims-changed -->")
-        .nth(1)
-        .and_then(|rest| rest.split("<!-- /claims-changed -->").next())
-        .expect("the before-and-after block");
+    let changed = block(&md, "claims-changed");
     assert!(changed.contains("**Profile `spec`**, 1 in both: map2 × 6."), "{changed}");
     let line = |name: &str| {
         changed
@@ -167,17 +168,13 @@ fn before_lists_each_claim_that_changed_with_training_and_each_that_stayed() {
     assert!(line("qmix > darp, total reward (our target)").contains("the same on 1"));
     assert!(changed.contains("- **Most total reward of ours**: map2 × 6 kan-mix 2000.0 → "), "{changed}");
     // Every algorithm's total reward, before → now, between markers of their own.
-    let totals = md
-        .split("<!-- totals-before-after -->")
-        .nth(1)
-        .and_then(|rest| rest.split("<!-- /totals-before-after -->").next())
-        .expect("the totals block");
+    let totals = block(&md, "totals-before-after");
     assert!(totals.contains("| algorithm | map2 × 6 |"), "{totals}");
     let kan = totals.lines().find(|l| l.starts_with("| kan-mix |")).expect("KAN-Mix's row");
     assert!(kan.starts_with("| kan-mix | 2000.0 ± ") && kan.contains(" → 706.8 ± "), "{kan}");
     assert!(totals.lines().any(|l| l.starts_with("| kan-mix-coverage (its coverage rate) |")));
     // The learners against the planners are in the by-outcome block too, without a paper number.
-    let by_outcome = md.split("<!-- claims-by-outcome -->").nth(1).unwrap();
+    let by_outcome = block(&md, "claims-by-outcome");
     assert!(
         by_outcome.contains("- **kan-mix > gbnn, total reward** (our target, not a claim of the paper): ")
     );

@@ -409,15 +409,11 @@ impl FastEngine {
             let target = reward + sample.discounts[j / n_out] * b.target_tot[j];
             let td = q_tot - target;
             b.td_errors[j / n_out] += td.abs();
-            if sample.weights.is_empty() {
-                loss += f64::from(td) * f64::from(td);
-                b.dq_tot.push(2.0 * td / count as f32);
-            } else {
-                // Prioritised replay's importance weight scales the transition's squared error.
-                let weight = sample.weights[j / n_out];
-                loss += f64::from(weight) * f64::from(td) * f64::from(td);
-                b.dq_tot.push(2.0 * weight * td / count as f32);
-            }
+            // Prioritised replay's importance weight scales the transition's
+            // squared error; a uniform draw's 1 leaves every bit as it was.
+            let weight = sample.weights.get(j / n_out).copied().unwrap_or(1.0);
+            loss += f64::from(weight) * f64::from(td) * f64::from(td);
+            b.dq_tot.push(2.0 * weight * td / count as f32);
             td_abs += f64::from(td.abs());
         }
         for td in &mut b.td_errors {

@@ -250,8 +250,7 @@ fn pool(paths: &[PathBuf], json: bool) -> Result<()> {
     let kind = RunKind::from_label(&first.algorithm)
         .with_context(|| format!("{}: no algorithm `{}`", paths[0].display(), first.algorithm))?;
     // The paper's row is looked up by the map's name (`maps/map2.txt` is map2).
-    let map =
-        Path::new(&first.map).file_stem().map_or(first.map.clone(), |s| s.to_string_lossy().into_owned());
+    let map = crate::env_source::MapSource::File(PathBuf::from(&first.map)).name();
     let row = pooled_row(kind, &map, first.n_agents, &files.iter().collect::<Vec<_>>(), Vec::new());
     if json {
         return print_json(&serde_json::to_value(&row)?);

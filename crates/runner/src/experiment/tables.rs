@@ -59,17 +59,13 @@ pub fn tables(dirs: &[PathBuf], before: &[PathBuf], out: Option<&Path>, command:
             )?;
         }
     }
-    let profiles: Vec<&str> =
-        PROFILES.iter().copied().filter(|p| cells.keys().any(|(profile, _, _)| profile == p)).collect();
-    let mut checked = Vec::new();
-    for profile in &profiles {
+    let checked = checked_profiles(&cells);
+    for (profile, grid) in &checked {
         let cell = |map: &str, n: usize| cells.get(&(profile.to_string(), map.to_string(), n));
         writeln!(md, "\n## Profile `{profile}`\n")?;
         tables_2_to_4(&mut md, &cell)?;
         table_5(&mut md, &cell)?;
-        let grid = check_claims(&cell);
-        claims(&mut md, &grid)?;
-        checked.push((*profile, grid));
+        claims(&mut md, grid)?;
     }
     claims_by_outcome(&mut md, &checked)?;
     if !before.is_empty() {
@@ -80,7 +76,7 @@ pub fn tables(dirs: &[PathBuf], before: &[PathBuf], out: Option<&Path>, command:
     if let Some(out) = out {
         crate::files::create_dir(&out)?;
         let mut pictures = Vec::new();
-        for profile in &profiles {
+        for (profile, _) in &checked {
             for metric in [Metric::TotalReward, Metric::CatchRate] {
                 let name = format!("tables-{profile}-{}.png", metric.name().replace(' ', "-"));
                 plot(&out.join(&name), &cells, profile, metric)?;
