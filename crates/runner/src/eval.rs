@@ -10,7 +10,7 @@ use mvpm_policy::Policy;
 use rand::RngCore;
 
 use crate::args::{EnvArgs, PolicyArgs};
-use crate::layout::{EpisodeSummary, Estimate, EvalRecord};
+use crate::layout::{EpisodeSummary, Estimate, EvalRecord, RewardWindows};
 
 #[derive(Debug, Args)]
 pub struct EvalArgs {
@@ -30,6 +30,21 @@ pub struct EvalArgs {
     /// With --json: add the first episode's final entropy map (for plots).
     #[arg(long, requires = "json")]
     pub entropy_map: bool,
+    /// Also the team reward earned in each window of K steps (steps 1..=K,
+    /// K+1..=2K, …), mean ± 95 % CI over the episodes: where in an episode
+    /// one team earns more than another (the first sweep of the map, or
+    /// the patrol after it).
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
+    pub reward_window: Option<i64>,
+}
+
+/// What an evaluation records beside the metrics.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Extras {
+    /// The first episode's final entropy map.
+    pub entropy_map: bool,
+    /// The team reward per window of this many steps.
+    pub reward_window: Option<u32>,
 }
 
 /// The seeds of evaluation episodes: the same for every algorithm given `seed`.
@@ -41,46 +56,67 @@ pub fn episode_seeds(seed: u64, episodes: u32) -> Vec<u64> {
 /// What evaluating one algorithm gave: every episode's metrics, with its seed.
 struct Evaluation {
     episodes: Vec<(u64, EpisodeMetrics)>,
+    /// Per episode, the team reward of each window (when asked for).
+    reward_windows: Vec<Vec<f64>>,
     /// Mean wall time of one team decision.
     decision_us: f64,
     /// The first episode's final e(λ), row-major.
     first_entropy_map: Vec<f64>,
 }
 
-/// Runs `policy` on one episode per seed.
-fn evaluate(env: &mut env_grid::Env, policy: &mut dyn Policy, seeds: &[u64]) -> Result<Evaluation> {
+/// Runs `policy` on one episode per seed, splitting each episode's team
+/// reward into windows of `reward_window` steps when given.
+fn evaluate(
+    env: &mut env_grid::Env,
+    policy: &mut dyn Policy,
+    seeds: &[u64],
+    reward_window: Option<u32>,
+) -> Result<Evaluation> {
     let mut actions = vec![Action::Stay; env.n_agents()];
     let mut episodes = Vec::with_capacity(seeds.len());
+    let mut reward_windows = Vec::new();
+    let n_windows = reward_window.map_or(0, |k| env.horizon().div_ceil(k) as usize);
     let (mut deciding, mut decisions) = (std::time::Duration::ZERO, 0u64);
     let mut first_entropy_map = Vec::new();
     for &seed in seeds {
         env.reset(seed);
         policy.reset(env, seed);
+        let mut windows = vec![0.0; n_windows];
+        let mut step = 0u32;
         while !env.is_done() {
             let start = std::time::Instant::now();
             policy.act(env, &mut actions)?;
             deciding += start.elapsed();
             decisions += 1;
-            env.step(&actions)?;
+            let outcome = env.step(&actions)?;
+            if let Some(k) = reward_window {
+                windows[(step / k) as usize] += outcome.team_reward;
+            }
+            step += 1;
         }
         episodes.push((seed, env.metrics()));
+        if reward_window.is_some() {
+            reward_windows.push(windows);
+        }
         if first_entropy_map.is_empty() {
             first_entropy_map = env.entropy_map().iter().copied().collect();
         }
     }
     let decision_us = deciding.as_secs_f64() * 1e6 / decisions.max(1) as f64;
-    Ok(Evaluation { episodes, decision_us, first_entropy_map })
+    Ok(Evaluation { episodes, reward_windows, decision_us, first_entropy_map })
 }
 
 pub fn run(args: &EvalArgs) -> Result<()> {
     crate::args::check_count("--episodes", u64::from(args.episodes), 1, crate::args::MAX_EPISODES)?;
+    let reward_window = args.reward_window.map(window_steps).transpose()?;
+    let extras = Extras { entropy_map: args.entropy_map, reward_window };
     let record = record(
         &args.env,
         args.policy.algo,
         args.policy.checkpoint.as_deref(),
         args.episodes,
         args.seed,
-        args.entropy_map,
+        extras,
     )?;
     let mut out = std::io::stdout().lock();
     if args.json {
@@ -91,22 +127,32 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     .context("writing the evaluation to stdout")
 }
 
+/// `--reward-window K` as steps: at least 1 (at most the horizon, checked
+/// once the environment is known).
+pub fn window_steps(k: i64) -> Result<u32> {
+    crate::args::check_count("--reward-window", u64::try_from(k).unwrap_or(0), 1, u64::from(u32::MAX))?;
+    Ok(k as u32)
+}
+
 /// An evaluation of `algorithm` on the environment `env_args` describe
 /// (a learner from the latest checkpoint of run directory `checkpoint`):
-/// `episodes` episodes from `seed`, with the first episode's final entropy
-/// map when asked.
+/// `episodes` episodes from `seed`, with what `extras` asks for beside.
 pub fn record(
     env_args: &EnvArgs,
     algorithm: mvpm_policy::Algorithm,
     checkpoint: Option<&std::path::Path>,
     episodes: u32,
     seed: u64,
-    entropy_map: bool,
+    extras: Extras,
 ) -> Result<EvalRecord> {
     let built = crate::policies::build(env_args, algorithm, checkpoint)?;
     let (mut env, mut policy) = (built.env, built.policy);
+    let horizon = env.horizon();
+    if let Some(k) = extras.reward_window.filter(|&k| k > horizon) {
+        anyhow::bail!("--reward-window must be at most the episode's horizon {horizon}, got {k}");
+    }
     let seeds = episode_seeds(seed, episodes);
-    let evaluation = evaluate(&mut env, policy.as_mut(), &seeds)?;
+    let evaluation = evaluate(&mut env, policy.as_mut(), &seeds, extras.reward_window)?;
     let all: Vec<&EpisodeMetrics> = evaluation.episodes.iter().map(|(_, m)| m).collect();
     let column = |f: &dyn Fn(&EpisodeMetrics) -> Option<f64>| {
         Estimate::of(&all.iter().filter_map(|m| f(m)).collect::<Vec<_>>())
@@ -128,8 +174,19 @@ pub fn record(
         model: built.cost,
         height: env.world().grid().height(),
         width: env.world().grid().width(),
-        entropy_map: entropy_map.then_some(evaluation.first_entropy_map),
-        per_episode: evaluation.episodes.iter().map(|(seed, m)| EpisodeSummary::of(*seed, m)).collect(),
+        entropy_map: extras.entropy_map.then_some(evaluation.first_entropy_map),
+        reward_windows: extras.reward_window.and_then(|k| {
+            RewardWindows::pooled(k, horizon, evaluation.reward_windows.iter().map(Vec::as_slice))
+        }),
+        per_episode: evaluation
+            .episodes
+            .iter()
+            .enumerate()
+            .map(|(i, (seed, m))| EpisodeSummary {
+                reward_windows: evaluation.reward_windows.get(i).cloned(),
+                ..EpisodeSummary::of(*seed, m)
+            })
+            .collect(),
     })
 }
 
@@ -152,6 +209,14 @@ fn print_table(out: &mut impl Write, record: &EvalRecord) -> std::io::Result<()>
         match estimate {
             Some(e) => writeln!(out, "  {name:<14} {:>10.4} ± {:.4}", e.mean, e.ci95)?,
             None => writeln!(out, "  {name:<14} {:>10}", "n/a")?,
+        }
+    }
+    if let Some(windows) = &record.reward_windows {
+        writeln!(out, "  team reward per window of {} steps:", windows.steps)?;
+        for (w, e) in windows.windows.iter().enumerate() {
+            let start = w as u32 * windows.steps + 1;
+            let end = (start + windows.steps - 1).min(windows.horizon);
+            writeln!(out, "    steps {:>5}–{:<5} {:>10.4} ± {:.4}", start, end, e.mean, e.ci95)?;
         }
     }
     writeln!(out, "  {:<14} {:>10.1} µs", "decision time", record.decision_us)?;

@@ -241,6 +241,71 @@ pub struct EvalRecord {
     /// Final e(λ) per map cell (row-major, 0 on obstacles) of the first episode.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub entropy_map: Option<Vec<f64>>,
+    /// The team reward earned in each window of this many steps
+    /// (`mvpm eval --reward-window`), over the episodes: where in an episode
+    /// one team earns more than another. Absent unless asked for.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reward_windows: Option<RewardWindows>,
+}
+
+/// The team reward of an episode split into consecutive windows of `steps`
+/// steps (steps 1..=steps, then steps+1..=2·steps, …; the last window is
+/// shorter when the horizon is not a multiple), mean ± 95 % CI per window
+/// over the episodes pooled. The windows' means sum to the total reward's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RewardWindows {
+    /// Steps per window.
+    pub steps: u32,
+    /// The episode's horizon T, where the last window ends.
+    pub horizon: u32,
+    /// One estimate per window, in episode order.
+    pub windows: Vec<Estimate>,
+}
+
+impl RewardWindows {
+    /// The windows of `steps` steps of a `horizon`-step episode pooled over
+    /// `episodes` (each the list of its windows' rewards); `None` when there
+    /// are no episodes or one has a window too many or too few.
+    pub fn pooled<'a>(
+        steps: u32,
+        horizon: u32,
+        episodes: impl IntoIterator<Item = &'a [f64]>,
+    ) -> Option<RewardWindows> {
+        let episodes: Vec<&[f64]> = episodes.into_iter().collect();
+        let n_windows = horizon.div_ceil(steps.max(1)) as usize;
+        if episodes.is_empty() || episodes.iter().any(|e| e.len() != n_windows) {
+            return None;
+        }
+        let windows = (0..n_windows)
+            .map(|w| Estimate::of(&episodes.iter().map(|e| e[w]).collect::<Vec<_>>()))
+            .collect::<Option<Vec<_>>>()?;
+        Some(RewardWindows { steps, horizon, windows })
+    }
+
+    /// A Markdown table, one row per `(label, windows)`, one column per
+    /// window (`steps 1–100`, …), the first row's windows naming the columns.
+    pub fn markdown(rows: &[(&str, &RewardWindows)]) -> String {
+        let Some((_, first)) = rows.first() else { return String::new() };
+        let mut table = String::from("| algorithm |");
+        let mut rule = String::from("| --- |");
+        for w in 0..first.windows.len() as u32 {
+            let start = w * first.steps + 1;
+            let end = ((w + 1) * first.steps).min(first.horizon);
+            table.push_str(&format!(" steps {start}–{end} |"));
+            rule.push_str(" --- |");
+        }
+        table.push('\n');
+        table.push_str(&rule);
+        table.push('\n');
+        for (label, windows) in rows {
+            table.push_str(&format!("| {label} |"));
+            for e in &windows.windows {
+                table.push_str(&format!(" {:.1} ± {:.1} |", e.mean, e.ci95));
+            }
+            table.push('\n');
+        }
+        table
+    }
 }
 
 /// One evaluation episode in an eval file: the subset of
@@ -264,6 +329,10 @@ pub struct EpisodeSummary {
     pub mean_idleness: f64,
     /// The longest idleness.
     pub max_idleness: u32,
+    /// The team reward of each window of [`EvalRecord::reward_windows`]'s
+    /// steps (absent unless the evaluation was asked for them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reward_windows: Option<Vec<f64>>,
 }
 
 impl EpisodeSummary {
@@ -277,6 +346,7 @@ impl EpisodeSummary {
             catch_step: m.mean_catch_step,
             mean_idleness: m.mean_idleness,
             max_idleness: m.max_idleness,
+            reward_windows: None,
         }
     }
 }
@@ -329,6 +399,11 @@ pub struct SummaryRow {
     /// partial report); absent when every run is in.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub missing: Vec<String>,
+    /// The team reward per window of an episode, pooled like the other
+    /// columns, when every pooled evaluation has them (`--reward-window`);
+    /// in the JSON only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reward_windows: Option<RewardWindows>,
 }
 
 impl SummaryRow {

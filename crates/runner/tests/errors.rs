@@ -173,6 +173,21 @@ fn experiment_and_report_errors_are_one_line() {
 }
 
 #[test]
+fn reward_windows_out_of_range_are_refused() {
+    let eval = ["eval", "--algo", "greedy", "--map", "maps/map3.txt", "--agents", "3", "--episodes", "1"];
+    // map3's horizon is 400 steps.
+    for (k, needle) in
+        [("0", "at least 1"), ("-5", "at least 1"), ("401", "horizon 400, got 401"), ("x", "x")]
+    {
+        let line = fails(&[&eval[..], &["--reward-window", k]].concat());
+        assert!(line.contains("--reward-window") && line.contains(needle), "--reward-window {k}: {line}");
+    }
+    // A re-evaluation's windows need the re-evaluation.
+    let line = fails(&["report", "runs/none", "--reward-window", "100"]);
+    assert!(line.contains("--episodes"), "{line}");
+}
+
+#[test]
 fn an_instruction_set_the_cpu_lacks_or_an_unknown_one_is_refused() {
     let run = |isa: &str| {
         Command::new(env!("CARGO_BIN_EXE_mvpm"))

@@ -440,6 +440,107 @@ fn report_pool_pools_the_episodes_of_eval_files_and_refuses_a_mix() {
 }
 
 #[test]
+fn reward_windows_split_each_episode_and_pool_like_the_totals() {
+    let dir = tempfile::tempdir().unwrap();
+    // map3's horizon is 400 steps: windows of 150 are 1–150, 151–300 and a short 301–400.
+    let eval = |seed: &str, window: &[&str]| {
+        let args = ["eval", "--algo", "greedy", "--map", "maps/map3.txt", "--agents", "3", "--episodes", "3"];
+        let out = rollout(&[&args[..], &["--seed", seed, "--json"], window].concat());
+        let path = dir.path().join(format!("greedy-{seed}-{}.json", window.len()));
+        std::fs::write(&path, &out).unwrap();
+        (path.display().to_string(), serde_json::from_str::<Value>(out.trim()).unwrap())
+    };
+    let ((a, first), (b, second)) =
+        (eval("2", &["--reward-window", "150"]), eval("3", &["--reward-window", "150"]));
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    for record in [&first, &second] {
+        assert_eq!(
+            (record["reward_windows"]["steps"].as_u64(), record["reward_windows"]["horizon"].as_u64()),
+            (Some(150), Some(400))
+        );
+        let episodes: Vec<Vec<f64>> = record["per_episode"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| {
+                let windows: Vec<f64> =
+                    e["reward_windows"].as_array().unwrap().iter().map(|w| w.as_f64().unwrap()).collect();
+                assert_eq!(windows.len(), 3);
+                assert!(close(windows.iter().sum(), e["total_reward"].as_f64().unwrap()), "{e}");
+                windows
+            })
+            .collect();
+        let estimates = record["reward_windows"]["windows"].as_array().unwrap();
+        for (w, estimate) in estimates.iter().enumerate() {
+            let column: Vec<f64> = episodes.iter().map(|e| e[w]).collect();
+            assert!(close(estimate["mean"].as_f64().unwrap(), mean(&column)), "window {w}: {estimate}");
+        }
+        // The first sweep finds fresh cells: the first window earns more than the last, shorter one.
+        assert!(estimates[0]["mean"].as_f64() > estimates[2]["mean"].as_f64());
+    }
+    // Steps 1–150 of the first episode, as its trace gives them.
+    let episode = &first["per_episode"][0];
+    let seed = episode["seed"].as_u64().unwrap().to_string();
+    let trace = rollout(&[
+        "rollout",
+        "--map",
+        "maps/map3.txt",
+        "--agents",
+        "3",
+        "--seed",
+        &seed,
+        "--policy",
+        "greedy",
+    ]);
+    let steps: Vec<Value> = trace.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let window = |from: u64, to: u64| -> f64 {
+        let in_window = |e: &&Value| e["event"] == "step" && (from..=to).contains(&e["t"].as_u64().unwrap());
+        steps.iter().filter(in_window).map(|e| e["team_reward"].as_f64().unwrap()).sum()
+    };
+    assert!(close(episode["reward_windows"][0].as_f64().unwrap(), window(1, 150)));
+    assert!(close(episode["reward_windows"][2].as_f64().unwrap(), window(301, 400)));
+    // The windows do not change what the evaluation measures.
+    let (_, plain) = eval("2", &[]);
+    assert!(plain.get("reward_windows").is_none() && plain["per_episode"][0].get("reward_windows").is_none());
+    assert_eq!(plain["total_reward"], first["total_reward"]);
+
+    // Pooled: over the six episodes, and the windows' means add up to the total's.
+    let row: Value = serde_json::from_str(rollout(&["report", "--json", "--pool", &a, &b]).trim()).unwrap();
+    let pooled: Vec<f64> = row["reward_windows"]["windows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["mean"].as_f64().unwrap())
+        .collect();
+    assert_eq!(pooled.len(), 3);
+    assert!(close(pooled.iter().sum(), row["total_reward_mean"].as_f64().unwrap()), "{row}");
+    let first_windows = |r: &Value| -> Vec<f64> {
+        r["per_episode"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["reward_windows"][0].as_f64().unwrap())
+            .collect()
+    };
+    assert!(close(pooled[0], mean(&[first_windows(&first), first_windows(&second)].concat())));
+    let markdown = rollout(&["report", "--pool", &a, &b]);
+    assert!(markdown.contains("| algorithm | steps 1–150 | steps 151–300 | steps 301–400 |"), "{markdown}");
+    // With and without windows, or windows of other lengths, are not one row.
+    let (c, _) = eval("4", &["--reward-window", "100"]);
+    let plain_path = dir.path().join("greedy-2-0.json").display().to_string();
+    for other in [c, plain_path] {
+        let o = mvpm(&["report", "--pool", &a, &other]);
+        let stderr = String::from_utf8(o.stderr).unwrap();
+        assert!(
+            !o.status.success() && o.status.code() != Some(101) && stderr.lines().count() == 1,
+            "{stderr}"
+        );
+        assert!(stderr.contains("reward windows of 150 of 400 steps"), "{stderr}");
+    }
+}
+
+#[test]
 fn same_arguments_same_bytes() {
     let args = ["rollout", "--map", "maps/map2.txt", "--agents", "6", "--seed", "42", "--steps", "200"];
     assert_eq!(rollout(&args), rollout(&args));

@@ -323,6 +323,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
             json: false,
             episodes: None,
             top: None,
+            reward_window: None,
         })
     } else {
         let busy = if outcome.busy.is_empty() {

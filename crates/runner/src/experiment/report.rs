@@ -14,7 +14,9 @@ use super::figures;
 use super::grid::{Run, RunKind};
 use super::paper::paper_row;
 use crate::files::write_atomic;
-use crate::layout::{EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsRow, SummaryRow};
+use crate::layout::{
+    EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsRow, RewardWindows, SummaryRow,
+};
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
@@ -56,6 +58,11 @@ pub struct ReportArgs {
     /// second table of summary.md beside the all-seeds one, never instead.
     #[arg(long, value_name = "P", conflicts_with = "tables")]
     pub top: Option<f64>,
+    /// With DIR and --episodes: the re-evaluation also splits each episode's
+    /// team reward into windows of K steps (`mvpm eval --reward-window`),
+    /// pooled per algorithm (`reward_windows` in each printed row).
+    #[arg(long, value_name = "K", allow_negative_numbers = true, requires = "episodes", requires = "dir")]
+    pub reward_window: Option<i64>,
 }
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
@@ -63,6 +70,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     if !args.pool.is_empty() {
         return pool(&args.pool, args.json);
     }
+    let reward_window = args.reward_window.map(crate::eval::window_steps).transpose()?;
     let Some(dir) = &args.dir else {
         let mut command = String::from("mvpm report --tables");
         for dir in &args.tables {
@@ -96,7 +104,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
                 let mut file: EvalRecord = serde_json::from_str(&text)
                     .with_context(|| format!("{} is malformed", path.display()))?;
                 if let Some(episodes) = args.episodes {
-                    file = reevaluate(dir, &spec, run, episodes)?;
+                    file = reevaluate(dir, &spec, run, episodes, reward_window)?;
                 }
                 by_algorithm.entry(run.kind).or_default().push((*run, file));
             }
@@ -183,7 +191,13 @@ fn top_runs(
 /// `run` of the experiment in `dir` evaluated again on `episodes` episodes
 /// from the experiment's evaluation seed, as the experiment evaluates it
 /// (a learner on its run's environment, a planner on `env.toml`).
-fn reevaluate(dir: &Path, spec: &Spec, run: &Run, episodes: u32) -> Result<EvalRecord> {
+fn reevaluate(
+    dir: &Path,
+    spec: &Spec,
+    run: &Run,
+    episodes: u32,
+    reward_window: Option<u32>,
+) -> Result<EvalRecord> {
     crate::args::check_count("--episodes", u64::from(episodes), 1, crate::args::MAX_EPISODES)?;
     let mut env_args = crate::args::EnvArgs::for_map(PathBuf::from(&spec.map_path), spec.n_agents);
     let checkpoint = run.kind.learner().map(|_| run.train_dir(dir));
@@ -196,7 +210,7 @@ fn reevaluate(dir: &Path, spec: &Spec, run: &Run, episodes: u32) -> Result<EvalR
         checkpoint.as_deref(),
         episodes,
         spec.eval_seed,
-        false,
+        crate::eval::Extras { entropy_map: false, reward_window },
     )
     .with_context(|| format!("evaluating {} again", run.id()))
 }
@@ -251,11 +265,31 @@ fn pool(paths: &[PathBuf], json: bool) -> Result<()> {
         .with_context(|| format!("{}: no algorithm `{}`", paths[0].display(), first.algorithm))?;
     // The paper's row is looked up by the map's name (`maps/map2.txt` is map2).
     let map = crate::env_source::MapSource::File(PathBuf::from(&first.map)).name();
+    let windowed: Vec<Option<(u32, u32)>> =
+        files.iter().map(|f| f.reward_windows.as_ref().map(|w| (w.steps, w.horizon))).collect();
+    if let Some(i) = windowed.iter().position(|w| *w != windowed[0]) {
+        let says = |w: Option<(u32, u32)>| {
+            w.map_or("no reward windows".to_string(), |(k, t)| format!("reward windows of {k} of {t} steps"))
+        };
+        anyhow::bail!(
+            "--pool: {} has {}, {} has {}",
+            paths[i].display(),
+            says(windowed[i]),
+            paths[0].display(),
+            says(windowed[0])
+        );
+    }
     let row = pooled_row(kind, &map, first.n_agents, &files.iter().collect::<Vec<_>>(), Vec::new());
     if json {
         return print_json(&serde_json::to_value(&row)?);
     }
-    std::io::Write::write_all(&mut std::io::stdout(), markdown_table(&[row]).as_bytes())
+    let mut markdown = markdown_table(std::slice::from_ref(&row));
+    if let Some(windows) = &row.reward_windows {
+        markdown
+            .push_str(&format!("\nTeam reward per window of {} steps (mean ± 95 % CI):\n\n", windows.steps));
+        markdown.push_str(&RewardWindows::markdown(&[(row.algorithm.label().as_str(), windows)]));
+    }
+    std::io::Write::write_all(&mut std::io::stdout(), markdown.as_bytes())
         .context("writing the row to stdout")
 }
 
@@ -301,7 +335,22 @@ fn pooled_row(
         paper_catch_rate: paper[2],
         paper_catch_step: paper[3],
         missing,
+        reward_windows: pooled_windows(files),
     }
+}
+
+/// The reward windows of `files`' episodes pooled, when every file has
+/// windows of the same length and every episode its windows.
+fn pooled_windows(files: &[&EvalRecord]) -> Option<RewardWindows> {
+    let first = files.first()?.reward_windows.as_ref()?;
+    let same = |f: &&EvalRecord| {
+        f.reward_windows.as_ref().is_some_and(|w| (w.steps, w.horizon) == (first.steps, first.horizon))
+    };
+    if !files.iter().all(same) {
+        return None;
+    }
+    let episodes = files.iter().flat_map(|f| &f.per_episode).map(|e| e.reward_windows.as_deref());
+    RewardWindows::pooled(first.steps, first.horizon, episodes.collect::<Option<Vec<_>>>()?)
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
