@@ -213,9 +213,7 @@ fn print_table(out: &mut impl Write, record: &EvalRecord) -> std::io::Result<()>
     }
     if let Some(windows) = &record.reward_windows {
         writeln!(out, "  team reward per window of {} steps:", windows.steps)?;
-        for (w, e) in windows.windows.iter().enumerate() {
-            let start = w as u32 * windows.steps + 1;
-            let end = (start + windows.steps - 1).min(windows.horizon);
+        for ((start, end), e) in windows.spans().zip(&windows.windows) {
             writeln!(out, "    steps {:>5}–{:<5} {:>10.4} ± {:.4}", start, end, e.mean, e.ci95)?;
         }
     }

@@ -282,15 +282,18 @@ impl RewardWindows {
         Some(RewardWindows { steps, horizon, windows })
     }
 
+    /// Each window's first and last step (1-based, inclusive).
+    pub fn spans(&self) -> impl Iterator<Item = (u32, u32)> + '_ {
+        (0..self.windows.len() as u32).map(|w| (w * self.steps + 1, ((w + 1) * self.steps).min(self.horizon)))
+    }
+
     /// A Markdown table, one row per `(label, windows)`, one column per
     /// window (`steps 1–100`, …), the first row's windows naming the columns.
     pub fn markdown(rows: &[(&str, &RewardWindows)]) -> String {
         let Some((_, first)) = rows.first() else { return String::new() };
         let mut table = String::from("| algorithm |");
         let mut rule = String::from("| --- |");
-        for w in 0..first.windows.len() as u32 {
-            let start = w * first.steps + 1;
-            let end = ((w + 1) * first.steps).min(first.horizon);
+        for (start, end) in first.spans() {
             table.push_str(&format!(" steps {start}–{end} |"));
             rule.push_str(" --- |");
         }

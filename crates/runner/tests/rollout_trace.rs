@@ -337,6 +337,13 @@ fn greedy_trace_satisfies_the_spec() {
     assert_eq!(summary["coverage_rate"], 1.0, "greedy covers map2");
 }
 
+/// The trace of greedy's episode on map3 × 3 that an eval file's
+/// `per_episode` entry names by its seed.
+fn greedy_map3_trace(episode: &Value) -> String {
+    let seed = episode["seed"].as_u64().unwrap().to_string();
+    rollout(&["rollout", "--map", "maps/map3.txt", "--agents", "3", "--seed", &seed, "--policy", "greedy"])
+}
+
 #[test]
 fn eval_json_has_every_metric_with_a_ci() {
     let out = rollout(&[
@@ -385,18 +392,7 @@ fn eval_json_has_every_metric_with_a_ci() {
 
     // An episode's recorded seed replays it.
     let episode = &record["per_episode"][1];
-    let seed = episode["seed"].as_u64().unwrap().to_string();
-    let trace = rollout(&[
-        "rollout",
-        "--map",
-        "maps/map3.txt",
-        "--agents",
-        "3",
-        "--seed",
-        &seed,
-        "--policy",
-        "greedy",
-    ]);
+    let trace = greedy_map3_trace(episode);
     let summary: Value = serde_json::from_str(trace.lines().last().unwrap()).unwrap();
     assert_eq!(summary["coverage_rate"], episode["coverage_rate"]);
     assert_eq!(summary["total_reward"], episode["total_reward"]);
@@ -481,18 +477,7 @@ fn reward_windows_split_each_episode_and_pool_like_the_totals() {
     }
     // Steps 1–150 of the first episode, as its trace gives them.
     let episode = &first["per_episode"][0];
-    let seed = episode["seed"].as_u64().unwrap().to_string();
-    let trace = rollout(&[
-        "rollout",
-        "--map",
-        "maps/map3.txt",
-        "--agents",
-        "3",
-        "--seed",
-        &seed,
-        "--policy",
-        "greedy",
-    ]);
+    let trace = greedy_map3_trace(episode);
     let steps: Vec<Value> = trace.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
     let window = |from: u64, to: u64| -> f64 {
         let in_window = |e: &&Value| e["event"] == "step" && (from..=to).contains(&e["t"].as_u64().unwrap());
