@@ -478,6 +478,25 @@ mod tests {
     }
 
     #[test]
+    fn reward_windows_pool_only_whole_episodes() {
+        // A 250-step episode in windows of 100: 1–100, 101–200, 201–250.
+        let (a, b) = ([1.0, 2.0, 3.0], [3.0, 4.0, 5.0]);
+        let pooled = RewardWindows::pooled(100, 250, [&a[..], &b[..]]).unwrap();
+        assert_eq!(pooled.windows.iter().map(|e| e.mean).collect::<Vec<_>>(), [2.0, 3.0, 4.0]);
+        assert_eq!(pooled.spans().collect::<Vec<_>>(), [(1, 100), (101, 200), (201, 250)]);
+        // An episode with a window too few or too many, or none at all, is no pool.
+        assert!(RewardWindows::pooled(100, 250, [&a[..], &b[..2]]).is_none());
+        assert!(RewardWindows::pooled(100, 200, [&a[..]]).is_none());
+        assert!(RewardWindows::pooled(100, 250, std::iter::empty::<&[f64]>()).is_none());
+        let table = RewardWindows::markdown(&[("greedy", &pooled)]);
+        assert!(
+            table.starts_with("| algorithm | steps 1–100 | steps 101–200 | steps 201–250 |\n"),
+            "{table}"
+        );
+        assert!(table.ends_with("| greedy | 2.0 ± 2.0 | 3.0 ± 2.0 | 4.0 ± 2.0 |\n"), "{table}");
+    }
+
+    #[test]
     fn metrics_rows_round_trip_by_name() {
         let row = MetricsRow {
             env_steps: 800,
