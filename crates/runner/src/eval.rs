@@ -53,11 +53,10 @@ pub fn episode_seeds(seed: u64, episodes: u32) -> Vec<u64> {
     (0..episodes).map(|_| rng.next_u64()).collect()
 }
 
-/// What evaluating one algorithm gave: every episode's metrics, with its seed.
+/// What evaluating one algorithm gave: every episode's seed, metrics and,
+/// when asked for, the team reward of each window.
 struct Evaluation {
-    episodes: Vec<(u64, EpisodeMetrics)>,
-    /// Per episode, the team reward of each window (when asked for).
-    reward_windows: Vec<Vec<f64>>,
+    episodes: Vec<(u64, EpisodeMetrics, Option<Vec<f64>>)>,
     /// Mean wall time of one team decision.
     decision_us: f64,
     /// The first episode's final e(λ), row-major.
@@ -74,7 +73,6 @@ fn evaluate(
 ) -> Result<Evaluation> {
     let mut actions = vec![Action::Stay; env.n_agents()];
     let mut episodes = Vec::with_capacity(seeds.len());
-    let mut reward_windows = Vec::new();
     let n_windows = reward_window.map_or(0, |k| env.horizon().div_ceil(k) as usize);
     let (mut deciding, mut decisions) = (std::time::Duration::ZERO, 0u64);
     let mut first_entropy_map = Vec::new();
@@ -82,7 +80,6 @@ fn evaluate(
         env.reset(seed);
         policy.reset(env, seed);
         let mut windows = vec![0.0; n_windows];
-        let mut step = 0u32;
         while !env.is_done() {
             let start = std::time::Instant::now();
             policy.act(env, &mut actions)?;
@@ -90,20 +87,17 @@ fn evaluate(
             decisions += 1;
             let outcome = env.step(&actions)?;
             if let Some(k) = reward_window {
-                windows[(step / k) as usize] += outcome.team_reward;
+                // `t` is the step just taken, 1-based.
+                windows[((env.t() - 1) / k) as usize] += outcome.team_reward;
             }
-            step += 1;
         }
-        episodes.push((seed, env.metrics()));
-        if reward_window.is_some() {
-            reward_windows.push(windows);
-        }
+        episodes.push((seed, env.metrics(), reward_window.is_some().then_some(windows)));
         if first_entropy_map.is_empty() {
             first_entropy_map = env.entropy_map().iter().copied().collect();
         }
     }
     let decision_us = deciding.as_secs_f64() * 1e6 / decisions.max(1) as f64;
-    Ok(Evaluation { episodes, reward_windows, decision_us, first_entropy_map })
+    Ok(Evaluation { episodes, decision_us, first_entropy_map })
 }
 
 pub fn run(args: &EvalArgs) -> Result<()> {
@@ -153,9 +147,16 @@ pub fn record(
     }
     let seeds = episode_seeds(seed, episodes);
     let evaluation = evaluate(&mut env, policy.as_mut(), &seeds, extras.reward_window)?;
-    let all: Vec<&EpisodeMetrics> = evaluation.episodes.iter().map(|(_, m)| m).collect();
+    let (all, per_episode): (Vec<EpisodeMetrics>, Vec<EpisodeSummary>) = evaluation
+        .episodes
+        .into_iter()
+        .map(|(seed, m, reward_windows)| {
+            let summary = EpisodeSummary { reward_windows, ..EpisodeSummary::of(seed, &m) };
+            (m, summary)
+        })
+        .unzip();
     let column = |f: &dyn Fn(&EpisodeMetrics) -> Option<f64>| {
-        Estimate::of(&all.iter().filter_map(|m| f(m)).collect::<Vec<_>>())
+        Estimate::of(&all.iter().filter_map(f).collect::<Vec<_>>())
     };
     Ok(EvalRecord {
         algorithm: policy.name().to_string(),
@@ -175,18 +176,10 @@ pub fn record(
         height: env.world().grid().height(),
         width: env.world().grid().width(),
         entropy_map: extras.entropy_map.then_some(evaluation.first_entropy_map),
-        reward_windows: extras.reward_window.and_then(|k| {
-            RewardWindows::pooled(k, horizon, evaluation.reward_windows.iter().map(Vec::as_slice))
-        }),
-        per_episode: evaluation
-            .episodes
-            .iter()
-            .enumerate()
-            .map(|(i, (seed, m))| EpisodeSummary {
-                reward_windows: evaluation.reward_windows.get(i).cloned(),
-                ..EpisodeSummary::of(*seed, m)
-            })
-            .collect(),
+        reward_windows: extras
+            .reward_window
+            .and_then(|k| RewardWindows::of_episodes(k, horizon, &per_episode)),
+        per_episode,
     })
 }
 

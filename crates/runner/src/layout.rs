@@ -282,6 +282,19 @@ impl RewardWindows {
         Some(RewardWindows { steps, horizon, windows })
     }
 
+    /// The windows of eval-file `episodes` pooled (each its own
+    /// [`EpisodeSummary::reward_windows`]); `None` when one has none, or as
+    /// [`RewardWindows::pooled`].
+    pub fn of_episodes<'a>(
+        steps: u32,
+        horizon: u32,
+        episodes: impl IntoIterator<Item = &'a EpisodeSummary>,
+    ) -> Option<RewardWindows> {
+        let windows =
+            episodes.into_iter().map(|e| e.reward_windows.as_deref()).collect::<Option<Vec<_>>>()?;
+        RewardWindows::pooled(steps, horizon, windows)
+    }
+
     /// Each window's first and last step (1-based, inclusive).
     pub fn spans(&self) -> impl Iterator<Item = (u32, u32)> + '_ {
         (0..self.windows.len() as u32).map(|w| (w * self.steps + 1, ((w + 1) * self.steps).min(self.horizon)))

@@ -349,8 +349,7 @@ fn pooled_windows(files: &[&EvalRecord]) -> Option<RewardWindows> {
     if !files.iter().all(same) {
         return None;
     }
-    let episodes = files.iter().flat_map(|f| &f.per_episode).map(|e| e.reward_windows.as_deref());
-    RewardWindows::pooled(first.steps, first.horizon, episodes.collect::<Option<Vec<_>>>()?)
+    RewardWindows::of_episodes(first.steps, first.horizon, files.iter().flat_map(|f| &f.per_episode))
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
