@@ -158,8 +158,14 @@ fn experiment_and_report_errors_are_one_line() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("exp");
     let out = out.to_str().unwrap();
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 12] = [
         (&["experiment", "nosuchmap", "--agents", "6", "--out", out], "nosuchmap"),
+        (&["experiment", "map2", "--agents", "6", "--set", "train.gamma=0.9"], "--out"),
+        (&["experiment", "map2", "--agents", "6", "--set", "train.gama=0.9", "--out", out], "gama"),
+        (&["experiment", "map2", "--agents", "6", "--set", "train.gamma=2", "--out", out], "train.gamma"),
+        (&["experiment", "map2", "--agents", "6", "--set", "env.horizon=5", "--out", out], "env.horizon"),
+        (&["experiment", "map2", "--agents", "6", "--set", "train.env_steps=5", "--out", out], "--preset"),
+        (&["experiment", "map2", "--agents", "6", "--set", "dqn:train.n_step=3", "--out", out], "dqn"),
         (&["experiment", "map2", "--agents", "0", "--out", out], "--agents"),
         (&["experiment", "map2", "--agents", "6", "--shard", "2/2", "--out", out], "--shard"),
         (&["experiment", "map2", "--agents", "6", "--algos", "random,qtran", "--out", out], "qtran"),

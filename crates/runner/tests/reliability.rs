@@ -423,3 +423,35 @@ fn the_users_thread_budget_is_the_experiments() {
     assert!(outcome.status.success(), "{}", stderr(&outcome));
     assert!(stderr(&outcome).contains("1 at a time with 1 thread(s) each"), "{}", stderr(&outcome));
 }
+
+#[test]
+fn an_experiments_recipe_key_reaches_its_runs_and_is_not_mixed_with_another() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let out_str = out.to_str().unwrap();
+    let mut args = smoke("vdn,qmix", out_str);
+    args.extend(["--set", "qmix:train.gamma=0.9", "--set", "train.lr_finish=0.0005"].map(String::from));
+    succeeds(&refs(&args));
+    let spec = fs::read_to_string(out.join("experiment.toml")).unwrap();
+    assert!(
+        spec.contains("\"qmix:train.gamma=0.9\"") && spec.contains("\"train.lr_finish=0.0005\""),
+        "{spec}"
+    );
+    let config = |run: &str| -> toml::Table {
+        fs::read_to_string(out.join("train").join(run).join("config.toml")).unwrap().parse().unwrap()
+    };
+    let (qmix, vdn) = (config("qmix-s0"), config("vdn-s0"));
+    assert_eq!(qmix["train"]["gamma"].as_float(), Some(0.9));
+    assert_eq!(vdn["train"]["gamma"].as_float(), Some(0.99), "the key was for QMIX only");
+    for run in [&qmix, &vdn] {
+        assert_eq!(run["train"]["lr_finish"].as_float(), Some(0.0005));
+    }
+    // The same directory with another recipe, or none, is refused; the same one is done.
+    let mut other = smoke("vdn,qmix", out_str);
+    other.extend(["--set", "qmix:train.gamma=0.8", "--set", "train.lr_finish=0.0005"].map(String::from));
+    for refused in [other, smoke("vdn,qmix", out_str)] {
+        let line = fails(&refs(&refused));
+        assert!(line.contains("was made with other options"), "{line}");
+    }
+    assert!(succeeds(&refs(&args)).contains("2 already done, 0 to go"));
+}

@@ -72,6 +72,12 @@ pub struct ExperimentArgs {
     /// Also train KAN-Mix with the coverage reward (the paper's Table 5).
     #[arg(long)]
     pub ablation: bool,
+    /// A recipe key beyond the preset's, for every learner or one
+    /// (`train.gamma=0.95`, `qmix:train.gamma=0.95`); it replaces the
+    /// preset's setting of the same key and is recorded in experiment.toml
+    /// (repeatable; needs --out, so the preset's own directory is not reused).
+    #[arg(long = "set", value_name = "[LEARNER:]KEY=VALUE", requires = "out")]
+    pub set: Vec<String>,
     /// Run directory (default runs/<map>-a<N>-<preset>, with -paper-fit appended under that profile).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -165,6 +171,8 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     }
     let seeds = args.seeds.unwrap_or(plan.default_seeds);
     check_count("--seeds", seeds, 1, MAX_SEEDS)?;
+    let mut budget = plan.budget;
+    budget.recipe.extend(recipe_sets(&args.set, &algorithms, &map_path, args.agents)?);
     let spec = Spec {
         map: map_name,
         map_path: map_path.display().to_string(),
@@ -176,9 +184,57 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
         ablation: args.ablation,
         eval_episodes: plan.eval_episodes,
         eval_seed: EVAL_SEED,
-        budget: plan.budget,
+        budget,
     };
     Ok((spec, shard, env))
+}
+
+/// `--set` as recipe keys, each checked against every learner it applies to
+/// the way `mvpm train` will (an unknown key or a bad value is refused here,
+/// before anything is written, not in every run's log).
+fn recipe_sets(
+    sets: &[String],
+    algorithms: &[Algorithm],
+    map_path: &Path,
+    n_agents: usize,
+) -> Result<Vec<preset::RecipeKey>> {
+    let mut keys: Vec<preset::RecipeKey> = Vec::new();
+    for text in sets {
+        let key = preset::RecipeKey::try_from(text.clone()).map_err(|e| anyhow::anyhow!("--set: {e}"))?;
+        let table = key.key().split('.').next().unwrap_or_default();
+        if !["train", "agent", "mixer"].contains(&table) {
+            bail!(
+                "--set {text}: an experiment's --set changes the learners' recipe ([train], [agent], [mixer]); the environment is the profile's"
+            );
+        }
+        if key.key() == "train.env_steps" {
+            bail!(
+                "--set {text}: the training budget is the preset's (--preset); a run's progress is counted against it"
+            );
+        }
+        if keys.iter().any(|earlier| earlier.key() == key.key() && earlier.learner == key.learner) {
+            bail!("--set {text}: `{}` is given twice", key.key());
+        }
+        keys.push(key);
+    }
+    for algo in algorithms.iter().filter_map(|algo| algo.learner()) {
+        let mine: Vec<String> =
+            keys.iter().filter(|key| key.applies_to(algo)).map(|key| key.set.clone()).collect();
+        if mine.is_empty() {
+            continue;
+        }
+        let args = crate::train::TrainArgs {
+            env: EnvArgs::for_map(map_path.to_path_buf(), n_agents),
+            algo,
+            set: mine,
+            seed: 0,
+            out: PathBuf::new(),
+            resume: false,
+            drop_final_replay: false,
+        };
+        crate::train::resolve(&args).map_err(|e| anyhow::anyhow!("--set for {}: {e:#}", algo.name()))?;
+    }
+    Ok(keys)
 }
 
 /// Creates the run directory, or checks that the one there was made by the

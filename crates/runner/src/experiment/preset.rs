@@ -107,6 +107,11 @@ impl RecipeKey {
     pub fn applies_to(&self, algo: LearnerAlgorithm) -> bool {
         self.learner.is_none_or(|learner| learner == algo)
     }
+
+    /// The `table.key` it sets.
+    pub fn key(&self) -> &str {
+        set_key(&self.set)
+    }
 }
 
 impl TryFrom<String> for RecipeKey {
@@ -148,7 +153,9 @@ impl fmt::Display for RecipeKey {
 impl Budget {
     /// The `--set table.KEY=VALUE` arguments that give a `mvpm train` child
     /// of `algo` this budget and recipe (the command line is the boundary
-    /// between the processes).
+    /// between the processes). A recipe key replaces an earlier setting of
+    /// the same key (`mvpm experiment --set` after the preset's own), since
+    /// `mvpm train` refuses a key given twice.
     pub fn train_sets(&self, algo: LearnerAlgorithm) -> Vec<String> {
         let mut sets = vec![("env_steps", self.env_steps.to_string())];
         let optional = [
@@ -165,9 +172,17 @@ impl Budget {
         ]);
         let mut sets: Vec<String> =
             sets.into_iter().map(|(key, value)| format!("train.{key}={value}")).collect();
-        sets.extend(self.recipe.iter().filter(|key| key.applies_to(algo)).map(|key| key.set.clone()));
+        for key in self.recipe.iter().filter(|key| key.applies_to(algo)) {
+            sets.retain(|set| set_key(set) != key.key());
+            sets.push(key.set.clone());
+        }
         sets
     }
+}
+
+/// The `table.key` of a `table.key=value` argument.
+fn set_key(set: &str) -> &str {
+    set.split_once('=').map_or(set, |(key, _)| key).trim()
 }
 
 /// What a preset fixes besides the training budget.
@@ -340,6 +355,25 @@ mod tests {
             Preset::Long.plan(1000).budget.env_steps,
             4 * Preset::Standard.plan(1000).budget.env_steps
         );
+    }
+
+    #[test]
+    fn a_later_recipe_key_replaces_the_same_key() {
+        use LearnerAlgorithm::{KanMix, Qmix};
+        let mut budget = Preset::Standard.plan(1000).budget;
+        for text in ["train.lr_finish=0.0005", "qmix:train.gamma=0.95", "train.eval_interval=5000"] {
+            budget.recipe.push(RecipeKey::try_from(text.to_string()).unwrap());
+        }
+        let (kan, qmix) = (budget.train_sets(KanMix), budget.train_sets(Qmix));
+        for sets in [&kan, &qmix] {
+            let lr: Vec<_> = sets.iter().filter(|s| s.starts_with("train.lr_finish=")).collect();
+            assert_eq!(lr, ["train.lr_finish=0.0005"]);
+            let evals: Vec<_> = sets.iter().filter(|s| s.starts_with("train.eval_interval=")).collect();
+            assert_eq!(evals, ["train.eval_interval=5000"], "the budget's own keys too");
+        }
+        assert!(qmix.contains(&"train.gamma=0.95".to_string()));
+        assert!(!kan.iter().any(|s| s.contains("gamma")), "a learner's key is that learner's");
+        assert_eq!(kan.len(), Preset::Standard.plan(1000).budget.train_sets(KanMix).len());
     }
 
     #[test]
