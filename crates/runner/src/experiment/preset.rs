@@ -6,6 +6,8 @@ use mvpm_policy::LearnerAlgorithm;
 use serde::{Deserialize, Serialize};
 use strum::{Display, EnumString, IntoStaticStr, VariantNames};
 
+use crate::train::set_key;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[derive(Display, EnumString, IntoStaticStr, VariantNames)]
 #[serde(rename_all = "lowercase")]
@@ -178,11 +180,6 @@ impl Budget {
         }
         sets
     }
-}
-
-/// The `table.key` of a `table.key=value` argument.
-fn set_key(set: &str) -> &str {
-    set.split_once('=').map_or(set, |(key, _)| key).trim()
 }
 
 /// What a preset fixes besides the training budget.

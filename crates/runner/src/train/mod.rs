@@ -34,7 +34,7 @@ use crate::signals::{self, Interrupted};
 use checkpoint::{MetricsPrefix, checkpoints, drop_replay, read_state, restore, save_checkpoint, verify};
 pub use checkpoint::{checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, resumable};
 use progress::Progress;
-pub use resolve::{MAP_FILE, ResolvedRun, RunInfo, first_differing_row, resolve, trained_map};
+pub use resolve::{MAP_FILE, ResolvedRun, RunInfo, first_differing_row, resolve, set_key, trained_map};
 
 #[derive(Debug, Args)]
 pub struct TrainArgs {

@@ -233,11 +233,17 @@ fn build(args: &TrainArgs, mut table: Table) -> Result<ResolvedRun> {
     })
 }
 
+/// The `table.key` of a `--set table.key=value` argument (all of it
+/// when there is no `=`).
+pub fn set_key(assignment: &str) -> &str {
+    assignment.split_once('=').map_or(assignment, |(key, _)| key).trim()
+}
+
 /// `--set` keys once each, and none that contradicts `--algo`.
 fn check_sets(sets: &[String], algo: LearnerAlgorithm) -> Result<()> {
     let mut seen: Vec<(&str, &str)> = Vec::new();
     for assignment in sets {
-        let key = assignment.split_once('=').map_or(assignment.as_str(), |(k, _)| k).trim();
+        let key = set_key(assignment);
         if let Some((_, earlier)) = seen.iter().find(|(k, _)| *k == key) {
             bail!("--set {earlier} and --set {assignment} set the same key `{key}`; give it once");
         }
