@@ -3,7 +3,9 @@
 # docs/results/tables.md and its plots (`mvpm report --tables` over every
 # docs/results/<profile>/<map>-a<N>/), docs/results/standard/tables.md the
 # same way over the cells trained at `standard`, with the quick cells as
-# `--before` (which claims changed with training), and the blocks
+# `--before` (which claims changed with training), the same for the grid
+# trained at `standard` with γ = 0.99 before its discount became 0.8
+# (docs/results/standard-gamma-0.99/, kept as what the discount changed), and the blocks
 # docs/REPRODUCTION.md quotes between its markers (`<!-- NAME: source -->`
 # ... `<!-- /NAME -->`): the random check, the cells-run table with its
 # total, the claims by outcome of tables.md, the claims and total rewards
@@ -49,6 +51,14 @@ if compgen -G "$src/standard/*/map*-a*" > /dev/null; then
   target/release/mvpm report --tables $(ls -d "$src"/standard/*/map*-a*) \
     --before $(ls -d "$src"/*/map*-a*) --out "$standard" > /dev/null
   if $check; then sed -i "s#--out $standard\`#--out $src/standard\`#" "$standard/tables.md"; fi
+fi
+archive=""
+if compgen -G "$src/standard-gamma-0.99/*/map*-a*" > /dev/null; then
+  archive=$out/standard-gamma-0.99
+  # shellcheck disable=SC2046
+  target/release/mvpm report --tables $(ls -d "$src"/standard-gamma-0.99/*/map*-a*) \
+    --before $(ls -d "$src"/*/map*-a*) --out "$archive" > /dev/null
+  if $check; then sed -i "s#--out $archive\`#--out $src/standard-gamma-0.99\`#" "$archive/tables.md"; fi
 fi
 splice() {
   local name=$1 content=$2
@@ -114,22 +124,28 @@ if [ -f "$src/paper-fit-catch.md" ]; then
   splice catch-summary "$table"
 fi
 # Copies block NAME (between its markers) of a generated document into
-# REPRODUCTION's block of the same name.
+# REPRODUCTION's block of the same name, or of the name given third (no
+# block's name may begin another's: splice finds a block by its start).
 quote() {
-  local name=$1 source=$2
+  local name=$1 source=$2 into=${3:-$1}
   awk -v name="$name" '$0 == "<!-- /" name " -->" { keep = 0 } keep; $0 == "<!-- " name " -->" { keep = 1 }' \
     "$source" > "$table"
-  splice "$name" "$table"
+  splice "$into" "$table"
 }
 quote claims-by-outcome "$out/tables.md"
 if [ -n "$standard" ]; then
   quote claims-changed "$standard/tables.md"
   quote totals-before-after "$standard/tables.md"
 fi
+if [ -n "$archive" ]; then
+  quote claims-changed "$archive/tables.md" gamma-0.99-claims-changed
+  quote totals-before-after "$archive/tables.md" gamma-0.99-totals-before-after
+fi
 rm -f "$table"
 if $check; then
   pairs=("$out/tables.md:$src/tables.md" "$doc:docs/REPRODUCTION.md")
   [ -z "$standard" ] || pairs+=("$standard/tables.md:$src/standard/tables.md")
+  [ -z "$archive" ] || pairs+=("$archive/tables.md:$src/standard-gamma-0.99/tables.md")
   for pair in "${pairs[@]}"; do
     if ! cmp -s "${pair%%:*}" "${pair#*:}"; then
       echo "build-docs: ${pair#*:} is not what the committed results give (run scripts/build-docs.sh); the difference:" >&2
@@ -137,5 +153,5 @@ if $check; then
       exit 1
     fi
   done
-  echo "build-docs: $src/tables.md${standard:+, $src/standard/tables.md} and docs/REPRODUCTION.md are what the committed results give"
+  echo "build-docs: $src/tables.md${standard:+, $src/standard/tables.md}${archive:+, $src/standard-gamma-0.99/tables.md} and docs/REPRODUCTION.md are what the committed results give"
 fi

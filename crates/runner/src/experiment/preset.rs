@@ -303,18 +303,24 @@ const STANDARD_EPSILON_ANNEAL: u64 = 20_000;
 /// The recipe `standard` and `long` train with: the levers that helped in
 /// the ablation (docs/ABLATIONS.md, map2 × 6 paper-fit, 3 seeds): the
 /// learning rate falling linearly to a tenth over the budget (+111 total
-/// reward for QMIX, every seed better) and, for IQL, each agent's own
-/// reward (+388, every seed better). n-step returns, a doubled
-/// update-to-data ratio, Polyak targets, reward scaling and a wider MLP
-/// all did worse there.
+/// reward for QMIX, every seed better), for IQL each agent's own reward
+/// (+388, every seed better), and a discount of 0.8 instead of SPEC §9's
+/// 0.99 (at this budget KAN-Mix +98.6 on one binary; against the committed
+/// γ = 0.99 cell QMIX +272, VDN +82, IQL +53). n-step returns,
+/// a doubled update-to-data ratio, Polyak targets, reward scaling and a
+/// wider MLP all did worse there.
 fn standard_recipe() -> Vec<RecipeKey> {
     STANDARD_RECIPE.iter().map(|s| RecipeKey::try_from(s.to_string()).expect("a recipe key")).collect()
 }
 
-/// The learning rate falling linearly to a tenth (+111 for QMIX), and IQL's
+/// The learning rate falling linearly to a tenth (+111 for QMIX), IQL's
 /// agents each learning from their own share of the reward (+388; the
-/// mixers learn from the team's by construction).
-const STANDARD_RECIPE: &[&str] = &["train.lr_finish=0.0001", "iql:train.agent_rewards=true"];
+/// mixers learn from the team's by construction), and the shorter horizon:
+/// with γ = 0.99 the learners lost to greedy after the first sweep, with
+/// 0.8 they sweep faster and nearly match its patrol. Last, so a `--set train.gamma=0.8`
+/// run of the γ = 0.99 recipe trains exactly these keys in this order.
+const STANDARD_RECIPE: &[&str] =
+    &["train.lr_finish=0.0001", "iql:train.agent_rewards=true", "train.gamma=0.8"];
 
 #[cfg(test)]
 mod tests {
@@ -348,6 +354,12 @@ mod tests {
         }
         assert!(iql_sets.contains(&"train.agent_rewards=true".to_string()));
         assert!(!kan_sets.iter().any(|s| s.contains("agent_rewards")), "only IQL takes its own reward");
+        for sets in [&kan_sets, &iql_sets] {
+            assert!(
+                sets.contains(&"train.gamma=0.8".to_string()),
+                "every learner plans over the shorter horizon"
+            );
+        }
         assert_eq!(
             Preset::Long.plan(1000).budget.env_steps,
             4 * Preset::Standard.plan(1000).budget.env_steps
@@ -368,8 +380,11 @@ mod tests {
             let evals: Vec<_> = sets.iter().filter(|s| s.starts_with("train.eval_interval=")).collect();
             assert_eq!(evals, ["train.eval_interval=5000"], "the budget's own keys too");
         }
-        assert!(qmix.contains(&"train.gamma=0.95".to_string()));
-        assert!(!kan.iter().any(|s| s.contains("gamma")), "a learner's key is that learner's");
+        let gammas = |sets: &[String]| {
+            sets.iter().filter(|s| s.starts_with("train.gamma=")).cloned().collect::<Vec<_>>()
+        };
+        assert_eq!(gammas(&qmix), ["train.gamma=0.95"], "one learner's key replaces the preset's for it");
+        assert_eq!(gammas(&kan), ["train.gamma=0.8"], "a learner's key is that learner's");
         assert_eq!(kan.len(), Preset::Standard.plan(1000).budget.train_sets(KanMix).len());
     }
 
