@@ -121,16 +121,17 @@ pub(crate) fn with_isa<R>(isa: Isa, f: impl FnOnce() -> R) -> R {
     result
 }
 
-/// Whether a layer of at most 8 outputs takes the row-wise AVX2 kernels
-/// while the process uses AVX-512. Those kernels (one output row in
-/// registers per input, written for AVX2) beat the AVX-512 kernels' 16-wide
-/// blocks, which a narrow layer fills mostly with padding: on a Zen 4 the
-/// KAN-Mix update took 5.3 ms with them against 7.2–10.1 ms on the
-/// AVX-512 kernels (docs/BENCHMARKS.md). Every path gives the same bits, so
-/// the choice changes only the time.
+/// Whether a layer takes the row-wise AVX2 kernels (`forward_rows`,
+/// `backward_rows`): at most 8 outputs, under AVX2 and under AVX-512 alike.
+/// A row's outputs fill one AVX2 vector, where the AVX-512 kernels' 16-wide
+/// blocks of a narrow layer are mostly padding: on a Zen 4 the KAN-Mix
+/// update took 5.3 ms with the row kernels against 7.2–10.1 ms on the
+/// AVX-512 blocks (docs/BENCHMARKS.md). Every path gives the same bits, so
+/// the choice changes only the time. Asked only where `isa` is AVX2 or
+/// AVX-512.
 #[cfg(target_arch = "x86_64")]
-fn rows_kernels_under_avx512(g: Geometry) -> bool {
-    isa() == Isa::Avx512 && g.n_out <= 8 && g.width >= 16 && Isa::Avx2.is_supported()
+fn takes_row_kernels(g: Geometry) -> bool {
+    g.n_out <= 8 && g.width >= 16 && Isa::Avx2.is_supported()
 }
 
 /// The narrow forward pass in AVX-512 or AVX2 intrinsics, where the
@@ -152,34 +153,24 @@ pub(crate) fn narrow_forward(
     out: &mut [f32],
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if rows_kernels_under_avx512(g) {
+    if matches!(isa(), Isa::Avx512 | Isa::Avx2) {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
-        // SAFETY: AVX2 and FMA are present (checked just above), at most 8
-        // outputs, and the lengths were checked just above.
-        unsafe { avx2::forward_rows(g, n_in, rows, k1, len, fused, act, first, values, out) };
-        return true;
-    }
-    #[cfg(target_arch = "x86_64")]
-    if isa() == Isa::Avx512 {
-        let lengths_ok =
-            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
-        assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
-        // SAFETY: AVX-512F is present (checked by `isa`), and every load
-        // and store below stays within the slices (checked just above).
-        unsafe { avx512::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
-        return true;
-    }
-    #[cfg(target_arch = "x86_64")]
-    if isa() == Isa::Avx2 {
-        let lengths_ok =
-            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
-        assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
-        assert!(g.n_out <= 16 && g.width >= 16);
-        if g.n_out <= 8 {
-            // SAFETY: as below; at most 8 outputs (just checked).
+        if isa() == Isa::Avx2 {
+            assert!(g.n_out <= 16 && g.width >= 16);
+        }
+        if takes_row_kernels(g) {
+            // SAFETY: AVX2 and FMA are present and there are at most 8
+            // outputs (checked by `takes_row_kernels`); the lengths were
+            // checked just above.
             unsafe { avx2::forward_rows(g, n_in, rows, k1, len, fused, act, first, values, out) };
+            return true;
+        }
+        if isa() == Isa::Avx512 {
+            // SAFETY: AVX-512F is present (checked by `isa`), and every load
+            // and store below stays within the slices (checked just above).
+            unsafe { avx512::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
             return true;
         }
         // SAFETY: AVX2 and FMA are present (checked by `isa`), and every
@@ -212,46 +203,28 @@ pub(crate) fn narrow_backward(
     d_fused: &mut [f32],
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if rows_kernels_under_avx512(g) && g.rows_per_input <= avx2::MAX_ROWS_PER_INPUT {
+    if matches!(isa(), Isa::Avx512 | Isa::Avx2) {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(
             lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
         );
-        let real_rows = dy.len() / g.n_out;
-        assert!(dy.len() == real_rows * g.n_out && real_rows <= rows);
-        // SAFETY: as in `narrow_forward`'s row-wise call; `dy` just checked.
-        unsafe {
-            avx2::backward_rows(g, n_in, rows, real_rows, k1, nb, len, act, first, values, dy, d_fused)
-        };
-        return true;
-    }
-    #[cfg(target_arch = "x86_64")]
-    if isa() == Isa::Avx512 {
-        let lengths_ok =
-            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
-        assert!(
-            lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
-        );
-        // SAFETY: as in `narrow_forward`.
-        unsafe { avx512::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
-        return true;
-    }
-    #[cfg(target_arch = "x86_64")]
-    if isa() == Isa::Avx2 {
-        let lengths_ok =
-            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
-        assert!(
-            lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
-        );
-        assert!(g.n_out <= 16 && g.width >= 16);
-        if g.n_out <= 8 && g.rows_per_input <= avx2::MAX_ROWS_PER_INPUT {
+        if isa() == Isa::Avx2 {
+            assert!(g.n_out <= 16 && g.width >= 16);
+        }
+        if takes_row_kernels(g) && g.rows_per_input <= avx2::MAX_ROWS_PER_INPUT {
             let real_rows = dy.len() / g.n_out;
             assert!(dy.len() == real_rows * g.n_out && real_rows <= rows);
-            // SAFETY: as in `narrow_forward`; the shape and `dy` just checked.
+            // SAFETY: as in `narrow_forward`'s row-wise call; the shape and
+            // `dy` just checked.
             unsafe {
                 avx2::backward_rows(g, n_in, rows, real_rows, k1, nb, len, act, first, values, dy, d_fused)
             };
+            return true;
+        }
+        if isa() == Isa::Avx512 {
+            // SAFETY: as in `narrow_forward`.
+            unsafe { avx512::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
             return true;
         }
         // SAFETY: as in `narrow_forward`.
