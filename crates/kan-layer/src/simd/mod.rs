@@ -153,11 +153,11 @@ pub(crate) fn narrow_forward(
     out: &mut [f32],
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if matches!(isa(), Isa::Avx512 | Isa::Avx2) {
+    if let process_isa @ (Isa::Avx512 | Isa::Avx2) = isa() {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
-        if isa() == Isa::Avx2 {
+        if process_isa == Isa::Avx2 {
             assert!(g.n_out <= 16 && g.width >= 16);
         }
         if takes_row_kernels(g) {
@@ -167,7 +167,7 @@ pub(crate) fn narrow_forward(
             unsafe { avx2::forward_rows(g, n_in, rows, k1, len, fused, act, first, values, out) };
             return true;
         }
-        if isa() == Isa::Avx512 {
+        if process_isa == Isa::Avx512 {
             // SAFETY: AVX-512F is present (checked by `isa`), and every load
             // and store below stays within the slices (checked just above).
             unsafe { avx512::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
@@ -203,13 +203,13 @@ pub(crate) fn narrow_backward(
     d_fused: &mut [f32],
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if matches!(isa(), Isa::Avx512 | Isa::Avx2) {
+    if let process_isa @ (Isa::Avx512 | Isa::Avx2) = isa() {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(
             lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
         );
-        if isa() == Isa::Avx2 {
+        if process_isa == Isa::Avx2 {
             assert!(g.n_out <= 16 && g.width >= 16);
         }
         if takes_row_kernels(g) && g.rows_per_input <= avx2::MAX_ROWS_PER_INPUT {
@@ -222,7 +222,7 @@ pub(crate) fn narrow_backward(
             };
             return true;
         }
-        if isa() == Isa::Avx512 {
+        if process_isa == Isa::Avx512 {
             // SAFETY: as in `narrow_forward`.
             unsafe { avx512::backward(g, n_in, rows, k1, nb, len, act, first, values, dyt, d_fused) };
             return true;
