@@ -50,7 +50,7 @@ impl PyEnv {
 
     fn observations<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
         self.env.write_observations(&mut self.obs).map_err(value_error)?;
-        Ok(PyArray1::from_slice(py, &self.obs).reshape([self.env.n_agents(), self.env.obs_len()])?)
+        PyArray1::from_slice(py, &self.obs).reshape([self.env.n_agents(), self.env.obs_len()])
     }
 
     fn step_actions(&mut self) -> PyResult<env_grid::StepOutcome> {
@@ -186,7 +186,7 @@ impl PyEnv {
     /// Each agent's `(row, col)`, `(n_agents, 2)` int64.
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<i64>>> {
         let flat: Vec<i64> = self.env.positions().flat_map(|(r, c)| [r as i64, c as i64]).collect();
-        Ok(PyArray1::from_vec(py, flat).reshape([self.env.n_agents(), 2])?)
+        PyArray1::from_vec(py, flat).reshape([self.env.n_agents(), 2])
     }
 
     /// Live intruders as `[id, row, col]` rows.
@@ -225,7 +225,7 @@ impl PyEnv {
         );
         let pixels = runner::trajectories_rgb(grid, &self.paths, &caption).map_err(anyhow_error)?;
         let (width, height) = runner::map_picture_size(grid);
-        Ok(PyArray1::from_vec(py, pixels).reshape([height as usize, width as usize, 3])?)
+        PyArray1::from_vec(py, pixels).reshape([height as usize, width as usize, 3])
     }
 
     /// The environment settings in effect, as the `[env]` table of a config.

@@ -39,11 +39,11 @@ impl PyVecEnv {
     }
 
     fn obs_array<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray3<f32>>> {
-        Ok(PyArray1::from_slice(py, &self.buffers.obs).reshape([
+        PyArray1::from_slice(py, &self.buffers.obs).reshape([
             self.batch.n_envs(),
             self.batch.n_agents(),
             self.batch.obs_len(),
-        ])?)
+        ])
     }
 }
 
@@ -135,8 +135,7 @@ impl PyVecEnv {
 
     /// Global states `(n_envs, state_len)` float32.
     fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        Ok(PyArray1::from_slice(py, &self.buffers.state)
-            .reshape([self.batch.n_envs(), self.batch.state_len()])?)
+        PyArray1::from_slice(py, &self.buffers.state).reshape([self.batch.n_envs(), self.batch.state_len()])
     }
 
     /// Available actions `(n_envs, n_agents, 9)` bool.

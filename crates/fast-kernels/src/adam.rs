@@ -147,7 +147,8 @@ mod tests {
         let value = |i: usize, salt: usize| ((i * 7919 + salt) % 2003) as f32 / 1000.0 - 1.0;
         let grads: Vec<f32> = (0..n).map(|i| value(i, 1)).collect();
         let step = AdamStep::pytorch(1e-3, 3, 0.5);
-        let run = |f: &dyn Fn(&mut [f32], &[f32], &mut [f32], &mut [f32], &AdamStep)| {
+        type Step = dyn Fn(&mut [f32], &[f32], &mut [f32], &mut [f32], &AdamStep);
+        let run = |f: &Step| {
             let mut p: Vec<f32> = (0..n).map(|i| value(i, 2)).collect();
             let mut m: Vec<f32> = (0..n).map(|i| value(i, 3) * 0.1).collect();
             let mut v: Vec<f32> = (0..n).map(|i| value(i, 4).abs() * 0.01).collect();

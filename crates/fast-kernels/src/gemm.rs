@@ -321,7 +321,7 @@ mod avx2 {
     ) {
         // Columns in blocks of 16; the last block, if 8 wide or less, is a
         // one-vector block.
-        let wide_end = if n % 16 != 0 && n % 16 <= 8 { n - n % 16 } else { n };
+        let wide_end = if !n.is_multiple_of(16) && n % 16 <= 8 { n - n % 16 } else { n };
         // SAFETY: every tile below covers rows and columns inside the
         // matrices (the contract), its edges through masks.
         unsafe {

@@ -198,7 +198,7 @@ fn cubic_compact_cols<const DERIVS: bool>(
     let len = out.len;
     let CompactFeatures { act, dact, first, values, derivs, .. } = out;
     let x_len = xt.len();
-    debug_assert!(x_len == len && len % rows.max(1) == 0);
+    debug_assert!(x_len == len && len.is_multiple_of(rows.max(1)));
     let (v0, rest) = values.split_at_mut(len);
     let (v1, rest) = rest.split_at_mut(len);
     let (v2, v3) = rest.split_at_mut(len);

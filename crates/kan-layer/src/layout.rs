@@ -32,7 +32,7 @@ impl Geometry {
 /// (the weight gradient sums its per-lane partial sums of one strip), so
 /// they all follow this one rule.
 pub(crate) fn strip_rows(n_out: usize, rows: usize) -> usize {
-    if n_out <= 8 && rows % 32 == 0 { 32 } else { 16 }
+    if n_out <= 8 && rows.is_multiple_of(32) { 32 } else { 16 }
 }
 
 /// The bases that are nonzero for some row of a strip (`first` of each

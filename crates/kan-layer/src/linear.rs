@@ -440,7 +440,7 @@ impl KanLinearSnapshot {
         let Some(fused) = &self.fused_f32 else {
             candle_core::bail!("kan-layer: forward_slice needs an f32 layer")
         };
-        if x.len() % self.n_in != 0 || y.len() != x.len() / self.n_in * self.n_out {
+        if !x.len().is_multiple_of(self.n_in) || y.len() != x.len() / self.n_in * self.n_out {
             candle_core::bail!(
                 "kan-layer: forward_slice got {} inputs and {} outputs for a {} → {} layer",
                 x.len(),

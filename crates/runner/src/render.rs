@@ -62,7 +62,7 @@ pub fn record_episode(env: &mut Env, policy: &mut dyn Policy, seed: u64) -> Resu
 
 /// Writes `trajectories_<name>.png` and `entropy_<name>.png` into `dir`.
 pub fn write_pictures(dir: &Path, name: &str, env: &Env, record: &EpisodeRecord) -> Result<()> {
-    crate::files::create_dir(&dir)?;
+    crate::files::create_dir(dir)?;
     let grid = env.world().grid();
     let config = env.world().config();
     let max = config.entropy.max_on(config.lambda_max);

@@ -296,7 +296,7 @@ fn a_report_on_a_full_disk_leaves_no_truncated_picture() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("exp");
     let o = out.to_str().unwrap();
-    succeeds(&refs(&smoke("random,gbnn", &o)));
+    succeeds(&refs(&smoke("random,gbnn", o)));
     let picture = out.join("trajectories_gbnn.png");
     let whole = fs::read(&picture).unwrap();
     // 8 KB: the summaries fit, a picture does not.

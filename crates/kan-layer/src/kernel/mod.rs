@@ -768,10 +768,10 @@ mod tests {
                 let xv = f64::from(x[r * n_in + i]);
                 let mut bases = vec![0f64; nb];
                 if let Some(first) = kernel.knots.eval(i, xv, &mut values, None) {
-                    for m in 0..=kernel.knots.order {
+                    for (m, &value) in values.iter().enumerate().take(kernel.knots.order + 1) {
                         let index = first + m as isize;
                         if index >= 0 && (index as usize) < nb {
-                            bases[index as usize] = values[m];
+                            bases[index as usize] = value;
                         }
                     }
                 }

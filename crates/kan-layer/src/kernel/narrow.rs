@@ -182,9 +182,8 @@ pub(super) fn narrow_backward_strips<const NO: usize, const S: usize>(
                     }
                     basis_lanes::<S>(feature as i32 - 1, k1, f, values, len, e0)
                 };
-                for o in 0..NO {
+                for (o, p) in partial.iter_mut().enumerate() {
                     let dy = lanes::<S>(dyt, o * rows + r0);
-                    let p = &mut partial[o];
                     for l in 0..S {
                         p[l] = values_here[l].mul_add(dy[l], p[l]);
                     }

@@ -4,6 +4,11 @@
 //! the k + 1 compact values by masked loads where `j − first = m`. The
 //! arithmetic, and its order, is that of the portable code in `kernel`.
 
+// The register tiles are indexed `acc[o][v]` on purpose: each loop walks
+// one axis of a tile whose both axes the compiler must keep in registers,
+// and the index form states that layout where zipped iterators would hide it.
+#![allow(clippy::needless_range_loop)]
+
 use std::arch::x86_64::*;
 
 use crate::layout::Geometry;
@@ -33,8 +38,8 @@ pub(super) unsafe fn forward(
         };
     }
     match g.n_out {
-        n if n <= 4 && rows % 32 == 0 => go!(4, 2),
-        n if n <= 8 && rows % 32 == 0 => go!(8, 2),
+        n if n <= 4 && rows.is_multiple_of(32) => go!(4, 2),
+        n if n <= 8 && rows.is_multiple_of(32) => go!(8, 2),
         n if n <= 8 => go!(8, 1),
         n if n <= 12 => go!(12, 1),
         _ => go!(16, 1),
@@ -153,8 +158,8 @@ pub(super) unsafe fn backward(
         };
     }
     match g.n_out {
-        n if n <= 4 && rows % 32 == 0 => go!(4, 2),
-        n if n <= 8 && rows % 32 == 0 => go!(8, 2),
+        n if n <= 4 && rows.is_multiple_of(32) => go!(4, 2),
+        n if n <= 8 && rows.is_multiple_of(32) => go!(8, 2),
         n if n <= 8 => go!(8, 1),
         n if n <= 12 => go!(12, 1),
         _ => go!(16, 1),

@@ -156,7 +156,12 @@ pub(crate) fn narrow_forward(
     if let process_isa @ (Isa::Avx512 | Isa::Avx2) = isa() {
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
-        assert!(lengths_ok && rows % 16 == 0 && out.len() >= rows * g.width && fused.len() >= g.input(n_in));
+        assert!(
+            lengths_ok
+                && rows.is_multiple_of(16)
+                && out.len() >= rows * g.width
+                && fused.len() >= g.input(n_in)
+        );
         if process_isa == Isa::Avx2 {
             assert!(g.n_out <= 16 && g.width >= 16);
         }
@@ -207,7 +212,10 @@ pub(crate) fn narrow_backward(
         let lengths_ok =
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(
-            lengths_ok && rows % 16 == 0 && dyt.len() >= g.width * rows && d_fused.len() >= g.input(n_in)
+            lengths_ok
+                && rows.is_multiple_of(16)
+                && dyt.len() >= g.width * rows
+                && d_fused.len() >= g.input(n_in)
         );
         if process_isa == Isa::Avx2 {
             assert!(g.n_out <= 16 && g.width >= 16);

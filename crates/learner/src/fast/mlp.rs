@@ -75,6 +75,7 @@ impl Mlp {
 
     /// The online and target networks on the same observations: their first
     /// layers as one product (one pass over `x`), the rest one by one.
+    #[allow(clippy::too_many_arguments)]
     pub fn infer_pair(
         &self,
         online: &[f32],

@@ -42,6 +42,10 @@ use mixer::{FastMixer, MixerActs, MixerBuffers};
 use mlp::{Mlp, MlpActs};
 
 /// The agent network on flat parameters.
+// The KAN variant is the larger (its first layer's split and config held
+// inline); a learner holds two agents, online and target, so boxing would
+// save a few hundred bytes and add an indirection to every pass.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub(crate) enum FastAgent {
     Mlp(Mlp),

@@ -101,9 +101,13 @@ impl Learner for FastLearner {
 /// transition's absolute TD error.
 #[cfg(test)]
 pub(crate) struct PathComparison {
-    pub reference: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
-    pub fast: (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>),
+    pub reference: PathMeasures,
+    pub fast: PathMeasures,
 }
+
+/// One path's statistics, named gradients, action values and TD errors.
+#[cfg(test)]
+pub(crate) type PathMeasures = (UpdateStats, Vec<(String, Vec<f32>)>, Vec<f32>, Vec<f32>);
 
 /// `sample` differentiated by `reference` and by a fast engine made from
 /// its networks, without a step on either.

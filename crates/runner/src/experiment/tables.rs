@@ -74,7 +74,7 @@ pub fn tables(dirs: &[PathBuf], before: &[PathBuf], out: Option<&Path>, command:
         totals_before_after(&mut md, &cells, &before_cells)?;
     }
     if let Some(out) = out {
-        crate::files::create_dir(&out)?;
+        crate::files::create_dir(out)?;
         let mut pictures = Vec::new();
         for (profile, _) in &checked {
             for metric in [Metric::TotalReward, Metric::CatchRate] {

@@ -71,7 +71,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let grid = map.grid()?;
     let world = Arc::new(World::new(grid, resolved.env.clone()).with_context(|| resolved.run.map.clone())?);
     preflight::check(&resolved.learner, &world, args.env.agents)?;
-    crate::files::create_dir(&out)?;
+    crate::files::create_dir(out)?;
     let _lock = DirLock::acquire_dir(out)?;
     sweep_temps(out)?;
     sweep_temps(&out.join("checkpoints"))?;
