@@ -140,23 +140,32 @@ proptest! {
             layer.update_grid(&sample, 0.01).unwrap();
         }
         let x = Var::from_tensor(&Tensor::from_vec(draw(rows * n_in, &mut rng), (rows, n_in), &Device::Cpu).unwrap()).unwrap();
-        let weights = Tensor::from_vec(draw(rows * n_out, &mut rng), (rows, n_out), &Device::Cpu).unwrap();
+        let weight_values = draw(rows * n_out, &mut rng);
+        let mean_abs_weight = weight_values.iter().map(|w| f64::from(w.abs())).sum::<f64>() / weight_values.len() as f64;
+        let weights = Tensor::from_vec(weight_values, (rows, n_out), &Device::Cpu).unwrap();
         let fast = layer.forward(x.as_tensor()).unwrap();
         let reference = layer.forward_reference(x.as_tensor()).unwrap();
-        let close = |a: &[f64], b: &[f64], what: &str| -> Result<(), TestCaseError> {
-            let scale = b.iter().fold(1e-6f64, |m, v| m.max(v.abs()));
+        let close = |a: &[f64], b: &[f64], floor: f64, what: &str| -> Result<(), TestCaseError> {
+            let scale = b.iter().fold(floor, |m, v| m.max(v.abs()));
             for (i, (a, b)) in a.iter().zip(b).enumerate() {
                 prop_assert!((a - b).abs() <= 1e-5 * scale, "{}[{}]: {} vs {} (scale {})", what, i, a, b, scale);
             }
             Ok(())
         };
-        close(&to_vec(&fast), &to_vec(&reference), "y")?;
+        close(&to_vec(&fast), &to_vec(&reference), 1e-6, "y")?;
         let grads_fast = (fast * &weights).unwrap().sum_all().unwrap().backward().unwrap();
         let grads_reference = (reference * &weights).unwrap().sum_all().unwrap().backward().unwrap();
         let mut vars = layer.trainable_vars();
         vars.push(x.clone());
+        // A gradient is a sum over rows of a weight times a derivative of
+        // order one. Where that sum cancels (one edge over ~100 rows can give
+        // a scaler's gradient orders of magnitude below its summands), both
+        // f32 paths round the summands, not the sum, so the scale is never
+        // below the summands' typical size; a wrong kernel is off by whole
+        // summands.
         for (i, var) in vars.iter().enumerate() {
-            close(&to_vec(grads_fast.get(var).unwrap()), &to_vec(grads_reference.get(var).unwrap()), &format!("grad {i}"))?;
+            let (fast, reference) = (to_vec(grads_fast.get(var).unwrap()), to_vec(grads_reference.get(var).unwrap()));
+            close(&fast, &reference, mean_abs_weight, &format!("grad {i}"))?;
         }
     }
 
