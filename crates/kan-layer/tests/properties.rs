@@ -164,8 +164,7 @@ proptest! {
         // below the summands' typical size; a wrong kernel is off by whole
         // summands.
         for (i, var) in vars.iter().enumerate() {
-            let (fast, reference) = (to_vec(grads_fast.get(var).unwrap()), to_vec(grads_reference.get(var).unwrap()));
-            close(&fast, &reference, mean_abs_weight, &format!("grad {i}"))?;
+            close(&to_vec(grads_fast.get(var).unwrap()), &to_vec(grads_reference.get(var).unwrap()), mean_abs_weight, &format!("grad {i}"))?;
         }
     }
 
