@@ -89,6 +89,22 @@ table=$(mktemp)
     "$src/grid-times.csv"
 } > "$table"
 splice grid-times "$table"
+# The standard grid's wall times, each cell's note beside it (two sittings,
+# a .ci/run beside it): the issue asks for the figure per cell.
+if [ -f "$src/standard/grid-times.csv" ]; then
+  {
+    echo "| cell | profile | wall time | training, summed over the 15 runs | note |"
+    echo "| --- | --- | --- | --- | --- |"
+    tail -n +2 "$src/standard/grid-times.csv" | while IFS=, read -r cell profile seconds _ _ train note; do
+      printf '| %s × %s | %s | %s | %s | %s |\n' "${cell%-a*}" "${cell##*-a}" "$profile" \
+        "$(minutes "$seconds")" "$(minutes "$train")" "$note"
+    done
+    awk -F, 'NR > 1 { n++; wall += $3; train += $6 }
+      END { printf "| all %d cells | | %d h %02d min | %d h %02d min | |\n", n, wall / 3600, wall % 3600 / 60, train / 3600, train % 3600 / 60 }' \
+      "$src/standard/grid-times.csv"
+  } > "$table"
+  splice standard-grid-times "$table"
+fi
 grep '^|' "$src/random-check.md" > "$table"
 splice random-check "$table"
 # The catch check (scripts/paper-fit-catch-check.sh) read per cell: the catch
