@@ -70,39 +70,37 @@ splice() {
   ' "$doc" > "$doc.new" && mv "$doc.new" "$doc"
 }
 minutes() { printf '%d min %02d s' $(($1 / 60)) $(($1 % 60)); }
-table=$(mktemp)
-{
-  echo "| cell | profile | wall time | training, summed over the 15 runs |"
-  echo "| --- | --- | --- | --- |"
-  tail -n +2 "$src/grid-times.csv" | while IFS=, read -r cell profile seconds _ _ train note; do
+# A grid's wall times from its grid-times.csv, a row per cell and their sum;
+# with `notes`, each cell's note (two sittings, a .ci/run beside it) in a
+# last column, as the standard grid's table gives it.
+grid_times_table() {
+  local csv=$1 notes=${2:-}
+  local head="| cell | profile | wall time | training, summed over the 15 runs |" rule="| --- | --- | --- | --- |"
+  [ -n "$notes" ] && { head="$head note |"; rule="$rule --- |"; }
+  echo "$head"
+  echo "$rule"
+  tail -n +2 "$csv" | while IFS=, read -r cell profile seconds _ _ train note; do
     wall=$(minutes "$seconds")
     [ "$note" = resumed ] && wall="$wall (resumed: this sitting's share)"
     summed=""
     [ -n "$train" ] && summed=$(minutes "$train")
-    printf '| %s × %s | %s | %s | %s |\n' "${cell%-a*}" "${cell##*-a}" "$profile" "$wall" "$summed"
+    extra=""
+    [ -n "$notes" ] && extra=" $note |"
+    printf '| %s × %s | %s | %s | %s |%s\n' "${cell%-a*}" "${cell##*-a}" "$profile" "$wall" "$summed" "$extra"
   done
-  awk -F, 'NR > 1 { n++; wall += $3; train += $6; resumed += ($7 == "resumed") }
+  awk -F, -v notes="$notes" 'NR > 1 { n++; wall += $3; train += $6; resumed += ($7 == "resumed") }
     END {
       note = resumed ? sprintf(" (%d resumed cell%s: the last sitting only)", resumed, resumed > 1 ? "s" : "") : ""
-      printf "| all %d cells | | %d h %02d min%s | %d h %02d min |\n", n, wall / 3600, wall % 3600 / 60, note, train / 3600, train % 3600 / 60
+      printf "| all %d cells | | %d h %02d min%s | %d h %02d min |%s\n", n, wall / 3600, wall % 3600 / 60, note, train / 3600, train % 3600 / 60, notes ? " |" : ""
     }' \
-    "$src/grid-times.csv"
-} > "$table"
+    "$csv"
+}
+table=$(mktemp)
+grid_times_table "$src/grid-times.csv" > "$table"
 splice grid-times "$table"
-# The standard grid's wall times, each cell's note beside it (two sittings,
-# a .ci/run beside it): the issue asks for the figure per cell.
+# The standard grid's, the issue asking for the figure per cell.
 if [ -f "$src/standard/grid-times.csv" ]; then
-  {
-    echo "| cell | profile | wall time | training, summed over the 15 runs | note |"
-    echo "| --- | --- | --- | --- | --- |"
-    tail -n +2 "$src/standard/grid-times.csv" | while IFS=, read -r cell profile seconds _ _ train note; do
-      printf '| %s × %s | %s | %s | %s | %s |\n' "${cell%-a*}" "${cell##*-a}" "$profile" \
-        "$(minutes "$seconds")" "$(minutes "$train")" "$note"
-    done
-    awk -F, 'NR > 1 { n++; wall += $3; train += $6 }
-      END { printf "| all %d cells | | %d h %02d min | %d h %02d min | |\n", n, wall / 3600, wall % 3600 / 60, train / 3600, train % 3600 / 60 }' \
-      "$src/standard/grid-times.csv"
-  } > "$table"
+  grid_times_table "$src/standard/grid-times.csv" notes > "$table"
   splice standard-grid-times "$table"
 fi
 grep '^|' "$src/random-check.md" > "$table"
