@@ -35,7 +35,9 @@ for map in map1 map2 map3; do
 import json, sys
 map_name, n = sys.argv[1:]
 def stat(mean, ci, digits):
-    return "n/a" if mean is None else "%.*f ± %.*f" % (digits, mean, digits, ci)
+    if mean is None:
+        return "n/a"
+    return "%.*f ± %s" % (digits, mean, "n/a" if ci is None else "%.*f" % (digits, ci))
 for r in json.load(sys.stdin)["rows"]:
     # The ablation'"'"'s coverage-reward row is Table 5'"'"'s, not a catch row.
     if r["algorithm"].endswith("-coverage"):

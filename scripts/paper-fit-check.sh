@@ -23,7 +23,8 @@ for map in map1 map2 map3; do
         python3 -c "
 import csv, json, sys
 d = json.load(sys.stdin)
-f = lambda k, p: '%.*f ± %.*f' % (p, d[k]['mean'], p, d[k]['ci95']) if d[k] else 'n/a'
+ci = lambda c, p: 'n/a' if c is None else '%.*f' % (p, c)
+f = lambda k, p: '%.*f ± %s' % (p, d[k]['mean'], ci(d[k]['ci95'], p)) if d[k] else 'n/a'
 paper = {(r['map'], r['n_agents']): r for r in csv.DictReader(open('data/paper/paper_tables.csv')) if r['algorithm'] == 'Random'}
 p = paper[('${map#map}', '$n')]
 predicted = {('map2', 6): '705 / 0.73 / 0.979 / 48', ('map1', 3): '636 / 0.59 / 0.990 / 95', ('map3', 6): '859 / 0.74 / 0.979 / 47'}

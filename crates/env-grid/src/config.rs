@@ -98,6 +98,10 @@ fn default_sensor_radius() -> u32 {
 /// Radii above this make footprints and windows larger than any map they serve.
 pub const MAX_RADIUS: u32 = 64;
 
+/// The most intruders spawned at reset: each carries its own random stream,
+/// so the bound keeps an episode's intruders within megabytes.
+pub const MAX_INTRUDERS: u32 = 1 << 16;
+
 impl EnvConfig {
     /// The SPEC's defaults with episode length `horizon`.
     pub fn new(horizon: u32) -> Self {
@@ -146,6 +150,12 @@ impl EnvConfig {
         entropy_reward::InfoParams::new(self.horizon, self.lambda_max)
             .map_err(|e| EnvError::Config(e.to_string()))?;
         self.info_params()?;
+        if self.intruder_count > MAX_INTRUDERS {
+            return fail(format!(
+                "intruder_count must be at most {MAX_INTRUDERS}, got {}",
+                self.intruder_count
+            ));
+        }
         if self.intruder_spawn == IntruderSpawn::Once && self.intruder_count == 0 {
             return fail("intruder_count must be at least 1 with intruder_spawn = \"once\"".into());
         }
@@ -173,6 +183,9 @@ impl EnvConfig {
         }
         if self.observation.global_pool == 0 {
             return fail("observation.global_pool must be at least 1".into());
+        }
+        if !self.observation.any_part() {
+            return fail(format!("the observation is empty: {} are all false", ObsConfig::PART_KEYS));
         }
         if self.state.pool == 0 {
             return fail("state.pool must be at least 1".into());
@@ -204,5 +217,16 @@ mod tests {
         config.horizon = 5;
         config.state.pool = 0;
         assert!(config.validate().unwrap_err().to_string().contains("state.pool"));
+        config.state.pool = 1;
+        let observation = &mut config.observation;
+        (observation.window, observation.global_map, observation.own_position) = (false, false, false);
+        (observation.other_positions, observation.last_action, observation.agent_id) = (false, false, false);
+        let message = config.validate().unwrap_err().to_string();
+        assert!(
+            message.contains("observation is empty") && message.contains("observation.agent_id"),
+            "{message}"
+        );
+        config.observation.other_positions = true;
+        config.validate().unwrap();
     }
 }

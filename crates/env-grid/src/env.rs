@@ -13,8 +13,8 @@ use crate::observation::PooledMeans;
 use crate::seeding::{Stream, indexed_rng, stream_rng};
 use crate::world::World;
 use crate::{
-    Action, ActionMask, EnvError, EpisodeMetrics, IntruderModel, IntruderSpawn, N_ACTIONS, ObsLayout,
-    SpawnInView,
+    Action, ActionMask, EnvError, EpisodeMetrics, IntruderModel, IntruderSpawn, N_ACTIONS, ObsConfig,
+    ObsLayout, SpawnInView,
 };
 
 /// What one step returned.
@@ -116,6 +116,13 @@ impl Env {
         let grid = &world.grid;
         let params = config.info_params()?;
         let (h, w) = (grid.height(), grid.width());
+        if ObsLayout::new(&config.observation, h, w, n_agents).is_empty() {
+            // Only the teammates' positions are on, and a team of one has none.
+            return Err(EnvError::Config(format!(
+                "the observation is empty with {n_agents} agent: observation.other_positions holds 2(N - 1) = 0 numbers, and the other parts ({}) are off",
+                ObsConfig::PART_KEYS
+            )));
+        }
         let mut info = InfoMap::new(world.info_kinds.clone(), params);
         for (k, layout) in world.pooling.iter().enumerate() {
             let partition = info.add_blocks(layout.blocks.clone());

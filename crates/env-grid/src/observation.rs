@@ -67,6 +67,22 @@ impl Default for ObsConfig {
     }
 }
 
+impl ObsConfig {
+    /// The keys that switch an observation's parts on and off, for messages.
+    pub const PART_KEYS: &'static str = "observation.window, observation.global_map, observation.own_position, observation.other_positions, observation.last_action and observation.agent_id";
+
+    /// Whether any part is switched on (an observation of length 0 gives an
+    /// agent network without inputs).
+    pub fn any_part(&self) -> bool {
+        self.window
+            || self.global_map
+            || self.own_position
+            || self.other_positions
+            || self.last_action
+            || self.agent_id
+    }
+}
+
 /// Where each part of an observation lies; empty ranges for parts switched off.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsLayout {

@@ -42,9 +42,16 @@ struct EnvBenchRecord {
     world_heap_bytes: usize,
 }
 
+/// The most steps `bench env` times: minutes on any CPU, never an hours-long hang.
+const MAX_BENCH_STEPS: u64 = 100_000_000;
+
+/// The most updates `bench update` times per path and learner (a map2 × 6
+/// update takes milliseconds; this is a few minutes of them).
+const MAX_BENCH_UPDATES: u64 = 100_000;
+
 pub fn run_env(args: &BenchEnvArgs) -> Result<()> {
-    if args.steps == 0 {
-        bail!("--steps must be at least 1");
+    if !(1..=MAX_BENCH_STEPS).contains(&args.steps) {
+        bail!("--steps must lie in 1..={MAX_BENCH_STEPS}, got {}", args.steps);
     }
     let mut env = args.env.build_env()?;
     let n_agents = env.n_agents();
@@ -109,7 +116,7 @@ pub struct BenchUpdateArgs {
     pub rounds: u64,
     /// Exit non-zero when, for any learner, the reference's time per update
     /// divided by the fast path's is below this (1 = the fast path must not be slower).
-    #[arg(long, value_name = "RATIO")]
+    #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
     pub require_speedup: Option<f64>,
     /// One JSON object per learner instead of the table.
     #[arg(long)]
@@ -164,6 +171,14 @@ fn filled_trainer(
 pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
     if args.rounds == 0 || args.updates < args.rounds {
         bail!("--updates must be at least --rounds, and --rounds at least 1");
+    }
+    if args.updates > MAX_BENCH_UPDATES {
+        bail!("--updates must be at most {MAX_BENCH_UPDATES}, got {}", args.updates);
+    }
+    if let Some(ratio) = args.require_speedup
+        && !(ratio.is_finite() && ratio > 0.0)
+    {
+        bail!("--require-speedup must be a positive number, got {ratio}");
     }
     if args.algos.is_empty() {
         bail!("--algos names no learner");

@@ -15,7 +15,7 @@ const MAP_DEFAULTS: &str = include_str!("../../../configs/maps.toml");
 
 /// Reads and validates a map file; errors name the file, line and column.
 pub fn load_grid(path: &Path) -> Result<Grid> {
-    let bytes = std::fs::read(path).with_context(|| format!("cannot read map file {}", path.display()))?;
+    let bytes = crate::files::read_bounded(path, crate::files::MAX_MAP_BYTES, "map file ")?;
     Ok(Grid::parse_bytes(&bytes, &path.display().to_string())?)
 }
 
@@ -80,8 +80,7 @@ pub fn map_defaults(map: &Path) -> Result<Table> {
 
 /// Parses a TOML file; a syntax error becomes one line with its position.
 pub fn read_toml(path: &Path) -> Result<Table> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read config file {}", path.display()))?;
+    let text = crate::files::read_text(path, crate::files::MAX_CONFIG_BYTES, "config file ")?;
     text.parse::<Table>().map_err(|e| {
         let (line, column) = e.span().map_or((1, 1), |span| line_column(&text, span.start));
         anyhow::anyhow!("{}:{line}:{column}: {}", path.display(), one_line(e.message()))

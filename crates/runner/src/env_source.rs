@@ -31,6 +31,23 @@ pub const PAPER_MAPS: [(&str, &str); 3] = [
     ("map3", include_str!("../../../maps/map3.txt")),
 ];
 
+/// A note said at most once per process (one command resolves its map
+/// several times).
+fn warn_once(message: String) {
+    static SAID: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+    if let Ok(mut said) = SAID.lock()
+        && !said.contains(&message)
+    {
+        crate::note!("{message}");
+        said.push(message);
+    }
+}
+
+/// The paper's map whose bytes have CRC-32 `crc`, if one has.
+pub fn paper_map_of(crc: u32) -> Option<&'static str> {
+    PAPER_MAPS.iter().find(|(_, text)| crc32fast::hash(text.as_bytes()) == crc).map(|(name, _)| *name)
+}
+
 /// Where a map comes from.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum MapSource {
@@ -50,22 +67,33 @@ pub enum MapSource {
 
 impl MapSource {
     /// A `--map` argument: a file when it is one or looks like a path (a
-    /// separator or an extension); a plain name is `maps/<name>.txt` below
-    /// the working directory when that exists (as experiments name maps),
-    /// else the paper map of that name, compiled in.
+    /// separator or an extension); a paper map's name (`map2`) is always the
+    /// paper's map, compiled in, whatever the working directory holds (a
+    /// name means the paper's contents: a `maps/map2.txt` that differs is
+    /// said once and must be named as a path to be used); any other plain
+    /// name is `maps/<name>.txt` below the working directory.
     pub fn from_arg(arg: &Path) -> Result<MapSource> {
         let name = arg.to_str().unwrap_or_default();
         // A path (a separator or an extension) is a file, read or failing as one.
         let plain = !name.is_empty() && !name.contains(['/', '\\', '.']);
-        if arg.is_file() || !plain {
+        let in_maps = Path::new("maps").join(format!("{name}.txt"));
+        if let Some((paper, text)) = PAPER_MAPS.iter().find(|(paper, _)| plain && *paper == name) {
+            if let Ok(local) = crate::files::read_bounded(&in_maps, crate::files::MAX_MAP_BYTES, "")
+                && local != text.as_bytes()
+            {
+                warn_once(format!(
+                    "{} differs from the paper's {paper}; `{paper}` names the paper's map (pass ./{} for the file)",
+                    in_maps.display(),
+                    in_maps.display()
+                ));
+            }
+            return Ok(MapSource::Paper(paper));
+        }
+        if std::fs::symlink_metadata(arg).is_ok() || !plain {
             return Ok(MapSource::File(arg.to_path_buf()));
         }
-        let in_maps = Path::new("maps").join(format!("{name}.txt"));
         if in_maps.is_file() {
             return Ok(MapSource::File(in_maps));
-        }
-        if let Some((paper, _)) = PAPER_MAPS.iter().find(|(paper, _)| *paper == name) {
-            return Ok(MapSource::Paper(paper));
         }
         bail!(
             "map `{name}`: no such file, and not a paper map's name ({})",
@@ -96,9 +124,9 @@ impl MapSource {
     /// The map's bytes.
     pub fn bytes(&self) -> Result<Cow<'_, [u8]>> {
         match self {
-            MapSource::File(path) => std::fs::read(path)
-                .map(Cow::Owned)
-                .with_context(|| format!("cannot read map file {}", path.display())),
+            MapSource::File(path) => {
+                crate::files::read_bounded(path, crate::files::MAX_MAP_BYTES, "map file ").map(Cow::Owned)
+            }
             MapSource::Paper(name) => {
                 let text = PAPER_MAPS.iter().find(|(n, _)| n == name).map_or("", |(_, t)| *t);
                 Ok(Cow::Borrowed(text.as_bytes()))

@@ -139,6 +139,7 @@ pub fn record(
     seed: u64,
     extras: Extras,
 ) -> Result<EvalRecord> {
+    let map_crc32 = crc32fast::hash(&crate::env_source::MapSource::from_arg(&env_args.map)?.bytes()?);
     let built = crate::policies::build(env_args, algorithm, checkpoint)?;
     let (mut env, mut policy) = (built.env, built.policy);
     let horizon = env.horizon();
@@ -180,7 +181,14 @@ pub fn record(
             .reward_window
             .and_then(|k| RewardWindows::of_episodes(k, horizon, &per_episode)),
         per_episode,
+        map_crc32: Some(map_crc32),
+        env: Some(env.world().config().clone()),
     })
+}
+
+/// A CI's half-width as the table prints it: `n/a` where one episode leaves it undefined.
+fn ci_text(ci95: Option<f64>) -> String {
+    ci95.map_or_else(|| "n/a".into(), |h| format!("{h:.4}"))
 }
 
 fn print_table(out: &mut impl Write, record: &EvalRecord) -> std::io::Result<()> {
@@ -200,14 +208,14 @@ fn print_table(out: &mut impl Write, record: &EvalRecord) -> std::io::Result<()>
     ];
     for (name, estimate) in rows {
         match estimate {
-            Some(e) => writeln!(out, "  {name:<14} {:>10.4} ± {:.4}", e.mean, e.ci95)?,
+            Some(e) => writeln!(out, "  {name:<14} {:>10.4} ± {}", e.mean, ci_text(e.ci95))?,
             None => writeln!(out, "  {name:<14} {:>10}", "n/a")?,
         }
     }
     if let Some(windows) = &record.reward_windows {
         writeln!(out, "  team reward per window of {} steps:", windows.steps)?;
         for ((start, end), e) in windows.spans().zip(&windows.windows) {
-            writeln!(out, "    steps {:>5}–{:<5} {:>10.4} ± {:.4}", start, end, e.mean, e.ci95)?;
+            writeln!(out, "    steps {:>5}–{:<5} {:>10.4} ± {}", start, end, e.mean, ci_text(e.ci95))?;
         }
     }
     writeln!(out, "  {:<14} {:>10.1} µs", "decision time", record.decision_us)?;

@@ -214,6 +214,47 @@ impl DirLock {
     }
 }
 
+/// The most bytes read of a map file: a map of `env_grid::MAX_CELLS`
+/// cells, its newlines and room for comments.
+pub const MAX_MAP_BYTES: u64 = 64 << 20;
+/// The most bytes read of a TOML config (a run's, a learner's, an experiment's).
+pub const MAX_CONFIG_BYTES: u64 = 4 << 20;
+/// The most bytes read of an evaluation file, a summary or a checkpoint's
+/// `state.json` or manifest (a million episodes' summaries fit).
+pub const MAX_EVAL_BYTES: u64 = 1 << 30;
+
+/// Reads at most `limit` bytes of `path` (`what` names it in errors:
+/// "map file "), refusing what no input is: a
+/// device (`/dev/zero` never ends), a directory or a socket. A FIFO is
+/// read, since a user who names one means it (`--map <(generate)`).
+pub fn read_bounded(path: &Path, limit: u64, what: &str) -> Result<Vec<u8>> {
+    use std::os::unix::fs::FileTypeExt;
+    let context = || format!("cannot read {what}{}", path.display());
+    let kind = fs::metadata(path).with_context(context)?.file_type();
+    if !(kind.is_file() || kind.is_fifo()) {
+        let what = if kind.is_dir() {
+            "a directory"
+        } else if kind.is_char_device() || kind.is_block_device() {
+            "a device"
+        } else {
+            "not a regular file"
+        };
+        bail!("{} is {what}, not a file to read", path.display());
+    }
+    let mut bytes = Vec::new();
+    File::open(path).with_context(context)?.take(limit + 1).read_to_end(&mut bytes).with_context(context)?;
+    if bytes.len() as u64 > limit {
+        bail!("{} is larger than the {} MiB such a file may be", path.display(), limit >> 20);
+    }
+    Ok(bytes)
+}
+
+/// [`read_bounded`] as UTF-8 text.
+pub fn read_text(path: &Path, limit: u64, what: &str) -> Result<String> {
+    String::from_utf8(read_bounded(path, limit, what)?)
+        .with_context(|| format!("{} is not UTF-8 text", path.display()))
+}
+
 /// Size and CRC-32 of a file's contents.
 pub fn checksum(path: &Path) -> Result<(u64, u32)> {
     let mut file = File::open(path).with_context(|| format!("cannot read {}", path.display()))?;

@@ -28,6 +28,31 @@ pub struct ModelCost {
 /// A training run's metrics: one row per training episode.
 pub const METRICS_FILE: &str = "metrics.csv";
 
+/// A training run's resolved config (learner tables, `[env]`, `[run]`).
+pub const CONFIG_FILE: &str = "config.toml";
+
+/// The copy of the map a training run or an experiment keeps.
+pub const MAP_FILE: &str = "map.txt";
+
+/// Marks a training run whose budget is spent and whose last checkpoint is written.
+pub const DONE_FILE: &str = "DONE";
+
+/// A training run's checkpoints, one directory per checkpoint.
+pub const CHECKPOINTS_DIR: &str = "checkpoints";
+
+/// An experiment's options (its `Spec`).
+pub const EXPERIMENT_FILE: &str = "experiment.toml";
+
+/// An experiment's environment layer, which its runs and evaluations read.
+pub const ENV_FILE: &str = "env.toml";
+
+/// An experiment's summary: the table as CSV, JSON rows and Markdown.
+pub const SUMMARY_CSV: &str = "summary.csv";
+/// See [`SUMMARY_CSV`].
+pub const SUMMARY_JSON: &str = "summary.json";
+/// See [`SUMMARY_CSV`].
+pub const SUMMARY_MD: &str = "summary.md";
+
 /// One row of `metrics.csv`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MetricsRow {
@@ -177,8 +202,19 @@ impl MetricsRow {
 pub struct Estimate {
     /// The mean.
     pub mean: f64,
-    /// Half the width of its 95 % confidence interval.
-    pub ci95: f64,
+    /// Half the width of its 95 % confidence interval; `None` (JSON `null`)
+    /// for one sample, where no interval is defined.
+    pub ci95: Option<f64>,
+}
+
+/// `mean ± ci` to `digits` places, the way every table and line prints an
+/// estimate: `n/a` for an undefined interval (one sample) or mean.
+pub fn pm(mean: Option<f64>, ci95: Option<f64>, digits: usize) -> String {
+    match (mean, ci95) {
+        (Some(m), Some(h)) => format!("{m:.digits$} ± {h:.digits$}"),
+        (Some(m), None) => format!("{m:.digits$} ± n/a"),
+        (None, _) => "n/a".into(),
+    }
 }
 
 impl Estimate {
@@ -189,13 +225,24 @@ impl Estimate {
             return None;
         }
         let mean = values.iter().sum::<f64>() / n as f64;
-        let ci95 = if n < 2 {
-            0.0
-        } else {
+        let ci95 = (n >= 2).then(|| {
             let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
             1.96 * (var / n as f64).sqrt()
-        };
+        });
         Some(Estimate { mean, ci95 })
+    }
+
+    /// Whether the two 95 % intervals are apart; never for an undefined one.
+    pub fn apart(&self, other: &Estimate) -> bool {
+        match (self.ci95, other.ci95) {
+            (Some(a), Some(b)) => (self.mean - other.mean).abs() > a + b,
+            _ => false,
+        }
+    }
+
+    /// `mean ± ci` to `digits` places (see [`pm`]).
+    pub fn pm(&self, digits: usize) -> String {
+        pm(Some(self.mean), self.ci95, digits)
     }
 }
 
@@ -246,6 +293,28 @@ pub struct EvalRecord {
     /// one team earns more than another. Absent unless asked for.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reward_windows: Option<RewardWindows>,
+    /// CRC-32 of the map's bytes: which map, whatever its path or name
+    /// (absent from files written before evaluations recorded it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map_crc32: Option<u32>,
+    /// The environment the episodes ran in: horizon, reward, intruders, λ
+    /// semantics, every key a profile sets (absent from older files).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub env: Option<env_grid::EnvConfig>,
+}
+
+/// What makes evaluations comparable, the way a reader expects them: the
+/// map's contents, the team, the environment and the episodes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EvalContext {
+    /// CRC-32 of the map's bytes.
+    pub map_crc32: u32,
+    /// Agents of the team.
+    pub n_agents: usize,
+    /// The environment.
+    pub env: env_grid::EnvConfig,
+    /// The seed the episodes' seeds derive from, and how many there are.
+    pub episodes: Option<(u64, u32)>,
 }
 
 /// The team reward of an episode split into consecutive windows of `steps`
@@ -316,7 +385,7 @@ impl RewardWindows {
         for (label, windows) in rows {
             table.push_str(&format!("| {label} |"));
             for e in &windows.windows {
-                table.push_str(&format!(" {:.1} ± {:.1} |", e.mean, e.ci95));
+                table.push_str(&format!(" {} |", e.pm(1)));
             }
             table.push('\n');
         }
@@ -469,10 +538,61 @@ impl SummaryRow {
 }
 
 impl EvalRecord {
+    /// The file's context, `None` for a file written before evaluations
+    /// recorded their map and environment.
+    pub fn context(&self) -> Option<EvalContext> {
+        Some(EvalContext {
+            map_crc32: self.map_crc32?,
+            n_agents: self.n_agents,
+            env: self.env.clone()?,
+            episodes: Some((self.seed, self.episodes)),
+        })
+    }
+
+    /// How this file differs from what `expected` describes (episodes only
+    /// where `expected` names them), `None` when it does not.
+    pub fn mismatch(&self, expected: &EvalContext) -> Option<String> {
+        let Some(found) = self.context() else {
+            return Some("it records no map or environment (written by an older mvpm)".into());
+        };
+        if found.map_crc32 != expected.map_crc32 {
+            return Some(format!(
+                "it was evaluated on another map (CRC-32 {:08x}, expected {:08x})",
+                found.map_crc32, expected.map_crc32
+            ));
+        }
+        if found.n_agents != expected.n_agents {
+            return Some(format!(
+                "it was evaluated with {} agents, not {}",
+                found.n_agents, expected.n_agents
+            ));
+        }
+        if found.env != expected.env {
+            let table = |env: &env_grid::EnvConfig| toml::Table::try_from(env).unwrap_or_default();
+            let (was, now) = (table(&found.env), table(&expected.env));
+            let keys = crate::config::changed_keys(&was, &now);
+            let show = |t: &toml::Table, key: &str| {
+                crate::env_source::lookup(t, key).map_or_else(|| "(unset)".into(), toml::Value::to_string)
+            };
+            let first = keys.first().map_or_else(String::new, |k| {
+                format!(": {k} is {} there, {} here", show(&was, k), show(&now, k))
+            });
+            return Some(format!("it was evaluated in another environment{first}"));
+        }
+        if let Some((seed, episodes)) = expected.episodes
+            && (self.seed, self.episodes) != (seed, episodes)
+        {
+            return Some(format!(
+                "it holds {} episodes from seed {}, not {episodes} from seed {seed}",
+                self.episodes, self.seed
+            ));
+        }
+        None
+    }
+
     /// Reads an evaluation file.
     pub fn read(path: &Path) -> Result<EvalRecord> {
-        let text =
-            std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let text = crate::files::read_text(path, crate::files::MAX_EVAL_BYTES, "")?;
         serde_json::from_str(&text).with_context(|| format!("{} is malformed", path.display()))
     }
 }
@@ -484,10 +604,17 @@ mod tests {
     #[test]
     fn estimate_of_constant_has_zero_width() {
         let e = Estimate::of(&[2.0, 2.0, 2.0]).unwrap();
-        assert_eq!((e.mean, e.ci95), (2.0, 0.0));
+        assert_eq!((e.mean, e.ci95), (2.0, Some(0.0)));
         assert!(Estimate::of(&[]).is_none());
         let e = Estimate::of(&[1.0, 3.0]).unwrap();
-        assert!((e.ci95 - 1.96 * (2.0f64 / 2.0).sqrt()).abs() < 1e-12);
+        assert!((e.ci95.unwrap() - 1.96 * (2.0f64 / 2.0).sqrt()).abs() < 1e-12);
+        // One sample has a mean and no interval: never "± 0".
+        let one = Estimate::of(&[4.0]).unwrap();
+        assert_eq!((one.mean, one.ci95), (4.0, None));
+        assert_eq!(one.pm(1), "4.0 ± n/a");
+        assert_eq!(serde_json::to_string(&one).unwrap(), r#"{"mean":4.0,"ci95":null}"#);
+        assert!(!one.apart(&Estimate { mean: 100.0, ci95: Some(0.0) }));
+        assert!(e.apart(&Estimate { mean: 100.0, ci95: Some(0.0) }));
     }
 
     #[test]

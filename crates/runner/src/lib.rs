@@ -44,11 +44,12 @@ mod train;
 pub use args::EnvArgs;
 pub use cli::{BenchCommand, Cli, Command};
 pub use env_source::{EnvLayer, EnvSource, MapSource, PAPER_MAPS};
+pub use layout::MAP_FILE;
 pub use plots::{map_picture_size, trajectories_rgb};
 pub use policies::{Built, ModelCost, build as build_policy};
 pub use rollout::{live_intruders, spawned};
 pub use signals::Interrupted;
-pub use train::{MAP_FILE, ResolvedRun, RunInfo};
+pub use train::{ResolvedRun, RunInfo};
 
 /// Runs one subcommand of the command line (what `mvpm` does after
 /// parsing its flags). A stop by a signal is an [`Interrupted`] error.

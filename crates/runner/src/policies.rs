@@ -12,7 +12,9 @@ use toml::Table;
 
 use crate::args::EnvArgs;
 pub use crate::layout::ModelCost;
-use crate::train::{ResolvedRun, first_differing_row, latest_checkpoint, load_tensors, trained_map};
+use crate::train::{
+    ResolvedRun, first_differing_row, latest_checkpoint, load_tensors, read_state, trained_map,
+};
 
 /// An environment and the policy that acts in it.
 pub struct Built {
@@ -54,11 +56,23 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
                 );
             };
             let run = ResolvedRun::load(dir)?;
-            if run.learner.algo != algo {
-                bail!("{}: the run trained {}, not {}", dir.display(), run.learner.algo.name(), algo.name());
-            }
             let latest =
                 latest_checkpoint(dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
+            // The checksummed state says what was trained; `config.toml` is
+            // editable, so it must agree.
+            let trained = read_state(&latest)?.trainer.algo;
+            if trained != algo {
+                bail!("{}: the run trained {}, not {}", dir.display(), trained.name(), algo.name());
+            }
+            if run.learner.algo != trained {
+                bail!(
+                    "{}: config.toml says {} but its checkpoint {} holds {}: the config was edited",
+                    dir.display(),
+                    run.learner.algo.name(),
+                    latest.display(),
+                    trained.name()
+                );
+            }
             let env_config = evaluation_env(dir, &run, env_args)?;
             let source = env_args.source()?;
             let map = source.map.label();

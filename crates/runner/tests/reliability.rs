@@ -451,7 +451,7 @@ fn an_experiments_recipe_key_reaches_its_runs_and_is_not_mixed_with_another() {
     other.extend(["--set", "qmix:train.gamma=0.8", "--set", "train.lr_finish=0.0005"].map(String::from));
     for refused in [other, smoke("vdn,qmix", out_str)] {
         let line = fails(&refs(&refused));
-        assert!(line.contains("was made with other options"), "{line}");
+        assert!(line.contains("was made with budget.recipe = ["), "names the option that changed: {line}");
     }
     assert!(succeeds(&refs(&args)).contains("2 already done, 0 to go"));
 }

@@ -3,16 +3,16 @@
 //! directories), the metrics of a row, and the run kinds of the tables.
 
 use std::collections::BTreeMap;
-use std::fs;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use env_grid::RewardKind;
 use mvpm_policy::{Algorithm, ClassicAlgorithm, LearnerAlgorithm};
 use serde::Deserialize;
 
 use super::grid::RunKind;
 use crate::layout::SummaryRow as Row;
+use crate::layout::{EXPERIMENT_FILE, SUMMARY_JSON};
 
 /// The paper's maps and team sizes (Tables 2–4).
 pub(super) const MAPS: [&str; 3] = ["map1", "map2", "map3"];
@@ -43,16 +43,26 @@ pub(super) struct CellSpec {
     pub(super) eval_episodes: u32,
     #[serde(default)]
     pub(super) algorithms: Vec<Algorithm>,
+    /// CRC-32 of the map's bytes (absent from older experiments).
+    #[serde(default)]
+    pub(super) map_crc32: Option<u32>,
+    /// The fewest runs any learner of the summary has (its finished seeds),
+    /// filled from the summary rather than read.
+    #[serde(skip)]
+    pub(super) finished_seeds: Option<usize>,
 }
 
 impl CellSpec {
     /// Training seeds, or `—` where the directory holds no learner (its
-    /// `seeds` then trained nothing).
+    /// `seeds` then trained nothing); a summary some of whose learners
+    /// finished fewer seeds says how many of how many.
     pub(super) fn seeds_text(&self) -> String {
         if !self.algorithms.is_empty() && self.algorithms.iter().all(|a| matches!(a, Algorithm::Classic(_))) {
-            "— (planners only)".into()
-        } else {
-            self.seeds.to_string()
+            return "— (planners only)".into();
+        }
+        match self.finished_seeds {
+            Some(done) if done < self.seeds as usize => format!("{done} of {} (partial)", self.seeds),
+            _ => self.seeds.to_string(),
         }
     }
 }
@@ -61,16 +71,12 @@ pub(super) fn default_profile() -> String {
     "spec".into()
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct Value {
-    pub(super) mean: f64,
-    pub(super) ci95: f64,
-}
+/// A summary row's mean and CI, as the tables compare them.
+pub(super) use crate::layout::Estimate as Value;
 
-impl Value {
-    pub(super) fn of(mean: Option<f64>, ci95: Option<f64>) -> Option<Value> {
-        Some(Value { mean: mean?, ci95: ci95.unwrap_or(0.0) })
-    }
+/// A row's mean with its CI, `None` where the row has no mean.
+fn value(mean: Option<f64>, ci95: Option<f64>) -> Option<Value> {
+    Some(Value { mean: mean?, ci95 })
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -103,10 +109,10 @@ impl Metric {
 
     pub(super) fn of(self, row: &Row) -> Option<Value> {
         match self {
-            Metric::TotalReward => Value::of(row.total_reward_mean, row.total_reward_ci95),
-            Metric::Coverage => Value::of(row.coverage_rate_mean, row.coverage_rate_ci95),
-            Metric::CatchRate => Value::of(row.catch_rate_mean, row.catch_rate_ci95),
-            Metric::CatchStep => Value::of(row.catch_step_mean, row.catch_step_ci95),
+            Metric::TotalReward => value(row.total_reward_mean, row.total_reward_ci95),
+            Metric::Coverage => value(row.coverage_rate_mean, row.coverage_rate_ci95),
+            Metric::CatchRate => value(row.catch_rate_mean, row.catch_rate_ci95),
+            Metric::CatchStep => value(row.catch_step_mean, row.catch_step_ci95),
         }
     }
 
@@ -127,16 +133,30 @@ pub(super) struct Cell {
 
 /// One experiment directory: what it asked for and its summary rows.
 pub(super) fn load_dir(dir: &Path) -> Result<(CellSpec, Vec<Row>)> {
-    let spec_path = dir.join("experiment.toml");
-    let text =
-        fs::read_to_string(&spec_path).with_context(|| format!("cannot read {}", spec_path.display()))?;
-    let spec: CellSpec = toml::from_str(&text)
+    let spec_path = dir.join(EXPERIMENT_FILE);
+    let text = crate::files::read_text(&spec_path, crate::files::MAX_CONFIG_BYTES, "")?;
+    let mut spec: CellSpec = toml::from_str(&text)
         .map_err(|e| anyhow::anyhow!("{}: {}", spec_path.display(), e.message().replace('\n', " ")))?;
-    let summary_path = dir.join("summary.json");
-    let text = fs::read_to_string(&summary_path)
-        .with_context(|| format!("cannot read {}", summary_path.display()))?;
+    // The paper's tables hold the paper's maps: a map is one by its
+    // contents, whatever its name (older experiments go by the name).
+    let paper = match spec.map_crc32 {
+        Some(crc) => crate::env_source::paper_map_of(crc),
+        None => crate::env_source::PAPER_MAPS.iter().map(|(n, _)| *n).find(|n| *n == spec.map),
+    };
+    match paper {
+        Some(name) => spec.map = name.to_string(),
+        None => bail!(
+            "{}: its map `{}` is not one of the paper's maps (by its contents), so it has no place in the paper's tables",
+            spec_path.display(),
+            spec.map
+        ),
+    }
+    let summary_path = dir.join(SUMMARY_JSON);
+    let text = crate::files::read_text(&summary_path, crate::files::MAX_EVAL_BYTES, "")?;
     let mut rows: Vec<Row> =
         serde_json::from_str(&text).with_context(|| format!("{} is malformed", summary_path.display()))?;
+    spec.finished_seeds =
+        rows.iter().filter(|row| row.algorithm.learner().is_some()).map(|row| row.runs).min();
     // An algorithm none of whose runs finished has nothing to show, and
     // must not hide its row from another directory of the same cell.
     rows.retain(|row| row.runs > 0);
@@ -158,13 +178,9 @@ pub(super) type CellOf<'a> = dyn Fn(&str, usize) -> Option<&'a Cell> + 'a;
 /// none (no intruder caught) and `not run` where the row is missing.
 pub(super) fn ours_text(cell: Option<&Cell>, algorithm: RunKind, metric: Metric) -> String {
     match cell.and_then(|c| c.rows.get(&algorithm)) {
-        Some(row) => metric.of(row).map_or_else(|| "n/a".to_string(), |v| pm(v, metric.digits())),
+        Some(row) => metric.of(row).map_or_else(|| "n/a".to_string(), |v| v.pm(metric.digits())),
         None => "not run".into(),
     }
-}
-
-pub(super) fn pm(v: Value, digits: usize) -> String {
-    format!("{:.digits$} ± {:.digits$}", v.mean, v.ci95)
 }
 
 pub(super) fn paper_value(v: Option<f64>, metric: Metric) -> String {

@@ -439,7 +439,7 @@ pub(super) fn classic_claim(c: &Cell, map: &str, n: usize) -> Vec<(RunKind, Verd
 /// numbers for the same comparison where it gives both.
 pub(super) fn claim(a: Option<Value>, b: Option<Value>, paper: [Option<f64>; 2], digits: usize) -> Verdict {
     let (Some(a), Some(b)) = (a, b) else { return Verdict::unmarked("n/a") };
-    let disjoint = (a.mean - b.mean).abs() > a.ci95 + b.ci95;
+    let disjoint = a.apart(&b);
     let mark = match (a.mean > b.mean, disjoint) {
         _ if a.mean == b.mean => "=",
         (true, true) => "✓",

@@ -38,7 +38,7 @@ pub fn plateau(evals: &[(u64, Vec<f64>)]) -> Option<u64> {
         };
         let before = Estimate::of(&pooled(i - 5..i - 2))?;
         let last = Estimate::of(&pooled(i - 2..i + 1))?;
-        ((last.mean - before.mean).abs() <= before.ci95).then_some(evals[i].0)
+        ((last.mean - before.mean).abs() <= before.ci95?).then_some(evals[i].0)
     })
 }
 
@@ -79,7 +79,8 @@ pub fn training(
         coverage_series
             .push((name.clone(), returns.iter().map(|(&s, &(_, c, n))| (s as f64, c / n as f64)).collect()));
         let points =
-            evals.iter().filter_map(|(&s, v)| Estimate::of(v).map(|e| (s as f64, e.mean, e.ci95))).collect();
+            // One seed defines no interval: its band has no width.
+            evals.iter().filter_map(|(&s, v)| Estimate::of(v).map(|e| (s as f64, e.mean, e.ci95.unwrap_or(0.0)))).collect();
         eval_series.push(plots::BandSeries { name: name.clone(), points });
         let evals: Vec<(u64, Vec<f64>)> = evals.into_iter().collect();
         let last = evals.last().map_or(0, |(s, _)| *s);

@@ -44,8 +44,9 @@ use mvpm_policy::Algorithm;
 use serde::{Deserialize, Serialize};
 
 use crate::args::{EnvArgs, MAX_JOBS, MAX_SEEDS, algorithm, check_count, named};
-use crate::env_source::{EnvLayer, MapSource};
+use crate::env_source::{EnvLayer, MapSource, PAPER_MAPS, paper_map_of};
 use crate::files::{DirLock, create_or_read, sweep_temps};
+use crate::layout::{ENV_FILE, EXPERIMENT_FILE, MAP_FILE};
 use crate::signals::{self, Interrupted};
 use grid::{Run, Shard};
 use preset::{Budget, Preset, Profile};
@@ -105,6 +106,11 @@ pub struct ExperimentArgs {
 pub struct Spec {
     pub map: String,
     pub map_path: String,
+    /// CRC-32 of the map's bytes when the experiment was made: its runs and
+    /// evaluations must have been made on these contents (absent from
+    /// experiments made before it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map_crc32: Option<u32>,
     pub n_agents: usize,
     pub preset: Preset,
     #[serde(default)]
@@ -137,9 +143,43 @@ impl Spec {
         }
     }
 
+    /// CRC-32 of the experiment's map: the recorded one, or for an
+    /// experiment made before it was recorded, that of the map it names now.
+    pub fn map_crc32(&self) -> Result<u32> {
+        match self.map_crc32 {
+            Some(crc) => Ok(crc),
+            None => Ok(crc32fast::hash(&MapSource::from_arg(Path::new(&self.map_path))?.bytes()?)),
+        }
+    }
+
+    /// The paper's map this experiment ran on, by its contents: only then
+    /// are the paper's numbers printed beside it and its cell filed under
+    /// the paper's tables. An experiment made before contents were
+    /// recorded goes by its map's name.
+    pub fn paper_map(&self) -> Option<&'static str> {
+        match self.map_crc32 {
+            Some(crc) => paper_map_of(crc),
+            None => PAPER_MAPS.iter().map(|(name, _)| *name).find(|name| *name == self.map),
+        }
+    }
+
+    /// How the summary titles the map: its name, said to be another map
+    /// where a file of a paper map's name holds other contents.
+    pub fn map_title(&self) -> String {
+        let is_paper_name = PAPER_MAPS.iter().any(|(name, _)| *name == self.map);
+        match self.paper_map() {
+            Some(paper) if paper == self.map => self.map.clone(),
+            Some(paper) => format!("{} (the paper's {paper})", self.map),
+            None if is_paper_name => {
+                format!("{} (not the paper's {}: {})", self.map, self.map, self.map_path)
+            }
+            None => self.map.clone(),
+        }
+    }
+
     /// Reads an experiment's `experiment.toml`.
     pub fn load(path: &Path) -> Result<Spec> {
-        let text = fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let text = crate::files::read_text(path, crate::files::MAX_CONFIG_BYTES, "")?;
         toml::from_str(&text).with_context(|| format!("{} is malformed", path.display()))
     }
 }
@@ -154,6 +194,7 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     let map = MapSource::from_arg(Path::new(&args.map))?;
     let (map_name, map_path) = (map.name(), PathBuf::from(map.label()));
     let grid = map.grid()?;
+    let map_crc32 = crc32fast::hash(&map.bytes()?);
     if args.agents > grid.n_free() {
         bail!("--agents {} exceeds the {} free cells of {}", args.agents, grid.n_free(), map_path.display());
     }
@@ -164,7 +205,9 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     if let Some(horizon) = plan.horizon {
         env.insert("horizon".into(), toml::Value::Integer(i64::from(horizon)));
     }
-    let algorithms = if args.algos.is_empty() { Algorithm::table().collect() } else { args.algos.clone() };
+    // In table order, each once: `--algos greedy,random` is `--algos random,greedy`.
+    let algorithms: Vec<Algorithm> =
+        Algorithm::table().filter(|a| args.algos.is_empty() || args.algos.contains(a)).collect();
     let shard = args.shard.as_deref().map_or(Ok(Shard::ALL), Shard::parse)?;
     if let Some(jobs) = args.jobs {
         check_count("--jobs", jobs as u64, 1, MAX_JOBS)?;
@@ -176,6 +219,7 @@ fn plan(args: &ExperimentArgs) -> Result<(Spec, Shard, toml::Table)> {
     let spec = Spec {
         map: map_name,
         map_path: map_path.display().to_string(),
+        map_crc32: Some(map_crc32),
         n_agents: args.agents,
         preset: args.preset,
         profile: args.profile,
@@ -218,8 +262,7 @@ fn recipe_sets(
         keys.push(key);
     }
     for algo in algorithms.iter().filter_map(|algo| algo.learner()) {
-        let mine: Vec<String> =
-            keys.iter().filter(|key| key.applies_to(algo)).map(|key| key.set.clone()).collect();
+        let mine: Vec<String> = preset::recipe_for(&keys, algo).iter().map(|key| key.set.clone()).collect();
         if mine.is_empty() {
             continue;
         }
@@ -245,18 +288,31 @@ fn prepare(dir: &Path, spec: &Spec, env: toml::Table) -> Result<()> {
         let path = dir.join(sub);
         crate::files::create_dir(&path)?;
     }
-    let spec_path = dir.join("experiment.toml");
+    // The map's contents, kept: a rerun on edited contents is refused
+    // naming the row, and every evaluation is checked against its CRC.
+    let map_path = dir.join(MAP_FILE);
+    let map_text = MapSource::from_arg(Path::new(&spec.map_path))?.bytes()?.into_owned();
+    let refuse_edited = |kept: &[u8]| match crate::train::first_differing_row(kept, &map_text) {
+        Some((row, was, now)) => bail!(
+            "{}: row {row} is `{now}` but the experiment in {} was made with `{was}` there; use another --out",
+            spec.map_path,
+            dir.display()
+        ),
+        None => Ok(()),
+    };
+    if let Ok(kept) = fs::read(&map_path) {
+        refuse_edited(&kept)?;
+    }
+    let spec_path = dir.join(EXPERIMENT_FILE);
     if let Some(existing) = create_or_read(&spec_path, toml::to_string(spec)?.as_bytes())? {
         let stored: Spec =
             toml::from_str(&existing).with_context(|| format!("{} is malformed", spec_path.display()))?;
-        if stored != *spec {
-            bail!(
-                "{} was made with other options (preset, profile, algorithms, seeds or ablation); use another --out",
-                spec_path.display()
-            );
-        }
+        refuse_other_options(dir, &stored, spec)?;
     }
-    let env_path = dir.join("env.toml");
+    if let Some(kept) = create_or_read(&map_path, &map_text)? {
+        refuse_edited(kept.as_bytes())?;
+    }
+    let env_path = dir.join(ENV_FILE);
     let env_toml = toml::to_string(&toml::Table::from_iter([("env".to_string(), toml::Value::Table(env))]))?;
     if let Some(existing) = create_or_read(&env_path, env_toml.as_bytes())?
         && existing != env_toml
@@ -264,6 +320,33 @@ fn prepare(dir: &Path, spec: &Spec, env: toml::Table) -> Result<()> {
         bail!("{} differs from what this experiment's options give; use another --out", env_path.display());
     }
     Ok(())
+}
+
+/// Refuses an experiment directory made with other options than `given`,
+/// naming the first option that differs with both values. Options compare
+/// as parsed values (a recipe key's `0.90` is `0.9`, `--set`s in any
+/// order); an experiment made before map contents were recorded takes the
+/// map's CRC from the command.
+fn refuse_other_options(dir: &Path, stored: &Spec, given: &Spec) -> Result<()> {
+    let normalise = |spec: &Spec| {
+        let mut spec = spec.clone();
+        spec.map_crc32 = spec.map_crc32.or(given.map_crc32);
+        spec.algorithms = Algorithm::table().filter(|a| spec.algorithms.contains(a)).collect();
+        spec.budget.recipe = spec.budget.recipe.iter().map(preset::RecipeKey::canonical).collect();
+        spec.budget.recipe.sort_by(|a, b| (a.key(), a.learner).cmp(&(b.key(), b.learner)));
+        spec
+    };
+    let (stored, given) = (normalise(stored), normalise(given));
+    if stored == given {
+        return Ok(());
+    }
+    let table = |spec: &Spec| toml::Table::try_from(spec).unwrap_or_default();
+    let (key, was, now) = crate::train::first_difference(&table(&stored), &table(&given))
+        .unwrap_or_else(|| ("options".into(), "?".into(), "?".into()));
+    bail!(
+        "{} was made with {key} = {was}, this command gives {now}; use another --out",
+        dir.join(EXPERIMENT_FILE).display()
+    )
 }
 
 /// Runs side by side and threads for each: `--jobs` (default one per core
@@ -281,10 +364,11 @@ fn workers(jobs: Option<usize>, n_runs: usize) -> (usize, usize) {
 
 /// `--check`: whether every run of the shard is done, touching nothing.
 fn check(dir: &Path, spec: &Spec, shard: Shard) -> Result<()> {
-    let stored = Spec::load(&dir.join("experiment.toml"))?;
-    if stored != *spec {
-        bail!("{} was made with other options", dir.join("experiment.toml").display());
+    let spec_path = dir.join(EXPERIMENT_FILE);
+    if !spec_path.exists() {
+        bail!("{} holds no experiment yet: every run is to do", dir.display());
     }
+    refuse_other_options(dir, &Spec::load(&spec_path)?, spec)?;
     let todo: Vec<String> = shard
         .take(&spec.grid())
         .iter()

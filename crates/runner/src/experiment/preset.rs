@@ -105,6 +105,16 @@ pub struct RecipeKey {
 }
 
 impl RecipeKey {
+    /// The same key with its value written as TOML writes it, so that
+    /// `train.gamma=0.90` and `train.gamma=0.9` compare equal.
+    pub fn canonical(&self) -> RecipeKey {
+        let value = self.set.split_once('=').map_or("", |(_, v)| v).trim();
+        let parsed = format!("v = {value}").parse::<toml::Table>().ok().and_then(|mut t| t.remove("v"));
+        let value =
+            parsed.map_or_else(|| toml::Value::String(value.to_string()).to_string(), |v| v.to_string());
+        RecipeKey { learner: self.learner, set: format!("{}={value}", self.key()) }
+    }
+
     /// Whether `algo` trains with this key.
     pub fn applies_to(&self, algo: LearnerAlgorithm) -> bool {
         self.learner.is_none_or(|learner| learner == algo)
@@ -174,12 +184,30 @@ impl Budget {
         ]);
         let mut sets: Vec<String> =
             sets.into_iter().map(|(key, value)| format!("train.{key}={value}")).collect();
-        for key in self.recipe.iter().filter(|key| key.applies_to(algo)) {
+        for key in recipe_for(&self.recipe, algo) {
             sets.retain(|set| set_key(set) != key.key());
             sets.push(key.set.clone());
         }
         sets
     }
+}
+
+/// The keys of `recipe` that `algo` trains with, each key once: a later
+/// key replaces an earlier one of the same key, except that a key for
+/// `algo` alone (`qmix:train.gamma=0.9`) is never replaced by one for every
+/// learner, in whichever order they were given.
+pub fn recipe_for(recipe: &[RecipeKey], algo: LearnerAlgorithm) -> Vec<&RecipeKey> {
+    let mut keys: Vec<&RecipeKey> = Vec::new();
+    for key in recipe.iter().filter(|key| key.applies_to(algo)) {
+        if let Some(at) = keys.iter().position(|earlier| earlier.key() == key.key()) {
+            if keys[at].learner.is_some() && key.learner.is_none() {
+                continue;
+            }
+            keys.remove(at);
+        }
+        keys.push(key);
+    }
+    keys
 }
 
 /// What a preset fixes besides the training budget.

@@ -15,7 +15,8 @@ use super::grid::{Run, RunKind};
 use super::paper::paper_row;
 use crate::files::write_atomic;
 use crate::layout::{
-    EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsRow, RewardWindows, SummaryRow,
+    ENV_FILE, EXPERIMENT_FILE, EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsRow, RewardWindows,
+    SUMMARY_CSV, SUMMARY_JSON, SUMMARY_MD, SummaryRow,
 };
 
 #[derive(Debug, Args)]
@@ -92,24 +93,34 @@ pub fn report(args: &ReportArgs) -> Result<()> {
             .context("writing the tables to stdout")?;
         return Ok(());
     };
-    let spec_path = dir.join("experiment.toml");
-    let spec = Spec::load(&spec_path)?;
+    let spec = Spec::load(&dir.join(EXPERIMENT_FILE))?;
     let runs = spec.grid();
     let mut by_algorithm: BTreeMap<RunKind, Vec<(Run, EvalRecord)>> = BTreeMap::new();
     let mut missing: BTreeMap<RunKind, Vec<String>> = BTreeMap::new();
     for run in &runs {
-        let path = run.eval_path(dir);
-        match fs::read_to_string(&path) {
-            Ok(text) => {
-                let mut file: EvalRecord = serde_json::from_str(&text)
-                    .with_context(|| format!("{} is malformed", path.display()))?;
-                if let Some(episodes) = args.episodes {
-                    file = reevaluate(dir, &spec, run, episodes, reward_window)?;
-                }
-                by_algorithm.entry(run.kind).or_default().push((*run, file));
+        // Only a finished run whose evaluation was made on this
+        // experiment's map, team, environment and episodes is counted.
+        let problem = match run.kind.learner() {
+            Some(_) if !run.train_dir(dir).exists() => {
+                Some(format!("{} is missing", run.train_dir(dir).display()))
             }
-            Err(_) => missing.entry(run.kind).or_default().push(run.id()),
+            Some(_) if !super::status::trained(dir, &spec, run) => {
+                Some(format!("{} is not finished", run.train_dir(dir).display()))
+            }
+            _ => super::status::evaluation_problem(dir, &spec, run),
+        };
+        if let Some(why) = problem {
+            if run.eval_path(dir).exists() {
+                crate::note!("report: {}: {why}; left out", run.id());
+            }
+            missing.entry(run.kind).or_default().push(run.id());
+            continue;
         }
+        let mut file = EvalRecord::read(&run.eval_path(dir))?;
+        if let Some(episodes) = args.episodes {
+            file = reevaluate(dir, &spec, run, episodes, reward_window)?;
+        }
+        by_algorithm.entry(run.kind).or_default().push((*run, file));
     }
     let all_missing: Vec<String> = missing.values().flatten().cloned().collect();
     if !all_missing.is_empty() {
@@ -158,7 +169,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
         }
         return print_json(&printed);
     }
-    let summary = fs::read_to_string(dir.join("summary.md"))?;
+    let summary = fs::read_to_string(dir.join(SUMMARY_MD))?;
     std::io::Write::write_all(&mut std::io::stdout(), summary.as_bytes())
         .context("writing the summary to stdout")?;
     Ok(())
@@ -202,7 +213,7 @@ fn reevaluate(
     let mut env_args = crate::args::EnvArgs::for_map(PathBuf::from(&spec.map_path), spec.n_agents);
     let checkpoint = run.kind.learner().map(|_| run.train_dir(dir));
     if checkpoint.is_none() {
-        env_args.config = Some(dir.join("env.toml"));
+        env_args.config = Some(dir.join(ENV_FILE));
     }
     crate::eval::record(
         &env_args,
@@ -232,7 +243,7 @@ fn summary_rows(
         let files: Vec<&EvalRecord> = files.iter().map(|(_, f)| f).collect();
         rows.push(pooled_row(
             kind,
-            &spec.map,
+            spec.paper_map(),
             spec.n_agents,
             &files,
             missing.remove(&kind).unwrap_or_default(),
@@ -245,26 +256,59 @@ fn summary_rows(
 /// one row, printed.
 fn pool(paths: &[PathBuf], json: bool) -> Result<()> {
     let files = paths.iter().map(|p| EvalRecord::read(p)).collect::<Result<Vec<_>>>()?;
+    // One file twice halves the CI without a sample more: refused by path
+    // (however spelled) and by contents (a copy).
+    let mut seen: Vec<(PathBuf, u32)> = Vec::new();
+    for path in paths {
+        let canonical = fs::canonicalize(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let (_, crc) = crate::files::checksum(path)?;
+        if let Some((other, _)) = seen.iter().find(|(p, c)| *p == canonical || *c == crc) {
+            anyhow::bail!(
+                "--pool: {} and {} are the same evaluation; give each once",
+                other.display(),
+                path.display()
+            );
+        }
+        seen.push((canonical, crc));
+    }
     let first = &files[0];
     for (path, file) in paths.iter().zip(&files) {
-        if (&file.algorithm, &file.map, file.n_agents) != (&first.algorithm, &first.map, first.n_agents) {
+        if file.algorithm != first.algorithm {
             anyhow::bail!(
-                "--pool: {} is {} on {} with {} agents, {} is {} on {} with {}",
+                "--pool: {} evaluates {}, {} evaluates {}",
                 path.display(),
                 file.algorithm,
-                file.map,
-                file.n_agents,
                 paths[0].display(),
-                first.algorithm,
-                first.map,
-                first.n_agents
+                first.algorithm
             );
+        }
+        // Map, team and environment (horizon, reward, intruders, profile)
+        // must agree; episodes may come from different seeds.
+        let why = match first.context() {
+            Some(mut expected) => {
+                expected.episodes = None;
+                file.mismatch(&expected)
+            }
+            None if file.context().is_none() && file.n_agents == first.n_agents && file.map == first.map => {
+                None
+            }
+            None => Some("the first records no map or environment (written by an older mvpm)".into()),
+        };
+        if let Some(why) = why {
+            anyhow::bail!("--pool: {} does not pool with {}: {why}", path.display(), paths[0].display());
         }
     }
     let kind = RunKind::from_label(&first.algorithm)
         .with_context(|| format!("{}: no algorithm `{}`", paths[0].display(), first.algorithm))?;
-    // The paper's row is looked up by the map's name (`maps/map2.txt` is map2).
-    let map = crate::env_source::MapSource::File(PathBuf::from(&first.map)).name();
+    // The paper's row is printed only for a paper map, known by its contents
+    // (a file from before contents were recorded goes by its name).
+    let map = match first.map_crc32 {
+        Some(crc) => crate::env_source::paper_map_of(crc),
+        None => {
+            let name = crate::env_source::MapSource::File(PathBuf::from(&first.map)).name();
+            crate::env_source::PAPER_MAPS.iter().map(|(n, _)| *n).find(|n| *n == name)
+        }
+    };
     let windowed: Vec<Option<(u32, u32)>> =
         files.iter().map(|f| f.reward_windows.as_ref().map(|w| (w.steps, w.horizon))).collect();
     if let Some(i) = windowed.iter().position(|w| *w != windowed[0]) {
@@ -279,7 +323,7 @@ fn pool(paths: &[PathBuf], json: bool) -> Result<()> {
             says(windowed[0])
         );
     }
-    let row = pooled_row(kind, &map, first.n_agents, &files.iter().collect::<Vec<_>>(), Vec::new());
+    let row = pooled_row(kind, map, first.n_agents, &files.iter().collect::<Vec<_>>(), Vec::new());
     if json {
         return print_json(&serde_json::to_value(&row)?);
     }
@@ -297,7 +341,7 @@ fn pool(paths: &[PathBuf], json: bool) -> Result<()> {
 /// metric, the paper's numbers for `kind` on `map` × `n_agents` beside.
 fn pooled_row(
     kind: RunKind,
-    map: &str,
+    paper_map: Option<&str>,
     n_agents: usize,
     files: &[&EvalRecord],
     missing: Vec<String>,
@@ -313,21 +357,21 @@ fn pooled_row(
         est(&|e| e.catch_step),
         est(&|e| Some(e.mean_idleness)),
     );
-    let paper = paper_row(map, n_agents, kind);
+    let paper = paper_map.map_or([None; 4], |map| paper_row(map, n_agents, kind));
     SummaryRow {
         algorithm: kind,
         runs: files.len(),
         episodes: episodes.len(),
         total_reward_mean: tr.map(|e| e.mean),
-        total_reward_ci95: tr.map(|e| e.ci95),
+        total_reward_ci95: tr.and_then(|e| e.ci95),
         coverage_rate_mean: cov.map(|e| e.mean),
-        coverage_rate_ci95: cov.map(|e| e.ci95),
+        coverage_rate_ci95: cov.and_then(|e| e.ci95),
         catch_rate_mean: cr.map(|e| e.mean),
-        catch_rate_ci95: cr.map(|e| e.ci95),
+        catch_rate_ci95: cr.and_then(|e| e.ci95),
         catch_step_mean: cs.map(|e| e.mean),
-        catch_step_ci95: cs.map(|e| e.ci95),
+        catch_step_ci95: cs.and_then(|e| e.ci95),
         mean_idleness_mean: idle.map(|e| e.mean),
-        mean_idleness_ci95: idle.map(|e| e.ci95),
+        mean_idleness_ci95: idle.and_then(|e| e.ci95),
         decision_us: files.iter().map(|f| f.decision_us).sum::<f64>() / files.len().max(1) as f64,
         agent_params: files.first().and_then(|f| f.model.as_ref().map(|m| m.agent_params)),
         paper_total_reward: paper[0],
@@ -362,10 +406,7 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
 /// and an algorithm none of whose runs finished has a row with 0 runs.
 /// The summary's Markdown table of `rows`.
 fn markdown_table(rows: &[SummaryRow]) -> String {
-    let pm = |m: Option<f64>, h: Option<f64>, d: usize| match (m, h) {
-        (Some(m), Some(h)) => format!("{m:.d$} ± {h:.d$}"),
-        _ => "n/a".into(),
-    };
+    use crate::layout::pm;
     let mut table = String::new();
     table.push_str("| algorithm | episodes | total reward | coverage rate | catch rate | catch step | mean idleness | paper reward | paper coverage | paper catch rate | paper catch step |\n");
     table.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
@@ -401,15 +442,15 @@ fn write_summaries(
     for r in rows {
         csv.push_str(&r.csv_line(partial));
     }
-    write_atomic(&dir.join("summary.csv"), csv.as_bytes())?;
-    write_atomic(&dir.join("summary.json"), serde_json::to_string_pretty(rows)?.as_bytes())?;
+    write_atomic(&dir.join(SUMMARY_CSV), csv.as_bytes())?;
+    write_atomic(&dir.join(SUMMARY_JSON), serde_json::to_string_pretty(rows)?.as_bytes())?;
     let profile = match spec.profile {
         super::preset::Profile::Spec => String::new(),
         other => format!(", profile {other} (SPEC §13)"),
     };
     let mut md = format!(
         "# {} with {} agents, preset {}{profile}\n\n{} training seed(s) per learner; every algorithm evaluated on the same {} episode(s) per run (evaluation seed {}). Mean ± 95% CI over runs × episodes; paper numbers (Tables 2–5) beside ours.\n\n",
-        spec.map,
+        spec.map_title(),
         spec.n_agents,
         spec.preset.name(),
         spec.seeds,
@@ -445,5 +486,5 @@ fn write_summaries(
         md.push_str(&markdown_table(top));
     }
     md.push_str("\nThe paper reports no total reward for GBNN and DARP; `greedy` is beyond the paper. `kan-mix-coverage` (with `--ablation`) is KAN-Mix trained and scored with the coverage reward, beside Table 5's coverage row.\n");
-    write_atomic(&dir.join("summary.md"), md.as_bytes())
+    write_atomic(&dir.join(SUMMARY_MD), md.as_bytes())
 }

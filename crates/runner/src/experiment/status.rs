@@ -4,13 +4,14 @@
 //! holds the whole budget); anything less is redone, with a line saying why.
 
 use std::fs;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 
 use super::Spec;
 use super::grid::Run;
-use crate::layout::EvalRecord;
+use crate::args::EnvArgs;
+use crate::layout::{DONE_FILE, ENV_FILE, EvalContext, EvalRecord};
 use crate::train;
 
 /// Whether a learner run's training is finished and intact.
@@ -24,20 +25,50 @@ fn training_problem(dir: &Path, spec: &Spec, run: &Run) -> Option<String> {
     if !out.exists() {
         return Some(format!("{} is missing", out.display()));
     }
-    if !out.join("DONE").exists() {
+    if !out.join(DONE_FILE).exists() {
         return Some(format!("{} is not finished", out.display()));
     }
     train::finished(&out, spec.budget.env_steps).err().map(|e| format!("{}: {e:#}", out.display()))
 }
 
-/// Why the evaluation file of a run cannot be used, if it cannot.
-fn evaluation_problem(dir: &Path, run: &Run) -> Option<String> {
+/// What a run's evaluation file must have been made with: the
+/// experiment's map, team, evaluation seed and episodes, and the
+/// environment the run acts in (a learner's is its training run's, a
+/// planner's the experiment's `env.toml` on the map).
+pub fn expected_context(dir: &Path, spec: &Spec, run: &Run) -> Result<EvalContext> {
+    let env = match run.kind.learner() {
+        Some(_) => crate::train::ResolvedRun::load(&run.train_dir(dir))?.env,
+        None => {
+            let mut args = EnvArgs::for_map(PathBuf::from(&spec.map_path), spec.n_agents);
+            args.config = Some(dir.join(ENV_FILE));
+            args.source()?.resolve()?
+        }
+    };
+    Ok(EvalContext {
+        map_crc32: spec.map_crc32()?,
+        n_agents: spec.n_agents,
+        env,
+        episodes: Some((spec.eval_seed, spec.eval_episodes)),
+    })
+}
+
+/// Why the evaluation file of a run cannot be used, if it cannot: missing,
+/// unreadable, or made on another map, team, environment or episodes.
+pub fn evaluation_problem(dir: &Path, spec: &Spec, run: &Run) -> Option<String> {
     let path = run.eval_path(dir);
-    let text = match fs::read_to_string(&path) {
+    let text = match crate::files::read_text(&path, crate::files::MAX_EVAL_BYTES, "") {
         Ok(text) => text,
         Err(_) => return Some(format!("{} is missing", path.display())),
     };
-    serde_json::from_str::<EvalRecord>(&text).err().map(|e| format!("{} is unreadable ({e})", path.display()))
+    let record = match serde_json::from_str::<EvalRecord>(&text) {
+        Ok(record) => record,
+        Err(e) => return Some(format!("{} is unreadable ({e})", path.display())),
+    };
+    let expected = match expected_context(dir, spec, run) {
+        Ok(expected) => expected,
+        Err(e) => return Some(format!("{}: cannot tell what it should hold ({e:#})", path.display())),
+    };
+    record.mismatch(&expected).map(|why| format!("{}: {why}", path.display()))
 }
 
 /// `None` when the run is done; else `Some` of what is broken and will be
@@ -45,9 +76,9 @@ fn evaluation_problem(dir: &Path, run: &Run) -> Option<String> {
 /// was simply not finished yet).
 pub fn todo(dir: &Path, spec: &Spec, run: &Run) -> Option<String> {
     let evaluated = run.eval_path(dir).exists();
-    let evaluation = evaluation_problem(dir, run);
+    let evaluation = evaluation_problem(dir, spec, run);
     let training = run.kind.learner().and_then(|_| training_problem(dir, spec, run));
-    let finished_once = evaluated || run.train_dir(dir).join("DONE").exists();
+    let finished_once = evaluated || run.train_dir(dir).join(DONE_FILE).exists();
     match (training, evaluation) {
         (None, None) => None,
         (None, Some(why)) => Some(if evaluated { format!("{why}: evaluating again") } else { String::new() }),

@@ -21,6 +21,7 @@ use learner::{CheckpointTensors, Trainer, TrainerState};
 use serde::{Deserialize, Serialize};
 
 use crate::files::{checksum, sweep_temps, write_atomic, write_atomic_with};
+use crate::layout::CHECKPOINTS_DIR;
 
 /// Which rows of `metrics.csv` a checkpoint accounts for: exactly its
 /// first `bytes` bytes (`rows` rows after the header), whose CRC-32 is `crc32`.
@@ -138,7 +139,7 @@ fn write_manifest(dir: &Path) -> Result<()> {
 /// says which file of which checkpoint failed and how.
 pub fn verify(dir: &Path) -> Result<()> {
     let path = dir.join(MANIFEST);
-    let text = fs::read_to_string(&path)
+    let text = crate::files::read_text(&path, crate::files::MAX_EVAL_BYTES, "")
         .with_context(|| format!("checkpoint {} has no readable {MANIFEST}", dir.display()))?;
     let manifest: Manifest =
         serde_json::from_str(&text).with_context(|| format!("{} is malformed", path.display()))?;
@@ -165,7 +166,7 @@ pub fn verify(dir: &Path) -> Result<()> {
 
 /// The checkpoint directories of run `dir`, newest first.
 pub fn checkpoints(dir: &Path) -> Result<Vec<PathBuf>> {
-    let root = dir.join("checkpoints");
+    let root = dir.join(CHECKPOINTS_DIR);
     let Ok(entries) = fs::read_dir(&root) else { return Ok(Vec::new()) };
     let mut found = Vec::new();
     for entry in entries {
@@ -197,7 +198,7 @@ pub fn latest_checkpoint(dir: &Path) -> Result<Option<PathBuf>> {
 /// Reads a verified checkpoint's `state.json`.
 pub fn read_state(checkpoint: &Path) -> Result<CheckpointState> {
     let path = checkpoint.join("state.json");
-    let text = fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    let text = crate::files::read_text(&path, crate::files::MAX_EVAL_BYTES, "")?;
     serde_json::from_str(&text).with_context(|| format!("{} is malformed", path.display()))
 }
 
@@ -208,7 +209,7 @@ pub fn save_checkpoint(
     metrics: MetricsPrefix,
     wall_s: f64,
 ) -> Result<PathBuf> {
-    let root = dir.join("checkpoints");
+    let root = dir.join(CHECKPOINTS_DIR);
     crate::files::create_dir(&root)?;
     let name = format!("{:012}", trainer.env_steps());
     let final_dir = root.join(&name);

@@ -29,12 +29,16 @@ use learner::{LearnerAlgorithm, Trainer};
 use crate::args::{EnvArgs, named};
 use crate::env_source::MapSource;
 use crate::files::{DirLock, sweep_temps, write_atomic};
-use crate::layout::{METRICS_FILE, MetricsRow};
+use crate::layout::{CHECKPOINTS_DIR, CONFIG_FILE, DONE_FILE, MAP_FILE, METRICS_FILE, MetricsRow};
 use crate::signals::{self, Interrupted};
-use checkpoint::{MetricsPrefix, checkpoints, drop_replay, read_state, restore, save_checkpoint, verify};
-pub use checkpoint::{checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, resumable};
+use checkpoint::{MetricsPrefix, checkpoints, drop_replay, restore, save_checkpoint, verify};
+pub use checkpoint::{
+    checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, read_state, resumable,
+};
 use progress::Progress;
-pub use resolve::{MAP_FILE, ResolvedRun, RunInfo, first_differing_row, resolve, set_key, trained_map};
+pub use resolve::{
+    ResolvedRun, RunInfo, first_difference, first_differing_row, resolve, set_key, trained_map,
+};
 
 #[derive(Debug, Args)]
 pub struct TrainArgs {
@@ -74,24 +78,19 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     crate::files::create_dir(out)?;
     let _lock = DirLock::acquire_dir(out)?;
     sweep_temps(out)?;
-    sweep_temps(&out.join("checkpoints"))?;
-    settle_config(args, &resolved, &map.bytes()?)?;
-    let budget = resolved.learner.train.env_steps;
-    if args.resume && out.join("DONE").exists() {
-        match finished(out, budget) {
-            Ok(()) => {
-                note!("{}: already done", out.display());
-                return Ok(());
-            }
-            Err(why) => {
-                note!("{}: {why:#}; continuing", out.display());
-                let done = out.join("DONE");
-                fs::remove_file(&done).with_context(|| format!("cannot remove {}", done.display()))?;
-            }
-        }
+    sweep_temps(&out.join(CHECKPOINTS_DIR))?;
+    // Everything that can refuse is decided before anything is written: a
+    // refused extension or a damaged checkpoint leaves the run as it was.
+    let map_text = map.bytes()?;
+    let plan = plan(args, &resolved, &map_text)?;
+    if plan.already_done {
+        plan.apply(out, &map_text)?;
+        note!("{}: already done", out.display());
+        return Ok(());
     }
     let mut trainer = Trainer::new(resolved.learner.clone(), world, args.env.agents, args.seed)
         .with_context(|| format!("--agents {} on {}", args.env.agents, resolved.run.map))?;
+    plan.apply(out, &map_text)?;
     // Building the networks and reading a checkpoint can take a while on a
     // large map: a stop asked for meanwhile is honoured before training.
     if signals::received().is_some() {
@@ -106,6 +105,73 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     finish(args, &trainer)
 }
 
+/// What `mvpm train` will write before it trains, decided with nothing
+/// written yet.
+struct Plan {
+    /// `config.toml` to write: a new run's, or an extended one's.
+    config: Option<String>,
+    /// The run keeps no copy of its map yet.
+    copy_map: bool,
+    /// `DONE` stays: the run already holds its whole budget.
+    already_done: bool,
+    /// `DONE` goes: the run is finished no longer (extended, or its files
+    /// were cut), and a checkpoint to go on from was found.
+    reopen: bool,
+}
+
+impl Plan {
+    fn apply(&self, out: &Path, map_text: &[u8]) -> Result<()> {
+        if self.copy_map {
+            write_atomic(&out.join(MAP_FILE), map_text)?;
+        }
+        if let Some(config) = &self.config {
+            write_atomic(&out.join(CONFIG_FILE), config.as_bytes())?;
+        }
+        if self.reopen {
+            let done = out.join(DONE_FILE);
+            fs::remove_file(&done).with_context(|| format!("cannot remove {}", done.display()))?;
+        }
+        Ok(())
+    }
+}
+
+/// Settles the config, then whether a finished run is done or goes on,
+/// then that a run going on has a checkpoint training can continue from.
+fn plan(args: &TrainArgs, resolved: &ResolvedRun, map_text: &[u8]) -> Result<Plan> {
+    let out = &args.out;
+    let mut plan = settle_config(args, resolved, map_text)?;
+    let budget = resolved.learner.train.env_steps;
+    if args.resume && out.join(DONE_FILE).exists() {
+        match finished(out, budget) {
+            Ok(()) => {
+                plan.already_done = true;
+                return Ok(plan);
+            }
+            Err(why) => {
+                note!("{}: {why:#}; continuing", out.display());
+                plan.reopen = true;
+            }
+        }
+    }
+    let found = checkpoints(out)?;
+    if found.is_empty() {
+        return Ok(plan);
+    }
+    let mut failures = Vec::new();
+    for checkpoint in &found {
+        match resumable(out, checkpoint) {
+            Ok(()) => return Ok(plan),
+            Err(err) => failures.push(format!("{err:#}")),
+        }
+    }
+    let kept = if plan.reopen { "it is left finished as it was" } else { "it is left as it was" };
+    bail!(
+        "no checkpoint of {} can be resumed from ({}); {kept}: evaluate it as it is, or choose another --out to train again",
+        out.display(),
+        failures.join("; ")
+    )
+}
+
 /// The largest replay buffer written in a checkpoint on the way out of a
 /// stop (about a second of writing and flushing).
 const QUICK_CHECKPOINT_BYTES: usize = 64 << 20;
@@ -115,17 +181,19 @@ fn stopped(what: String) -> anyhow::Error {
     Interrupted { signal: signals::received().unwrap_or(libc::SIGTERM), what }.into()
 }
 
-/// Writes `config.toml` (and the map's copy, `map.txt`) for a new run, or
-/// checks the stored one: the same map contents under whatever path, the
+/// Decides `config.toml` (and the map's copy, `map.txt`) for a new run,
+/// or checks the stored one: the same map contents under whatever path, the
 /// same config, or (with `--resume`) only a larger `train.env_steps`, which
 /// extends the run. Any other difference is refused, naming the key or the
-/// first differing row of the map.
-fn settle_config(args: &TrainArgs, resolved: &ResolvedRun, map_text: &[u8]) -> Result<()> {
+/// first differing row of the map. Writes nothing.
+fn settle_config(args: &TrainArgs, resolved: &ResolvedRun, map_text: &[u8]) -> Result<Plan> {
     let out = &args.out;
-    let config_path = out.join("config.toml");
+    let config_path = out.join(CONFIG_FILE);
+    let mut plan = Plan { config: None, copy_map: false, already_done: false, reopen: false };
     if !config_path.exists() {
-        write_atomic(&out.join(MAP_FILE), map_text)?;
-        return write_atomic(&config_path, resolved.to_toml()?.as_bytes());
+        plan.copy_map = true;
+        plan.config = Some(resolved.to_toml()?);
+        return Ok(plan);
     }
     if !args.resume {
         bail!(
@@ -155,18 +223,17 @@ fn settle_config(args: &TrainArgs, resolved: &ResolvedRun, map_text: &[u8]) -> R
     let mut given = resolved.clone();
     given.run.map.clone_from(&stored.run.map);
     given.run.map_crc32 = stored.run.map_crc32;
-    if !out.join(MAP_FILE).exists() {
-        write_atomic(&out.join(MAP_FILE), map_text)?;
-    }
+    plan.copy_map = !out.join(MAP_FILE).exists();
     if stored == given {
-        return Ok(());
+        return Ok(plan);
     }
     let (old, new) = (stored.learner.train.env_steps, given.learner.train.env_steps);
     let mut extended = stored.clone();
     extended.learner.train.env_steps = new;
     if extended == given && new > old {
         note!("{}: extending the run from {old} to {new} environment steps", out.display());
-        return write_atomic(&config_path, extended.to_toml()?.as_bytes());
+        plan.config = Some(extended.to_toml()?);
+        return Ok(plan);
     }
     let (key, was, now) = resolve::first_difference(&stored.to_table()?, &given.to_table()?)
         .unwrap_or_else(|| ("config".into(), "?".into(), "?".into()));
@@ -309,7 +376,7 @@ fn train_to_budget(
 /// evaluated, not resumed).
 fn finish(args: &TrainArgs, trainer: &Trainer) -> Result<()> {
     let out = &args.out;
-    write_atomic(&out.join("DONE"), format!("env_steps = {}\n", trainer.env_steps()).as_bytes())?;
+    write_atomic(&out.join(DONE_FILE), format!("env_steps = {}\n", trainer.env_steps()).as_bytes())?;
     if let Some(best) = trainer.best_eval() {
         note!(
             "{}: acts with the networks of its best greedy evaluation, at {} steps (return {:.1})",

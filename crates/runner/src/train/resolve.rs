@@ -12,6 +12,7 @@ use toml::{Table, Value};
 
 use super::TrainArgs;
 use crate::config::{merge, read_toml};
+use crate::layout::{CONFIG_FILE, MAP_FILE};
 
 /// The compiled-in default config of each learner (`configs/<algo>.toml`).
 pub fn default_config(algo: LearnerAlgorithm) -> &'static str {
@@ -98,7 +99,7 @@ impl ResolvedRun {
 
     /// Reads a run directory's `config.toml`.
     pub fn load(dir: &Path) -> Result<ResolvedRun> {
-        let path = dir.join("config.toml");
+        let path = dir.join(CONFIG_FILE);
         let mut table = read_toml(&path)?;
         let env = table.remove("env").with_context(|| format!("{}: no [env] table", path.display()))?;
         let run = table.remove("run").with_context(|| format!("{}: no [run] table", path.display()))?;
@@ -112,9 +113,6 @@ impl ResolvedRun {
     }
 }
 
-/// The copy of the map a run keeps beside its `config.toml`.
-pub const MAP_FILE: &str = "map.txt";
-
 /// The map run `dir` was trained on: its kept copy, or (for a run made
 /// before copies were kept) the file its `[run] map` names, when readable.
 pub fn trained_map(dir: &Path, run: &RunInfo) -> Option<(Vec<u8>, String)> {
@@ -125,11 +123,17 @@ pub fn trained_map(dir: &Path, run: &RunInfo) -> Option<(Vec<u8>, String)> {
     }
 }
 
-/// The first row (1-based) where two maps differ, with both rows; `None`
-/// when they hold the same rows (line endings and trailing blanks aside).
+/// The first row (1-based, of the map's cells) where two maps differ, with
+/// both rows; `None` when they hold the same grid. Maps that parse compare
+/// as grids (comments, a byte-order mark and line endings aside); a map
+/// that does not parse compares by its text rows.
 pub fn first_differing_row(a: &[u8], b: &[u8]) -> Option<(usize, String, String)> {
     let rows = |bytes: &[u8]| -> Vec<String> {
-        let text = String::from_utf8_lossy(bytes);
+        let parsed = env_grid::Grid::parse_bytes(bytes, "map").map(|grid| grid.to_text());
+        let text = match &parsed {
+            Ok(text) => std::borrow::Cow::Borrowed(text.as_str()),
+            Err(_) => String::from_utf8_lossy(bytes),
+        };
         let mut rows: Vec<String> = text.lines().map(|l| l.trim_end().to_string()).collect();
         while rows.last().is_some_and(String::is_empty) {
             rows.pop();
@@ -312,6 +316,11 @@ mod tests {
     #[test]
     fn maps_compare_by_rows() {
         assert_eq!(first_differing_row(b"..#\n...\n", b"..#\r\n...   \n\n"), None);
+        // A byte-order mark and comments are no rows.
+        assert_eq!(
+            first_differing_row(b"..#\n...\n", b"\xEF\xBB\xBF; a comment\n..#\n...\n; the end\n"),
+            None
+        );
         assert_eq!(first_differing_row(b"..#\n...\n", b"..#\n.#.\n"), Some((2, "...".into(), ".#.".into())));
         assert_eq!(first_differing_row(b"..\n", b"..\n..\n"), Some((2, "(no row)".into(), "..".into())));
     }
