@@ -11,8 +11,9 @@ pub enum InfoError {
     #[error("horizon must be at least 1 step, got {0}")]
     ZeroHorizon(u32),
     /// The horizon must stay far enough from `i32::MAX` for step arithmetic.
-    #[error("horizon {0} is too large (at most {max})", max = crate::MAX_HORIZON)]
-    HorizonTooLarge(u32),
+    /// The horizon given, and the largest one allowed.
+    #[error("horizon {0} is too large (at most {1})")]
+    HorizonTooLarge(u32, u32),
     /// λ_max must lie in (0, 1].
     #[error("lambda_max must lie in (0, 1], got {0}")]
     LambdaMaxOutOfRange(f64),

@@ -23,7 +23,7 @@ impl InfoParams {
             return Err(InfoError::ZeroHorizon(horizon));
         }
         if horizon > MAX_HORIZON {
-            return Err(InfoError::HorizonTooLarge(horizon));
+            return Err(InfoError::HorizonTooLarge(horizon, MAX_HORIZON));
         }
         // Written so that NaN is rejected too.
         if !(lambda_max > 0.0 && lambda_max <= 1.0) {

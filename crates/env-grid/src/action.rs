@@ -75,14 +75,6 @@ impl Action {
     }
 }
 
-impl TryFrom<u8> for Action {
-    type Error = crate::EnvError;
-
-    fn try_from(index: u8) -> Result<Self, Self::Error> {
-        Action::from_index(index).ok_or(crate::EnvError::InvalidAction(index))
-    }
-}
-
 /// A set of actions, one bit per action index.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct ActionMask(u16);

@@ -63,3 +63,12 @@ pub enum EnvError {
     #[error(transparent)]
     Info(#[from] entropy_reward::InfoError),
 }
+
+/// Beside the error it gives, so that `action` needs nothing of this file.
+impl TryFrom<u8> for Action {
+    type Error = EnvError;
+
+    fn try_from(index: u8) -> Result<Self, Self::Error> {
+        Action::from_index(index).ok_or(EnvError::InvalidAction(index))
+    }
+}

@@ -83,7 +83,22 @@ impl LearnerConfig {
                 t.update_interval, t.env_steps
             ));
         }
+        if t.n_step > horizon {
+            // Every return would end at the episode's end: n-step in name only.
+            return Err(LearnerError::Config(format!(
+                "train.n_step = {} exceeds the episode's horizon of {horizon} steps; at most {horizon} steps can be summed",
+                t.n_step
+            )));
+        }
         Ok(())
+    }
+
+    /// The environment steps training takes for a budget of
+    /// `train.env_steps`: whole batches of `n_envs` episodes of `horizon`
+    /// steps, so a budget between two batches is rounded up.
+    pub fn steps_trained(&self, horizon: usize) -> u64 {
+        let batch = (self.train.n_envs * horizon.max(1)) as u64;
+        self.train.env_steps.div_ceil(batch) * batch
     }
 
     /// The most greedy episodes of one evaluation during training.
@@ -138,6 +153,25 @@ impl LearnerConfig {
             && !(finish > 0.0 && finish.is_finite())
         {
             return bad("train.lr_finish must be positive");
+        }
+        if let Some(finish) = t.lr_finish
+            && finish > t.lr
+        {
+            return bad(&format!(
+                "train.lr_finish ({finish}) must be at most train.lr ({}): the schedule decays, it never rises",
+                t.lr
+            ));
+        }
+        if t.lr_finish.is_none() && !t.lr_schedule.is_linear() {
+            return bad(
+                "train.lr_schedule = \"cosine\" needs train.lr_finish, the rate it decays to (without it lr stays constant)",
+            );
+        }
+        if t.epsilon_finish > t.epsilon_start {
+            return bad(&format!(
+                "train.epsilon_finish ({}) must be at most train.epsilon_start ({}): exploration anneals, it never rises",
+                t.epsilon_finish, t.epsilon_start
+            ));
         }
         if !(0.0..=1.0).contains(&t.priority_alpha) {
             return bad("train.priority_alpha must be in [0, 1] (0: uniform replay)");
@@ -466,6 +500,30 @@ mod tests {
         config.train.lr_finish = None;
         config.train.n_step = 0;
         assert!(config.validate().unwrap_err().to_string().contains("train.n_step must be in 1..=1000"));
+        // Schedules that rise, or a shape with nothing to decay to, are refused.
+        config.train.n_step = 1;
+        config.train.lr_finish = Some(2e-3);
+        assert!(config.validate().unwrap_err().to_string().contains("never rises"));
+        config.train.lr_finish = None;
+        config.train.lr_schedule = LrSchedule::Cosine;
+        assert!(config.validate().unwrap_err().to_string().contains("needs train.lr_finish"));
+        config.train.lr_schedule = LrSchedule::Linear;
+        (config.train.epsilon_start, config.train.epsilon_finish) = (0.1, 0.5);
+        assert!(config.validate().unwrap_err().to_string().contains("train.epsilon_finish (0.5)"));
+        (config.train.epsilon_start, config.train.epsilon_finish) = (1.0, 0.05);
+        config.validate().unwrap();
+        config.train.n_step = 40;
+        let err = config.check_updates_possible(30).unwrap_err().to_string();
+        assert!(err.contains("train.n_step = 40 exceeds the episode's horizon of 30"), "{err}");
+    }
+
+    #[test]
+    fn a_budget_trains_whole_batches() {
+        let mut config = LearnerConfig::new(LearnerAlgorithm::Vdn);
+        (config.train.env_steps, config.train.n_envs) = (1600, 8);
+        assert_eq!(config.steps_trained(1000), 8000);
+        config.train.env_steps = 16_000;
+        assert_eq!(config.steps_trained(1000), 16_000);
     }
 
     #[test]

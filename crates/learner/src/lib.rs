@@ -41,6 +41,7 @@ mod fast;
 mod learners;
 mod policy;
 mod replay;
+mod shapes;
 mod stats;
 mod trainer;
 
@@ -50,7 +51,7 @@ pub use agent::{AgentNetwork, KanAgent, MlpAgent, NetworkEstimate, build_agent};
 pub use checkpoint::{CheckpointTensors, Network};
 pub use config::{AgentConfig, AgentKind, LearnerConfig, LrSchedule, TrainConfig};
 pub use error::LearnerError;
-pub use learners::NetworkSizes;
+pub use learners::{NetworkSizes, takes_fast_path};
 pub use mvpm_policy::LearnerAlgorithm;
 pub use policy::LearnedPolicy;
 pub use replay::{ReplayBuffer, ReplayShape, Returns, Sample};

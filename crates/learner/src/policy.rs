@@ -19,7 +19,8 @@ pub struct LearnedPolicy {
     name: &'static str,
     agent: Box<dyn AgentNetwork>,
     frozen: Option<Box<dyn candle_core::Module + Send + Sync>>,
-    /// The fast path's twin of `agent` (config `train.fast`), which acts when present.
+    /// The fast path's twin of `agent`, where training would take the fast
+    /// path ([`takes_fast_path`](crate::takes_fast_path)); it acts when present.
     fast: Option<FastActor>,
     actor: GreedyActor,
 }
@@ -68,7 +69,9 @@ impl LearnedPolicy {
         };
         load_vars(&varmap, checkpoint, network)?;
         let mut policy = LearnedPolicy::new(config.algo.name(), agent)?;
-        if config.train.fast {
+        // The same decision as training's: a CPU whose training takes the
+        // reference also acts with it.
+        if crate::learners::takes_fast_path(config) {
             let mut layout = Layout::default();
             let get = var_getter(&varmap);
             let agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
@@ -88,6 +91,11 @@ impl LearnedPolicy {
     /// The agent network that decides.
     pub fn agent(&self) -> &dyn AgentNetwork {
         self.agent.as_ref()
+    }
+
+    /// Whether it acts on the fast path (exactly where training would).
+    pub fn is_fast(&self) -> bool {
+        self.fast.is_some()
     }
 }
 

@@ -250,7 +250,7 @@ impl Trainer {
 
     /// Whether updates and acting run on the fast path.
     pub fn is_fast(&self) -> bool {
-        self.learner.is_fast()
+        learners::takes_fast_path(&self.config)
     }
 
     /// The online agent's action values (`rows × 9`) of `rows` observations.
@@ -555,7 +555,7 @@ impl Trainer {
     }
 
     /// One replay batch drawn with `seed`, differentiated on both paths
-    /// (see [`learners::both_paths`]). The trainer must be on the reference path.
+    /// (see [`learners::both_paths`]), from the trainer's current networks.
     pub(crate) fn both_paths(&mut self, seed: u64) -> Result<learners::PathComparison, LearnerError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let t = &self.config.train;
@@ -564,11 +564,9 @@ impl Trainer {
         let (obs_len, state_len, n_agents) =
             (self.batch.obs_len(), self.batch.state_len(), self.batch.n_agents());
         let shapes = NetworkShapes::of(self.eval_env.obs_layout(), obs_len, state_len, n_agents);
-        let reference = self
-            .learner
-            .as_any_mut()
-            .downcast_mut::<learners::ReferenceLearner>()
-            .expect("compare from a reference-path trainer");
-        learners::both_paths(reference, &self.config, shapes, &self.sample)
+        // A reference learner holding the trainer's networks, whichever path it is on.
+        let mut reference = learners::ReferenceLearner::new(&self.config, shapes, &mut rng)?;
+        reference.import(&self.learner.export()?, self.learner.adam_steps())?;
+        learners::both_paths(&reference, &self.config, shapes, &self.sample)
     }
 }

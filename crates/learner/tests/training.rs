@@ -219,6 +219,9 @@ fn keep_best_acts_with_the_networks_of_the_best_greedy_evaluation_and_resumes_ex
         let mut reference =
             LearnedPolicy::from_checkpoint(&plain, trainer.replay().shape().obs_len, &swapped).unwrap();
         assert_eq!(score(&mut kept_policy, &seeds), score(&mut reference, &seeds), "fast {fast}");
+        // Acting takes the path training took: one decision, `takes_fast_path`.
+        assert_eq!(kept_policy.is_fast(), trainer.is_fast(), "fast {fast}");
+        assert_eq!(kept_policy.is_fast(), learner::takes_fast_path(&config), "fast {fast}");
         assert_resume_reproduces(&config, &format!("keep_best (fast {fast})"));
     }
     let mut config = tiny_config(LearnerAlgorithm::Vdn, 400);

@@ -168,6 +168,22 @@ impl EnvLayer {
         if let Some(key) = table.keys().find(|k| *k != "env" && *k != "map") {
             bail!("{}: unknown table or key `{key}` (expected [env] or [map.<name>])", path.display());
         }
+        // Every map's table is checked, not only this map's: a misspelt key
+        // for another map would otherwise wait, unread, for that map's run.
+        if let Some(Value::Table(maps)) = table.get("map") {
+            for name in maps.keys().filter(|name| **name != map.name()) {
+                let other = MapSource::Text { name: name.clone(), text: String::new() };
+                let tables = env_tables(table.clone(), &other.stem_path())?;
+                let mut merged = map_defaults(&other.stem_path())?;
+                merge(&mut merged, tables);
+                EnvConfig::deserialize(Value::Table(merged))
+                    .map_err(|e| {
+                        anyhow::anyhow!("{}: [map.{name}]: {}", path.display(), one_line(e.message()))
+                    })?
+                    .validate()
+                    .with_context(|| format!("{}: [map.{name}]", path.display()))?;
+            }
+        }
         let table = env_tables(table, &map.stem_path()).with_context(|| path.display().to_string())?;
         Ok(EnvLayer { origin: path.display().to_string(), table })
     }

@@ -12,7 +12,7 @@ use env_grid::EpisodeMetrics;
 use learner::EpisodeRow;
 use serde::{Deserialize, Serialize};
 
-use crate::experiment::grid::RunKind;
+use crate::run_kind::RunKind;
 
 /// Model cost of a learned policy (paper Fig. 13).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]

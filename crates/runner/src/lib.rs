@@ -38,6 +38,7 @@ mod plots;
 mod policies;
 mod render;
 mod rollout;
+mod run_kind;
 mod signals;
 mod train;
 

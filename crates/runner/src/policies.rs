@@ -55,9 +55,17 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
                     algo.name()
                 );
             };
+            let (dir, chosen) = run_and_checkpoint(dir)?;
+            let dir = dir.as_path();
             let run = ResolvedRun::load(dir)?;
-            let latest =
-                latest_checkpoint(dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?;
+            let latest = match chosen {
+                Some(checkpoint) => {
+                    crate::train::verify(&checkpoint)?;
+                    checkpoint
+                }
+                None => latest_checkpoint(dir)?
+                    .with_context(|| format!("{}: no checkpoint yet", dir.display()))?,
+            };
             // The checksummed state says what was trained; `config.toml` is
             // editable, so it must agree.
             let trained = read_state(&latest)?.trainer.algo;
@@ -95,6 +103,32 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
             Ok(Built { env, policy: Box::new(policy), cost: Some(cost) })
         }
     }
+}
+
+/// The learner a `--checkpoint` run directory (or one of its checkpoints)
+/// trained, from its checksummed state: what acts when no algorithm is named.
+pub fn trained_algorithm(arg: &Path) -> Result<Algorithm> {
+    let (dir, chosen) = run_and_checkpoint(arg)?;
+    let checkpoint = match chosen {
+        Some(checkpoint) => checkpoint,
+        None => latest_checkpoint(&dir)?.with_context(|| format!("{}: no checkpoint yet", dir.display()))?,
+    };
+    Ok(Algorithm::Learner(read_state(&checkpoint)?.trainer.algo))
+}
+
+/// A `--checkpoint` argument as (run directory, checkpoint): a run
+/// directory acts with its latest checkpoint; one of its checkpoints
+/// (`run/checkpoints/<steps>`, or a link to one) acts with that one.
+/// Symbolic links are followed, so a linked run or checkpoint works.
+fn run_and_checkpoint(arg: &Path) -> Result<(std::path::PathBuf, Option<std::path::PathBuf>)> {
+    let path = std::fs::canonicalize(arg).with_context(|| format!("--checkpoint {}", arg.display()))?;
+    if path.join("state.json").is_file() && !path.join(crate::layout::CONFIG_FILE).exists() {
+        let run = path.parent().and_then(Path::parent).with_context(|| {
+            format!("--checkpoint {}: a checkpoint outside a run directory", arg.display())
+        })?;
+        return Ok((run.to_path_buf(), Some(path)));
+    }
+    Ok((path, None))
 }
 
 /// The environment a checkpoint is evaluated on: the one it was trained

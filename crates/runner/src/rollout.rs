@@ -22,9 +22,10 @@ pub struct RolloutArgs {
     /// Steps to run (default: the horizon T).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub steps: Option<u32>,
-    /// The policy that picks the actions.
-    #[arg(long, value_parser = crate::args::algorithm(), default_value_t = Algorithm::Classic(ClassicAlgorithm::Random))]
-    pub policy: Algorithm,
+    /// The policy that picks the actions (default: the learner of
+    /// --checkpoint, else random).
+    #[arg(long, value_parser = crate::args::algorithm())]
+    pub policy: Option<Algorithm>,
     /// A learner's run directory, for a learned --policy.
     #[arg(long, value_name = "DIR")]
     pub checkpoint: Option<PathBuf>,
@@ -88,7 +89,12 @@ struct SummaryRecord {
 }
 
 pub fn run(args: &RolloutArgs) -> Result<()> {
-    let built = crate::policies::build(&args.env, args.policy, args.checkpoint.as_deref())?;
+    let policy = match (args.policy, &args.checkpoint) {
+        (Some(policy), _) => policy,
+        (None, Some(checkpoint)) => crate::policies::trained_algorithm(checkpoint)?,
+        (None, None) => Algorithm::Classic(ClassicAlgorithm::Random),
+    };
+    let built = crate::policies::build(&args.env, policy, args.checkpoint.as_deref())?;
     let (mut env, mut policy) = (built.env, built.policy);
     let horizon = env.horizon();
     let steps = args.steps.unwrap_or(horizon);

@@ -432,7 +432,7 @@ fn report_pool_pools_the_episodes_of_eval_files_and_refuses_a_mix() {
     let o = mvpm(&["report", "--pool", &a, &c]);
     let stderr = String::from_utf8(o.stderr).unwrap();
     assert!(!o.status.success() && o.status.code() != Some(101) && stderr.lines().count() == 1, "{stderr}");
-    assert!(stderr.contains("is random on maps/map3.txt with 3 agents"), "{stderr}");
+    assert!(stderr.contains("random-2.json evaluates random"), "{stderr}");
 }
 
 #[test]

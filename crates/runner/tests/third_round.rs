@@ -415,3 +415,87 @@ fn inputs_are_bounded_and_devices_refused() {
         assert!(line.contains("--require-speedup must be a positive number"), "{ratio}: {line}");
     }
 }
+
+#[test]
+fn settings_that_would_do_nothing_are_refused_or_said() {
+    let dir = tempfile::tempdir().unwrap();
+    let (map, env) = tiny(dir.path());
+    let out = dir.path().join("run");
+    let train = |extra: &[&str]| {
+        refs(&train_args(&map, &env, &out, 200, extra)).iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let refused = [
+        ("train.n_step=60", "train.n_step = 60 exceeds the episode's horizon of 50"),
+        ("train.lr_finish=0.01", "never rises"),
+        ("train.epsilon_start=0.01", "exploration anneals"),
+        ("train.lr_schedule=cosine", "needs train.lr_finish"),
+        ("train.lr=1e309", "not a finite number"),
+    ];
+    for (set, needle) in refused {
+        let line = fails(&refs(&train(&["--set", set])));
+        assert!(line.contains(needle), "{set}: {line}");
+    }
+    // A misspelt key for another map is refused too.
+    let other = dir.path().join("other.toml");
+    fs::write(&other, "[env]\nhorizon = 50\n[map.map3]\nhorizn = 5\n").unwrap();
+    let line = fails(&["rollout", "--map", &map, "--agents", "1", "--seed", "1", "--config", s(&other)]);
+    assert!(line.contains("[map.map3]") && line.contains("horizn"), "{line}");
+    // A budget between whole batches, and a KAN left one wide, are said.
+    let text = succeeds(&refs(&train(&["--set", "train.env_steps=130"])));
+    assert!(
+        text.contains("train.env_steps = 130 is not a whole number of batches")
+            && text.contains("training runs 200"),
+        "{text}"
+    );
+    let kan = dir.path().join("kan");
+    let mut args = train_args(&map, &env, &kan, 100, &["--set", "agent.kan_grid_size=1000"]);
+    args[2] = "kan-mix".into();
+    let text = succeeds(&refs(&args));
+    assert!(text.contains("agent.kan_grid_size = 1000 leaves the KAN agent width 1"), "{text}");
+}
+
+#[test]
+fn checkpoints_are_found_however_they_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let (map, env) = tiny(dir.path());
+    let out = dir.path().join("run");
+    succeeds(&refs(&train_args(&map, &env, &out, 200, &[])));
+    let rollout = |checkpoint: &Path, extra: &[&str]| {
+        let mut args = vec![
+            "rollout",
+            "--map",
+            &map,
+            "--agents",
+            "2",
+            "--seed",
+            "3",
+            "--steps",
+            "5",
+            "--checkpoint",
+            s(checkpoint),
+        ];
+        args.extend(extra);
+        let out = run(&args);
+        assert!(out.status.success(), "{checkpoint:?}: {}", stderr(&out));
+        out.stdout
+    };
+    // Without --policy the checkpoint's own learner acts.
+    let named = rollout(&out, &["--policy", "vdn"]);
+    assert_eq!(rollout(&out, &[]), named);
+    // One checkpoint of the run, by its path or through a link, acts with that checkpoint.
+    let newest = checkpoint_dirs(&out).pop().unwrap();
+    assert_eq!(rollout(&newest, &[]), named);
+    let linked = dir.path().join("linked");
+    std::os::unix::fs::symlink(&out, &linked).unwrap();
+    assert_eq!(rollout(&linked, &[]), named);
+    let moved = dir.path().join("moved-checkpoint");
+    fs::rename(&newest, &moved).unwrap();
+    std::os::unix::fs::symlink(&moved, &newest).unwrap();
+    assert_eq!(rollout(&out, &[]), named, "a linked checkpoint directory counts");
+    // A map with a byte-order mark and comments is the same map on resume.
+    let marked = dir.path().join("marked.txt");
+    let text = fs::read_to_string(&map).unwrap();
+    fs::write(&marked, format!("\u{feff}; the same rows\n{text}; the end\n")).unwrap();
+    let text = succeeds(&refs(&train_args(s(&marked), &env, &out, 300, &["--resume"])));
+    assert!(text.contains("extending the run from 200 to 300"), "{text}");
+}

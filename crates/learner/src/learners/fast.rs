@@ -85,15 +85,6 @@ impl Learner for FastLearner {
     fn adam_steps(&self) -> u64 {
         self.engine.steps_taken()
     }
-
-    fn is_fast(&self) -> bool {
-        true
-    }
-
-    #[cfg(test)]
-    fn as_any_mut(&mut self) -> &mut dyn std::any::Any {
-        self
-    }
 }
 
 /// What [`both_paths`] measured on each path: statistics, named gradients

@@ -25,6 +25,7 @@ use crate::agent::{AgentNetwork, build_agent};
 use crate::checkpoint::{AGENT, CheckpointTensors, MIXER, sorted_vars};
 use crate::config::{LearnerConfig, TrainConfig};
 use crate::replay::Sample;
+pub(crate) use crate::shapes::NetworkShapes;
 use crate::stats::UpdateStats;
 pub(crate) use fast::FastLearner;
 #[cfg(test)]
@@ -68,50 +69,6 @@ pub(crate) trait Learner: Send {
 
     /// Optimiser steps taken (Adam's bias correction depends on it).
     fn adam_steps(&self) -> u64;
-
-    /// Whether this is the fast path.
-    fn is_fast(&self) -> bool {
-        false
-    }
-
-    /// Test access to the concrete learner.
-    #[cfg(test)]
-    fn as_any_mut(&mut self) -> &mut dyn std::any::Any;
-}
-
-/// What the networks' shapes depend on.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct NetworkShapes {
-    pub obs_len: usize,
-    pub state_len: usize,
-    pub n_agents: usize,
-    /// The observation columns [start, end) every agent of a transition
-    /// sees alike (the pooled global λ map), which the fast KAN computes
-    /// once per transition.
-    pub shared_obs: (usize, usize),
-    /// Observation columns [start, end) that hold 0, ½ or 1 (the window's
-    /// cell states, the last action and the agent id), which the fast KAN
-    /// looks up.
-    pub discrete_obs: [(usize, usize); 3],
-}
-
-impl NetworkShapes {
-    /// The shapes of observations laid out as `layout` says.
-    pub fn of(
-        layout: &env_grid::ObsLayout,
-        obs_len: usize,
-        state_len: usize,
-        n_agents: usize,
-    ) -> NetworkShapes {
-        let ends = |r: &std::ops::Range<usize>| (r.start, r.end);
-        NetworkShapes {
-            obs_len,
-            state_len,
-            n_agents,
-            shared_obs: ends(&layout.global_lambda),
-            discrete_obs: [ends(&layout.window_coverage), ends(&layout.last_action), ends(&layout.agent_id)],
-        }
-    }
 }
 
 /// Widths and parameter counts of the networks a trainer built.
@@ -135,19 +92,21 @@ pub(crate) fn build(
 ) -> Result<(Box<dyn Learner>, NetworkSizes), LearnerError> {
     let reference = ReferenceLearner::new(config, shapes, rng)?;
     let sizes = reference.sizes();
-    if config.train.fast && fast_path_pays() {
+    if takes_fast_path(config) {
         return Ok((Box::new(FastLearner::from_reference(config, shapes, reference)?), sizes));
     }
     Ok((Box::new(reference), sizes))
 }
 
-/// Whether `train.fast` takes the fast path on this machine: everywhere its
+/// Whether a learner of `config` trains and acts on the fast path on this
+/// machine: `train.fast` is set and the path pays here, everywhere its
 /// products are fused in hardware (AVX-512, AVX2, aarch64, or a build for
 /// a CPU with FMA), or where `MVPM_ISA` asks for a path by name. An x86-64
 /// CPU without FMA would run the fast path's multiply-adds in software,
-/// slower than candle's reference, so it gets the reference.
-fn fast_path_pays() -> bool {
-    fast_kernels::isa().fuses_in_hardware() || fast_kernels::Isa::is_forced()
+/// slower than candle's reference, so it gets the reference. The one
+/// decision: training (`build`) and acting (`LearnedPolicy`) both ask it.
+pub fn takes_fast_path(config: &LearnerConfig) -> bool {
+    config.train.fast && (fast_kernels::isa().fuses_in_hardware() || fast_kernels::Isa::is_forced())
 }
 
 /// An agent network and a mixer, with the var map holding both.

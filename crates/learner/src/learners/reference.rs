@@ -193,9 +193,4 @@ impl Learner for ReferenceLearner {
     fn adam_steps(&self) -> u64 {
         self.adam.steps_taken()
     }
-
-    #[cfg(test)]
-    fn as_any_mut(&mut self) -> &mut dyn std::any::Any {
-        self
-    }
 }

@@ -223,7 +223,8 @@ fn monitor(
 
 /// "env_steps/budget" of a learner run from its metrics.csv.
 fn progress_of(dir: &Path, spec: &Spec, id: &str) -> String {
-    let metrics = dir.join("train").join(id).join(crate::layout::METRICS_FILE);
+    let Some(run) = spec.grid().into_iter().find(|run| run.id() == id) else { return String::new() };
+    let metrics = run.train_dir(dir).join(crate::layout::METRICS_FILE);
     let steps =
         crate::layout::MetricsRow::read(&metrics).ok().and_then(|rows| rows.last().map(|r| r.env_steps));
     let budget = spec.budget.env_steps;
@@ -242,7 +243,7 @@ fn run_one(
     threads: usize,
     children: &Children,
 ) -> Result<()> {
-    let env_toml = dir.join("env.toml");
+    let env_toml = dir.join(crate::layout::ENV_FILE);
     let common = |cmd: &mut Command| {
         cmd.arg("--map")
             .arg(&spec.map_path)
@@ -313,7 +314,9 @@ fn run_one(
     let output = child.wait_with_output().context("cannot wait for mvpm eval")?;
     children.forget(pid);
     if !output.status.success() {
-        bail!("mvpm eval failed: {}", String::from_utf8_lossy(&output.stderr).trim());
+        // A child ended by a signal says nothing: its status is the reason.
+        let said = String::from_utf8_lossy(&output.stderr).trim().to_string();
+        bail!("mvpm eval failed: {}", if said.is_empty() { output.status.to_string() } else { said });
     }
     write_atomic(&run.eval_path(dir), &output.stdout)
 }

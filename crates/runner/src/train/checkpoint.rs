@@ -172,7 +172,8 @@ pub fn checkpoints(dir: &Path) -> Result<Vec<PathBuf>> {
     for entry in entries {
         let entry = entry.with_context(|| format!("cannot list {}", root.display()))?;
         let name = entry.file_name().to_string_lossy().into_owned();
-        if entry.file_type()?.is_dir() && !name.starts_with('.') && name.chars().all(|c| c.is_ascii_digit()) {
+        // `is_dir` follows a symbolic link: a checkpoint linked into place counts.
+        if entry.path().is_dir() && !name.starts_with('.') && name.chars().all(|c| c.is_ascii_digit()) {
             found.push(entry.path());
         }
     }

@@ -31,9 +31,9 @@ use crate::env_source::MapSource;
 use crate::files::{DirLock, sweep_temps, write_atomic};
 use crate::layout::{CHECKPOINTS_DIR, CONFIG_FILE, DONE_FILE, MAP_FILE, METRICS_FILE, MetricsRow};
 use crate::signals::{self, Interrupted};
-use checkpoint::{MetricsPrefix, checkpoints, drop_replay, restore, save_checkpoint, verify};
+use checkpoint::{MetricsPrefix, checkpoints, drop_replay, restore, save_checkpoint};
 pub use checkpoint::{
-    checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, read_state, resumable,
+    checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, read_state, resumable, verify,
 };
 use progress::Progress;
 pub use resolve::{
@@ -75,6 +75,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let grid = map.grid()?;
     let world = Arc::new(World::new(grid, resolved.env.clone()).with_context(|| resolved.run.map.clone())?);
     preflight::check(&resolved.learner, &world, args.env.agents)?;
+    note_settings(&resolved, &world, args.env.agents);
     crate::files::create_dir(out)?;
     let _lock = DirLock::acquire_dir(out)?;
     sweep_temps(out)?;
@@ -396,6 +397,33 @@ fn finish(args: &TrainArgs, trainer: &Trainer) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Settings that train otherwise than they read, said once: a budget
+/// between two whole batches, and a KAN narrowed to width 1 by matching
+/// the MLP's parameters.
+fn note_settings(resolved: &ResolvedRun, world: &World, n_agents: usize) {
+    let learner = &resolved.learner;
+    let horizon = world.config().horizon as usize;
+    let (budget, trained) = (learner.train.env_steps, learner.steps_trained(horizon));
+    if trained != budget {
+        note!(
+            "train.env_steps = {budget} is not a whole number of batches ({} environments × {horizon} steps): training runs {trained} steps",
+            learner.train.n_envs
+        );
+    }
+    if learner.agent_kind() == learner::AgentKind::Kan && learner.agent.kan_width.is_none() {
+        let estimate = learner.network_estimate(world.obs_len(n_agents), world.state_len(n_agents), n_agents);
+        let hidden = &estimate.kan_agent_widths[1..estimate.kan_agent_widths.len() - 1];
+        if hidden.contains(&1) {
+            note!(
+                "agent.kan_grid_size = {} leaves the KAN agent width 1 ({:?}) to match the MLP's {} parameters; a smaller grid or agent.kan_width gives it room",
+                learner.agent.kan_grid_size,
+                estimate.kan_agent_widths,
+                estimate.mlp_agent_params
+            );
+        }
+    }
 }
 
 fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()> {

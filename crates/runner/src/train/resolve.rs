@@ -153,6 +153,11 @@ fn apply_set(table: &mut Table, assignment: &str) -> Result<()> {
         assignment.split_once('=').with_context(|| format!("--set {assignment}: expected key=value"))?;
     let value = match format!("v = {raw}").parse::<Table>() {
         Ok(mut t) => t.remove("v").unwrap_or(Value::String(raw.into())),
+        // A number TOML cannot hold (1e309 overflows to infinity) is no
+        // string either: saying "invalid type: string" would mislead.
+        Err(_) if raw.trim().parse::<f64>().is_ok() => {
+            bail!("--set {assignment}: {raw} is not a finite number TOML can hold")
+        }
         Err(_) => Value::String(raw.into()),
     };
     let parts: Vec<&str> = key.trim().split('.').collect();
