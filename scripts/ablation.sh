@@ -57,7 +57,10 @@ common=(
   "train.epsilon_anneal_steps=$((steps * 2 / 5))" train.eval_interval=20000
   train.eval_episodes=4 train.checkpoint_interval=20000
 )
-eval_seed=20250101 eval_episodes=100
+# Every experiment's evaluation seed and episodes, as the binary decides them.
+. scripts/lib.sh
+eval_seed=$(spec_field spec.eval_seed "$mvpm" map2 --agents 6 --profile paper-fit)
+eval_episodes=$(spec_field spec.eval_episodes "$mvpm" map2 --agents 6 --profile paper-fit)
 
 wanted=("$@")
 for entry in "${variants[@]}"; do

@@ -20,7 +20,7 @@ import json, sys
 d = json.load(sys.stdin)
 pe = d['per_episode']
 full = sum(1 for e in pe if e['coverage_rate'] >= 1.0)
-print('$m,$n,$a,%d,%.4f,%d/%d' % (round(sum(e['total_reward'] for e in pe) / len(pe)), sum(e['coverage_rate'] for e in pe) / len(pe), full, len(pe)))"
+print('$m,$n,$a,%d,%.4f,%d/%d' % (round(d['total_reward']['mean']), d['coverage_rate']['mean'], full, len(pe)))"
     done
   done
 done

@@ -44,8 +44,9 @@ tail -n +2 "$times" | while IFS=, read -r cell profile seconds status note; do
   [ -f "$src/summary.json" ] || continue
   mkdir -p "$dst"
   cp "$src"/{experiment.toml,env.toml,summary.md,summary.csv,summary.json} "$dst/"
-  for png in training_return eval_return model_cost trajectories_kan-mix entropy_kan-mix trajectories_qmix trajectories_darp; do
-    if [ -f "$src/$png.png" ]; then cp "$src/$png.png" "$dst/"; fi
+  # The pictures the binary keeps beside a summary (`report --json`'s summary_pictures).
+  report_field summary_pictures target/release/mvpm "$src" | while read -r png; do
+    cp "$src/$png" "$dst/"
   done
   grep -q "^$cell,$profile," "$out/grid-times.csv" ||
     echo "$cell,$profile,$seconds,$status,$machine,$(train_seconds "$src"),$note" >> "$out/grid-times.csv"

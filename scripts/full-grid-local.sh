@@ -40,7 +40,8 @@ done
 mkdir -p runs/bin
 times=runs/grid-times.csv
 [ "$preset" = quick ] || times=runs/grid-times-$preset.csv
-[ -f "$times" ] || echo "cell,profile,seconds,status" > "$times"
+# The fifth column says whether the cell resumed from checkpoints.
+[ -f "$times" ] || echo "cell,profile,seconds,status,note" > "$times"
 # One binary for the whole grid, so editing the sources while it runs
 # changes nothing (cargo xtask would rebuild before every cell).
 if [ -z "$mvpm" ]; then

@@ -15,10 +15,12 @@ for key in sys.argv[1].split("."):
 print(value)' "$field"
 }
 
-# report_field FIELD MVPM DIR: one field of `mvpm report DIR --json`.
+# report_field FIELD MVPM DIR: one field of `mvpm report DIR --json` (a
+# list one item a line).
 report_field() {
   local field=$1 bin=$2 dir=$3
   "$bin" report "$dir" --json 2>/dev/null | python3 -c '
 import json, sys
-print(json.load(sys.stdin)[sys.argv[1]])' "$field"
+value = json.load(sys.stdin)[sys.argv[1]]
+print("\n".join(map(str, value)) if isinstance(value, list) else value)' "$field"
 }

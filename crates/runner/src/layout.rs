@@ -40,6 +40,12 @@ pub const DONE_FILE: &str = "DONE";
 /// A training run's checkpoints, one directory per checkpoint.
 pub const CHECKPOINTS_DIR: &str = "checkpoints";
 
+/// An experiment's training runs, one `mvpm train` directory per run.
+pub const TRAIN_DIR: &str = "train";
+
+/// An experiment's evaluation files, one per run.
+pub const EVAL_DIR: &str = "eval";
+
 /// An experiment's options (its `Spec`).
 pub const EXPERIMENT_FILE: &str = "experiment.toml";
 

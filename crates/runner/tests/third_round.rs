@@ -307,6 +307,10 @@ fn an_experiment_evaluates_again_what_was_made_elsewhere_and_marks_what_is_parti
     assert!(report.status.success(), "{}", stderr(&report));
     let json: serde_json::Value = serde_json::from_slice(&report.stdout).unwrap();
     assert_eq!(json["missing"], serde_json::json!(["vdn-s1"]), "{json}");
+    // The pictures a collected cell keeps are named by the binary.
+    let pictures = json["summary_pictures"].as_array().unwrap();
+    assert!(pictures.iter().any(|p| p == "training_return.png"), "{json}");
+    assert!(pictures.iter().all(|p| out.join(p.as_str().unwrap()).is_file()), "{json}");
     fs::remove_dir_all(out.join("train/vdn-s1")).unwrap();
     let report = run(&["report", o, "--json"]);
     assert!(report.status.success(), "{}", stderr(&report));

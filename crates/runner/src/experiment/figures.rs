@@ -159,6 +159,21 @@ pub fn model_cost(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRec
     )
 }
 
+/// The pictures a collected cell keeps beside its summary (docs/results/):
+/// the curves, the model cost, and the episode pictures of the paper's
+/// headline team (KAN-Mix), its baseline (QMIX) and the classic planner
+/// it is compared with (DARP). `mvpm report DIR --json` lists those that
+/// exist, so scripts copy what the binary names.
+pub const SUMMARY_PICTURES: [&str; 7] = [
+    "training_return.png",
+    "eval_return.png",
+    "model_cost.png",
+    "trajectories_kan-mix.png",
+    "entropy_kan-mix.png",
+    "trajectories_qmix.png",
+    "trajectories_darp.png",
+];
+
 /// Trajectories (Fig. 10) and final entropy maps (Fig. 12) of the first
 /// evaluation episode, per algorithm (learners: their seed-0 run).
 pub fn episodes(
@@ -170,7 +185,7 @@ pub fn episodes(
     for (kind, files) in by_algorithm {
         let Some((run, _)) = files.first() else { continue };
         let env_args = EnvArgs {
-            config: Some(dir.join("env.toml")),
+            config: Some(dir.join(crate::layout::ENV_FILE)),
             ..EnvArgs::for_map(PathBuf::from(&spec.map_path), spec.n_agents)
         };
         let checkpoint = kind.learner().map(|_| run.train_dir(dir));

@@ -9,6 +9,7 @@ use anyhow::{Result, bail};
 use env_grid::RewardKind;
 use mvpm_policy::{Algorithm, LearnerAlgorithm};
 
+use crate::layout::{EVAL_DIR, TRAIN_DIR};
 pub use crate::run_kind::RunKind;
 
 /// One run of the grid.
@@ -30,12 +31,12 @@ impl Run {
 
     /// Where its evaluation goes; a parseable file there marks it evaluated.
     pub fn eval_path(&self, dir: &Path) -> PathBuf {
-        dir.join("eval").join(format!("{}.json", self.id()))
+        dir.join(EVAL_DIR).join(format!("{}.json", self.id()))
     }
 
     /// Its `mvpm train` run directory.
     pub fn train_dir(&self, dir: &Path) -> PathBuf {
-        dir.join("train").join(self.id())
+        dir.join(TRAIN_DIR).join(self.id())
     }
 }
 

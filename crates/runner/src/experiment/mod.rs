@@ -46,7 +46,7 @@ use serde::{Deserialize, Serialize};
 use crate::args::{EnvArgs, MAX_JOBS, MAX_SEEDS, algorithm, check_count, named};
 use crate::env_source::{EnvLayer, MapSource, PAPER_MAPS, paper_map_of};
 use crate::files::{DirLock, create_or_read, sweep_temps};
-use crate::layout::{ENV_FILE, EXPERIMENT_FILE, MAP_FILE};
+use crate::layout::{ENV_FILE, EVAL_DIR, EXPERIMENT_FILE, MAP_FILE, TRAIN_DIR};
 use crate::signals::{self, Interrupted};
 use grid::{Run, Shard};
 use preset::{Budget, Preset, Profile};
@@ -284,7 +284,7 @@ fn recipe_sets(
 /// same options (processes racing to create it agree on one
 /// `experiment.toml`); writes `env.toml` the same way.
 fn prepare(dir: &Path, spec: &Spec, env: toml::Table) -> Result<()> {
-    for sub in ["train", "eval"] {
+    for sub in [TRAIN_DIR, EVAL_DIR] {
         let path = dir.join(sub);
         crate::files::create_dir(&path)?;
     }
@@ -413,7 +413,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
             shard.count
         ),
     };
-    for sub in [dir.clone(), dir.join("eval")] {
+    for sub in [dir.clone(), dir.join(EVAL_DIR)] {
         sweep_temps(&sub)?;
     }
     prepare(&dir, &spec, env)?;

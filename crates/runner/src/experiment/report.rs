@@ -158,10 +158,13 @@ pub fn report(args: &ReportArgs) -> Result<()> {
                 MetricsRow::read(&run.train_dir(dir).join(METRICS_FILE)).ok()?.last().map(|r| r.wall_s)
             })
             .sum();
+        let pictures: Vec<&str> =
+            figures::SUMMARY_PICTURES.iter().copied().filter(|name| dir.join(name).is_file()).collect();
         let mut printed = serde_json::json!({
             "rows": rows,
             "missing": all_missing,
             "train_seconds": train_seconds,
+            "summary_pictures": pictures,
         });
         if let Some((percent, top)) = &top {
             printed["top_percent"] = serde_json::json!(percent);

@@ -246,7 +246,7 @@ pub fn resumable(dir: &Path, checkpoint: &Path) -> Result<()> {
     if !checkpoint.join(REPLAY).exists() {
         bail!("{} has no replay buffer (dropped when the run finished)", checkpoint.display());
     }
-    read_state(checkpoint)?.metrics.check_start(&dir.join("metrics.csv"))
+    read_state(checkpoint)?.metrics.check_start(&dir.join(crate::layout::METRICS_FILE))
 }
 
 /// Drops the replay buffer from a finished run's checkpoint (its bulk, not

@@ -258,7 +258,7 @@ pub fn finished(dir: &Path, budget: u64) -> Result<()> {
     if steps < budget {
         bail!("its last checkpoint holds {steps} of the {budget} environment steps");
     }
-    state.metrics.check_whole(&dir.join("metrics.csv"))
+    state.metrics.check_whole(&dir.join(METRICS_FILE))
 }
 
 /// Restores `trainer` from the newest checkpoint that verifies (falling back
