@@ -1,29 +1,11 @@
 //! Bad input: one line on stderr naming what and where, a non-zero exit, no panic.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// Runs mvpm, asserts it failed cleanly, and returns its one stderr line.
-fn fails(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_mvpm"))
-        .args(args)
-        .current_dir(workspace())
-        .env("RUST_BACKTRACE", "1")
-        .output()
-        .expect("mvpm runs");
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(!out.status.success(), "mvpm {args:?} succeeded");
-    assert_ne!(out.status.code(), Some(101), "mvpm {args:?} panicked: {stderr}");
-    assert!(!stderr.contains("panicked") && !stderr.contains("backtrace"), "{stderr}");
-    let lines: Vec<&str> = stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "mvpm {args:?} printed {} lines: {stderr}", lines.len());
-    assert!(out.stdout.is_empty(), "no trace on error");
-    lines[0].to_string()
-}
+use support::{fails_alone as fails, workspace};
 
 fn rollout_on(map: &Path, agents: &str) -> String {
     fails(&["rollout", "--map", map.to_str().unwrap(), "--agents", agents, "--seed", "1"])

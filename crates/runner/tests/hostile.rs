@@ -17,11 +17,6 @@ fn s(path: &Path) -> &str {
     path.to_str().unwrap()
 }
 
-/// The rows of a metrics file without the wall-time column.
-fn metrics_but_wall(path: &Path) -> Vec<String> {
-    rows_but_wall(&fs::read_to_string(path).unwrap())
-}
-
 fn newest_checkpoint(run: &Path) -> PathBuf {
     checkpoint_dirs(run).pop().unwrap()
 }

@@ -3,24 +3,13 @@
 //! force), so the trace is verified rather than compared with itself.
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
 use serde_json::Value;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod support;
 
-fn mvpm(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_mvpm")).args(args).current_dir(workspace()).output().expect("mvpm runs")
-}
-
-fn rollout(args: &[&str]) -> String {
-    let out = mvpm(args);
-    assert!(out.status.success(), "mvpm {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout).expect("utf-8 trace")
-}
+use support::{run as mvpm, stdout_of as rollout, workspace};
 
 /// The naive world: obstacle mask from the map text.
 struct NaiveMap {

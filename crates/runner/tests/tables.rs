@@ -2,8 +2,9 @@
 //! one per profile): the paper's tables with ours beside them, the claims,
 //! the plots, and one-line errors for bad directories.
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 fn fixture(cell: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tables").join(cell).display().to_string()
@@ -18,16 +19,12 @@ fn block<'a>(md: &'a str, name: &str) -> &'a str {
         .unwrap_or_else(|| panic!("no block {name}"))
 }
 
-fn mvpm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mvpm")).args(args).output().expect("mvpm runs")
-}
-
 #[test]
 fn tables_hold_every_cell_ours_beside_the_papers() {
     let out_dir = tempfile::tempdir().unwrap();
     let out = out_dir.path().display().to_string();
     let (spec, fit) = (fixture("spec/map2-a6"), fixture("paper-fit/map3-a3"));
-    let o = mvpm(&["report", "--tables", &spec, &fit, "--out", &out]);
+    let o = support::run(&["report", "--tables", &spec, &fit, "--out", &out]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let md = std::fs::read_to_string(out_dir.path().join("tables.md")).unwrap();
     assert_eq!(String::from_utf8(o.stdout).unwrap(), md, "stdout is the document");
@@ -99,13 +96,7 @@ fn tables_hold_every_cell_ours_beside_the_papers() {
     }
 }
 
-fn fails(args: &[&str]) -> String {
-    let o = mvpm(args);
-    let stderr = String::from_utf8(o.stderr).unwrap();
-    assert!(!o.status.success() && o.status.code() != Some(101), "{args:?}: {stderr}");
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    stderr
-}
+use support::fails_alone as fails;
 
 #[test]
 fn bad_table_directories_fail_in_one_line() {
@@ -139,7 +130,7 @@ fn before_lists_each_claim_that_changed_with_training_and_each_that_stayed() {
     std::fs::write(before.path().join("summary.json"), serde_json::to_string(&rows).unwrap()).unwrap();
     let before_dir = before.path().display().to_string();
 
-    let o = mvpm(&["report", "--tables", &spec, "--before", &before_dir]);
+    let o = support::run(&["report", "--tables", &spec, "--before", &before_dir]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let md = String::from_utf8(o.stdout).unwrap();
     assert!(
@@ -179,7 +170,7 @@ fn before_lists_each_claim_that_changed_with_training_and_each_that_stayed() {
         by_outcome.contains("- **kan-mix > gbnn, total reward** (our target, not a claim of the paper): ")
     );
     // Without --before there is no such section.
-    let plain = String::from_utf8(mvpm(&["report", "--tables", &spec]).stdout).unwrap();
+    let plain = String::from_utf8(support::run(&["report", "--tables", &spec]).stdout).unwrap();
     assert!(!plain.contains("claims-changed"));
     assert!(fails(&["report", "--before", &spec]).contains("--tables"));
 }

@@ -86,3 +86,21 @@ fn the_grid_times_header_has_a_column_for_every_field() {
     let row = text.lines().find(|l| l.contains("echo \"$map-a$n,")).and_then(columns);
     assert!(header.is_some() && header == row, "header {header:?} columns, rows {row:?}");
 }
+
+#[test]
+fn the_end_to_end_tests_share_their_helpers() {
+    let tests = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+    let mut files = Vec::new();
+    sources(&tests, &mut files);
+    // This file names the helpers to look for them.
+    for path in files.iter().filter(|p| !p.starts_with(tests.join("support")) && !p.ends_with("tidy.rs")) {
+        let text = fs::read_to_string(path).unwrap();
+        for helper in ["fn workspace(", "fn mvpm(", "fn rows_but_wall(", "fn metrics_but_wall("] {
+            assert!(
+                !text.contains(helper),
+                "{}: defines `{helper}..`, which tests/support has",
+                path.display()
+            );
+        }
+    }
+}

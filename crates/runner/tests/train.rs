@@ -1,19 +1,18 @@
 //! `mvpm train` end to end: the run directory, evaluation from a checkpoint,
 //! config errors, and a killed run resumed to the uninterrupted result.
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::time::{Duration, Instant};
 
 const TINY: &str =
     "..........\n..........\n...####...\n..........\n..........\n......#...\n......#...\n..........\n";
 
-fn mvpm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mvpm"))
-        .args(args)
-        .env("RAYON_NUM_THREADS", "1")
-        .output()
-        .expect("mvpm runs")
+/// `mvpm` on one thread.
+fn one_thread(args: &[&str]) -> Output {
+    support::mvpm().args(args).env("RAYON_NUM_THREADS", "1").output().expect("mvpm runs")
 }
 
 fn map(dir: &Path) -> String {
@@ -51,20 +50,13 @@ fn train_args(map: &str, out: &Path, algo: &'static str, env_steps: u32) -> Vec<
 
 fn run_ok(args: &[String]) {
     let refs: Vec<&str> = args.iter().map(String::as_str).collect();
-    let out = mvpm(&refs);
+    let out = one_thread(&refs);
     assert!(out.status.success(), "mvpm {args:?}: {}", String::from_utf8_lossy(&out.stderr));
 }
 
 /// metrics.csv without its wall-clock column.
 fn rows_without_wall_time(dir: &Path) -> Vec<String> {
-    let text = std::fs::read_to_string(dir.join("metrics.csv")).unwrap();
-    text.lines()
-        .map(|l| {
-            let mut fields: Vec<&str> = l.split(',').collect();
-            fields.remove(9);
-            fields.join(",")
-        })
-        .collect()
+    support::metrics_but_wall(&dir.join("metrics.csv"))
 }
 
 fn latest_model(dir: &Path) -> std::collections::HashMap<String, candle_core::Tensor> {
@@ -106,7 +98,7 @@ fn a_run_directory_holds_config_metrics_checkpoints_and_evaluates() {
     .unwrap();
     assert!(state.contains("\"env_steps\": 200"), "{state}");
 
-    let eval = mvpm(&[
+    let eval = one_thread(&[
         "eval",
         "--algo",
         "qmix",
@@ -128,7 +120,7 @@ fn a_run_directory_holds_config_metrics_checkpoints_and_evaluates() {
     assert!(record["model"]["agent_params"].as_u64().unwrap() > 0);
 
     // The wrong learner for the run, and a rerun without --resume, are refused.
-    let wrong = mvpm(&[
+    let wrong = one_thread(&[
         "eval",
         "--algo",
         "vdn",
@@ -143,7 +135,7 @@ fn a_run_directory_holds_config_metrics_checkpoints_and_evaluates() {
     let mut again = train_args(&map, &out, "qmix", 200);
     again.retain(|a| a != "--resume");
     let refs: Vec<&str> = again.iter().map(String::as_str).collect();
-    let rerun = mvpm(&refs);
+    let rerun = one_thread(&refs);
     assert!(!rerun.status.success() && String::from_utf8_lossy(&rerun.stderr).contains("--resume"));
 }
 
@@ -159,7 +151,7 @@ fn config_errors_name_the_key() {
         ("env.horizon=0", "horizon"),
         ("train.env_steps=0", "env_steps"),
     ] {
-        let o = mvpm(&[
+        let o = one_thread(&[
             "train",
             "--algo",
             "kan-mix",
@@ -189,7 +181,7 @@ fn a_killed_run_resumes_to_the_uninterrupted_result() {
 
         let killed: PathBuf = tmp.path().join(format!("{algo}-killed"));
         let args = train_args(&map, &killed, algo, 1600);
-        let mut child = Command::new(env!("CARGO_BIN_EXE_mvpm"))
+        let mut child = support::mvpm()
             .args(&args)
             .env("RAYON_NUM_THREADS", "1")
             .stderr(std::process::Stdio::null())

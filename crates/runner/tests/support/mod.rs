@@ -37,6 +37,28 @@ pub fn fails(args: &[&str]) -> String {
     text.lines().last().unwrap_or_default().to_string()
 }
 
+/// Fails with exactly one line on stderr and nothing on stdout, never a
+/// panic or a backtrace (with `RUST_BACKTRACE` set to show one if it came);
+/// returns the line.
+pub fn fails_alone(args: &[&str]) -> String {
+    let out = mvpm().args(args).env("RUST_BACKTRACE", "1").output().expect("mvpm runs");
+    let text = stderr(&out);
+    assert!(!out.status.success(), "mvpm {args:?} succeeded");
+    assert_ne!(out.status.code(), Some(101), "mvpm {args:?} panicked: {text}");
+    assert!(!text.contains("panicked") && !text.contains("backtrace"), "{text}");
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 1, "mvpm {args:?} printed {} lines: {text}", lines.len());
+    assert!(out.stdout.is_empty(), "no output on error");
+    lines[0].to_string()
+}
+
+/// Succeeds; returns its stdout.
+pub fn stdout_of(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(out.status.success(), "mvpm {args:?} failed: {}", stderr(&out));
+    String::from_utf8(out.stdout).expect("utf-8 output")
+}
+
 pub fn succeeds(args: &[&str]) -> String {
     let out = run(args);
     assert!(out.status.success(), "mvpm {args:?} failed: {}", stderr(&out));
@@ -146,6 +168,11 @@ pub fn rows_but_wall(text: &str) -> Vec<String> {
             l.split(',').enumerate().filter(|(k, _)| *k != 9).map(|(_, f)| f).collect::<Vec<_>>().join(",")
         })
         .collect()
+}
+
+/// The rows of a run's metrics file without the wall-time column.
+pub fn metrics_but_wall(path: &Path) -> Vec<String> {
+    rows_but_wall(&fs::read_to_string(path).unwrap())
 }
 
 /// The checkpoint directories of run `run`, oldest first.
