@@ -104,3 +104,24 @@ fn the_end_to_end_tests_share_their_helpers() {
         }
     }
 }
+
+#[test]
+fn no_source_file_holds_more_than_700_lines_of_code_before_its_tests() {
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut files = Vec::new();
+    for entry in fs::read_dir(&crates).unwrap().flatten() {
+        let src = entry.path().join("src");
+        if src.is_dir() {
+            sources(&src, &mut files);
+        }
+    }
+    let long: Vec<String> = files
+        .iter()
+        .filter_map(|path| {
+            let text = fs::read_to_string(path).unwrap();
+            let code = text.lines().take_while(|l| !l.starts_with("#[cfg(test)]")).count();
+            (code > 700).then(|| format!("{}: {code} lines", path.display()))
+        })
+        .collect();
+    assert!(long.is_empty(), "split these files:\n{}", long.join("\n"));
+}

@@ -1,0 +1,484 @@
+//! The first layer cut by columns (see the parent module's docs): which
+//! columns are shared, discrete or the agent's own, the tables of the
+//! discrete columns' edge functions, and the split layer's forward and
+//! backward passes.
+
+use std::ops::Range;
+
+use kan_layer::{KanFeatures, KanKernel, KanScratch};
+
+use crate::LearnerError;
+
+use super::{KanBuffers, KanFused, KanNet, Layer};
+
+/// The values a discrete column may hold: a cell state (0 unseen, ½ seen
+/// free, 1 seen obstacle) or a one-hot code.
+pub(super) const DISCRETE_VALUES: [f32; 3] = [0.0, 0.5, 1.0];
+
+/// Outputs per table entry: the first layer's, padded to whole 8-lane
+/// vectors so a row's lookups add whole vectors.
+pub(super) fn padded_outputs(n_out: usize) -> usize {
+    n_out.div_ceil(8) * 8
+}
+
+/// Adds into `out` (`n_out` values) the table entries `entry(column, code)`
+/// of a row's discrete columns, 8 outputs at a time in registers.
+#[inline(always)]
+pub(super) fn add_entries(
+    out: &mut [f32],
+    codes: &[u8],
+    padded: usize,
+    entry: impl Fn(usize, u8) -> usize,
+    table: &[f32],
+) {
+    for chunk in 0..padded / 8 {
+        let mut acc = [0f32; 8];
+        for (column, &code) in codes.iter().enumerate() {
+            let at = entry(column, code) + chunk * 8;
+            let values: &[f32; 8] = table[at..at + 8].try_into().unwrap_or(&[0.0; 8]);
+            for k in 0..8 {
+                acc[k] += values[k];
+            }
+        }
+        let lanes = out.len().saturating_sub(chunk * 8).min(8);
+        for (v, a) in out[chunk * 8..chunk * 8 + lanes].iter_mut().zip(acc) {
+            *v += a;
+        }
+    }
+}
+
+/// The index of `x` in [`DISCRETE_VALUES`] (by bits: −0 is not coded), or
+/// [`NOT_CODED`].
+#[inline(always)]
+pub(super) fn discrete_code(x: f32) -> u8 {
+    match x.to_bits() {
+        0 => 0,
+        0x3f00_0000 => 1,
+        0x3f80_0000 => 2,
+        _ => NOT_CODED,
+    }
+}
+
+/// The code of a value not in [`DISCRETE_VALUES`].
+pub(super) const NOT_CODED: u8 = u8::MAX;
+
+/// Whether `a` and `b` hold the same bits (no early exit, so it vectorises).
+#[inline(always)]
+pub(super) fn same_bits(a: &[f32], b: &[f32]) -> bool {
+    a.iter().zip(b).fold(0u32, |diff, (x, y)| diff | (x.to_bits() ^ y.to_bits())) == 0
+}
+
+/// A part of the first layer: a kernel over some of its input columns.
+#[derive(Debug, Clone)]
+pub(super) struct Part {
+    /// The columns, as runs in order.
+    pub(super) runs: Vec<Range<usize>>,
+    pub(super) kernel: KanKernel,
+}
+
+impl Part {
+    pub(super) fn columns(&self) -> impl Iterator<Item = usize> + Clone + '_ {
+        self.runs.iter().flat_map(|run| run.clone())
+    }
+
+    pub(super) fn width(&self) -> usize {
+        self.runs.iter().map(|run| run.len()).sum()
+    }
+
+    /// Every `every`-th row of `x` (`rows × n_in`) at this part's columns into `out`.
+    pub(super) fn gather(&self, x: &[f32], n_in: usize, every: usize, out: &mut Vec<f32>) {
+        out.clear();
+        for rows in x.chunks_exact(n_in * every) {
+            for run in &self.runs {
+                out.extend_from_slice(&rows[run.clone()]);
+            }
+        }
+    }
+}
+
+/// The first layer cut into disjoint parts by columns (see the module docs).
+#[derive(Debug, Clone)]
+pub(super) struct Split {
+    /// Computed row by row.
+    pub(super) own: Option<Part>,
+    /// Computed once per group of `group` rows.
+    pub(super) shared: Option<Part>,
+    /// Looked up.
+    pub(super) discrete: Option<Part>,
+    /// Rows per group: the agents of one transition.
+    pub(super) group: usize,
+}
+
+/// The first layer's input cut into its parts.
+#[derive(Debug, Default)]
+pub(super) struct SplitInputs {
+    pub(super) own: Vec<f32>,
+    pub(super) shared: Vec<f32>,
+    /// Whether `shared` holds one row per group (else one per row).
+    pub(super) grouped: bool,
+    pub(super) discrete: Vec<f32>,
+    /// `discrete` as indices into [`DISCRETE_VALUES`], when every value is one.
+    pub(super) codes: Vec<u8>,
+    pub(super) coded: bool,
+    /// The own and shared parts' features, kept by a training forward for
+    /// the backward on the same batch.
+    pub(super) own_features: KanFeatures,
+    pub(super) shared_features: KanFeatures,
+}
+
+/// Fuses `part` of `layer`, gathering its parameters into `gather` first.
+pub(super) fn fuse_part(
+    layer: &Layer,
+    part: &Part,
+    base: &[f32],
+    spline: &[f32],
+    scaler: Option<&[f32]>,
+    gather: &mut [Vec<f32>; 3],
+    out: &mut Vec<f32>,
+) {
+    let (n_out, n_in, nb) = (layer.n_out, layer.n_in, layer.n_bases);
+    let [g_base, g_spline, g_scaler] = gather;
+    gather_columns(base, n_out, n_in, 1, part.columns(), g_base);
+    gather_columns(spline, n_out, n_in, nb, part.columns(), g_spline);
+    if let Some(scaler) = scaler {
+        gather_columns(scaler, n_out, n_in, 1, part.columns(), g_scaler);
+    }
+    out.resize(part.kernel.fused_len(), 0.0);
+    part.kernel.fuse(g_base, g_spline, scaler.map(|_| &g_scaler[..]), out);
+}
+
+/// Appends columns `columns` of `src` (`[n_out, n_in, per]` row-major) to `dst`, as `[n_out, |columns|, per]`.
+pub(super) fn gather_columns(
+    src: &[f32],
+    n_out: usize,
+    n_in: usize,
+    per: usize,
+    columns: impl Iterator<Item = usize> + Clone,
+    dst: &mut Vec<f32>,
+) {
+    dst.clear();
+    for o in 0..n_out {
+        for c in columns.clone() {
+            let at = (o * n_in + c) * per;
+            dst.extend_from_slice(&src[at..at + per]);
+        }
+    }
+}
+
+/// Adds `part` (`[n_out, |columns|, per]`) into columns `columns` of `dst` (`[n_out, n_in, per]`).
+pub(super) fn scatter_add_columns(
+    part: &[f32],
+    n_out: usize,
+    n_in: usize,
+    per: usize,
+    columns: impl Iterator<Item = usize> + Clone,
+    dst: &mut [f32],
+) {
+    let mut from = part.chunks_exact(per);
+    for o in 0..n_out {
+        for c in columns.clone() {
+            let at = (o * n_in + c) * per;
+            let values = from.next().unwrap_or_default();
+            for (d, v) in dst[at..at + per].iter_mut().zip(values) {
+                *d += v;
+            }
+        }
+    }
+}
+
+/// Adds into `grads` (at `layer`'s variables) the parameter gradients of
+/// `part` of `layer`, given the gradient `d_fused` of its fused weight.
+pub(super) fn unfuse_part(
+    layer: &Layer,
+    part: &Part,
+    params: &[f32],
+    d_fused: &[f32],
+    buffers: &mut [Vec<f32>; 5],
+    grads: &mut [f32],
+) {
+    let (n_out, n_in, nb) = (layer.n_out, layer.n_in, layer.n_bases);
+    let width = part.width();
+    let [d_base, d_spline, d_scaler, spline, scaler] = buffers;
+    for (buffer, len) in
+        [(&mut *d_base, n_out * width), (&mut *d_spline, n_out * width * nb), (&mut *d_scaler, n_out * width)]
+    {
+        buffer.clear();
+        buffer.resize(len, 0.0);
+    }
+    if layer.scaled {
+        gather_columns(&params[layer.spline()..layer.scaler()], n_out, n_in, nb, part.columns(), spline);
+        gather_columns(&params[layer.scaler()..layer.end()], n_out, n_in, 1, part.columns(), scaler);
+        part.kernel.unfuse_grad(
+            d_fused,
+            d_base,
+            d_spline,
+            Some((&spline[..], &scaler[..], &mut d_scaler[..])),
+        );
+    } else {
+        part.kernel.unfuse_grad(d_fused, d_base, d_spline, None);
+    }
+    let (base_at, spline_at, scaler_at, end) = (layer.base, layer.spline(), layer.scaler(), layer.end());
+    scatter_add_columns(d_base, n_out, n_in, 1, part.columns(), &mut grads[base_at..spline_at]);
+    scatter_add_columns(d_spline, n_out, n_in, nb, part.columns(), &mut grads[spline_at..scaler_at]);
+    if layer.scaled {
+        scatter_add_columns(d_scaler, n_out, n_in, 1, part.columns(), &mut grads[scaler_at..end]);
+    }
+}
+
+/// Cuts the first layer's input `x` (`rows × n_in`) into its parts: the
+/// shared columns once per group when every row of each group holds the
+/// same values there, the discrete ones coded when every value is one of
+/// [`DISCRETE_VALUES`].
+pub(super) fn split_inputs(split: &Split, n_in: usize, x: &[f32], rows: usize, inputs: &mut SplitInputs) {
+    if let Some(part) = &split.own {
+        part.gather(x, n_in, 1, &mut inputs.own);
+    }
+    if let Some(part) = &split.shared {
+        let group = split.group;
+        inputs.grouped = rows.is_multiple_of(group)
+            && x.chunks_exact(n_in * group).all(|rows_of_group| {
+                let (first, rest) = rows_of_group.split_at(n_in);
+                rest.chunks_exact(n_in)
+                    .all(|row| part.runs.iter().all(|run| same_bits(&row[run.clone()], &first[run.clone()])))
+            });
+        part.gather(x, n_in, if inputs.grouped { group } else { 1 }, &mut inputs.shared);
+    }
+    if let Some(part) = &split.discrete {
+        part.gather(x, n_in, 1, &mut inputs.discrete);
+        inputs.codes.clear();
+        inputs.codes.extend(inputs.discrete.iter().map(|&v| discrete_code(v)));
+        inputs.coded = inputs.codes.iter().fold(0u8, |any, &code| any | u8::from(code == NOT_CODED)) == 0;
+    }
+}
+
+impl KanNet {
+    /// Cuts the first layer into the part over columns `shared` (computed
+    /// once per group of `group` consecutive rows that agree there: the
+    /// agents of one transition), the part over the `discrete` runs of
+    /// columns (looked up where they hold 0, ½ or 1), and the rest. A cut
+    /// into fewer than two parts leaves the layer whole.
+    pub(crate) fn split_first_layer(
+        &mut self,
+        shared: Range<usize>,
+        discrete: &[Range<usize>],
+        group: usize,
+    ) -> Result<(), LearnerError> {
+        let (config, grid) = (&self.config, &self.first_grid);
+        let first = &self.layers[0];
+        let (n_in, n_out) = (first.n_in, first.n_out);
+        // 0: own, 1: shared, 2: discrete.
+        let mut kind = vec![0u8; n_in];
+        if group >= 2 {
+            for c in shared.filter(|&c| c < n_in) {
+                kind[c] = 1;
+            }
+        }
+        for c in discrete.iter().flat_map(|run| run.clone()) {
+            if c < n_in && kind[c] == 0 {
+                kind[c] = 2;
+            }
+        }
+        let knots = config.n_knots();
+        let part = |which: u8| -> Result<Option<Part>, LearnerError> {
+            let mut runs: Vec<Range<usize>> = Vec::new();
+            for c in (0..n_in).filter(|&c| kind[c] == which) {
+                match runs.last_mut() {
+                    Some(run) if run.end == c => run.end += 1,
+                    _ => runs.push(c..c + 1),
+                }
+            }
+            if runs.is_empty() {
+                return Ok(None);
+            }
+            let rows: Vec<f32> = runs
+                .iter()
+                .flat_map(|run| run.clone())
+                .flat_map(|c| grid[c * knots..(c + 1) * knots].iter().copied())
+                .collect();
+            let width = runs.iter().map(|run| run.len()).sum();
+            Ok(Some(Part { runs, kernel: KanKernel::new(config, width, n_out, &rows)? }))
+        };
+        let split = Split { own: part(0)?, shared: part(1)?, discrete: part(2)?, group };
+        let parts = [split.own.is_some(), split.shared.is_some(), split.discrete.is_some()];
+        self.split = (parts.iter().filter(|&&p| p).count() >= 2).then_some(split);
+        Ok(())
+    }
+
+    /// The first layer at `x` (`rows × in`) with each weight of `fused`
+    /// into the output of the same index (at most two); with `keep`, the
+    /// kernel parts' features stay in `inputs` for [`backward`](Self::backward).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn first_layer(
+        &self,
+        fused: &[&KanFused],
+        x: &[f32],
+        rows: usize,
+        ys: &mut [&mut Vec<f32>],
+        kernel: &mut KanScratch,
+        inputs: &mut SplitInputs,
+        part_out: &mut [Vec<f32>; 2],
+        keep: bool,
+    ) {
+        let (n, first) = (fused.len(), &self.layers[0]);
+        assert!(n <= 2 && ys.len() == n, "one output per weight, at most two");
+        let n_out = first.n_out;
+        for y in ys.iter_mut() {
+            y.clear();
+            y.resize(rows * n_out, 0.0);
+        }
+        let weights = |part: fn(&KanFused) -> &[f32]| -> [&[f32]; 2] {
+            let mut w: [&[f32]; 2] = [&[], &[]];
+            for (w, f) in w.iter_mut().zip(fused) {
+                *w = part(f);
+            }
+            w
+        };
+        let Some(split) = &self.split else {
+            let mut views: [&mut [f32]; 2] = [&mut [], &mut []];
+            for (v, y) in views.iter_mut().zip(ys.iter_mut()) {
+                *v = &mut y[..];
+            }
+            first.kernel.forward_many(x, &weights(|f| &f.layers[0])[..n], &mut views[..n], kernel);
+            return;
+        };
+        split_inputs(split, first.n_in, x, rows, inputs);
+        // The kernels write their part into `part_out`, which is then added
+        // to each row (to each of its group's rows for the shared part).
+        let mut add_part = |part: &Part,
+                            x: &[f32],
+                            part_rows: usize,
+                            w: [&[f32]; 2],
+                            per_row: usize,
+                            kept: Option<&mut KanFeatures>| {
+            let [p0, p1] = &mut *part_out;
+            p0.resize(part_rows * n_out, 0.0);
+            p1.resize(part_rows * n_out, 0.0);
+            let mut views: [&mut [f32]; 2] = [&mut p0[..], &mut p1[..]];
+            match kept {
+                Some(kept) => part.kernel.forward_keep(x, &w[..n], &mut views[..n], kernel, kept),
+                None => part.kernel.forward_many(x, &w[..n], &mut views[..n], kernel),
+            }
+            for (y, out) in ys.iter_mut().zip([&*p0, &*p1]) {
+                for (rows_of_group, out_row) in
+                    y.chunks_exact_mut(per_row * n_out).zip(out.chunks_exact(n_out))
+                {
+                    for row in rows_of_group.chunks_exact_mut(n_out) {
+                        for (v, o) in row.iter_mut().zip(out_row) {
+                            *v += o;
+                        }
+                    }
+                }
+            }
+        };
+        if let Some(part) = &split.own {
+            let kept = keep.then_some(&mut inputs.own_features);
+            add_part(part, &inputs.own, rows, weights(|f| &f.layers[0]), 1, kept);
+        }
+        if let Some(part) = &split.shared {
+            let (part_rows, per_row) =
+                if inputs.grouped { (rows / split.group, split.group) } else { (rows, 1) };
+            let kept = keep.then_some(&mut inputs.shared_features);
+            add_part(part, &inputs.shared, part_rows, weights(|f| &f.shared), per_row, kept);
+        }
+        if let Some(part) = &split.discrete {
+            if !inputs.coded {
+                add_part(part, &inputs.discrete, rows, weights(|f| &f.discrete), 1, None);
+                return;
+            }
+            let (width, padded) = (part.width(), padded_outputs(n_out));
+            let entry = |column: usize, code: u8| (usize::from(code) * width + column) * padded;
+            for (y, fused) in ys.iter_mut().zip(fused) {
+                for (row, codes) in y.chunks_exact_mut(n_out).zip(inputs.codes.chunks_exact(width)) {
+                    add_entries(row, codes, padded, entry, &fused.table);
+                }
+            }
+        }
+    }
+
+    /// The first layer's weight gradients given `buffers.dy` (its output
+    /// gradient) when it is split (the kernel parts from the features the
+    /// training forward kept): the own part from every row, the shared
+    /// part from each group's summed output gradients (its features are the
+    /// same on every row of the group), the discrete part from the output
+    /// gradients summed per value and column.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn split_backward(
+        &self,
+        split: &Split,
+        params: &[f32],
+        fused: &KanFused,
+        rows: usize,
+        inputs: &SplitInputs,
+        grads: &mut [f32],
+        buffers: &mut KanBuffers,
+    ) {
+        let layer = &self.layers[0];
+        let n_out = layer.n_out;
+        let KanBuffers { kernel, dy, dx: dy_shared, d_fused, part_grads, value_grads, .. } = buffers;
+        if let Some(part) = &split.own {
+            d_fused.clear();
+            d_fused.resize(part.kernel.fused_len(), 0.0);
+            part.kernel.backward_kept(&inputs.own_features, &fused.layers[0], dy, d_fused, kernel);
+            unfuse_part(layer, part, params, d_fused, part_grads, grads);
+        }
+        if let Some(part) = &split.shared {
+            dy_shared.clear();
+            if inputs.grouped {
+                for group in dy.chunks_exact(split.group * n_out) {
+                    let at = dy_shared.len();
+                    dy_shared.extend_from_slice(&group[..n_out]);
+                    for row in group.chunks_exact(n_out).skip(1) {
+                        for (d, v) in dy_shared[at..].iter_mut().zip(row) {
+                            *d += v;
+                        }
+                    }
+                }
+            } else {
+                dy_shared.extend_from_slice(&dy[..rows * n_out]);
+            }
+            d_fused.clear();
+            d_fused.resize(part.kernel.fused_len(), 0.0);
+            part.kernel.backward_kept(&inputs.shared_features, &fused.shared, dy_shared, d_fused, kernel);
+            unfuse_part(layer, part, params, d_fused, part_grads, grads);
+        }
+        if let Some(part) = &split.discrete {
+            d_fused.clear();
+            d_fused.resize(part.kernel.fused_len(), 0.0);
+            if inputs.coded {
+                let (width, padded) = (part.width(), padded_outputs(n_out));
+                let [sums, row] = value_grads;
+                sums.clear();
+                sums.resize(DISCRETE_VALUES.len() * width * padded, 0.0);
+                row.clear();
+                row.resize(padded, 0.0);
+                for (dy_row, codes) in dy.chunks_exact(n_out).zip(inputs.codes.chunks_exact(width)) {
+                    row[..n_out].copy_from_slice(dy_row);
+                    for (column, &code) in codes.iter().enumerate() {
+                        let at = (usize::from(code) * width + column) * padded;
+                        for (chunk, d) in sums[at..at + padded].chunks_exact_mut(8).zip(row.chunks_exact(8)) {
+                            let (chunk, d): (&mut [f32; 8], &[f32; 8]) =
+                                match (chunk.try_into(), d.try_into()) {
+                                    (Ok(chunk), Ok(d)) => (chunk, d),
+                                    _ => continue,
+                                };
+                            for k in 0..8 {
+                                chunk[k] += d[k];
+                            }
+                        }
+                    }
+                }
+                for (&value, sums) in DISCRETE_VALUES.iter().zip(sums.chunks_exact(width * padded)) {
+                    // edge_backward wants the sums unpadded; `row` holds them now.
+                    row.clear();
+                    for entry in sums.chunks_exact(padded) {
+                        row.extend_from_slice(&entry[..n_out]);
+                    }
+                    part.kernel.edge_backward(value, row, d_fused, kernel);
+                }
+            } else {
+                part.kernel.backward(&inputs.discrete, &fused.discrete, dy, d_fused, None, kernel);
+            }
+            unfuse_part(layer, part, params, d_fused, part_grads, grads);
+        }
+    }
+}
