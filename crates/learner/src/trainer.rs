@@ -6,15 +6,16 @@
 use std::sync::Arc;
 
 use env_grid::seeding::{Stream, indexed_rng};
-use env_grid::{BatchBuffers, Env, EnvBatch, MeanMetrics, N_ACTIONS, World};
+use env_grid::{Env, MeanMetrics, World};
 use mvpm_policy::LearnerAlgorithm;
-use rand::{Rng, RngCore, SeedableRng};
+use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::LearnerError;
-use crate::acting::{GreedyActor, masked_argmax};
+use crate::acting::GreedyActor;
 use crate::checkpoint::{CheckpointTensors, Network};
+use crate::collector::Collector;
 use crate::config::LearnerConfig;
 use crate::learners::{self, Learner, NetworkShapes, NetworkSizes};
 use crate::policy::LearnedPolicy;
@@ -77,13 +78,10 @@ impl RngState {
     }
 }
 
-/// Everything a checkpoint holds besides tensors and the replay buffer.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TrainerState {
-    /// The learner trained.
-    pub algo: LearnerAlgorithm,
-    /// The run's seed.
-    pub seed: u64,
+/// How far training has come: the trainer's counters, and the same struct
+/// in its checkpoint state, so a checkpoint holds them by construction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Counters {
     /// Environment steps of training so far.
     pub env_steps: u64,
     /// Training episodes so far.
@@ -96,6 +94,19 @@ pub struct TrainerState {
     pub pending_update_steps: u64,
     /// The step count at which the next evaluation is due.
     pub next_eval_at: u64,
+}
+
+/// Everything a checkpoint holds besides tensors and the replay buffer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainerState {
+    /// The learner trained.
+    pub algo: LearnerAlgorithm,
+    /// The run's seed.
+    pub seed: u64,
+    /// The counters, written among the state's own keys (`state.json` reads
+    /// as it did before they were one struct).
+    #[serde(flatten)]
+    pub counters: Counters,
     /// Optimiser steps taken.
     pub adam_steps: u64,
     /// The exploration stream's position.
@@ -117,12 +128,13 @@ pub struct BestEval {
     pub eval_return: f64,
 }
 
-/// Trains one learner on one world.
+/// Trains one learner on one world: collection (the [`Collector`]), the
+/// updates it interleaves (replay draws, TD updates, targets) and the
+/// greedy evaluations, with the counters that say how far it has come.
 pub struct Trainer {
     config: LearnerConfig,
     seed: u64,
-    batch: EnvBatch,
-    buffers: BatchBuffers,
+    collector: Collector,
     eval_env: Env,
     /// The update path (candle's reference or the fast one): the networks,
     /// their targets and the optimiser.
@@ -130,20 +142,8 @@ pub struct Trainer {
     sizes: NetworkSizes,
     replay: ReplayBuffer,
     sample: Sample,
-    exploration_rng: ChaCha8Rng,
     replay_rng: ChaCha8Rng,
-    env_steps: u64,
-    episodes: u64,
-    updates: u64,
-    evaluations: u64,
-    pending_update_steps: u64,
-    next_eval_at: u64,
-    actions: Vec<u8>,
-    slots: Vec<usize>,
-    chosen: Vec<u32>,
-    q: Vec<f32>,
-    /// One transition's rewards as the replay stores them.
-    stored_rewards: Vec<f32>,
+    counters: Counters,
     /// The last update's absolute TD errors, one per sampled transition.
     td_errors: Vec<f32>,
     /// With `train.keep_best`: the best evaluation so far and its online
@@ -158,9 +158,7 @@ impl std::fmt::Debug for Trainer {
         f.debug_struct("Trainer")
             .field("algo", &self.config.algo)
             .field("seed", &self.seed)
-            .field("env_steps", &self.env_steps)
-            .field("episodes", &self.episodes)
-            .field("updates", &self.updates)
+            .field("counters", &self.counters)
             .finish_non_exhaustive()
     }
 }
@@ -175,9 +173,9 @@ impl Trainer {
     ) -> Result<Trainer, LearnerError> {
         config.validate()?;
         let t = &config.train;
-        let batch = EnvBatch::new(Arc::clone(&world), n_agents, t.n_envs)?;
+        let collector = Collector::new(&world, n_agents, t.n_envs, seed)?;
         let eval_env = Env::new(Arc::clone(&world), n_agents)?;
-        let (obs_len, state_len) = (batch.obs_len(), batch.state_len());
+        let (obs_len, state_len) = (collector.batch().obs_len(), collector.batch().state_len());
         let horizon = world.config().horizon as usize;
         let shapes = NetworkShapes::of(eval_env.obs_layout(), obs_len, state_len, n_agents);
         let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
@@ -188,29 +186,24 @@ impl Trainer {
             true => ReplayBuffer::prioritised(shape, t.buffer_transitions, t.n_envs, t.priority_alpha),
             false => ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs),
         };
-        let buffers = batch.buffers();
-        Ok(Trainer {
-            seed,
-            batch,
-            buffers,
-            eval_env,
-            learner,
-            sizes,
-            replay,
-            sample: Sample::default(),
-            exploration_rng: indexed_rng(seed, Stream::Exploration, 0),
-            replay_rng: indexed_rng(seed, Stream::Replay, 0),
+        let counters = Counters {
             env_steps: 0,
             episodes: 0,
             updates: 0,
             evaluations: 0,
             pending_update_steps: 0,
-            next_eval_at: if config.train.eval_interval == 0 { u64::MAX } else { config.train.eval_interval },
-            actions: vec![0; config.train.n_envs * n_agents],
-            slots: Vec::new(),
-            chosen: vec![0; config.train.n_envs * n_agents],
-            q: Vec::new(),
-            stored_rewards: Vec::new(),
+            next_eval_at: if t.eval_interval == 0 { u64::MAX } else { t.eval_interval },
+        };
+        Ok(Trainer {
+            seed,
+            collector,
+            eval_env,
+            learner,
+            sizes,
+            replay,
+            sample: Sample::default(),
+            replay_rng: indexed_rng(seed, Stream::Replay, 0),
+            counters,
             td_errors: Vec::new(),
             best: None,
             stop: None,
@@ -223,24 +216,29 @@ impl Trainer {
         &self.config
     }
 
+    /// How far training has come.
+    pub fn counters(&self) -> Counters {
+        self.counters
+    }
+
     /// Environment steps of training so far.
     pub fn env_steps(&self) -> u64 {
-        self.env_steps
+        self.counters.env_steps
     }
 
     /// Training episodes so far.
     pub fn episodes(&self) -> u64 {
-        self.episodes
+        self.counters.episodes
     }
 
     /// Updates so far.
     pub fn updates(&self) -> u64 {
-        self.updates
+        self.counters.updates
     }
 
     /// Whether the training budget `train.env_steps` is spent.
     pub fn is_done(&self) -> bool {
-        self.env_steps >= self.config.train.env_steps
+        self.counters.env_steps >= self.config.train.env_steps
     }
 
     /// Widths and parameter counts of the networks.
@@ -287,54 +285,22 @@ impl Trainer {
     /// evaluation when one was due (every `train.eval_interval` steps and at
     /// the end of training).
     pub fn train_batch(&mut self) -> Result<Vec<EpisodeRow>, LearnerError> {
-        let n_envs = self.batch.n_envs();
-        let n_agents = self.batch.n_agents();
-        let (obs_len, state_len) = (self.batch.obs_len() * n_agents, self.batch.state_len());
-        let avail_len = n_agents * N_ACTIONS;
-        let seeds: Vec<u64> = (0..n_envs)
-            .map(|k| indexed_rng(self.seed, Stream::Env, 1 + self.episodes + k as u64).next_u64())
-            .collect();
-        self.batch.reset(&seeds, &mut self.buffers)?;
-        self.slots = (0..n_envs).map(|_| self.replay.begin_episode()).collect();
-        self.store_inputs(0, obs_len, state_len, avail_len);
-        let mut returns = vec![0f64; n_envs];
+        let n_envs = self.collector.batch().n_envs() as u64;
+        self.collector.begin(self.seed, self.counters.episodes, &mut self.replay)?;
         let mut stats = StatsMean::default();
         let t = &self.config.train;
         let (update_interval, ready) = (t.update_interval, t.learning_starts.max(t.batch_size));
-        let mut step = 0usize;
         loop {
-            self.check_stop(self.episodes)?;
-            let epsilon = self.config.train.epsilon(self.env_steps);
-            self.choose_actions(epsilon)?;
-            let done = self.batch.step(&self.actions, &mut self.buffers)?;
-            let scale = self.config.train.reward_scale as f32;
-            let own = self.config.train.agent_rewards;
-            for (k, episode_return) in returns.iter_mut().enumerate() {
-                let reward = self.buffers.team_rewards[k];
-                *episode_return += f64::from(reward);
-                let rewards = match own {
-                    true => &self.buffers.agent_rewards[k * n_agents..(k + 1) * n_agents],
-                    false => std::slice::from_ref(&self.buffers.team_rewards[k]),
-                };
-                // Only the TD targets see the scale (1 leaves the bits alone).
-                let stored = &mut self.stored_rewards;
-                stored.clear();
-                stored.extend(rewards.iter().map(|&r| if scale == 1.0 { r } else { r * scale }));
-                self.replay.write_transition(
-                    self.slots[k],
-                    step,
-                    &self.actions[k * n_agents..(k + 1) * n_agents],
-                    stored,
-                );
-            }
-            step += 1;
-            self.store_inputs(step, obs_len, state_len, avail_len);
-            self.env_steps += n_envs as u64;
-            self.pending_update_steps += n_envs as u64;
-            while self.pending_update_steps >= update_interval {
-                self.pending_update_steps -= update_interval;
+            self.check_stop(self.counters.episodes)?;
+            let epsilon = self.config.train.epsilon(self.counters.env_steps);
+            let done =
+                self.collector.step(epsilon, self.learner.as_mut(), &self.config.train, &mut self.replay)?;
+            self.counters.env_steps += n_envs;
+            self.counters.pending_update_steps += n_envs;
+            while self.counters.pending_update_steps >= update_interval {
+                self.counters.pending_update_steps -= update_interval;
                 if self.replay.len() >= ready {
-                    self.check_stop(self.episodes)?;
+                    self.check_stop(self.counters.episodes)?;
                     stats.add(self.update()?);
                 }
             }
@@ -342,13 +308,15 @@ impl Trainer {
                 break;
             }
         }
-        let epsilon = self.config.train.epsilon(self.env_steps);
-        let mut rows: Vec<EpisodeRow> = (0..n_envs)
+        let Counters { env_steps, episodes, .. } = self.counters;
+        let epsilon = self.config.train.epsilon(env_steps);
+        let envs = self.collector.batch().envs();
+        let mut rows: Vec<EpisodeRow> = (0..n_envs as usize)
             .map(|k| EpisodeRow {
-                env_steps: self.env_steps,
-                episode: self.episodes + k as u64,
-                episode_return: returns[k],
-                coverage: self.batch.envs()[k].metrics().coverage_rate,
+                env_steps,
+                episode: episodes + k as u64,
+                episode_return: self.collector.returns()[k],
+                coverage: envs[k].metrics().coverage_rate,
                 loss: stats.mean(|s| s.loss),
                 grad_norm: stats.mean(|s| s.grad_norm),
                 td_error_abs: stats.mean(|s| s.td_error_abs),
@@ -357,67 +325,34 @@ impl Trainer {
                 eval: None,
             })
             .collect();
-        self.episodes += n_envs as u64;
-        let eval_due = self.env_steps >= self.next_eval_at || self.is_done();
+        self.counters.episodes += n_envs;
+        let eval_due = env_steps >= self.counters.next_eval_at || self.is_done();
         if eval_due && self.config.train.eval_episodes > 0 {
-            let eval = self.evaluate(self.episodes - n_envs as u64)?;
+            let eval = self.evaluate(episodes)?;
             if self.config.train.keep_best
                 && self.best.as_ref().is_none_or(|(b, _)| eval.total_reward > b.eval_return)
             {
-                let best = BestEval { env_steps: self.env_steps, eval_return: eval.total_reward };
+                let best = BestEval { env_steps, eval_return: eval.total_reward };
                 self.best = Some((best, self.learner.export()?.network_as(Network::Online, Network::Best)));
             }
             if let Some(last) = rows.last_mut() {
                 last.eval = Some(eval);
             }
-            while self.next_eval_at <= self.env_steps {
-                self.next_eval_at = self.next_eval_at.saturating_add(self.config.train.eval_interval.max(1));
+            while self.counters.next_eval_at <= env_steps {
+                self.counters.next_eval_at =
+                    self.counters.next_eval_at.saturating_add(self.config.train.eval_interval.max(1));
             }
         }
         Ok(rows)
     }
 
-    fn store_inputs(&mut self, t: usize, obs_len: usize, state_len: usize, avail_len: usize) {
-        for (k, &slot) in self.slots.iter().enumerate() {
-            self.replay.write_step_inputs(
-                slot,
-                t,
-                &self.buffers.obs[k * obs_len..(k + 1) * obs_len],
-                &self.buffers.state[k * state_len..(k + 1) * state_len],
-                &self.buffers.avail[k * avail_len..(k + 1) * avail_len],
-            );
-        }
-    }
-
-    /// ε-greedy over each agent's available actions, all agents of all
-    /// environments in one forward.
-    fn choose_actions(&mut self, epsilon: f64) -> Result<(), LearnerError> {
-        let rows = self.actions.len();
-        if epsilon < 1.0 {
-            self.learner.q_values(&self.buffers.obs, rows, &mut self.q)?;
-            masked_argmax(&self.q, &self.buffers.avail, &mut self.chosen);
-        }
-        for row in 0..rows {
-            let avail = &self.buffers.avail[row * N_ACTIONS..(row + 1) * N_ACTIONS];
-            let explore = self.exploration_rng.random::<f64>() < epsilon;
-            self.actions[row] = if explore {
-                let n = avail.iter().filter(|&&a| a != 0).count();
-                let pick = self.exploration_rng.random_range(0..n.max(1));
-                avail.iter().enumerate().filter(|(_, a)| **a != 0).nth(pick).map_or(0, |(i, _)| i as u8)
-            } else {
-                self.chosen[row] as u8
-            };
-        }
-        Ok(())
-    }
-
     /// One TD update on a replay batch; returns its statistics.
     pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
         let t = &self.config.train;
-        let beta = t.priority_beta_at(self.env_steps);
+        let beta = t.priority_beta_at(self.counters.env_steps);
         self.replay.sample(t.batch_size, t.returns(), beta, &mut self.replay_rng, &mut self.sample);
-        let lr = t.lr_at(self.env_steps);
-        let (update, env_steps) = (self.updates + 1, self.env_steps);
+        let lr = t.lr_at(self.counters.env_steps);
+        let (update, env_steps) = (self.counters.updates + 1, self.counters.env_steps);
         let stats =
             self.learner.update(&self.sample, t, lr, &mut self.td_errors).map_err(|err| match err {
                 LearnerError::Diverged { what, value, .. } => {
@@ -426,10 +361,10 @@ impl Trainer {
                 other => other,
             })?;
         self.replay.update_priorities(&self.sample.indices, &self.td_errors);
-        self.updates += 1;
+        self.counters.updates += 1;
         if t.target_tau < 1.0 {
             self.learner.soft_update_target(t.target_tau)?;
-        } else if self.updates.is_multiple_of(t.target_update_interval) {
+        } else if self.counters.updates.is_multiple_of(t.target_update_interval) {
             self.update_target()?;
         }
         Ok(stats)
@@ -465,13 +400,17 @@ impl Trainer {
             }
             episodes.push(self.eval_env.metrics());
         }
-        self.evaluations += 1;
+        self.counters.evaluations += 1;
         Ok(MeanMetrics::of(&episodes))
     }
 
     /// The current greedy policy, detached from training.
     pub fn policy(&self) -> Result<LearnedPolicy, LearnerError> {
-        LearnedPolicy::from_checkpoint(&self.config, self.batch.obs_len(), &self.checkpoint_tensors()?)
+        LearnedPolicy::from_checkpoint(
+            &self.config,
+            self.collector.batch().obs_len(),
+            &self.checkpoint_tensors()?,
+        )
     }
 
     /// Networks, targets and optimiser moments (and with `train.keep_best`
@@ -495,14 +434,9 @@ impl Trainer {
         TrainerState {
             algo: self.config.algo,
             seed: self.seed,
-            env_steps: self.env_steps,
-            episodes: self.episodes,
-            updates: self.updates,
-            evaluations: self.evaluations,
-            pending_update_steps: self.pending_update_steps,
-            next_eval_at: self.next_eval_at,
+            counters: self.counters,
             adam_steps: self.learner.adam_steps(),
-            exploration_rng: RngState::of(&self.exploration_rng),
+            exploration_rng: RngState::of(self.collector.exploration_rng()),
             replay_rng: RngState::of(&self.replay_rng),
             best_eval: self.best_eval(),
         }
@@ -535,13 +469,8 @@ impl Trainer {
             None => None,
         };
         self.replay.read_from(replay)?;
-        self.env_steps = state.env_steps;
-        self.episodes = state.episodes;
-        self.updates = state.updates;
-        self.evaluations = state.evaluations;
-        self.pending_update_steps = state.pending_update_steps;
-        self.next_eval_at = state.next_eval_at;
-        self.exploration_rng = state.exploration_rng.restore()?;
+        self.counters = state.counters;
+        self.collector.set_exploration_rng(state.exploration_rng.restore()?);
         self.replay_rng = state.replay_rng.restore()?;
         Ok(())
     }
@@ -559,10 +488,10 @@ impl Trainer {
     pub(crate) fn both_paths(&mut self, seed: u64) -> Result<learners::PathComparison, LearnerError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let t = &self.config.train;
-        let beta = t.priority_beta_at(self.env_steps);
+        let beta = t.priority_beta_at(self.counters.env_steps);
         self.replay.sample(t.batch_size, t.returns(), beta, &mut rng, &mut self.sample);
-        let (obs_len, state_len, n_agents) =
-            (self.batch.obs_len(), self.batch.state_len(), self.batch.n_agents());
+        let batch = self.collector.batch();
+        let (obs_len, state_len, n_agents) = (batch.obs_len(), batch.state_len(), batch.n_agents());
         let shapes = NetworkShapes::of(self.eval_env.obs_layout(), obs_len, state_len, n_agents);
         // A reference learner holding the trainer's networks, whichever path it is on.
         let mut reference = learners::ReferenceLearner::new(&self.config, shapes, &mut rng)?;

@@ -102,6 +102,14 @@ fn assert_resume_reproduces(config: &LearnerConfig, what: &str) {
 
     let mut second = Trainer::new(config.clone(), world(), 2, 9).unwrap();
     second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
+    // The counters are one struct, the trainer's and its checkpoint's alike,
+    // and `state.json` holds them among its own keys, as it always did.
+    assert_eq!(second.counters(), state.counters, "{what}");
+    let json = serde_json::to_value(&state).unwrap();
+    assert!(
+        json.get("counters").is_none() && json["env_steps"] == state.counters.env_steps,
+        "{what}: {json}"
+    );
     while !second.is_done() {
         resumed_rows.extend(second.train_batch().unwrap());
     }

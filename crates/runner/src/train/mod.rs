@@ -254,7 +254,7 @@ pub fn finished(dir: &Path, budget: u64) -> Result<()> {
     };
     verify(&newest)?;
     let state = read_state(&newest)?;
-    let steps = state.trainer.env_steps;
+    let steps = state.trainer.counters.env_steps;
     if steps < budget {
         bail!("its last checkpoint holds {steps} of the {budget} environment steps");
     }
