@@ -38,6 +38,7 @@ mod env;
 mod error;
 mod grid;
 mod intruder;
+pub mod mapgen;
 mod metrics;
 pub mod observation;
 pub mod seeding;
@@ -50,6 +51,8 @@ pub use config::{EnvConfig, MAX_RADIUS, StateConfig};
 pub use env::{Env, SpawnEvent, StepEvents, StepOutcome};
 pub use error::{EnvError, MapError};
 pub use grid::{Grid, MAX_CELLS};
+pub use mapgen::{MapFamily, MapSpec};
+
 pub use intruder::{Intruder, IntruderConfig, IntruderModel, IntruderSpawn, IntruderSupport, SpawnInView};
 pub use metrics::{EpisodeMetrics, MeanMetrics};
 pub use observation::{ObsConfig, ObsLayout};

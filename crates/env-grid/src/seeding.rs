@@ -27,6 +27,8 @@ pub enum Stream {
     WeightInit = 5,
     /// Seeds of evaluation episodes.
     Evaluation = 6,
+    /// Generated maps (`mapgen`).
+    MapGen = 7,
 }
 
 /// The stream `stream` of `seed`.

@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 use crate::bench::{BenchEnvArgs, BenchUpdateArgs};
 use crate::eval::EvalArgs;
 use crate::experiment::{ExperimentArgs, ReportArgs};
+use crate::maps::MapsCommand;
 use crate::render::RenderArgs;
 use crate::rollout::RolloutArgs;
 use crate::train::TrainArgs;
@@ -38,6 +39,9 @@ pub enum Command {
     /// Measure throughput.
     #[command(subcommand)]
     Bench(BenchCommand),
+    /// Make maps: draw one from a family (rooms, caves, maze, random, warehouse, open).
+    #[command(subcommand)]
+    Maps(MapsCommand),
 }
 
 #[allow(missing_docs)]

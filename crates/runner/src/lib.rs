@@ -33,6 +33,7 @@ mod eval;
 mod experiment;
 mod files;
 pub mod layout;
+mod maps;
 mod memory;
 mod plots;
 mod policies;
@@ -64,6 +65,7 @@ pub fn run(command: Command) -> anyhow::Result<()> {
         Command::Report(args) => experiment::report(&args),
         Command::Bench(BenchCommand::Env(args)) => bench::run_env(&args),
         Command::Bench(BenchCommand::Update(args)) => bench::run_update(&args),
+        Command::Maps(command) => maps::run(&command),
     }
 }
 
