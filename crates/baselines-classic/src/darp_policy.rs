@@ -298,7 +298,9 @@ fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan
             division.assignment.iter().map(|a| a.map(|k| darp_agents[k])).collect();
         DarpOutcome { assignment, ..division }
     };
-    // A plan is as good as its slowest agent: the walk to its route plus one lap.
+    // A plan is as good as its slowest agent: the walk to its route plus the
+    // steps until it has seen all of it (one lap of a cycle; one pass along
+    // a piece of a shared tour, which it then walks back).
     let from_agents: Vec<Vec<u32>> = env.agent_cells().iter().map(|&c| distances(grid, c)).collect();
     let consider = |outcome: DarpOutcome, best: &mut Option<(usize, Candidate)>| {
         let candidate = routes_of(env, &mega, &tiling, outcome);
@@ -306,9 +308,14 @@ fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan
             .routes
             .iter()
             .zip(&from_agents)
-            .map(|(route, dist)| {
-                let approach = route.iter().map(|&c| dist[c as usize]).min().unwrap_or(0);
-                approach as usize + route.len()
+            .zip(&candidate.entries)
+            .map(|((route, dist), entry)| {
+                let approach = match entry {
+                    Some(entry) => dist[*entry as usize],
+                    None => route.iter().map(|&c| dist[c as usize]).min().unwrap_or(0),
+                };
+                let pass = if entry.is_some() { route.len() / 2 + 1 } else { route.len() };
+                approach as usize + pass
             })
             .max()
             .unwrap_or(0);
@@ -335,6 +342,22 @@ fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan
                 consider(DarpOutcome { assignment, ..grown }, &mut best);
             }
         }
+    }
+    // Where no division lets every agent finish its approach and one lap
+    // within the episode (groups too few for the team on mazes, random
+    // obstacles or shelf rows, so most cells hang off one agent's detours),
+    // the team shares the seeing tour instead, each agent a piece of it,
+    // when that finishes first. Divisions that fit the horizon are kept as
+    // they were.
+    let horizon = env.world().config().horizon as usize;
+    if best.as_ref().is_some_and(|(slowest, _)| *slowest > horizon) {
+        let none = DarpOutcome {
+            assignment: vec![None; mega.usable.len()],
+            iterations: 0,
+            threshold: 0,
+            converged: false,
+        };
+        consider(none, &mut best);
     }
     let Some((_, Candidate { outcome, regions, cycles, routes, entries })) = best else {
         unreachable!("at least one division is tried")
