@@ -346,18 +346,26 @@ fn plan(env: &Env, params: &DarpParams, scale: DarpScale, seed: u64) -> DarpPlan
     // Where no division lets every agent finish its approach and one lap
     // within the episode (groups too few for the team on mazes, random
     // obstacles or shelf rows, so most cells hang off one agent's detours),
-    // the team shares the seeing tour instead, each agent a piece of it,
-    // when that finishes first. Divisions that fit the horizon are kept as
-    // they were.
+    // the team shares the seeing tour instead, each agent a piece of it: when
+    // that finishes within the horizon, or else sees more of the map by its
+    // end. Divisions that fit the horizon are kept as they were, and so is
+    // SPEC §10's cell-scale planner, which divides whatever it takes.
     let horizon = env.world().config().horizon as usize;
-    if best.as_ref().is_some_and(|(slowest, _)| *slowest > horizon) {
+    if scale == DarpScale::Footprint && best.as_ref().is_some_and(|(slowest, _)| *slowest > horizon) {
         let none = DarpOutcome {
             assignment: vec![None; mega.usable.len()],
             iterations: 0,
             threshold: 0,
             converged: false,
         };
-        consider(none, &mut best);
+        let mut shared = None;
+        consider(none, &mut shared);
+        if let (Some((slowest, candidate)), Some((_, division))) = (shared, &best) {
+            let seen = |c: &Candidate| seen_within(env, &c.routes, &c.entries, &from_agents, horizon);
+            if slowest <= horizon || seen(&candidate) > seen(division) {
+                best = Some((slowest, candidate));
+            }
+        }
     }
     let Some((_, Candidate { outcome, regions, cycles, routes, entries })) = best else {
         unreachable!("at least one division is tried")
@@ -408,6 +416,38 @@ fn nearest_owners(
         }
     }
     owner
+}
+
+/// The free cells a team sees within `horizon` steps walking `routes` as
+/// the policy does: each agent to its entry (or its route's nearest cell),
+/// then along the route for the steps that remain.
+fn seen_within(
+    env: &Env,
+    routes: &[Vec<u32>],
+    entries: &[Option<u32>],
+    from: &[Vec<u32>],
+    horizon: usize,
+) -> usize {
+    let world = env.world();
+    let grid = world.grid();
+    let mut seen = vec![false; grid.n_cells()];
+    for ((route, entry), dist) in routes.iter().zip(entries).zip(from) {
+        if route.is_empty() {
+            continue;
+        }
+        let start = match entry {
+            Some(e) => route.iter().position(|c| c == e).unwrap_or(0),
+            None => (0..route.len()).min_by_key(|&p| dist[route[p] as usize]).unwrap_or(0),
+        };
+        let approach = dist[route[start] as usize] as usize;
+        for k in 0..horizon.saturating_sub(approach).min(route.len()) {
+            let (row, col) = grid.position(route[(start + k) % route.len()]);
+            for (r, c) in world.footprint(row, col) {
+                seen[r * grid.width() + c] = true;
+            }
+        }
+    }
+    grid.free_cells().iter().filter(|&&c| seen[c as usize]).count()
 }
 
 /// A division with its regions, cycles and routes (detours added).
