@@ -35,6 +35,12 @@ pub enum MapError {
     Disconnected { origin: String, line: usize, column: usize, sizes: Vec<usize>, size: usize },
     #[error("{origin}: map of {height}x{width} cells is too large (at most {max} cells)")]
     TooLarge { origin: String, height: usize, width: usize, max: usize },
+    #[error("{origin}:{line}:1: MovingAI header: {message}")]
+    Header { origin: String, line: usize, message: String },
+    #[error(
+        "{origin}:{line}:{column}: unknown character {found:?} in a MovingAI map (expected '.', 'G' or 'S' free, '@', 'O', 'T' or 'W' obstacle)"
+    )]
+    UnknownMovingAi { origin: String, line: usize, column: usize, found: char },
 }
 
 /// An environment that cannot be built or stepped.

@@ -39,75 +39,27 @@ impl Grid {
         }
     }
 
-    /// Parses the map text format: one line per row, `.` free, `#` obstacle,
-    /// `S` preferred start cell (free). Lines starting with `;` are comments,
-    /// blank lines before the first row and after the last are skipped (a
-    /// blank line between rows is an error), trailing whitespace is ignored.
+    /// Parses a map: section 1's text format (one line per row, `.` free,
+    /// `#` obstacle, `S` preferred start cell; lines starting with `;` are
+    /// comments, blank lines before the first row and after the last are
+    /// skipped, a blank line between rows is an error, trailing whitespace
+    /// is ignored), or a MovingAI benchmark map (SPEC §15: a `type` line,
+    /// `height H`, `width W`, `map`, then H rows; `.` `G` `S` free, where a
+    /// MovingAI `S` is swamp, not a start cell; `@` `O` `T` `W` obstacle).
     /// `origin` (a file name) prefixes every error message.
     pub fn parse(text: &str, origin: &str) -> Result<Grid, MapError> {
-        let origin = origin.to_string();
-        let mut obstacle = Vec::new();
-        let mut start_cells = Vec::new();
-        let mut row_lines = Vec::new();
-        let mut width = 0;
-        let mut last_line = 0;
-        let mut blank_after_row = None;
-        for (line_idx, raw) in text.lines().enumerate() {
-            let line = line_idx + 1;
-            last_line = line;
-            let row = raw.trim_end();
-            if row.starts_with(';') {
-                continue;
-            }
-            if row.is_empty() {
-                if !row_lines.is_empty() && blank_after_row.is_none() {
-                    blank_after_row = Some(line);
-                }
-                continue;
-            }
-            if let Some(blank) = blank_after_row {
-                return Err(MapError::BlankLine { origin, line: blank });
-            }
-            let row_idx = row_lines.len();
-            let mut n_cells = 0;
-            for (col, ch) in row.chars().enumerate() {
-                let blocked = match ch {
-                    '.' => false,
-                    '#' => true,
-                    'S' => {
-                        start_cells.push((row_idx, col));
-                        false
-                    }
-                    found => {
-                        return Err(MapError::UnknownChar { origin, line, column: col + 1, found });
-                    }
-                };
-                obstacle.push(blocked);
-                n_cells += 1;
-            }
-            if row_idx == 0 {
-                width = n_cells;
-            } else if n_cells != width {
-                return Err(MapError::RaggedRow {
-                    origin,
-                    line,
-                    column: n_cells.min(width) + 1,
-                    found: n_cells,
-                    expected: width,
-                    first_line: row_lines[0],
-                });
-            }
-            row_lines.push(line);
-            if obstacle.len() > MAX_CELLS {
-                return Err(MapError::TooLarge { origin, height: row_lines.len(), width, max: MAX_CELLS });
-            }
-        }
-        if row_lines.is_empty() {
-            return Err(MapError::Empty { origin, line: last_line.max(1) });
-        }
-        let height = row_lines.len();
-        let start_cells = start_cells.iter().map(|&(r, c)| (r * width + c) as u32).collect();
-        Grid::build(height, width, obstacle, start_cells, &origin, |row| row_lines[row])
+        let read = read(text, origin)?;
+        read.build(origin)
+    }
+
+    /// [`Grid::parse`], keeping the largest 4-connected component of the
+    /// free cells (the first in reading order among equals) where the map
+    /// has several, the rest turned into obstacles: for a MovingAI map
+    /// whose small islands a team could never reach.
+    pub fn parse_largest_component(text: &str, origin: &str) -> Result<Grid, MapError> {
+        let mut read = read(text, origin)?;
+        keep_largest_component(read.height, read.width, &mut read.obstacle);
+        read.build(origin)
     }
 
     /// A grid from an obstacle mask (row-major, `height * width` long) and
@@ -284,6 +236,215 @@ impl Grid {
     }
 }
 
+fn read_section_1(text: &str, origin: &str) -> Result<Read, MapError> {
+    let origin = origin.to_string();
+    let mut obstacle = Vec::new();
+    let mut start_cells = Vec::new();
+    let mut row_lines = Vec::new();
+    let mut width = 0;
+    let mut last_line = 0;
+    let mut blank_after_row = None;
+    for (line_idx, raw) in text.lines().enumerate() {
+        let line = line_idx + 1;
+        last_line = line;
+        let row = raw.trim_end();
+        if row.starts_with(';') {
+            continue;
+        }
+        if row.is_empty() {
+            if !row_lines.is_empty() && blank_after_row.is_none() {
+                blank_after_row = Some(line);
+            }
+            continue;
+        }
+        if let Some(blank) = blank_after_row {
+            return Err(MapError::BlankLine { origin, line: blank });
+        }
+        let row_idx = row_lines.len();
+        let mut n_cells = 0;
+        for (col, ch) in row.chars().enumerate() {
+            let blocked = match ch {
+                '.' => false,
+                '#' => true,
+                'S' => {
+                    start_cells.push((row_idx, col));
+                    false
+                }
+                found => {
+                    return Err(MapError::UnknownChar { origin, line, column: col + 1, found });
+                }
+            };
+            obstacle.push(blocked);
+            n_cells += 1;
+        }
+        if row_idx == 0 {
+            width = n_cells;
+        } else if n_cells != width {
+            return Err(MapError::RaggedRow {
+                origin,
+                line,
+                column: n_cells.min(width) + 1,
+                found: n_cells,
+                expected: width,
+                first_line: row_lines[0],
+            });
+        }
+        row_lines.push(line);
+        if obstacle.len() > MAX_CELLS {
+            return Err(MapError::TooLarge { origin, height: row_lines.len(), width, max: MAX_CELLS });
+        }
+    }
+    if row_lines.is_empty() {
+        return Err(MapError::Empty { origin, line: last_line.max(1) });
+    }
+    let height = row_lines.len();
+    let start_cells = start_cells.iter().map(|&(r, c)| (r * width + c) as u32).collect();
+    Ok(Read { height, width, obstacle, start_cells, row_lines })
+}
+
+/// A map read, before it is checked: its cells, start cells and the line
+/// each row came from (for messages).
+struct Read {
+    height: usize,
+    width: usize,
+    obstacle: Vec<bool>,
+    start_cells: Vec<u32>,
+    row_lines: Vec<usize>,
+}
+
+impl Read {
+    fn build(self, origin: &str) -> Result<Grid, MapError> {
+        let Read { height, width, obstacle, start_cells, row_lines } = self;
+        Grid::build(height, width, obstacle, start_cells, origin, |row| row_lines[row])
+    }
+}
+
+/// Either format, told apart by a MovingAI map's first line (`type ...`).
+fn read(text: &str, origin: &str) -> Result<Read, MapError> {
+    match text.lines().find(|l| !l.trim().is_empty()) {
+        Some(first) if first.trim_start().starts_with("type ") || first.trim() == "type" => {
+            read_movingai(text, origin)
+        }
+        _ => read_section_1(text, origin),
+    }
+}
+
+/// A MovingAI map: `type`, `height H`, `width W` and `map` lines, then H
+/// rows of W cells.
+fn read_movingai(text: &str, origin: &str) -> Result<Read, MapError> {
+    let header = |line: usize, message: String| MapError::Header { origin: origin.into(), line, message };
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
+    let (mut height, mut width) = (None, None);
+    let mut last = 0;
+    loop {
+        let Some((line, raw)) = lines.next() else {
+            return Err(header(last.max(1), "no `map` line: the MovingAI header ends with `map`".into()));
+        };
+        last = line;
+        let mut words = raw.split_whitespace();
+        match (words.next(), words.next(), words.next()) {
+            (Some("type"), Some(_), None) => {}
+            (Some(key @ ("height" | "width")), Some(value), None) => {
+                let n = value.parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| {
+                    header(line, format!("`{key} {value}`: a positive number of cells is expected"))
+                })?;
+                if key == "height" { height = Some(n) } else { width = Some(n) }
+            }
+            (Some("map"), None, None) => break,
+            (None, _, _) => {}
+            _ => {
+                return Err(header(
+                    line,
+                    format!("`{raw}` is no MovingAI header line (type, height, width, map)"),
+                ));
+            }
+        }
+    }
+    let (Some(height), Some(width)) = (height, width) else {
+        return Err(header(last, "the header gives no `height` or no `width`".into()));
+    };
+    if height.saturating_mul(width) > MAX_CELLS {
+        return Err(MapError::TooLarge { origin: origin.into(), height, width, max: MAX_CELLS });
+    }
+    let mut obstacle = Vec::with_capacity(height * width);
+    let mut row_lines = Vec::with_capacity(height);
+    for (line, row) in lines.by_ref() {
+        if row_lines.len() == height {
+            if row.is_empty() {
+                continue;
+            }
+            return Err(header(line, format!("more rows than the header's height {height}")));
+        }
+        let mut n = 0;
+        for (col, ch) in row.chars().enumerate() {
+            obstacle.push(match ch {
+                '.' | 'G' | 'S' => false,
+                '@' | 'O' | 'T' | 'W' => true,
+                found => {
+                    return Err(MapError::UnknownMovingAi {
+                        origin: origin.into(),
+                        line,
+                        column: col + 1,
+                        found,
+                    });
+                }
+            });
+            n += 1;
+        }
+        if n != width {
+            return Err(MapError::RaggedRow {
+                origin: origin.into(),
+                line,
+                column: n.min(width) + 1,
+                found: n,
+                expected: width,
+                first_line: row_lines.first().copied().unwrap_or(line),
+            });
+        }
+        row_lines.push(line);
+    }
+    if row_lines.len() < height {
+        return Err(header(
+            last.max(row_lines.last().copied().unwrap_or(last)),
+            format!("{} rows, but the header's height is {height}", row_lines.len()),
+        ));
+    }
+    Ok(Read { height, width, obstacle, start_cells: Vec::new(), row_lines })
+}
+
+/// Keeps the largest 4-connected component of the free cells (the first in
+/// reading order among equals), turning the rest into obstacles; false
+/// when no cell is free.
+pub(crate) fn keep_largest_component(h: usize, w: usize, obstacle: &mut [bool]) -> bool {
+    let found = components(h, w, obstacle);
+    let Some(&(keep, _)) = found.iter().max_by_key(|&&(first, size)| (size, std::cmp::Reverse(first))) else {
+        return false;
+    };
+    // Flood the kept component from its first cell; everything else is blocked.
+    let mut kept = vec![false; h * w];
+    let mut stack = vec![keep as usize];
+    kept[keep as usize] = true;
+    while let Some(cell) = stack.pop() {
+        let (r, c) = (cell / w, cell % w);
+        let next = [
+            (r > 0).then(|| cell - w),
+            (r + 1 < h).then(|| cell + w),
+            (c > 0).then(|| cell - 1),
+            (c + 1 < w).then(|| cell + 1),
+        ];
+        for n in next.into_iter().flatten() {
+            if !obstacle[n] && !kept[n] {
+                kept[n] = true;
+                stack.push(n);
+            }
+        }
+    }
+    for (cell, blocked) in obstacle.iter_mut().enumerate() {
+        *blocked |= !kept[cell];
+    }
+    true
+}
+
 /// The 4-connected components of the free cells, each as (first cell in
 /// reading order, size), in order of first cell.
 fn components(height: usize, width: usize, obstacle: &[bool]) -> Vec<(u32, usize)> {
@@ -327,6 +488,38 @@ fn components(height: usize, width: usize, obstacle: &[bool]) -> Vec<(u32, usize
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn movingai_maps_load_with_their_characters() {
+        let text = "type octile\nheight 4\nwidth 4\nmap\n....\n.G@S\n.TW.\n.O..\n";
+        let grid = Grid::parse(text, "arena.map").unwrap();
+        assert_eq!((grid.height(), grid.width(), grid.n_free()), (4, 4, 12));
+        // A MovingAI `S` is swamp: free, and no start cell.
+        assert!(grid.is_free(1, 3) && grid.start_cells().is_empty());
+        assert!(!grid.is_free(1, 2) && !grid.is_free(2, 1) && !grid.is_free(2, 2) && !grid.is_free(3, 1));
+        let err = |text: &str| Grid::parse(text, "m.map").unwrap_err().to_string();
+        assert!(
+            err("type octile\nheight 2\nwidth 2\nmap\n..\n.#\n")
+                .contains("m.map:6:2: unknown character '#' in a MovingAI map")
+        );
+        assert!(err("type octile\nheight 2\nwidth 3\nmap\n..\n...\n").contains("m.map:5:3: row has 2 cells"));
+        assert!(
+            err("type octile\nheight 3\nwidth 2\nmap\n..\n..\n")
+                .contains("2 rows, but the header's height is 3")
+        );
+        assert!(
+            err("type octile\nheight x\nwidth 2\nmap\n").contains("m.map:2:1: MovingAI header: `height x`")
+        );
+        assert!(err("type octile\nwidth 2\nmap\n..\n").contains("no `height` or no `width`"));
+        // Not 4-connected: refused as section 1's maps are, or cut to the largest part.
+        let split = "type octile\nheight 2\nwidth 5\nmap\n..@..\n.@@@.\n";
+        assert!(err(split).contains("free cells are not 4-connected"));
+        let kept =
+            Grid::parse_largest_component("type octile\nheight 2\nwidth 5\nmap\n..@.G\n.@@@.\n", "m.map")
+                .unwrap();
+        assert_eq!(kept.n_free(), 3);
+        assert!(kept.is_free(0, 0) && !kept.is_free(0, 4), "the larger (first among equals) part stays");
+    }
 
     #[test]
     fn parses_comments_starts_and_trailing_space() {

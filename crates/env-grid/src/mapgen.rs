@@ -32,6 +32,7 @@ use rand::{Rng, RngCore};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::grid::keep_largest_component;
 use crate::seeding::{Stream, indexed_rng};
 use crate::{EnvError, Grid};
 
@@ -403,57 +404,6 @@ fn warehouse(h: usize, w: usize, aisle: usize) -> Vec<bool> {
         }
     }
     obstacle
-}
-
-/// Keeps the largest 4-connected component of the free cells (the first in
-/// reading order among equals), turning the rest into obstacles; false when
-/// no cell is free.
-fn keep_largest_component(h: usize, w: usize, obstacle: &mut [bool]) -> bool {
-    let mut label = vec![u32::MAX; h * w];
-    let mut sizes: Vec<usize> = Vec::new();
-    let mut queue = Vec::new();
-    for start in 0..h * w {
-        if obstacle[start] || label[start] != u32::MAX {
-            continue;
-        }
-        let id = sizes.len() as u32;
-        label[start] = id;
-        queue.clear();
-        queue.push(start);
-        let mut size = 0;
-        while let Some(cell) = queue.pop() {
-            size += 1;
-            let (r, c) = (cell / w, cell % w);
-            let mut visit = |n: usize| {
-                if !obstacle[n] && label[n] == u32::MAX {
-                    label[n] = id;
-                    queue.push(n);
-                }
-            };
-            if r > 0 {
-                visit(cell - w);
-            }
-            if r + 1 < h {
-                visit(cell + w);
-            }
-            if c > 0 {
-                visit(cell - 1);
-            }
-            if c + 1 < w {
-                visit(cell + 1);
-            }
-        }
-        sizes.push(size);
-    }
-    let Some(best) = (0..sizes.len()).max_by_key(|&k| (sizes[k], std::cmp::Reverse(k))) else {
-        return false;
-    };
-    for (cell, blocked) in obstacle.iter_mut().enumerate() {
-        if label[cell] != best as u32 {
-            *blocked = true;
-        }
-    }
-    true
 }
 
 #[cfg(test)]

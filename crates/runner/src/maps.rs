@@ -1,5 +1,5 @@
 //! `mvpm maps`: maps drawn from a family (SPEC §15), written in section 1's
-//! format, and MovingAI maps cut to their largest component.
+//! format, and maps (MovingAI's among them) cut to their largest component.
 
 use std::path::PathBuf;
 
@@ -14,6 +14,19 @@ use crate::files::write_atomic;
 pub enum MapsCommand {
     /// Write a map drawn from a family: the same arguments give the same bytes.
     Generate(GenerateArgs),
+    /// Write a map (section 1's format or a MovingAI `.map`) with only its
+    /// largest 4-connected part free, in section 1's format.
+    LargestComponent(LargestArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct LargestArgs {
+    /// The map file to read.
+    #[arg(long, value_name = "PATH")]
+    pub map: PathBuf,
+    /// The map file to write.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -36,6 +49,9 @@ pub struct GenerateArgs {
     /// The map file to write.
     #[arg(long, value_name = "FILE")]
     pub out: PathBuf,
+    /// Also draw the map into this PNG (obstacles dark, free cells light).
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
 }
 
 /// `WxH` as (width, height).
@@ -65,7 +81,32 @@ pub fn run(command: &MapsCommand) -> Result<()> {
                 corridor,
             };
             let text = spec.text().with_context(|| format!("--family {}", args.family))?;
-            write_atomic(&args.out, text.as_bytes())
+            write_atomic(&args.out, text.as_bytes())?;
+            if let Some(png) = &args.png {
+                let grid = spec.generate()?;
+                let title = format!(
+                    "{} {width}x{height}, seed {} ({} free cells)",
+                    args.family,
+                    args.seed,
+                    grid.n_free()
+                );
+                crate::plots::trajectories(png, &grid, &[], &title)?;
+            }
+            Ok(())
+        }
+        MapsCommand::LargestComponent(args) => {
+            let bytes = crate::files::read_bounded(&args.map, crate::files::MAX_MAP_BYTES, "map file ")?;
+            let text =
+                String::from_utf8_lossy(bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(&bytes)).into_owned();
+            let origin = args.map.display().to_string();
+            let grid = env_grid::Grid::parse_largest_component(&text, &origin)?;
+            let out = format!(
+                "; the largest 4-connected part of {origin} (mvpm maps largest-component)\n; {} free cells of {}\n{}",
+                grid.n_free(),
+                grid.n_cells(),
+                grid.to_text()
+            );
+            write_atomic(&args.out, out.as_bytes())
         }
     }
 }

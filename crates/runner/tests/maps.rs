@@ -1,0 +1,64 @@
+//! `mvpm maps`: generated maps load wherever a map does and repeat byte
+//! for byte; MovingAI maps load, and keep their largest part on request.
+
+mod support;
+
+use std::fs;
+
+use support::*;
+
+#[test]
+fn generated_maps_repeat_and_load() {
+    let dir = tempfile::tempdir().unwrap();
+    for family in ["rooms", "caves", "maze", "random", "warehouse", "open"] {
+        let out = |name: &str| dir.path().join(format!("{family}-{name}.txt")).to_str().unwrap().to_string();
+        let generate = |seed: &str, path: &str| {
+            succeeds(&[
+                "maps", "generate", "--family", family, "--size", "37x23", "--seed", seed, "--out", path,
+            ]);
+            fs::read(path).unwrap()
+        };
+        let (a, b, other) = (generate("5", &out("a")), generate("5", &out("b")), generate("6", &out("c")));
+        assert_eq!(a, b, "{family}: the same arguments, the same bytes");
+        if family != "open" && family != "warehouse" {
+            assert_ne!(a, other, "{family}: another seed, another map");
+        }
+        let trace =
+            stdout_of(&["rollout", "--map", &out("a"), "--agents", "3", "--seed", "1", "--steps", "5"]);
+        assert!(trace.starts_with("{\"event\":\"reset\",\"height\":23,\"width\":37"), "{family}: {trace}");
+    }
+    let path = dir.path().join("x.txt");
+    let p = path.to_str().unwrap();
+    let bad: [(&[&str], &str); 4] = [
+        (&["--family", "mall", "--size", "20x20", "--seed", "1"], "mall"),
+        (&["--family", "maze", "--size", "20by20", "--seed", "1"], "expected WxH"),
+        (&["--family", "maze", "--size", "2x20", "--seed", "1"], "width must lie in 4..=4096"),
+        (&["--family", "random", "--size", "20x20", "--seed", "1", "--density", "0.95"], "--density"),
+    ];
+    for (args, needle) in bad {
+        let line = fails_alone(&[&["maps", "generate"], args, &["--out", p]].concat());
+        assert!(line.contains(needle), "{args:?}: {line}");
+    }
+}
+
+#[test]
+fn movingai_maps_load_and_keep_their_largest_part() {
+    let dir = tempfile::tempdir().unwrap();
+    let split = dir.path().join("arena.map");
+    fs::write(&split, "type octile\nheight 3\nwidth 6\nmap\n...@TT\n.G.@..\n..S@.W\n").unwrap();
+    let s = split.to_str().unwrap();
+    let line = fails_alone(&["rollout", "--map", s, "--agents", "1", "--seed", "1"]);
+    assert!(
+        line.contains("arena.map:6:5: free cells are not 4-connected: 2 components of sizes 9, 3"),
+        "{line}"
+    );
+    let kept = dir.path().join("kept.txt");
+    let k = kept.to_str().unwrap();
+    succeeds(&["maps", "largest-component", "--map", s, "--out", k]);
+    let trace = stdout_of(&["rollout", "--map", k, "--agents", "2", "--seed", "1", "--steps", "3"]);
+    assert!(trace.starts_with("{\"event\":\"reset\",\"height\":3,\"width\":6"), "{trace}");
+    let bad = dir.path().join("bad.map");
+    fs::write(&bad, "type octile\nheight 1\nwidth 3\nmap\n.x.\n").unwrap();
+    let line = fails_alone(&["rollout", "--map", bad.to_str().unwrap(), "--agents", "1", "--seed", "1"]);
+    assert!(line.contains("bad.map:5:2: unknown character 'x' in a MovingAI map"), "{line}");
+}
