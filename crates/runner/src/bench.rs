@@ -135,19 +135,6 @@ struct UpdateBenchRecord {
     speedup: f64,
 }
 
-/// The CPU's model name (`/proc/cpuinfo`), or the architecture where none is given.
-fn cpu_name() -> String {
-    std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|text| {
-            text.lines()
-                .find(|line| line.starts_with("model name"))
-                .and_then(|line| line.split_once(':'))
-                .map(|(_, name)| name.trim().to_string())
-        })
-        .unwrap_or_else(|| std::env::consts::ARCH.to_string())
-}
-
 /// A trainer of `algo` with one episode in its replay and no learning yet.
 fn filled_trainer(
     algo: LearnerAlgorithm,
@@ -185,7 +172,7 @@ pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
     }
     let env = args.env.build_env()?;
     let world = env.world().clone();
-    let (isa, cpu) = (fast_kernels::isa(), cpu_name());
+    let (isa, cpu) = (fast_kernels::isa(), crate::layout::cpu_name());
     // `main` pinned RAYON_NUM_THREADS before any thread existed.
     let threads = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).unwrap_or(1);
     let per_round = args.updates / args.rounds;

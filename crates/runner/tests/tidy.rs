@@ -1,6 +1,7 @@
 //! What ARCHITECTURE promises of the runner's sources, checked on the
 //! sources themselves: `layout` alone spells the names of a run's and an
-//! experiment's files.
+//! experiment's files, no source file grows past 700 lines of code, scripts
+//! ask the binary, and the end-to-end tests share their helpers.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -38,7 +39,7 @@ fn only_layout_spells_the_file_names() {
     let mut files = Vec::new();
     sources(&src, &mut files);
     let mut found = Vec::new();
-    for path in files.iter().filter(|p| !p.ends_with("layout.rs")) {
+    for path in files.iter().filter(|p| !p.starts_with(src.join("layout"))) {
         let text = fs::read_to_string(path).unwrap();
         // A file's tests may name files of their own.
         let code = text.split("#[cfg(test)]").next().unwrap_or_default();
@@ -48,7 +49,7 @@ fn only_layout_spells_the_file_names() {
             }
         }
     }
-    assert!(found.is_empty(), "spelled outside layout.rs (use its constants):\n{}", found.join("\n"));
+    assert!(found.is_empty(), "spelled outside layout/ (use its constants):\n{}", found.join("\n"));
 }
 
 fn script(name: &str) -> String {

@@ -46,7 +46,7 @@ use serde::{Deserialize, Serialize};
 use crate::args::{EnvArgs, MAX_JOBS, MAX_SEEDS, algorithm, check_count, named};
 use crate::env_source::{EnvLayer, MapSource, PAPER_MAPS, paper_map_of};
 use crate::files::{DirLock, create_or_read, sweep_temps};
-use crate::layout::{ENV_FILE, EVAL_DIR, EXPERIMENT_FILE, MAP_FILE, TRAIN_DIR};
+use crate::layout::{ENV_FILE, EVAL_DIR, EXPERIMENT_FILE, MAP_FILE, Provenance, TRAIN_DIR};
 use crate::signals::{self, Interrupted};
 use grid::{Run, Shard};
 use preset::{Budget, Preset, Profile};
@@ -437,7 +437,19 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         pending.len()
     );
     let started = Instant::now();
-    let outcome = pool::execute(&dir, &spec, pending, jobs, threads)?;
+    // A sitting is recorded where there is work: a rerun of a finished
+    // experiment only reports.
+    let sitting = if pending.is_empty() { None } else { Some(Provenance::begin(&dir)?) };
+    let executed = pool::execute(&dir, &spec, pending, jobs, threads);
+    if let Some(sitting) = sitting {
+        let ended = match &executed {
+            Ok(done) if done.interrupted.is_some() => "stopped".to_string(),
+            Ok(done) if !done.failures.is_empty() => format!("{} run(s) failed", done.failures.len()),
+            other => crate::layout::outcome(other),
+        };
+        Provenance::end(&dir, sitting, &ended)?;
+    }
+    let outcome = executed?;
     crate::note!(
         "experiment {}: this shard took {:.1} min",
         dir.display(),

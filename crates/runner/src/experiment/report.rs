@@ -15,8 +15,8 @@ use super::grid::{Run, RunKind};
 use super::paper::paper_row;
 use crate::files::write_atomic;
 use crate::layout::{
-    ENV_FILE, EXPERIMENT_FILE, EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsRow, RewardWindows,
-    SUMMARY_CSV, SUMMARY_JSON, SUMMARY_MD, SummaryRow,
+    ENV_FILE, EXPERIMENT_FILE, EpisodeSummary, Estimate, EvalRecord, METRICS_FILE, MetricsRow, Provenance,
+    RewardWindows, SUMMARY_CSV, SUMMARY_JSON, SUMMARY_MD, SummaryRow,
 };
 
 #[derive(Debug, Args)]
@@ -165,6 +165,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
             "missing": all_missing,
             "train_seconds": train_seconds,
             "summary_pictures": pictures,
+            "provenance": provenance_json(dir, &runs)?,
         });
         if let Some((percent, top)) = &top {
             printed["top_percent"] = serde_json::json!(percent);
@@ -172,10 +173,36 @@ pub fn report(args: &ReportArgs) -> Result<()> {
         }
         return print_json(&printed);
     }
-    let summary = fs::read_to_string(dir.join(SUMMARY_MD))?;
+    let mut summary = fs::read_to_string(dir.join(SUMMARY_MD))?;
+    summary.push_str(&provenance_text(dir, &runs)?);
     std::io::Write::write_all(&mut std::io::stdout(), summary.as_bytes())
         .context("writing the summary to stdout")?;
     Ok(())
+}
+
+/// The experiment's sittings and each training run's, as JSON.
+fn provenance_json(dir: &Path, runs: &[Run]) -> Result<serde_json::Value> {
+    let mut by_run = serde_json::Map::new();
+    for run in runs.iter().filter(|run| run.kind.learner().is_some()) {
+        let sittings = Provenance::read(&run.train_dir(dir))?.sittings;
+        by_run.insert(run.id(), serde_json::to_value(sittings)?);
+    }
+    Ok(serde_json::json!({ "experiment": Provenance::read(dir)?.sittings, "runs": by_run }))
+}
+
+/// Where the experiment and its training runs came from, for the printed
+/// summary: one line per sitting (the summary file itself holds results only).
+fn provenance_text(dir: &Path, runs: &[Run]) -> Result<String> {
+    let mut text = String::from("\n## Provenance\n\n");
+    for sitting in Provenance::read(dir)?.sittings {
+        text.push_str(&format!("- experiment: {}\n", sitting.line()));
+    }
+    for run in runs.iter().filter(|run| run.kind.learner().is_some()) {
+        for sitting in Provenance::read(&run.train_dir(dir))?.sittings {
+            text.push_str(&format!("- {}: {}\n", run.id(), sitting.line()));
+        }
+    }
+    Ok(text)
 }
 
 fn print_json(value: &serde_json::Value) -> Result<()> {

@@ -29,7 +29,9 @@ use learner::{LearnerAlgorithm, Trainer};
 use crate::args::{EnvArgs, named};
 use crate::env_source::MapSource;
 use crate::files::{DirLock, sweep_temps, write_atomic};
-use crate::layout::{CHECKPOINTS_DIR, CONFIG_FILE, DONE_FILE, MAP_FILE, METRICS_FILE, MetricsRow};
+use crate::layout::{
+    CHECKPOINTS_DIR, CONFIG_FILE, DONE_FILE, MAP_FILE, METRICS_FILE, MetricsRow, Provenance, outcome,
+};
 use crate::signals::{self, Interrupted};
 use checkpoint::{MetricsPrefix, checkpoints, drop_replay, restore, save_checkpoint};
 pub use checkpoint::{
@@ -92,18 +94,27 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let mut trainer = Trainer::new(resolved.learner.clone(), world, args.env.agents, args.seed)
         .with_context(|| format!("--agents {} on {}", args.env.agents, resolved.run.map))?;
     plan.apply(out, &map_text)?;
+    let sitting = Provenance::begin(out)?;
+    let result = train(args, &resolved, &mut trainer);
+    Provenance::end(out, sitting, &outcome(&result))?;
+    result
+}
+
+/// Resumes where the run stands and trains it to its budget.
+fn train(args: &TrainArgs, resolved: &ResolvedRun, trainer: &mut Trainer) -> Result<()> {
+    let out = &args.out;
     // Building the networks and reading a checkpoint can take a while on a
     // large map: a stop asked for meanwhile is honoured before training.
     if signals::received().is_some() {
         return Err(stopped(format!("{} stopped before training began", out.display())));
     }
-    report_sizes(&trainer, &resolved)?;
-    let wall_offset = resume_point(&mut trainer, out)?;
+    report_sizes(trainer, resolved)?;
+    let wall_offset = resume_point(trainer, out)?;
     if signals::received().is_some() {
         return Err(stopped(format!("{} stopped before training went on", out.display())));
     }
-    train_to_budget(args, &resolved, &mut trainer, wall_offset)?;
-    finish(args, &trainer)
+    train_to_budget(args, resolved, trainer, wall_offset)?;
+    finish(args, trainer)
 }
 
 /// What `mvpm train` will write before it trains, decided with nothing

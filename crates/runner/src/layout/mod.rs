@@ -14,6 +14,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::run_kind::RunKind;
 
+mod provenance;
+pub use provenance::{PROVENANCE_FILE, Provenance, Sitting, cpu_name, outcome};
+
 /// Model cost of a learned policy (paper Fig. 13).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct ModelCost {
