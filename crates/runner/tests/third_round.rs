@@ -503,3 +503,34 @@ fn checkpoints_are_found_however_they_are_named() {
     let text = succeeds(&refs(&train_args(s(&marked), &env, &out, 300, &["--resume"])));
     assert!(text.contains("extending the run from 200 to 300"), "{text}");
 }
+
+#[test]
+fn a_checkpoint_acts_as_the_learner_its_checksummed_state_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let (map, env) = tiny(dir.path());
+    let out = dir.path().join("run");
+    succeeds(&refs(&train_args(&map, &env, &out, 200, &[])));
+    let config = out.join("config.toml");
+    let text = fs::read_to_string(&config).unwrap();
+    assert!(text.contains("algo = \"vdn\""), "{text}");
+    fs::write(&config, text.replace("algo = \"vdn\"", "algo = \"qmix\"")).unwrap();
+    let eval = |algo: &str| {
+        fails(&[
+            "eval",
+            "--algo",
+            algo,
+            "--map",
+            &map,
+            "--agents",
+            "2",
+            "--episodes",
+            "1",
+            "--checkpoint",
+            s(&out),
+        ])
+    };
+    let line = eval("qmix");
+    assert!(line.contains("the run trained vdn, not qmix"), "{line}");
+    let line = eval("vdn");
+    assert!(line.contains("config.toml says qmix") && line.contains("holds vdn"), "{line}");
+}
