@@ -11,9 +11,7 @@ use support::*;
 #[test]
 fn every_sitting_of_a_run_and_an_experiment_is_recorded_and_printed() {
     let dir = tempfile::tempdir().unwrap();
-    let (map, env) = tiny(dir.path());
-    let out = dir.path().join("run");
-    succeeds(&refs(&train_args(&map, &env, &out, 200, &[])));
+    let (map, env, out) = trained_tiny(dir.path(), 200, &[]);
     succeeds(&refs(&train_args(&map, &env, &out, 300, &["--resume"])));
     let record: serde_json::Value =
         serde_json::from_slice(&fs::read(out.join("provenance.json")).unwrap()).unwrap();

@@ -39,9 +39,7 @@ fn snapshot(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 #[test]
 fn a_refused_extension_leaves_the_finished_run_as_it_was() {
     let dir = tempfile::tempdir().unwrap();
-    let (map, env) = tiny(dir.path());
-    let out = dir.path().join("run");
-    succeeds(&refs(&train_args(&map, &env, &out, 200, &["--drop-final-replay"])));
+    let (map, env, out) = trained_tiny(dir.path(), 200, &["--drop-final-replay"]);
     let before = snapshot(&out);
     // Its replay buffer is gone: extending is refused, and nothing is touched.
     let line = fails(&refs(&train_args(&map, &env, &out, 400, &["--resume"])));
@@ -56,9 +54,7 @@ fn a_refused_extension_leaves_the_finished_run_as_it_was() {
 #[test]
 fn a_damaged_newest_checkpoint_is_refused_before_anything_is_written() {
     let dir = tempfile::tempdir().unwrap();
-    let (map, env) = tiny(dir.path());
-    let out = dir.path().join("run");
-    succeeds(&refs(&train_args(&map, &env, &out, 200, &["--drop-final-replay"])));
+    let (map, env, out) = trained_tiny(dir.path(), 200, &["--drop-final-replay"]);
     let model = checkpoint_dirs(&out).pop().unwrap().join("model.safetensors");
     let mut bytes = fs::read(&model).unwrap();
     let last = bytes.len() - 1;
@@ -216,37 +212,18 @@ fn an_experiment_is_bound_to_its_maps_contents() {
     let edited = edit(&paper);
     fs::write(work.join("maps/map3.txt"), &edited).unwrap();
     let in_work = |args: &[&str]| mvpm().args(args).current_dir(work).output().unwrap();
+    let experiment = |map: &str, out: &str| {
+        in_work(&["experiment", map, "--agents", "3", "--preset", "smoke", "--algos", "random", "--out", out])
+    };
     // A paper map's name is the paper's map; the edited file beside it is said, not used.
-    let named = in_work(&[
-        "experiment",
-        "map3",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "random",
-        "--out",
-        "named",
-    ]);
+    let named = experiment("map3", "named");
     assert!(named.status.success(), "{}", stderr(&named));
     assert!(stderr(&named).contains("differs from the paper's map3"), "{}", stderr(&named));
     assert_eq!(fs::read_to_string(work.join("named/map.txt")).unwrap(), paper);
     let summary = fs::read_to_string(work.join("named/summary.md")).unwrap();
     assert!(summary.starts_with("# map3 with 3 agents"), "{summary}");
     // The file, named as a path, is another map: no paper numbers, no paper tables.
-    let own = in_work(&[
-        "experiment",
-        "./maps/map3.txt",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "random",
-        "--out",
-        "own",
-    ]);
+    let own = experiment("./maps/map3.txt", "own");
     assert!(own.status.success(), "{}", stderr(&own));
     let summary = fs::read_to_string(work.join("own/summary.md")).unwrap();
     assert!(summary.starts_with("# map3 (not the paper's map3"), "{summary}");
@@ -261,18 +238,7 @@ fn an_experiment_is_bound_to_its_maps_contents() {
     );
     // The file changed between two invocations: refused, naming the row.
     fs::write(work.join("maps/map3.txt"), edit(&edited)).unwrap();
-    let again = in_work(&[
-        "experiment",
-        "./maps/map3.txt",
-        "--agents",
-        "3",
-        "--preset",
-        "smoke",
-        "--algos",
-        "random",
-        "--out",
-        "own",
-    ]);
+    let again = experiment("./maps/map3.txt", "own");
     assert!(!again.status.success(), "{}", stderr(&again));
     assert!(
         stderr(&again).contains("row 1 is") && stderr(&again).contains("was made with"),
@@ -461,9 +427,7 @@ fn settings_that_would_do_nothing_are_refused_or_said() {
 #[test]
 fn checkpoints_are_found_however_they_are_named() {
     let dir = tempfile::tempdir().unwrap();
-    let (map, env) = tiny(dir.path());
-    let out = dir.path().join("run");
-    succeeds(&refs(&train_args(&map, &env, &out, 200, &[])));
+    let (map, env, out) = trained_tiny(dir.path(), 200, &[]);
     let rollout = |checkpoint: &Path, extra: &[&str]| {
         let mut args = vec![
             "rollout",
@@ -507,9 +471,7 @@ fn checkpoints_are_found_however_they_are_named() {
 #[test]
 fn a_checkpoint_acts_as_the_learner_its_checksummed_state_names() {
     let dir = tempfile::tempdir().unwrap();
-    let (map, env) = tiny(dir.path());
-    let out = dir.path().join("run");
-    succeeds(&refs(&train_args(&map, &env, &out, 200, &[])));
+    let (map, env, out) = trained_tiny(dir.path(), 200, &[]);
     let config = out.join("config.toml");
     let text = fs::read_to_string(&config).unwrap();
     assert!(text.contains("algo = \"vdn\""), "{text}");

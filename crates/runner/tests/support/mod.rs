@@ -105,6 +105,15 @@ pub fn train_args(map: &str, env: &str, out: &Path, steps: u64, extra: &[&str]) 
     args
 }
 
+/// A tiny VDN run of `steps` steps trained into `<dir>/run` (the `tiny`
+/// map and config), with `extra` flags: (map path, env config path, run).
+pub fn trained_tiny(dir: &Path, steps: u64, extra: &[&str]) -> (String, String, PathBuf) {
+    let (map, env) = tiny(dir);
+    let out = dir.join("run");
+    succeeds(&refs(&train_args(&map, &env, &out, steps, extra)));
+    (map, env, out)
+}
+
 pub fn refs(args: &[String]) -> Vec<&str> {
     args.iter().map(String::as_str).collect()
 }
