@@ -127,20 +127,38 @@ impl Provenance {
 
     /// Adds this process's sitting to `dir`'s provenance; returns its index.
     pub fn begin(dir: &Path) -> Result<usize> {
-        let mut provenance = Provenance::read(dir)?;
-        provenance.sittings.push(Sitting::now());
-        provenance.write(dir)?;
-        Ok(provenance.sittings.len() - 1)
+        Provenance::update(dir, |provenance| {
+            provenance.sittings.push(Sitting::now());
+            provenance.sittings.len() - 1
+        })
     }
 
     /// Ends sitting `index` of `dir` now, saying how.
     pub fn end(dir: &Path, index: usize, outcome: &str) -> Result<()> {
+        Provenance::update(dir, |provenance| {
+            if let Some(sitting) = provenance.sittings.get_mut(index) {
+                sitting.ended = Some(now());
+                sitting.outcome = Some(outcome.to_string());
+            }
+        })
+    }
+
+    /// Reads, changes and writes `dir`'s provenance under a lock of its own:
+    /// the shards of one experiment record their sittings side by side, and
+    /// none may write over another's.
+    fn update<T>(dir: &Path, change: impl FnOnce(&mut Provenance) -> T) -> Result<T> {
+        let lock_path = dir.join(".lock-provenance");
+        let lock = std::fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&lock_path)
+            .with_context(|| format!("cannot open the lock file {}", lock_path.display()))?;
+        lock.lock().with_context(|| format!("cannot lock {}", lock_path.display()))?;
         let mut provenance = Provenance::read(dir)?;
-        if let Some(sitting) = provenance.sittings.get_mut(index) {
-            sitting.ended = Some(now());
-            sitting.outcome = Some(outcome.to_string());
-        }
-        provenance.write(dir)
+        let result = change(&mut provenance);
+        provenance.write(dir)?;
+        Ok(result)
     }
 
     fn write(&self, dir: &Path) -> Result<()> {
