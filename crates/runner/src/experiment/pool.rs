@@ -314,9 +314,29 @@ fn run_one(
     let output = child.wait_with_output().context("cannot wait for mvpm eval")?;
     children.forget(pid);
     if !output.status.success() {
-        // A child ended by a signal says nothing: its status is the reason.
-        let said = String::from_utf8_lossy(&output.stderr).trim().to_string();
-        bail!("mvpm eval failed: {}", if said.is_empty() { output.status.to_string() } else { said });
+        bail!("mvpm eval failed: {}", failure_reason(&output.stderr, output.status));
     }
     write_atomic(&run.eval_path(dir), &output.stdout)
+}
+
+/// Why a child failed: its last words on stderr, or, where it said nothing
+/// (ended by a signal), its exit status.
+fn failure_reason(stderr: &[u8], status: std::process::ExitStatus) -> String {
+    let said = String::from_utf8_lossy(stderr).trim().to_string();
+    if said.is_empty() { status.to_string() } else { said }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::os::unix::process::ExitStatusExt;
+
+    use super::*;
+
+    #[test]
+    fn a_silent_child_is_named_by_its_status() {
+        let killed = std::process::ExitStatus::from_raw(libc::SIGTERM);
+        assert_eq!(failure_reason(b"", killed), "signal: 15 (SIGTERM)");
+        assert_eq!(failure_reason(b" \n", killed), "signal: 15 (SIGTERM)");
+        assert_eq!(failure_reason(b"mvpm: no such map\n", killed), "mvpm: no such map");
+    }
 }
