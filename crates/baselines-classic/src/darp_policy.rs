@@ -418,6 +418,15 @@ fn nearest_owners(
     owner
 }
 
+/// Marks in `seen` (one flag per map cell) every cell the footprint from `cell` sees.
+fn mark_seen(world: &World, seen: &mut [bool], cell: u32) {
+    let grid = world.grid();
+    let (row, col) = grid.position(cell);
+    for (r, c) in world.footprint(row, col) {
+        seen[r * grid.width() + c] = true;
+    }
+}
+
 /// The free cells a team sees within `horizon` steps walking `routes` as
 /// the policy does: each agent to its entry (or its route's nearest cell),
 /// then along the route for the steps that remain.
@@ -441,10 +450,7 @@ fn seen_within(
         };
         let approach = dist[route[start] as usize] as usize;
         for k in 0..horizon.saturating_sub(approach).min(route.len()) {
-            let (row, col) = grid.position(route[(start + k) % route.len()]);
-            for (r, c) in world.footprint(row, col) {
-                seen[r * grid.width() + c] = true;
-            }
+            mark_seen(world, &mut seen, route[(start + k) % route.len()]);
         }
     }
     grid.free_cells().iter().filter(|&&c| seen[c as usize]).count()
@@ -502,15 +508,9 @@ fn add_detours(env: &Env, routes: &mut [Vec<u32>]) {
     let world = env.world();
     let grid = world.grid();
     let mut seen = vec![false; grid.n_cells()];
-    let mark = |seen: &mut Vec<bool>, cell: u32| {
-        let (row, col) = grid.position(cell);
-        for (r, c) in world.footprint(row, col) {
-            seen[r * grid.width() + c] = true;
-        }
-    };
     for route in routes.iter() {
         for &cell in route {
-            mark(&mut seen, cell);
+            mark_seen(world, &mut seen, cell);
         }
     }
     // Multi-source search from every route cell: nearest (agent, position).
@@ -562,7 +562,7 @@ fn add_detours(env: &Env, routes: &mut [Vec<u32>]) {
                 let start = route.len();
                 push_stitched(grid, &mut route, target);
                 for &c in &route[start.saturating_sub(1)..] {
-                    mark(&mut seen, c);
+                    mark_seen(world, &mut seen, c);
                 }
             }
         }

@@ -173,8 +173,7 @@ pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
     let env = args.env.build_env()?;
     let world = env.world().clone();
     let (isa, cpu) = (fast_kernels::isa(), crate::layout::cpu_name());
-    // `main` pinned RAYON_NUM_THREADS before any thread existed.
-    let threads = std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).unwrap_or(1);
+    let threads = crate::threads();
     let per_round = args.updates / args.rounds;
     let mut records = Vec::new();
     for &algo in &args.algos {

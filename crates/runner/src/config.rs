@@ -2,7 +2,7 @@
 //! [`EnvSource`](crate::env_source::EnvSource) layers settings with: the
 //! per-map defaults of `configs/maps.toml` (compiled in, so the binary
 //! works from any directory), `[env]`/`[map.<name>]` extraction, deep
-//! merges and the keys two tables differ in.
+//! merges, the value at a dotted key and the keys two tables differ in.
 
 use std::path::Path;
 
@@ -39,6 +39,26 @@ pub fn env_tables(mut table: Table, map: &Path) -> Result<Table> {
         None => {}
     }
     Ok(env)
+}
+
+/// The first key whose value differs between two tables, as
+/// (`table.key`, its value in `stored`, in `given`; `(absent)` where a
+/// table lacks it); `None` when they are equal.
+pub fn first_difference(stored: &Table, given: &Table) -> Option<(String, String, String)> {
+    let key = changed_keys(stored, given).into_iter().next()?;
+    let show = |table: &Table| lookup(table, &key).map_or_else(|| "(absent)".to_string(), Value::to_string);
+    Some((key.clone(), show(stored), show(given)))
+}
+
+/// The value at dotted `key` of a table.
+pub fn lookup<'a>(table: &'a Table, key: &str) -> Option<&'a Value> {
+    let mut node = Some(table);
+    let mut value = None;
+    for part in key.split('.') {
+        value = node.and_then(|t| t.get(part));
+        node = value.and_then(Value::as_table);
+    }
+    value
 }
 
 /// The dotted keys whose values differ between two tables, sorted.
@@ -113,6 +133,14 @@ fn one_line(message: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_first_difference_names_its_key() {
+        let a: Table = "[train]\nlr = 0.001\nenv_steps = 10\n".parse().unwrap();
+        let b: Table = "[train]\nlr = 0.01\nenv_steps = 10\n".parse().unwrap();
+        assert_eq!(first_difference(&a, &b).unwrap(), ("train.lr".into(), "0.001".into(), "0.01".into()));
+        assert_eq!(first_difference(&a, &a), None);
+    }
 
     #[test]
     fn map_defaults_follow_the_file_stem() {

@@ -21,7 +21,7 @@ use env_grid::{EnvConfig, Grid, World};
 use serde::Deserialize;
 use toml::{Table, Value};
 
-use crate::config::{changed_keys, env_tables, load_grid, map_defaults, merge, read_toml};
+use crate::config::{changed_keys, env_tables, load_grid, lookup, map_defaults, merge, read_toml};
 
 /// The paper's maps, compiled in so that a name finds them from any
 /// working directory.
@@ -46,6 +46,15 @@ fn warn_once(message: String) {
 /// The paper's map whose bytes have CRC-32 `crc`, if one has.
 pub fn paper_map_of(crc: u32) -> Option<&'static str> {
     PAPER_MAPS.iter().find(|(_, text)| crc32fast::hash(text.as_bytes()) == crc).map(|(name, _)| *name)
+}
+
+/// The paper's map a record describes: by the map's CRC-32 where it has
+/// one, else (a record from before contents were recorded) by `name`.
+pub fn paper_map_recorded(crc: Option<u32>, name: &str) -> Option<&'static str> {
+    match crc {
+        Some(crc) => paper_map_of(crc),
+        None => PAPER_MAPS.iter().map(|(paper, _)| *paper).find(|paper| *paper == name),
+    }
 }
 
 /// Where a map comes from.
@@ -277,17 +286,6 @@ impl EnvSource {
             }
         }
     }
-}
-
-/// The value at dotted `key` of a table.
-pub fn lookup<'a>(table: &'a Table, key: &str) -> Option<&'a Value> {
-    let mut node = Some(table);
-    let mut value = None;
-    for part in key.split('.') {
-        value = node.and_then(|t| t.get(part));
-        node = value.and_then(Value::as_table);
-    }
-    value
 }
 
 fn one_line(message: &str) -> String {

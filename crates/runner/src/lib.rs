@@ -74,6 +74,12 @@ use std::sync::OnceLock;
 /// `RAYON_NUM_THREADS` as the user set it (before `main` pins it), or `None`.
 static USER_THREADS: OnceLock<Option<usize>> = OnceLock::new();
 
+/// The threads this process runs on: `RAYON_NUM_THREADS` as `main` pinned
+/// it before any thread existed (1 where it is not set, as in a library).
+pub fn threads() -> usize {
+    std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).unwrap_or(1)
+}
+
 /// The threads the user gave this process through `RAYON_NUM_THREADS`, if any.
 pub fn user_threads() -> Option<usize> {
     USER_THREADS.get().copied().flatten()

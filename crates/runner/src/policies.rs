@@ -187,5 +187,5 @@ fn evaluation_env(dir: &Path, run: &ResolvedRun, env_args: &EnvArgs) -> Result<E
 
 /// The value at dotted `key` of a table, as TOML writes it ("(unset)" when absent).
 fn show(table: &Table, key: &str) -> String {
-    crate::env_source::lookup(table, key).map_or_else(|| "(unset)".into(), toml::Value::to_string)
+    crate::config::lookup(table, key).map_or_else(|| "(unset)".into(), toml::Value::to_string)
 }

@@ -139,11 +139,7 @@ pub(super) fn load_dir(dir: &Path) -> Result<(CellSpec, Vec<Row>)> {
         .map_err(|e| anyhow::anyhow!("{}: {}", spec_path.display(), e.message().replace('\n', " ")))?;
     // The paper's tables hold the paper's maps: a map is one by its
     // contents, whatever its name (older experiments go by the name).
-    let paper = match spec.map_crc32 {
-        Some(crc) => crate::env_source::paper_map_of(crc),
-        None => crate::env_source::PAPER_MAPS.iter().map(|(n, _)| *n).find(|n| *n == spec.map),
-    };
-    match paper {
+    match crate::env_source::paper_map_recorded(spec.map_crc32, &spec.map) {
         Some(name) => spec.map = name.to_string(),
         None => bail!(
             "{}: its map `{}` is not one of the paper's maps (by its contents), so it has no place in the paper's tables",

@@ -44,7 +44,7 @@ use mvpm_policy::Algorithm;
 use serde::{Deserialize, Serialize};
 
 use crate::args::{EnvArgs, MAX_JOBS, MAX_SEEDS, algorithm, check_count, named};
-use crate::env_source::{EnvLayer, MapSource, PAPER_MAPS, paper_map_of};
+use crate::env_source::{EnvLayer, MapSource, PAPER_MAPS, paper_map_recorded};
 use crate::files::{DirLock, create_or_read, sweep_temps};
 use crate::layout::{ENV_FILE, EVAL_DIR, EXPERIMENT_FILE, MAP_FILE, Provenance, TRAIN_DIR};
 use crate::signals::{self, Interrupted};
@@ -157,10 +157,7 @@ impl Spec {
     /// the paper's tables. An experiment made before contents were
     /// recorded goes by its map's name.
     pub fn paper_map(&self) -> Option<&'static str> {
-        match self.map_crc32 {
-            Some(crc) => paper_map_of(crc),
-            None => PAPER_MAPS.iter().map(|(name, _)| *name).find(|name| *name == self.map),
-        }
+        paper_map_recorded(self.map_crc32, &self.map)
     }
 
     /// How the summary titles the map: its name, said to be another map
@@ -341,7 +338,7 @@ fn refuse_other_options(dir: &Path, stored: &Spec, given: &Spec) -> Result<()> {
         return Ok(());
     }
     let table = |spec: &Spec| toml::Table::try_from(spec).unwrap_or_default();
-    let (key, was, now) = crate::train::first_difference(&table(&stored), &table(&given))
+    let (key, was, now) = crate::config::first_difference(&table(&stored), &table(&given))
         .unwrap_or_else(|| ("options".into(), "?".into(), "?".into()));
     bail!(
         "{} was made with {key} = {was}, this command gives {now}; use another --out",

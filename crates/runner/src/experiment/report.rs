@@ -100,23 +100,25 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     for run in &runs {
         // Only a finished run whose evaluation was made on this
         // experiment's map, team, environment and episodes is counted.
-        let problem = match run.kind.learner() {
+        let usable = match run.kind.learner() {
             Some(_) if !run.train_dir(dir).exists() => {
-                Some(format!("{} is missing", run.train_dir(dir).display()))
+                Err(format!("{} is missing", run.train_dir(dir).display()))
             }
             Some(_) if !super::status::trained(dir, &spec, run) => {
-                Some(format!("{} is not finished", run.train_dir(dir).display()))
+                Err(format!("{} is not finished", run.train_dir(dir).display()))
             }
-            _ => super::status::evaluation_problem(dir, &spec, run),
+            _ => super::status::usable_evaluation(dir, &spec, run),
         };
-        if let Some(why) = problem {
-            if run.eval_path(dir).exists() {
-                crate::note!("report: {}: {why}; left out", run.id());
+        let mut file = match usable {
+            Ok(file) => file,
+            Err(why) => {
+                if run.eval_path(dir).exists() {
+                    crate::note!("report: {}: {why}; left out", run.id());
+                }
+                missing.entry(run.kind).or_default().push(run.id());
+                continue;
             }
-            missing.entry(run.kind).or_default().push(run.id());
-            continue;
-        }
-        let mut file = EvalRecord::read(&run.eval_path(dir))?;
+        };
         if let Some(episodes) = args.episodes {
             file = reevaluate(dir, &spec, run, episodes, reward_window)?;
         }
@@ -332,13 +334,8 @@ fn pool(paths: &[PathBuf], json: bool) -> Result<()> {
         .with_context(|| format!("{}: no algorithm `{}`", paths[0].display(), first.algorithm))?;
     // The paper's row is printed only for a paper map, known by its contents
     // (a file from before contents were recorded goes by its name).
-    let map = match first.map_crc32 {
-        Some(crc) => crate::env_source::paper_map_of(crc),
-        None => {
-            let name = crate::env_source::MapSource::File(PathBuf::from(&first.map)).name();
-            crate::env_source::PAPER_MAPS.iter().map(|(n, _)| *n).find(|n| *n == name)
-        }
-    };
+    let name = crate::env_source::MapSource::File(PathBuf::from(&first.map)).name();
+    let map = crate::env_source::paper_map_recorded(first.map_crc32, &name);
     let windowed: Vec<Option<(u32, u32)>> =
         files.iter().map(|f| f.reward_windows.as_ref().map(|w| (w.steps, w.horizon))).collect();
     if let Some(i) = windowed.iter().position(|w| *w != windowed[0]) {

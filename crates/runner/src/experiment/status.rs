@@ -55,20 +55,22 @@ pub fn expected_context(dir: &Path, spec: &Spec, run: &Run) -> Result<EvalContex
 /// Why the evaluation file of a run cannot be used, if it cannot: missing,
 /// unreadable, or made on another map, team, environment or episodes.
 pub fn evaluation_problem(dir: &Path, spec: &Spec, run: &Run) -> Option<String> {
+    usable_evaluation(dir, spec, run).err()
+}
+
+/// A run's evaluation file, read once, where it can be used; else why not.
+pub fn usable_evaluation(dir: &Path, spec: &Spec, run: &Run) -> Result<EvalRecord, String> {
     let path = run.eval_path(dir);
-    let text = match crate::files::read_text(&path, crate::files::MAX_EVAL_BYTES, "") {
-        Ok(text) => text,
-        Err(_) => return Some(format!("{} is missing", path.display())),
-    };
-    let record = match serde_json::from_str::<EvalRecord>(&text) {
-        Ok(record) => record,
-        Err(e) => return Some(format!("{} is unreadable ({e})", path.display())),
-    };
-    let expected = match expected_context(dir, spec, run) {
-        Ok(expected) => expected,
-        Err(e) => return Some(format!("{}: cannot tell what it should hold ({e:#})", path.display())),
-    };
-    record.mismatch(&expected).map(|why| format!("{}: {why}", path.display()))
+    let text = crate::files::read_text(&path, crate::files::MAX_EVAL_BYTES, "")
+        .map_err(|_| format!("{} is missing", path.display()))?;
+    let record = serde_json::from_str::<EvalRecord>(&text)
+        .map_err(|e| format!("{} is unreadable ({e})", path.display()))?;
+    let expected = expected_context(dir, spec, run)
+        .map_err(|e| format!("{}: cannot tell what it should hold ({e:#})", path.display()))?;
+    match record.mismatch(&expected) {
+        Some(why) => Err(format!("{}: {why}", path.display())),
+        None => Ok(record),
+    }
 }
 
 /// `None` when the run is done; else `Some` of what is broken and will be

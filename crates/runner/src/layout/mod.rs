@@ -578,14 +578,10 @@ impl EvalRecord {
         }
         if found.env != expected.env {
             let table = |env: &env_grid::EnvConfig| toml::Table::try_from(env).unwrap_or_default();
-            let (was, now) = (table(&found.env), table(&expected.env));
-            let keys = crate::config::changed_keys(&was, &now);
-            let show = |t: &toml::Table, key: &str| {
-                crate::env_source::lookup(t, key).map_or_else(|| "(unset)".into(), toml::Value::to_string)
-            };
-            let first = keys.first().map_or_else(String::new, |k| {
-                format!(": {k} is {} there, {} here", show(&was, k), show(&now, k))
-            });
+            let first = crate::config::first_difference(&table(&found.env), &table(&expected.env))
+                .map_or_else(String::new, |(key, there, here)| {
+                    format!(": {key} is {there} there, {here} here")
+                });
             return Some(format!("it was evaluated in another environment{first}"));
         }
         if let Some((seed, episodes)) = expected.episodes

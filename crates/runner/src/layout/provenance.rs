@@ -72,16 +72,13 @@ fn now() -> String {
 impl Sitting {
     /// This process, starting now.
     pub fn now() -> Sitting {
-        // `main` pinned RAYON_NUM_THREADS before any thread existed.
-        let threads =
-            std::env::var("RAYON_NUM_THREADS").ok().and_then(|v| v.trim().parse().ok()).unwrap_or(1);
         Sitting {
             mvpm_version: env!("CARGO_PKG_VERSION").to_string(),
             git_commit: env!("MVPM_GIT_COMMIT").to_string(),
             git_dirty: env!("MVPM_GIT_DIRTY").to_string(),
             cpu: cpu_name(),
             isa: fast_kernels::isa().to_string(),
-            threads,
+            threads: crate::threads(),
             command: std::env::args().collect(),
             started: now(),
             ended: None,

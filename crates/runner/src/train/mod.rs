@@ -38,9 +38,7 @@ pub use checkpoint::{
     checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, read_state, resumable, verify,
 };
 use progress::Progress;
-pub use resolve::{
-    ResolvedRun, RunInfo, first_difference, first_differing_row, resolve, set_key, trained_map,
-};
+pub use resolve::{ResolvedRun, RunInfo, first_differing_row, resolve, set_key, trained_map};
 
 #[derive(Debug, Args)]
 pub struct TrainArgs {
@@ -247,7 +245,7 @@ fn settle_config(args: &TrainArgs, resolved: &ResolvedRun, map_text: &[u8]) -> R
         plan.config = Some(extended.to_toml()?);
         return Ok(plan);
     }
-    let (key, was, now) = resolve::first_difference(&stored.to_table()?, &given.to_table()?)
+    let (key, was, now) = crate::config::first_difference(&stored.to_table()?, &given.to_table()?)
         .unwrap_or_else(|| ("config".into(), "?".into(), "?".into()));
     let hint = if key == "train.env_steps" { " (a finished run can be extended, not shortened)" } else { "" };
     bail!(

@@ -270,16 +270,6 @@ fn check_sets(sets: &[String], algo: LearnerAlgorithm) -> Result<()> {
     Ok(())
 }
 
-/// The first key whose value differs between two configs, as
-/// (`table.key`, stored, given); `None` when they are equal.
-pub fn first_difference(stored: &Table, given: &Table) -> Option<(String, String, String)> {
-    let key = crate::config::changed_keys(stored, given).into_iter().next()?;
-    let show = |table: &Table| {
-        crate::env_source::lookup(table, &key).map_or_else(|| "(absent)".to_string(), Value::to_string)
-    };
-    Some((key.clone(), show(stored), show(given)))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -328,14 +318,6 @@ mod tests {
         );
         assert_eq!(first_differing_row(b"..#\n...\n", b"..#\n.#.\n"), Some((2, "...".into(), ".#.".into())));
         assert_eq!(first_differing_row(b"..\n", b"..\n..\n"), Some((2, "(no row)".into(), "..".into())));
-    }
-
-    #[test]
-    fn the_first_difference_names_its_key() {
-        let a: Table = "[train]\nlr = 0.001\nenv_steps = 10\n".parse().unwrap();
-        let b: Table = "[train]\nlr = 0.01\nenv_steps = 10\n".parse().unwrap();
-        assert_eq!(first_difference(&a, &b).unwrap(), ("train.lr".into(), "0.001".into(), "0.01".into()));
-        assert_eq!(first_difference(&a, &a), None);
     }
 
     #[test]
