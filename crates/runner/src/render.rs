@@ -1,17 +1,21 @@
 //! `mvpm render`: one episode as pictures — the agents' trajectories
-//! (paper Fig. 10) and the final entropy map (Fig. 12).
+//! (paper Fig. 10) and the final entropy map (Fig. 12) — as an animated
+//! GIF, or as a web page to play and scrub; `--compare` puts a second team
+//! beside the first on the same episode seed.
 
 use std::path::Path;
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::Args;
 use env_grid::{Action, Env};
-use mvpm_policy::Policy;
+use mvpm_policy::{Algorithm, Policy};
 use ndarray::Array2;
 
 use crate::args::{EnvArgs, PolicyArgs};
+use crate::episode::Film;
+use crate::episode::gif::GifOptions;
 use crate::plots;
 
 #[derive(Debug, Args)]
@@ -23,9 +27,25 @@ pub struct RenderArgs {
     /// Episode seed.
     #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = 0)]
     pub seed: u64,
-    /// Directory the PNGs go to.
+    /// Directory the PNGs (trajectories, final entropy) go to.
     #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
+    pub out: Option<PathBuf>,
+    /// An animated GIF of the episode, frame by frame.
+    #[arg(long, value_name = "FILE")]
+    pub gif: Option<PathBuf>,
+    /// A self-contained web page of the episode: play, pause, a step
+    /// scrubber, agent toggles and the running reward.
+    #[arg(long, value_name = "FILE")]
+    pub html: Option<PathBuf>,
+    /// A second team beside the first, on the same episode seed.
+    #[arg(long, value_name = "ALGO", value_parser = crate::args::algorithm())]
+    pub compare: Option<Algorithm>,
+    /// The run directory of a learned --compare team.
+    #[arg(long, value_name = "DIR", requires = "compare")]
+    pub compare_checkpoint: Option<PathBuf>,
+    /// One GIF frame every K steps (default: about 200 frames an episode).
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
+    pub every: Option<u64>,
 }
 
 /// What one episode leaves for the pictures.
@@ -85,18 +105,90 @@ pub fn write_pictures(dir: &Path, name: &str, env: &Env, record: &EpisodeRecord)
 }
 
 pub fn run(args: &RenderArgs) -> Result<()> {
+    if args.out.is_none() && args.gif.is_none() && args.html.is_none() {
+        bail!("render writes nothing: pass --out DIR, --gif FILE or --html FILE");
+    }
+    if args.compare.is_some() && args.out.is_some() && args.gif.is_none() && args.html.is_none() {
+        bail!("--compare draws the teams side by side in --gif or --html, not in the PNGs of --out");
+    }
+    if let Some(every) = args.every {
+        crate::args::check_count("--every", every, 1, 1_000_000)?;
+    }
     let built = crate::policies::build(&args.env, args.policy.algo, args.policy.checkpoint.as_deref())?;
     let (mut env, mut policy) = (built.env, built.policy);
-    let record = record_episode(&mut env, policy.as_mut(), args.seed)?;
-    let name = policy.name();
-    write_pictures(&args.out, name, &env, &record)?;
+    let mut lines = Vec::new();
+    if let Some(out) = &args.out {
+        let record = record_episode(&mut env, policy.as_mut(), args.seed)?;
+        let name = policy.name();
+        write_pictures(out, name, &env, &record)?;
+        lines.push(format!(
+            "{}: wrote trajectories_{name}.png and entropy_{name}.png (coverage {:.3}, reward {:.1})",
+            out.display(),
+            record.coverage,
+            record.total_reward
+        ));
+    }
+    if args.gif.is_some() || args.html.is_some() {
+        let mut films = vec![Film::record(&mut env, policy.as_mut(), args.seed)?];
+        if let Some(algorithm) = args.compare {
+            let mut other = compared(args, algorithm, &env)?;
+            films.push(Film::record(&mut env, other.as_mut(), args.seed)?);
+        }
+        let teams =
+            films.iter().map(|f| format!("{} {:.1}", f.label, f.shots.last().map_or(0.0, |s| s.total)));
+        let teams = teams.collect::<Vec<_>>().join(", ");
+        if let Some(path) = &args.gif {
+            let options = match args.every {
+                Some(every) => GifOptions { every: every as usize, ..GifOptions::for_horizon(env.horizon()) },
+                None => GifOptions::for_horizon(env.horizon()),
+            };
+            let bytes = crate::episode::gif::encode(&films, options)?;
+            crate::files::write_atomic(path, &bytes)?;
+            lines.push(format!(
+                "{}: wrote the episode as a GIF ({} KiB; reward {teams})",
+                path.display(),
+                bytes.len() / 1024
+            ));
+        }
+        if let Some(path) = &args.html {
+            let page = crate::episode::html::page(&films)?;
+            crate::files::write_atomic(path, page.as_bytes())?;
+            lines.push(format!(
+                "{}: wrote the episode as a page ({} KiB; reward {teams})",
+                path.display(),
+                page.len() / 1024
+            ));
+        }
+    }
     use std::io::Write as _;
-    writeln!(
-        std::io::stdout(),
-        "{}: wrote trajectories_{name}.png and entropy_{name}.png (coverage {:.3}, reward {:.1})",
-        args.out.display(),
-        record.coverage,
-        record.total_reward
-    )
-    .context("writing to stdout")
+    writeln!(std::io::stdout(), "{}", lines.join("\n")).context("writing to stdout")
+}
+
+/// The --compare team, acting in an environment of the same settings as
+/// the first team's (a learner brings its run's; they must agree).
+fn compared(args: &RenderArgs, algorithm: Algorithm, env: &Env) -> Result<Box<dyn Policy>> {
+    if let (Algorithm::Learner(algo), None) = (algorithm, &args.compare_checkpoint) {
+        bail!(
+            "--compare {} is a learner: pass --compare-checkpoint DIR (a run directory of `mvpm train`)",
+            algo.name()
+        );
+    }
+    let built = crate::policies::build(&args.env, algorithm, args.compare_checkpoint.as_deref())?;
+    let (theirs, ours) = (built.env.world().config(), env.world().config());
+    if theirs != ours {
+        let (a, b) = (toml::Value::try_from(ours)?, toml::Value::try_from(theirs)?);
+        let (a, b) = (a.as_table().cloned().unwrap_or_default(), b.as_table().cloned().unwrap_or_default());
+        let difference = crate::config::first_difference(&a, &b).map_or_else(String::new, |(key, x, y)| {
+            format!(": {key} is {x} for {}, {y} for {}", args.policy.algo.name(), algorithm.name())
+        });
+        bail!(
+            "--compare {} acts under other environment settings than --algo {}{difference}",
+            algorithm.name(),
+            args.policy.algo.name()
+        );
+    }
+    if built.env.world().grid() != env.world().grid() || built.env.n_agents() != env.n_agents() {
+        bail!("--compare {} plays another map or team size", algorithm.name());
+    }
+    Ok(built.policy)
 }

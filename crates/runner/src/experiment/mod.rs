@@ -59,7 +59,9 @@ pub struct ExperimentArgs {
     /// Number of agents.
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub agents: usize,
-    #[arg(long, value_parser = named::<Preset>(), default_value_t = Preset::Quick)]
+    /// Budget and recipe (default: standard, trained to the plateau with the
+    /// recipe that won the ablation; quick is the shorter, older budget).
+    #[arg(long, value_parser = named::<Preset>(), default_value_t = Preset::Standard)]
     pub preset: Preset,
     /// Environment semantics: the SPEC's (default) or the paper-fit profile of SPEC §13.
     #[arg(long, value_parser = named::<Profile>(), default_value_t = Profile::Spec)]
