@@ -1,22 +1,24 @@
 #!/usr/bin/env bash
 # Rebuilds what the documentation generates from the committed results:
-# docs/results/tables.md and its plots (`mvpm report --tables` over every
-# docs/results/<profile>/<map>-a<N>/), docs/results/standard/tables.md the
-# same way over the cells trained at `standard`, with the quick cells as
-# `--before` (which claims changed with training), the same for the grid
-# trained at `standard` with γ = 0.99 before its discount became 0.8
-# (docs/results/standard-gamma-0.99/, kept as what the discount changed), and the blocks
-# docs/REPRODUCTION.md quotes between its markers (`<!-- NAME: source -->`
-# ... `<!-- /NAME -->`): the random check, the cells-run table with its
-# total, the claims by outcome of tables.md, the claims and total rewards
-# before and after of standard/tables.md and the per-cell reading of the
-# paper-fit catch check.
+# docs/results/tables.md and its plots (`mvpm report --tables` over the
+# cells trained at `standard`, docs/results/standard/<profile>/<map>-a<N>/,
+# with the quick cells as `--before`: which claims changed with training),
+# docs/results/quick/tables.md the same way over the quick cells
+# (docs/results/<profile>/<map>-a<N>/, before training to the plateau), the
+# same for the grid trained at `standard` with γ = 0.99 before its discount
+# became 0.8 (docs/results/standard-gamma-0.99/, kept as what the discount
+# changed), and the blocks docs/REPRODUCTION.md and
+# docs/REPRODUCTION-APPENDIX.md quote between their markers
+# (`<!-- NAME: source -->` ... `<!-- /NAME -->`): the headline and the claims
+# counted, the claims by outcome, the claims and total rewards before and
+# after, the random check, the cells-run tables with their totals and the
+# per-cell reading of the paper-fit catch check.
 # scripts/collect-results.sh runs it after copying finished cells.
 #
 #   scripts/build-docs.sh           # rewrite them in place
 #   scripts/build-docs.sh --check   # rebuild into a scratch copy and fail if
-#                                   # tables.md or REPRODUCTION.md differ (CI);
-#                                   # the plots are rebuilt but not compared
+#                                   # a tables.md or either document differs
+#                                   # (CI); the plots are rebuilt but not compared
 set -euo pipefail
 cd "$(dirname "$0")/.."
 check=false
@@ -32,36 +34,38 @@ if $check; then
   trap 'rm -rf "$scratch"' EXIT
   out=$scratch/results
   doc=$scratch/REPRODUCTION.md
+  appendix=$scratch/REPRODUCTION-APPENDIX.md
   cp docs/REPRODUCTION.md "$doc"
+  cp docs/REPRODUCTION-APPENDIX.md "$appendix"
 else
   out=$src
   doc=docs/REPRODUCTION.md
+  appendix=docs/REPRODUCTION-APPENDIX.md
 fi
-# One argument per committed cell directory.
+# The cells trained at `standard` are the results: docs/results/tables.md,
+# each claim beside the quick grid's.
 # shellcheck disable=SC2046
-target/release/mvpm report --tables $(ls -d "$src"/*/map*-a*) --out "$out" > /dev/null
+target/release/mvpm report --tables $(ls -d "$src"/standard/*/map*-a*) \
+  --before $(ls -d "$src"/spec/map*-a* "$src"/paper-fit/map*-a*) --out "$out" > /dev/null
 # The document names the command that made it; a check's scratch output
 # names the committed one.
 if $check; then sed -i "s#--out $out\`#--out $src\`#" "$out/tables.md"; fi
-# The cells trained at `standard`, each claim beside the quick grid's.
-standard=""
-if compgen -G "$src/standard/*/map*-a*" > /dev/null; then
-  standard=$out/standard
-  # shellcheck disable=SC2046
-  target/release/mvpm report --tables $(ls -d "$src"/standard/*/map*-a*) \
-    --before $(ls -d "$src"/*/map*-a*) --out "$standard" > /dev/null
-  if $check; then sed -i "s#--out $standard\`#--out $src/standard\`#" "$standard/tables.md"; fi
-fi
+# The quick grid, before training to the plateau (the appendix).
+quick=$out/quick
+# shellcheck disable=SC2046
+target/release/mvpm report --tables $(ls -d "$src"/spec/map*-a* "$src"/paper-fit/map*-a*) --out "$quick" > /dev/null
+if $check; then sed -i "s#--out $quick\`#--out $src/quick\`#" "$quick/tables.md"; fi
 archive=""
 if compgen -G "$src/standard-gamma-0.99/*/map*-a*" > /dev/null; then
   archive=$out/standard-gamma-0.99
   # shellcheck disable=SC2046
   target/release/mvpm report --tables $(ls -d "$src"/standard-gamma-0.99/*/map*-a*) \
-    --before $(ls -d "$src"/*/map*-a*) --out "$archive" > /dev/null
+    --before $(ls -d "$src"/spec/map*-a* "$src"/paper-fit/map*-a*) --out "$archive" > /dev/null
   if $check; then sed -i "s#--out $archive\`#--out $src/standard-gamma-0.99\`#" "$archive/tables.md"; fi
 fi
+# splice DOC NAME CONTENT: replaces DOC's block NAME with the file CONTENT.
 splice() {
-  local name=$1 content=$2
+  local doc=$1 name=$2 content=$3
   grep -q "^<!-- $name" "$doc" || return 0
   awk -v content="$content" -v name="$name" '
     $0 ~ "^<!-- /" name " -->" { while ((getline line < content) > 0) print line; skip = 0 }
@@ -97,14 +101,14 @@ grid_times_table() {
 }
 table=$(mktemp)
 grid_times_table "$src/grid-times.csv" > "$table"
-splice grid-times "$table"
+splice "$appendix" grid-times "$table"
 # The standard grid's, the issue asking for the figure per cell.
 if [ -f "$src/standard/grid-times.csv" ]; then
   grid_times_table "$src/standard/grid-times.csv" notes > "$table"
-  splice standard-grid-times "$table"
+  splice "$doc" standard-grid-times "$table"
 fi
 grep '^|' "$src/random-check.md" > "$table"
-splice random-check "$table"
+splice "$doc" random-check "$table"
 # The catch check (scripts/paper-fit-catch-check.sh) read per cell: the catch
 # rate most of the cell's algorithms share, the algorithms that differ from
 # it, and the range of their catch steps beside random's.
@@ -135,30 +139,30 @@ if [ -f "$src/paper-fit-catch.md" ]; then
         }
       }' "$src/paper-fit-catch.md"
   } > "$table"
-  splice catch-summary "$table"
+  splice "$doc" catch-summary "$table"
 fi
-# Copies block NAME (between its markers) of a generated document into
-# REPRODUCTION's block of the same name, or of the name given third (no
-# block's name may begin another's: splice finds a block by its start).
+# quote DOC NAME SOURCE [INTO]: copies block NAME (between its markers) of
+# a generated document into DOC's block of the same name, or of the name
+# given fourth (no block's name may begin another's: splice finds a block
+# by its start).
 quote() {
-  local name=$1 source=$2 into=${3:-$1}
+  local doc=$1 name=$2 source=$3 into=${4:-$2}
   awk -v name="$name" '$0 == "<!-- /" name " -->" { keep = 0 } keep; $0 == "<!-- " name " -->" { keep = 1 }' \
     "$source" > "$table"
-  splice "$into" "$table"
+  splice "$doc" "$into" "$table"
 }
-quote claims-by-outcome "$out/tables.md"
-if [ -n "$standard" ]; then
-  quote claims-changed "$standard/tables.md"
-  quote totals-before-after "$standard/tables.md"
-fi
+for block in headline claims-verdicts claims-by-outcome claims-changed totals-before-after; do
+  quote "$doc" "$block" "$out/tables.md"
+done
+quote "$appendix" claims-by-outcome "$quick/tables.md" quick-claims-by-outcome
 if [ -n "$archive" ]; then
-  quote claims-changed "$archive/tables.md" gamma-0.99-claims-changed
-  quote totals-before-after "$archive/tables.md" gamma-0.99-totals-before-after
+  quote "$appendix" claims-changed "$archive/tables.md" gamma-0.99-claims-changed
+  quote "$appendix" totals-before-after "$archive/tables.md" gamma-0.99-totals-before-after
 fi
 rm -f "$table"
 if $check; then
-  pairs=("$out/tables.md:$src/tables.md" "$doc:docs/REPRODUCTION.md")
-  [ -z "$standard" ] || pairs+=("$standard/tables.md:$src/standard/tables.md")
+  pairs=("$out/tables.md:$src/tables.md" "$quick/tables.md:$src/quick/tables.md"
+    "$doc:docs/REPRODUCTION.md" "$appendix:docs/REPRODUCTION-APPENDIX.md")
   [ -z "$archive" ] || pairs+=("$archive/tables.md:$src/standard-gamma-0.99/tables.md")
   for pair in "${pairs[@]}"; do
     if ! cmp -s "${pair%%:*}" "${pair#*:}"; then
@@ -167,5 +171,5 @@ if $check; then
       exit 1
     fi
   done
-  echo "build-docs: $src/tables.md${standard:+, $src/standard/tables.md}${archive:+, $src/standard-gamma-0.99/tables.md} and docs/REPRODUCTION.md are what the committed results give"
+  echo "build-docs: $src/tables.md, $src/quick/tables.md${archive:+, $src/standard-gamma-0.99/tables.md}, docs/REPRODUCTION.md and docs/REPRODUCTION-APPENDIX.md are what the committed results give"
 fi

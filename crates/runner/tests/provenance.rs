@@ -50,3 +50,41 @@ fn every_sitting_of_a_run_and_an_experiment_is_recorded_and_printed() {
     // The summary file holds results only.
     assert!(!fs::read_to_string(exp.join("summary.md")).unwrap().contains("Provenance"));
 }
+
+/// `report DIR --marl-eval FILE`: marl-eval's nesting (environment, task,
+/// algorithm, seed), each learner's evaluations during training as steps,
+/// and every run's final episodes as its absolute metrics.
+#[test]
+fn an_experiment_exports_to_marl_evals_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let exp = dir.path().join("exp");
+    let e = exp.to_str().unwrap();
+    let mut args = smoke("greedy,qmix", e);
+    args.extend(["--set", "train.eval_interval=400"].map(String::from));
+    succeeds(&refs(&args));
+    let file = dir.path().join("marl-eval.json");
+    succeeds(&["report", e, "--marl-eval", file.to_str().unwrap()]);
+    let json: serde_json::Value = serde_json::from_slice(&fs::read(&file).unwrap()).unwrap();
+    let task = &json["mvpm-spec"]["map2-a3"];
+    let summary: serde_json::Value =
+        serde_json::from_slice(&fs::read(exp.join("summary.json")).unwrap()).unwrap();
+    for (algorithm, learner) in [("greedy", false), ("qmix", true)] {
+        let run = &task[algorithm]["0"];
+        let returns = run["absolute_metrics"]["return"].as_array().unwrap_or_else(|| panic!("{json}"));
+        let row = summary.as_array().unwrap().iter().find(|r| r["algorithm"] == algorithm).unwrap();
+        let mean = returns.iter().map(|v| v.as_f64().unwrap()).sum::<f64>() / returns.len() as f64;
+        assert!(
+            (mean - row["total_reward_mean"].as_f64().unwrap()).abs() < 1e-9,
+            "{algorithm}: {mean} vs {row}"
+        );
+        let steps: Vec<u64> = run
+            .as_object()
+            .unwrap()
+            .iter()
+            .filter(|(k, _)| k.starts_with("step_"))
+            .map(|(_, v)| v["step_count"].as_u64().unwrap())
+            .collect();
+        assert_eq!(!steps.is_empty(), learner, "{algorithm}: {steps:?}");
+    }
+    assert!(fails(&["report", "--marl-eval", "x.json", "--tables", e]).contains("--marl-eval"));
+}

@@ -25,8 +25,10 @@
 
 mod cells;
 mod claims;
+mod export;
 mod figures;
 pub(crate) mod grid;
+mod headline;
 mod paper;
 mod pool;
 mod preset;
@@ -475,6 +477,7 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
             episodes: None,
             top: None,
             reward_window: None,
+            marl_eval: None,
         })
     } else {
         let busy = if outcome.busy.is_empty() {

@@ -64,6 +64,11 @@ pub struct ReportArgs {
     /// pooled per algorithm (`reward_windows` in each printed row).
     #[arg(long, value_name = "K", allow_negative_numbers = true, requires = "episodes", requires = "dir")]
     pub reward_window: Option<i64>,
+    /// With DIR: also write the runs' evaluations as InstaDeep marl-eval's
+    /// JSON (per seed: the evaluations during training and the final
+    /// evaluation's episodes), for its IQM and probability-of-improvement plots.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["episodes", "tables", "pool"])]
+    pub marl_eval: Option<PathBuf>,
 }
 
 /// Rebuilds summary tables and plots from the finished runs of `dir`.
@@ -152,6 +157,11 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     figures::model_cost(dir, &by_algorithm)?;
     figures::episodes(dir, &spec, &by_algorithm)?;
     crate::note!("report: wrote {}/summary.md, summary.csv, summary.json and the plots", dir.display());
+    if let Some(path) = &args.marl_eval {
+        let document = super::export::marl_eval(dir, &spec, &by_algorithm)?;
+        write_atomic(path, serde_json::to_string_pretty(&document)?.as_bytes())?;
+        crate::note!("report: wrote {} (marl-eval's JSON)", path.display());
+    }
     if args.json {
         let train_seconds: f64 = runs
             .iter()

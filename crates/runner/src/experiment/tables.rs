@@ -22,6 +22,7 @@ use env_grid::RewardKind;
 
 use super::cells::*;
 use super::claims::{CheckedGrid, check_claims, claims, claims_by_outcome, claims_changed};
+use super::headline::{claims_verdicts, headline};
 use super::paper::{paper_ablation_row, paper_row};
 use crate::files::write_atomic;
 use crate::plots::{self, AgentSeries};
@@ -60,6 +61,8 @@ pub fn tables(dirs: &[PathBuf], before: &[PathBuf], out: Option<&Path>, command:
         }
     }
     let checked = checked_profiles(&cells);
+    headline(&mut md, &cells)?;
+    claims_verdicts(&mut md, &checked)?;
     for (profile, grid) in &checked {
         let cell = |map: &str, n: usize| cells.get(&(profile.to_string(), map.to_string(), n));
         writeln!(md, "\n## Profile `{profile}`\n")?;
