@@ -55,6 +55,8 @@ pub struct EpisodeRecord {
     pub paths: Vec<Vec<(usize, usize)>>,
     /// Final e(λ) of every cell, H×W.
     pub entropy: Array2<f64>,
+    /// Steps since each free cell was last seen, at the end, H×W.
+    pub idleness: Array2<u32>,
     pub coverage: f64,
     pub total_reward: f64,
 }
@@ -75,12 +77,14 @@ pub fn record_episode(env: &mut Env, policy: &mut dyn Policy, seed: u64) -> Resu
     Ok(EpisodeRecord {
         paths,
         entropy: env.entropy_map(),
+        idleness: env.idleness_map(),
         coverage: metrics.coverage_rate,
         total_reward: metrics.total_reward,
     })
 }
 
-/// Writes `trajectories_<name>.png` and `entropy_<name>.png` into `dir`.
+/// Writes `trajectories_<name>.png`, `entropy_<name>.png` and
+/// `idleness_<name>.png` into `dir`.
 pub fn write_pictures(dir: &Path, name: &str, env: &Env, record: &EpisodeRecord) -> Result<()> {
     crate::files::create_dir(dir)?;
     let grid = env.world().grid();
@@ -99,7 +103,16 @@ pub fn write_pictures(dir: &Path, name: &str, env: &Env, record: &EpisodeRecord)
         grid,
         record.entropy.view(),
         max,
-        &format!("{name}: final entropy e(λ) (white 0, dark red {max:.3})"),
+        &format!("{name}: final entropy e(λ)"),
+    )?;
+    let idleness = record.idleness.mapv(f64::from);
+    let longest = idleness.iter().copied().fold(1.0, f64::max);
+    plots::idleness_map(
+        &dir.join(format!("idleness_{name}.png")),
+        grid,
+        idleness.view(),
+        longest,
+        &format!("{name}: steps since each cell was last seen, at the end"),
     )?;
     Ok(())
 }
@@ -122,7 +135,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         let name = policy.name();
         write_pictures(out, name, &env, &record)?;
         lines.push(format!(
-            "{}: wrote trajectories_{name}.png and entropy_{name}.png (coverage {:.3}, reward {:.1})",
+            "{}: wrote trajectories_{name}.png, entropy_{name}.png and idleness_{name}.png (coverage {:.3}, reward {:.1})",
             out.display(),
             record.coverage,
             record.total_reward

@@ -56,16 +56,15 @@ pub fn training(
     let mut plateaus = Vec::new();
     for (kind, files) in by_algorithm {
         let name = kind.label();
-        let mut returns: BTreeMap<u64, (f64, f64, usize)> = BTreeMap::new();
+        let mut returns: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+        let mut coverages: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
         let mut evals: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
         for (run, _) in files.iter().filter(|(r, _)| r.kind.learner().is_some()) {
             let path = run.train_dir(dir).join(METRICS_FILE);
             let Ok(rows) = MetricsRow::read(&path) else { continue };
             for row in rows {
-                let e = returns.entry(row.env_steps).or_default();
-                e.0 += row.episode_return;
-                e.1 += row.coverage;
-                e.2 += 1;
+                returns.entry(row.env_steps).or_default().push(row.episode_return);
+                coverages.entry(row.env_steps).or_default().push(row.coverage);
                 if let Some(er) = row.eval_return {
                     evals.entry(row.env_steps).or_default().push(er);
                 }
@@ -74,25 +73,45 @@ pub fn training(
         if returns.is_empty() {
             continue;
         }
+        // One seed defines no interval: its band has no width.
+        let band = |values: &BTreeMap<u64, Vec<f64>>| -> Vec<(f64, f64, f64)> {
+            values
+                .iter()
+                .filter_map(|(&s, v)| Estimate::of(v).map(|e| (s as f64, e.mean, e.ci95.unwrap_or(0.0))))
+                .collect()
+        };
+        coverage_series.push((
+            name.clone(),
+            coverages.iter().map(|(&s, v)| (s as f64, v.iter().sum::<f64>() / v.len() as f64)).collect(),
+        ));
+        let evals_by_step: Vec<(u64, Vec<f64>)> = evals.clone().into_iter().collect();
+        let last = evals_by_step.last().map_or(0, |(s, _)| *s);
+        let at = plateau(&evals_by_step);
         train_series
-            .push((name.clone(), returns.iter().map(|(&s, &(r, _, n))| (s as f64, r / n as f64)).collect()));
-        coverage_series
-            .push((name.clone(), returns.iter().map(|(&s, &(_, c, n))| (s as f64, c / n as f64)).collect()));
-        let points =
-            // One seed defines no interval: its band has no width.
-            evals.iter().filter_map(|(&s, v)| Estimate::of(v).map(|e| (s as f64, e.mean, e.ci95.unwrap_or(0.0)))).collect();
-        eval_series.push(plots::BandSeries { name: name.clone(), points });
-        let evals: Vec<(u64, Vec<f64>)> = evals.into_iter().collect();
-        let last = evals.last().map_or(0, |(s, _)| *s);
-        plateaus.push(Plateau { learner: name, at: plateau(&evals), last });
+            .push((*kind, plots::BandSeries { name: name.clone(), points: band(&returns), plateau: None }));
+        eval_series.push((
+            *kind,
+            plots::BandSeries { name: name.clone(), points: band(&evals), plateau: at.map(|a| a as f64) },
+        ));
+        plateaus.push(Plateau { learner: name, at, last });
     }
     if train_series.is_empty() {
         return Ok(plateaus);
     }
-    plots::curves(
+    // The coverage-reward team earns another quantity: its curves get a
+    // picture of their own rather than squashing the others' axis.
+    let coverage_reward =
+        |kind: &RunKind| matches!(kind, RunKind::Learner { reward: RewardKind::Coverage, .. });
+    let (own_reward, entropy): (Vec<_>, Vec<_>) =
+        eval_series.into_iter().partition(|(k, _)| coverage_reward(k));
+    let entropy: Vec<plots::BandSeries> = entropy.into_iter().map(|(_, s)| s).collect();
+    let training: Vec<plots::BandSeries> =
+        train_series.into_iter().filter(|(k, _)| !coverage_reward(k)).map(|(_, s)| s).collect();
+    plots::bands(
         &dir.join("training_return.png"),
-        &train_series,
-        "Training episode return (ε-greedy)",
+        &training,
+        &[],
+        "Training episode return (ε-greedy; mean over episodes and seeds, 95 % CI)",
         "environment steps",
         "return",
     )?;
@@ -117,12 +136,23 @@ pub fn training(
             .collect();
     plots::bands(
         &dir.join("eval_return.png"),
-        &eval_series,
+        &entropy,
         &references,
         "Greedy evaluation return during training (mean over seeds, 95 % CI)",
         "environment steps",
         "return",
     )?;
+    if !own_reward.is_empty() {
+        let own: Vec<plots::BandSeries> = own_reward.into_iter().map(|(_, s)| s).collect();
+        plots::bands(
+            &dir.join("eval_return_coverage_reward.png"),
+            &own,
+            &[],
+            "Trained on the coverage reward: greedy evaluation of its own reward",
+            "environment steps",
+            "coverage reward",
+        )?;
+    }
     Ok(plateaus)
 }
 
@@ -161,17 +191,22 @@ pub fn model_cost(dir: &Path, by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRec
 
 /// The pictures a collected cell keeps beside its summary (docs/results/):
 /// the curves, the model cost, and the episode pictures of the paper's
-/// headline team (KAN-Mix), its baseline (QMIX) and the classic planner
-/// it is compared with (DARP). `mvpm report DIR --json` lists those that
-/// exist, so scripts copy what the binary names.
-pub const SUMMARY_PICTURES: [&str; 7] = [
+/// headline team (KAN-Mix), its baseline (QMIX), the classic planner it is
+/// compared with (DARP) and the strongest planner (greedy), with the
+/// idleness maps of KAN-Mix and greedy. `mvpm report DIR --json` lists those
+/// that exist, so scripts copy what the binary names.
+pub const SUMMARY_PICTURES: [&str; 11] = [
     "training_return.png",
     "eval_return.png",
+    "eval_return_coverage_reward.png",
     "model_cost.png",
     "trajectories_kan-mix.png",
     "entropy_kan-mix.png",
+    "idleness_kan-mix.png",
     "trajectories_qmix.png",
     "trajectories_darp.png",
+    "trajectories_greedy.png",
+    "idleness_greedy.png",
 ];
 
 /// Trajectories (Fig. 10) and final entropy maps (Fig. 12) of the first

@@ -86,6 +86,14 @@ pub fn tables(dirs: &[PathBuf], before: &[PathBuf], out: Option<&Path>, command:
                 pictures.push(name);
             }
         }
+        let name = "tables-delta-greedy.png".to_string();
+        plots::deltas(
+            &out.join(&name),
+            &delta_panels(&cells, &checked),
+            "Total reward minus greedy's on the same episodes (mean, 95 % CI)",
+            "Δ total reward",
+        )?;
+        pictures.push(name);
         writeln!(md, "\n## Plots\n")?;
         for name in &pictures {
             writeln!(md, "![{name}]({name})")?;
@@ -125,6 +133,42 @@ fn load_cells(dirs: &[PathBuf]) -> Result<BTreeMap<Key, Cell>> {
         cell.dirs.push((dir.clone(), spec));
     }
     Ok(cells)
+}
+
+/// Per profile, each cell's total reward of KAN-Mix, QMIX, GBNN and DARP
+/// minus greedy's, with the CI half-width √(h² + h_greedy²) (the two teams
+/// are scored on the same episodes but apart; this is the wider bound).
+fn delta_panels(cells: &BTreeMap<Key, Cell>, checked: &[(&str, CheckedGrid)]) -> Vec<plots::DeltaPanel> {
+    let compared = [KAN_MIX, QMIX, GBNN, DARP];
+    checked
+        .iter()
+        .map(|(profile, _)| {
+            let in_profile: Vec<(&Key, &Cell)> = cells
+                .iter()
+                .filter(|((p, _, _), c)| p.as_str() == *profile && c.rows.contains_key(&GREEDY))
+                .collect();
+            let labels = in_profile.iter().map(|((_, map, n), _)| format!("{map} × {n}")).collect();
+            let series = compared
+                .iter()
+                .map(|&a| {
+                    let values = in_profile
+                        .iter()
+                        .map(|(_, cell)| {
+                            let (x, g) = (
+                                cell.value(a, Metric::TotalReward)?,
+                                cell.value(GREEDY, Metric::TotalReward)?,
+                            );
+                            let ci = (x.ci95.unwrap_or(0.0).powi(2) + g.ci95.unwrap_or(0.0).powi(2)).sqrt();
+                            Some((x.mean - g.mean, ci))
+                        })
+                        .collect();
+                    let palette = ALGORITHMS.iter().position(|&b| b == a).unwrap_or(0);
+                    (a.label(), palette, values)
+                })
+                .collect();
+            plots::DeltaPanel { title: format!("profile {profile}"), cells: labels, series }
+        })
+        .collect()
 }
 
 /// Every algorithm's total reward on each cell both trainings have, before

@@ -13,7 +13,10 @@ use plotters::style::FontStyle;
 
 use crate::files::write_atomic_with;
 
-const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+mod delta;
+pub use delta::{DeltaPanel, deltas};
+
+const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
@@ -45,7 +48,8 @@ pub fn color(i: usize) -> RGBColor {
 }
 
 /// Agents' paths over the map (paper Fig. 10): obstacles black, one colour per
-/// agent, a circle at each start and a square at each end.
+/// agent, a circle at each start and a square of the agent's colour, outlined
+/// in white, at each end (black would read as an obstacle).
 pub fn trajectories(path: &Path, grid: &Grid, paths: &[Vec<(usize, usize)>], title: &str) -> Result<()> {
     on_map(path, grid, title, |chart| {
         obstacles(chart, grid)?;
@@ -111,7 +115,15 @@ fn draw_on_map(
         .y_label_area_size(30)
         .build_cartesian_2d(0f64..w, h..0f64)
         .map_err(err)?;
-    chart.configure_mesh().disable_mesh().x_labels(6).y_labels(6).draw().map_err(err)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_labels(6)
+        .y_labels(6)
+        .x_label_formatter(&|x| format!("{x:.0}"))
+        .y_label_formatter(&|y| format!("{y:.0}"))
+        .draw()
+        .map_err(err)?;
     draw(&mut chart)?;
     root.present().map_err(err)?;
     Ok(())
@@ -125,12 +137,9 @@ fn agent_paths(chart: &mut Chart<'_, '_>, paths: &[Vec<(usize, usize)>]) -> Resu
         chart.draw_series(LineSeries::new(points.clone(), c.stroke_width(2))).map_err(err)?;
         if let (Some(&first), Some(&last)) = (points.first(), points.last()) {
             chart.draw_series(std::iter::once(Circle::new(first, 5, c.filled()))).map_err(err)?;
-            chart
-                .draw_series(std::iter::once(Rectangle::new(
-                    [(last.0 - 0.6, last.1 - 0.6), (last.0 + 0.6, last.1 + 0.6)],
-                    BLACK.filled(),
-                )))
-                .map_err(err)?;
+            let end = [(last.0 - 0.7, last.1 - 0.7), (last.0 + 0.7, last.1 + 0.7)];
+            chart.draw_series(std::iter::once(Rectangle::new(end, c.filled()))).map_err(err)?;
+            chart.draw_series(std::iter::once(Rectangle::new(end, WHITE.stroke_width(2)))).map_err(err)?;
         }
     }
     Ok(())
@@ -155,20 +164,82 @@ fn obstacles(chart: &mut Chart<'_, '_>, grid: &Grid) -> Result<()> {
 }
 
 /// The final entropy map (paper Fig. 12): e(λ) per free cell from white (0)
-/// through yellow to dark red (`max`), obstacles black.
+/// through yellow to dark red (`max`), obstacles black, with its colour bar.
 pub fn entropy_map(path: &Path, grid: &Grid, entropy: ArrayView2<f64>, max: f64, title: &str) -> Result<()> {
-    on_map(path, grid, title, |chart| {
-        heat_cells(chart, grid, entropy, max)?;
-        obstacles(chart, grid)
+    heat_map(path, grid, entropy, max, title, "e(λ)")
+}
+
+/// Steps since each free cell was last seen at the end of an episode, from
+/// white (just seen) to dark red (`max`, the longest), obstacles black, with
+/// its colour bar.
+pub fn idleness_map(
+    path: &Path,
+    grid: &Grid,
+    idleness: ArrayView2<f64>,
+    max: f64,
+    title: &str,
+) -> Result<()> {
+    heat_map(path, grid, idleness, max, title, "steps unseen")
+}
+
+/// A heat map of `values` (0..`max`) over the free cells, with a colour bar
+/// labelled `unit` at the right.
+fn heat_map(
+    path: &Path,
+    grid: &Grid,
+    values: ArrayView2<f64>,
+    max: f64,
+    title: &str,
+    unit: &str,
+) -> Result<()> {
+    write_atomic_with(path, |tmp| {
+        register_font();
+        let (width, height) = map_picture_size(grid);
+        let root = BitMapBackend::new(tmp, (width + COLOUR_BAR_WIDTH, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let (map_area, bar_area) = root.split_horizontally(width);
+        draw_on_map(map_area, grid, title, |chart| {
+            heat_cells(chart, grid, values, max)?;
+            obstacles(chart, grid)
+        })?;
+        colour_bar(&bar_area, max, unit)?;
+        root.present().map_err(err)?;
+        Ok(())
     })
 }
 
-fn heat_cells(chart: &mut Chart<'_, '_>, grid: &Grid, entropy: ArrayView2<f64>, max: f64) -> Result<()> {
+/// Pixels a heat map's colour bar adds to the picture's width.
+const COLOUR_BAR_WIDTH: u32 = 90;
+
+/// A vertical colour bar of the heat scale from 0 (bottom) to `max` (top).
+fn colour_bar(
+    area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    max: f64,
+    unit: &str,
+) -> Result<()> {
+    let (_, h) = area.dim_in_pixel();
+    let (top, bottom) = (40i32, h as i32 - 40);
+    let (left, right) = (8i32, 24i32);
+    for y in top..bottom {
+        let v = f64::from(bottom - 1 - y) / f64::from((bottom - top - 1).max(1));
+        area.draw(&Rectangle::new([(left, y), (right, y + 1)], heat(v).filled())).map_err(err)?;
+    }
+    area.draw(&Rectangle::new([(left, top), (right, bottom)], BLACK.stroke_width(1))).map_err(err)?;
+    let font = ("sans-serif", 12).into_font();
+    let digits = if max >= 10.0 { 0 } else { 3 };
+    for (v, y) in [(max, top), (max / 2.0, (top + bottom) / 2), (0.0, bottom)] {
+        area.draw(&Text::new(format!("{v:.digits$}"), (right + 4, y - 6), font.clone())).map_err(err)?;
+    }
+    area.draw(&Text::new(unit.to_string(), (left, top - 22), font)).map_err(err)?;
+    Ok(())
+}
+
+fn heat_cells(chart: &mut Chart<'_, '_>, grid: &Grid, values: ArrayView2<f64>, max: f64) -> Result<()> {
     let mut cells = Vec::new();
     for r in 0..grid.height() {
         for c in 0..grid.width() {
             if grid.is_free(r, c) {
-                let v = (entropy[[r, c]] / max.max(1e-12)).clamp(0.0, 1.0);
+                let v = (values[[r, c]] / max.max(1e-12)).clamp(0.0, 1.0);
                 cells.push(Rectangle::new(
                     [(c as f64, r as f64), (c as f64 + 1.0, r as f64 + 1.0)],
                     heat(v).filled(),
@@ -255,16 +326,25 @@ fn line_chart(
     draw: impl FnOnce(&mut LineChart<'_, '_>) -> Result<()>,
 ) -> Result<()> {
     register_font();
+    let y_span = y_range.end - y_range.start;
     let root = BitMapBackend::new(path, (800, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 20))
         .margin(15)
+        .margin_right(40)
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(0f64..x_max, y_range)
         .map_err(err)?;
-    chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .x_label_formatter(&|x| tick(*x, x_max))
+        .y_label_formatter(&|y| tick(*y, y_span))
+        .draw()
+        .map_err(err)?;
     draw(&mut chart)?;
     chart
         .configure_series_labels()
@@ -277,11 +357,28 @@ fn line_chart(
     Ok(())
 }
 
-/// One learner's curve: per x, the mean over seeds and its 95 % CI half-width.
+/// A tick label on an axis spanning `span`: whole numbers where the span is
+/// 10 or more (thousands of steps as `K`), else two decimals.
+fn tick(v: f64, span: f64) -> String {
+    if span >= 10.0 {
+        let rounded = v.round();
+        if rounded.abs() >= 10_000.0 && rounded % 1000.0 == 0.0 {
+            format!("{}K", rounded / 1000.0)
+        } else {
+            format!("{rounded:.0}")
+        }
+    } else {
+        format!("{v:.2}")
+    }
+}
+
+/// One learner's curve: per x, the mean over seeds and its 95 % CI
+/// half-width, and where its plateau criterion first held, if it did.
 #[derive(Debug, Clone)]
 pub struct BandSeries {
     pub name: String,
     pub points: Vec<(f64, f64, f64)>,
+    pub plateau: Option<f64>,
 }
 
 /// Learning curves with their 95 % CI bands, and horizontal reference lines
@@ -324,6 +421,22 @@ fn bands_at(
                 .label(band.name.clone())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         }
+        for (i, band) in series.iter().enumerate() {
+            let Some(at) = band.plateau else { continue };
+            let Some(&(x, m, _)) = band.points.iter().find(|p| p.0 >= at) else { continue };
+            let c = color(i);
+            chart.draw_series(std::iter::once(TriangleMarker::new((x, m), 9, c.filled()))).map_err(err)?;
+            chart
+                .draw_series(std::iter::once(TriangleMarker::new((x, m), 9, BLACK.stroke_width(1))))
+                .map_err(err)?;
+        }
+        if series.iter().any(|b| b.plateau.is_some()) {
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                .map_err(err)?
+                .label("▲ plateau")
+                .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, BLACK.filled()));
+        }
         for (k, (name, y)) in references.iter().enumerate() {
             let c = color(series.len() + k);
             let line = [(0.0, *y), (x_max, *y)];
@@ -331,7 +444,14 @@ fn bands_at(
                 .draw_series(DashedLineSeries::new(line, 8, 6, c.stroke_width(2)))
                 .map_err(err)?
                 .label(name.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
+                .legend(move |(x, y)| {
+                    plotters::element::DashedPathElement::new(
+                        vec![(x, y), (x + 22, y)],
+                        8,
+                        6,
+                        c.stroke_width(2),
+                    )
+                });
         }
         Ok(())
     })
@@ -397,7 +517,12 @@ fn by_agent_count_at(
             .x_desc("agents")
             .y_desc(y_label)
             .x_labels(9)
-            .x_label_formatter(&|x| format!("{x:.0}"))
+            // Only the team sizes the grid has: 3, 6 and 9.
+            .x_label_formatter(&|x| {
+                let n = x.round();
+                if (x - n).abs() < 1e-6 && n % 3.0 == 0.0 { format!("{n:.0}") } else { String::new() }
+            })
+            .y_label_formatter(&|y| tick(*y, y_max - y_min))
             .draw()
             .map_err(err)?;
         for s in series {
