@@ -184,6 +184,12 @@ impl EnvConfig {
         if self.observation.global_pool == 0 {
             return fail("observation.global_pool must be at least 1".into());
         }
+        if self.observation.resolution == 0 || self.observation.resolution > 64 {
+            return fail(format!(
+                "observation.resolution must be between 1 and 64, got {}",
+                self.observation.resolution
+            ));
+        }
         if !self.observation.any_part() {
             return fail(format!("the observation is empty: {} are all false", ObsConfig::PART_KEYS));
         }

@@ -557,8 +557,24 @@ impl Env {
             let lambda_out = &mut tail[..layout.window_lambda.len()];
             self.info.fill_window(top_left, world.stride, side, coverage_out, lambda_out);
         }
+        if !layout.window_teammates.is_empty() {
+            let part = &mut out[layout.window_teammates.clone()];
+            part.fill(0.0);
+            let (side, radius) = (layout.window_side, layout.window_side / 2);
+            for (other_idx, &(orow, ocol)) in self.agent_positions.iter().enumerate() {
+                let (dr, dc) = (orow + radius, ocol + radius);
+                if other_idx == agent_idx || dr < row || dc < col || dr - row >= side || dc - col >= side {
+                    continue;
+                }
+                part[(dr - row) * side + (dc - col)] += 1.0;
+            }
+        }
         if !layout.global_lambda.is_empty() {
             out[layout.global_lambda.clone()].copy_from_slice(&self.pools[world.obs_pool].lambda);
+        }
+        if !layout.global_coverage.is_empty() {
+            out[layout.global_coverage.clone()].copy_from_slice(&self.pools[world.obs_pool].coverage);
+            self.fill_team_map(&mut out[layout.global_team.clone()]);
         }
         if !layout.own_position.is_empty() {
             out[layout.own_position.start] = row as f32 / h;
@@ -596,6 +612,10 @@ impl Env {
         let n = pooled.lambda.len();
         out[..n].copy_from_slice(&pooled.coverage);
         out[n..2 * n].copy_from_slice(&pooled.lambda);
+        if self.world.config.observation.is_universal() {
+            self.fill_team_map(&mut out[2 * n..]);
+            return Ok(());
+        }
         let grid = &self.world.grid;
         let (h, w) = (grid.height() as f32, grid.width() as f32);
         for (slot, (row, col)) in out[2 * n..].chunks_exact_mut(2).zip(self.positions()) {
@@ -603,6 +623,17 @@ impl Env {
             slot[1] = col as f32 / w;
         }
         Ok(())
+    }
+
+    /// The universal layout's pooled map of the team: the share of the
+    /// agents standing in each block of the state's partition.
+    fn fill_team_map(&self, out: &mut [f32]) {
+        out.fill(0.0);
+        let share = 1.0 / self.n_agents as f32;
+        let cell_block = &self.world.pooling[0].cell_block;
+        for &cell in &self.agents {
+            out[cell_block[cell as usize] as usize] += share;
+        }
     }
 
     /// Heap bytes this environment holds beyond the shared [`World`].

@@ -55,7 +55,7 @@ pub use mapgen::{MapFamily, MapSpec};
 
 pub use intruder::{Intruder, IntruderConfig, IntruderModel, IntruderSpawn, IntruderSupport, SpawnInView};
 pub use metrics::{EpisodeMetrics, MeanMetrics};
-pub use observation::{ObsConfig, ObsLayout};
+pub use observation::{DEFAULT_RESOLUTION, ObsConfig, ObsKind, ObsLayout};
 pub use world::World;
 
 pub use entropy_reward::{Entropy, RewardKind};

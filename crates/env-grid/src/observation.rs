@@ -22,6 +22,38 @@
 //!
 //! [pooled S_c (⌈H/k⌉·⌈W/k⌉) | pooled λ/λ_max (same) | row/H, col/W of every agent],
 //! with k = `state.pool`; k = 1 is the full 2·H·W + 2N state.
+//!
+//! # The universal layout (`observation.layout = "universal"`)
+//!
+//! An observation and a state whose lengths depend neither on the map nor
+//! on the team size, so one network can act on any map with any number of
+//! agents. Nothing in it is indexed by agent (no id, no list of the others);
+//! the teammates are channels of the window and a pooled map instead. The
+//! global maps are average-pooled to a fixed R × R (`observation.resolution`,
+//! default 8) with adaptive blocks (SPEC §15): block row i spans map rows
+//! ⌊i·H/R⌋ ..< ⌊(i+1)·H/R⌋ and block column j columns ⌊j·W/R⌋ ..< ⌊(j+1)·W/R⌋,
+//! so blocks differ by at most one row or column and a map narrower than R
+//! leaves some blocks empty (they read 0).
+//!
+//! | part | length | values |
+//! | --- | --- | --- |
+//! | window S_c | (2w+1)² | as above |
+//! | window λ | (2w+1)² | as above |
+//! | window teammates | (2w+1)² | how many other agents stand on each window cell |
+//! | global λ | R² | λ/λ_max, block means over the block's cells |
+//! | global S_c | R² | S_c, block means |
+//! | global team | R² | the share of the team (this agent included) in each block |
+//! | own position | 2 | row/H, col/W |
+//! | last action | 9 | as above |
+//!
+//! With w = 5 and R = 8 that is 3·121 + 3·64 + 2 + 9 = 566 floats on every
+//! map and for every N. `global_map` and `window` switch the three global
+//! and the three window parts; `other_positions` and `agent_id` do not
+//! apply (they are sized by N). The three global parts are the same for
+//! every agent of a step.
+//!
+//! The universal state is [global S_c (R²) | global λ (R²) | global team
+//! (R²)], 3·R² floats; `state.pool` does not apply.
 
 use std::ops::Range;
 
@@ -30,10 +62,42 @@ use serde::{Deserialize, Serialize};
 
 use crate::N_ACTIONS;
 
+/// How an observation and the state are laid out.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ObsKind {
+    /// The paper's: sized by the map (pooled k × k blocks) and by N (the
+    /// other agents' positions, the agent id, every agent in the state).
+    #[default]
+    Paper,
+    /// The same length on every map and for every team size (module docs).
+    Universal,
+}
+
+impl ObsKind {
+    fn is_paper(&self) -> bool {
+        *self == ObsKind::Paper
+    }
+}
+
+fn is_default_resolution(r: &u32) -> bool {
+    *r == DEFAULT_RESOLUTION
+}
+
+/// The universal layout's pooled side R unless configured.
+pub const DEFAULT_RESOLUTION: u32 = 8;
+
 /// Which parts an observation has and how large they are.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ObsConfig {
+    /// The layout; the paper's unless set (and then not written, so every
+    /// config written before the universal layout reads back the same).
+    #[serde(skip_serializing_if = "ObsKind::is_paper")]
+    pub layout: ObsKind,
+    /// Side R of the universal layout's pooled maps.
+    #[serde(skip_serializing_if = "is_default_resolution")]
+    pub resolution: u32,
     /// Radius w of the egocentric window, (2w+1)×(2w+1) cells.
     pub window_radius: u32,
     /// Block size k of the pooled global λ map.
@@ -55,6 +119,8 @@ pub struct ObsConfig {
 impl Default for ObsConfig {
     fn default() -> Self {
         ObsConfig {
+            layout: ObsKind::Paper,
+            resolution: DEFAULT_RESOLUTION,
             window_radius: 5,
             global_pool: 5,
             window: true,
@@ -74,12 +140,13 @@ impl ObsConfig {
     /// Whether any part is switched on (an observation of length 0 gives an
     /// agent network without inputs).
     pub fn any_part(&self) -> bool {
-        self.window
-            || self.global_map
-            || self.own_position
-            || self.other_positions
-            || self.last_action
-            || self.agent_id
+        let sized_by_n = self.layout == ObsKind::Paper && (self.other_positions || self.agent_id);
+        self.window || self.global_map || self.own_position || self.last_action || sized_by_n
+    }
+
+    /// Whether observations and state have the same length on every map and for every N.
+    pub fn is_universal(&self) -> bool {
+        self.layout == ObsKind::Universal
     }
 }
 
@@ -100,6 +167,12 @@ pub struct ObsLayout {
     pub last_action: Range<usize>,
     /// Where the agent id lies.
     pub agent_id: Range<usize>,
+    /// Universal layout: where the window's teammate counts lie.
+    pub window_teammates: Range<usize>,
+    /// Universal layout: where the pooled global S_c map lies.
+    pub global_coverage: Range<usize>,
+    /// Universal layout: where the pooled map of the team lies.
+    pub global_team: Range<usize>,
     /// Side 2w+1 of the window.
     pub window_side: usize,
     len: usize,
@@ -109,8 +182,13 @@ impl ObsLayout {
     /// The layout of `config` on a `height × width` map with `n_agents` agents.
     pub fn new(config: &ObsConfig, height: usize, width: usize, n_agents: usize) -> Self {
         let side = 2 * config.window_radius as usize + 1;
-        let pool = config.global_pool.max(1) as usize;
-        let pooled = height.div_ceil(pool) * width.div_ceil(pool);
+        let universal = config.is_universal();
+        let pooled = if universal {
+            (config.resolution as usize).pow(2)
+        } else {
+            let pool = config.global_pool.max(1) as usize;
+            height.div_ceil(pool) * width.div_ceil(pool)
+        };
         let mut at = 0;
         let mut part = |on: bool, len: usize| {
             let start = at;
@@ -121,11 +199,14 @@ impl ObsLayout {
         };
         let window_coverage = part(config.window, side * side);
         let window_lambda = part(config.window, side * side);
+        let window_teammates = part(universal && config.window, side * side);
         let global_lambda = part(config.global_map, pooled);
+        let global_coverage = part(universal && config.global_map, pooled);
+        let global_team = part(universal && config.global_map, pooled);
         let own_position = part(config.own_position, 2);
-        let other_positions = part(config.other_positions, 2 * (n_agents - 1));
+        let other_positions = part(!universal && config.other_positions, 2 * (n_agents - 1));
         let last_action = part(config.last_action, N_ACTIONS);
-        let agent_id = part(config.agent_id, n_agents);
+        let agent_id = part(!universal && config.agent_id, n_agents);
         ObsLayout {
             window_coverage,
             window_lambda,
@@ -134,9 +215,24 @@ impl ObsLayout {
             other_positions,
             last_action,
             agent_id,
+            window_teammates,
+            global_coverage,
+            global_team,
             window_side: side,
             len: at,
         }
+    }
+
+    /// The columns every agent of a step sees alike: the pooled global maps
+    /// (contiguous in both layouts).
+    pub fn shared(&self) -> Range<usize> {
+        let end = [&self.global_lambda, &self.global_coverage, &self.global_team]
+            .iter()
+            .filter(|r| !r.is_empty())
+            .map(|r| r.end)
+            .max()
+            .unwrap_or(self.global_lambda.end);
+        self.global_lambda.start..end.max(self.global_lambda.start)
     }
 
     /// Floats per agent observation.
@@ -157,6 +253,8 @@ pub(crate) struct BlockLayout {
     pub(crate) blocks: Blocks,
     /// 1 / cells of the block inside the map (edge blocks are smaller).
     inv_count: Vec<f32>,
+    /// The block of every map cell (`row * width + col`).
+    pub(crate) cell_block: Vec<u32>,
 }
 
 impl BlockLayout {
@@ -170,18 +268,60 @@ impl BlockLayout {
         info_index: impl Fn(usize, usize) -> usize,
     ) -> Self {
         let (bh, bw) = (height.div_ceil(pool), width.div_ceil(pool));
+        Self::of_blocks(bh * bw, height, width, n_info_cells, info_index, |row, col| {
+            (row / pool) * bw + col / pool
+        })
+    }
+
+    /// R × R adaptive blocks (SPEC §15): block row i spans map rows
+    /// ⌊i·H/R⌋ ..< ⌊(i+1)·H/R⌋, and columns alike; a block without cells (a
+    /// map narrower than R) reads 0.
+    pub(crate) fn adaptive(
+        side: usize,
+        height: usize,
+        width: usize,
+        n_info_cells: usize,
+        info_index: impl Fn(usize, usize) -> usize,
+    ) -> Self {
+        let spans = |len: usize| -> Vec<usize> {
+            let mut block = vec![0; len];
+            for i in 0..side {
+                for b in &mut block[i * len / side..(i + 1) * len / side] {
+                    *b = i;
+                }
+            }
+            block
+        };
+        let (rows, cols) = (spans(height), spans(width));
+        Self::of_blocks(side * side, height, width, n_info_cells, info_index, |row, col| {
+            rows[row] * side + cols[col]
+        })
+    }
+
+    /// The partition that puts map cell (row, col) in block `block(row, col)`.
+    fn of_blocks(
+        n_blocks: usize,
+        height: usize,
+        width: usize,
+        n_info_cells: usize,
+        info_index: impl Fn(usize, usize) -> usize,
+        block: impl Fn(usize, usize) -> usize,
+    ) -> Self {
         let mut block_of = vec![Blocks::NONE; n_info_cells];
-        let mut count = vec![0u32; bh * bw];
+        let mut cell_block = vec![0u32; height * width];
+        let mut count = vec![0u32; n_blocks];
         for row in 0..height {
             for col in 0..width {
-                let b = (row / pool) * bw + col / pool;
+                let b = block(row, col);
                 block_of[info_index(row, col)] = b as u32;
+                cell_block[row * width + col] = b as u32;
                 count[b] += 1;
             }
         }
-        let blocks = Blocks::new(block_of.into(), bh * bw).expect("every block index is below bh * bw");
-        let inv_count = count.iter().map(|&n| 1.0 / n as f32).collect();
-        BlockLayout { blocks, inv_count }
+        let blocks = Blocks::new(block_of.into(), n_blocks).expect("every block index is below n_blocks");
+        // An empty block (a map narrower than the adaptive side) reads 0.
+        let inv_count = count.iter().map(|&n| if n == 0 { 0.0 } else { 1.0 / n as f32 }).collect();
+        BlockLayout { blocks, inv_count, cell_block }
     }
 
     pub(crate) fn n_blocks(&self) -> usize {
@@ -223,6 +363,36 @@ mod tests {
         assert_eq!(layout.window_lambda, 121..242);
         assert_eq!(layout.global_lambda, 242..342);
         assert_eq!(layout.agent_id, 363..369);
+    }
+
+    #[test]
+    fn the_universal_layout_has_one_length_on_every_map_and_for_every_team() {
+        let config = ObsConfig { layout: ObsKind::Universal, ..ObsConfig::default() };
+        let lengths: Vec<usize> = [(50, 50, 6), (24, 128, 2), (7, 3, 1), (100, 61, 32)]
+            .into_iter()
+            .map(|(h, w, n)| ObsLayout::new(&config, h, w, n).len())
+            .collect();
+        assert_eq!(lengths, vec![566; 4]);
+        let layout = ObsLayout::new(&config, 50, 50, 6);
+        assert_eq!(layout.shared(), 363..555);
+        assert!(layout.agent_id.is_empty() && layout.other_positions.is_empty());
+        assert_eq!(ObsLayout::new(&ObsConfig::default(), 50, 50, 6).shared(), 242..342);
+    }
+
+    #[test]
+    fn adaptive_blocks_cover_the_map_and_leave_blocks_past_a_narrow_map_empty() {
+        use entropy_reward::{CellKind, InfoParams};
+        // A 2×5 map pooled to 4×4: row edges 0, 0, 1, 1, 2 put the rows in block
+        // rows 1 and 3; column edges 0, 1, 2, 3, 5 the columns in 0, 1, 2, 3, 3.
+        let mut info = InfoMap::new(vec![CellKind::Free; 10], InfoParams::new(10, 0.5).unwrap());
+        let layout = BlockLayout::adaptive(4, 2, 5, 10, |r, c| r * 5 + c);
+        let partition = info.add_blocks(layout.blocks.clone());
+        let mut means = PooledMeans::new(layout.n_blocks());
+        means.refresh(&info, partition, &layout);
+        let filled: Vec<usize> = (0..16).filter(|&b| means.lambda[b] > 0.0).collect();
+        assert_eq!(filled, vec![4, 5, 6, 7, 12, 13, 14, 15]);
+        assert!(means.lambda.iter().all(|&l| l == 0.0 || l == 1.0));
+        assert_eq!(layout.cell_block[4], 7, "(0, 4) is in block row 1, column 3");
     }
 
     #[test]

@@ -50,8 +50,15 @@ impl World {
         let (h, w) = (grid.height(), grid.width());
         let state_pool = config.state.pool as usize;
         let global_pool = config.observation.global_pool as usize;
-        let mut pooling = vec![BlockLayout::new(state_pool, h, w, n_info, index)];
-        let obs_pool = if global_pool == state_pool {
+        let universal = config.observation.is_universal();
+        let resolution = config.observation.resolution as usize;
+        let mut pooling = if universal {
+            // One partition for the observation's global maps and the state alike.
+            vec![BlockLayout::adaptive(resolution, h, w, n_info, index)]
+        } else {
+            vec![BlockLayout::new(state_pool, h, w, n_info, index)]
+        };
+        let obs_pool = if universal || global_pool == state_pool {
             0
         } else {
             pooling.push(BlockLayout::new(global_pool, h, w, n_info, index));
@@ -107,7 +114,11 @@ impl World {
 
     /// Floats of the global state for a team of `n_agents`.
     pub fn state_len(&self, n_agents: usize) -> usize {
-        2 * self.pooling[0].n_blocks() + 2 * n_agents
+        if self.config.observation.is_universal() {
+            3 * self.pooling[0].n_blocks()
+        } else {
+            2 * self.pooling[0].n_blocks() + 2 * n_agents
+        }
     }
 
     /// About the heap bytes one environment of `n_agents` on this world

@@ -30,7 +30,7 @@ impl NetworkShapes {
             obs_len,
             state_len,
             n_agents,
-            shared_obs: ends(&layout.global_lambda),
+            shared_obs: ends(&layout.shared()),
             discrete_obs: [ends(&layout.window_coverage), ends(&layout.last_action), ends(&layout.agent_id)],
         }
     }

@@ -465,3 +465,45 @@ fn the_fast_kan_follows_the_reference_through_updates_and_target_copies() {
         }
     }
 }
+
+/// A world of `text` under the universal observation layout.
+fn universal_world(text: &str, horizon: u32) -> Arc<World> {
+    let mut config = EnvConfig::new(horizon);
+    config.observation.layout = env_grid::ObsKind::Universal;
+    Arc::new(World::new(Grid::parse(text, "universal").unwrap(), config).unwrap())
+}
+
+#[test]
+fn under_the_universal_layout_the_paths_agree_and_a_team_acts_on_any_map_with_any_n() {
+    let world = universal_world(TINY, 50);
+    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix] {
+        let run = |fast| {
+            let mut config = tiny_config(algo, 800);
+            config.train.fast = fast;
+            let mut trainer = Trainer::new(config, world.clone(), 2, 4).unwrap();
+            let mut rows = Vec::new();
+            while !trainer.is_done() {
+                rows.extend(trainer.train_batch().unwrap());
+            }
+            (rows, trainer)
+        };
+        let ((fast, trainer), (reference, _)) = (run(true), run(false));
+        let first_loss = |rows: &[learner::EpisodeRow]| rows.iter().find_map(|r| r.loss).unwrap();
+        let (a, b) = (first_loss(&fast), first_loss(&reference));
+        assert!((a - b).abs() <= 1e-3 * b.abs(), "{}: first losses {a} vs {b}", algo.name());
+
+        // Trained with 2 agents on 10 × 10; acts with 5 on a 7 × 23 map it never saw.
+        let other = universal_world(&format!("{}\n", vec![".".repeat(23); 7].join("\n")), 30);
+        let mut env = Env::new(other, 5).unwrap();
+        assert_eq!(env.obs_len(), Env::new(world.clone(), 2).unwrap().obs_len());
+        let mut policy = trainer.policy().unwrap();
+        let mut actions = vec![Action::Stay; 5];
+        env.reset(3);
+        policy.reset(&env, 3);
+        while !env.is_done() {
+            policy.act(&env, &mut actions).unwrap();
+            env.step(&actions).unwrap();
+        }
+        assert!(env.metrics().total_reward > 0.0, "{}", algo.name());
+    }
+}

@@ -88,10 +88,18 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
             let env = Env::new(world, env_args.agents)
                 .with_context(|| format!("--agents {} on {map}", env_args.agents))?;
             let tensors = load_tensors(&latest)?;
+            let universal = run.env.observation.is_universal();
             let policy =
                 LearnedPolicy::from_checkpoint(&run.learner, env.obs_len(), &tensors).with_context(|| {
+                    // Only the paper's layout is sized by the map and the team.
+                    let hint = if universal {
+                        ""
+                    } else {
+                        "; its observation is the paper's, sized by the map and the team: a team for any map and \
+                         any N trains with observation.layout = \"universal\" ([env.observation] in --config)"
+                    };
                     format!(
-                        "{} (trained on {} with {} agents)",
+                        "{} (trained on {} with {} agents{hint})",
                         latest.display(),
                         run.run.map,
                         run.run.n_agents

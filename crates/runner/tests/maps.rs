@@ -62,3 +62,32 @@ fn movingai_maps_load_and_keep_their_largest_part() {
     let line = fails_alone(&["rollout", "--map", bad.to_str().unwrap(), "--agents", "1", "--seed", "1"]);
     assert!(line.contains("bad.map:5:2: unknown character 'x' in a MovingAI map"), "{line}");
 }
+
+/// A team trained under the universal layout acts on a map and with a team
+/// size it never trained on; a team of the paper's layout is refused there
+/// with a message that names the universal layout.
+#[test]
+fn a_universal_team_acts_on_any_map_with_any_team_and_a_per_map_one_says_how_to_get_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let (map, _) = tiny(dir.path());
+    let env = dir.path().join("universal.toml");
+    fs::write(&env, "[env]\nhorizon = 50\n\n[env.observation]\nlayout = \"universal\"\n").unwrap();
+    let universal = dir.path().join("universal");
+    succeeds(&refs(&train_args(&map, env.to_str().unwrap(), &universal, 300, &[])));
+    let eval = |run: &std::path::Path| -> Vec<String> {
+        ["eval", "--algo", "vdn", "--checkpoint", run.to_str().unwrap(), "--map", "map3", "--agents", "5"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain(["--episodes".into(), "1".into(), "--json".into()])
+            .collect()
+    };
+    let out: serde_json::Value = serde_json::from_str(&stdout_of(&refs(&eval(&universal)))).unwrap();
+    assert_eq!(out["n_agents"], 5, "{out}");
+    assert!(out["total_reward"]["mean"].as_f64().unwrap() > 0.0, "{out}");
+
+    let (_, paper_env) = tiny(dir.path());
+    let paper = dir.path().join("paper");
+    succeeds(&refs(&train_args(&map, &paper_env, &paper, 300, &[])));
+    let refused = fails(&refs(&eval(&paper)));
+    assert!(refused.contains("observation.layout = \"universal\""), "{refused}");
+}
