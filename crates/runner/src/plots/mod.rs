@@ -597,6 +597,7 @@ fn bars_at(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title:
                     String::new()
                 }
             })
+            .y_label_formatter(&|y| tick(*y, max))
             .draw()
             .map_err(err)?;
         chart
