@@ -7,7 +7,7 @@ use std::path::Path;
 use anyhow::Result;
 use plotters::prelude::*;
 
-use super::{color, err, register_font};
+use super::{color, err, register_font, slot_label};
 use crate::files::write_atomic_with;
 
 /// One panel: its title, the cells' labels, and per algorithm (name,
@@ -54,14 +54,7 @@ fn deltas_at(path: &Path, panels: &[DeltaPanel], title: &str, y_label: &str) -> 
             .disable_x_mesh()
             .y_desc(y_label)
             .x_labels(2 * n + 1)
-            .x_label_formatter(&move |x| {
-                let i = x.floor() as usize;
-                if (x - i as f64 - 0.5).abs() < 0.26 {
-                    cells.get(i).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_label_formatter(&move |x| slot_label(&cells, *x))
             .y_label_formatter(&|y| format!("{y:.0}"))
             .draw()
             .map_err(err)?;

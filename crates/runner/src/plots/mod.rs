@@ -357,6 +357,13 @@ fn line_chart(
     Ok(())
 }
 
+/// The label of a chart whose x axis has one unit-wide slot per name: the
+/// name at a slot's middle, nothing at its edges.
+fn slot_label(names: &[String], x: f64) -> String {
+    let i = x.floor() as usize;
+    if (x - i as f64 - 0.5).abs() < 0.26 { names.get(i).cloned().unwrap_or_default() } else { String::new() }
+}
+
 /// A tick label on an axis spanning `span`: whole numbers where the span is
 /// 10 or more (thousands of steps as `K`), else two decimals.
 fn tick(v: f64, span: f64) -> String {
@@ -589,14 +596,7 @@ fn bars_at(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title:
             .configure_mesh()
             .disable_x_mesh()
             .x_labels(models.len() * 2 + 1)
-            .x_label_formatter(&move |x| {
-                let i = x.floor() as usize;
-                if (x - i as f64 - 0.5).abs() < 0.26 {
-                    names.get(i).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_label_formatter(&move |x| slot_label(&names, *x))
             .y_label_formatter(&|y| tick(*y, max))
             .draw()
             .map_err(err)?;
