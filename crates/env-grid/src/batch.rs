@@ -39,6 +39,38 @@ impl EnvBatch {
         Ok(EnvBatch { envs, actions: Vec::with_capacity(n_agents) })
     }
 
+    /// Puts environment k on `world` for its next episode (a new
+    /// environment when the world differs; reset it before stepping). The
+    /// world must give the batch's observation and state lengths: a pool of
+    /// maps of different sizes needs the universal layout.
+    pub fn set_world(&mut self, k: usize, world: &Arc<World>) -> Result<(), EnvError> {
+        let n_agents = self.n_agents();
+        let Some(env) = self.envs.get(k) else {
+            return Err(EnvError::Config(format!("no environment {k} in a batch of {}", self.n_envs())));
+        };
+        if Arc::ptr_eq(env.world(), world) {
+            return Ok(());
+        }
+        let (obs_len, state_len) = (self.obs_len(), self.state_len());
+        if world.obs_len(n_agents) != obs_len || world.state_len(n_agents) != state_len {
+            return Err(EnvError::Config(format!(
+                "a map of the pool gives observations of {} and states of {} floats, the batch's are {obs_len} and \
+                 {state_len}: maps of different sizes share a batch under observation.layout = \"universal\" only",
+                world.obs_len(n_agents),
+                world.state_len(n_agents)
+            )));
+        }
+        if world.config().horizon != env.horizon() {
+            return Err(EnvError::Config(format!(
+                "a map of the pool has horizon {}, the batch's is {}: a batch's episodes end together",
+                world.config().horizon,
+                env.horizon()
+            )));
+        }
+        self.envs[k] = Env::new(Arc::clone(world), n_agents)?;
+        Ok(())
+    }
+
     /// Environments in the batch.
     pub fn n_envs(&self) -> usize {
         self.envs.len()

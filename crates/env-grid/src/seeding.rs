@@ -29,6 +29,8 @@ pub enum Stream {
     Evaluation = 6,
     /// Generated maps (`mapgen`).
     MapGen = 7,
+    /// Which map of a training pool an episode plays (indexed by episode).
+    MapDraw = 8,
 }
 
 /// The stream `stream` of `seed`.

@@ -21,6 +21,8 @@ use crate::replay::ReplayBuffer;
 /// Collects ε-greedy episodes of a batch of environments into a replay buffer.
 pub(crate) struct Collector {
     batch: EnvBatch,
+    /// The maps episodes draw from (one: every episode on it, no draw).
+    pool: Vec<Arc<World>>,
     buffers: BatchBuffers,
     exploration_rng: ChaCha8Rng,
     /// The replay slot of each environment's episode.
@@ -37,18 +39,23 @@ pub(crate) struct Collector {
 }
 
 impl Collector {
-    /// `n_envs` environments of `n_agents` agents on `world`, exploring with
-    /// the exploration stream of `seed`.
+    /// `n_envs` environments of `n_agents` agents on the maps of `pool`
+    /// (each episode draws one when there are several), exploring with the
+    /// exploration stream of `seed`.
     pub fn new(
-        world: &Arc<World>,
+        pool: &[Arc<World>],
         n_agents: usize,
         n_envs: usize,
         seed: u64,
     ) -> Result<Collector, LearnerError> {
-        let batch = EnvBatch::new(Arc::clone(world), n_agents, n_envs)?;
+        let Some(first) = pool.first() else {
+            return Err(LearnerError::Config("a training needs at least one map".into()));
+        };
+        let batch = EnvBatch::new(Arc::clone(first), n_agents, n_envs)?;
         let buffers = batch.buffers();
         Ok(Collector {
             batch,
+            pool: pool.to_vec(),
             buffers,
             exploration_rng: indexed_rng(seed, Stream::Exploration, 0),
             slots: Vec::new(),
@@ -91,6 +98,15 @@ impl Collector {
         replay: &mut ReplayBuffer,
     ) -> Result<(), LearnerError> {
         let n_envs = self.batch.n_envs();
+        if self.pool.len() > 1 {
+            // Episode e plays the map its own sub-stream draws, so a resumed
+            // run draws what the uninterrupted one would have.
+            for k in 0..n_envs {
+                let mut draw = indexed_rng(seed, Stream::MapDraw, 1 + first_episode + k as u64);
+                let world = &self.pool[draw.random_range(0..self.pool.len())];
+                self.batch.set_world(k, world)?;
+            }
+        }
         let seeds: Vec<u64> = (0..n_envs)
             .map(|k| indexed_rng(seed, Stream::Env, 1 + first_episode + k as u64).next_u64())
             .collect();

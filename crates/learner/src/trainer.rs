@@ -171,9 +171,42 @@ impl Trainer {
         n_agents: usize,
         seed: u64,
     ) -> Result<Trainer, LearnerError> {
+        Trainer::on_maps(config, vec![Arc::clone(&world)], world, n_agents, seed)
+    }
+
+    /// A fresh learner whose every training episode plays a map of `pool`,
+    /// drawn from the map-draw stream of `seed` by the episode's index (one
+    /// map: no draw, as [`Trainer::new`]). The maps must give one
+    /// observation and state length (the universal layout) and one horizon;
+    /// evaluations during training play `eval_world`.
+    pub fn on_maps(
+        config: LearnerConfig,
+        pool: Vec<Arc<World>>,
+        eval_world: Arc<World>,
+        n_agents: usize,
+        seed: u64,
+    ) -> Result<Trainer, LearnerError> {
         config.validate()?;
         let t = &config.train;
-        let collector = Collector::new(&world, n_agents, t.n_envs, seed)?;
+        let collector = Collector::new(&pool, n_agents, t.n_envs, seed)?;
+        let world = eval_world;
+        for other in &pool {
+            let (a, b) = (world.obs_len(n_agents), other.obs_len(n_agents));
+            let (sa, sb) = (world.state_len(n_agents), other.state_len(n_agents));
+            if a != b || sa != sb {
+                return Err(LearnerError::Config(format!(
+                    "the maps of a pool must give one observation and state length (here {a} and {b}, {sa} and \
+                     {sb}): train on several maps with observation.layout = \"universal\""
+                )));
+            }
+            if other.config().horizon != world.config().horizon {
+                return Err(LearnerError::Config(format!(
+                    "the maps of a pool must share one horizon (here {} and {})",
+                    world.config().horizon,
+                    other.config().horizon
+                )));
+            }
+        }
         let eval_env = Env::new(Arc::clone(&world), n_agents)?;
         let (obs_len, state_len) = (collector.batch().obs_len(), collector.batch().state_len());
         let horizon = world.config().horizon as usize;

@@ -507,3 +507,53 @@ fn under_the_universal_layout_the_paths_agree_and_a_team_acts_on_any_map_with_an
         assert!(env.metrics().total_reward > 0.0, "{}", algo.name());
     }
 }
+
+/// Three universal maps of different sizes sharing T = 50.
+fn universal_pool() -> Vec<Arc<World>> {
+    let open = |h: usize, w: usize| format!("{}\n", vec![".".repeat(w); h].join("\n"));
+    vec![universal_world(TINY, 50), universal_world(&open(7, 23), 50), universal_world(&open(16, 12), 50)]
+}
+
+#[test]
+fn training_on_a_pool_of_maps_draws_them_by_episode_and_resumes_to_the_same_bits() {
+    let config = tiny_config(LearnerAlgorithm::Qmix, 800);
+    let train = |pool: Vec<Arc<World>>, stop_at: Option<u64>| {
+        let first = Arc::clone(&pool[0]);
+        let mut trainer = Trainer::on_maps(config.clone(), pool, first, 2, 9).unwrap();
+        let mut rows = Vec::new();
+        while !trainer.is_done() && stop_at.is_none_or(|s| trainer.env_steps() < s) {
+            rows.extend(trainer.train_batch().unwrap());
+        }
+        (rows, trainer)
+    };
+    let (rows, whole) = train(universal_pool(), None);
+    assert_eq!(rows, train(universal_pool(), None).0, "same seed, same maps, same rows");
+    let (alone, _) = train(vec![universal_pool().remove(0)], None);
+    assert_ne!(rows, alone, "the pool's episodes play other maps than the first alone");
+
+    // Halfway, checkpointed, restored into a fresh trainer on the same pool.
+    let (mut resumed, first) = train(universal_pool(), Some(400));
+    let (state, tensors) = (first.state(), first.checkpoint_tensors().unwrap());
+    let mut replay = Vec::new();
+    first.replay().write_to(&mut replay).unwrap();
+    let pool = universal_pool();
+    let mut second = Trainer::on_maps(config.clone(), pool.clone(), Arc::clone(&pool[0]), 2, 9).unwrap();
+    second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
+    while !second.is_done() {
+        resumed.extend(second.train_batch().unwrap());
+    }
+    assert_eq!(rows, resumed);
+    let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
+    for (name, t) in a.as_map() {
+        let diff =
+            (t - &b.as_map()[name]).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+        assert_eq!(diff, 0.0, "tensor {name}");
+    }
+
+    // Maps of other sizes under the paper's layout cannot share a batch.
+    let paper =
+        |text: &str| Arc::new(World::new(Grid::parse(text, "p").unwrap(), EnvConfig::new(50)).unwrap());
+    let error = Trainer::on_maps(config.clone(), vec![paper(TINY), paper("....\n....\n")], paper(TINY), 2, 9)
+        .unwrap_err();
+    assert!(error.to_string().contains("universal"), "{error}");
+}

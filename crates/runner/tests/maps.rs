@@ -91,3 +91,38 @@ fn a_universal_team_acts_on_any_map_with_any_team_and_a_per_map_one_says_how_to_
     let refused = fails(&refs(&eval(&paper)));
     assert!(refused.contains("observation.layout = \"universal\""), "{refused}");
 }
+
+/// `mvpm train --maps LIST`: episodes drawn from generated maps and files,
+/// the same bits from the same arguments, the pool recorded in
+/// `config.toml`; a paper map or the paper's layout refused in a pool.
+#[test]
+fn training_on_a_pool_of_maps_is_reproducible_and_refuses_the_papers_maps() {
+    let dir = tempfile::tempdir().unwrap();
+    let (map, paper_env) = tiny(dir.path());
+    let env = dir.path().join("universal.toml");
+    fs::write(&env, "[env]\nhorizon = 50\n\n[env.observation]\nlayout = \"universal\"\n").unwrap();
+    let list = format!("open:12x10*2,rooms:16x16,{map}");
+    let run = |name: &str, env: &str, list: &str| {
+        let out = dir.path().join(name);
+        let args = train_args(&map, env, &out, 300, &["--maps", list]);
+        (run(&refs(&args)), out)
+    };
+    let ((first, a), (second, b)) =
+        (run("a", env.to_str().unwrap(), &list), run("b", env.to_str().unwrap(), &list));
+    assert!(first.status.success() && second.status.success(), "{}", stderr(&first));
+    assert_eq!(metrics_but_wall(&a.join("metrics.csv")), metrics_but_wall(&b.join("metrics.csv")));
+    let config = fs::read_to_string(a.join("config.toml")).unwrap();
+    assert!(config.contains("maps = ") && config.contains("maps_crc32 = ["), "{config}");
+    let eval =
+        ["eval", "--algo", "vdn", "--checkpoint", a.to_str().unwrap(), "--map", "map3", "--agents", "4"];
+    succeeds(&[&eval[..], &["--episodes", "1"]].concat());
+
+    let (paper, _) = run(
+        "paper",
+        env.to_str().unwrap(),
+        &format!("open:12x10,{}", workspace().join("maps/map1.txt").display()),
+    );
+    assert!(stderr(&paper).contains("the paper's map1"), "{}", stderr(&paper));
+    let (sized, _) = run("sized", &paper_env, "open:12x10");
+    assert!(stderr(&sized).contains("universal"), "{}", stderr(&sized));
+}

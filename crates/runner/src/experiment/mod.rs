@@ -275,6 +275,7 @@ fn recipe_sets(
             out: PathBuf::new(),
             resume: false,
             drop_final_replay: false,
+            maps: None,
         };
         crate::train::resolve(&args).map_err(|e| anyhow::anyhow!("--set for {}: {e:#}", algo.name()))?;
     }

@@ -11,6 +11,7 @@
 //! the rows and weights of a run that was never interrupted.
 
 mod checkpoint;
+mod pool;
 mod preflight;
 mod progress;
 mod resolve;
@@ -60,6 +61,12 @@ pub struct TrainArgs {
     /// finished one: a larger `--set train.env_steps`).
     #[arg(long)]
     pub resume: bool,
+    /// Train on a pool of maps, each episode drawing one (comma-separated:
+    /// `FAMILY:WxH[*K]` generated maps, directories, glob patterns, files;
+    /// see `train/pool.rs`). Needs `observation.layout = "universal"`;
+    /// `--map` is then where the evaluations during training play.
+    #[arg(long, value_name = "LIST")]
+    pub maps: Option<String>,
     /// When the run finishes, drop the replay buffer from its checkpoints
     /// (the bulk of them; experiments do, for disk). The run can then be
     /// evaluated but no longer extended.
@@ -89,7 +96,20 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         note!("{}: already done", out.display());
         return Ok(());
     }
-    let mut trainer = Trainer::new(resolved.learner.clone(), world, args.env.agents, args.seed)
+    let pool = match &args.maps {
+        None => vec![Arc::clone(&world)],
+        Some(list) => pool::load(list)?
+            .into_iter()
+            .map(|map| {
+                let world = World::new(map.grid, resolved.env.clone()).with_context(|| map.label.clone())?;
+                let world = Arc::new(world);
+                preflight::check(&resolved.learner, &world, args.env.agents)
+                    .with_context(|| map.label.clone())?;
+                Ok(world)
+            })
+            .collect::<Result<Vec<_>>>()?,
+    };
+    let mut trainer = Trainer::on_maps(resolved.learner.clone(), pool, world, args.env.agents, args.seed)
         .with_context(|| format!("--agents {} on {}", args.env.agents, resolved.run.map))?;
     plan.apply(out, &map_text)?;
     let sitting = Provenance::begin(out)?;

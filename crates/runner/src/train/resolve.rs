@@ -37,6 +37,14 @@ pub struct RunInfo {
     pub map_crc32: Option<u32>,
     /// Agents of the team.
     pub n_agents: usize,
+    /// `--maps`, as given: the pool the training episodes drew from
+    /// (absent for a run on `map` alone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub maps: Option<String>,
+    /// CRC-32 of each map of the pool, in its order: a pool whose maps
+    /// changed is another run.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub maps_crc32: Vec<u32>,
     /// TOML integers are i64: a seed above `i64::MAX` is stored as a string.
     #[serde(with = "seed_in_toml")]
     pub seed: u64,
@@ -237,6 +245,11 @@ fn build(args: &TrainArgs, mut table: Table) -> Result<ResolvedRun> {
             map: source.map.label(),
             map_crc32: source.map.bytes().ok().map(|bytes| crc32fast::hash(&bytes)),
             n_agents: args.env.agents,
+            maps: args.maps.clone(),
+            maps_crc32: match &args.maps {
+                Some(list) => super::pool::load(list)?.iter().map(|m| crc32fast::hash(&m.text)).collect(),
+                None => Vec::new(),
+            },
             seed: args.seed,
         },
     })
@@ -300,11 +313,25 @@ mod tests {
     #[test]
     fn every_u64_seed_round_trips_through_toml() {
         for seed in [0, 7, i64::MAX as u64, i64::MAX as u64 + 1, u64::MAX] {
-            let info = RunInfo { map: "maps/map2.txt".into(), map_crc32: Some(7), n_agents: 3, seed };
+            let info = RunInfo {
+                map: "maps/map2.txt".into(),
+                map_crc32: Some(7),
+                n_agents: 3,
+                maps: None,
+                maps_crc32: Vec::new(),
+                seed,
+            };
             let text = toml::to_string(&info).unwrap();
             assert_eq!(toml::from_str::<RunInfo>(&text).unwrap(), info, "{text}");
         }
-        let small = RunInfo { map: "m".into(), map_crc32: None, n_agents: 1, seed: 5 };
+        let small = RunInfo {
+            map: "m".into(),
+            map_crc32: None,
+            n_agents: 1,
+            maps: None,
+            maps_crc32: Vec::new(),
+            seed: 5,
+        };
         assert!(toml::to_string(&small).unwrap().contains("seed = 5"));
     }
 
