@@ -76,10 +76,17 @@ class Policy:
         self.settings = settings
 
     @classmethod
-    def load(cls, run_dir: Union[str, os.PathLike], map: Optional[Union[str, os.PathLike]] = None) -> "Policy":
-        """Loads ``run_dir``; ``map`` evaluates it on another map file."""
+    def load(
+        cls,
+        run_dir: Union[str, os.PathLike],
+        map: Optional[Union[str, os.PathLike]] = None,
+        n_agents: Optional[int] = None,
+    ) -> "Policy":
+        """Loads ``run_dir``; ``map`` and ``n_agents`` evaluate it on another
+        map file and team size (any, for a run of the universal layout;
+        ``models/universal/`` holds pretrained ones)."""
         actor, map_path, n_agents, settings = _Actor.learned(
-            os.fspath(run_dir), None if map is None else os.fspath(map)
+            os.fspath(run_dir), None if map is None else os.fspath(map), n_agents
         )
         return cls(actor, os.fspath(run_dir), map_path, n_agents, settings)
 

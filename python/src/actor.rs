@@ -45,20 +45,23 @@ impl PyActor {
 
     /// The latest checkpoint of a `mvpm train` run directory. Returns the
     /// actor, and the map, agent count and environment settings the run
-    /// trained on.
+    /// trained on (or `map` and `n_agents`, where given: a team of the
+    /// universal layout acts on any map with any team size).
     #[staticmethod]
-    #[pyo3(signature = (run_dir, map = None))]
+    #[pyo3(signature = (run_dir, map = None, n_agents = None))]
     fn learned<'py>(
         py: Python<'py>,
         run_dir: PathBuf,
         map: Option<PathBuf>,
+        n_agents: Option<usize>,
     ) -> PyResult<(PyActor, String, usize, Bound<'py, PyAny>)> {
         let run = runner::ResolvedRun::load(&run_dir).map_err(anyhow_error)?;
         // The map the run kept (the one it trained on, from any working
         // directory), else the path it was given.
         let kept = run_dir.join(runner::MAP_FILE);
         let map = map.unwrap_or_else(|| if kept.exists() { kept } else { PathBuf::from(&run.run.map) });
-        let args = runner::EnvArgs::for_map(map.clone(), run.run.n_agents);
+        let n_agents = n_agents.unwrap_or(run.run.n_agents);
+        let args = runner::EnvArgs::for_map(map.clone(), n_agents);
         let built = runner::build_policy(&args, Algorithm::Learner(run.learner.algo), Some(&run_dir))
             .map_err(anyhow_error)?;
         let settings = serde_json::to_value(built.env.world().config())
@@ -66,7 +69,7 @@ impl PyActor {
         Ok((
             PyActor { policy: built.policy, last: None, actions: Vec::new(), run_dir: Some(run_dir) },
             map.display().to_string(),
-            run.run.n_agents,
+            n_agents,
             json_to_py(py, &settings)?,
         ))
     }

@@ -185,3 +185,26 @@ def test_a_trained_run_acts_from_python(mvpm_bin, repo, tmp_path):
         assert actions.tolist() == record["actions"]
         env.step(actions)
     assert env.done
+
+
+def test_a_pretrained_universal_team_acts_on_another_map_with_another_team(mvpm_bin, repo, tmp_path):
+    held_out = tmp_path / "held-out.txt"
+    subprocess.run(
+        [mvpm_bin, "maps", "generate", "--family", "rooms", "--size", "30x22", "--seed", "6", "--out", str(held_out)],
+        check=True, capture_output=True,
+    )
+    policy = mvpm.Policy.load(repo / "models" / "universal" / "kan-mix", map=held_out, n_agents=3)
+    assert policy.name == "kan-mix" and policy.n_agents == 3
+    env = policy.make_env(seed=5)
+    env.reset(5)
+    traced = subprocess.run(
+        [mvpm_bin, "rollout", "--map", str(held_out), "--agents", "3", "--seed", "5", "--steps", "50",
+         "--checkpoint", str(repo / "models" / "universal" / "kan-mix")],
+        check=True, capture_output=True, text=True,
+    )
+    records = [json.loads(line) for line in traced.stdout.splitlines()][1:-1]
+    assert len(records) == 50
+    for record in records:
+        actions = policy.act(env)
+        assert actions.tolist() == record["actions"]
+        env.step(actions)
