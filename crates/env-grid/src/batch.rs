@@ -41,16 +41,25 @@ impl EnvBatch {
 
     /// Puts environment k on `world` for its next episode (a new
     /// environment when the world differs; reset it before stepping). The
-    /// world must give the batch's observation and state lengths: a pool of
-    /// maps of different sizes needs the universal layout.
+    /// world must fit the batch ([`EnvBatch::check_world`]).
     pub fn set_world(&mut self, k: usize, world: &Arc<World>) -> Result<(), EnvError> {
-        let n_agents = self.n_agents();
         let Some(env) = self.envs.get(k) else {
             return Err(EnvError::Config(format!("no environment {k} in a batch of {}", self.n_envs())));
         };
         if Arc::ptr_eq(env.world(), world) {
             return Ok(());
         }
+        self.check_world(world)?;
+        self.envs[k] = Env::new(Arc::clone(world), self.n_agents())?;
+        Ok(())
+    }
+
+    /// Whether an environment on `world` could join the batch: the batch's
+    /// observation and state lengths (a pool of maps of different sizes
+    /// needs the universal layout) and its horizon (a batch's episodes end
+    /// together).
+    pub fn check_world(&self, world: &World) -> Result<(), EnvError> {
+        let n_agents = self.n_agents();
         let (obs_len, state_len) = (self.obs_len(), self.state_len());
         if world.obs_len(n_agents) != obs_len || world.state_len(n_agents) != state_len {
             return Err(EnvError::Config(format!(
@@ -60,14 +69,13 @@ impl EnvBatch {
                 world.state_len(n_agents)
             )));
         }
-        if world.config().horizon != env.horizon() {
+        let horizon = self.envs[0].horizon();
+        if world.config().horizon != horizon {
             return Err(EnvError::Config(format!(
-                "a map of the pool has horizon {}, the batch's is {}: a batch's episodes end together",
-                world.config().horizon,
-                env.horizon()
+                "a map of the pool has horizon {}, the batch's is {horizon}: a batch's episodes end together",
+                world.config().horizon
             )));
         }
-        self.envs[k] = Env::new(Arc::clone(world), n_agents)?;
         Ok(())
     }
 

@@ -189,24 +189,12 @@ impl Trainer {
         config.validate()?;
         let t = &config.train;
         let collector = Collector::new(&pool, n_agents, t.n_envs, seed)?;
-        let world = eval_world;
-        for other in &pool {
-            let (a, b) = (world.obs_len(n_agents), other.obs_len(n_agents));
-            let (sa, sb) = (world.state_len(n_agents), other.state_len(n_agents));
-            if a != b || sa != sb {
-                return Err(LearnerError::Config(format!(
-                    "the maps of a pool must give one observation and state length (here {a} and {b}, {sa} and \
-                     {sb}): train on several maps with observation.layout = \"universal\""
-                )));
-            }
-            if other.config().horizon != world.config().horizon {
-                return Err(LearnerError::Config(format!(
-                    "the maps of a pool must share one horizon (here {} and {})",
-                    world.config().horizon,
-                    other.config().horizon
-                )));
-            }
+        // Refused before any training: every map the collector may draw,
+        // and the evaluations' map, must fit its batch.
+        for world in pool.iter().chain([&eval_world]) {
+            collector.batch().check_world(world)?;
         }
+        let world = eval_world;
         let eval_env = Env::new(Arc::clone(&world), n_agents)?;
         let (obs_len, state_len) = (collector.batch().obs_len(), collector.batch().state_len());
         let horizon = world.config().horizon as usize;
