@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use env_grid::{Action, Env};
+use env_grid::Env;
 use mvpm_policy::{Algorithm, Policy};
 use ndarray::Array2;
 
@@ -61,26 +61,34 @@ pub struct EpisodeRecord {
     pub total_reward: f64,
 }
 
+/// Plays one episode of `policy` in `env` from `seed` and keeps what the
+/// pictures need (the episode is played once, as a [`Film`]).
 pub fn record_episode(env: &mut Env, policy: &mut dyn Policy, seed: u64) -> Result<EpisodeRecord> {
-    env.reset(seed);
-    policy.reset(env, seed);
-    let mut paths: Vec<Vec<(usize, usize)>> = env.positions().map(|p| vec![p]).collect();
-    let mut actions = vec![Action::Stay; env.n_agents()];
-    while !env.is_done() {
-        policy.act(env, &mut actions)?;
-        env.step(&actions)?;
-        for (path, p) in paths.iter_mut().zip(env.positions()) {
-            path.push(p);
+    let film = Film::record(env, policy, seed)?;
+    Ok(EpisodeRecord::of(&film, env))
+}
+
+impl EpisodeRecord {
+    /// The pictures' record of `film`, whose episode `env` has just ended.
+    fn of(film: &Film, env: &Env) -> EpisodeRecord {
+        let width = film.width;
+        let paths = (0..film.n_agents())
+            .map(|agent| {
+                film.shots
+                    .iter()
+                    .map(|s| (s.agents[agent] as usize / width, s.agents[agent] as usize % width))
+                    .collect()
+            })
+            .collect();
+        let metrics = env.metrics();
+        EpisodeRecord {
+            paths,
+            entropy: env.entropy_map(),
+            idleness: env.idleness_map(),
+            coverage: metrics.coverage_rate,
+            total_reward: metrics.total_reward,
         }
     }
-    let metrics = env.metrics();
-    Ok(EpisodeRecord {
-        paths,
-        entropy: env.entropy_map(),
-        idleness: env.idleness_map(),
-        coverage: metrics.coverage_rate,
-        total_reward: metrics.total_reward,
-    })
 }
 
 /// Writes `trajectories_<name>.png`, `entropy_<name>.png` and
@@ -130,8 +138,9 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     let built = crate::policies::build(&args.env, args.policy.algo, args.policy.checkpoint.as_deref())?;
     let (mut env, mut policy) = (built.env, built.policy);
     let mut lines = Vec::new();
+    let mut films = vec![Film::record(&mut env, policy.as_mut(), args.seed)?];
     if let Some(out) = &args.out {
-        let record = record_episode(&mut env, policy.as_mut(), args.seed)?;
+        let record = EpisodeRecord::of(&films[0], &env);
         let name = policy.name();
         write_pictures(out, name, &env, &record)?;
         lines.push(format!(
@@ -142,7 +151,6 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         ));
     }
     if args.gif.is_some() || args.html.is_some() {
-        let mut films = vec![Film::record(&mut env, policy.as_mut(), args.seed)?];
         if let Some(algorithm) = args.compare {
             let mut other = compared(args, algorithm, &env)?;
             films.push(Film::record(&mut env, other.as_mut(), args.seed)?);

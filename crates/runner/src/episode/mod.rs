@@ -188,17 +188,8 @@ impl<'a> Replay<'a> {
 }
 
 /// The colour of λ/λ_max = `v` in 0..=1: white → yellow → red → dark red,
-/// as the entropy maps draw it.
-pub fn heat(v: f64) -> [u8; 3] {
-    let lerp = |a: f64, b: f64, t: f64| (a + (b - a) * t).round() as u8;
-    let v = v.clamp(0.0, 1.0);
-    if v < 0.5 {
-        [255, 255, lerp(255.0, 0.0, v / 0.5)]
-    } else {
-        let t = (v - 0.5) / 0.5;
-        [lerp(255.0, 140.0, t), lerp(255.0, 0.0, t), 0]
-    }
-}
+/// the entropy maps' scale.
+pub use crate::plots::heat_rgb as heat;
 
 /// The heat colour of each of 256 levels, level = round(255 · λ/λ_max): the
 /// page's colour table, and the colours a drawn λ is checked against.

@@ -253,13 +253,20 @@ fn heat_cells(chart: &mut Chart<'_, '_>, grid: &Grid, values: ArrayView2<f64>, m
 
 /// White → yellow → red → dark red.
 fn heat(v: f64) -> RGBColor {
+    let [r, g, b] = heat_rgb(v);
+    RGBColor(r, g, b)
+}
+
+/// The heat scale as RGB bytes, `v` clamped to 0..=1: the one formula the
+/// PNGs, the GIFs and the episode page all draw λ and entropy with.
+pub fn heat_rgb(v: f64) -> [u8; 3] {
     let lerp = |a: f64, b: f64, t: f64| (a + (b - a) * t).round() as u8;
+    let v = v.clamp(0.0, 1.0);
     if v < 0.5 {
-        let t = v / 0.5;
-        RGBColor(255, 255, lerp(255.0, 0.0, t))
+        [255, 255, lerp(255.0, 0.0, v / 0.5)]
     } else {
         let t = (v - 0.5) / 0.5;
-        RGBColor(lerp(255.0, 140.0, t), lerp(255.0, 0.0, t), 0)
+        [lerp(255.0, 140.0, t), lerp(255.0, 0.0, t), 0]
     }
 }
 
