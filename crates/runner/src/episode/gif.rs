@@ -76,7 +76,7 @@ pub fn encode(films: &[Film], options: GifOptions) -> Result<Vec<u8>> {
     let (Ok(w16), Ok(h16)) = (w16, h16) else {
         bail!("a {width} × {height} picture is too large for a GIF")
     };
-    let palette = Palette::new(films.iter().map(Film::n_agents).max().unwrap_or(0));
+    let mut palette = Palette::new(films.iter().map(Film::n_agents).max().unwrap_or(0));
 
     let steps = first.shots.len();
     let mut frame_steps: Vec<usize> = (0..steps).step_by(options.every.max(1)).collect();
@@ -293,7 +293,10 @@ fn draw_frame(
 /// The fixed palette every frame is mapped onto.
 struct Palette {
     colours: Vec<[u8; 3]>,
-    exact: HashMap<[u8; 3], u8>,
+    /// The index of each colour met so far: the palette's own, then the
+    /// nearest of every other one drawn (antialiased text edges), kept
+    /// across frames so each is searched for once.
+    lookup: HashMap<[u8; 3], u8>,
 }
 
 impl Palette {
@@ -307,11 +310,11 @@ impl Palette {
             colours.extend(FADES.iter().map(|&f| faded(agent_colour(agent), f)));
         }
         colours.dedup();
-        let mut exact = HashMap::new();
+        let mut lookup = HashMap::new();
         for (i, c) in colours.iter().enumerate() {
-            exact.entry(*c).or_insert(i as u8);
+            lookup.entry(*c).or_insert(i as u8);
         }
-        Palette { colours, exact }
+        Palette { colours, lookup }
     }
 
     /// 256 colours, the last one (transparent) unused by any drawing.
@@ -323,21 +326,21 @@ impl Palette {
 
     /// Each pixel's palette index: exact where the colour is the palette's,
     /// else the nearest (antialiased text edges).
-    fn index(&self, rgb: &[u8]) -> Vec<u8> {
-        let mut cache = self.exact.clone();
+    fn index(&mut self, rgb: &[u8]) -> Vec<u8> {
+        let Palette { colours, lookup } = self;
         rgb.chunks_exact(3)
             .map(|p| {
                 let key = [p[0], p[1], p[2]];
-                *cache.entry(key).or_insert_with(|| self.nearest(key))
+                *lookup.entry(key).or_insert_with(|| nearest(colours, key))
             })
             .collect()
     }
+}
 
-    fn nearest(&self, c: [u8; 3]) -> u8 {
-        let distance =
-            |p: &[u8; 3]| -> i32 { (0..3).map(|k| (i32::from(p[k]) - i32::from(c[k])).pow(2)).sum() };
-        self.colours.iter().enumerate().min_by_key(|(_, p)| distance(p)).map_or(0, |(i, _)| i as u8)
-    }
+/// The index of the colour of `colours` nearest to `c`.
+fn nearest(colours: &[[u8; 3]], c: [u8; 3]) -> u8 {
+    let distance = |p: &[u8; 3]| -> i32 { (0..3).map(|k| (i32::from(p[k]) - i32::from(c[k])).pow(2)).sum() };
+    colours.iter().enumerate().min_by_key(|(_, p)| distance(p)).map_or(0, |(i, _)| i as u8)
 }
 
 #[cfg(test)]
@@ -346,13 +349,13 @@ mod tests {
 
     #[test]
     fn the_palette_fits_a_gif_and_leaves_the_transparent_index_free() {
-        let palette = Palette::new(32);
+        let mut palette = Palette::new(32);
         assert!(palette.colours.len() < usize::from(TRANSPARENT), "{} colours", palette.colours.len());
         assert_eq!(palette.bytes().len(), 768);
         let indexed = palette.index(&[255, 255, 255, 140, 0, 0, 250, 250, 250]);
-        assert_eq!(indexed[0], palette.exact[&WHITE_RGB]);
-        assert_eq!(indexed[1], palette.exact[&heat(1.0)]);
-        assert_eq!(indexed[2], palette.exact[&WHITE_RGB], "near white is white");
+        assert_eq!(indexed[0], palette.lookup[&WHITE_RGB]);
+        assert_eq!(indexed[1], palette.lookup[&heat(1.0)]);
+        assert_eq!(indexed[2], palette.lookup[&WHITE_RGB], "near white is white");
     }
 
     #[test]
