@@ -42,10 +42,12 @@ pub fn plateau(evals: &[(u64, Vec<f64>)]) -> Option<u64> {
     })
 }
 
-/// Training curves (Fig. 11): per learner, the ε-greedy episode return and
-/// coverage averaged over seeds, and the greedy-evaluation return as its
-/// mean over seeds with a 95 % CI band, beside the planners' returns
-/// (greedy, GBNN, DARP) as horizontal lines. Returns each learner's plateau.
+/// Training curves (Fig. 11): per learner, the ε-greedy episode return
+/// with a 95 % CI band and the coverage averaged over seeds, and the
+/// greedy-evaluation return as its mean over seeds with a 95 % CI band and
+/// its plateau marked, beside the planners' returns (greedy, GBNN, DARP) as
+/// horizontal lines; a team trained on the coverage reward, which earns
+/// another quantity, on a picture of its own. Returns each learner's plateau.
 pub fn training(
     dir: &Path,
     by_algorithm: &BTreeMap<RunKind, Vec<(Run, EvalRecord)>>,
@@ -84,15 +86,14 @@ pub fn training(
             name.clone(),
             coverages.iter().map(|(&s, v)| (s as f64, v.iter().sum::<f64>() / v.len() as f64)).collect(),
         ));
-        let evals_by_step: Vec<(u64, Vec<f64>)> = evals.clone().into_iter().collect();
-        let last = evals_by_step.last().map_or(0, |(s, _)| *s);
-        let at = plateau(&evals_by_step);
+        let points = band(&evals);
+        let evals: Vec<(u64, Vec<f64>)> = evals.into_iter().collect();
+        let last = evals.last().map_or(0, |(s, _)| *s);
+        let at = plateau(&evals);
         train_series
             .push((*kind, plots::BandSeries { name: name.clone(), points: band(&returns), plateau: None }));
-        eval_series.push((
-            *kind,
-            plots::BandSeries { name: name.clone(), points: band(&evals), plateau: at.map(|a| a as f64) },
-        ));
+        eval_series
+            .push((*kind, plots::BandSeries { name: name.clone(), points, plateau: at.map(|a| a as f64) }));
         plateaus.push(Plateau { learner: name, at, last });
     }
     if train_series.is_empty() {
