@@ -77,11 +77,8 @@ pub(super) fn claims_verdicts(md: &mut String, checked: &[(&str, CheckedGrid)]) 
         checked
             .iter()
             .map(|(_, grid)| {
-                let marks: Vec<&str> = grid
-                    .iter()
-                    .filter_map(|(_, _, c)| c.as_ref().filter(|c| c.learners_run))
-                    .flat_map(|c| pick(c).into_iter().filter_map(|v| v.mark))
-                    .collect();
+                let marks: Vec<&str> =
+                    learner_cells(grid).flat_map(|c| pick(c).into_iter().filter_map(|v| v.mark)).collect();
                 tally(&marks)
             })
             .collect()
@@ -103,7 +100,7 @@ pub(super) fn claims_verdicts(md: &mut String, checked: &[(&str, CheckedGrid)]) 
     let mut most = Vec::new();
     let mut beaten = Vec::new();
     for (_, grid) in checked {
-        let run: Vec<_> = grid.iter().filter_map(|(_, _, c)| c.as_ref().filter(|c| c.learners_run)).collect();
+        let run: Vec<_> = learner_cells(grid).collect();
         let mut counts: BTreeMap<String, usize> = BTreeMap::new();
         for c in &run {
             if let Some((a, _)) = &c.best {
@@ -118,4 +115,9 @@ pub(super) fn claims_verdicts(md: &mut String, checked: &[(&str, CheckedGrid)]) 
     writeln!(md, "| a planner above every learner (cells) | {} |", beaten.join(" | "))?;
     writeln!(md, "<!-- /claims-verdicts -->")?;
     Ok(())
+}
+
+/// The cells of a grid whose learners have run, the ones claims are counted on.
+fn learner_cells(grid: &CheckedGrid) -> impl Iterator<Item = &super::claims::CellClaims> {
+    grid.iter().filter_map(|(_, _, c)| c.as_ref().filter(|c| c.learners_run))
 }
