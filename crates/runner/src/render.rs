@@ -43,7 +43,7 @@ pub struct RenderArgs {
     /// The run directory of a learned --compare team.
     #[arg(long, value_name = "DIR", requires = "compare")]
     pub compare_checkpoint: Option<PathBuf>,
-    /// One GIF frame every K steps (default: about 200 frames an episode).
+    /// One GIF frame every K steps (default: about 100 frames an episode).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub every: Option<u64>,
 }
@@ -197,8 +197,7 @@ fn compared(args: &RenderArgs, algorithm: Algorithm, env: &Env) -> Result<Box<dy
     let built = crate::policies::build(&args.env, algorithm, args.compare_checkpoint.as_deref())?;
     let (theirs, ours) = (built.env.world().config(), env.world().config());
     if theirs != ours {
-        let (a, b) = (toml::Value::try_from(ours)?, toml::Value::try_from(theirs)?);
-        let (a, b) = (a.as_table().cloned().unwrap_or_default(), b.as_table().cloned().unwrap_or_default());
+        let (a, b) = (toml::Table::try_from(ours)?, toml::Table::try_from(theirs)?);
         let difference = crate::config::first_difference(&a, &b).map_or_else(String::new, |(key, x, y)| {
             format!(": {key} is {x} for {}, {y} for {}", args.policy.algo.name(), algorithm.name())
         });
