@@ -2,6 +2,8 @@
 
 use std::sync::Arc;
 
+use rayon::prelude::*;
+
 use crate::{Action, Env, EnvError, N_ACTIONS, World};
 
 /// Flat buffers for a whole batch, owned by the caller and reused every step.
@@ -134,30 +136,74 @@ impl EnvBatch {
     /// (`n_envs × n_agents`) and writes observations, states, masks and
     /// rewards. Returns whether the episodes reached their horizon.
     ///
-    /// An error names the first failing environment's problem; environments
-    /// before it have stepped.
+    /// The environments step on rayon's threads where there are several
+    /// (each owns its generators, so the bits are those of one thread).
+    /// An action index out of range is refused before any environment
+    /// steps; an environment's own error (an unavailable action) is that
+    /// of the first failing environment, after the others have stepped.
     pub fn step(&mut self, actions: &[u8], out: &mut BatchBuffers) -> Result<bool, EnvError> {
         let n_agents = self.n_agents();
         if actions.len() != self.n_envs() * n_agents {
             return Err(EnvError::ActionCount { expected: self.n_envs() * n_agents, found: actions.len() });
         }
         self.check(out)?;
-        let mut done = true;
-        for (k, (env, env_actions)) in self.envs.iter_mut().zip(actions.chunks_exact(n_agents)).enumerate() {
-            self.actions.clear();
-            for &a in env_actions {
-                self.actions.push(Action::try_from(a)?);
-            }
-            let outcome = env.step(&self.actions)?;
-            out.team_rewards[k] = outcome.team_reward as f32;
-            for (slot, &r) in
-                out.agent_rewards[k * n_agents..(k + 1) * n_agents].iter_mut().zip(env.agent_rewards())
-            {
+        self.actions.clear();
+        for &a in actions {
+            self.actions.push(Action::try_from(a)?);
+        }
+        let (obs_chunk, state_chunk, avail_chunk) =
+            (n_agents * self.obs_len(), self.state_len(), n_agents * N_ACTIONS);
+        let step_one = |env: &mut Env,
+                        actions: &[Action],
+                        team: &mut f32,
+                        agents: &mut [f32],
+                        obs: &mut [f32],
+                        state: &mut [f32],
+                        avail: &mut [u8]|
+         -> Result<bool, EnvError> {
+            let outcome = env.step(actions)?;
+            *team = outcome.team_reward as f32;
+            for (slot, &r) in agents.iter_mut().zip(env.agent_rewards()) {
                 *slot = r as f32;
             }
-            done &= outcome.done;
+            env.write_observations(obs)?;
+            env.write_state(state)?;
+            env.write_available(avail)?;
+            Ok(outcome.done)
+        };
+        let BatchBuffers { obs, state, avail, team_rewards, agent_rewards } = out;
+        if self.envs.len() < 2 || rayon::current_num_threads() < 2 {
+            let mut done = true;
+            for (k, env) in self.envs.iter_mut().enumerate() {
+                done &= step_one(
+                    env,
+                    &self.actions[k * n_agents..(k + 1) * n_agents],
+                    &mut team_rewards[k],
+                    &mut agent_rewards[k * n_agents..(k + 1) * n_agents],
+                    &mut obs[k * obs_chunk..(k + 1) * obs_chunk],
+                    &mut state[k * state_chunk..(k + 1) * state_chunk],
+                    &mut avail[k * avail_chunk..(k + 1) * avail_chunk],
+                )?;
+            }
+            return Ok(done);
         }
-        self.write(out)?;
+        let outcomes: Vec<Result<bool, EnvError>> = self
+            .envs
+            .par_iter_mut()
+            .zip(self.actions.par_chunks(n_agents))
+            .zip(team_rewards.par_iter_mut())
+            .zip(agent_rewards.par_chunks_mut(n_agents))
+            .zip(obs.par_chunks_mut(obs_chunk.max(1)))
+            .zip(state.par_chunks_mut(state_chunk.max(1)))
+            .zip(avail.par_chunks_mut(avail_chunk.max(1)))
+            .map(|((((((env, actions), team), agents), obs), state), avail)| {
+                step_one(env, actions, team, agents, obs, state, avail)
+            })
+            .collect();
+        let mut done = true;
+        for outcome in outcomes {
+            done &= outcome?;
+        }
         Ok(done)
     }
 

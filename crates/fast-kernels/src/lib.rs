@@ -33,6 +33,9 @@
 //! On an x86-64 build without FMA the portable `mul_add` is a library call,
 //! about a hundred times slower ([`Isa::fuses_in_hardware`] says so).
 //!
+//! [`fma_peak_gflops`] measures the roofline profiles compare against: the
+//! fused multiply-add rate one thread reaches on a path.
+//!
 //! The Adam step is element-wise and multiversioned the same way: compiled
 //! for AVX-512, for AVX2 and for the baseline, picked by [`isa`].
 //!
@@ -59,7 +62,9 @@
 mod adam;
 mod gemm;
 mod isa;
+mod peak;
 
 pub use adam::{AdamStep, adam_step, sum_of_squares};
 pub use gemm::{Mat, gemm, gemm_with};
 pub use isa::{ISA_VARIABLE, Isa, IsaError, isa, try_isa};
+pub use peak::fma_peak_gflops;

@@ -16,6 +16,7 @@ use crate::LearnerError;
 use crate::acting::masked_argmax;
 use crate::config::TrainConfig;
 use crate::learners::Learner;
+use crate::profile::{Laps, Phase, Profile};
 use crate::replay::ReplayBuffer;
 
 /// Collects ε-greedy episodes of a batch of environments into a replay buffer.
@@ -127,10 +128,14 @@ impl Collector {
         learner: &mut dyn Learner,
         train: &TrainConfig,
         replay: &mut ReplayBuffer,
+        profile: Option<&mut Profile>,
     ) -> Result<bool, LearnerError> {
+        let mut laps = Laps::new(profile);
         let n_agents = self.batch.n_agents();
         self.choose_actions(epsilon, learner)?;
+        laps.lap(Phase::Act);
         let done = self.batch.step(&self.actions, &mut self.buffers)?;
+        laps.lap(Phase::EnvStep);
         let scale = train.reward_scale as f32;
         for (k, episode_return) in self.returns.iter_mut().enumerate() {
             let reward = self.buffers.team_rewards[k];
@@ -152,6 +157,7 @@ impl Collector {
         }
         self.step += 1;
         self.store_inputs(replay);
+        laps.lap(Phase::ReplayWrite);
         Ok(done)
     }
 

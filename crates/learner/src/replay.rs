@@ -87,6 +87,9 @@ pub struct Sample {
     /// Where each drawn transition is stored, for
     /// [`ReplayBuffer::update_priorities`] (filled by prioritised draws only).
     pub indices: Vec<u32>,
+    /// Each drawn transition's stored step and its bootstrap's, for the
+    /// gather of the observations and states after the draws.
+    steps: Vec<(usize, usize)>,
 }
 
 /// How a sample's return is formed: `n_step` rewards discounted by `gamma`,
@@ -380,6 +383,7 @@ impl ReplayBuffer {
             return;
         }
         let stored = self.len() as f64;
+        out.steps.clear();
         for b in 0..batch {
             let (slot, t) = match &self.priorities {
                 None => loop {
@@ -408,14 +412,7 @@ impl ReplayBuffer {
             let m = returns.n_step.max(1).min(self.lens[slot] as usize - t);
             let at = slot * (s.horizon + 1) + t;
             let next = at + m;
-            self.obs[at * obs_len..(at + 1) * obs_len]
-                .convert_to_f32_slice(&mut out.obs[b * obs_len..(b + 1) * obs_len]);
-            self.obs[next * obs_len..(next + 1) * obs_len]
-                .convert_to_f32_slice(&mut out.next_obs[b * obs_len..(b + 1) * obs_len]);
-            self.state[at * s.state_len..(at + 1) * s.state_len]
-                .convert_to_f32_slice(&mut out.state[b * s.state_len..(b + 1) * s.state_len]);
-            self.state[next * s.state_len..(next + 1) * s.state_len]
-                .convert_to_f32_slice(&mut out.next_state[b * s.state_len..(b + 1) * s.state_len]);
+            out.steps.push((at, next));
             out.next_avail[b * avail_len..(b + 1) * avail_len]
                 .copy_from_slice(&self.avail[next * avail_len..(next + 1) * avail_len]);
             let step = slot * s.horizon + t;
@@ -445,6 +442,7 @@ impl ReplayBuffer {
                 out.discounts[b] = bootstrap as f32;
             }
         }
+        self.gather(out);
         // Weights relative to the batch's largest, so they only ever shrink a step.
         let largest = out.weights.iter().copied().fold(0f32, f32::max);
         if largest > 0.0 {
@@ -452,6 +450,45 @@ impl ReplayBuffer {
                 *w /= largest;
             }
         }
+    }
+
+    /// The drawn transitions' observations and states (the bulk of a
+    /// sample: f16 widened to f32), transitions split over two threads
+    /// where there are two; each value is converted alone, so the split
+    /// changes no bit.
+    fn gather(&self, out: &mut Sample) {
+        let s = self.shape;
+        let obs_len = s.n_agents * s.obs_len;
+        let Sample { obs, next_obs, state, next_state, steps, .. } = out;
+        let part = |steps: &[(usize, usize)],
+                    obs: &mut [f32],
+                    next_obs: &mut [f32],
+                    state: &mut [f32],
+                    next_state: &mut [f32]| {
+            for (b, &(at, next)) in steps.iter().enumerate() {
+                self.obs[at * obs_len..(at + 1) * obs_len]
+                    .convert_to_f32_slice(&mut obs[b * obs_len..(b + 1) * obs_len]);
+                self.obs[next * obs_len..(next + 1) * obs_len]
+                    .convert_to_f32_slice(&mut next_obs[b * obs_len..(b + 1) * obs_len]);
+                self.state[at * s.state_len..(at + 1) * s.state_len]
+                    .convert_to_f32_slice(&mut state[b * s.state_len..(b + 1) * s.state_len]);
+                self.state[next * s.state_len..(next + 1) * s.state_len]
+                    .convert_to_f32_slice(&mut next_state[b * s.state_len..(b + 1) * s.state_len]);
+            }
+        };
+        let batch = steps.len();
+        // About 20 µs of widening per thread before a split pays.
+        let values = batch * 2 * (obs_len + s.state_len);
+        if rayon::current_num_threads() < 2 || batch < 2 || values < 1 << 17 {
+            return part(steps, obs, next_obs, state, next_state);
+        }
+        let half = batch / 2;
+        let (o0, o1) = obs.split_at_mut(half * obs_len);
+        let (n0, n1) = next_obs.split_at_mut(half * obs_len);
+        let (s0, s1) = state.split_at_mut(half * s.state_len);
+        let (t0, t1) = next_state.split_at_mut(half * s.state_len);
+        let (lo, hi) = steps.split_at(half);
+        rayon::join(|| part(lo, o0, n0, s0, t0), || part(hi, o1, n1, s1, t1));
     }
 
     /// Writes the used part of the buffer (for a checkpoint).

@@ -19,6 +19,7 @@ use crate::collector::Collector;
 use crate::config::LearnerConfig;
 use crate::learners::{self, Learner, NetworkShapes, NetworkSizes};
 use crate::policy::LearnedPolicy;
+use crate::profile::{Laps, Phase, Profile};
 use crate::replay::{ReplayBuffer, ReplayShape, Sample};
 use crate::stats::{StatsMean, UpdateStats};
 
@@ -151,6 +152,8 @@ pub struct Trainer {
     best: Option<(BestEval, CheckpointTensors)>,
     /// Polled between environment steps and updates (see [`Trainer::set_stop`]).
     stop: Option<fn() -> bool>,
+    /// Where the time goes, when asked (see [`Trainer::set_profiling`]).
+    profile: Option<Box<Profile>>,
 }
 
 impl std::fmt::Debug for Trainer {
@@ -228,6 +231,7 @@ impl Trainer {
             td_errors: Vec::new(),
             best: None,
             stop: None,
+            profile: None,
             config,
         })
     }
@@ -294,6 +298,18 @@ impl Trainer {
         self.stop = Some(stop);
     }
 
+    /// Starts (or, with `false`, stops and drops) timing every phase of
+    /// training into a [`Profile`]; a trainer that is not profiled reads no
+    /// clock.
+    pub fn set_profiling(&mut self, on: bool) {
+        self.profile = on.then(Box::default);
+    }
+
+    /// The phases timed since profiling started.
+    pub fn profile(&self) -> Option<&Profile> {
+        self.profile.as_deref()
+    }
+
     fn check_stop(&self, episodes: u64) -> Result<(), LearnerError> {
         match self.stop {
             Some(stop) if stop() => Err(LearnerError::Stopped { episodes }),
@@ -314,8 +330,13 @@ impl Trainer {
         loop {
             self.check_stop(self.counters.episodes)?;
             let epsilon = self.config.train.epsilon(self.counters.env_steps);
-            let done =
-                self.collector.step(epsilon, self.learner.as_mut(), &self.config.train, &mut self.replay)?;
+            let done = self.collector.step(
+                epsilon,
+                self.learner.as_mut(),
+                &self.config.train,
+                &mut self.replay,
+                self.profile.as_deref_mut(),
+            )?;
             self.counters.env_steps += n_envs;
             self.counters.pending_update_steps += n_envs;
             while self.counters.pending_update_steps >= update_interval {
@@ -349,7 +370,11 @@ impl Trainer {
         self.counters.episodes += n_envs;
         let eval_due = env_steps >= self.counters.next_eval_at || self.is_done();
         if eval_due && self.config.train.eval_episodes > 0 {
+            let started = self.profile.is_some().then(std::time::Instant::now);
             let eval = self.evaluate(episodes)?;
+            if let (Some(profile), Some(started)) = (self.profile.as_deref_mut(), started) {
+                profile.add(Phase::Evaluation, started.elapsed().as_secs_f64(), 0);
+            }
             if self.config.train.keep_best
                 && self.best.as_ref().is_none_or(|(b, _)| eval.total_reward > b.eval_return)
             {
@@ -370,24 +395,34 @@ impl Trainer {
     /// One TD update on a replay batch; returns its statistics.
     pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
         let t = &self.config.train;
-        let beta = t.priority_beta_at(self.counters.env_steps);
-        self.replay.sample(t.batch_size, t.returns(), beta, &mut self.replay_rng, &mut self.sample);
+        let mut profile = self.profile.as_deref_mut();
+        {
+            let mut laps = Laps::new(profile.as_deref_mut());
+            let beta = t.priority_beta_at(self.counters.env_steps);
+            self.replay.sample(t.batch_size, t.returns(), beta, &mut self.replay_rng, &mut self.sample);
+            laps.lap(Phase::ReplaySample);
+        }
         let lr = t.lr_at(self.counters.env_steps);
         let (update, env_steps) = (self.counters.updates + 1, self.counters.env_steps);
-        let stats =
-            self.learner.update(&self.sample, t, lr, &mut self.td_errors).map_err(|err| match err {
+        let stats = self
+            .learner
+            .update(&self.sample, t, lr, &mut self.td_errors, profile.as_deref_mut())
+            .map_err(|err| match err {
                 LearnerError::Diverged { what, value, .. } => {
                     LearnerError::Diverged { update, env_steps, what, value }
                 }
                 other => other,
             })?;
+        let mut laps = Laps::new(profile);
         self.replay.update_priorities(&self.sample.indices, &self.td_errors);
+        laps.lap(Phase::ReplaySample);
         self.counters.updates += 1;
         if t.target_tau < 1.0 {
             self.learner.soft_update_target(t.target_tau)?;
         } else if self.counters.updates.is_multiple_of(t.target_update_interval) {
-            self.update_target()?;
+            self.learner.update_target()?;
         }
+        laps.lap(Phase::TargetUpdate);
         Ok(stats)
     }
 

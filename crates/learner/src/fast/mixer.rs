@@ -4,10 +4,11 @@
 //! one product `state · [W_w1 | W_b1 | W_wf | W_v]` (stored side by side,
 //! transposed); the second layers follow pymarl's `QMixer`.
 
-use fast_kernels::{Mat, gemm};
+use fast_kernels::Mat;
 
 use super::layout::Layout;
 use super::mlp::{relu_passes, relu_value};
+use super::par::gemm;
 use qmix_mixer::MixerKind;
 
 /// Where QMIX's variables lie.

@@ -2,9 +2,10 @@
 //! layers, each layer's weight stored transposed (`in × out`, so a forward
 //! pass is `X · Wᵀ` with B row-major) followed by its bias.
 
-use fast_kernels::{Mat, gemm};
+use fast_kernels::Mat;
 
 use super::layout::Layout;
+use super::par::gemm;
 
 /// Where each layer's weight and bias lie in the flat parameters.
 #[derive(Debug, Clone)]

@@ -21,6 +21,7 @@ mod kan;
 mod layout;
 mod mixer;
 mod mlp;
+mod par;
 #[cfg(test)]
 mod tests;
 
@@ -33,6 +34,7 @@ use crate::LearnerError;
 use crate::acting::masked_argmax;
 use crate::agent::{agent_widths, kan_config};
 use crate::config::{AgentKind, LearnerConfig};
+use crate::profile::{Laps, Phase, Profile};
 use crate::replay::Sample;
 use crate::shapes::NetworkShapes;
 use crate::stats::UpdateStats;
@@ -40,6 +42,7 @@ use kan::{KanActs, KanBuffers, KanFused, KanNet};
 pub(crate) use layout::Layout;
 use mixer::{FastMixer, MixerActs, MixerBuffers};
 use mlp::{Mlp, MlpActs};
+pub(crate) use par::flops;
 
 /// The agent network on flat parameters.
 // The KAN variant is the larger (its first layer's split and config held
@@ -56,8 +59,6 @@ pub(crate) enum FastAgent {
 #[derive(Debug, Default)]
 pub(crate) struct AgentBuffers {
     mlp_hidden: [Vec<f32>; 2],
-    mlp_pair: [Vec<f32>; 3],
-    mlp_fused: Vec<f32>,
     mlp_backward: [Vec<f32>; 3],
     mlp_acts: MlpActs,
     kan: KanBuffers,
@@ -136,20 +137,36 @@ impl FastAgent {
 #[derive(Debug, Default)]
 struct UpdateBuffers {
     agent: AgentBuffers,
+    next: NextSide,
     mixer_acts: MixerActs,
     mixer: MixerBuffers,
-    next_online: Vec<f32>,
-    next_target: Vec<f32>,
-    target_qs: Vec<f32>,
-    target_tot: Vec<f32>,
     q_taken: Vec<f32>,
     q_tot: Vec<f32>,
     dq_tot: Vec<f32>,
     d_qs: Vec<f32>,
-    best: Vec<u32>,
     /// Each transition's mean absolute TD error of the last loss.
     td_errors: Vec<f32>,
 }
+
+/// The double-Q targets' buffers: the next observations through the
+/// online and target agents, the target mixer's pass, the mixed values.
+#[derive(Debug, Default)]
+struct NextSide {
+    mlp_pair: [Vec<f32>; 3],
+    mlp_fused: Vec<f32>,
+    kan: KanBuffers,
+    online: Vec<f32>,
+    target: Vec<f32>,
+    best: Vec<u32>,
+    target_qs: Vec<f32>,
+    mixer_acts: MixerActs,
+    mixer: MixerBuffers,
+    tot: Vec<f32>,
+}
+
+/// Rows (agents × transitions) from which the two forward sides of an
+/// update run on two threads: below it a hand-over costs more than it saves.
+const PARALLEL_ROWS: usize = 256;
 
 /// The networks, their targets and Adam's moments as flat buffers.
 #[derive(Debug)]
@@ -307,17 +324,31 @@ impl FastEngine {
     /// mixer, the TD loss through the online mixer, gradients, the global
     /// norm clip and Adam. Returns the statistics, or the non-finite value
     /// that stopped it (nothing changes then).
-    pub fn update(&mut self, sample: &Sample, lr: f64, max_norm: f64) -> Result<UpdateStats, Diverged> {
-        let stats = self.gradients(sample)?;
+    /// With `profile`, each phase's time is added to it.
+    pub fn update(
+        &mut self,
+        sample: &Sample,
+        lr: f64,
+        max_norm: f64,
+        profile: Option<&mut Profile>,
+    ) -> Result<UpdateStats, Diverged> {
+        let mut laps = Laps::new(profile);
+        let stats = self.gradients_timed(sample, &mut laps)?;
         if !stats.grad_norm.is_finite() {
             return Err(Diverged { what: "gradient norm", value: stats.grad_norm });
         }
         self.adam_step(stats.grad_norm, lr, max_norm);
+        laps.lap(Phase::Adam);
         Ok(stats)
     }
 
     /// The loss of `sample` and its gradient (into `self.grads`), without a step.
+    #[cfg(test)]
     pub fn gradients(&mut self, sample: &Sample) -> Result<UpdateStats, Diverged> {
+        self.gradients_timed(sample, &mut Laps::new(None))
+    }
+
+    fn gradients_timed(&mut self, sample: &Sample, laps: &mut Laps<'_>) -> Result<UpdateStats, Diverged> {
         let (n, batch) = (self.n_agents, sample.discounts.len());
         let rows = batch * n;
         let n_out = self.mixer.n_outputs();
@@ -326,79 +357,112 @@ impl FastEngine {
         // The agent's variables come first; the mixer's offsets are absolute.
         let (online_agent, target_agent) = (&params[..agent_len], &target[..agent_len]);
         let (online_mixer, target_mixer) = (&params[..], &target[..]);
-
-        // Double Q: the online agent picks each next action among the
-        // available ones, the target agent values it.
-        match agent {
-            FastAgent::Mlp(mlp) => mlp.infer_pair(
-                online_agent,
-                target_agent,
-                &sample.next_obs,
-                rows,
-                &mut b.agent.mlp_fused,
-                &mut b.agent.mlp_pair,
-                &mut b.next_online,
-                &mut b.next_target,
-            ),
-            FastAgent::Kan(kan) => {
-                // The targets change only when copied, the online weights after every step.
-                if b.agent.kan_fused_version != Some(*steps) {
-                    kan.fuse(online_agent, &mut b.agent.kan_fused);
-                    b.agent.kan_fused_version = Some(*steps);
-                }
-                if !b.agent.kan_fused_target_fresh {
-                    kan.fuse(target_agent, &mut b.agent.kan_fused_target);
-                    b.agent.kan_fused_target_fresh = true;
-                }
-                kan.infer_pair(
-                    &b.agent.kan_fused,
-                    &b.agent.kan_fused_target,
-                    &sample.next_obs,
-                    rows,
-                    &mut b.agent.kan,
-                    &mut b.next_online,
-                    &mut b.next_target,
-                );
+        if let FastAgent::Kan(kan) = agent {
+            // The targets change only when copied, the online weights after every step.
+            if b.agent.kan_fused_version != Some(*steps) {
+                kan.fuse(online_agent, &mut b.agent.kan_fused);
+                b.agent.kan_fused_version = Some(*steps);
+            }
+            if !b.agent.kan_fused_target_fresh {
+                kan.fuse(target_agent, &mut b.agent.kan_fused_target);
+                b.agent.kan_fused_target_fresh = true;
             }
         }
-        b.best.resize(rows, 0);
-        masked_argmax(&b.next_online, &sample.next_avail, &mut b.best);
-        b.target_qs.clear();
-        b.target_qs
-            .extend(b.best.iter().enumerate().map(|(row, &a)| b.next_target[row * N_ACTIONS + a as usize]));
-        mixer.forward(
-            target_mixer,
-            &b.target_qs,
-            &sample.next_state,
-            batch,
-            &mut b.mixer_acts,
-            &mut b.mixer,
-            &mut b.target_tot,
-        );
-
-        // The online pass, keeping what the backward pass needs.
-        let q = match agent {
-            FastAgent::Mlp(mlp) => {
-                mlp.forward(online_agent, &sample.obs, rows, &mut b.agent.mlp_acts);
-                b.agent.mlp_acts.outputs.last()
+        let (agent, mixer) = (&*agent, &*mixer);
+        let AgentBuffers { kan_fused, kan_fused_target, kan, kan_acts, mlp_acts, .. } = &mut b.agent;
+        let (kan_fused, kan_fused_target) = (&*kan_fused, &*kan_fused_target);
+        let next = &mut b.next;
+        // The double-Q targets and the online pass read disjoint inputs and
+        // write disjoint buffers: with a second thread they run side by
+        // side, each computed exactly as alone (the same bits).
+        let next_side = |next: &mut NextSide, laps: Option<&mut Laps<'_>>| {
+            // Double Q: the online agent picks each next action among the
+            // available ones, the target agent values it.
+            match agent {
+                FastAgent::Mlp(mlp) => mlp.infer_pair(
+                    online_agent,
+                    target_agent,
+                    &sample.next_obs,
+                    rows,
+                    &mut next.mlp_fused,
+                    &mut next.mlp_pair,
+                    &mut next.online,
+                    &mut next.target,
+                ),
+                FastAgent::Kan(net) => net.infer_pair(
+                    kan_fused,
+                    kan_fused_target,
+                    &sample.next_obs,
+                    rows,
+                    &mut next.kan,
+                    &mut next.online,
+                    &mut next.target,
+                ),
             }
-            FastAgent::Kan(kan) => {
-                kan.forward(&b.agent.kan_fused, &sample.obs, rows, &mut b.agent.kan_acts, &mut b.agent.kan);
-                b.agent.kan_acts.outputs.last()
+            let mut laps = laps;
+            if let Some(laps) = laps.as_deref_mut() {
+                laps.lap(Phase::NextPass);
+            }
+            next.best.resize(rows, 0);
+            masked_argmax(&next.online, &sample.next_avail, &mut next.best);
+            next.target_qs.clear();
+            next.target_qs.extend(
+                next.best.iter().enumerate().map(|(row, &a)| next.target[row * N_ACTIONS + a as usize]),
+            );
+            mixer.forward(
+                target_mixer,
+                &next.target_qs,
+                &sample.next_state,
+                batch,
+                &mut next.mixer_acts,
+                &mut next.mixer,
+                &mut next.tot,
+            );
+            if let Some(laps) = laps {
+                laps.lap(Phase::TargetMixer);
             }
         };
-        let q = q.map_or(&[][..], Vec::as_slice);
-        b.q_taken.clear();
-        b.q_taken.extend(sample.actions.iter().enumerate().map(|(row, &a)| q[row * N_ACTIONS + a as usize]));
-        mixer.forward(
-            online_mixer,
-            &b.q_taken,
-            &sample.state,
-            batch,
-            &mut b.mixer_acts,
-            &mut b.mixer,
-            &mut b.q_tot,
-        );
+        let mut online_side = |laps: Option<&mut Laps<'_>>| {
+            // The online pass, keeping what the backward pass needs.
+            let q = match agent {
+                FastAgent::Mlp(mlp) => {
+                    mlp.forward(online_agent, &sample.obs, rows, mlp_acts);
+                    mlp_acts.outputs.last()
+                }
+                FastAgent::Kan(net) => {
+                    net.forward(kan_fused, &sample.obs, rows, kan_acts, kan);
+                    kan_acts.outputs.last()
+                }
+            };
+            let q = q.map_or(&[][..], Vec::as_slice);
+            let mut laps = laps;
+            if let Some(laps) = laps.as_deref_mut() {
+                laps.lap(Phase::Forward);
+            }
+            b.q_taken.clear();
+            b.q_taken
+                .extend(sample.actions.iter().enumerate().map(|(row, &a)| q[row * N_ACTIONS + a as usize]));
+            mixer.forward(
+                online_mixer,
+                &b.q_taken,
+                &sample.state,
+                batch,
+                &mut b.mixer_acts,
+                &mut b.mixer,
+                &mut b.q_tot,
+            );
+            if let Some(laps) = laps {
+                laps.lap(Phase::Mixer);
+            }
+        };
+        if rows >= PARALLEL_ROWS && par::threads() > 1 {
+            // Phases that overlap are not timed apart: the pair is one phase.
+            rayon::join(|| next_side(next, None), || online_side(None));
+            laps.lap(Phase::ForwardPasses);
+        } else {
+            next_side(next, Some(&mut *laps));
+            online_side(Some(&mut *laps));
+        }
 
         // Episodes end only at the time limit, so every target bootstraps.
         let count = (batch * n_out) as f64;
@@ -410,7 +474,7 @@ impl FastEngine {
         let per_output = sample.rewards.len() == b.q_tot.len();
         for (j, &q_tot) in b.q_tot.iter().enumerate() {
             let reward = sample.rewards[if per_output { j } else { j / n_out }];
-            let target = reward + sample.discounts[j / n_out] * b.target_tot[j];
+            let target = reward + sample.discounts[j / n_out] * b.next.tot[j];
             let td = q_tot - target;
             b.td_errors[j / n_out] += td.abs();
             // Prioritised replay's importance weight scales the transition's
@@ -429,6 +493,7 @@ impl FastEngine {
         }
 
         grads.fill(0.0);
+        laps.lap(Phase::Loss);
         mixer.backward(
             online_mixer,
             &b.q_taken,
@@ -440,6 +505,7 @@ impl FastEngine {
             &mut b.mixer,
             &mut b.d_qs,
         );
+        laps.lap(Phase::MixerBackward);
         let agent_grads = &mut grads[..agent_len];
         match agent {
             FastAgent::Mlp(mlp) => mlp.backward(
@@ -464,6 +530,7 @@ impl FastEngine {
                 &mut b.agent.kan,
             ),
         }
+        laps.lap(Phase::AgentBackward);
         let grad_norm = sum_of_squares(grads).sqrt();
         let q_taken_mean = b.q_taken.iter().map(|&q| f64::from(q)).sum::<f64>() / rows as f64;
         Ok(UpdateStats { loss, grad_norm, td_error_abs: td_abs / count, q_taken_mean })

@@ -13,6 +13,7 @@ use crate::LearnerError;
 use crate::checkpoint::{ADAM, CheckpointTensors, Network, load_vars};
 use crate::config::{LearnerConfig, TrainConfig};
 use crate::fast::FastEngine;
+use crate::profile::Profile;
 use crate::replay::Sample;
 use crate::stats::UpdateStats;
 
@@ -48,9 +49,12 @@ impl Learner for FastLearner {
         train: &TrainConfig,
         lr: f64,
         td_errors: &mut Vec<f32>,
+        profile: Option<&mut Profile>,
     ) -> Result<UpdateStats, LearnerError> {
-        let stats =
-            self.engine.update(sample, lr, train.grad_norm_clip).map_err(|d| diverged(d.what, d.value))?;
+        let stats = self
+            .engine
+            .update(sample, lr, train.grad_norm_clip, profile)
+            .map_err(|d| diverged(d.what, d.value))?;
         td_errors.clear();
         td_errors.extend_from_slice(self.engine.td_errors());
         Ok(stats)

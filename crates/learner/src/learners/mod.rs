@@ -24,6 +24,7 @@ use crate::LearnerError;
 use crate::agent::{AgentNetwork, build_agent};
 use crate::checkpoint::{AGENT, CheckpointTensors, MIXER, sorted_vars};
 use crate::config::{LearnerConfig, TrainConfig};
+use crate::profile::Profile;
 use crate::replay::Sample;
 pub(crate) use crate::shapes::NetworkShapes;
 use crate::stats::UpdateStats;
@@ -45,13 +46,15 @@ pub(crate) trait Learner: Send {
     /// into `td_errors` (`batch` of them, the priorities of prioritised
     /// replay). A non-finite loss or gradient norm is
     /// [`LearnerError::Diverged`] with the update and step counters left 0
-    /// (the trainer fills them).
+    /// (the trainer fills them). With `profile`, the update's phases are
+    /// timed into it.
     fn update(
         &mut self,
         sample: &Sample,
         train: &TrainConfig,
         lr: f64,
         td_errors: &mut Vec<f32>,
+        profile: Option<&mut Profile>,
     ) -> Result<UpdateStats, LearnerError>;
 
     /// Copies the online networks into the targets.

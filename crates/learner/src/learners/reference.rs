@@ -16,6 +16,7 @@ use crate::adam::Adam;
 use crate::agent::AgentNetwork;
 use crate::checkpoint::{ADAM, CheckpointTensors, Network, load_vars};
 use crate::config::{LearnerConfig, TrainConfig};
+use crate::profile::{Laps, Phase, Profile};
 use crate::replay::Sample;
 use crate::stats::UpdateStats;
 
@@ -150,7 +151,10 @@ impl Learner for ReferenceLearner {
         train: &TrainConfig,
         lr: f64,
         td_errors: &mut Vec<f32>,
+        profile: Option<&mut Profile>,
     ) -> Result<UpdateStats, LearnerError> {
+        // candle's graph is not split into phases: the whole update is one.
+        let mut laps = Laps::new(profile);
         self.adam.set_lr(lr);
         let (stats, grads) = self.gradients(sample, Some(td_errors))?;
         let grad_norm = self.adam.grad_norm(&grads)?;
@@ -158,6 +162,7 @@ impl Learner for ReferenceLearner {
             return Err(diverged("gradient norm", grad_norm));
         }
         self.adam.step_with_norm(&grads, grad_norm, train.grad_norm_clip)?;
+        laps.lap(Phase::ReferenceUpdate);
         Ok(UpdateStats { grad_norm, ..stats })
     }
 

@@ -493,3 +493,9 @@ pub fn run(args: &ExperimentArgs) -> Result<()> {
         Ok(())
     }
 }
+
+/// The `--set` assignments a `standard` run of `algo` trains with on a map
+/// of `horizon` (for profiling training as the grid trains).
+pub(crate) fn standard_sets(algo: mvpm_policy::LearnerAlgorithm, horizon: u32) -> Vec<String> {
+    Preset::Standard.plan(horizon).budget.train_sets(algo)
+}

@@ -34,7 +34,8 @@ use crate::layout::{
     CHECKPOINTS_DIR, CONFIG_FILE, DONE_FILE, MAP_FILE, METRICS_FILE, MetricsRow, Provenance, outcome,
 };
 use crate::signals::{self, Interrupted};
-use checkpoint::{MetricsPrefix, checkpoints, drop_replay, restore, save_checkpoint};
+pub(crate) use checkpoint::{MetricsPrefix, save_checkpoint};
+use checkpoint::{checkpoints, drop_replay, restore};
 pub use checkpoint::{
     checkpoints as checkpoint_dirs, latest_checkpoint, load_tensors, read_state, resumable, verify,
 };

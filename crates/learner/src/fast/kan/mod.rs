@@ -26,6 +26,7 @@ use candle_core::Tensor;
 use kan_layer::{KanConfig, KanKernel, KanScratch};
 
 use super::layout::Layout;
+use super::par::count;
 use crate::LearnerError;
 use split::{DISCRETE_VALUES, Split, SplitInputs, fuse_part, padded_outputs};
 
@@ -55,6 +56,13 @@ impl Layer {
     fn end(&self) -> usize {
         self.scaler() + if self.scaled { self.n_out * self.n_in } else { 0 }
     }
+}
+
+/// Counts for the profile one pass of `kernel` over `rows` rows: each
+/// input's k + 2 nonzero features (the base activation and k + 1 bases)
+/// against every output, an FMA each.
+fn count_pass(kernel: &KanKernel, rows: usize, order: usize, passes: usize) {
+    super::par::count((2 * rows * kernel.n_in() * kernel.n_out() * (order + 2) * passes) as u64);
 }
 
 #[derive(Debug, Clone)]
@@ -243,6 +251,7 @@ impl KanNet {
             };
             out.resize(rows * layer.n_out, 0.0);
             layer.kernel.forward(input, &fused.layers[l], out, kernel);
+            count_pass(&layer.kernel, rows, self.config.spline_order, 1);
         }
     }
 
@@ -299,6 +308,7 @@ impl KanNet {
             let out = &mut after[0];
             out.resize(rows * layer.n_out, 0.0);
             layer.kernel.forward(&before[l - 1], &fused.layers[l], out, kernel);
+            count_pass(&layer.kernel, rows, self.config.spline_order, 1);
         }
     }
 
@@ -351,6 +361,7 @@ impl KanNet {
                 want_dx.then_some(&mut dx[..]),
                 kernel,
             );
+            count_pass(&layer.kernel, rows, self.config.spline_order, 1 + usize::from(want_dx));
             let (head, rest) = grads[layer.base..layer.end()].split_at_mut(layer.n_out * layer.n_in);
             let (d_spline, d_scaler) = rest.split_at_mut(layer.n_out * layer.n_in * layer.n_bases);
             let scaler = layer.scaled.then(|| {

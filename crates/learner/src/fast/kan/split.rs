@@ -9,7 +9,7 @@ use kan_layer::{KanFeatures, KanKernel, KanScratch};
 
 use crate::LearnerError;
 
-use super::{KanBuffers, KanFused, KanNet, Layer};
+use super::{KanBuffers, KanFused, KanNet, Layer, count, count_pass};
 
 /// The values a discrete column may hold: a cell state (0 unseen, ½ seen
 /// free, 1 seen obstacle) or a one-hot code.
@@ -319,7 +319,7 @@ impl KanNet {
         part_out: &mut [Vec<f32>; 2],
         keep: bool,
     ) {
-        let (n, first) = (fused.len(), &self.layers[0]);
+        let (n, first, order) = (fused.len(), &self.layers[0], self.config.spline_order);
         assert!(n <= 2 && ys.len() == n, "one output per weight, at most two");
         let n_out = first.n_out;
         for y in ys.iter_mut() {
@@ -339,6 +339,7 @@ impl KanNet {
                 *v = &mut y[..];
             }
             first.kernel.forward_many(x, &weights(|f| &f.layers[0])[..n], &mut views[..n], kernel);
+            count_pass(&first.kernel, rows, order, n);
             return;
         };
         split_inputs(split, first.n_in, x, rows, inputs);
@@ -358,6 +359,7 @@ impl KanNet {
                 Some(kept) => part.kernel.forward_keep(x, &w[..n], &mut views[..n], kernel, kept),
                 None => part.kernel.forward_many(x, &w[..n], &mut views[..n], kernel),
             }
+            count_pass(&part.kernel, part_rows, order, n);
             for (y, out) in ys.iter_mut().zip([&*p0, &*p1]) {
                 for (rows_of_group, out_row) in
                     y.chunks_exact_mut(per_row * n_out).zip(out.chunks_exact(n_out))
@@ -392,6 +394,8 @@ impl KanNet {
                     add_entries(row, codes, padded, entry, &fused.table);
                 }
             }
+            // A table entry added per row and column: one operation per output.
+            count((n * rows * width * n_out) as u64);
         }
     }
 
@@ -412,13 +416,14 @@ impl KanNet {
         grads: &mut [f32],
         buffers: &mut KanBuffers,
     ) {
-        let layer = &self.layers[0];
+        let (layer, order) = (&self.layers[0], self.config.spline_order);
         let n_out = layer.n_out;
         let KanBuffers { kernel, dy, dx: dy_shared, d_fused, part_grads, value_grads, .. } = buffers;
         if let Some(part) = &split.own {
             d_fused.clear();
             d_fused.resize(part.kernel.fused_len(), 0.0);
             part.kernel.backward_kept(&inputs.own_features, &fused.layers[0], dy, d_fused, kernel);
+            count_pass(&part.kernel, rows, order, 1);
             unfuse_part(layer, part, params, d_fused, part_grads, grads);
         }
         if let Some(part) = &split.shared {
@@ -439,6 +444,7 @@ impl KanNet {
             d_fused.clear();
             d_fused.resize(part.kernel.fused_len(), 0.0);
             part.kernel.backward_kept(&inputs.shared_features, &fused.shared, dy_shared, d_fused, kernel);
+            count_pass(&part.kernel, dy_shared.len() / n_out.max(1), order, 1);
             unfuse_part(layer, part, params, d_fused, part_grads, grads);
         }
         if let Some(part) = &split.discrete {
@@ -453,17 +459,15 @@ impl KanNet {
                 row.resize(padded, 0.0);
                 for (dy_row, codes) in dy.chunks_exact(n_out).zip(inputs.codes.chunks_exact(width)) {
                     row[..n_out].copy_from_slice(dy_row);
+                    // Whole vectors of 8 (`padded` is a multiple of 8), so
+                    // the adds compile to vector adds, not one lane at a time.
+                    let row: &[f32] = row;
                     for (column, &code) in codes.iter().enumerate() {
                         let at = (usize::from(code) * width + column) * padded;
-                        for (chunk, d) in sums[at..at + padded].chunks_exact_mut(8).zip(row.chunks_exact(8)) {
-                            let (chunk, d): (&mut [f32; 8], &[f32; 8]) =
-                                match (chunk.try_into(), d.try_into()) {
-                                    (Ok(chunk), Ok(d)) => (chunk, d),
-                                    _ => continue,
-                                };
-                            for k in 0..8 {
-                                chunk[k] += d[k];
-                            }
+                        let (chunks, _) = sums[at..at + padded].as_chunks_mut::<8>();
+                        let (ds, _) = row.as_chunks::<8>();
+                        for (chunk, d) in chunks.iter_mut().zip(ds) {
+                            *chunk = std::array::from_fn(|k| chunk[k] + d[k]);
                         }
                     }
                 }
@@ -477,6 +481,7 @@ impl KanNet {
                 }
             } else {
                 part.kernel.backward(&inputs.discrete, &fused.discrete, dy, d_fused, None, kernel);
+                count_pass(&part.kernel, rows, order, 1);
             }
             unfuse_part(layer, part, params, d_fused, part_grads, grads);
         }

@@ -15,6 +15,8 @@ use strum::VariantArray;
 
 use crate::args::{EnvArgs, named};
 
+mod profile;
+
 #[derive(Debug, Args)]
 pub struct BenchEnvArgs {
     #[command(flatten)]
@@ -121,6 +123,16 @@ pub struct BenchUpdateArgs {
     /// One JSON object per learner instead of the table.
     #[arg(long)]
     pub json: bool,
+    /// Instead of comparing the paths: train each learner on the fast path
+    /// at `standard`'s settings and print where the time goes, phase by
+    /// phase, with each phase's product rate against the core's measured
+    /// FMA peak (`--updates`, `--rounds` and `--require-speedup` do not apply).
+    #[arg(long)]
+    pub profile: bool,
+    /// With `--profile`: training batches timed per learner (one episode of
+    /// every environment each), after one untimed batch.
+    #[arg(long, value_name = "B", allow_negative_numbers = true, default_value_t = 3)]
+    pub batches: u64,
 }
 
 #[derive(Serialize)]
@@ -156,6 +168,9 @@ fn filled_trainer(
 /// for update, interleaved in one process so that a busy or throttled
 /// machine slows both alike; the figure that matters is their ratio.
 pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
+    if args.profile {
+        return profile::run(args);
+    }
     if args.rounds == 0 || args.updates < args.rounds {
         bail!("--updates must be at least --rounds, and --rounds at least 1");
     }
