@@ -34,10 +34,14 @@ pub enum Phase {
     ForwardPasses,
     /// The TD errors and the loss's gradient at the mixed values.
     Loss,
-    /// The mixer's backward pass.
+    /// The mixer's backward pass (to the agents' values; on one thread,
+    /// its weight gradients too).
     MixerBackward,
     /// The agent's backward pass.
     AgentBackward,
+    /// With two threads or more: the agent's backward pass on one, the
+    /// mixer's weight gradients on another (timed as one).
+    BackwardPasses,
     /// The gradient norm, its clip and the Adam step.
     Adam,
     /// Copying (or moving) the online networks into the targets.
@@ -50,7 +54,7 @@ pub enum Phase {
 
 impl Phase {
     /// Every phase, in the order of a training step.
-    pub const ALL: [Phase; 16] = [
+    pub const ALL: [Phase; 17] = [
         Phase::Act,
         Phase::EnvStep,
         Phase::ReplayWrite,
@@ -63,6 +67,7 @@ impl Phase {
         Phase::Loss,
         Phase::MixerBackward,
         Phase::AgentBackward,
+        Phase::BackwardPasses,
         Phase::Adam,
         Phase::TargetUpdate,
         Phase::ReferenceUpdate,
@@ -84,6 +89,7 @@ impl Phase {
             Phase::Loss => "loss",
             Phase::MixerBackward => "mixer backward",
             Phase::AgentBackward => "agent backward",
+            Phase::BackwardPasses => "agent + mixer weights backward, in parallel",
             Phase::Adam => "grad norm + Adam",
             Phase::TargetUpdate => "target update",
             Phase::ReferenceUpdate => "reference update",

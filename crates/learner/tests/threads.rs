@@ -105,11 +105,14 @@ fn a_profiled_run_times_every_phase_it_went_through() {
             let profile = trainer.profile().unwrap();
             let timed: f64 = profile.phases().map(|(_, t)| t.seconds).sum();
             assert!(timed > 0.0 && timed <= wall, "{timed} s timed of {wall} s");
-            let updates = profile.get(Phase::AgentBackward).calls;
+            let updates = profile.get(Phase::Loss).calls;
             assert!(updates > 0, "updates were timed");
             let sides = match threads {
-                1 => [Phase::NextPass, Phase::TargetMixer, Phase::Forward, Phase::Mixer].to_vec(),
-                _ => vec![Phase::ForwardPasses],
+                1 => {
+                    [Phase::NextPass, Phase::TargetMixer, Phase::Forward, Phase::Mixer, Phase::AgentBackward]
+                        .to_vec()
+                }
+                _ => vec![Phase::ForwardPasses, Phase::BackwardPasses],
             };
             for phase in sides.into_iter().chain([Phase::ReplaySample, Phase::Loss, Phase::Adam]) {
                 assert!(profile.get(phase).calls >= updates, "{threads} threads: {}", phase.name());
@@ -118,7 +121,8 @@ fn a_profiled_run_times_every_phase_it_went_through() {
                 assert!(profile.get(phase).calls > 0, "{}", phase.name());
             }
             assert_eq!(profile.get(Phase::ReferenceUpdate).calls, 0, "the fast path times its phases");
-            assert!(profile.get(Phase::AgentBackward).flops > 0, "the agent's products are counted");
+            let backward = if threads == 1 { Phase::AgentBackward } else { Phase::BackwardPasses };
+            assert!(profile.get(backward).flops > 0, "the agent's products are counted");
         });
     }
 }

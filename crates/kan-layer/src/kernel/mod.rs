@@ -701,6 +701,23 @@ mod tests {
         }
     }
 
+    /// The weight gradient of many inputs splits them over threads (see
+    /// `simd::narrow_backward`): one thread, three threads and every
+    /// instruction set give the same bits.
+    #[test]
+    fn every_thread_count_gives_the_same_bits() {
+        let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+        let (one, three) = (pool(1), pool(3));
+        for (n_in, n_out, rows, order) in [(150, 7, 256, 3), (97, 5, 130, 3), (200, 9, 128, 3)] {
+            let expected = one.install(|| pass_bits(n_in, n_out, rows, order));
+            for isa in crate::simd::available_isas() {
+                let got =
+                    three.install(|| crate::simd::with_isa(isa, || pass_bits(n_in, n_out, rows, order)));
+                assert!(got == expected, "{isa} on 3 threads differs on [{n_in}, {n_out}] x {rows} rows");
+            }
+        }
+    }
+
     /// Weights and inputs on a coarse lattice in [−1, 1].
     fn small_value(i: usize, salt: usize) -> f32 {
         (((i * 31 + salt) % 17) as f32 - 8.0) / 8.0

@@ -379,8 +379,21 @@ pub(super) unsafe fn backward_rows(
         let lane_ids = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
         let mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(n_out as i32), lane_ids);
         for i in 0..n_in {
-            partial[..strip * per_input].fill(_mm256_setzero_ps());
             let e0 = i * rows;
+            // The weight rows this input's rows touch: the base row and the
+            // bases from the lowest first to the highest's last. The others
+            // would sum exact zeros (+0 from +0 starts, never −0) into the
+            // gradient, which changes no bit: they are neither cleared nor
+            // summed.
+            let bases =
+                crate::layout::basis_range(std::slice::from_raw_parts(first.add(e0), real_rows), k1, nb);
+            let (lo, hi) = touched_rows(std::slice::from_raw_parts(first.add(e0), real_rows), k1);
+            for lane in 0..strip {
+                let at = lane * per_input;
+                partial[at] = _mm256_setzero_ps();
+                partial[at + (row_of_basis_0 + lo) as usize..at + (row_of_basis_0 + hi) as usize]
+                    .fill(_mm256_setzero_ps());
+            }
             for r in 0..real_rows {
                 let e = e0 + r;
                 let d = _mm256_maskload_ps(dy.add(r * n_out), mask);
@@ -396,7 +409,7 @@ pub(super) unsafe fn backward_rows(
                 }
             }
             let d_block = d_fused.as_mut_ptr().add(g.input(i));
-            for row in std::iter::once(0).chain((0..nb).map(|j| g.basis_row(j))) {
+            for row in std::iter::once(0).chain(bases.map(|j| g.basis_row(j))) {
                 let mut sum = partial[row];
                 for lane in 1..strip {
                     sum = _mm256_add_ps(sum, partial[lane * per_input + row]);
@@ -406,6 +419,19 @@ pub(super) unsafe fn backward_rows(
             }
         }
     }
+}
+
+/// The bases (relative to basis 0, from −k) some row of `first` writes a
+/// partial sum of: `lo..hi`, empty when every row is off the grid.
+fn touched_rows(first: &[i32], k1: usize) -> (isize, isize) {
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for &f in first {
+        if f != crate::layout::OFF_GRID {
+            lo = lo.min(f);
+            hi = hi.max(f);
+        }
+    }
+    if lo > hi { (0, 0) } else { (lo as isize, hi as isize + k1 as isize) }
 }
 
 #[inline(always)]

@@ -223,6 +223,42 @@ pub(crate) fn narrow_backward(
         if takes_row_kernels(g) && g.rows_per_input <= avx2::MAX_ROWS_PER_INPUT {
             let real_rows = dy.len() / g.n_out;
             assert!(dy.len() == real_rows * g.n_out && real_rows <= rows);
+            // Each input's gradient is its own (its rows of `d_fused`, from
+            // its own features), so the inputs split over two threads give
+            // the bits of one pass; below about 20 µs of work a hand-over costs more.
+            if n_in >= SPLIT_INPUTS && rayon::current_num_threads() > 1 {
+                let mid = n_in / 2;
+                let (low, high) = d_fused.split_at_mut(g.input(mid));
+                let skip = mid * rows;
+                let (act_high, first_high, values_high) = (&act[skip..], &first[skip..], &values[skip..]);
+                rayon::join(
+                    // SAFETY: as below, for inputs 0..mid.
+                    || unsafe {
+                        avx2::backward_rows(g, mid, rows, real_rows, k1, nb, len, act, first, values, dy, low)
+                    },
+                    // SAFETY: as below, for inputs mid..n_in: their entries
+                    // start `skip` on (every plane `len` apart as before, and
+                    // `len ≥ n_in · rows` keeps each plane's entries inside the
+                    // slice), their gradient rows at `g.input(mid)`.
+                    || unsafe {
+                        avx2::backward_rows(
+                            g,
+                            n_in - mid,
+                            rows,
+                            real_rows,
+                            k1,
+                            nb,
+                            len,
+                            act_high,
+                            first_high,
+                            values_high,
+                            dy,
+                            high,
+                        )
+                    },
+                );
+                return true;
+            }
             // SAFETY: as in `narrow_forward`'s row-wise call; the shape and
             // `dy` just checked.
             unsafe {
@@ -242,6 +278,11 @@ pub(crate) fn narrow_backward(
     let _ = (g, n_in, rows, k1, nb, len, act, first, values, dyt, dy, d_fused);
     false
 }
+
+/// Inputs from which the row-wise weight gradient of a block is split
+/// over two threads.
+#[cfg(target_arch = "x86_64")]
+const SPLIT_INPUTS: usize = 64;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2;

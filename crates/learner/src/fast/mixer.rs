@@ -153,18 +153,17 @@ impl FastMixer {
         }
     }
 
-    /// From `dq_tot` (`batch × n_outputs`): adds the mixer's parameter
-    /// gradients to `grads` and writes d loss / d qs into `d_qs`.
+    /// From `dq_tot` (`batch × n_outputs`): writes d loss / d qs into
+    /// `d_qs`, and keeps in `buffers` what
+    /// [`backward_weights`](Self::backward_weights) needs. The agents'
+    /// backward needs only `d_qs`, so it can run beside the weights'.
     #[allow(clippy::too_many_arguments)]
-    pub fn backward(
+    pub fn backward_agents(
         &self,
-        params: &[f32],
         qs: &[f32],
-        state: &[f32],
         batch: usize,
         acts: &MixerActs,
         dq_tot: &[f32],
-        grads: &mut [f32],
         buffers: &mut MixerBuffers,
         d_qs: &mut Vec<f32>,
     ) {
@@ -178,7 +177,25 @@ impl FastMixer {
                 d_qs.clear();
                 d_qs.extend(dq_tot.iter().flat_map(|&d| std::iter::repeat_n(d, n)));
             }
-            FastMixer::Qmix(m) => m.backward(params, qs, state, batch, acts, dq_tot, grads, buffers, d_qs),
+            FastMixer::Qmix(m) => m.backward_agents(qs, batch, acts, dq_tot, buffers, d_qs),
+        }
+    }
+
+    /// Adds the mixer's parameter gradients to `grads`, which holds the
+    /// variables from `base` on (the mixer's, after the agent's).
+    #[allow(clippy::too_many_arguments)]
+    pub fn backward_weights(
+        &self,
+        params: &[f32],
+        state: &[f32],
+        batch: usize,
+        acts: &MixerActs,
+        grads: &mut [f32],
+        base: usize,
+        buffers: &mut MixerBuffers,
+    ) {
+        if let FastMixer::Qmix(m) = self {
+            m.backward_weights(params, state, batch, acts, grads, base, buffers);
         }
     }
 }
@@ -287,22 +304,19 @@ impl Qmix {
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn backward(
+    fn backward_agents(
         &self,
-        params: &[f32],
         qs: &[f32],
-        state: &[f32],
         batch: usize,
         acts: &MixerActs,
         dq_tot: &[f32],
-        grads: &mut [f32],
         buffers: &mut MixerBuffers,
         d_qs: &mut Vec<f32>,
     ) {
-        let (n, e, he, s, f) = (self.n_agents, self.embed, self.hyper, self.state_len, self.width());
-        let (b1_at, wf_at, v_at) = (he, he + e, he + e + he);
-        let MixerActs { first, pre_w1, pre_wf, pre_hidden, hidden } = acts;
-        let MixerBuffers { d_first, d_pre_w1, d_pre_wf, dv, transposed, .. } = buffers;
+        let (n, e, he, f) = (self.n_agents, self.embed, self.hyper, self.width());
+        let b1_at = he;
+        let MixerActs { pre_w1, pre_wf, pre_hidden, hidden, .. } = acts;
+        let MixerBuffers { d_first, d_pre_w1, d_pre_wf, dv, .. } = buffers;
         d_first.clear();
         d_first.resize(batch * f, 0.0);
         d_pre_w1.resize(batch * n * e, 0.0);
@@ -336,6 +350,23 @@ impl Qmix {
                 d_qs[b * n + agent] = d_q;
             }
         }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn backward_weights(
+        &self,
+        params: &[f32],
+        state: &[f32],
+        batch: usize,
+        acts: &MixerActs,
+        grads: &mut [f32],
+        base: usize,
+        buffers: &mut MixerBuffers,
+    ) {
+        let (n, e, he, s, f) = (self.n_agents, self.embed, self.hyper, self.state_len, self.width());
+        let (wf_at, v_at) = (he + e, he + e + he);
+        let first = &acts.first;
+        let MixerBuffers { d_first, d_pre_w1, d_pre_wf, dv, transposed, .. } = buffers;
         // Second layers: weights (A = hidden activations, transposed), biases, and their inputs' gradients.
         let parts = [
             (0, he, self.w1_w, self.w1_b, n * e, &d_pre_w1[..]),
@@ -347,10 +378,10 @@ impl Qmix {
                 Mat::transposed(&first[column..], batch, n_in, f),
                 Mat::rows(delta, batch, n_out, n_out),
                 1.0,
-                &mut grads[w..w + n_in * n_out],
+                &mut grads[w - base..w - base + n_in * n_out],
                 n_out,
             );
-            add_column_sums(delta, batch, n_out, n_out, &mut grads[bias..bias + n_out]);
+            add_column_sums(delta, batch, n_out, n_out, &mut grads[bias - base..bias - base + n_out]);
             // d input = delta · W, W = the stored Wᵀ transposed back ([n_out × n_in]).
             transposed.resize(n_out * n_in, 0.0);
             for p in 0..n_in {
@@ -379,9 +410,9 @@ impl Qmix {
             Mat::transposed(state, batch, s, s),
             Mat::rows(d_first, batch, f, f),
             1.0,
-            &mut grads[self.first_w..self.first_w + s * f],
+            &mut grads[self.first_w - base..self.first_w - base + s * f],
             f,
         );
-        add_column_sums(d_first, batch, f, f, &mut grads[self.first_b..self.first_b + f]);
+        add_column_sums(d_first, batch, f, f, &mut grads[self.first_b - base..self.first_b - base + f]);
     }
 }

@@ -494,43 +494,56 @@ impl FastEngine {
 
         grads.fill(0.0);
         laps.lap(Phase::Loss);
-        mixer.backward(
-            online_mixer,
-            &b.q_taken,
-            &sample.state,
-            batch,
-            &b.mixer_acts,
-            &b.dq_tot,
-            grads,
-            &mut b.mixer,
-            &mut b.d_qs,
-        );
+        mixer.backward_agents(&b.q_taken, batch, &b.mixer_acts, &b.dq_tot, &mut b.mixer, &mut b.d_qs);
         laps.lap(Phase::MixerBackward);
-        let agent_grads = &mut grads[..agent_len];
-        match agent {
+        // The agent's gradient and the mixer's weights' read disjoint
+        // buffers and write disjoint parts of `grads`.
+        let (agent_grads, mixer_grads) = grads.split_at_mut(agent_len);
+        let AgentBuffers { kan_fused, kan_acts, kan, mlp_acts, mlp_backward, .. } = &mut b.agent;
+        let (mixer_acts, mixer_buffers, d_qs) = (&b.mixer_acts, &mut b.mixer, &b.d_qs);
+        let mut agent_side = || match agent {
             FastAgent::Mlp(mlp) => mlp.backward(
                 online_agent,
                 &sample.obs,
                 rows,
-                &b.agent.mlp_acts,
+                mlp_acts,
                 &sample.actions,
-                &b.d_qs,
+                d_qs,
                 agent_grads,
-                &mut b.agent.mlp_backward,
+                mlp_backward,
             ),
-            FastAgent::Kan(kan) => kan.backward(
+            FastAgent::Kan(net) => net.backward(
                 online_agent,
-                &b.agent.kan_fused,
+                kan_fused,
                 &sample.obs,
                 rows,
-                &b.agent.kan_acts,
+                kan_acts,
                 &sample.actions,
-                &b.d_qs,
+                d_qs,
                 agent_grads,
-                &mut b.agent.kan,
+                kan,
             ),
+        };
+        let mut mixer_side = || {
+            mixer.backward_weights(
+                online_mixer,
+                &sample.state,
+                batch,
+                mixer_acts,
+                mixer_grads,
+                agent_len,
+                mixer_buffers,
+            )
+        };
+        if rows >= PARALLEL_ROWS && par::threads() > 1 {
+            rayon::join(agent_side, mixer_side);
+            laps.lap(Phase::BackwardPasses);
+        } else {
+            mixer_side();
+            laps.lap(Phase::MixerBackward);
+            agent_side();
+            laps.lap(Phase::AgentBackward);
         }
-        laps.lap(Phase::AgentBackward);
         let grad_norm = sum_of_squares(grads).sqrt();
         let q_taken_mean = b.q_taken.iter().map(|&q| f64::from(q)).sum::<f64>() / rows as f64;
         Ok(UpdateStats { loss, grad_norm, td_error_abs: td_abs / count, q_taken_mean })
