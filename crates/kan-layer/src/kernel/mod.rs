@@ -314,7 +314,8 @@ impl KanKernel {
                 out.resize(padded * g.width, 0.0);
                 if self.is_narrow() {
                     let (nb, len, act, first, values) = (self.n_bases(), c.len, &c.act, &c.first, &c.values);
-                    if !simd::narrow_forward(g, n_in, padded, k1, nb, len, fused, act, first, values, out) {
+                    if !simd::narrow_forward(g, n_in, padded, r, k1, nb, len, fused, act, first, values, out)
+                    {
                         let rows = padded;
                         multiversion(NarrowForward {
                             g,

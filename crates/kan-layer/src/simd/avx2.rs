@@ -208,13 +208,15 @@ unsafe fn sub_strip<const NO: usize, const K1: usize>(
 /// # Safety
 ///
 /// AVX2 and FMA must be present; the slices must hold what
-/// `narrow_forward` checks, `g.n_out ≤ 8`, and `out` must be zero.
+/// `narrow_forward` checks, `g.n_out ≤ 8`, `real_rows ≤ rows`, and `out`
+/// must be zero (only its first `real_rows` rows are written).
 #[target_feature(enable = "avx2,fma")]
 #[allow(clippy::too_many_arguments)]
 pub(super) unsafe fn forward_rows(
     g: Geometry,
     n_in: usize,
     rows: usize,
+    real_rows: usize,
     k1: usize,
     len: usize,
     fused: &[f32],
@@ -226,9 +228,9 @@ pub(super) unsafe fn forward_rows(
     // SAFETY: forwarded contract.
     unsafe {
         if k1 == 4 {
-            rows_of::<4>(g, n_in, rows, k1, len, fused, act, first, values, out)
+            rows_of::<4>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out)
         } else {
-            rows_of::<0>(g, n_in, rows, k1, len, fused, act, first, values, out)
+            rows_of::<0>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out)
         }
     }
 }
@@ -244,6 +246,7 @@ unsafe fn rows_of<const K1: usize>(
     g: Geometry,
     n_in: usize,
     rows: usize,
+    real_rows: usize,
     k1: usize,
     len: usize,
     fused: &[f32],
@@ -268,7 +271,7 @@ unsafe fn rows_of<const K1: usize>(
             let block = fused.add(g.input(i));
             let w0 = _mm256_loadu_ps(block);
             let e0 = i * rows;
-            for r in 0..rows {
+            for r in 0..real_rows {
                 let e = e0 + r;
                 let y = out.add(r * w);
                 let mut sum = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), w0, _mm256_loadu_ps(y));

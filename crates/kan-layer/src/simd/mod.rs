@@ -143,6 +143,7 @@ pub(crate) fn narrow_forward(
     g: Geometry,
     n_in: usize,
     rows: usize,
+    real_rows: usize,
     k1: usize,
     nb: usize,
     len: usize,
@@ -166,10 +167,13 @@ pub(crate) fn narrow_forward(
             assert!(g.n_out <= 16 && g.width >= 16);
         }
         if takes_row_kernels(g) {
+            // Rows past `real_rows` are padding, whose outputs nobody reads:
+            // the row-wise kernel, which needs no whole strips, skips them.
+            assert!(real_rows <= rows);
             // SAFETY: AVX2 and FMA are present and there are at most 8
             // outputs (checked by `takes_row_kernels`); the lengths were
             // checked just above.
-            unsafe { avx2::forward_rows(g, n_in, rows, k1, len, fused, act, first, values, out) };
+            unsafe { avx2::forward_rows(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out) };
             return true;
         }
         if process_isa == Isa::Avx512 {
@@ -183,7 +187,7 @@ pub(crate) fn narrow_forward(
         unsafe { avx2::forward(g, n_in, rows, k1, nb, len, fused, act, first, values, out) };
         return true;
     }
-    let _ = (g, n_in, rows, k1, nb, len, fused, act, first, values, out);
+    let _ = (g, n_in, rows, real_rows, k1, nb, len, fused, act, first, values, out);
     false
 }
 
