@@ -133,6 +133,18 @@ pub struct BenchUpdateArgs {
     /// every environment each), after one untimed batch.
     #[arg(long, value_name = "B", allow_negative_numbers = true, default_value_t = 3)]
     pub batches: u64,
+    /// With `--profile`: the thread counts to profile each learner at, in
+    /// turn (default: the process's, `RAYON_NUM_THREADS`).
+    #[arg(long, value_name = "N,M,..", value_delimiter = ',')]
+    pub threads: Vec<usize>,
+    /// With `--profile` and two thread counts: exit non-zero when a learner's
+    /// env steps/s at the most threads is below this many times its rate at the fewest.
+    #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
+    pub require_thread_speedup: Option<f64>,
+    /// With `--profile`: exit non-zero when KAN-Mix's update takes more than
+    /// this many times QMIX's (both profiled, at the fewest threads).
+    #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
+    pub require_kan_ratio: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -168,6 +180,19 @@ fn filled_trainer(
 /// for update, interleaved in one process so that a busy or throttled
 /// machine slows both alike; the figure that matters is their ratio.
 pub fn run_update(args: &BenchUpdateArgs) -> Result<()> {
+    for (name, ratio) in [
+        ("--require-thread-speedup", args.require_thread_speedup),
+        ("--require-kan-ratio", args.require_kan_ratio),
+    ] {
+        if let Some(ratio) = ratio {
+            if !(ratio.is_finite() && ratio > 0.0) {
+                bail!("{name} must be a positive number, got {ratio}");
+            }
+            if !args.profile {
+                bail!("{name} needs --profile");
+            }
+        }
+    }
     if args.profile {
         return profile::run(args);
     }

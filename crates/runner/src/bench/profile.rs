@@ -22,6 +22,9 @@ use crate::train::{MetricsPrefix, TrainArgs, resolve, save_checkpoint};
 /// The most batches `--profile` times per learner.
 const MAX_BATCHES: u64 = 100;
 
+/// The most threads `--threads` may ask for.
+const MAX_THREADS: usize = 1024;
+
 #[derive(Serialize)]
 struct PhaseRecord {
     phase: &'static str,
@@ -50,24 +53,84 @@ pub(super) fn run(args: &BenchUpdateArgs) -> Result<()> {
     if !(1..=MAX_BATCHES).contains(&args.batches) {
         bail!("--batches must lie in 1..={MAX_BATCHES}, got {}", args.batches);
     }
-    let (isa, cpu, threads) = (fast_kernels::isa(), crate::layout::cpu_name(), crate::threads());
+    let counts = match args.threads.is_empty() {
+        true => vec![crate::threads()],
+        false => args.threads.clone(),
+    };
+    if let Some(&bad) = counts.iter().find(|&&n| !(1..=MAX_THREADS).contains(&n)) {
+        bail!("--threads: each count must lie in 1..={MAX_THREADS}, got {bad}");
+    }
+    let (isa, cpu) = (fast_kernels::isa(), crate::layout::cpu_name());
     let peak = fast_kernels::fma_peak_gflops(isa, 0.5);
     if !args.json {
-        println!("{cpu}, {isa}, {threads} thread{}", if threads == 1 { "" } else { "s" });
-        println!("measured FMA peak of one thread: {peak:.1} GFLOP/s (the roofline column's 100 %)");
+        println!("{cpu}, {isa}");
+        println!(
+            "measured FMA peak of one thread: {peak:.1} GFLOP/s (the roofline column's 100 % per thread)"
+        );
     }
-    for &algo in &args.algos {
-        let record = profile(args, algo, peak)?;
-        if args.json {
-            println!("{}", serde_json::to_string(&record)?);
-        } else {
-            print_table(&record);
+    let mut records = Vec::new();
+    for &threads in &counts {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .with_context(|| format!("cannot start {threads} threads"))?;
+        for &algo in &args.algos {
+            let record = pool.install(|| profile(args, algo, peak, threads))?;
+            if args.json {
+                println!("{}", serde_json::to_string(&record)?);
+            } else {
+                print_table(&record);
+            }
+            records.push(record);
+        }
+    }
+    check(args, &records, &counts)
+}
+
+/// The guards `.ci/run` asks for, on ratios measured in this one run.
+fn check(args: &BenchUpdateArgs, records: &[ProfileRecord], counts: &[usize]) -> Result<()> {
+    let find = |algo: &str, threads: usize| records.iter().find(|r| r.algo == algo && r.threads == threads);
+    let (fewest, most) =
+        (counts.iter().min().copied().unwrap_or(1), counts.iter().max().copied().unwrap_or(1));
+    if let Some(required) = args.require_thread_speedup {
+        if fewest == most {
+            bail!("--require-thread-speedup needs two thread counts in --threads");
+        }
+        for algo in &args.algos {
+            let name = algo.to_string();
+            if let (Some(one), Some(many)) = (find(&name, fewest), find(&name, most)) {
+                let speedup = many.env_steps_per_s / one.env_steps_per_s;
+                println!("{name}: {most} threads give {speedup:.2}x the env steps/s of {fewest}");
+                if speedup < required {
+                    bail!(
+                        "{name}: {most} threads give {speedup:.2}x the env steps/s of {fewest}, below {required}x"
+                    );
+                }
+            }
+        }
+    }
+    if let Some(allowed) = args.require_kan_ratio {
+        let (Some(kan), Some(qmix)) = (find("kan-mix", fewest), find("qmix", fewest)) else {
+            bail!("--require-kan-ratio needs both kan-mix and qmix in --algos");
+        };
+        let ratio = kan.ms_per_update / qmix.ms_per_update;
+        println!(
+            "kan-mix's update takes {ratio:.2}x qmix's ({fewest} thread{})",
+            if fewest == 1 { "" } else { "s" }
+        );
+        if ratio > allowed {
+            bail!("kan-mix's update takes {ratio:.2}x qmix's, above {allowed}x");
         }
     }
     Ok(())
 }
 
-fn profile(args: &BenchUpdateArgs, algo: LearnerAlgorithm, peak: f64) -> Result<ProfileRecord> {
+fn profile(
+    args: &BenchUpdateArgs,
+    algo: LearnerAlgorithm,
+    peak: f64,
+    threads: usize,
+) -> Result<ProfileRecord> {
     let world = args.env.build_env()?.world().clone();
     let horizon = world.config().horizon;
     let mut sets = crate::experiment::standard_sets(algo, horizon);
@@ -101,7 +164,7 @@ fn profile(args: &BenchUpdateArgs, algo: LearnerAlgorithm, peak: f64) -> Result<
     }
     let wall = start.elapsed().as_secs_f64();
     let (env_steps, updates) = (trainer.env_steps() - steps0, trainer.updates() - updates0);
-    let mut profile = trainer.profile().cloned().unwrap_or_default();
+    let profile = trainer.profile().cloned().unwrap_or_default();
     // One checkpoint (replay included, as a run writes it), charged at
     // `standard`'s cadence: a share env_steps / checkpoint_interval of it.
     let dir = tempfile_dir()?;
@@ -110,7 +173,7 @@ fn profile(args: &BenchUpdateArgs, algo: LearnerAlgorithm, peak: f64) -> Result<
     let checkpoint_s = started.elapsed().as_secs_f64();
     let _ = std::fs::remove_dir_all(&dir);
     let charged = checkpoint_s * env_steps as f64 / checkpoint_interval.max(1) as f64;
-    Ok(record(algo, &mut profile, peak, wall, env_steps, updates, charged))
+    Ok(record(algo, &profile, peak, threads, wall, env_steps, updates, charged))
 }
 
 fn tempfile_dir() -> Result<PathBuf> {
@@ -120,10 +183,12 @@ fn tempfile_dir() -> Result<PathBuf> {
     Ok(dir)
 }
 
+#[allow(clippy::too_many_arguments)]
 fn record(
     algo: LearnerAlgorithm,
-    profile: &mut Profile,
+    profile: &Profile,
     peak: f64,
+    threads: usize,
     wall: f64,
     env_steps: u64,
     updates: u64,
@@ -134,7 +199,7 @@ fn record(
     let mut phases: Vec<PhaseRecord> = profile
         .phases()
         .filter(|(_, t)| t.calls > 0)
-        .map(|(phase, t)| phase_record(phase.name(), t.seconds, t.flops, per, total, peak))
+        .map(|(phase, t)| phase_record(phase.name(), t.seconds, t.flops, per, total, peak * threads as f64))
         .collect();
     let timed: f64 = profile.phases().map(|(_, t)| t.seconds).sum();
     phases.push(phase_record("checkpoint (at standard's interval)", checkpoint_s, 0, per, total, peak));
@@ -151,7 +216,7 @@ fn record(
         algo: algo.to_string(),
         isa: fast_kernels::isa().to_string(),
         cpu: crate::layout::cpu_name(),
-        threads: crate::threads(),
+        threads,
         fma_peak_gflops: peak,
         updates,
         env_steps,
@@ -161,13 +226,14 @@ fn record(
     }
 }
 
+/// One phase's row; `roof` is the threads' summed FMA peak.
 fn phase_record(
     name: &'static str,
     seconds: f64,
     flops: u64,
     per: f64,
     total: f64,
-    peak: f64,
+    roof: f64,
 ) -> PhaseRecord {
     let gflops = if seconds > 0.0 { flops as f64 / seconds / 1e9 } else { 0.0 };
     PhaseRecord {
@@ -176,18 +242,24 @@ fn phase_record(
         share: seconds / total.max(f64::MIN_POSITIVE),
         gflop_per_update: flops as f64 / per / 1e9,
         gflops,
-        roofline: gflops / (peak * crate::threads() as f64),
+        roofline: gflops / roof,
     }
 }
 
 fn print_table(r: &ProfileRecord) {
     println!();
     println!(
-        "{}: {} updates, {} env steps, {:.0} env steps/s, update {:.2} ms",
-        r.algo, r.updates, r.env_steps, r.env_steps_per_s, r.ms_per_update
+        "{}, {} thread{}: {} updates, {} env steps, {:.0} env steps/s, update {:.2} ms",
+        r.algo,
+        r.threads,
+        if r.threads == 1 { "" } else { "s" },
+        r.updates,
+        r.env_steps,
+        r.env_steps_per_s,
+        r.ms_per_update
     );
     println!(
-        "{:<38} {:>9} {:>7} {:>9} {:>8} {:>9}",
+        "{:<46} {:>8} {:>7} {:>9} {:>8} {:>9}",
         "phase", "ms/upd", "share", "GFLOP/upd", "GFLOP/s", "roofline"
     );
     for p in &r.phases {
@@ -201,7 +273,7 @@ fn print_table(r: &ProfileRecord) {
             false => ("-".into(), "-".into(), "-".into()),
         };
         println!(
-            "{:<38} {:>9.3} {:>6.1}% {:>9} {:>8} {:>9}",
+            "{:<46} {:>8.3} {:>6.1}% {:>9} {:>8} {:>9}",
             p.phase,
             p.ms_per_update,
             100.0 * p.share,
