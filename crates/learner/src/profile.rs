@@ -6,7 +6,21 @@
 //! one the phases read no clock, so a run that is not profiled pays
 //! nothing. `mvpm bench update --profile` prints one.
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
+
+/// Floating-point operations of the fast path's products since the
+/// process started (an FMA counts two), for the profile's rates.
+static FLOPS: AtomicU64 = AtomicU64::new(0);
+
+/// Counts `n` operations (each kernel of the fast path says what it did).
+pub(crate) fn count(n: u64) {
+    FLOPS.fetch_add(n, Ordering::Relaxed);
+}
+
+fn counted() -> u64 {
+    FLOPS.load(Ordering::Relaxed)
+}
 
 /// A phase of training.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -154,15 +168,15 @@ pub(crate) struct Laps<'a> {
 
 impl<'a> Laps<'a> {
     pub(crate) fn new(profile: Option<&'a mut Profile>) -> Laps<'a> {
-        Laps { on: profile.map(|p| (p, Instant::now(), crate::fast::flops())) }
+        Laps { on: profile.map(|p| (p, Instant::now(), counted())) }
     }
 
     /// Charges the time and products since the last lap to `phase`.
     pub(crate) fn lap(&mut self, phase: Phase) {
         if let Some((profile, last, flops)) = &mut self.on {
-            let (now, counted) = (Instant::now(), crate::fast::flops());
-            profile.add(phase, now.duration_since(*last).as_secs_f64(), counted - *flops);
-            (*last, *flops) = (now, counted);
+            let (now, total) = (Instant::now(), counted());
+            profile.add(phase, now.duration_since(*last).as_secs_f64(), total - *flops);
+            (*last, *flops) = (now, total);
         }
     }
 }

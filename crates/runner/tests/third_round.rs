@@ -471,7 +471,7 @@ fn checkpoints_are_found_however_they_are_named() {
 #[test]
 fn a_checkpoint_acts_as_the_learner_its_checksummed_state_names() {
     let dir = tempfile::tempdir().unwrap();
-    let (map, env, out) = trained_tiny(dir.path(), 200, &[]);
+    let (map, _env, out) = trained_tiny(dir.path(), 200, &[]);
     let config = out.join("config.toml");
     let text = fs::read_to_string(&config).unwrap();
     assert!(text.contains("algo = \"vdn\""), "{text}");

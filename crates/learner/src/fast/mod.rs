@@ -42,7 +42,6 @@ use kan::{KanActs, KanBuffers, KanFused, KanNet};
 pub(crate) use layout::Layout;
 use mixer::{FastMixer, MixerActs, MixerBuffers};
 use mlp::{Mlp, MlpActs};
-pub(crate) use par::flops;
 
 /// The agent network on flat parameters.
 // The KAN variant is the larger (its first layer's split and config held

@@ -11,24 +11,10 @@
 //! calling thread, which also keeps a warm one-thread update free of
 //! allocations.
 
-use std::sync::atomic::{AtomicU64, Ordering};
-
 use fast_kernels::Mat;
 use rayon::prelude::*;
 
-/// Floating-point operations of the fast path's products since the
-/// process started (an FMA counts two), for the profile's rates.
-static FLOPS: AtomicU64 = AtomicU64::new(0);
-
-/// The operations counted so far.
-pub(crate) fn flops() -> u64 {
-    FLOPS.load(Ordering::Relaxed)
-}
-
-/// Counts `n` operations (kernels outside [`gemm`] say what they did).
-pub(crate) fn count(n: u64) {
-    FLOPS.fetch_add(n, Ordering::Relaxed);
-}
+pub(crate) use crate::profile::count;
 
 /// Below this many operations a task costs more to hand over than to run
 /// (a fork-join is a few microseconds; this is about 20 µs of one core).

@@ -10,12 +10,15 @@ use plotters::prelude::*;
 use super::{color, err, register_font, slot_label};
 use crate::files::write_atomic_with;
 
-/// One panel: its title, the cells' labels, and per algorithm (name,
-/// palette index) the difference and its CI half-width on each cell.
+/// One algorithm's series: its name, palette index, and on each cell the
+/// difference and its CI half-width (none where the cell lacks it).
+pub type DeltaSeries = (String, usize, Vec<Option<(f64, f64)>>);
+
+/// One panel: its title, the cells' labels, and a series per algorithm.
 pub struct DeltaPanel {
     pub title: String,
     pub cells: Vec<String>,
-    pub series: Vec<(String, usize, Vec<Option<(f64, f64)>>)>,
+    pub series: Vec<DeltaSeries>,
 }
 
 /// Writes the panels, stacked, into a PNG.
