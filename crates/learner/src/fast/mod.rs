@@ -137,6 +137,9 @@ impl FastAgent {
 struct UpdateBuffers {
     agent: AgentBuffers,
     next: NextSide,
+    /// The online side's share of the double-Q targets on two threads.
+    next_tail: NextSide,
+    lead: Lead,
     mixer_acts: MixerActs,
     mixer: MixerBuffers,
     q_taken: Vec<f32>,
@@ -161,6 +164,32 @@ struct NextSide {
     mixer_acts: MixerActs,
     mixer: MixerBuffers,
     tot: Vec<f32>,
+}
+
+/// The share of a batch's double-Q targets the next side computes when the
+/// forward sides run side by side, moved after every update towards equal
+/// times (the sides' results do not depend on it).
+#[derive(Debug)]
+struct Lead {
+    share: f64,
+}
+
+impl Default for Lead {
+    fn default() -> Self {
+        Lead { share: 0.8 }
+    }
+}
+
+impl Lead {
+    fn transitions(&self, batch: usize) -> usize {
+        ((batch as f64 * self.share).round() as usize).clamp(1, batch)
+    }
+
+    /// Moves the share a step towards the side that finished first.
+    fn adjust(&mut self, next_s: f64, online_s: f64) {
+        let step = if next_s > online_s { -0.01 } else { 0.01 };
+        self.share = (self.share + step).clamp(0.3, 1.0);
+    }
 }
 
 /// Rows (agents × transitions) from which the two forward sides of an
@@ -374,14 +403,23 @@ impl FastEngine {
         // The double-Q targets and the online pass read disjoint inputs and
         // write disjoint buffers: with a second thread they run side by
         // side, each computed exactly as alone (the same bits).
-        let next_side = |next: &mut NextSide, laps: Option<&mut Laps<'_>>| {
+        let (obs_width, state_width) =
+            (sample.next_obs.len() / batch.max(1), sample.next_state.len() / batch.max(1));
+        // The double-Q targets of transitions `from..to`: every row's (and
+        // every transition's) computed as in the whole batch, so any cut
+        // gives the same bits.
+        let next_side = |next: &mut NextSide, from: usize, to: usize, laps: Option<&mut Laps<'_>>| {
+            let (rows, batch) = ((to - from) * n, to - from);
+            let next_obs = &sample.next_obs[from * obs_width..to * obs_width];
+            let next_avail = &sample.next_avail[from * n * N_ACTIONS..to * n * N_ACTIONS];
+            let next_state = &sample.next_state[from * state_width..to * state_width];
             // Double Q: the online agent picks each next action among the
             // available ones, the target agent values it.
             match agent {
                 FastAgent::Mlp(mlp) => mlp.infer_pair(
                     online_agent,
                     target_agent,
-                    &sample.next_obs,
+                    next_obs,
                     rows,
                     &mut next.mlp_fused,
                     &mut next.mlp_pair,
@@ -391,7 +429,7 @@ impl FastEngine {
                 FastAgent::Kan(net) => net.infer_pair(
                     kan_fused,
                     kan_fused_target,
-                    &sample.next_obs,
+                    next_obs,
                     rows,
                     &mut next.kan,
                     &mut next.online,
@@ -403,7 +441,7 @@ impl FastEngine {
                 laps.lap(Phase::NextPass);
             }
             next.best.resize(rows, 0);
-            masked_argmax(&next.online, &sample.next_avail, &mut next.best);
+            masked_argmax(&next.online, next_avail, &mut next.best);
             next.target_qs.clear();
             next.target_qs.extend(
                 next.best.iter().enumerate().map(|(row, &a)| next.target[row * N_ACTIONS + a as usize]),
@@ -411,7 +449,7 @@ impl FastEngine {
             mixer.forward(
                 target_mixer,
                 &next.target_qs,
-                &sample.next_state,
+                next_state,
                 batch,
                 &mut next.mixer_acts,
                 &mut next.mixer,
@@ -455,11 +493,35 @@ impl FastEngine {
             }
         };
         if rows >= PARALLEL_ROWS && par::threads() > 1 {
+            // The next observations are two networks' work, the observations
+            // one's: the online side also takes the last transitions' targets,
+            // as many as evened the two sides' times so far (the cut changes
+            // no bit, so it may follow the clock).
+            let lead = b.lead.transitions(batch);
+            let tail = &mut b.next_tail;
+            let (next_s, online_s) = rayon::join(
+                || {
+                    let started = std::time::Instant::now();
+                    next_side(next, 0, lead, None);
+                    started.elapsed().as_secs_f64()
+                },
+                || {
+                    let started = std::time::Instant::now();
+                    online_side(None);
+                    if lead < batch {
+                        next_side(tail, lead, batch, None);
+                    }
+                    started.elapsed().as_secs_f64()
+                },
+            );
+            if lead < batch {
+                next.tot.extend_from_slice(&tail.tot);
+            }
+            b.lead.adjust(next_s, online_s);
             // Phases that overlap are not timed apart: the pair is one phase.
-            rayon::join(|| next_side(next, None), || online_side(None));
             laps.lap(Phase::ForwardPasses);
         } else {
-            next_side(next, Some(&mut *laps));
+            next_side(next, 0, batch, Some(&mut *laps));
             online_side(Some(&mut *laps));
         }
 
