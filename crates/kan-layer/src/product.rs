@@ -15,9 +15,16 @@ thread_local! {
     static SCRATCH: RefCell<KanScratch> = RefCell::new(KanScratch::default());
 }
 
-/// Runs `work` with this thread's scratch.
+/// Runs `work` with this thread's scratch. The scratch is taken out for
+/// the call, not borrowed across it: a kernel may wait on rayon (the
+/// weight gradient splits its inputs), and a waiting thread runs other
+/// tasks, which may ask for the scratch again; such a nested call gets a
+/// fresh one.
 pub(crate) fn with_scratch<R>(work: impl FnOnce(&mut KanScratch) -> R) -> R {
-    SCRATCH.with(|s| work(&mut s.borrow_mut()))
+    let mut scratch = SCRATCH.with(|s| s.take());
+    let result = work(&mut scratch);
+    SCRATCH.with(|s| s.replace(scratch));
+    result
 }
 
 /// Rows each task takes: the batch split evenly over the threads, in whole
