@@ -39,6 +39,13 @@ pub(crate) fn strip_rows(n_out: usize, rows: usize) -> usize {
 /// row): the others add exact zeros, so skipping them changes no bit.
 #[inline(always)]
 pub(crate) fn basis_range(first: &[i32], k1: usize, nb: usize) -> std::ops::Range<usize> {
+    span_bases(first_span(first), k1, nb)
+}
+
+/// The lowest and the highest `first` of the rows on the grid (`None`
+/// when every row is off it).
+#[inline(always)]
+pub(crate) fn first_span(first: &[i32]) -> Option<(i32, i32)> {
     let (mut lo, mut hi) = (i32::MAX, i32::MIN);
     for &f in first {
         if f != OFF_GRID {
@@ -46,9 +53,14 @@ pub(crate) fn basis_range(first: &[i32], k1: usize, nb: usize) -> std::ops::Rang
             hi = hi.max(f);
         }
     }
-    if lo > hi {
-        return 0..0;
-    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// [`basis_range`] of the rows whose [`first_span`] is `span`: their
+/// nonzero bases among the real ones, `0..nb`.
+#[inline(always)]
+pub(crate) fn span_bases(span: Option<(i32, i32)>, k1: usize, nb: usize) -> std::ops::Range<usize> {
+    let Some((lo, hi)) = span else { return 0..0 };
     let start = lo.max(0) as usize;
     let end = (hi + k1 as i32).clamp(0, nb as i32) as usize;
     start..end.max(start)

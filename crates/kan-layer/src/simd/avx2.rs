@@ -388,9 +388,10 @@ pub(super) unsafe fn backward_rows(
             // would sum exact zeros (+0 from +0 starts, never −0) into the
             // gradient, which changes no bit: they are neither cleared nor
             // summed.
-            let bases =
-                crate::layout::basis_range(std::slice::from_raw_parts(first.add(e0), real_rows), k1, nb);
-            let (lo, hi) = touched_rows(std::slice::from_raw_parts(first.add(e0), real_rows), k1);
+            let span = crate::layout::first_span(std::slice::from_raw_parts(first.add(e0), real_rows));
+            let bases = crate::layout::span_bases(span, k1, nb);
+            // Pad rows included: a basis off either end writes there.
+            let (lo, hi) = span.map_or((0, 0), |(lo, hi)| (lo as isize, (hi + k1 as i32) as isize));
             for lane in 0..strip {
                 let at = lane * per_input;
                 partial[at] = _mm256_setzero_ps();
@@ -422,19 +423,6 @@ pub(super) unsafe fn backward_rows(
             }
         }
     }
-}
-
-/// The bases (relative to basis 0, from −k) some row of `first` writes a
-/// partial sum of: `lo..hi`, empty when every row is off the grid.
-fn touched_rows(first: &[i32], k1: usize) -> (isize, isize) {
-    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
-    for &f in first {
-        if f != crate::layout::OFF_GRID {
-            lo = lo.min(f);
-            hi = hi.max(f);
-        }
-    }
-    if lo > hi { (0, 0) } else { (lo as isize, hi as isize + k1 as isize) }
 }
 
 #[inline(always)]
