@@ -166,9 +166,7 @@ impl EnvBatch {
             for (slot, &r) in agents.iter_mut().zip(env.agent_rewards()) {
                 *slot = r as f32;
             }
-            env.write_observations(obs)?;
-            env.write_state(state)?;
-            env.write_available(avail)?;
+            write_env(env, obs, state, avail)?;
             Ok(outcome.done)
         };
         let BatchBuffers { obs, state, avail, team_rewards, agent_rewards } = out;
@@ -241,11 +239,23 @@ impl EnvBatch {
         let n_agents = self.n_agents();
         let obs_chunk = n_agents * self.obs_len();
         let state_chunk = self.state_len();
+        let avail_chunk = n_agents * N_ACTIONS;
         for (k, env) in self.envs.iter().enumerate() {
-            env.write_observations(&mut out.obs[k * obs_chunk..(k + 1) * obs_chunk])?;
-            env.write_state(&mut out.state[k * state_chunk..(k + 1) * state_chunk])?;
-            env.write_available(&mut out.avail[k * n_agents * N_ACTIONS..(k + 1) * n_agents * N_ACTIONS])?;
+            write_env(
+                env,
+                &mut out.obs[k * obs_chunk..(k + 1) * obs_chunk],
+                &mut out.state[k * state_chunk..(k + 1) * state_chunk],
+                &mut out.avail[k * avail_chunk..(k + 1) * avail_chunk],
+            )?;
         }
         Ok(())
     }
+}
+
+/// One environment's observations, state and action masks into its chunks
+/// of the batch's buffers.
+fn write_env(env: &Env, obs: &mut [f32], state: &mut [f32], avail: &mut [u8]) -> Result<(), EnvError> {
+    env.write_observations(obs)?;
+    env.write_state(state)?;
+    env.write_available(avail)
 }
