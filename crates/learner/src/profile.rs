@@ -117,8 +117,9 @@ impl Phase {
         !matches!(self, Phase::Act | Phase::EnvStep | Phase::ReplayWrite | Phase::Evaluation)
     }
 
+    /// The phase's place in [`Phase::ALL`], which lists them in declaration order.
     fn index(self) -> usize {
-        Phase::ALL.iter().position(|&p| p == self).unwrap_or(0)
+        self as usize
     }
 }
 
@@ -177,6 +178,18 @@ impl<'a> Laps<'a> {
             let (now, total) = (Instant::now(), counted());
             profile.add(phase, now.duration_since(*last).as_secs_f64(), total - *flops);
             (*last, *flops) = (now, total);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_lists_every_phase_in_declaration_order() {
+        for (i, phase) in Phase::ALL.into_iter().enumerate() {
+            assert_eq!(phase.index(), i, "{}", phase.name());
         }
     }
 }

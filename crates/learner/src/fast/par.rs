@@ -14,7 +14,7 @@
 use fast_kernels::Mat;
 use rayon::prelude::*;
 
-pub(crate) use crate::profile::count;
+use crate::profile::count;
 
 /// Below this many operations a task costs more to hand over than to run
 /// (a fork-join is a few microseconds; this is about 20 µs of one core).

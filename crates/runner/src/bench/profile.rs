@@ -169,9 +169,10 @@ fn profile(
     // `standard`'s cadence: a share env_steps / checkpoint_interval of it.
     let dir = tempfile_dir()?;
     let started = Instant::now();
-    save_checkpoint(&trainer, &dir, MetricsPrefix::of(b""), 0.0)?;
+    let saved = save_checkpoint(&trainer, &dir, MetricsPrefix::of(b""), 0.0);
     let checkpoint_s = started.elapsed().as_secs_f64();
     let _ = std::fs::remove_dir_all(&dir);
+    saved?;
     let charged = checkpoint_s * env_steps as f64 / checkpoint_interval.max(1) as f64;
     Ok(record(algo, &profile, peak, threads, wall, env_steps, updates, charged))
 }

@@ -26,8 +26,8 @@ use candle_core::Tensor;
 use kan_layer::{KanConfig, KanKernel, KanScratch};
 
 use super::layout::Layout;
-use super::par::count;
 use crate::LearnerError;
+use crate::profile::count;
 use split::{DISCRETE_VALUES, Split, SplitInputs, fuse_part, padded_outputs};
 
 mod split;
@@ -62,7 +62,7 @@ impl Layer {
 /// input's k + 2 nonzero features (the base activation and k + 1 bases)
 /// against every output, an FMA each.
 fn count_pass(kernel: &KanKernel, rows: usize, order: usize, passes: usize) {
-    super::par::count((2 * rows * kernel.n_in() * kernel.n_out() * (order + 2) * passes) as u64);
+    count((2 * rows * kernel.n_in() * kernel.n_out() * (order + 2) * passes) as u64);
 }
 
 #[derive(Debug, Clone)]

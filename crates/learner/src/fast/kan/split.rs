@@ -8,8 +8,9 @@ use std::ops::Range;
 use kan_layer::{KanFeatures, KanKernel, KanScratch};
 
 use crate::LearnerError;
+use crate::profile::count;
 
-use super::{KanBuffers, KanFused, KanNet, Layer, count, count_pass};
+use super::{KanBuffers, KanFused, KanNet, Layer, count_pass};
 
 /// The values a discrete column may hold: a cell state (0 unseen, ½ seen
 /// free, 1 seen obstacle) or a one-hot code.
