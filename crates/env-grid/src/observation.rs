@@ -235,6 +235,14 @@ impl ObsLayout {
         self.global_lambda.start..end.max(self.global_lambda.start)
     }
 
+    /// The columns of an agent's own features: everything but the shared
+    /// block, as the part before it and the part after it. What a mixer
+    /// that weighs each agent by its own situation reads.
+    pub fn own(&self) -> [Range<usize>; 2] {
+        let shared = self.shared();
+        [0..shared.start, shared.end..self.len]
+    }
+
     /// Floats per agent observation.
     pub fn len(&self) -> usize {
         self.len

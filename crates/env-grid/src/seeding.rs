@@ -31,6 +31,9 @@ pub enum Stream {
     MapGen = 7,
     /// Which map of a training pool an episode plays (indexed by episode).
     MapDraw = 8,
+    /// Which team size of a training's set a batch of episodes plays
+    /// (indexed by the batch's first episode).
+    TeamDraw = 9,
 }
 
 /// The stream `stream` of `seed`.

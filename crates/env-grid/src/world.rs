@@ -109,7 +109,12 @@ impl World {
 
     /// Floats of one agent's observation for a team of `n_agents`.
     pub fn obs_len(&self, n_agents: usize) -> usize {
-        ObsLayout::new(&self.config.observation, self.grid.height(), self.grid.width(), n_agents).len()
+        self.obs_layout(n_agents).len()
+    }
+
+    /// Where each part of an agent's observation lies, for a team of `n_agents`.
+    pub fn obs_layout(&self, n_agents: usize) -> ObsLayout {
+        ObsLayout::new(&self.config.observation, self.grid.height(), self.grid.width(), n_agents)
     }
 
     /// Floats of the global state for a team of `n_agents`.

@@ -235,10 +235,19 @@ pub struct NetworkEstimate {
 }
 
 impl LearnerConfig {
-    /// The networks this config builds for observations of `obs_len` and
-    /// states of `state_len`, without building them: what a preflight
-    /// estimates memory from and a run's first line reports.
-    pub fn network_estimate(&self, obs_len: usize, state_len: usize, n_agents: usize) -> NetworkEstimate {
+    /// The networks this config builds for observations laid out as
+    /// `layout`, states of `state_len` and `n_agents` agents, without
+    /// building them: what a preflight estimates memory from and a run's
+    /// first line reports.
+    pub fn network_estimate(
+        &self,
+        layout: &env_grid::ObsLayout,
+        state_len: usize,
+        n_agents: usize,
+    ) -> NetworkEstimate {
+        let obs_len = layout.len();
+        let agent_input = layout.own().iter().map(|r| r.len()).sum();
+        let mixer = qmix_mixer::MixerShape { n_agents, state_len, agent_input };
         let widths = agent_widths(self.agent_kind(), &self.agent, obs_len);
         let mlp_widths = agent_widths(AgentKind::Mlp, &self.agent, obs_len);
         let kan_widths = agent_widths(AgentKind::Kan, &self.agent, obs_len);
@@ -250,7 +259,7 @@ impl LearnerConfig {
                 AgentKind::Kan => kan,
             },
             agent_widths: widths,
-            mixer_params: qmix_mixer::mixer_params(self.mixer_kind(), &self.mixer, n_agents, state_len),
+            mixer_params: qmix_mixer::mixer_params(self.mixer_kind(), &self.mixer, mixer),
             mlp_agent_params: mlp,
             kan_agent_widths: kan_widths,
             kan_agent_params: kan,

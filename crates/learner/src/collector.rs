@@ -24,6 +24,10 @@ pub(crate) struct Collector {
     batch: EnvBatch,
     /// The maps episodes draw from (one: every episode on it, no draw).
     pool: Vec<Arc<World>>,
+    /// The team sizes batches draw from (one: no draw), and which the
+    /// batch plays now.
+    teams: Vec<usize>,
+    team: usize,
     buffers: BatchBuffers,
     exploration_rng: ChaCha8Rng,
     /// The replay slot of each environment's episode.
@@ -40,23 +44,29 @@ pub(crate) struct Collector {
 }
 
 impl Collector {
-    /// `n_envs` environments of `n_agents` agents on the maps of `pool`
-    /// (each episode draws one when there are several), exploring with the
+    /// `n_envs` environments on the maps of `pool` (each episode draws one
+    /// when there are several) with a team of each size of `teams` (each
+    /// batch draws one when there are several), exploring with the
     /// exploration stream of `seed`.
     pub fn new(
         pool: &[Arc<World>],
-        n_agents: usize,
+        teams: &[usize],
         n_envs: usize,
         seed: u64,
     ) -> Result<Collector, LearnerError> {
         let Some(first) = pool.first() else {
             return Err(LearnerError::Config("a training needs at least one map".into()));
         };
+        let Some(&n_agents) = teams.first() else {
+            return Err(LearnerError::Config("a training needs a team size".into()));
+        };
         let batch = EnvBatch::new(Arc::clone(first), n_agents, n_envs)?;
         let buffers = batch.buffers();
         Ok(Collector {
             batch,
             pool: pool.to_vec(),
+            teams: teams.to_vec(),
+            team: 0,
             buffers,
             exploration_rng: indexed_rng(seed, Stream::Exploration, 0),
             slots: Vec::new(),
@@ -87,6 +97,26 @@ impl Collector {
     /// Σ team reward of each environment's episode so far.
     pub fn returns(&self) -> &[f64] {
         &self.returns
+    }
+
+    /// Draws the team size of the batch of episodes `first_episode`
+    /// onwards of run `seed` from its own sub-stream (a resumed run draws
+    /// what the uninterrupted one would have) and rebuilds the batch for
+    /// it; returns its index. One size: no draw.
+    pub fn draw_team(&mut self, seed: u64, first_episode: u64) -> Result<usize, LearnerError> {
+        if self.teams.len() > 1 {
+            let mut draw = indexed_rng(seed, Stream::TeamDraw, 1 + first_episode);
+            let team = draw.random_range(0..self.teams.len());
+            if team != self.team {
+                let (n_agents, n_envs) = (self.teams[team], self.batch.n_envs());
+                self.batch = EnvBatch::new(Arc::clone(&self.pool[0]), n_agents, n_envs)?;
+                self.buffers = self.batch.buffers();
+                self.actions = vec![0; n_envs * n_agents];
+                self.chosen = vec![0; n_envs * n_agents];
+                self.team = team;
+            }
+        }
+        Ok(self.team)
     }
 
     /// Starts one episode in every environment, episodes `first_episode`
@@ -181,7 +211,7 @@ impl Collector {
     fn choose_actions(&mut self, epsilon: f64, learner: &mut dyn Learner) -> Result<(), LearnerError> {
         let rows = self.actions.len();
         if epsilon < 1.0 {
-            learner.q_values(&self.buffers.obs, rows, &mut self.q)?;
+            learner.q_values(&self.buffers.obs, rows, self.batch.n_agents(), &mut self.q)?;
             masked_argmax(&self.q, &self.buffers.avail, &mut self.chosen);
         }
         for row in 0..rows {

@@ -220,9 +220,26 @@ impl LearnerConfig {
         if self.mixer.embed == 0 || self.mixer.hypernet_embed == 0 {
             return bad("mixer.embed and mixer.hypernet_embed must be positive");
         }
+        if let Some(&n) = t.team_sizes.iter().find(|&&n| !(1..=MAX_TEAM).contains(&n)) {
+            return bad(&format!("train.team_sizes: {n} is not a team size in 1..={MAX_TEAM}"));
+        }
+        if t.team_sizes.windows(2).any(|w| w[0] >= w[1]) {
+            return bad("train.team_sizes must list each size once, smallest first");
+        }
+        if t.team_sizes.len() > 1
+            && self.mixer_kind() == MixerKind::Qmix
+            && self.mixer.form == qmix_mixer::MixerForm::Slots
+        {
+            return bad(
+                "train.team_sizes with several sizes needs a mixer that takes any team: QMIX's slots are built for one; set mixer.form = \"agents\"",
+            );
+        }
         Ok(())
     }
 }
+
+/// The largest team size `train.team_sizes` may hold.
+pub const MAX_TEAM: usize = 32;
 
 /// `[train]`: budgets and optimisation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -310,6 +327,16 @@ pub struct TrainConfig {
     /// beside the online ones. `false`, the paper's: act with the last.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub keep_best: bool,
+    /// Team sizes training draws from: each batch of episodes plays one,
+    /// drawn uniformly from the team-draw stream by the batch's first
+    /// episode, and its transitions go to a replay share of that size (an
+    /// update samples one share, chosen in proportion to what each holds).
+    /// Empty, the default: every episode plays the run's one team size.
+    /// A set needs observations of one length for every size (the universal
+    /// layout) and a mixer that takes any team (IQL, VDN, or QMIX's
+    /// `mixer.form = "agents"`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub team_sizes: Vec<usize>,
 }
 
 fn is_zero(x: &f64) -> bool {
@@ -374,6 +401,7 @@ impl Default for TrainConfig {
             priority_alpha: 0.0,
             priority_beta: TrainConfig::DEFAULT_PRIORITY_BETA,
             keep_best: false,
+            team_sizes: Vec::new(),
         }
     }
 }

@@ -51,7 +51,7 @@ pub use acting::masked_argmax;
 pub use adam::Adam;
 pub use agent::{AgentNetwork, KanAgent, MlpAgent, NetworkEstimate, build_agent};
 pub use checkpoint::{CheckpointTensors, Network};
-pub use config::{AgentConfig, AgentKind, LearnerConfig, LrSchedule, TrainConfig};
+pub use config::{AgentConfig, AgentKind, LearnerConfig, LrSchedule, MAX_TEAM, TrainConfig};
 pub use error::LearnerError;
 pub use learners::{NetworkSizes, takes_fast_path};
 pub use mvpm_policy::LearnerAlgorithm;

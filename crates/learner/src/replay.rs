@@ -534,8 +534,16 @@ impl ReplayBuffer {
         Ok(())
     }
 
-    /// Reads what [`write_to`](Self::write_to) wrote into a buffer of the same shape.
+    /// Reads what [`write_to`](Self::write_to) wrote into a buffer of the
+    /// same shape, and nothing after it.
     pub fn read_from(&mut self, r: &mut impl Read) -> Result<(), LearnerError> {
+        self.read_part(r)?;
+        expect_end(r)
+    }
+
+    /// Reads one buffer of what [`write_to`](Self::write_to) wrote; more
+    /// (the next team size's share) may follow.
+    pub(crate) fn read_part(&mut self, r: &mut impl Read) -> Result<(), LearnerError> {
         let bad = |what: String| LearnerError::Checkpoint(format!("replay buffer: {what}"));
         let mut magic = [0u8; 8];
         r.read_exact(&mut magic)?;
@@ -626,14 +634,19 @@ impl ReplayBuffer {
             }
             *priorities = fresh;
         }
-        let mut rest = [0u8; 1];
-        if r.read(&mut rest)? != 0 {
-            return Err(bad("trailing bytes after the buffer".into()));
-        }
         self.used_slots = used;
         self.next_slot = next;
         Ok(())
     }
+}
+
+/// Refuses bytes after the last buffer of a replay file.
+pub(crate) fn expect_end(r: &mut impl Read) -> Result<(), LearnerError> {
+    let mut rest = [0u8; 1];
+    if r.read(&mut rest)? != 0 {
+        return Err(LearnerError::Checkpoint("replay buffer: trailing bytes after the buffer".into()));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -15,6 +15,9 @@ pub(crate) struct NetworkShapes {
     /// cell states, the last action and the agent id), which the fast KAN
     /// looks up.
     pub discrete_obs: [(usize, usize); 3],
+    /// Each agent's own observation columns (all but `shared_obs`), before
+    /// and after the shared block: what the agents form of QMIX's mixer reads.
+    pub own_obs: [(usize, usize); 2],
 }
 
 impl NetworkShapes {
@@ -32,6 +35,21 @@ impl NetworkShapes {
             n_agents,
             shared_obs: ends(&layout.shared()),
             discrete_obs: [ends(&layout.window_coverage), ends(&layout.last_action), ends(&layout.agent_id)],
+            own_obs: layout.own().map(|r| ends(&r)),
+        }
+    }
+
+    /// Floats of each agent's own features (the mixer's agent input).
+    pub fn own_len(&self) -> usize {
+        self.own_obs.iter().map(|(start, end)| end - start).sum()
+    }
+
+    /// The shape the mixer is built for.
+    pub fn mixer(&self) -> qmix_mixer::MixerShape {
+        qmix_mixer::MixerShape {
+            n_agents: self.n_agents,
+            state_len: self.state_len,
+            agent_input: self.own_len(),
         }
     }
 }

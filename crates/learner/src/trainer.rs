@@ -141,9 +141,12 @@ pub struct Trainer {
     /// their targets and the optimiser.
     learner: Box<dyn Learner>,
     sizes: NetworkSizes,
-    replay: ReplayBuffer,
+    /// One replay share per team size training plays (one, as a rule).
+    replays: Vec<ReplayBuffer>,
     sample: Sample,
     replay_rng: ChaCha8Rng,
+    /// The replay share the last update sampled.
+    share: usize,
     counters: Counters,
     /// The last update's absolute TD errors, one per sampled transition.
     td_errors: Vec<f32>,
@@ -191,7 +194,9 @@ impl Trainer {
     ) -> Result<Trainer, LearnerError> {
         config.validate()?;
         let t = &config.train;
-        let collector = Collector::new(&pool, n_agents, t.n_envs, seed)?;
+        // The sizes training plays: the run's own unless a set is given.
+        let teams = if t.team_sizes.is_empty() { vec![n_agents] } else { t.team_sizes.clone() };
+        let collector = Collector::new(&pool, &teams, t.n_envs, seed)?;
         // Refused before any training: every map the collector may draw,
         // and the evaluations' map, must fit its batch.
         for world in pool.iter().chain([&eval_world]) {
@@ -200,16 +205,29 @@ impl Trainer {
         let world = eval_world;
         let eval_env = Env::new(Arc::clone(&world), n_agents)?;
         let (obs_len, state_len) = (collector.batch().obs_len(), collector.batch().state_len());
+        let largest = teams.iter().copied().max().unwrap_or(n_agents);
+        if teams.len() > 1 || teams[0] != n_agents {
+            check_team_sizes(&pool, &teams, &eval_env, obs_len, state_len)?;
+        }
         let horizon = world.config().horizon as usize;
-        let shapes = NetworkShapes::of(eval_env.obs_layout(), obs_len, state_len, n_agents);
+        // A KAN's first layer groups a transition's rows by the largest team
+        // (a smaller one regroups per batch); QMIX's slots need the one size.
+        let shapes = NetworkShapes::of(eval_env.obs_layout(), obs_len, state_len, largest);
         let mut init_rng = indexed_rng(seed, Stream::WeightInit, 0);
         let (learner, sizes) = learners::build(&config, shapes, &mut init_rng)?;
-        let shape =
-            ReplayShape { n_agents, obs_len, state_len, horizon, reward_width: t.reward_width(n_agents) };
-        let replay = match t.is_prioritised() {
-            true => ReplayBuffer::prioritised(shape, t.buffer_transitions, t.n_envs, t.priority_alpha),
-            false => ReplayBuffer::new(shape, t.buffer_transitions, t.n_envs),
-        };
+        // Each share holds its part of the capacity (at least a batch of episodes).
+        let capacity = t.buffer_transitions / teams.len();
+        let replays = teams
+            .iter()
+            .map(|&n| {
+                let shape =
+                    ReplayShape { n_agents: n, obs_len, state_len, horizon, reward_width: t.reward_width(n) };
+                match t.is_prioritised() {
+                    true => ReplayBuffer::prioritised(shape, capacity, t.n_envs, t.priority_alpha),
+                    false => ReplayBuffer::new(shape, capacity, t.n_envs),
+                }
+            })
+            .collect();
         let counters = Counters {
             env_steps: 0,
             episodes: 0,
@@ -224,9 +242,10 @@ impl Trainer {
             eval_env,
             learner,
             sizes,
-            replay,
+            replays,
             sample: Sample::default(),
             replay_rng: indexed_rng(seed, Stream::Replay, 0),
+            share: 0,
             counters,
             td_errors: Vec::new(),
             best: None,
@@ -276,16 +295,37 @@ impl Trainer {
         learners::takes_fast_path(&self.config)
     }
 
-    /// The online agent's action values (`rows × 9`) of `rows` observations.
-    pub fn q_values(&mut self, obs: &[f32], rows: usize) -> Result<Vec<f32>, LearnerError> {
+    /// The online agent's action values (`rows × 9`) of `rows` observations
+    /// (`n_agents` per transition).
+    pub fn q_values(&mut self, obs: &[f32], rows: usize, n_agents: usize) -> Result<Vec<f32>, LearnerError> {
         let mut q = Vec::new();
-        self.learner.q_values(obs, rows, &mut q)?;
+        self.learner.q_values(obs, rows, n_agents, &mut q)?;
         Ok(q)
     }
 
-    /// The replay buffer.
-    pub fn replay(&self) -> &ReplayBuffer {
-        &self.replay
+    /// The replay buffer: one share per team size training plays, in the
+    /// order of `train.team_sizes` (one, as a rule).
+    pub fn replays(&self) -> &[ReplayBuffer] {
+        &self.replays
+    }
+
+    /// Writes the replay shares one after another, as
+    /// [`restore`](Self::restore) reads them.
+    pub fn write_replay(&self, w: &mut impl std::io::Write) -> Result<(), LearnerError> {
+        for share in &self.replays {
+            share.write_to(w)?;
+        }
+        Ok(())
+    }
+
+    /// Transitions in the replay shares together.
+    fn replay_len(&self) -> usize {
+        self.replays.iter().map(ReplayBuffer::len).sum()
+    }
+
+    /// How the agents' observations are laid out (the evaluation map's).
+    pub fn obs_layout(&self) -> &env_grid::ObsLayout {
+        self.eval_env.obs_layout()
     }
 
     /// Makes [`train_batch`](Self::train_batch) poll `stop` before every
@@ -323,7 +363,8 @@ impl Trainer {
     /// the end of training).
     pub fn train_batch(&mut self) -> Result<Vec<EpisodeRow>, LearnerError> {
         let n_envs = self.collector.batch().n_envs() as u64;
-        self.collector.begin(self.seed, self.counters.episodes, &mut self.replay)?;
+        let team = self.collector.draw_team(self.seed, self.counters.episodes)?;
+        self.collector.begin(self.seed, self.counters.episodes, &mut self.replays[team])?;
         let mut stats = StatsMean::default();
         let t = &self.config.train;
         let (update_interval, ready) = (t.update_interval, t.learning_starts.max(t.batch_size));
@@ -334,14 +375,14 @@ impl Trainer {
                 epsilon,
                 self.learner.as_mut(),
                 &self.config.train,
-                &mut self.replay,
+                &mut self.replays[team],
                 self.profile.as_deref_mut(),
             )?;
             self.counters.env_steps += n_envs;
             self.counters.pending_update_steps += n_envs;
             while self.counters.pending_update_steps >= update_interval {
                 self.counters.pending_update_steps -= update_interval;
-                if self.replay.len() >= ready {
+                if self.replay_len() >= ready {
                     self.check_stop(self.counters.episodes)?;
                     stats.add(self.update()?);
                 }
@@ -399,7 +440,14 @@ impl Trainer {
         {
             let mut laps = Laps::new(profile.as_deref_mut());
             let beta = t.priority_beta_at(self.counters.env_steps);
-            self.replay.sample(t.batch_size, t.returns(), beta, &mut self.replay_rng, &mut self.sample);
+            self.share = draw_share(&self.replays, &mut self.replay_rng);
+            self.replays[self.share].sample(
+                t.batch_size,
+                t.returns(),
+                beta,
+                &mut self.replay_rng,
+                &mut self.sample,
+            );
             laps.lap(Phase::ReplaySample);
         }
         let lr = t.lr_at(self.counters.env_steps);
@@ -414,7 +462,7 @@ impl Trainer {
                 other => other,
             })?;
         let mut laps = Laps::new(profile);
-        self.replay.update_priorities(&self.sample.indices, &self.td_errors);
+        self.replays[self.share].update_priorities(&self.sample.indices, &self.td_errors);
         laps.lap(Phase::ReplaySample);
         self.counters.updates += 1;
         if t.target_tau < 1.0 {
@@ -451,7 +499,12 @@ impl Trainer {
                 {
                     return Err(LearnerError::Stopped { episodes: batch_start });
                 }
-                actor.act(&self.eval_env, |obs, rows, q| learner.q_values(obs, rows, q), &mut actions)?;
+                let n_agents = self.eval_env.n_agents();
+                actor.act(
+                    &self.eval_env,
+                    |obs, rows, q| learner.q_values(obs, rows, n_agents, q),
+                    &mut actions,
+                )?;
                 self.eval_env.step(&actions)?;
             }
             episodes.push(self.eval_env.metrics());
@@ -524,7 +577,10 @@ impl Trainer {
             }
             None => None,
         };
-        self.replay.read_from(replay)?;
+        for share in &mut self.replays {
+            share.read_part(replay)?;
+        }
+        crate::replay::expect_end(replay)?;
         self.counters = state.counters;
         self.collector.set_exploration_rng(state.exploration_rng.restore()?);
         self.replay_rng = state.replay_rng.restore()?;
@@ -532,11 +588,64 @@ impl Trainer {
     }
 }
 
+/// The replay share an update samples: with one, it (no draw, so a run of
+/// one team size draws what it always did); with several, one chosen in
+/// proportion to the transitions each holds.
+fn draw_share(replays: &[ReplayBuffer], rng: &mut ChaCha8Rng) -> usize {
+    if replays.len() < 2 {
+        return 0;
+    }
+    let total: usize = replays.iter().map(ReplayBuffer::len).sum();
+    let mut pick = rand::Rng::random_range(rng, 0..total.max(1));
+    for (k, share) in replays.iter().enumerate() {
+        if pick < share.len() {
+            return k;
+        }
+        pick -= share.len();
+    }
+    replays.len() - 1
+}
+
+/// Refuses a set of team sizes the maps or the observations cannot take:
+/// every map must seat the largest team, and every size must give the
+/// evaluations' observation and state lengths (the universal layout's).
+fn check_team_sizes(
+    pool: &[Arc<World>],
+    teams: &[usize],
+    eval_env: &Env,
+    obs_len: usize,
+    state_len: usize,
+) -> Result<(), LearnerError> {
+    let largest = teams.iter().copied().max().unwrap_or(1);
+    for world in pool {
+        // Env::new checks the free cells; one environment is cheap.
+        Env::new(Arc::clone(world), largest)?;
+        for &n in teams {
+            if world.obs_len(n) != obs_len || world.state_len(n) != state_len {
+                return Err(LearnerError::Config(format!(
+                    "train.team_sizes: {n} agents observe {} floats and {} of state, {} agents {obs_len} and {state_len}: sizes that change the observation need observation.layout = \"universal\"",
+                    world.obs_len(n),
+                    world.state_len(n),
+                    teams[0]
+                )));
+            }
+        }
+    }
+    if eval_env.obs_len() != obs_len || eval_env.state_len() != state_len {
+        return Err(LearnerError::Config(format!(
+            "the evaluations' {} agents observe {} floats, training's {obs_len}: a team size of its own needs observation.layout = \"universal\"",
+            eval_env.n_agents(),
+            eval_env.obs_len()
+        )));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 impl Trainer {
     /// The replay buffer, to set priorities by hand.
     pub(crate) fn replay_mut(&mut self) -> &mut ReplayBuffer {
-        &mut self.replay
+        &mut self.replays[0]
     }
 
     /// One replay batch drawn with `seed`, differentiated on both paths
@@ -545,7 +654,7 @@ impl Trainer {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let t = &self.config.train;
         let beta = t.priority_beta_at(self.counters.env_steps);
-        self.replay.sample(t.batch_size, t.returns(), beta, &mut rng, &mut self.sample);
+        self.replays[0].sample(t.batch_size, t.returns(), beta, &mut rng, &mut self.sample);
         let batch = self.collector.batch();
         let (obs_len, state_len, n_agents) = (batch.obs_len(), batch.state_len(), batch.n_agents());
         let shapes = NetworkShapes::of(self.eval_env.obs_layout(), obs_len, state_len, n_agents);

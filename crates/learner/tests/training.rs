@@ -97,7 +97,7 @@ fn assert_resume_reproduces(config: &LearnerConfig, what: &str) {
     let tensors = first.checkpoint_tensors().unwrap();
     let state = first.state();
     let mut replay = Vec::new();
-    first.replay().write_to(&mut replay).unwrap();
+    first.write_replay(&mut replay).unwrap();
     drop(first);
 
     let mut second = Trainer::new(config.clone(), world(), 2, 9).unwrap();
@@ -148,7 +148,7 @@ fn prioritised_replay_changes_what_both_paths_learn_and_resumes_exactly() {
             while !trainer.is_done() {
                 trainer.train_batch().unwrap();
             }
-            assert!(trainer.replay().is_prioritised() == (alpha > 0.0));
+            assert!(trainer.replays()[0].is_prioritised() == (alpha > 0.0));
             agent_tensors(&trainer, "online")
         };
         let (uniform, prioritised) = (trained(0.0), trained(0.6));
@@ -223,9 +223,10 @@ fn keep_best_acts_with_the_networks_of_the_best_greedy_evaluation_and_resumes_ex
         };
         let seeds = [3, 4];
         let mut kept_policy =
-            LearnedPolicy::from_checkpoint(&config, trainer.replay().shape().obs_len, &checkpoint).unwrap();
+            LearnedPolicy::from_checkpoint(&config, trainer.replays()[0].shape().obs_len, &checkpoint)
+                .unwrap();
         let mut reference =
-            LearnedPolicy::from_checkpoint(&plain, trainer.replay().shape().obs_len, &swapped).unwrap();
+            LearnedPolicy::from_checkpoint(&plain, trainer.replays()[0].shape().obs_len, &swapped).unwrap();
         assert_eq!(score(&mut kept_policy, &seeds), score(&mut reference, &seeds), "fast {fast}");
         // Acting takes the path training took: one decision, `takes_fast_path`.
         assert_eq!(kept_policy.is_fast(), trainer.is_fast(), "fast {fast}");
@@ -360,7 +361,7 @@ fn the_reward_scale_reaches_the_td_targets_only() {
         let mut trainer = Trainer::new(config, world(), 2, 4).unwrap();
         let rows = trainer.train_batch().unwrap();
         let mut sample = learner::Sample::default();
-        trainer.replay().sample(
+        trainer.replays()[0].sample(
             64,
             learner::Returns::one_step(0.99),
             1.0,
@@ -535,7 +536,7 @@ fn training_on_a_pool_of_maps_draws_them_by_episode_and_resumes_to_the_same_bits
     let (mut resumed, first) = train(universal_pool(), Some(400));
     let (state, tensors) = (first.state(), first.checkpoint_tensors().unwrap());
     let mut replay = Vec::new();
-    first.replay().write_to(&mut replay).unwrap();
+    first.write_replay(&mut replay).unwrap();
     let pool = universal_pool();
     let mut second = Trainer::on_maps(config.clone(), pool.clone(), Arc::clone(&pool[0]), 2, 9).unwrap();
     second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
@@ -555,5 +556,66 @@ fn training_on_a_pool_of_maps_draws_them_by_episode_and_resumes_to_the_same_bits
         |text: &str| Arc::new(World::new(Grid::parse(text, "p").unwrap(), EnvConfig::new(50)).unwrap());
     let error = Trainer::on_maps(config.clone(), vec![paper(TINY), paper("....\n....\n")], paper(TINY), 2, 9)
         .unwrap_err();
+    assert!(error.to_string().contains("universal"), "{error}");
+}
+
+#[test]
+fn a_set_of_team_sizes_trains_one_team_that_resumes_to_the_same_bits() {
+    for algo in [LearnerAlgorithm::Qmix, LearnerAlgorithm::KanMix, LearnerAlgorithm::Iql] {
+        let mut config = tiny_config(algo, 1200);
+        config.train.team_sizes = vec![1, 3];
+        config.mixer.form = qmix_mixer::MixerForm::Agents;
+        // Evaluations play 2 agents, a size training never draws.
+        let train = |stop_at: Option<u64>| {
+            let pool = universal_pool();
+            let first = Arc::clone(&pool[0]);
+            let mut trainer = Trainer::on_maps(config.clone(), pool, first, 2, 9).unwrap();
+            let mut rows = Vec::new();
+            while !trainer.is_done() && stop_at.is_none_or(|s| trainer.env_steps() < s) {
+                rows.extend(trainer.train_batch().unwrap());
+            }
+            (rows, trainer)
+        };
+        let (rows, whole) = train(None);
+        let name = algo.name();
+        let shapes: Vec<_> =
+            whole.replays().iter().map(|share| (share.shape().n_agents, share.len())).collect();
+        assert_eq!(shapes.iter().map(|s| s.0).collect::<Vec<_>>(), [1, 3], "{name}: a share per size");
+        assert!(shapes.iter().all(|s| s.1 > 0), "{name}: both sizes drawn: {shapes:?}");
+        assert!(rows.iter().any(|r| r.loss.is_some()), "{name}: it updated");
+
+        let (mut resumed, first) = train(Some(600));
+        let (state, tensors) = (first.state(), first.checkpoint_tensors().unwrap());
+        let mut replay = Vec::new();
+        first.write_replay(&mut replay).unwrap();
+        let pool = universal_pool();
+        let mut second = Trainer::on_maps(config.clone(), pool.clone(), Arc::clone(&pool[0]), 2, 9).unwrap();
+        second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
+        while !second.is_done() {
+            resumed.extend(second.train_batch().unwrap());
+        }
+        assert_eq!(rows, resumed, "{name}");
+        let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
+        for (tensor, t) in a.as_map() {
+            let diff = (t - &b.as_map()[tensor])
+                .unwrap()
+                .abs()
+                .unwrap()
+                .max_all()
+                .unwrap()
+                .to_scalar::<f32>()
+                .unwrap();
+            assert_eq!(diff, 0.0, "{name}: tensor {tensor}");
+        }
+    }
+
+    // QMIX's slots are built for one team; the paper's layout changes length with N.
+    let mut slots = tiny_config(LearnerAlgorithm::Qmix, 400);
+    slots.train.team_sizes = vec![2, 3];
+    let error = Trainer::on_maps(slots, universal_pool(), universal_pool().remove(0), 2, 9).unwrap_err();
+    assert!(error.to_string().contains("mixer.form"), "{error}");
+    let mut vdn = tiny_config(LearnerAlgorithm::Vdn, 400);
+    vdn.train.team_sizes = vec![2, 3];
+    let error = Trainer::new(vdn, world(), 2, 9).unwrap_err();
     assert!(error.to_string().contains("universal"), "{error}");
 }

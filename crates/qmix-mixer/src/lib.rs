@@ -12,7 +12,11 @@
 //!   hypernetworks from the global state and made non-negative with `abs`,
 //!   so ∂Q_tot/∂Q_i ≥ 0 (the individual-global-max condition), an ELU between
 //!   the layers, and a state-value head V(s) for the bias of the last layer —
-//!   pymarl's `QMixer` with `hypernet_layers = 2`.
+//!   pymarl's `QMixer` with `hypernet_layers = 2`. Its first layer's
+//!   weights come in two [`MixerForm`]s: QMIX's slots (one block of the
+//!   hypernetwork's output per agent, so one team size), or one network
+//!   shared by the agents over the state and each agent's own features
+//!   (any team size, parameters independent of N).
 //!
 //! Mixers are batched: one call mixes a whole batch of `(batch, n_agents)`
 //! agent values with their `(batch, state_len)` states.
@@ -28,4 +32,6 @@ mod error;
 mod mixer;
 
 pub use error::MixerError;
-pub use mixer::{Mixer, MixerConfig, MixerKind, NoMixer, QmixMixer, VdnMixer, build, mixer_params};
+pub use mixer::{
+    Mixer, MixerConfig, MixerForm, MixerKind, MixerShape, NoMixer, QmixMixer, VdnMixer, build, mixer_params,
+};

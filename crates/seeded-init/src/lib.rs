@@ -24,17 +24,40 @@ pub fn linear(
     device: &Device,
     rng: &mut impl Rng,
 ) -> candle_core::Result<Linear> {
-    let bound = 1.0 / (n_in as f32).sqrt();
+    linear_fan_in(n_in, n_out, n_in, true, varmap, prefix, device, rng)
+}
+
+/// As [`linear`], drawn uniform in ±1/√`fan_in` (a block of the columns of
+/// one `nn.Linear` over `fan_in` inputs), with or without its bias.
+#[allow(clippy::too_many_arguments)]
+pub fn linear_fan_in(
+    n_in: usize,
+    n_out: usize,
+    fan_in: usize,
+    bias: bool,
+    varmap: &VarMap,
+    prefix: &str,
+    device: &Device,
+    rng: &mut impl Rng,
+) -> candle_core::Result<Linear> {
+    let bound = 1.0 / (fan_in as f32).sqrt();
     let mut draw = |n: usize| -> Vec<f32> { (0..n).map(|_| rng.random_range(-bound..=bound)).collect() };
     let weight = Tensor::from_vec(draw(n_out * n_in), (n_out, n_in), device)?;
-    let bias = Tensor::from_vec(draw(n_out), n_out, device)?;
+    let bias = if bias { Some(Tensor::from_vec(draw(n_out), n_out, device)?) } else { None };
     {
         let mut data =
             varmap.data().lock().map_err(|_| candle_core::Error::Msg("var map lock poisoned".into()))?;
         data.insert(format!("{prefix}.weight"), Var::from_tensor(&weight)?);
-        data.insert(format!("{prefix}.bias"), Var::from_tensor(&bias)?);
+        if let Some(bias) = &bias {
+            data.insert(format!("{prefix}.bias"), Var::from_tensor(bias)?);
+        }
     }
-    candle_nn::linear(n_in, n_out, VarBuilder::from_varmap(varmap, DType::F32, device).pp(prefix))
+    let vb = VarBuilder::from_varmap(varmap, DType::F32, device).pp(prefix);
+    if bias.is_some() {
+        candle_nn::linear(n_in, n_out, vb)
+    } else {
+        candle_nn::linear_no_bias(n_in, n_out, vb)
+    }
 }
 
 /// Parameters of a linear layer.

@@ -2,19 +2,38 @@
 //!
 //! QMIX's four hypernetwork first layers all read the state, so they are
 //! one product `state · [W_w1 | W_b1 | W_wf | W_v]` (stored side by side,
-//! transposed); the second layers follow pymarl's `QMixer`.
+//! transposed); the second layers follow pymarl's `QMixer`. In the agents
+//! form (`mixer.form = "agents"`) the `W_w1` block of that product is each
+//! transition's shared half of a per-agent first layer: every agent adds
+//! its own features' product before the ReLU, so the per-agent weights
+//! `[rows × E]` lie exactly where the slots form's `[batch × N·E]` do and
+//! the mixing layer's code is one for both.
 
 use fast_kernels::Mat;
 
 use super::layout::Layout;
 use super::mlp::{relu_passes, relu_value};
 use super::par::gemm;
-use qmix_mixer::MixerKind;
+use qmix_mixer::{MixerForm, MixerKind};
+
+/// The agents form's per-agent half of the first layer.
+#[derive(Debug, Clone)]
+struct AgentPart {
+    /// Floats of one agent's observation (the rows' stride).
+    obs_len: usize,
+    /// The observation's own columns, [start, end), in the order the
+    /// weight's rows take them.
+    own: Vec<(usize, usize)>,
+    /// `hyper_w1.agents` transposed [k × He].
+    w: usize,
+}
 
 /// Where QMIX's variables lie.
 #[derive(Debug, Clone)]
 pub(crate) struct Qmix {
+    /// The slots form's team size (the agents form takes any).
     n_agents: usize,
+    agents: Option<AgentPart>,
     state_len: usize,
     embed: usize,
     hyper: usize,
@@ -35,7 +54,7 @@ pub(crate) struct Qmix {
 /// A mixer kind with its parameters' places.
 #[derive(Debug, Clone)]
 pub(crate) enum FastMixer {
-    None { n_agents: usize },
+    None,
     Vdn,
     Qmix(Qmix),
 }
@@ -51,6 +70,8 @@ pub(crate) struct MixerActs {
     /// Pre-ELU mixing layer [B × E] and its output.
     pre_hidden: Vec<f32>,
     hidden: Vec<f32>,
+    /// The agents form's per-agent hidden layer [rows × He], after the ReLU.
+    agent_hidden: Vec<f32>,
 }
 
 /// Buffers of the backward pass.
@@ -62,23 +83,31 @@ pub(crate) struct MixerBuffers {
     dv: Vec<f32>,
     transposed: Vec<f32>,
     value: Vec<f32>,
+    d_agent_hidden: Vec<f32>,
 }
 
 impl FastMixer {
     /// Appends the variables of the candle mixer named `prefix.*` to `layout`.
+    /// `own_obs` are the observation's own columns (of `obs_len`), which the
+    /// agents form reads.
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         kind: MixerKind,
         config: &qmix_mixer::MixerConfig,
         n_agents: usize,
         state_len: usize,
+        obs_len: usize,
+        own_obs: &[(usize, usize)],
         prefix: &str,
         layout: &mut Layout,
     ) -> FastMixer {
         match kind {
-            MixerKind::None => FastMixer::None { n_agents },
+            MixerKind::None => FastMixer::None,
             MixerKind::Vdn => FastMixer::Vdn,
             MixerKind::Qmix => {
-                let (e, he, s, n) = (config.embed, config.hypernet_embed, state_len, n_agents);
+                let (e, he, s) = (config.embed, config.hypernet_embed, state_len);
+                // The agents form's hypernetwork gives one agent's E weights.
+                let n = if config.form == MixerForm::Agents { 1 } else { n_agents };
                 let name = |part: &str| format!("{prefix}.{part}");
                 let f = he + e + he + e;
                 let first_w = layout.reserve(s * f);
@@ -101,8 +130,16 @@ impl FastMixer {
                 let (w1_w, w1_b) = second("hyper_w1.2", n * e, he);
                 let (wf_w, wf_b) = second("hyper_w_final.2", e, he);
                 let (v_w, v_b) = second("value.2", 1, e);
+                let agents = (config.form == MixerForm::Agents).then(|| {
+                    let own: Vec<(usize, usize)> = own_obs.iter().copied().filter(|(a, b)| b > a).collect();
+                    let k: usize = own.iter().map(|(a, b)| b - a).sum();
+                    let w = layout.reserve(k * he);
+                    layout.transposed(name("hyper_w1.agents.weight"), he, k, w, he);
+                    AgentPart { obs_len, own, w }
+                });
                 FastMixer::Qmix(Qmix {
                     n_agents,
+                    agents,
                     state_len,
                     embed: e,
                     hyper: he,
@@ -119,20 +156,22 @@ impl FastMixer {
         }
     }
 
-    /// Columns of the mixed value.
-    pub fn n_outputs(&self) -> usize {
+    /// Columns of the mixed value for teams of `n_agents`.
+    pub fn n_outputs(&self, n_agents: usize) -> usize {
         match self {
-            FastMixer::None { n_agents } => *n_agents,
+            FastMixer::None => n_agents,
             _ => 1,
         }
     }
 
-    /// `q_tot` (`batch × n_outputs`) of the agents' values `qs` (`batch × n_agents`).
+    /// `q_tot` (`batch × n_outputs`) of the agents' values `qs` (`batch × n_agents`),
+    /// their observations `obs` (`batch·n_agents × obs_len`) and the states.
     #[allow(clippy::too_many_arguments)]
     pub fn forward(
         &self,
         params: &[f32],
         qs: &[f32],
+        obs: &[f32],
         state: &[f32],
         batch: usize,
         acts: &mut MixerActs,
@@ -140,7 +179,7 @@ impl FastMixer {
         q_tot: &mut Vec<f32>,
     ) {
         match self {
-            FastMixer::None { .. } => {
+            FastMixer::None => {
                 q_tot.clear();
                 q_tot.extend_from_slice(qs);
             }
@@ -149,7 +188,7 @@ impl FastMixer {
                 q_tot.clear();
                 q_tot.extend(qs.chunks_exact(n.max(1)).map(|row| row.iter().sum::<f32>()));
             }
-            FastMixer::Qmix(m) => m.forward(params, qs, state, batch, acts, buffers, q_tot),
+            FastMixer::Qmix(m) => m.forward(params, qs, obs, state, batch, acts, buffers, q_tot),
         }
     }
 
@@ -168,7 +207,7 @@ impl FastMixer {
         d_qs: &mut Vec<f32>,
     ) {
         match self {
-            FastMixer::None { .. } => {
+            FastMixer::None => {
                 d_qs.clear();
                 d_qs.extend_from_slice(dq_tot);
             }
@@ -187,6 +226,7 @@ impl FastMixer {
     pub fn backward_weights(
         &self,
         params: &[f32],
+        obs: &[f32],
         state: &[f32],
         batch: usize,
         acts: &MixerActs,
@@ -195,7 +235,7 @@ impl FastMixer {
         buffers: &mut MixerBuffers,
     ) {
         if let FastMixer::Qmix(m) = self {
-            m.backward_weights(params, state, batch, acts, grads, base, buffers);
+            m.backward_weights(params, obs, state, batch, acts, grads, base, buffers);
         }
     }
 }
@@ -222,20 +262,30 @@ impl Qmix {
         2 * (self.hyper + self.embed)
     }
 
+    /// Agents per transition: the slots form's, or as many as `qs` holds.
+    fn team(&self, qs: &[f32], batch: usize) -> usize {
+        match self.agents {
+            None => self.n_agents,
+            Some(_) => qs.len() / batch.max(1),
+        }
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn forward(
         &self,
         params: &[f32],
         qs: &[f32],
+        obs: &[f32],
         state: &[f32],
         batch: usize,
         acts: &mut MixerActs,
         buffers: &mut MixerBuffers,
         q_tot: &mut Vec<f32>,
     ) {
-        let (n, e, he, s, f) = (self.n_agents, self.embed, self.hyper, self.state_len, self.width());
+        let (e, he, s, f) = (self.embed, self.hyper, self.state_len, self.width());
+        let n = self.team(qs, batch);
         let (b1_at, wf_at, v_at) = (he, he + e, he + e + he);
-        let MixerActs { first, pre_w1, pre_wf, pre_hidden, hidden } = acts;
+        let MixerActs { first, pre_w1, pre_wf, pre_hidden, hidden, agent_hidden } = acts;
         first.resize(batch * f, 0.0);
         gemm(
             Mat::rows(state, batch, s, s),
@@ -245,8 +295,10 @@ impl Qmix {
             f,
         );
         add_bias(first, f, f, batch, &params[self.first_b..self.first_b + f]);
+        // The agents form's W_w1 block stays before its ReLU: each agent adds its own half first.
+        let relu_from = if self.agents.is_some() { he } else { 0 };
         for row in first.chunks_exact_mut(f) {
-            for (i, v) in row.iter_mut().enumerate() {
+            for (i, v) in row.iter_mut().enumerate().skip(relu_from) {
                 // ReLU on the hidden layers of the three two-layer hypernetworks.
                 if !(b1_at..wf_at).contains(&i) {
                     *v = relu_value(*v);
@@ -254,14 +306,48 @@ impl Qmix {
             }
         }
         pre_w1.resize(batch * n * e, 0.0);
-        gemm(
-            Mat::rows(first, batch, he, f),
-            Mat::rows(&params[self.w1_w..self.w1_w + he * n * e], he, n * e, n * e),
-            0.0,
-            pre_w1,
-            n * e,
-        );
-        add_bias(pre_w1, n * e, n * e, batch, &params[self.w1_b..self.w1_b + n * e]);
+        match &self.agents {
+            None => {
+                gemm(
+                    Mat::rows(first, batch, he, f),
+                    Mat::rows(&params[self.w1_w..self.w1_w + he * n * e], he, n * e, n * e),
+                    0.0,
+                    pre_w1,
+                    n * e,
+                );
+                add_bias(pre_w1, n * e, n * e, batch, &params[self.w1_b..self.w1_b + n * e]);
+            }
+            Some(part) => {
+                let rows = batch * n;
+                agent_hidden.resize(rows * he, 0.0);
+                let mut w_row = part.w;
+                for (i, &(start, end)) in part.own.iter().enumerate() {
+                    let len = end - start;
+                    gemm(
+                        Mat::rows(&obs[start..], rows, len, part.obs_len),
+                        Mat::rows(&params[w_row..w_row + len * he], len, he, he),
+                        if i == 0 { 0.0 } else { 1.0 },
+                        agent_hidden,
+                        he,
+                    );
+                    w_row += len * he;
+                }
+                for (r, row) in agent_hidden.chunks_exact_mut(he).enumerate() {
+                    let shared = &first[(r / n) * f..(r / n) * f + he];
+                    for (h, &s) in row.iter_mut().zip(shared) {
+                        *h = relu_value(*h + s);
+                    }
+                }
+                gemm(
+                    Mat::rows(agent_hidden, rows, he, he),
+                    Mat::rows(&params[self.w1_w..self.w1_w + he * e], he, e, e),
+                    0.0,
+                    pre_w1,
+                    e,
+                );
+                add_bias(pre_w1, e, e, rows, &params[self.w1_b..self.w1_b + e]);
+            }
+        }
         pre_wf.resize(batch * e, 0.0);
         gemm(
             Mat::rows(&first[wf_at..], batch, he, f),
@@ -313,7 +399,8 @@ impl Qmix {
         buffers: &mut MixerBuffers,
         d_qs: &mut Vec<f32>,
     ) {
-        let (n, e, he, f) = (self.n_agents, self.embed, self.hyper, self.width());
+        let (e, he, f) = (self.embed, self.hyper, self.width());
+        let n = self.team(qs, batch);
         let b1_at = he;
         let MixerActs { pre_w1, pre_wf, pre_hidden, hidden, .. } = acts;
         let MixerBuffers { d_first, d_pre_w1, d_pre_wf, dv, .. } = buffers;
@@ -353,9 +440,11 @@ impl Qmix {
     }
 
     #[allow(clippy::too_many_arguments)]
+    #[allow(clippy::too_many_arguments)]
     fn backward_weights(
         &self,
         params: &[f32],
+        obs: &[f32],
         state: &[f32],
         batch: usize,
         acts: &MixerActs,
@@ -363,17 +452,32 @@ impl Qmix {
         base: usize,
         buffers: &mut MixerBuffers,
     ) {
-        let (n, e, he, s, f) = (self.n_agents, self.embed, self.hyper, self.state_len, self.width());
+        let (e, he, s, f) = (self.embed, self.hyper, self.state_len, self.width());
         let (wf_at, v_at) = (he + e, he + e + he);
         let first = &acts.first;
-        let MixerBuffers { d_first, d_pre_w1, d_pre_wf, dv, transposed, .. } = buffers;
+        let MixerBuffers { d_first, d_pre_w1, d_pre_wf, dv, transposed, d_agent_hidden, .. } = buffers;
+        let n = d_pre_w1.len() / (batch * e).max(1);
+        if let Some(part) = &self.agents {
+            self.backward_agent_part(
+                part,
+                params,
+                obs,
+                batch,
+                n,
+                acts,
+                grads,
+                base,
+                d_first,
+                d_pre_w1,
+                transposed,
+                d_agent_hidden,
+            );
+        }
         // Second layers: weights (A = hidden activations, transposed), biases, and their inputs' gradients.
-        let parts = [
-            (0, he, self.w1_w, self.w1_b, n * e, &d_pre_w1[..]),
-            (wf_at, he, self.wf_w, self.wf_b, e, &d_pre_wf[..]),
-            (v_at, e, self.v_w, self.v_b, 1, &dv[..]),
-        ];
-        for (column, n_in, w, bias, n_out, delta) in parts {
+        let slots = self.agents.is_none().then_some((0, he, self.w1_w, self.w1_b, n * e, &d_pre_w1[..]));
+        let parts =
+            [(wf_at, he, self.wf_w, self.wf_b, e, &d_pre_wf[..]), (v_at, e, self.v_w, self.v_b, 1, &dv[..])];
+        for (column, n_in, w, bias, n_out, delta) in slots.into_iter().chain(parts) {
             gemm(
                 Mat::transposed(&first[column..], batch, n_in, f),
                 Mat::rows(delta, batch, n_out, n_out),
@@ -414,5 +518,67 @@ impl Qmix {
             f,
         );
         add_column_sums(d_first, batch, f, f, &mut grads[self.first_b - base..self.first_b - base + f]);
+    }
+
+    /// The agents form's per-agent first layer: the gradients of
+    /// `hyper_w1.2`, of `hyper_w1.agents`, and of the shared half's
+    /// pre-activation (each transition's agents summed) into `d_first`.
+    #[allow(clippy::too_many_arguments)]
+    fn backward_agent_part(
+        &self,
+        part: &AgentPart,
+        params: &[f32],
+        obs: &[f32],
+        batch: usize,
+        n: usize,
+        acts: &MixerActs,
+        grads: &mut [f32],
+        base: usize,
+        d_first: &mut [f32],
+        d_pre_w1: &[f32],
+        transposed: &mut Vec<f32>,
+        d_agent_hidden: &mut Vec<f32>,
+    ) {
+        let (e, he, f) = (self.embed, self.hyper, self.width());
+        let rows = batch * n;
+        let hidden = &acts.agent_hidden;
+        gemm(
+            Mat::transposed(hidden, rows, he, he),
+            Mat::rows(d_pre_w1, rows, e, e),
+            1.0,
+            &mut grads[self.w1_w - base..self.w1_w - base + he * e],
+            e,
+        );
+        add_column_sums(d_pre_w1, rows, e, e, &mut grads[self.w1_b - base..self.w1_b - base + e]);
+        transposed.resize(e * he, 0.0);
+        for p in 0..he {
+            for o in 0..e {
+                transposed[o * he + p] = params[self.w1_w + p * e + o];
+            }
+        }
+        d_agent_hidden.resize(rows * he, 0.0);
+        gemm(Mat::rows(d_pre_w1, rows, e, e), Mat::rows(transposed, e, he, he), 0.0, d_agent_hidden, he);
+        for (d, &h) in d_agent_hidden.iter_mut().zip(hidden) {
+            if !relu_passes(h) {
+                *d = 0.0;
+            }
+        }
+        let mut w_row = part.w;
+        for &(start, end) in &part.own {
+            let len = end - start;
+            gemm(
+                Mat::transposed(&obs[start..], rows, len, part.obs_len),
+                Mat::rows(d_agent_hidden, rows, he, he),
+                1.0,
+                &mut grads[w_row - base..w_row - base + len * he],
+                he,
+            );
+            w_row += len * he;
+        }
+        for (r, d) in d_agent_hidden.chunks_exact(he).enumerate() {
+            for (out, &v) in d_first[(r / n) * f..(r / n) * f + he].iter_mut().zip(d) {
+                *out += v;
+            }
+        }
     }
 }

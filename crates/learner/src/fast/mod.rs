@@ -107,6 +107,14 @@ impl FastAgent {
         }
     }
 
+    /// Rows per transition from now on (the KAN's first layer computes the
+    /// columns a transition's agents share once per group).
+    pub fn set_group(&mut self, n_agents: usize) {
+        if let FastAgent::Kan(kan) = self {
+            kan.set_group(n_agents);
+        }
+    }
+
     /// Action values (`rows × 9`) of `rows` observations with parameters
     /// `params` at `version` (fused KAN weights are rebuilt only when the
     /// version changes).
@@ -224,7 +232,7 @@ impl FastEngine {
         online: &VarMap,
         target: &VarMap,
     ) -> Result<FastEngine, LearnerError> {
-        let NetworkShapes { obs_len, state_len, n_agents, shared_obs, discrete_obs } = shapes;
+        let NetworkShapes { obs_len, state_len, n_agents, shared_obs, discrete_obs, own_obs } = shapes;
         let mut layout = Layout::default();
         let get = var_getter(online);
         let mut agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
@@ -237,6 +245,8 @@ impl FastEngine {
             &config.mixer,
             n_agents,
             state_len,
+            obs_len,
+            &own_obs,
             crate::checkpoint::MIXER,
             &mut layout,
         );
@@ -335,11 +345,21 @@ impl FastEngine {
     }
 
     /// Greedy-able action values of `rows` observations with the online agent.
-    pub fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) {
+    pub fn q_values(&mut self, obs: &[f32], rows: usize, n_agents: usize, q: &mut Vec<f32>) {
+        self.set_team(n_agents);
         let params = &self.params[..self.agent_len];
         // The update's buffers: its fused online weights serve decisions at
         // the same version, so each weight change is fused once.
         self.agent.infer(params, self.steps, obs, rows, &mut self.buffers.agent, q);
+    }
+
+    /// Takes `n_agents` per transition from now on (a training whose team
+    /// sizes vary changes it between batches).
+    fn set_team(&mut self, n_agents: usize) {
+        if n_agents != self.n_agents {
+            self.agent.set_group(n_agents);
+            self.n_agents = n_agents;
+        }
     }
 
     /// Each transition's mean absolute TD error (over the mixer's outputs)
@@ -377,9 +397,11 @@ impl FastEngine {
     }
 
     fn gradients_timed(&mut self, sample: &Sample, laps: &mut Laps<'_>) -> Result<UpdateStats, Diverged> {
-        let (n, batch) = (self.n_agents, sample.discounts.len());
+        let batch = sample.discounts.len();
+        self.set_team(sample.actions.len() / batch.max(1));
+        let n = self.n_agents;
         let rows = batch * n;
-        let n_out = self.mixer.n_outputs();
+        let n_out = self.mixer.n_outputs(n);
         let agent_len = self.agent_len;
         let FastEngine { agent, mixer, params, target, grads, buffers: b, steps, .. } = self;
         // The agent's variables come first; the mixer's offsets are absolute.
@@ -449,6 +471,7 @@ impl FastEngine {
             mixer.forward(
                 target_mixer,
                 &next.target_qs,
+                next_obs,
                 next_state,
                 batch,
                 &mut next.mixer_acts,
@@ -482,6 +505,7 @@ impl FastEngine {
             mixer.forward(
                 online_mixer,
                 &b.q_taken,
+                &sample.obs,
                 &sample.state,
                 batch,
                 &mut b.mixer_acts,
@@ -588,6 +612,7 @@ impl FastEngine {
         let mut mixer_side = || {
             mixer.backward_weights(
                 online_mixer,
+                &sample.obs,
                 &sample.state,
                 batch,
                 mixer_acts,

@@ -22,15 +22,37 @@ const SMALL: &str = "\
 ........
 ";
 
-fn world() -> Arc<World> {
+/// The paper's observation layout, or the universal one (whose own
+/// columns the agents form of QMIX's mixer reads).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Form {
+    Paper,
+    UniversalAgents,
+}
+
+fn world(form: Form) -> Arc<World> {
     let grid = Grid::parse(SMALL, "small").unwrap();
-    Arc::new(World::new(grid, EnvConfig::new(30)).unwrap())
+    let mut config = EnvConfig::new(30);
+    if form == Form::UniversalAgents {
+        config.observation.layout = env_grid::ObsKind::Universal;
+    }
+    Arc::new(World::new(grid, config).unwrap())
 }
 
 /// A reference-path trainer whose buffer holds one batch of episodes and
 /// which never updated (so weights are the seed's draw).
-fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64, n_step: usize, prioritised: bool) -> Trainer {
+fn filled(
+    algo: LearnerAlgorithm,
+    form: Form,
+    n_agents: usize,
+    seed: u64,
+    n_step: usize,
+    prioritised: bool,
+) -> Trainer {
     let mut config = LearnerConfig::new(algo);
+    if form == Form::UniversalAgents {
+        config.mixer.form = qmix_mixer::MixerForm::Agents;
+    }
     config.train.n_step = n_step;
     config.train.priority_alpha = if prioritised { 0.6 } else { 0.0 };
     // IQL's agents learn from their own rewards on odd seeds.
@@ -42,7 +64,7 @@ fn filled(algo: LearnerAlgorithm, n_agents: usize, seed: u64, n_step: usize, pri
     config.train.buffer_transitions = 1_000;
     // ε = 1: the episodes are random walks; the values below are all the networks'.
     config.train.epsilon_anneal_steps = u64::MAX;
-    let mut trainer = Trainer::new(config, world(), n_agents, seed).unwrap();
+    let mut trainer = Trainer::new(config, world(form), n_agents, seed).unwrap();
     trainer.train_batch().unwrap();
     trainer
 }
@@ -60,13 +82,14 @@ fn assert_close(what: &str, fast: &[f32], reference: &[f32]) {
 /// it by unequal priorities, so its transitions carry unequal weights.
 fn compare(
     algo: LearnerAlgorithm,
+    form: Form,
     n_agents: usize,
     seed: u64,
     sample_seed: u64,
     n_step: usize,
     prioritised: bool,
 ) {
-    let mut trainer = filled(algo, n_agents, seed, n_step, prioritised);
+    let mut trainer = filled(algo, form, n_agents, seed, n_step, prioritised);
     if prioritised {
         // Unequal priorities, so the draws carry unequal importance weights.
         let indices: Vec<u32> = (0..1_000).collect();
@@ -100,6 +123,8 @@ fn compare(
     fast_grads.sort_by(|a, b| a.0.cmp(&b.0));
     let names = |g: &[(String, Vec<f32>)]| g.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
     assert_eq!(names(&fast_grads), names(&ref_grads), "{algo}: the same trained variables");
+    let per_agent = names(&ref_grads).iter().any(|n| n.ends_with("hyper_w1.agents.weight"));
+    assert_eq!(per_agent, form == Form::UniversalAgents, "{algo}: the mixer's form");
     for ((name, fast), (_, reference)) in fast_grads.iter().zip(&ref_grads) {
         assert_close(&format!("{algo} d/d {name}"), fast, reference);
     }
@@ -110,21 +135,27 @@ proptest! {
 
     #[test]
     fn iql_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
-        compare(LearnerAlgorithm::Iql, n_agents, seed, sample, n_step, prioritised);
+        compare(LearnerAlgorithm::Iql, Form::Paper, n_agents, seed, sample, n_step, prioritised);
     }
 
     #[test]
     fn vdn_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
-        compare(LearnerAlgorithm::Vdn, n_agents, seed, sample, n_step, prioritised);
+        compare(LearnerAlgorithm::Vdn, Form::Paper, n_agents, seed, sample, n_step, prioritised);
     }
 
     #[test]
     fn qmix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
-        compare(LearnerAlgorithm::Qmix, n_agents, seed, sample, n_step, prioritised);
+        compare(LearnerAlgorithm::Qmix, Form::Paper, n_agents, seed, sample, n_step, prioritised);
     }
 
     #[test]
     fn kan_mix_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, n_step in 1usize..5, prioritised in any::<bool>()) {
-        compare(LearnerAlgorithm::KanMix, n_agents, seed, sample, n_step, prioritised);
+        compare(LearnerAlgorithm::KanMix, Form::Paper, n_agents, seed, sample, n_step, prioritised);
+    }
+
+    #[test]
+    fn the_agents_forms_gradients_equal_the_reference(seed in 0u64..1000, sample in any::<u64>(), n_agents in 1usize..4, kan in any::<bool>(), n_step in 1usize..3) {
+        let algo = if kan { LearnerAlgorithm::KanMix } else { LearnerAlgorithm::Qmix };
+        compare(algo, Form::UniversalAgents, n_agents, seed, sample, n_step, false);
     }
 }

@@ -38,8 +38,14 @@ impl FastLearner {
 }
 
 impl Learner for FastLearner {
-    fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) -> Result<(), LearnerError> {
-        self.engine.q_values(obs, rows, q);
+    fn q_values(
+        &mut self,
+        obs: &[f32],
+        rows: usize,
+        n_agents: usize,
+        q: &mut Vec<f32>,
+    ) -> Result<(), LearnerError> {
+        self.engine.q_values(obs, rows, n_agents, q);
         Ok(())
     }
 
@@ -131,7 +137,7 @@ pub(crate) fn both_paths(
         fast_grads.push((name, tensor.flatten_all()?.to_vec1::<f32>()?));
     }
     let mut fast_q = Vec::new();
-    engine.q_values(&sample.obs, rows, &mut fast_q);
+    engine.q_values(&sample.obs, rows, rows / sample.discounts.len().max(1), &mut fast_q);
     let reference_norm = reference.grad_norm(&grads)?;
     Ok(PathComparison {
         reference: (

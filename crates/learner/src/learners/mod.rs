@@ -36,8 +36,14 @@ pub(crate) use reference::ReferenceLearner;
 /// An update path: the online and target networks and their optimiser.
 pub(crate) trait Learner: Send {
     /// Writes the online agent's action values (`rows × 9`) of `rows`
-    /// observations (`rows × obs_len`) into `q`.
-    fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) -> Result<(), LearnerError>;
+    /// observations (`rows × obs_len`, `n_agents` per transition) into `q`.
+    fn q_values(
+        &mut self,
+        obs: &[f32],
+        rows: usize,
+        n_agents: usize,
+        q: &mut Vec<f32>,
+    ) -> Result<(), LearnerError>;
 
     /// One double-Q TD step on `sample`: loss (each transition's squared TD
     /// errors weighted by `sample.weights` where it has them), gradients,
@@ -129,16 +135,8 @@ pub(crate) fn build_networks(
     let device = Device::Cpu;
     let vars = VarMap::new();
     let agent = build_agent(config.agent_kind(), &config.agent, shapes.obs_len, &vars, AGENT, &device, rng)?;
-    let mixer = qmix_mixer::build(
-        config.mixer_kind(),
-        &config.mixer,
-        shapes.n_agents,
-        shapes.state_len,
-        &vars,
-        MIXER,
-        &device,
-        rng,
-    )?;
+    let mixer =
+        qmix_mixer::build(config.mixer_kind(), &config.mixer, shapes.mixer(), &vars, MIXER, &device, rng)?;
     Ok(Networks { agent, mixer, vars })
 }
 

@@ -65,6 +65,24 @@ impl ReferenceLearner {
         Ok(learner)
     }
 
+    /// Each agent's own features `(batch, n_agents, k)` out of `obs`
+    /// (`rows × obs_len`), for a mixer that reads them.
+    fn agent_features(&self, obs: &Tensor, batch: usize) -> Result<Option<Tensor>, LearnerError> {
+        if self.mixer.agent_input() == 0 {
+            return Ok(None);
+        }
+        let parts = self
+            .shapes
+            .own_obs
+            .iter()
+            .filter(|(start, end)| end > start)
+            .map(|&(start, end)| obs.narrow(1, start, end - start))
+            .collect::<candle_core::Result<Vec<_>>>()?;
+        let own = Tensor::cat(&parts, 1)?;
+        let n_agents = obs.dim(0)? / batch.max(1);
+        Ok(Some(own.reshape((batch, n_agents, self.shapes.own_len()))?))
+    }
+
     pub(crate) fn sizes(&self) -> NetworkSizes {
         NetworkSizes {
             agent_widths: self.agent.widths().to_vec(),
@@ -81,8 +99,10 @@ impl ReferenceLearner {
         sample: &Sample,
         td_errors: Option<&mut Vec<f32>>,
     ) -> Result<(UpdateStats, candle_core::backprop::GradStore), LearnerError> {
-        let NetworkShapes { obs_len, state_len, n_agents, .. } = self.shapes;
+        let NetworkShapes { obs_len, state_len, .. } = self.shapes;
         let batch = sample.discounts.len();
+        // A training whose team sizes vary samples one size per batch.
+        let n_agents = sample.actions.len() / batch.max(1);
         let rows = batch * n_agents;
         let s = sample;
         let device = Device::Cpu;
@@ -103,13 +123,15 @@ impl ReferenceLearner {
             (batch, n_agents),
             &device,
         )?;
-        let target_tot = self.target_mixer.mix(&target_q, &next_state)?.detach();
+        let next_agents = self.agent_features(&next_obs, batch)?;
+        let target_tot = self.target_mixer.mix(&target_q, &next_state, next_agents.as_ref())?.detach();
         // Episodes end only at the time limit, which is not a terminal state
         // of the task, so every target bootstraps.
         let targets = rewards.broadcast_add(&target_tot.broadcast_mul(&discounts)?)?.detach();
 
         let q_taken = self.agent.forward(&obs)?.gather(&actions, 1)?.reshape((batch, n_agents))?;
-        let q_tot = self.mixer.mix(&q_taken, &state)?;
+        let agents = self.agent_features(&obs, batch)?;
+        let q_tot = self.mixer.mix(&q_taken, &state, agents.as_ref())?;
         let td = (q_tot - targets)?;
         let loss = if s.weights.is_empty() {
             td.sqr()?.mean_all()?
@@ -140,7 +162,13 @@ impl ReferenceLearner {
 }
 
 impl Learner for ReferenceLearner {
-    fn q_values(&mut self, obs: &[f32], rows: usize, q: &mut Vec<f32>) -> Result<(), LearnerError> {
+    fn q_values(
+        &mut self,
+        obs: &[f32],
+        rows: usize,
+        _n_agents: usize,
+        q: &mut Vec<f32>,
+    ) -> Result<(), LearnerError> {
         *q = q_values(self.agent.as_ref(), obs, rows)?;
         Ok(())
     }

@@ -145,6 +145,7 @@ fn profile(
         out: PathBuf::new(),
         resume: false,
         maps: None,
+        team_sizes: None,
         drop_final_replay: false,
     };
     let resolved = resolve(&train_args)?;

@@ -276,6 +276,7 @@ fn recipe_sets(
             resume: false,
             drop_final_replay: false,
             maps: None,
+            team_sizes: None,
         };
         crate::train::resolve(&args).map_err(|e| anyhow::anyhow!("--set for {}: {e:#}", algo.name()))?;
     }

@@ -225,7 +225,7 @@ pub fn save_checkpoint(
         // the model gets the mode every other file gets under the user's umask.
         fs::set_permissions(&model, fs::metadata(tmp.join("state.json"))?.permissions())?;
         let mut replay = BufWriter::new(fs::File::create(tmp.join(REPLAY))?);
-        trainer.replay().write_to(&mut replay)?;
+        trainer.write_replay(&mut replay)?;
         replay.flush()?;
         drop(replay);
         write_manifest(tmp)

@@ -68,11 +68,47 @@ pub struct TrainArgs {
     /// `--map` is then where the evaluations during training play.
     #[arg(long, value_name = "LIST")]
     pub maps: Option<String>,
+    /// Train with a team size drawn per batch of episodes from LIST
+    /// (`2..8`, inclusive, or `2,4,6`): `train.team_sizes`. Needs the
+    /// universal layout and, for QMIX and KAN-Mix, `mixer.form = "agents"`;
+    /// `--agents` is then the evaluations' team size.
+    #[arg(long, value_name = "LIST", value_parser = parse_team_sizes)]
+    pub team_sizes: Option<Vec<usize>>,
     /// When the run finishes, drop the replay buffer from its checkpoints
     /// (the bulk of them; experiments do, for disk). The run can then be
     /// evaluated but no longer extended.
     #[arg(long)]
     pub drop_final_replay: bool,
+}
+
+/// `A..B` (inclusive), `A,B,C` or `N`: team sizes, smallest first, each once.
+fn parse_team_sizes(text: &str) -> Result<Vec<usize>, String> {
+    let number = |s: &str| {
+        s.trim()
+            .parse::<usize>()
+            .map_err(|_| format!("{:?} is not a team size (write 2..8 or 2,4,6)", s.trim()))
+    };
+    let mut sizes = match text.split_once("..") {
+        Some((low, high)) => {
+            let (low, high) = (number(low)?, number(high.trim_start_matches('='))?);
+            if low > high {
+                return Err(format!("{low}..{high} is empty"));
+            }
+            (low..=high).collect::<Vec<_>>()
+        }
+        None => text.split(',').map(number).collect::<Result<Vec<_>, _>>()?,
+    };
+    sizes.sort_unstable();
+    sizes.dedup();
+    if let Some(&n) = sizes.iter().find(|&&n| !(1..=learner::MAX_TEAM).contains(&n)) {
+        return Err(format!("{n} is not a team size in 1..={}", learner::MAX_TEAM));
+    }
+    Ok(sizes)
+}
+
+/// The largest team a run plays: its evaluations' or training's.
+fn largest_team(resolved: &ResolvedRun, agents: usize) -> usize {
+    resolved.learner.train.team_sizes.iter().copied().chain([agents]).max().unwrap_or(agents)
 }
 
 pub fn run(args: &TrainArgs) -> Result<()> {
@@ -82,7 +118,8 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let map = MapSource::from_arg(&args.env.map)?;
     let grid = map.grid()?;
     let world = Arc::new(World::new(grid, resolved.env.clone()).with_context(|| resolved.run.map.clone())?);
-    preflight::check(&resolved.learner, &world, args.env.agents)?;
+    let largest = largest_team(&resolved, args.env.agents);
+    preflight::check(&resolved.learner, &world, largest)?;
     note_settings(&resolved, &world, args.env.agents);
     crate::files::create_dir(out)?;
     let _lock = DirLock::acquire_dir(out)?;
@@ -104,8 +141,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             .map(|map| {
                 let world = World::new(map.grid, resolved.env.clone()).with_context(|| map.label.clone())?;
                 let world = Arc::new(world);
-                preflight::check(&resolved.learner, &world, args.env.agents)
-                    .with_context(|| map.label.clone())?;
+                preflight::check(&resolved.learner, &world, largest).with_context(|| map.label.clone())?;
                 Ok(world)
             })
             .collect::<Result<Vec<_>>>()?,
@@ -376,7 +412,8 @@ fn train_to_budget(
         // On the way out a checkpoint is written only when it is quick to
         // write: a stop must take seconds, and a replay buffer of gigabytes
         // takes longer to flush (the last checkpoint stays the resume point).
-        let quick = trainer.replay().heap_bytes() <= QUICK_CHECKPOINT_BYTES;
+        let quick =
+            trainer.replays().iter().map(|share| share.heap_bytes()).sum::<usize>() <= QUICK_CHECKPOINT_BYTES;
         if due || (interrupted.is_some() && quick && trainer.env_steps() > last_checkpoint) {
             let prefix = MetricsPrefix::of(&fs::read(&metrics_path).with_context(write_error)?);
             save_checkpoint(trainer, out, prefix, wall_s)?;
@@ -443,7 +480,8 @@ fn note_settings(resolved: &ResolvedRun, world: &World, n_agents: usize) {
         );
     }
     if learner.agent_kind() == learner::AgentKind::Kan && learner.agent.kan_width.is_none() {
-        let estimate = learner.network_estimate(world.obs_len(n_agents), world.state_len(n_agents), n_agents);
+        let estimate =
+            learner.network_estimate(&world.obs_layout(n_agents), world.state_len(n_agents), n_agents);
         let hidden = &estimate.kan_agent_widths[1..estimate.kan_agent_widths.len() - 1];
         if hidden.contains(&1) {
             note!(
@@ -458,8 +496,11 @@ fn note_settings(resolved: &ResolvedRun, world: &World, n_agents: usize) {
 
 fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()> {
     let sizes = trainer.network_sizes();
-    let shape = trainer.replay().shape();
-    let estimate = resolved.learner.network_estimate(shape.obs_len, shape.state_len, shape.n_agents);
+    let shapes: Vec<_> = trainer.replays().iter().map(|share| share.shape()).collect();
+    let shape = shapes[0];
+    let estimate = resolved.learner.network_estimate(trainer.obs_layout(), shape.state_len, shape.n_agents);
+    let replay_bytes: usize = trainer.replays().iter().map(|share| share.heap_bytes()).sum();
+    let per_transition: Vec<String> = shapes.iter().map(|s| s.bytes_per_transition().to_string()).collect();
     let (mlp, kan_widths, kan) =
         (estimate.mlp_agent_params, estimate.kan_agent_widths, estimate.kan_agent_params);
     note!(
@@ -468,8 +509,8 @@ fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()>
         sizes.agent_widths,
         sizes.agent_params,
         sizes.mixer_params,
-        trainer.replay().heap_bytes() as f64 / 1e6,
-        trainer.replay().shape().bytes_per_transition(),
+        replay_bytes as f64 / 1e6,
+        per_transition.join(" / "),
     );
     Ok(())
 }

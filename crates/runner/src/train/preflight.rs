@@ -18,7 +18,7 @@ pub fn check(config: &LearnerConfig, world: &World, n_agents: usize) -> Result<(
     let (h, w) = (world.grid().height(), world.grid().width());
     let shape = ReplayShape { n_agents, obs_len, state_len, horizon, reward_width: t.reward_width(n_agents) };
     let replay = ReplayBuffer::bytes_for(shape, t.buffer_transitions, t.n_envs, t.is_prioritised());
-    let estimate = config.network_estimate(obs_len, state_len, n_agents);
+    let estimate = config.network_estimate(&world.obs_layout(n_agents), state_len, n_agents);
     let (widths, agent_params, mixer_params) =
         (estimate.agent_widths, estimate.agent_params, estimate.mixer_params);
     let (agent_params, mixer_params) = (agent_params as u128, mixer_params as u128);

@@ -231,8 +231,11 @@ fn build(args: &TrainArgs, mut table: Table) -> Result<ResolvedRun> {
     let env_only: Table = env_keys.into_iter().filter_map(|(k, v)| v.map(|v| (k, v))).collect();
     let env_table = crate::config::env_tables(env_only, &args.env.map)?;
     let layer = crate::env_source::EnvLayer::keys("", env_table);
-    let learner = LearnerConfig::deserialize(Value::Table(table))
+    let mut learner = LearnerConfig::deserialize(Value::Table(table))
         .map_err(|e| anyhow::anyhow!("{}", e.message().split_whitespace().collect::<Vec<_>>().join(" ")))?;
+    if let Some(sizes) = &args.team_sizes {
+        learner.train.team_sizes = sizes.clone();
+    }
     learner.validate()?;
     // The --config file is among the layers, [env] included.
     let env_args = crate::args::EnvArgs { config: None, ..args.env.clone() };

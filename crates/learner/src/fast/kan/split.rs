@@ -253,6 +253,16 @@ pub(super) fn split_inputs(split: &Split, n_in: usize, x: &[f32], rows: usize, i
 }
 
 impl KanNet {
+    /// Rows per group from now on (the agents of one transition, when a
+    /// training's team sizes vary). Rows of a group that disagree in the
+    /// shared columns fall back to one row each, so a group that does not
+    /// match the rows costs time, never a wrong value.
+    pub(crate) fn set_group(&mut self, group: usize) {
+        if let Some(split) = &mut self.split {
+            split.group = group.max(1);
+        }
+    }
+
     /// Cuts the first layer into the part over columns `shared` (computed
     /// once per group of `group` consecutive rows that agree there: the
     /// agents of one transition), the part over the `discrete` runs of
