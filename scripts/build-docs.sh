@@ -12,7 +12,8 @@
 # (`<!-- NAME: source -->` ... `<!-- /NAME -->`): the headline and the claims
 # counted, the claims by outcome, the claims and total rewards before and
 # after, the random check, the cells-run tables with their totals and the
-# per-cell reading of the paper-fit catch check.
+# per-cell reading of the paper-fit catch check; and docs/GENERALISATION.md
+# from docs/results/universal/ (`mvpm universal --report-only`).
 # scripts/collect-results.sh runs it after copying finished cells.
 #
 #   scripts/build-docs.sh           # rewrite them in place
@@ -160,10 +161,29 @@ if [ -n "$archive" ]; then
   quote "$appendix" totals-before-after "$archive/tables.md" gamma-0.99-totals-before-after
 fi
 rm -f "$table"
+# docs/GENERALISATION.md (issue 41's benchmark, `mvpm universal`): rebuilt
+# from the committed docs/results/universal/summary.csv and training.csv
+# (the figures beside them are redrawn, not compared).
+universal=""
+if [ -f "$src/universal/summary.csv" ]; then
+  if $check; then
+    universal=$scratch/docs/results/universal
+    mkdir -p "$universal"
+    cp "$src/universal/universal.toml" "$src/universal/summary.csv" "$universal/"
+    [ -f "$src/universal/training.csv" ] && cp "$src/universal/training.csv" "$universal/"
+    general=$scratch/docs/GENERALISATION.md
+  else
+    universal=$src/universal
+    general=docs/GENERALISATION.md
+  fi
+  target/release/mvpm universal --report-only --out "$universal" --doc "$general" \
+    --specialists "$src/standard" 2> /dev/null
+fi
 if $check; then
   pairs=("$out/tables.md:$src/tables.md" "$quick/tables.md:$src/quick/tables.md"
     "$doc:docs/REPRODUCTION.md" "$appendix:docs/REPRODUCTION-APPENDIX.md")
   [ -z "$archive" ] || pairs+=("$archive/tables.md:$src/standard-gamma-0.99/tables.md")
+  [ -z "$universal" ] || pairs+=("$general:docs/GENERALISATION.md" "$universal/GENERALISATION.md:$src/universal/GENERALISATION.md")
   for pair in "${pairs[@]}"; do
     if ! cmp -s "${pair%%:*}" "${pair#*:}"; then
       echo "build-docs: ${pair#*:} is not what the committed results give (run scripts/build-docs.sh); the difference:" >&2
@@ -171,5 +191,5 @@ if $check; then
       exit 1
     fi
   done
-  echo "build-docs: $src/tables.md, $src/quick/tables.md${archive:+, $src/standard-gamma-0.99/tables.md}, docs/REPRODUCTION.md and docs/REPRODUCTION-APPENDIX.md are what the committed results give"
+  echo "build-docs: $src/tables.md, $src/quick/tables.md${archive:+, $src/standard-gamma-0.99/tables.md}${universal:+, docs/GENERALISATION.md}, docs/REPRODUCTION.md and docs/REPRODUCTION-APPENDIX.md are what the committed results give"
 fi

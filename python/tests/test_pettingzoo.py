@@ -68,3 +68,37 @@ def test_without_the_extra_the_import_error_names_the_install_line(monkeypatch):
     with pytest.raises(ImportError, match=r'pip install "\./python\[pettingzoo\]"'):
         importlib.import_module("mvpm.pettingzoo")
     monkeypatch.delitem(sys.modules, "mvpm.pettingzoo", raising=False)
+
+
+def test_a_pretrained_universal_team_plays_the_pettingzoo_env_on_a_new_map(mvpm_bin, repo, tmp_path):
+    import json
+    import subprocess
+
+    import mvpm
+
+    held_out = tmp_path / "held-out.txt"
+    subprocess.run(
+        [mvpm_bin, "maps", "generate", "--family", "warehouse", "--size", "26x20", "--seed", "8", "--out", str(held_out)],
+        check=True, capture_output=True,
+    )
+    checkpoint = repo / "models" / "universal" / "qmix"
+    policy = mvpm.Policy.load(checkpoint, map=held_out, n_agents=5)
+    env = parallel_env(map=policy.map, n_agents=5, **policy.settings)
+    observations, infos = env.reset(seed=7)
+    assert len(env.agents) == 5
+    assert all(o.shape == env.observation_space(a).shape for a, o in observations.items())
+    traced = subprocess.run(
+        [mvpm_bin, "rollout", "--map", str(held_out), "--agents", "5", "--seed", "7", "--steps", "40",
+         "--checkpoint", str(checkpoint)],
+        check=True, capture_output=True, text=True,
+    )
+    records = [json.loads(line) for line in traced.stdout.splitlines()][1:-1]
+    assert len(records) == 40
+    for record in records:
+        actions = policy.act(env.env)
+        assert actions.tolist() == record["actions"]
+        assert all(infos[a]["action_mask"][actions[i]] for i, a in enumerate(env.agents))
+        observations, rewards, terminations, truncations, infos = env.step(
+            {a: int(actions[i]) for i, a in enumerate(env.agents)}
+        )
+        assert abs(sum(rewards.values()) - record["team_reward"]) < 1e-6

@@ -12,6 +12,9 @@
 //!   `mvpm experiment`: every algorithm trained and evaluated, resumably.
 //! - `cargo xtask report DIR` — `mvpm report`: the summary tables and plots
 //!   rebuilt from an experiment's finished runs (after sharded runs, say).
+//! - `cargo xtask universal --out DIR [--preset ..] [--seeds K] [--shard i/n]` —
+//!   `mvpm universal`: the universal teams trained on generated maps and
+//!   evaluated zero-shot on the paper cells and held-out maps, resumably.
 
 #![forbid(unsafe_code)]
 
@@ -27,7 +30,11 @@ tasks:
   experiment MAP --agents N [--preset smoke|quick|standard|long|paper] [--algos a,b,..] [--seeds K]
                  [--ablation] [--out DIR] [--shard i/n] [--jobs J]
                  train and evaluate every algorithm on MAP (a name in maps/ or a file)
-  report DIR     rebuild an experiment's summary tables and plots";
+  report DIR     rebuild an experiment's summary tables and plots
+  universal --out DIR [--preset smoke|quick|standard] [--seeds K] [--profiles spec,paper-fit]
+                 [--shard i/n] [--jobs J] [--report-only] [--doc FILE]
+                 universal teams trained once, evaluated zero-shot on the paper cells and
+                 held-out generated maps beside the planners (docs/GENERALISATION.md)";
 
 fn main() -> ExitCode {
     match run() {
@@ -50,7 +57,7 @@ fn run() -> Result<ExitCode> {
         "mvpm" => spawn_mvpm(&rest),
         // The orchestration lives in mvpm, so a cluster job can run the
         // binary without cargo; xtask only builds it and forwards the flags.
-        "experiment" | "report" => {
+        "experiment" | "report" | "universal" => {
             let mut forwarded = vec![task.clone()];
             forwarded.extend(rest);
             spawn_mvpm(&forwarded)

@@ -10,6 +10,7 @@ use crate::maps::MapsCommand;
 use crate::render::RenderArgs;
 use crate::rollout::RolloutArgs;
 use crate::train::TrainArgs;
+use crate::universal::UniversalArgs;
 
 // clap turns doc comments into `--help` text, so the command line's types
 // are documented by their attributes and their variants' help.
@@ -34,6 +35,10 @@ pub enum Command {
     Render(RenderArgs),
     /// Train and evaluate every algorithm on one map (SPEC §11), resumably.
     Experiment(ExperimentArgs),
+    /// Train universal teams on generated maps and a set of team sizes, and
+    /// evaluate them zero-shot on the paper cells and held-out maps beside
+    /// the planners (issue 41's benchmark), resumably.
+    Universal(UniversalArgs),
     /// Rebuild an experiment's summary tables and plots from its finished runs.
     Report(ReportArgs),
     /// Measure throughput.

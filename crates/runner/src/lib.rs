@@ -43,6 +43,7 @@ mod rollout;
 mod run_kind;
 mod signals;
 mod train;
+mod universal;
 
 pub use args::EnvArgs;
 pub use cli::{BenchCommand, Cli, Command};
@@ -64,6 +65,7 @@ pub fn run(command: Command) -> anyhow::Result<()> {
         Command::Train(args) => train::run(&args),
         Command::Render(args) => render::run(&args),
         Command::Experiment(args) => experiment::run(&args),
+        Command::Universal(args) => universal::run(&args),
         Command::Report(args) => experiment::report(&args),
         Command::Bench(BenchCommand::Env(args)) => bench::run_env(&args),
         Command::Bench(BenchCommand::Update(args)) => bench::run_update(&args),

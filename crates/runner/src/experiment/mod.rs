@@ -51,7 +51,9 @@ use crate::files::{DirLock, create_or_read, sweep_temps};
 use crate::layout::{ENV_FILE, EVAL_DIR, EXPERIMENT_FILE, MAP_FILE, Provenance, TRAIN_DIR};
 use crate::signals::{self, Interrupted};
 use grid::{Run, Shard};
-use preset::{Budget, Preset, Profile};
+pub(crate) use pool::{Children, failure_reason};
+use preset::Budget;
+pub(crate) use preset::{Preset, Profile};
 pub use report::{ReportArgs, report};
 
 #[derive(Debug, Args)]

@@ -50,7 +50,7 @@ pub struct Report {
 
 /// The child processes running now, so a signal can be passed on to them.
 #[derive(Debug, Default)]
-struct Children {
+pub(crate) struct Children {
     pids: Mutex<Vec<u32>>,
     /// Set once a signal arrived: no new child starts.
     stopping: AtomicBool,
@@ -58,7 +58,7 @@ struct Children {
 
 impl Children {
     /// Spawns `cmd` as a child that dies with us; refuses once stopping.
-    fn spawn(&self, cmd: &mut Command) -> Result<Child> {
+    pub(crate) fn spawn(&self, cmd: &mut Command) -> Result<Child> {
         if self.stopping.load(Ordering::SeqCst) {
             bail!("stopping");
         }
@@ -70,14 +70,14 @@ impl Children {
         Ok(child)
     }
 
-    fn forget(&self, pid: u32) {
+    pub(crate) fn forget(&self, pid: u32) {
         if let Ok(mut pids) = self.pids.lock() {
             pids.retain(|&p| p != pid);
         }
     }
 
     /// Passes SIGTERM to every running child.
-    fn terminate_all(&self) {
+    pub(crate) fn terminate_all(&self) {
         self.stopping.store(true, Ordering::SeqCst);
         if let Ok(pids) = self.pids.lock() {
             for &pid in pids.iter() {
@@ -321,7 +321,7 @@ fn run_one(
 
 /// Why a child failed: its last words on stderr, or, where it said nothing
 /// (ended by a signal), its exit status.
-fn failure_reason(stderr: &[u8], status: std::process::ExitStatus) -> String {
+pub(crate) fn failure_reason(stderr: &[u8], status: std::process::ExitStatus) -> String {
     let said = String::from_utf8_lossy(stderr).trim().to_string();
     if said.is_empty() { status.to_string() } else { said }
 }

@@ -11,7 +11,7 @@
 //! the rows and weights of a run that was never interrupted.
 
 mod checkpoint;
-mod pool;
+pub(crate) mod pool;
 mod preflight;
 mod progress;
 mod resolve;
@@ -73,7 +73,7 @@ pub struct TrainArgs {
     /// universal layout and, for QMIX and KAN-Mix, `mixer.form = "agents"`;
     /// `--agents` is then the evaluations' team size.
     #[arg(long, value_name = "LIST", value_parser = parse_team_sizes)]
-    pub team_sizes: Option<Vec<usize>>,
+    pub team_sizes: Option<TeamSizes>,
     /// When the run finishes, drop the replay buffer from its checkpoints
     /// (the bulk of them; experiments do, for disk). The run can then be
     /// evaluated but no longer extended.
@@ -81,8 +81,12 @@ pub struct TrainArgs {
     pub drop_final_replay: bool,
 }
 
+/// Team sizes, smallest first, each once (`--team-sizes`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TeamSizes(pub Vec<usize>);
+
 /// `A..B` (inclusive), `A,B,C` or `N`: team sizes, smallest first, each once.
-fn parse_team_sizes(text: &str) -> Result<Vec<usize>, String> {
+fn parse_team_sizes(text: &str) -> Result<TeamSizes, String> {
     let number = |s: &str| {
         s.trim()
             .parse::<usize>()
@@ -103,7 +107,7 @@ fn parse_team_sizes(text: &str) -> Result<Vec<usize>, String> {
     if let Some(&n) = sizes.iter().find(|&&n| !(1..=learner::MAX_TEAM).contains(&n)) {
         return Err(format!("{n} is not a team size in 1..={}", learner::MAX_TEAM));
     }
-    Ok(sizes)
+    Ok(TeamSizes(sizes))
 }
 
 /// The largest team a run plays: its evaluations' or training's.
@@ -513,4 +517,19 @@ fn report_sizes(trainer: &Trainer, resolved: &ResolvedRun) -> anyhow::Result<()>
         per_transition.join(" / "),
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn team_sizes_read_as_ranges_or_lists() {
+        assert_eq!(parse_team_sizes("2..5").unwrap(), TeamSizes(vec![2, 3, 4, 5]));
+        assert_eq!(parse_team_sizes("6,2,4,2").unwrap(), TeamSizes(vec![2, 4, 6]));
+        assert_eq!(parse_team_sizes("3").unwrap(), TeamSizes(vec![3]));
+        for bad in ["5..2", "0..3", "2,x", "1..40", ""] {
+            assert!(parse_team_sizes(bad).is_err(), "{bad}");
+        }
+    }
 }

@@ -234,7 +234,7 @@ fn build(args: &TrainArgs, mut table: Table) -> Result<ResolvedRun> {
     let mut learner = LearnerConfig::deserialize(Value::Table(table))
         .map_err(|e| anyhow::anyhow!("{}", e.message().split_whitespace().collect::<Vec<_>>().join(" ")))?;
     if let Some(sizes) = &args.team_sizes {
-        learner.train.team_sizes = sizes.clone();
+        learner.train.team_sizes = sizes.0.clone();
     }
     learner.validate()?;
     // The --config file is among the layers, [env] included.

@@ -1,0 +1,669 @@
+//! `mvpm universal` (`cargo xtask universal`): issue 41's benchmark of one
+//! team for any map and any team size. It trains the universal learners
+//! (KAN-Mix, QMIX, IQL; `--seeds` each, under each profile) on a pool of
+//! generated maps with a team size drawn per batch, and evaluates every
+//! one zero-shot beside the planners on the same episodes:
+//!
+//! - the nine paper cells (map1–3 × 3, 6, 9 agents) under every profile,
+//!   which no training ever plays (the pool is generated, odd seeds);
+//! - 30 held-out generated maps (every family, 24–128 a side, non-square
+//!   among them, even seeds) with 2, 4, 8 and 12 agents (9 and 12 are team
+//!   sizes training never draws), under `spec`.
+//!
+//! A directory holds it all: `universal.toml` (the options, refused when a
+//! rerun gives others), `maps/`, `<profile>/train/<algo>-s<seed>/` (run
+//! directories), `<profile>/eval/<cell>/<algo>[-s<seed>].json`, and, once
+//! every evaluation is there, `summary.csv` and `GENERALISATION.md`
+//! (`report.rs`). Everything resumes: a finished training or evaluation is
+//! never redone, and `--shard K/M` takes every M-th task for a cluster
+//! (trainings first; a shard's learner evaluations wait for trainings
+//! another shard runs, and a rerun picks them up).
+
+mod report;
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::{Arc, Mutex};
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use env_grid::mapgen::{MapFamily, MapSpec};
+use learner::LearnerAlgorithm;
+use serde::{Deserialize, Serialize};
+use strum::VariantArray;
+
+use crate::args::named;
+use crate::experiment::{Children, Preset, Profile, failure_reason};
+use crate::files::write_atomic;
+use crate::signals;
+
+pub use report::write_report;
+
+#[derive(Debug, Args)]
+pub struct UniversalArgs {
+    /// The benchmark's directory (created; a rerun resumes it).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Budgets and episode counts: smoke (a minute), quick, standard (the
+    /// `standard` grid's training budget per run, 100 episodes per paper cell).
+    #[arg(long, value_parser = named::<Preset>(), default_value = "standard")]
+    pub preset: Preset,
+    /// Training seeds per learner and profile.
+    #[arg(long, value_name = "S", default_value_t = 3)]
+    pub seeds: u64,
+    /// Profiles (comma-separated); held-out maps are played under `spec`.
+    #[arg(long, value_delimiter = ',', value_parser = named::<Profile>(), default_value = "spec,paper-fit")]
+    pub profiles: Vec<Profile>,
+    /// Episodes per paper cell and run (default: the preset's, 100 at `standard`).
+    #[arg(long, value_name = "E")]
+    pub paper_episodes: Option<u32>,
+    /// Episodes per held-out cell and run (default: the preset's, 20 at `standard`).
+    #[arg(long, value_name = "E")]
+    pub held_out_episodes: Option<u32>,
+    /// Run only every M-th task from the K-th (1-based), e.g. `2/4`.
+    #[arg(long, value_name = "K/M")]
+    pub shard: Option<String>,
+    /// Tasks at a time (default: one training per two cores, one evaluation per core).
+    #[arg(long, value_name = "J")]
+    pub jobs: Option<usize>,
+    /// Write the report of what is there and run nothing.
+    #[arg(long)]
+    pub report_only: bool,
+    /// Also write the report to this Markdown file (its figures beside it
+    /// under `results/universal/`).
+    #[arg(long, value_name = "FILE")]
+    pub doc: Option<PathBuf>,
+    /// Where the specialists' cells are (the committed `standard` grid).
+    #[arg(long, value_name = "DIR", default_value = "docs/results/standard")]
+    pub specialists: PathBuf,
+}
+
+/// The learners the benchmark trains.
+pub const LEARNERS: [LearnerAlgorithm; 3] =
+    [LearnerAlgorithm::KanMix, LearnerAlgorithm::Qmix, LearnerAlgorithm::Iql];
+
+/// The planners beside them (no training).
+pub const PLANNERS: [&str; 4] = ["random", "greedy", "gbnn", "darp"];
+
+/// The team sizes training draws from, and the team of its evaluations.
+const TRAIN_TEAMS: &str = "2..8";
+const TRAIN_EVAL_AGENTS: usize = 6;
+
+/// Team sizes on the held-out maps (9 on the paper maps and 12 here are
+/// never drawn in training).
+pub const HELD_OUT_TEAMS: [usize; 4] = [2, 4, 8, 12];
+
+/// The options' file in a benchmark's directory.
+const SPEC_FILE: &str = "universal.toml";
+
+/// The seed evaluations draw their episodes from (the grid's).
+const EVAL_SEED: u64 = 20_250_101;
+
+/// The options a benchmark directory was made with.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    pub preset: String,
+    pub seeds: u64,
+    pub profiles: Vec<String>,
+    /// `--maps` of every training (generated, odd seeds).
+    pub pool: String,
+    pub team_sizes: String,
+    pub paper_episodes: u32,
+    pub held_out_episodes: u32,
+    pub eval_seed: u64,
+    /// The held-out maps: `family WxH seed`.
+    pub held_out: Vec<String>,
+    pub held_out_teams: Vec<usize>,
+}
+
+/// One held-out map.
+#[derive(Debug, Clone)]
+pub struct HeldOut {
+    pub spec: MapSpec,
+}
+
+impl HeldOut {
+    /// `rooms-40x28-s2004`: the map's file stem and cell prefix.
+    pub fn name(&self) -> String {
+        let s = &self.spec;
+        format!("{}-{}x{}-s{}", family_name(s.family), s.width, s.height, s.seed)
+    }
+}
+
+fn family_name(family: MapFamily) -> &'static str {
+    family.into()
+}
+
+/// The held-out set: five sizes per family (24 to 128 a side, non-square
+/// among them), seeds even and apart from every training map's.
+fn held_out_maps(preset: Preset) -> Vec<HeldOut> {
+    let sizes: &[(usize, usize)] = match preset {
+        Preset::Smoke => &[(16, 12)],
+        _ => &[(24, 24), (40, 28), (64, 48), (96, 64), (128, 128)],
+    };
+    let families: &[MapFamily] = match preset {
+        Preset::Smoke => &[MapFamily::Rooms, MapFamily::Open],
+        _ => MapFamily::VARIANTS,
+    };
+    let mut maps = Vec::new();
+    for (f, &family) in families.iter().enumerate() {
+        for (k, &(width, height)) in sizes.iter().enumerate() {
+            let seed = 2 * (1000 + (f * sizes.len() + k) as u64);
+            maps.push(HeldOut {
+                spec: MapSpec { family, width, height, seed, density: None, corridor: None },
+            });
+        }
+    }
+    maps
+}
+
+/// The training pool: the six families, mostly 48 × 48 with non-square and
+/// smaller ones among them; `FAMILY:WxH*K` items give odd seeds.
+fn pool(preset: Preset) -> &'static str {
+    match preset {
+        Preset::Smoke => "rooms:16x16,open:12x16",
+        _ => {
+            "rooms:48x48*4,rooms:40x32*2,caves:48x48*4,caves:56x40*2,maze:49x49*2,maze:41x33*2,random:48x48*4,warehouse:48x48*2,warehouse:64x40*2,open:48x48*4"
+        }
+    }
+}
+
+impl Spec {
+    fn of(args: &UniversalArgs) -> Spec {
+        let preset = args.preset;
+        let (paper_episodes, held_out_episodes) = match preset {
+            Preset::Smoke => (1, 1),
+            Preset::Quick => (20, 10),
+            _ => (100, 20),
+        };
+        Spec {
+            preset: preset.name().into(),
+            seeds: args.seeds,
+            profiles: args.profiles.iter().map(|p| p.name().to_string()).collect(),
+            pool: pool(preset).into(),
+            team_sizes: if preset == Preset::Smoke { "2..3".into() } else { TRAIN_TEAMS.into() },
+            paper_episodes: args.paper_episodes.unwrap_or(paper_episodes).max(1),
+            held_out_episodes: args.held_out_episodes.unwrap_or(held_out_episodes).max(1),
+            eval_seed: EVAL_SEED,
+            held_out: held_out_maps(preset)
+                .iter()
+                .map(|m| {
+                    format!(
+                        "{} {}x{} {}",
+                        family_name(m.spec.family),
+                        m.spec.width,
+                        m.spec.height,
+                        m.spec.seed
+                    )
+                })
+                .collect(),
+            held_out_teams: if preset == Preset::Smoke { vec![2] } else { HELD_OUT_TEAMS.to_vec() },
+        }
+    }
+
+    fn preset(&self) -> Result<Preset> {
+        self.preset.parse().map_err(|_| anyhow::anyhow!("universal.toml: unknown preset {}", self.preset))
+    }
+
+    fn profiles(&self) -> Result<Vec<Profile>> {
+        self.profiles
+            .iter()
+            .map(|p| p.parse().map_err(|_| anyhow::anyhow!("universal.toml: unknown profile {p}")))
+            .collect()
+    }
+}
+
+/// One cell of the benchmark: a map and a team size under a profile.
+#[derive(Debug, Clone)]
+pub struct Cell {
+    pub profile: Profile,
+    /// `paper` or `held-out`.
+    pub set: &'static str,
+    /// The map's file stem (`map2`, `rooms-40x28-s2004`).
+    pub map: String,
+    pub map_path: PathBuf,
+    pub n_agents: usize,
+}
+
+impl Cell {
+    pub fn id(&self) -> String {
+        format!("{}-a{}", self.map, self.n_agents)
+    }
+
+    fn eval_dir(&self, dir: &Path) -> PathBuf {
+        dir.join(self.profile.name()).join("eval").join(self.id())
+    }
+}
+
+/// The cells of a benchmark: paper cells under every profile, held-out
+/// ones under `spec`.
+pub fn cells(dir: &Path, spec: &Spec) -> Result<Vec<Cell>> {
+    let mut cells = Vec::new();
+    for profile in spec.profiles()? {
+        for map in ["map1", "map2", "map3"] {
+            for n_agents in [3, 6, 9] {
+                let map_path = PathBuf::from(format!("maps/{map}.txt"));
+                cells.push(Cell { profile, set: "paper", map: map.into(), map_path, n_agents });
+            }
+        }
+        if profile == Profile::Spec {
+            for map in held_out_maps(spec.preset()?) {
+                for &n_agents in &spec.held_out_teams {
+                    let map_path = dir.join("maps").join(format!("{}.txt", map.name()));
+                    cells.push(Cell { profile, set: "held-out", map: map.name(), map_path, n_agents });
+                }
+            }
+        }
+    }
+    Ok(cells)
+}
+
+/// The run directory of a learner's training.
+pub fn train_dir(dir: &Path, profile: Profile, algo: LearnerAlgorithm, seed: u64) -> PathBuf {
+    dir.join(profile.name()).join("train").join(format!("{}-s{seed}", algo.name()))
+}
+
+/// Where an evaluation's JSON goes: `<algo>.json` for a planner,
+/// `<algo>-s<seed>.json` for a learner's run.
+pub fn eval_path(dir: &Path, cell: &Cell, algo: &str, seed: Option<u64>) -> PathBuf {
+    let name = match seed {
+        Some(seed) => format!("{algo}-s{seed}.json"),
+        None => format!("{algo}.json"),
+    };
+    cell.eval_dir(dir).join(name)
+}
+
+/// A task: one child process of this binary.
+struct Task {
+    id: String,
+    args: Vec<String>,
+    /// The evaluation's JSON, written from the child's stdout; a training
+    /// writes its own run directory (and `train.log` beside it).
+    json: Option<PathBuf>,
+    log: Option<PathBuf>,
+    threads: usize,
+}
+
+pub fn run(args: &UniversalArgs) -> Result<()> {
+    signals::install()?;
+    let dir = &args.out;
+    if args.report_only {
+        // The options the directory was made with, whatever the flags say.
+        let path = dir.join(SPEC_FILE);
+        let text = crate::files::read_text(&path, 1 << 20, "")
+            .with_context(|| format!("{} holds no benchmark (no {SPEC_FILE})", dir.display()))?;
+        let spec: Spec = toml::from_str(&text).with_context(|| format!("{} is malformed", path.display()))?;
+        return write_report(dir, &spec, &args.specialists, args.doc.as_deref());
+    }
+    crate::files::create_dir(dir)?;
+    let spec = prepare(dir, &Spec::of(args))?;
+    let shard = parse_shard(args.shard.as_deref())?;
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let (train_jobs, eval_jobs) = match args.jobs {
+        Some(j) => (j.max(1), j.max(1)),
+        None => ((cores / 2).max(1), cores),
+    };
+    let trainings = select(training_tasks(dir, &spec, (cores / train_jobs).max(1))?, shard);
+    execute("training", trainings, train_jobs)?;
+    let (evaluations, waiting) = evaluation_tasks(dir, &spec)?;
+    execute("evaluation", select(evaluations, shard), eval_jobs)?;
+    if waiting > 0 {
+        crate::note!(
+            "universal: {waiting} learner evaluations wait for trainings not finished yet; run again once they are"
+        );
+        return Ok(());
+    }
+    write_report(dir, &spec, &args.specialists, args.doc.as_deref())
+}
+
+/// Creates the directory's maps and environment files, or checks that the
+/// directory was made with the same options; returns them.
+fn prepare(dir: &Path, spec: &Spec) -> Result<Spec> {
+    let path = dir.join(SPEC_FILE);
+    let text = toml::to_string(spec)?;
+    if let Ok(existing) = fs::read_to_string(&path) {
+        let stored: Spec =
+            toml::from_str(&existing).with_context(|| format!("{} is malformed", path.display()))?;
+        // More seeds extend a benchmark (fewer report its first ones); any other option makes another.
+        let stored = Spec { seeds: spec.seeds, ..stored };
+        if stored != *spec {
+            let (a, b) = (toml::Table::try_from(&stored)?, toml::Table::try_from(spec)?);
+            let (key, was, now) = crate::config::first_difference(&a, &b).unwrap_or_default();
+            bail!(
+                "{} was made with {key} = {was}, these options give {now}; use another --out",
+                dir.display()
+            );
+        }
+    }
+    if fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
+        write_atomic(&path, text.as_bytes())?;
+    }
+    let maps = dir.join("maps");
+    crate::files::create_dir(&maps)?;
+    let preset = spec.preset()?;
+    // Evaluations during training play a generated map of their own (an even seed).
+    let training_eval =
+        MapSpec { family: MapFamily::Rooms, width: 48, height: 48, seed: 2, density: None, corridor: None };
+    let training_eval = if preset == Preset::Smoke {
+        MapSpec { width: 16, height: 16, ..training_eval }
+    } else {
+        training_eval
+    };
+    write_map(&maps.join("training-eval.txt"), &training_eval)?;
+    for map in held_out_maps(preset) {
+        write_map(&maps.join(format!("{}.txt", map.name())), &map.spec)?;
+    }
+    let horizon = preset.plan(1000).horizon;
+    for profile in spec.profiles()? {
+        let env_dir = dir.join(profile.name()).join("env");
+        crate::files::create_dir(&env_dir)?;
+        let training_map = maps.join("training-eval.txt");
+        write_env(&env_dir.join("training.toml"), profile, &training_map, horizon)?;
+        for cell in cells(dir, spec)?.iter().filter(|c| c.profile == profile) {
+            write_env(&env_dir.join(format!("{}.toml", cell.map)), profile, &cell.map_path, horizon)?;
+        }
+    }
+    Ok(spec.clone())
+}
+
+fn write_map(path: &Path, spec: &MapSpec) -> Result<()> {
+    let text = spec.generate().with_context(|| format!("generating {}", path.display()))?.to_text();
+    if fs::read_to_string(path).ok().as_deref() != Some(text.as_str()) {
+        write_atomic(path, text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// The `[env]` every evaluation on `map` (and the planners beside it)
+/// plays: the map's own horizon, the profile's keys, the universal layout.
+fn write_env(path: &Path, profile: Profile, map: &Path, horizon: Option<u32>) -> Result<()> {
+    let mut env = crate::config::map_defaults(map)?;
+    crate::config::merge(&mut env, profile.env_overrides(map)?);
+    if let Some(h) = horizon {
+        env.insert("horizon".into(), toml::Value::Integer(i64::from(h)));
+    }
+    let observation =
+        toml::Table::from_iter([("layout".to_string(), toml::Value::String("universal".into()))]);
+    env.insert("observation".into(), toml::Value::Table(observation));
+    let text = toml::to_string(&toml::Table::from_iter([("env".to_string(), toml::Value::Table(env))]))?;
+    if fs::read_to_string(path).ok().as_deref() != Some(text.as_str()) {
+        write_atomic(path, text.as_bytes())?;
+    }
+    Ok(())
+}
+
+fn training_tasks(dir: &Path, spec: &Spec, threads: usize) -> Result<Vec<Task>> {
+    let preset = spec.preset()?;
+    let budget = preset.plan(1000).budget;
+    let mut tasks = Vec::new();
+    for profile in spec.profiles()? {
+        for algo in LEARNERS {
+            for seed in 0..spec.seeds {
+                let out = train_dir(dir, profile, algo, seed);
+                if out.join(crate::layout::DONE_FILE).exists() {
+                    continue;
+                }
+                let mut args: Vec<String> = vec![
+                    "train".into(),
+                    "--algo".into(),
+                    algo.name().into(),
+                    "--map".into(),
+                    path_arg(&dir.join("maps").join("training-eval.txt")),
+                    "--agents".into(),
+                    TRAIN_EVAL_AGENTS.to_string(),
+                    "--config".into(),
+                    path_arg(&dir.join(profile.name()).join("env").join("training.toml")),
+                    "--maps".into(),
+                    spec.pool.clone(),
+                    "--team-sizes".into(),
+                    spec.team_sizes.clone(),
+                    "--seed".into(),
+                    seed.to_string(),
+                    "--out".into(),
+                    path_arg(&out),
+                    "--resume".into(),
+                    "--drop-final-replay".into(),
+                ];
+                let mut sets = budget.train_sets(algo);
+                if algo != LearnerAlgorithm::Iql {
+                    sets.push("mixer.form=agents".into());
+                }
+                for set in sets {
+                    args.extend(["--set".into(), set]);
+                }
+                let id = format!("{}/{}-s{seed}", profile.name(), algo.name());
+                let log =
+                    Some(dir.join(profile.name()).join("train").join(format!("{}-s{seed}.log", algo.name())));
+                tasks.push(Task { id, args, json: None, log, threads });
+            }
+        }
+    }
+    Ok(tasks)
+}
+
+/// The evaluations still to run, and how many learner evaluations wait for
+/// a training that is not done.
+fn evaluation_tasks(dir: &Path, spec: &Spec) -> Result<(Vec<Task>, usize)> {
+    let (mut tasks, mut waiting) = (Vec::new(), 0);
+    for cell in cells(dir, spec)? {
+        let episodes = if cell.set == "paper" { spec.paper_episodes } else { spec.held_out_episodes };
+        let env = dir.join(cell.profile.name()).join("env").join(format!("{}.toml", cell.map));
+        let mut runs: Vec<(String, Option<u64>, Option<PathBuf>)> =
+            PLANNERS.iter().map(|p| (p.to_string(), None, None)).collect();
+        for algo in LEARNERS {
+            for seed in 0..spec.seeds {
+                let run = train_dir(dir, cell.profile, algo, seed);
+                runs.push((algo.name().into(), Some(seed), Some(run)));
+            }
+        }
+        for (algo, seed, run) in runs {
+            let json = eval_path(dir, &cell, &algo, seed);
+            if json.exists() {
+                continue;
+            }
+            if let Some(run) = &run
+                && !run.join(crate::layout::DONE_FILE).exists()
+            {
+                waiting += 1;
+                continue;
+            }
+            let mut args: Vec<String> = vec![
+                "eval".into(),
+                "--algo".into(),
+                algo.clone(),
+                "--map".into(),
+                path_arg(&cell.map_path),
+                "--agents".into(),
+                cell.n_agents.to_string(),
+                "--config".into(),
+                path_arg(&env),
+                "--episodes".into(),
+                episodes.to_string(),
+                "--seed".into(),
+                spec.eval_seed.to_string(),
+                "--json".into(),
+            ];
+            if let Some(run) = run {
+                args.extend(["--checkpoint".into(), path_arg(&run)]);
+            }
+            let id = format!(
+                "{}/{}/{}",
+                cell.profile.name(),
+                cell.id(),
+                json.file_stem().and_then(|s| s.to_str()).unwrap_or("")
+            );
+            tasks.push(Task { id, args, json: Some(json), log: None, threads: 1 });
+        }
+    }
+    Ok((tasks, waiting))
+}
+
+fn path_arg(path: &Path) -> String {
+    path.display().to_string()
+}
+
+/// `K/M` → (K − 1, M).
+fn parse_shard(text: Option<&str>) -> Result<Option<(usize, usize)>> {
+    let Some(text) = text else { return Ok(None) };
+    let parsed = text
+        .split_once('/')
+        .and_then(|(k, m)| Some((k.trim().parse::<usize>().ok()?, m.trim().parse::<usize>().ok()?)));
+    match parsed {
+        Some((k, m)) if m >= 1 && (1..=m).contains(&k) => Ok(Some((k - 1, m))),
+        _ => bail!("--shard {text}: expected K/M with 1 ≤ K ≤ M, e.g. 2/4"),
+    }
+}
+
+fn select(tasks: Vec<Task>, shard: Option<(usize, usize)>) -> Vec<Task> {
+    match shard {
+        None => tasks,
+        // By the task's name, so a shard's share does not move as other shards finish theirs.
+        Some((k, m)) => {
+            tasks.into_iter().filter(|t| crc32fast::hash(t.id.as_bytes()) as usize % m == k).collect()
+        }
+    }
+}
+
+/// Runs `tasks` on `jobs` workers; fails naming every task that failed.
+fn execute(what: &str, tasks: Vec<Task>, jobs: usize) -> Result<()> {
+    if tasks.is_empty() {
+        return Ok(());
+    }
+    let total = tasks.len();
+    crate::note!("universal: {total} {what} task(s), {jobs} at a time");
+    let exe = std::env::current_exe().context("cannot find the mvpm executable")?;
+    let queue = Arc::new(Mutex::new(std::collections::VecDeque::from(tasks)));
+    let children = Children::default();
+    let failures = Mutex::new(Vec::new());
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.min(total) {
+            let (queue, exe, children, failures, done) =
+                (Arc::clone(&queue), &exe, &children, &failures, &done);
+            scope.spawn(move || {
+                loop {
+                    if signals::received().is_some() {
+                        children.terminate_all();
+                        break;
+                    }
+                    let next = queue.lock().ok().and_then(|mut q| q.pop_front());
+                    let Some(task) = next else { break };
+                    let started = std::time::Instant::now();
+                    let outcome = run_task(exe, &task, children);
+                    let n = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+                    match outcome {
+                        Ok(()) => crate::note!(
+                            "[{n}/{total}] {}: done in {:.1} s",
+                            task.id,
+                            started.elapsed().as_secs_f64()
+                        ),
+                        Err(e) => {
+                            crate::note!("[{n}/{total}] {}: FAILED: {e:#}", task.id);
+                            if let Ok(mut f) = failures.lock() {
+                                f.push(format!("{}: {e:#}", task.id));
+                            }
+                        }
+                    }
+                }
+            });
+        }
+    });
+    if let Some(signal) = signals::received() {
+        let what = format!("universal {what}s; rerun to resume");
+        return Err(signals::Interrupted { signal, what }.into());
+    }
+    let failures = failures.into_inner().unwrap_or_default();
+    if !failures.is_empty() {
+        bail!("{} {what} task(s) failed: {}", failures.len(), failures.join("; "));
+    }
+    Ok(())
+}
+
+fn run_task(exe: &Path, task: &Task, children: &Children) -> Result<()> {
+    let mut cmd = Command::new(exe);
+    cmd.args(&task.args).env("RAYON_NUM_THREADS", task.threads.to_string());
+    match &task.log {
+        Some(log) => {
+            if let Some(parent) = log.parent() {
+                crate::files::create_dir(parent)?;
+            }
+            let file = fs::OpenOptions::new()
+                .create(true)
+                .append(true)
+                .open(log)
+                .with_context(|| format!("cannot open {}", log.display()))?;
+            let mut child = children.spawn(cmd.stdout(Stdio::null()).stderr(file))?;
+            let status = child.wait().context("cannot wait for mvpm")?;
+            children.forget(child.id());
+            if !status.success() {
+                let last = fs::read_to_string(log).ok().and_then(|t| t.lines().last().map(str::to_string));
+                bail!("see {}: {}", log.display(), last.unwrap_or_else(|| status.to_string()));
+            }
+            Ok(())
+        }
+        None => {
+            let child = children.spawn(cmd.stdout(Stdio::piped()).stderr(Stdio::piped()))?;
+            let pid = child.id();
+            let output = child.wait_with_output().context("cannot wait for mvpm")?;
+            children.forget(pid);
+            if !output.status.success() {
+                bail!("{}", failure_reason(&output.stderr, output.status));
+            }
+            match &task.json {
+                Some(json) => {
+                    if let Some(parent) = json.parent() {
+                        crate::files::create_dir(parent)?;
+                    }
+                    write_atomic(json, &output.stdout)
+                }
+                None => Ok(()),
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_partition_the_tasks_and_refuse_nonsense() {
+        assert_eq!(parse_shard(Some("2/4")).unwrap(), Some((1, 4)));
+        for bad in ["0/4", "5/4", "a/b", "3"] {
+            assert!(parse_shard(Some(bad)).is_err(), "{bad}");
+        }
+        let tasks = || {
+            (0..40)
+                .map(|i| Task { id: format!("t{i}"), args: Vec::new(), json: None, log: None, threads: 1 })
+                .collect::<Vec<_>>()
+        };
+        let mut seen: Vec<String> =
+            (0..3).flat_map(|k| select(tasks(), Some((k, 3)))).map(|t| t.id).collect();
+        seen.sort();
+        let mut all: Vec<String> = tasks().into_iter().map(|t| t.id).collect();
+        all.sort();
+        assert_eq!(seen, all, "every task in exactly one shard");
+    }
+
+    #[test]
+    fn held_out_maps_are_generated_apart_from_training_and_valid() {
+        let maps = held_out_maps(Preset::Standard);
+        assert_eq!(maps.len(), 30);
+        assert!(maps.iter().all(|m| m.spec.seed % 2 == 0), "training maps take odd seeds");
+        assert!(maps.iter().any(|m| m.spec.width != m.spec.height), "non-square among them");
+        let sides: Vec<usize> = maps.iter().flat_map(|m| [m.spec.width, m.spec.height]).collect();
+        assert!(sides.iter().all(|s| (24..=128).contains(s)));
+        for family in MapFamily::VARIANTS {
+            assert!(maps.iter().any(|m| m.spec.family == *family), "{family:?}");
+        }
+        // Never drawn in training: no held-out map is a map of the pool.
+        let pool = crate::train::pool::load(pool(Preset::Standard)).unwrap();
+        for map in &maps {
+            let text = map.spec.generate().unwrap_or_else(|e| panic!("{}: {e}", map.name())).to_text();
+            assert!(pool.iter().all(|p| p.text != text.as_bytes()), "{} is in the training pool", map.name());
+        }
+        assert!(pool.iter().all(|p| crate::env_source::paper_map_of(crc32fast::hash(&p.text)).is_none()));
+    }
+}
