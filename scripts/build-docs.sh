@@ -170,7 +170,9 @@ if [ -f "$src/universal/summary.csv" ]; then
     universal=$scratch/docs/results/universal
     mkdir -p "$universal"
     cp "$src/universal/universal.toml" "$src/universal/summary.csv" "$universal/"
-    [ -f "$src/universal/training.csv" ] && cp "$src/universal/training.csv" "$universal/"
+    for extra in training.csv curves.csv; do
+      [ -f "$src/universal/$extra" ] && cp "$src/universal/$extra" "$universal/"
+    done
     general=$scratch/docs/GENERALISATION.md
   else
     universal=$src/universal

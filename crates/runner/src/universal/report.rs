@@ -16,6 +16,7 @@ use crate::layout::{DONE_FILE, Estimate, EvalRecord, METRICS_FILE, MetricsRow};
 
 const SUMMARY: &str = "summary.csv";
 const TRAINING: &str = "training.csv";
+const CURVES: &str = "curves.csv";
 const DOC: &str = "GENERALISATION.md";
 const COLUMNS: &str = "profile,set,map,n_agents,algorithm,runs,episodes,total_reward_mean,total_reward_ci95,coverage_rate_mean,catch_rate_mean,decision_us";
 
@@ -54,11 +55,16 @@ pub fn write_report(dir: &Path, spec: &Spec, specialists: &Path, doc: Option<&Pa
         None if dir.join(SUMMARY).exists() => read_csv(&dir.join(SUMMARY))?,
         None => bail!("{}: evaluations are missing and there is no {SUMMARY}; run it first", dir.display()),
     };
-    if let Some(text) = training_table(dir, spec)? {
-        write_atomic(&dir.join(TRAINING), text.as_bytes())?;
+    if let Some((table, curves)) = training_table(dir, spec)? {
+        write_atomic(&dir.join(TRAINING), table.as_bytes())?;
+        write_atomic(&dir.join(CURVES), curves.as_bytes())?;
     }
     let training = fs::read_to_string(dir.join(TRAINING)).ok();
-    let figures = figures(dir, &rows, spec, specialists)?;
+    let curves = fs::read_to_string(dir.join(CURVES)).ok();
+    let mut figures = figures(dir, &rows, spec, specialists)?;
+    if let Some(curves) = &curves {
+        figures.curves = curve_figures(dir, spec, curves)?;
+    }
     let own = markdown(&rows, spec, specialists, training.as_deref(), &figures, &PathBuf::new())?;
     write_atomic(&dir.join(DOC), own.as_bytes())?;
     if let Some(doc) = doc {
@@ -169,9 +175,12 @@ fn read_csv(path: &Path) -> Result<Vec<Row>> {
         .collect()
 }
 
-/// Each training's wall time and last greedy evaluation, once all are done.
-fn training_table(dir: &Path, spec: &Spec) -> Result<Option<String>> {
-    let mut out = String::from("profile,algorithm,seed,env_steps,wall_min,last_eval_return\n");
+/// Each training's wall time and last greedy evaluation, and every greedy
+/// evaluation during training (the curves), once all are done.
+fn training_table(dir: &Path, spec: &Spec) -> Result<Option<(String, String)>> {
+    let mut out =
+        String::from("profile,algorithm,seed,env_steps,wall_min,last_eval_return,previous_evals_mean\n");
+    let mut curves = String::from("profile,algorithm,seed,env_steps,eval_return\n");
     for profile in spec.profiles()? {
         for algo in LEARNERS {
             for seed in 0..spec.seeds {
@@ -181,10 +190,22 @@ fn training_table(dir: &Path, spec: &Spec) -> Result<Option<String>> {
                 }
                 let rows = MetricsRow::read(&run.join(METRICS_FILE))?;
                 let last = rows.last().with_context(|| format!("{}: no metrics", run.display()))?;
-                let eval = rows.iter().rev().find_map(|r| r.eval_return).unwrap_or(f64::NAN);
+                let evals: Vec<(u64, f64)> =
+                    rows.iter().filter_map(|r| Some((r.env_steps, r.eval_return?))).collect();
+                for (steps, value) in &evals {
+                    let _ = writeln!(curves, "{},{},{seed},{steps},{value:.1}", profile.name(), algo.name());
+                }
+                let final_eval = evals.last().map_or(f64::NAN, |e| e.1);
+                // Whether the curve still climbs: the three evaluations before the last.
+                let before: Vec<f64> = evals.iter().rev().skip(1).take(3).map(|e| e.1).collect();
+                let before = if before.is_empty() {
+                    f64::NAN
+                } else {
+                    before.iter().sum::<f64>() / before.len() as f64
+                };
                 let _ = writeln!(
                     out,
-                    "{},{},{seed},{},{:.1},{eval:.1}",
+                    "{},{},{seed},{},{:.1},{final_eval:.1},{before:.1}",
                     profile.name(),
                     algo.name(),
                     last.env_steps,
@@ -193,7 +214,36 @@ fn training_table(dir: &Path, spec: &Spec) -> Result<Option<String>> {
             }
         }
     }
-    Ok(Some(out))
+    Ok(Some((out, curves)))
+}
+
+/// Per profile, every training's greedy evaluations against its steps.
+fn curve_figures(dir: &Path, spec: &Spec, curves: &str) -> Result<Vec<(String, PathBuf)>> {
+    let mut series: BTreeMap<(String, String), Vec<(f64, f64)>> = BTreeMap::new();
+    for line in curves.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        if let [profile, algo, seed, steps, value] = f[..]
+            && let (Ok(x), Ok(y)) = (steps.parse::<f64>(), value.parse::<f64>())
+        {
+            series.entry((profile.to_string(), format!("{algo} s{seed}"))).or_default().push((x, y));
+        }
+    }
+    let mut figures = Vec::new();
+    for profile in &spec.profiles {
+        let mine: Vec<(String, Vec<(f64, f64)>)> = series
+            .iter()
+            .filter(|((p, _), _)| p == profile)
+            .map(|((_, name), pts)| (name.clone(), pts.clone()))
+            .collect();
+        if mine.is_empty() {
+            continue;
+        }
+        let name = PathBuf::from(format!("training_{profile}.png"));
+        let title = format!("universal trainings, {profile}: greedy evaluations on the training-eval map");
+        crate::plots::curves(&dir.join(&name), &mine, &title, "environment steps", "evaluation return")?;
+        figures.push((profile.clone(), name));
+    }
+    Ok(figures)
 }
 
 /// The specialist's (KAN-Mix trained on the cell) and random's total reward
@@ -258,6 +308,8 @@ struct Figures {
     normalised: Vec<(String, PathBuf)>,
     /// Held-out wins against each planner.
     held_out: Option<PathBuf>,
+    /// Per profile: the trainings' greedy evaluations.
+    curves: Vec<(String, PathBuf)>,
 }
 
 fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Path) -> Result<Figures> {
@@ -321,7 +373,7 @@ fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Path) -> Result<
         crate::plots::bars(&dir.join(&name), &models, &panels, "held-out maps: wins with CIs apart")?;
         Some(name)
     };
-    Ok(Figures { normalised, held_out })
+    Ok(Figures { normalised, held_out, curves: Vec::new() })
 }
 
 fn markdown(
