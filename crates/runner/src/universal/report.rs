@@ -582,9 +582,13 @@ fn markdown(
         let _ = writeln!(out, "{}\n", line.join(", "));
     }
     if let Some(training) = training {
+        let _ = writeln!(out, "## Trainings\n");
+        for (profile, path) in &figures.curves {
+            let _ = writeln!(out, "![training curves, {profile}]({})\n", base.join(path).display());
+        }
         let _ = writeln!(
             out,
-            "## Trainings\n\n| profile | algorithm | seed | steps | wall (min) | last greedy evaluation |\n| --- | --- | --- | --- | --- | --- |"
+            "| profile | algorithm | seed | steps | wall (min) | last greedy evaluation | mean of the three before |\n| --- | --- | --- | --- | --- | --- | --- |"
         );
         for line in training.lines().skip(1) {
             let _ = writeln!(out, "| {} |", line.split(',').collect::<Vec<_>>().join(" | "));
