@@ -515,25 +515,33 @@ fn universal_pool() -> Vec<Arc<World>> {
     vec![universal_world(TINY, 50), universal_world(&open(7, 23), 50), universal_world(&open(16, 12), 50)]
 }
 
-#[test]
-fn training_on_a_pool_of_maps_draws_them_by_episode_and_resumes_to_the_same_bits() {
-    let config = tiny_config(LearnerAlgorithm::Qmix, 800);
-    let train = |pool: Vec<Arc<World>>, stop_at: Option<u64>| {
-        let first = Arc::clone(&pool[0]);
-        let mut trainer = Trainer::on_maps(config.clone(), pool, first, 2, 9).unwrap();
-        let mut rows = Vec::new();
-        while !trainer.is_done() && stop_at.is_none_or(|s| trainer.env_steps() < s) {
-            rows.extend(trainer.train_batch().unwrap());
-        }
-        (rows, trainer)
-    };
-    let (rows, whole) = train(universal_pool(), None);
-    assert_eq!(rows, train(universal_pool(), None).0, "same seed, same maps, same rows");
-    let (alone, _) = train(vec![universal_pool().remove(0)], None);
-    assert_ne!(rows, alone, "the pool's episodes play other maps than the first alone");
+/// Trains `config` on `pool` (evaluations on its first map, 2 agents,
+/// seed 9) until done or past `stop_at` steps; the rows and the trainer.
+fn train_on(
+    config: &LearnerConfig,
+    pool: Vec<Arc<World>>,
+    stop_at: Option<u64>,
+) -> (Vec<learner::EpisodeRow>, Trainer) {
+    let first = Arc::clone(&pool[0]);
+    let mut trainer = Trainer::on_maps(config.clone(), pool, first, 2, 9).unwrap();
+    let mut rows = Vec::new();
+    while !trainer.is_done() && stop_at.is_none_or(|s| trainer.env_steps() < s) {
+        rows.extend(trainer.train_batch().unwrap());
+    }
+    (rows, trainer)
+}
 
-    // Halfway, checkpointed, restored into a fresh trainer on the same pool.
-    let (mut resumed, first) = train(universal_pool(), Some(400));
+/// The uninterrupted run's `rows` and networks (`whole`) are what a run on
+/// the universal pool checkpointed at `halfway` steps and restored into a
+/// fresh trainer gives, to the bit.
+fn assert_pool_resume_reproduces(
+    config: &LearnerConfig,
+    rows: &[learner::EpisodeRow],
+    whole: &Trainer,
+    halfway: u64,
+    what: &str,
+) {
+    let (mut resumed, first) = train_on(config, universal_pool(), Some(halfway));
     let (state, tensors) = (first.state(), first.checkpoint_tensors().unwrap());
     let mut replay = Vec::new();
     first.write_replay(&mut replay).unwrap();
@@ -543,13 +551,24 @@ fn training_on_a_pool_of_maps_draws_them_by_episode_and_resumes_to_the_same_bits
     while !second.is_done() {
         resumed.extend(second.train_batch().unwrap());
     }
-    assert_eq!(rows, resumed);
+    assert_eq!(rows, resumed, "{what}");
     let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
     for (name, t) in a.as_map() {
         let diff =
             (t - &b.as_map()[name]).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
-        assert_eq!(diff, 0.0, "tensor {name}");
+        assert_eq!(diff, 0.0, "{what}: tensor {name}");
     }
+}
+
+#[test]
+fn training_on_a_pool_of_maps_draws_them_by_episode_and_resumes_to_the_same_bits() {
+    let config = tiny_config(LearnerAlgorithm::Qmix, 800);
+    let (rows, whole) = train_on(&config, universal_pool(), None);
+    assert_eq!(rows, train_on(&config, universal_pool(), None).0, "same seed, same maps, same rows");
+    let (alone, _) = train_on(&config, vec![universal_pool().remove(0)], None);
+    assert_ne!(rows, alone, "the pool's episodes play other maps than the first alone");
+    // Halfway, checkpointed, restored into a fresh trainer on the same pool.
+    assert_pool_resume_reproduces(&config, &rows, &whole, 400, "a pool of maps");
 
     // Maps of other sizes under the paper's layout cannot share a batch.
     let paper =
@@ -566,47 +585,14 @@ fn a_set_of_team_sizes_trains_one_team_that_resumes_to_the_same_bits() {
         config.train.team_sizes = vec![1, 3];
         config.mixer.form = qmix_mixer::MixerForm::Agents;
         // Evaluations play 2 agents, a size training never draws.
-        let train = |stop_at: Option<u64>| {
-            let pool = universal_pool();
-            let first = Arc::clone(&pool[0]);
-            let mut trainer = Trainer::on_maps(config.clone(), pool, first, 2, 9).unwrap();
-            let mut rows = Vec::new();
-            while !trainer.is_done() && stop_at.is_none_or(|s| trainer.env_steps() < s) {
-                rows.extend(trainer.train_batch().unwrap());
-            }
-            (rows, trainer)
-        };
-        let (rows, whole) = train(None);
+        let (rows, whole) = train_on(&config, universal_pool(), None);
         let name = algo.name();
         let shapes: Vec<_> =
             whole.replays().iter().map(|share| (share.shape().n_agents, share.len())).collect();
         assert_eq!(shapes.iter().map(|s| s.0).collect::<Vec<_>>(), [1, 3], "{name}: a share per size");
         assert!(shapes.iter().all(|s| s.1 > 0), "{name}: both sizes drawn: {shapes:?}");
         assert!(rows.iter().any(|r| r.loss.is_some()), "{name}: it updated");
-
-        let (mut resumed, first) = train(Some(600));
-        let (state, tensors) = (first.state(), first.checkpoint_tensors().unwrap());
-        let mut replay = Vec::new();
-        first.write_replay(&mut replay).unwrap();
-        let pool = universal_pool();
-        let mut second = Trainer::on_maps(config.clone(), pool.clone(), Arc::clone(&pool[0]), 2, 9).unwrap();
-        second.restore(&state, &tensors, &mut replay.as_slice()).unwrap();
-        while !second.is_done() {
-            resumed.extend(second.train_batch().unwrap());
-        }
-        assert_eq!(rows, resumed, "{name}");
-        let (a, b) = (whole.checkpoint_tensors().unwrap(), second.checkpoint_tensors().unwrap());
-        for (tensor, t) in a.as_map() {
-            let diff = (t - &b.as_map()[tensor])
-                .unwrap()
-                .abs()
-                .unwrap()
-                .max_all()
-                .unwrap()
-                .to_scalar::<f32>()
-                .unwrap();
-            assert_eq!(diff, 0.0, "{name}: tensor {tensor}");
-        }
+        assert_pool_resume_reproduces(&config, &rows, &whole, 600, name);
     }
 
     // QMIX's slots are built for one team; the paper's layout changes length with N.

@@ -256,26 +256,8 @@ impl QmixMixer {
             linear(state_len, hypernet_embed, varmap, &name("hyper_w1.0"), device, rng)?,
             linear(hypernet_embed, embed * n_agents, varmap, &name("hyper_w1.2"), device, rng)?,
         );
-        let hyper_b1 = linear(state_len, embed, varmap, &name("hyper_b1"), device, rng)?;
-        let hyper_w_final = (
-            linear(state_len, hypernet_embed, varmap, &name("hyper_w_final.0"), device, rng)?,
-            linear(hypernet_embed, embed, varmap, &name("hyper_w_final.2"), device, rng)?,
-        );
-        let value = (
-            linear(state_len, embed, varmap, &name("value.0"), device, rng)?,
-            linear(embed, 1, varmap, &name("value.2"), device, rng)?,
-        );
-        let n_params = qmix_params(Some(n_agents), state_len, 0, embed, hypernet_embed);
-        Ok(QmixMixer {
-            n_agents: Some(n_agents),
-            embed,
-            hyper_w1,
-            agents: None,
-            hyper_b1,
-            hyper_w_final,
-            value,
-            n_params,
-        })
+        let first = FirstLayer { n_agents: Some(n_agents), hyper_w1, agents: None, agent_input: 0 };
+        Self::with_first_layer(first, state_len, embed, hypernet_embed, varmap, &name, device, rng)
     }
 
     /// The agents form ([`MixerForm::Agents`]): as [`init`](Self::init),
@@ -317,6 +299,23 @@ impl QmixMixer {
             rng,
         )?;
         let hyper_w1 = (state_part, linear(hypernet_embed, embed, varmap, &name("hyper_w1.2"), device, rng)?);
+        let first = FirstLayer { n_agents: None, hyper_w1, agents: Some(agents), agent_input };
+        Self::with_first_layer(first, state_len, embed, hypernet_embed, varmap, &name, device, rng)
+    }
+
+    /// The layers both forms share, drawn after the first layer's weights
+    /// (in pymarl's order, so the slots form draws what it always drew).
+    #[allow(clippy::too_many_arguments)]
+    fn with_first_layer(
+        first: FirstLayer,
+        state_len: usize,
+        embed: usize,
+        hypernet_embed: usize,
+        varmap: &VarMap,
+        name: &dyn Fn(&str) -> String,
+        device: &Device,
+        rng: &mut impl Rng,
+    ) -> candle_core::Result<Self> {
         let hyper_b1 = linear(state_len, embed, varmap, &name("hyper_b1"), device, rng)?;
         let hyper_w_final = (
             linear(state_len, hypernet_embed, varmap, &name("hyper_w_final.0"), device, rng)?,
@@ -326,18 +325,18 @@ impl QmixMixer {
             linear(state_len, embed, varmap, &name("value.0"), device, rng)?,
             linear(embed, 1, varmap, &name("value.2"), device, rng)?,
         );
-        let n_params = qmix_params(None, state_len, agent_input, embed, hypernet_embed);
-        Ok(QmixMixer {
-            n_agents: None,
-            embed,
-            hyper_w1,
-            agents: Some(agents),
-            hyper_b1,
-            hyper_w_final,
-            value,
-            n_params,
-        })
+        let FirstLayer { n_agents, hyper_w1, agents, agent_input } = first;
+        let n_params = qmix_params(n_agents, state_len, agent_input, embed, hypernet_embed);
+        Ok(QmixMixer { n_agents, embed, hyper_w1, agents, hyper_b1, hyper_w_final, value, n_params })
     }
+}
+
+/// The first layer of either form, before the shared layers are drawn.
+struct FirstLayer {
+    n_agents: Option<usize>,
+    hyper_w1: (Linear, Linear),
+    agents: Option<Linear>,
+    agent_input: usize,
 }
 
 /// Trained parameters of a QMIX mixer with these shapes: the slots form

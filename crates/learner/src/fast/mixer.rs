@@ -248,6 +248,17 @@ fn add_bias(out: &mut [f32], width: usize, stride: usize, rows: usize, bias: &[f
     }
 }
 
+/// A stored `Wᵀ` (`n_in × n_out`, row-major) transposed back into `out`
+/// (`n_out × n_in`): the weight a layer's input gradient is taken through.
+fn transpose_back(stored: &[f32], n_in: usize, n_out: usize, out: &mut Vec<f32>) {
+    out.resize(n_out * n_in, 0.0);
+    for p in 0..n_in {
+        for o in 0..n_out {
+            out[o * n_in + p] = stored[p * n_out + o];
+        }
+    }
+}
+
 /// Σ over rows of a `rows × width` block (rows `stride` apart), added to `out`.
 fn add_column_sums(block: &[f32], rows: usize, width: usize, stride: usize, out: &mut [f32]) {
     for r in 0..rows {
@@ -487,12 +498,7 @@ impl Qmix {
             );
             add_column_sums(delta, batch, n_out, n_out, &mut grads[bias - base..bias - base + n_out]);
             // d input = delta · W, W = the stored Wᵀ transposed back ([n_out × n_in]).
-            transposed.resize(n_out * n_in, 0.0);
-            for p in 0..n_in {
-                for o in 0..n_out {
-                    transposed[o * n_in + p] = params[w + p * n_out + o];
-                }
-            }
+            transpose_back(&params[w..w + n_in * n_out], n_in, n_out, transposed);
             gemm(
                 Mat::rows(delta, batch, n_out, n_out),
                 Mat::rows(transposed, n_out, n_in, n_in),
@@ -550,12 +556,7 @@ impl Qmix {
             e,
         );
         add_column_sums(d_pre_w1, rows, e, e, &mut grads[self.w1_b - base..self.w1_b - base + e]);
-        transposed.resize(e * he, 0.0);
-        for p in 0..he {
-            for o in 0..e {
-                transposed[o * he + p] = params[self.w1_w + p * e + o];
-            }
-        }
+        transpose_back(&params[self.w1_w..self.w1_w + he * e], he, e, transposed);
         d_agent_hidden.resize(rows * he, 0.0);
         gemm(Mat::rows(d_pre_w1, rows, e, e), Mat::rows(transposed, e, he, he), 0.0, d_agent_hidden, he);
         for (d, &h) in d_agent_hidden.iter_mut().zip(hidden) {
