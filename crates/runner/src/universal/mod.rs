@@ -233,7 +233,7 @@ impl Cell {
     }
 
     fn eval_dir(&self, dir: &Path) -> PathBuf {
-        dir.join(self.profile.name()).join("eval").join(self.id())
+        dir.join(self.profile.name()).join(crate::layout::EVAL_DIR).join(self.id())
     }
 }
 
@@ -262,7 +262,7 @@ pub fn cells(dir: &Path, spec: &Spec) -> Result<Vec<Cell>> {
 
 /// The run directory of a learner's training.
 pub fn train_dir(dir: &Path, profile: Profile, algo: LearnerAlgorithm, seed: u64) -> PathBuf {
-    dir.join(profile.name()).join("train").join(format!("{}-s{seed}", algo.name()))
+    dir.join(profile.name()).join(crate::layout::TRAIN_DIR).join(format!("{}-s{seed}", algo.name()))
 }
 
 /// Where an evaluation's JSON goes: `<algo>.json` for a planner,
@@ -434,8 +434,11 @@ fn training_tasks(dir: &Path, spec: &Spec, threads: usize) -> Result<Vec<Task>> 
                     args.extend(["--set".into(), set]);
                 }
                 let id = format!("{}/{}-s{seed}", profile.name(), algo.name());
-                let log =
-                    Some(dir.join(profile.name()).join("train").join(format!("{}-s{seed}.log", algo.name())));
+                let log = Some(
+                    dir.join(profile.name())
+                        .join(crate::layout::TRAIN_DIR)
+                        .join(format!("{}-s{seed}.log", algo.name())),
+                );
                 tasks.push(Task { id, args, json: None, log, threads });
             }
         }

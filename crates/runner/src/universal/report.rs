@@ -12,9 +12,9 @@ use anyhow::{Context, Result, bail};
 
 use super::{Cell, LEARNERS, PLANNERS, Spec, cells, eval_path};
 use crate::files::write_atomic;
-use crate::layout::{DONE_FILE, Estimate, EvalRecord, METRICS_FILE, MetricsRow};
+use crate::layout::{DONE_FILE, Estimate, EvalRecord, METRICS_FILE, MetricsRow, SUMMARY_CSV};
 
-const SUMMARY: &str = "summary.csv";
+const SUMMARY: &str = SUMMARY_CSV;
 const TRAINING: &str = "training.csv";
 const CURVES: &str = "curves.csv";
 const DOC: &str = "GENERALISATION.md";
@@ -249,7 +249,7 @@ fn curve_figures(dir: &Path, spec: &Spec, curves: &str) -> Result<Vec<(String, P
 /// The specialist's (KAN-Mix trained on the cell) and random's total reward
 /// in the committed grid, where the cell was run.
 fn specialist(specialists: &Path, profile: &str, map: &str, n_agents: usize) -> Option<(f64, f64, f64)> {
-    let path = specialists.join(profile).join(format!("{map}-a{n_agents}")).join("summary.csv");
+    let path = specialists.join(profile).join(format!("{map}-a{n_agents}")).join(SUMMARY_CSV);
     let text = fs::read_to_string(path).ok()?;
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next()?.split(',').collect();
