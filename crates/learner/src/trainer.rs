@@ -145,8 +145,6 @@ pub struct Trainer {
     replays: Vec<ReplayBuffer>,
     sample: Sample,
     replay_rng: ChaCha8Rng,
-    /// The replay share the last update sampled.
-    share: usize,
     counters: Counters,
     /// The last update's absolute TD errors, one per sampled transition.
     td_errors: Vec<f32>,
@@ -245,7 +243,6 @@ impl Trainer {
             replays,
             sample: Sample::default(),
             replay_rng: indexed_rng(seed, Stream::Replay, 0),
-            share: 0,
             counters,
             td_errors: Vec::new(),
             best: None,
@@ -437,11 +434,12 @@ impl Trainer {
     pub fn update(&mut self) -> Result<UpdateStats, LearnerError> {
         let t = &self.config.train;
         let mut profile = self.profile.as_deref_mut();
+        // The share sampled, whose priorities the TD errors update.
+        let share = draw_share(&self.replays, &mut self.replay_rng);
         {
             let mut laps = Laps::new(profile.as_deref_mut());
             let beta = t.priority_beta_at(self.counters.env_steps);
-            self.share = draw_share(&self.replays, &mut self.replay_rng);
-            self.replays[self.share].sample(
+            self.replays[share].sample(
                 t.batch_size,
                 t.returns(),
                 beta,
@@ -462,7 +460,7 @@ impl Trainer {
                 other => other,
             })?;
         let mut laps = Laps::new(profile);
-        self.replays[self.share].update_priorities(&self.sample.indices, &self.td_errors);
+        self.replays[share].update_priorities(&self.sample.indices, &self.td_errors);
         laps.lap(Phase::ReplaySample);
         self.counters.updates += 1;
         if t.target_tau < 1.0 {

@@ -337,9 +337,7 @@ fn prepare(dir: &Path, spec: &Spec) -> Result<Spec> {
             );
         }
     }
-    if fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
-        write_atomic(&path, text.as_bytes())?;
-    }
+    write_if_changed(&path, &text)?;
     let maps = dir.join("maps");
     crate::files::create_dir(&maps)?;
     let preset = spec.preset()?;
@@ -368,12 +366,18 @@ fn prepare(dir: &Path, spec: &Spec) -> Result<Spec> {
     Ok(spec.clone())
 }
 
-fn write_map(path: &Path, spec: &MapSpec) -> Result<()> {
-    let text = spec.generate().with_context(|| format!("generating {}", path.display()))?.to_text();
-    if fs::read_to_string(path).ok().as_deref() != Some(text.as_str()) {
+/// Writes `text` unless the file holds it already: a rerun (or a second
+/// shard) leaves the benchmark's files and their times alone.
+fn write_if_changed(path: &Path, text: &str) -> Result<()> {
+    if fs::read_to_string(path).ok().as_deref() != Some(text) {
         write_atomic(path, text.as_bytes())?;
     }
     Ok(())
+}
+
+fn write_map(path: &Path, spec: &MapSpec) -> Result<()> {
+    let text = spec.generate().with_context(|| format!("generating {}", path.display()))?.to_text();
+    write_if_changed(path, &text)
 }
 
 /// The `[env]` every evaluation on `map` (and the planners beside it)
@@ -388,10 +392,7 @@ fn write_env(path: &Path, profile: Profile, map: &Path, horizon: Option<u32>) ->
         toml::Table::from_iter([("layout".to_string(), toml::Value::String("universal".into()))]);
     env.insert("observation".into(), toml::Value::Table(observation));
     let text = toml::to_string(&toml::Table::from_iter([("env".to_string(), toml::Value::Table(env))]))?;
-    if fs::read_to_string(path).ok().as_deref() != Some(text.as_str()) {
-        write_atomic(path, text.as_bytes())?;
-    }
-    Ok(())
+    write_if_changed(path, &text)
 }
 
 fn training_tasks(dir: &Path, spec: &Spec, threads: usize) -> Result<Vec<Task>> {

@@ -12,7 +12,12 @@ use anyhow::{Context, Result, bail};
 
 use super::{Cell, LEARNERS, PLANNERS, Spec, cells, eval_path};
 use crate::files::write_atomic;
-use crate::layout::{DONE_FILE, Estimate, EvalRecord, METRICS_FILE, MetricsRow, SUMMARY_CSV};
+use crate::layout::{
+    DONE_FILE, Estimate, EvalRecord, METRICS_FILE, MetricsRow, SUMMARY_CSV, SUMMARY_JSON, SummaryRow,
+};
+use crate::run_kind::RunKind;
+use learner::LearnerAlgorithm;
+use mvpm_policy::ClassicAlgorithm;
 
 const SUMMARY: &str = SUMMARY_CSV;
 const TRAINING: &str = "training.csv";
@@ -61,17 +66,18 @@ pub fn write_report(dir: &Path, spec: &Spec, specialists: &Path, doc: Option<&Pa
     }
     let training = fs::read_to_string(dir.join(TRAINING)).ok();
     let curves = fs::read_to_string(dir.join(CURVES)).ok();
-    let mut figures = figures(dir, &rows, spec, specialists)?;
+    let specialists = Specialists::load(specialists, &rows);
+    let mut figures = figures(dir, &rows, spec, &specialists)?;
     if let Some(curves) = &curves {
         figures.curves = curve_figures(dir, spec, curves)?;
     }
-    let own = markdown(&rows, spec, specialists, training.as_deref(), &figures, &PathBuf::new())?;
+    let own = markdown(&rows, spec, &specialists, training.as_deref(), &figures, &PathBuf::new())?;
     write_atomic(&dir.join(DOC), own.as_bytes())?;
     if let Some(doc) = doc {
         // The figures stay in `dir`; the document links them from where it lies.
         let doc_dir = doc.parent().unwrap_or(Path::new("."));
         let base = dir.strip_prefix(doc_dir).map_or_else(|_| dir.to_path_buf(), Path::to_path_buf);
-        let text = markdown(&rows, spec, specialists, training.as_deref(), &figures, &base)?;
+        let text = markdown(&rows, spec, &specialists, training.as_deref(), &figures, &base)?;
         write_atomic(doc, text.as_bytes())?;
     }
     crate::note!("universal: report in {}", dir.join(DOC).display());
@@ -246,23 +252,44 @@ fn curve_figures(dir: &Path, spec: &Spec, curves: &str) -> Result<Vec<(String, P
     Ok(figures)
 }
 
-/// The specialist's (KAN-Mix trained on the cell) and random's total reward
-/// in the committed grid, where the cell was run.
-fn specialist(specialists: &Path, profile: &str, map: &str, n_agents: usize) -> Option<(f64, f64, f64)> {
-    let path = specialists.join(profile).join(format!("{map}-a{n_agents}")).join(SUMMARY_CSV);
-    let text = fs::read_to_string(path).ok()?;
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next()?.split(',').collect();
-    let at = |name: &str| header.iter().position(|h| *h == name);
-    let (reward, decision) = (at("total_reward_mean")?, at("decision_us")?);
-    let mut found = BTreeMap::new();
-    for line in lines {
-        let f: Vec<&str> = line.split(',').collect();
-        let value = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok());
-        found.insert(f[0].to_string(), (value(reward)?, value(decision).unwrap_or(f64::NAN)));
+/// The committed grid's cells the paper cells are scored against: each
+/// one's specialist (KAN-Mix trained on that cell) and random rows, read
+/// once from its `summary.json`.
+struct Specialists {
+    /// Where the cells are (the document names it).
+    dir: PathBuf,
+    /// By (profile, map, team size): the specialist's and random's total
+    /// reward, and the specialist's team decision time (µs).
+    cells: BTreeMap<(String, String, usize), (f64, f64, f64)>,
+}
+
+impl Specialists {
+    /// The cells of `rows`' paper cells found under `dir` (a cell the grid
+    /// did not run has none).
+    fn load(dir: &Path, rows: &[Row]) -> Specialists {
+        let kan_mix = RunKind::learner_run(LearnerAlgorithm::KanMix);
+        let random = RunKind::Classic(ClassicAlgorithm::Random);
+        let mut cells = BTreeMap::new();
+        for key in rows.iter().filter(|r| r.set == "paper").map(Row::key) {
+            if cells.contains_key(&key) {
+                continue;
+            }
+            let path = dir.join(&key.0).join(format!("{}-a{}", key.1, key.2)).join(SUMMARY_JSON);
+            let Ok(text) = crate::files::read_text(&path, crate::files::MAX_EVAL_BYTES, "") else { continue };
+            let Ok(summary) = serde_json::from_str::<Vec<SummaryRow>>(&text) else { continue };
+            let row = |kind: RunKind| summary.iter().find(|r| r.algorithm == kind);
+            if let (Some(k), Some(r)) = (row(kan_mix), row(random))
+                && let (Some(kan), Some(random)) = (k.total_reward_mean, r.total_reward_mean)
+            {
+                cells.insert(key, (kan, random, k.decision_us));
+            }
+        }
+        Specialists { dir: dir.to_path_buf(), cells }
     }
-    let (kan, decision_us) = *found.get("kan-mix")?;
-    Some((kan, found.get("random")?.0, decision_us))
+
+    fn get(&self, profile: &str, map: &str, n_agents: usize) -> Option<(f64, f64, f64)> {
+        self.cells.get(&(profile.to_string(), map.to_string(), n_agents)).copied()
+    }
 }
 
 /// "W", "L" or "=" of `a` against `b`: higher or lower with the intervals apart.
@@ -312,7 +339,7 @@ struct Figures {
     curves: Vec<(String, PathBuf)>,
 }
 
-fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Path) -> Result<Figures> {
+fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Specialists) -> Result<Figures> {
     let index = Index::of(rows);
     let mut normalised = Vec::new();
     for profile in &spec.profiles {
@@ -325,7 +352,7 @@ fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Path) -> Result<
                 .iter()
                 .map(|key| {
                     let r = index.get(key, algo.name());
-                    match (r, specialist(specialists, profile, &key.1, key.2)) {
+                    match (r, specialists.get(profile, &key.1, key.2)) {
                         (Some(r), Some((kan, random, _))) => {
                             ((r.reward.mean - random) / (kan - random)).max(0.0)
                         }
@@ -379,7 +406,7 @@ fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Path) -> Result<
 fn markdown(
     rows: &[Row],
     spec: &Spec,
-    specialists: &Path,
+    specialists: &Specialists,
     training: Option<&str>,
     figures: &Figures,
     base: &Path,
@@ -402,7 +429,7 @@ fn markdown(
         spec.pool,
         spec.held_out.len(),
         spec.held_out_teams,
-        specialists.display()
+        specialists.dir.display()
     );
 
     // The targets.
@@ -413,9 +440,7 @@ fn markdown(
         for key in ordered(rows, "paper", profile) {
             paper_cells += 1;
             let kan = index.get(&key, "kan-mix");
-            if let (Some(k), Some((spec_r, random, _))) =
-                (kan, specialist(specialists, profile, &key.1, key.2))
-            {
+            if let (Some(k), Some((spec_r, random, _))) = (kan, specialists.get(profile, &key.1, key.2)) {
                 normalised.push((k.reward.mean - random) / (spec_r - random));
             }
             if let (Some(k), Some(g), Some(d)) = (kan, index.get(&key, "gbnn"), index.get(&key, "darp")) {
@@ -472,7 +497,7 @@ fn markdown(
     );
     let key = ("spec".to_string(), "map2".to_string(), 6usize);
     if let (Some(k), Some((_, _, decision))) =
-        (index.get(&key, "kan-mix"), specialist(specialists, "spec", "map2", 6))
+        (index.get(&key, "kan-mix"), specialists.get("spec", "map2", 6))
     {
         let _ = writeln!(
             out,
@@ -508,7 +533,7 @@ fn markdown(
         );
         let _ = writeln!(out, "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
         for key in keys {
-            let sp = specialist(specialists, profile, &key.1, key.2);
+            let sp = specialists.get(profile, &key.1, key.2);
             let norm: Vec<String> = LEARNERS
                 .iter()
                 .map(|a| match (index.get(&key, a.name()), sp) {
