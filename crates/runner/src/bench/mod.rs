@@ -130,7 +130,8 @@ pub struct BenchUpdateArgs {
     #[arg(long)]
     pub profile: bool,
     /// With `--profile`: training batches timed per learner (one episode of
-    /// every environment each), after one untimed batch.
+    /// every environment each), after one untimed batch; with several
+    /// `--threads`, the counts' batches run interleaved.
     #[arg(long, value_name = "B", allow_negative_numbers = true, default_value_t = 3)]
     pub batches: u64,
     /// With `--profile`: the thread counts to profile each learner at, in
@@ -138,7 +139,8 @@ pub struct BenchUpdateArgs {
     #[arg(long, value_name = "N,M,..", value_delimiter = ',')]
     pub threads: Vec<usize>,
     /// With `--profile` and two thread counts: exit non-zero when a learner's
-    /// env steps/s at the most threads is below this many times its rate at the fewest.
+    /// env steps/s at the most threads is below this many times its rate at
+    /// the fewest (the median over the batches timed side by side).
     #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
     pub require_thread_speedup: Option<f64>,
     /// With `--profile`: exit non-zero when KAN-Mix's update takes more than

@@ -47,6 +47,8 @@ struct ProfileRecord {
     env_steps_per_s: f64,
     ms_per_update: f64,
     phases: Vec<PhaseRecord>,
+    /// Each timed batch's wall seconds, in the order they ran.
+    batch_s: Vec<f64>,
 }
 
 pub(super) fn run(args: &BenchUpdateArgs) -> Result<()> {
@@ -68,14 +70,36 @@ pub(super) fn run(args: &BenchUpdateArgs) -> Result<()> {
             "measured FMA peak of one thread: {peak:.1} GFLOP/s (the roofline column's 100 % per thread)"
         );
     }
+    let pools = counts
+        .iter()
+        .map(|&threads| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .with_context(|| format!("cannot start {threads} threads"))
+        })
+        .collect::<Result<Vec<_>>>()?;
     let mut records = Vec::new();
-    for &threads in &counts {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .with_context(|| format!("cannot start {threads} threads"))?;
-        for &algo in &args.algos {
-            let record = pool.install(|| profile(args, algo, peak, threads))?;
+    for &algo in &args.algos {
+        // One trainer per thread count, their timed batches interleaved
+        // (ABBA: 1, 2, 2, 1, ...), so that a machine that slows down for a
+        // while slows every count alike; the trainers follow the same bits.
+        let mut runs = counts
+            .iter()
+            .zip(&pools)
+            .map(|(&threads, pool)| pool.install(|| Profiled::start(args, algo, threads)))
+            .collect::<Result<Vec<_>>>()?;
+        for batch in 0..args.batches {
+            let order: Vec<usize> = match batch % 2 {
+                0 => (0..runs.len()).collect(),
+                _ => (0..runs.len()).rev().collect(),
+            };
+            for i in order {
+                pools[i].install(|| runs[i].batch())?;
+            }
+        }
+        for (run, pool) in runs.into_iter().zip(&pools) {
+            let record = pool.install(|| run.finish(peak))?;
             if args.json {
                 println!("{}", serde_json::to_string(&record)?);
             } else {
@@ -99,8 +123,16 @@ fn check(args: &BenchUpdateArgs, records: &[ProfileRecord], counts: &[usize]) ->
         for algo in &args.algos {
             let name = algo.to_string();
             if let (Some(one), Some(many)) = (find(&name, fewest), find(&name, most)) {
-                let speedup = many.env_steps_per_s / one.env_steps_per_s;
-                println!("{name}: {most} threads give {speedup:.2}x the env steps/s of {fewest}");
+                let overall = many.env_steps_per_s / one.env_steps_per_s;
+                // Batch b of each count ran next to the other's, on the
+                // same steps: their ratio, taken at its median, is the one
+                // a passing load spike moves least.
+                let speedup = median_ratio(&one.batch_s, &many.batch_s);
+                println!(
+                    "{name}: {most} threads give {speedup:.2}x the env steps/s of {fewest} \
+                     (median of {} side-by-side batches; {overall:.2}x over all)",
+                    one.batch_s.len()
+                );
                 if speedup < required {
                     bail!(
                         "{name}: {most} threads give {speedup:.2}x the env steps/s of {fewest}, below {required}x"
@@ -125,57 +157,87 @@ fn check(args: &BenchUpdateArgs, records: &[ProfileRecord], counts: &[usize]) ->
     Ok(())
 }
 
-fn profile(
-    args: &BenchUpdateArgs,
+/// The median of `slow[b] / fast[b]` over the batches both timed.
+fn median_ratio(slow: &[f64], fast: &[f64]) -> f64 {
+    let mut ratios: Vec<f64> = slow.iter().zip(fast).map(|(s, f)| s / f.max(f64::MIN_POSITIVE)).collect();
+    ratios.sort_by(f64::total_cmp);
+    match ratios.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => ratios[n / 2],
+        n => 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]),
+    }
+}
+
+/// One learner at one thread count, mid-profile: built and warmed by
+/// `start`, timed a batch at a time by `batch` (inside its thread pool).
+struct Profiled {
     algo: LearnerAlgorithm,
-    peak: f64,
     threads: usize,
-) -> Result<ProfileRecord> {
-    let world = args.env.build_env()?.world().clone();
-    let horizon = world.config().horizon;
-    let mut sets = crate::experiment::standard_sets(algo, horizon);
-    // The budget never ends inside the profile (an end would add an evaluation).
-    sets.retain(|s| crate::train::set_key(s) != "train.env_steps");
-    sets.push("train.env_steps=1000000000".into());
-    let train_args = TrainArgs {
-        env: args.env.clone(),
-        algo,
-        set: sets,
-        seed: 0,
-        out: PathBuf::new(),
-        resume: false,
-        maps: None,
-        team_sizes: None,
-        drop_final_replay: false,
-    };
-    let resolved = resolve(&train_args)?;
-    let config = resolved.learner.clone();
-    let checkpoint_interval = config.train.checkpoint_interval;
-    let mut trainer = Trainer::new(config, Arc::clone(&world), args.env.agents, 0)
-        .with_context(|| format!("--agents {}", args.env.agents))?;
-    if !trainer.is_fast() {
-        bail!("{algo}: the fast path is not taken on this CPU, so there is nothing to profile");
+    trainer: Trainer,
+    checkpoint_interval: u64,
+    steps0: u64,
+    updates0: u64,
+    batch_s: Vec<f64>,
+}
+
+impl Profiled {
+    fn start(args: &BenchUpdateArgs, algo: LearnerAlgorithm, threads: usize) -> Result<Self> {
+        let world = args.env.build_env()?.world().clone();
+        let horizon = world.config().horizon;
+        let mut sets = crate::experiment::standard_sets(algo, horizon);
+        // The budget never ends inside the profile (an end would add an evaluation).
+        sets.retain(|s| crate::train::set_key(s) != "train.env_steps");
+        sets.push("train.env_steps=1000000000".into());
+        let train_args = TrainArgs {
+            env: args.env.clone(),
+            algo,
+            set: sets,
+            seed: 0,
+            out: PathBuf::new(),
+            resume: false,
+            maps: None,
+            team_sizes: None,
+            drop_final_replay: false,
+        };
+        let resolved = resolve(&train_args)?;
+        let config = resolved.learner.clone();
+        let checkpoint_interval = config.train.checkpoint_interval;
+        let mut trainer = Trainer::new(config, Arc::clone(&world), args.env.agents, 0)
+            .with_context(|| format!("--agents {}", args.env.agents))?;
+        if !trainer.is_fast() {
+            bail!("{algo}: the fast path is not taken on this CPU, so there is nothing to profile");
+        }
+        trainer.train_batch().with_context(|| format!("{algo}: the untimed batch"))?;
+        trainer.set_profiling(true);
+        let (steps0, updates0) = (trainer.env_steps(), trainer.updates());
+        Ok(Self { algo, threads, trainer, checkpoint_interval, steps0, updates0, batch_s: Vec::new() })
     }
-    trainer.train_batch().with_context(|| format!("{algo}: the untimed batch"))?;
-    trainer.set_profiling(true);
-    let (steps0, updates0) = (trainer.env_steps(), trainer.updates());
-    let start = Instant::now();
-    for _ in 0..args.batches {
-        trainer.train_batch().with_context(|| format!("{algo}: a profiled batch"))?;
+
+    fn batch(&mut self) -> Result<()> {
+        let start = Instant::now();
+        self.trainer.train_batch().with_context(|| format!("{}: a profiled batch", self.algo))?;
+        self.batch_s.push(start.elapsed().as_secs_f64());
+        Ok(())
     }
-    let wall = start.elapsed().as_secs_f64();
-    let (env_steps, updates) = (trainer.env_steps() - steps0, trainer.updates() - updates0);
-    let profile = trainer.profile().cloned().unwrap_or_default();
-    // One checkpoint (replay included, as a run writes it), charged at
-    // `standard`'s cadence: a share env_steps / checkpoint_interval of it.
-    let dir = tempfile_dir()?;
-    let started = Instant::now();
-    let saved = save_checkpoint(&trainer, &dir, MetricsPrefix::of(b""), 0.0);
-    let checkpoint_s = started.elapsed().as_secs_f64();
-    let _ = std::fs::remove_dir_all(&dir);
-    saved?;
-    let charged = checkpoint_s * env_steps as f64 / checkpoint_interval.max(1) as f64;
-    Ok(record(algo, &profile, peak, threads, wall, env_steps, updates, charged))
+
+    fn finish(self, peak: f64) -> Result<ProfileRecord> {
+        let Self { algo, threads, trainer, checkpoint_interval, steps0, updates0, batch_s } = self;
+        let wall: f64 = batch_s.iter().sum();
+        let (env_steps, updates) = (trainer.env_steps() - steps0, trainer.updates() - updates0);
+        let profile = trainer.profile().cloned().unwrap_or_default();
+        // One checkpoint (replay included, as a run writes it), charged at
+        // `standard`'s cadence: a share env_steps / checkpoint_interval of it.
+        let dir = tempfile_dir()?;
+        let started = Instant::now();
+        let saved = save_checkpoint(&trainer, &dir, MetricsPrefix::of(b""), 0.0);
+        let checkpoint_s = started.elapsed().as_secs_f64();
+        let _ = std::fs::remove_dir_all(&dir);
+        saved?;
+        let charged = checkpoint_s * env_steps as f64 / checkpoint_interval.max(1) as f64;
+        let mut record = record(algo, &profile, peak, threads, wall, env_steps, updates, charged);
+        record.batch_s = batch_s;
+        Ok(record)
+    }
 }
 
 fn tempfile_dir() -> Result<PathBuf> {
@@ -225,6 +287,7 @@ fn record(
         env_steps_per_s: env_steps as f64 / total,
         ms_per_update: update * 1e3 / per,
         phases,
+        batch_s: Vec::new(),
     }
 }
 
@@ -283,5 +346,20 @@ fn print_table(r: &ProfileRecord) {
             rate,
             roof
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::median_ratio;
+
+    #[test]
+    fn the_thread_guard_reads_the_median_batch_not_a_spiked_one() {
+        // The second pair's two-thread batch hit a load spike.
+        let one = [6.0, 6.0, 6.0];
+        let two = [4.0, 9.0, 3.75];
+        assert_eq!(median_ratio(&one, &two), 1.5);
+        assert_eq!(median_ratio(&[6.0, 6.0], &[4.0, 3.0]), 1.75);
+        assert!(median_ratio(&[], &[]).is_nan());
     }
 }
