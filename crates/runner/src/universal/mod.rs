@@ -19,6 +19,7 @@
 //! (trainings first; a shard's learner evaluations wait for trainings
 //! another shard runs, and a rerun picks them up).
 
+mod ablation;
 mod report;
 
 use std::fs;

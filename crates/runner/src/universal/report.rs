@@ -71,17 +71,37 @@ pub fn write_report(dir: &Path, spec: &Spec, specialists: &Path, doc: Option<&Pa
     if let Some(curves) = &curves {
         figures.curves = curve_figures(dir, spec, curves)?;
     }
-    let own = markdown(&rows, spec, &specialists, training.as_deref(), &figures, &PathBuf::new())?;
+    let ablation = ablation_section(dir, spec, &rows)?;
+    let own =
+        markdown(&rows, spec, &specialists, training.as_deref(), &figures, &PathBuf::new())? + &ablation;
     write_atomic(&dir.join(DOC), own.as_bytes())?;
     if let Some(doc) = doc {
         // The figures stay in `dir`; the document links them from where it lies.
         let doc_dir = doc.parent().unwrap_or(Path::new("."));
         let base = dir.strip_prefix(doc_dir).map_or_else(|_| dir.to_path_buf(), Path::to_path_buf);
-        let text = markdown(&rows, spec, &specialists, training.as_deref(), &figures, &base)?;
+        let text = markdown(&rows, spec, &specialists, training.as_deref(), &figures, &base)? + &ablation;
         write_atomic(doc, text.as_bytes())?;
     }
     crate::note!("universal: report in {}", dir.join(DOC).display());
     Ok(())
+}
+
+/// The ablation's section when `dir` holds its table, its planners and
+/// the benchmark's KAN-Mix looked up in `rows` (held-out cells, `spec`).
+fn ablation_section(dir: &Path, spec: &Spec, rows: &[Row]) -> Result<String> {
+    let Some(ablation) = super::ablation::read(&dir.join(super::ablation::ABLATION))? else {
+        return Ok(String::new());
+    };
+    let index = Index::of(rows);
+    let key = |map: &str, n: usize| ("spec".to_string(), map.to_string(), n);
+    let planners = |map: &str, n: usize| {
+        let k = key(map, n);
+        let get = |algo: &str| index.get(&k, algo).map(|r| r.reward);
+        Some(super::ablation::Planners { greedy: get("greedy")?, gbnn: get("gbnn")?, darp: get("darp")? })
+    };
+    let benchmark = |map: &str, n: usize| index.get(&key(map, n), "kan-mix").map(|r| (r.reward, r.runs));
+    let steps = spec.preset()?.plan(1000).budget.env_steps;
+    Ok(super::ablation::section(&ablation, steps, &planners, &benchmark))
 }
 
 /// Every cell's rows, or `None` while an evaluation is missing.
@@ -293,7 +313,7 @@ impl Specialists {
 }
 
 /// "W", "L" or "=" of `a` against `b`: higher or lower with the intervals apart.
-fn outcome(a: &Estimate, b: &Estimate) -> &'static str {
+pub(super) fn outcome(a: &Estimate, b: &Estimate) -> &'static str {
     match (a.apart(b), a.mean > b.mean) {
         (true, true) => "W",
         (true, false) => "L",

@@ -1,0 +1,243 @@
+//! The report's ablation section, from `ablation.csv` beside `summary.csv`
+//! (written by `scripts/universal-ablation.sh`): the universal KAN-Mix
+//! retrained with one thing changed at a time, each variant on the same
+//! probe cells and episodes as the benchmark, so the planners' rows of
+//! `summary.csv` stand beside it. Absent file, absent section.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::{Result, bail};
+
+use crate::layout::Estimate;
+
+pub(super) const ABLATION: &str = "ablation.csv";
+const COLUMNS: &str = "variant,change,env_steps,map,n_agents,episodes,mean,ci95";
+
+/// One variant on one probe cell.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct AblationRow {
+    pub variant: String,
+    pub change: String,
+    pub env_steps: u64,
+    pub map: String,
+    pub n_agents: usize,
+    pub reward: Estimate,
+}
+
+/// The rows of `path`, or `None` when there is no such file.
+pub(super) fn read(path: &Path) -> Result<Option<Vec<AblationRow>>> {
+    let Ok(text) = std::fs::read_to_string(path) else { return Ok(None) };
+    let mut lines = text.lines();
+    if lines.next() != Some(COLUMNS) {
+        bail!("{}: not the universal ablation (its header differs from `{COLUMNS}`)", path.display());
+    }
+    let rows = lines
+        .enumerate()
+        .map(|(i, line)| {
+            let f: Vec<&str> = line.split(',').collect();
+            let bad = || anyhow::anyhow!("{}: row {} is malformed", path.display(), i + 2);
+            if f.len() != 8 {
+                return Err(bad());
+            }
+            let num = |s: &str| s.parse::<f64>().map_err(|_| bad());
+            Ok(AblationRow {
+                variant: f[0].into(),
+                change: f[1].into(),
+                env_steps: f[2].parse().map_err(|_| bad())?,
+                map: f[3].into(),
+                n_agents: f[4].parse().map_err(|_| bad())?,
+                reward: Estimate {
+                    mean: num(f[6])?,
+                    ci95: if f[7].is_empty() { None } else { Some(num(f[7])?) },
+                },
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Some(rows))
+}
+
+/// What a variant (or the benchmark's own KAN-Mix) scored on the probe.
+#[derive(Default)]
+struct Tally {
+    cells: usize,
+    above_greedy: usize,
+    below_greedy: usize,
+    above_both: usize,
+    /// R / R_greedy per group ("all", a size, "N = n", a family).
+    ratios: BTreeMap<String, Vec<f64>>,
+}
+
+impl Tally {
+    fn add(&mut self, map: &str, n_agents: usize, reward: &Estimate, planners: &Planners) {
+        self.cells += 1;
+        let greedy = &planners.greedy;
+        match super::report::outcome(reward, greedy) {
+            "W" => self.above_greedy += 1,
+            "L" => self.below_greedy += 1,
+            _ => {}
+        }
+        let beats = |p: &Estimate| super::report::outcome(reward, p) == "W";
+        self.above_both += usize::from(beats(&planners.gbnn) && beats(&planners.darp));
+        let ratio = reward.mean / greedy.mean;
+        let mut parts = map.split('-');
+        let (family, size) = (parts.next().unwrap_or_default(), parts.next().unwrap_or_default());
+        for group in ["all".to_string(), size.to_string(), format!("N = {n_agents}"), family.to_string()] {
+            self.ratios.entry(group).or_default().push(ratio);
+        }
+    }
+
+    fn mean(&self, group: &str) -> String {
+        match self.ratios.get(group) {
+            Some(v) if !v.is_empty() => format!("{:.3}", v.iter().sum::<f64>() / v.len() as f64),
+            _ => "n/a".into(),
+        }
+    }
+}
+
+/// The planners of one probe cell, from `summary.csv`.
+pub(super) struct Planners {
+    pub greedy: Estimate,
+    pub gbnn: Estimate,
+    pub darp: Estimate,
+}
+
+/// The section: one line per variant, the benchmark's KAN-Mix (trained
+/// `benchmark_steps`) first;
+/// `planners` and `benchmark` look a cell up by (map, N).
+pub(super) fn section(
+    rows: &[AblationRow],
+    benchmark_steps: u64,
+    planners: &dyn Fn(&str, usize) -> Option<Planners>,
+    benchmark: &dyn Fn(&str, usize) -> Option<(Estimate, usize)>,
+) -> String {
+    let mut order: Vec<(&str, &str, u64)> = Vec::new();
+    let mut tallies: BTreeMap<&str, Tally> = BTreeMap::new();
+    let mut probe: Vec<(&str, usize)> = Vec::new();
+    for r in rows {
+        let Some(p) = planners(&r.map, r.n_agents) else { continue };
+        if !order.iter().any(|(v, _, _)| *v == r.variant) {
+            order.push((&r.variant, &r.change, r.env_steps));
+        }
+        if !probe.contains(&(r.map.as_str(), r.n_agents)) {
+            probe.push((&r.map, r.n_agents));
+        }
+        tallies.entry(&r.variant).or_default().add(&r.map, r.n_agents, &r.reward, &p);
+    }
+    if order.is_empty() {
+        return String::new();
+    }
+    let mut bench = Tally::default();
+    let mut bench_runs = 0;
+    for &(map, n) in &probe {
+        if let (Some((k, runs)), Some(p)) = (benchmark(map, n), planners(map, n)) {
+            bench.add(map, n, &k, &p);
+            bench_runs = runs;
+        }
+    }
+    let mut groups: Vec<String> = Vec::new();
+    for (map, n) in &probe {
+        let size = map.split('-').nth(1).unwrap_or_default().to_string();
+        if !groups.contains(&size) {
+            groups.push(size);
+        }
+        let team = format!("N = {n}");
+        if !groups.contains(&team) {
+            groups.push(team);
+        }
+    }
+    groups.sort_by_key(|g| g.starts_with("N = "));
+    groups.extend(["maze".to_string(), "warehouse".to_string()]);
+
+    let mut out = String::new();
+    let _ = writeln!(out, "## What would close the gaps: an ablation\n");
+    let _ = writeln!(
+        out,
+        "The universal KAN-Mix (`spec`, seed 0) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at a reduced budget, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
+        probe.len(),
+        {
+            let mut ns: Vec<usize> = probe.iter().map(|&(_, n)| n).collect();
+            ns.sort_unstable();
+            ns.dedup();
+            ns.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+        }
+    );
+    let _ = write!(out, "| variant | change | steps | W / L vs greedy | W vs GBNN and DARP | R / greedy |");
+    for g in &groups {
+        let _ = write!(out, " {g} |");
+    }
+    out.push('\n');
+    let _ = write!(out, "| --- | --- | --- | --- | --- | --- |");
+    for _ in &groups {
+        out.push_str(" --- |");
+    }
+    out.push('\n');
+    let mut line = |name: &str, change: &str, steps: String, t: &Tally| {
+        let _ = write!(
+            out,
+            "| {name} | {change} | {steps} | {} / {} of {} | {} of {} | {} |",
+            t.above_greedy,
+            t.below_greedy,
+            t.cells,
+            t.above_both,
+            t.cells,
+            t.mean("all")
+        );
+        for g in &groups {
+            let _ = write!(out, " {} |", t.mean(g));
+        }
+        out.push('\n');
+    };
+    if bench.cells > 0 {
+        line(
+            "benchmark",
+            &format!("the KAN-Mix above ({bench_runs} seed(s) pooled)"),
+            benchmark_steps.to_string(),
+            &bench,
+        );
+    }
+    for (variant, change, steps) in &order {
+        line(variant, change, steps.to_string(), &tallies[variant]);
+    }
+    out.push('\n');
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn e(mean: f64) -> Estimate {
+        Estimate { mean, ci95: Some(1.0) }
+    }
+
+    #[test]
+    fn the_ablation_reads_back_and_tallies_against_the_planners() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join(ABLATION);
+        assert!(read(&path).unwrap().is_none());
+        std::fs::write(
+            &path,
+            format!(
+                "{COLUMNS}\nbase,the recipe,100000,maze-24x24-s2020,4,10,90.0,1.0\nbase,the recipe,100000,open-96x64-s2056,12,10,130.0,\nwide,window 7,100000,maze-24x24-s2020,4,10,120.0,1.0\n"
+            ),
+        )
+        .unwrap();
+        let rows = read(&path).unwrap().unwrap();
+        assert_eq!(rows.len(), 3);
+        assert_eq!(rows[1].reward.ci95, None);
+        let planners = |_: &str, _: usize| Some(Planners { greedy: e(100.0), gbnn: e(95.0), darp: e(80.0) });
+        let benchmark = |_: &str, _: usize| Some((e(110.0), 3));
+        let text = section(&rows, 400_000, &planners, &benchmark);
+        // base: one loss (90 < 100) and one cell with no interval (=); wide: one win over all three.
+        assert!(text.contains("| base | the recipe | 100000 | 0 / 1 of 2 | 0 of 2 | 1.100 |"), "{text}");
+        assert!(text.contains("| wide | window 7 | 100000 | 1 / 0 of 1 | 1 of 1 | 1.200 |"), "{text}");
+        assert!(
+            text.contains("| benchmark | the KAN-Mix above (3 seed(s) pooled) | 400000 | 2 / 0 of 2 |"),
+            "{text}"
+        );
+        std::fs::write(&path, "variant,other\n").unwrap();
+        assert!(read(&path).unwrap_err().to_string().contains("header"));
+    }
+}

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# The ablation behind docs/GENERALISATION.md's "What would close the gaps":
+# the universal KAN-Mix (spec profile, seed 0) retrained at a reduced budget
+# with one thing changed at a time (the training maps, the team sizes, the
+# window radius, the pooled resolution R), each evaluated on the same probe
+# cells, episodes and [env] files as the benchmark, so the planners' numbers
+# in the benchmark's summary.csv stand beside every variant.
+#
+#   scripts/universal-ablation.sh [--bench DIR] [--out DIR] [--steps S] [--episodes E] [--jobs J]
+#
+# DIR (default runs/universal) is a `mvpm universal` directory whose maps and
+# env files exist (its trainings need not be done). Resumable: a finished
+# training (its DONE) or evaluation (its JSON) is never redone. Writes
+# OUT/ablation.csv (default OUT: runs/universal-ablation); copy it to
+# docs/results/universal/ and run scripts/build-docs.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bench=runs/universal out=runs/universal-ablation steps=100000 episodes=10 jobs=2
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --bench) bench=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --episodes) episodes=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    *) echo "universal-ablation: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+mvpm=${MVPM:-target/release/mvpm}
+[ -x "$mvpm" ] || cargo build --release -p runner
+for f in "$bench/universal.toml" "$bench/spec/env/training.toml" "$bench/maps/training-eval.txt"; do
+  [ -f "$f" ] || { echo "universal-ablation: $f is missing (run mvpm universal --out $bench first)" >&2; exit 2; }
+done
+pool=$(sed -n 's/^pool = "\(.*\)"$/\1/p' "$bench/universal.toml")
+teams=$(sed -n 's/^team_sizes = "\(.*\)"$/\1/p' "$bench/universal.toml")
+eval_seed=$(sed -n 's/^eval_seed = \([0-9]*\)$/\1/p' "$bench/universal.toml")
+# Small maps of every family at sizes no held-out map has (warehouse and
+# open ignore the seed, so each size appears once); appended, so the
+# benchmark pool's maps keep their seeds.
+small="rooms:28x28*2,rooms:32x24,caves:28x28*2,caves:32x24,maze:29x29*2,maze:33x25,random:28x28*2,random:32x24,warehouse:32x24,warehouse:28x28,open:28x28,open:32x24"
+
+# name | what changed | --maps | --team-sizes | extra --set
+variants=(
+  "base|the benchmark's recipe|$pool|$teams|"
+  "small-maps|+ 15 small maps (24-33 a side)|$pool,$small|$teams|"
+  "teams-2-12|team sizes 2..12|$pool|2..12|"
+  "window-3|window radius 3 (7 x 7)|$pool|$teams|env.observation.window_radius=3"
+  "window-7|window radius 7 (15 x 15)|$pool|$teams|env.observation.window_radius=7"
+  "r-4|pooled maps R = 4|$pool|$teams|env.observation.resolution=4"
+)
+# The probe: every family at the three sizes where the benchmark's losses
+# and wins lie, with a team size trained on and one beyond training.
+probe_maps=()
+for family in rooms caves maze random warehouse open; do
+  for m in "$bench"/maps/"$family"-24x24-s*.txt "$bench"/maps/"$family"-40x28-s*.txt "$bench"/maps/"$family"-96x64-s*.txt; do
+    probe_maps+=("$(basename "$m" .txt)")
+  done
+done
+probe_teams=(4 12)
+
+mkdir -p "$out"
+train_one() {
+  IFS='|' read -r name _ maps sizes extra <<<"$1"
+  local dir="$out/train/$name"
+  [ -f "$dir/DONE" ] && return 0
+  local sets=(--set "train.env_steps=$steps" --set train.n_envs=8 --set train.buffer_transitions=100000
+    --set train.epsilon_anneal_steps=20000 --set train.eval_interval=25000 --set train.eval_episodes=4
+    --set train.checkpoint_interval=50000 --set train.lr_finish=0.0001 --set train.gamma=0.8
+    --set mixer.form=agents)
+  [ -n "$extra" ] && sets+=(--set "$extra")
+  mkdir -p "$out/train"
+  RAYON_NUM_THREADS=1 nice -n 5 "$mvpm" train --algo kan-mix --map "$bench/maps/training-eval.txt" --agents 6 \
+    --config "$bench/spec/env/training.toml" --maps "$maps" --team-sizes "$sizes" --seed 0 \
+    --out "$dir" --resume --drop-final-replay "${sets[@]}" >>"$out/train/$name.log" 2>&1
+  echo "universal-ablation: trained $name"
+}
+eval_one() {
+  local name=$1 map=$2 n=$3
+  local json="$out/eval/$name/$map-a$n.json"
+  [ -f "$json" ] && return 0
+  mkdir -p "$out/eval/$name"
+  RAYON_NUM_THREADS=1 nice -n 5 "$mvpm" eval --algo kan-mix --checkpoint "$out/train/$name" \
+    --map "$bench/maps/$map.txt" --agents "$n" --config "$bench/spec/env/$map.toml" \
+    --episodes "$episodes" --seed "$eval_seed" --json >"$json.part" 2>>"$out/eval/$name.log"
+  mv "$json.part" "$json"
+}
+export -f train_one eval_one
+export out steps bench mvpm episodes eval_seed
+
+printf '%s\n' "${variants[@]}" | xargs -d '\n' -P "$jobs" -I{} bash -c 'train_one "$1"' _ {}
+for v in "${variants[@]}"; do
+  name=${v%%|*}
+  for map in "${probe_maps[@]}"; do
+    for n in "${probe_teams[@]}"; do echo "$name $map $n"; done
+  done
+done | xargs -P "$jobs" -L1 bash -c 'eval_one "$1" "$2" "$3"' _
+
+{
+  echo "variant,change,env_steps,map,n_agents,episodes,mean,ci95"
+  for v in "${variants[@]}"; do
+    IFS='|' read -r name change _ _ _ <<<"$v"
+    for map in "${probe_maps[@]}"; do
+      for n in "${probe_teams[@]}"; do
+        python3 - "$out/eval/$name/$map-a$n.json" "$name" "$change" "$steps" "$map" "$n" <<'EOF'
+import json, sys
+path, name, change, steps, cell, n = sys.argv[1:]
+d = json.load(open(path))
+r = d["total_reward"]
+ci = "" if r["ci95"] is None else f'{r["ci95"]:.4f}'
+assert "," not in change, change
+print(f'{name},{change},{steps},{cell},{n},{d["episodes"]},{r["mean"]:.4f},{ci}')
+EOF
+      done
+    done
+  done
+} >"$out/ablation.csv.part"
+mv "$out/ablation.csv.part" "$out/ablation.csv"
+echo "universal-ablation: wrote $out/ablation.csv ($(($(wc -l <"$out/ablation.csv") - 1)) rows)"
