@@ -455,7 +455,7 @@ fn markdown(
     // The targets.
     let mut normalised: Vec<f64> = Vec::new();
     let (mut paper_cells, mut paper_beat) = (0, 0);
-    let (mut all_cells, mut kan_ge_qmix) = (0, 0);
+    let (mut all_cells, mut kan_ge_qmix) = (0usize, 0usize);
     for profile in &spec.profiles {
         for key in ordered(rows, "paper", profile) {
             paper_cells += 1;
@@ -493,37 +493,64 @@ fn markdown(
         normalised.iter().sum::<f64>() / normalised.len() as f64
     };
     let min = normalised.iter().copied().fold(f64::INFINITY, f64::min);
+    // "yes", or by how much it falls short.
+    let short = |cells: usize, needed: usize| match cells >= needed {
+        true => "yes".to_string(),
+        false => format!("no, {} cell(s) short", needed - cells),
+    };
     let _ = writeln!(out, "## Targets\n");
-    let _ = writeln!(out, "| target | measured |\n| --- | --- |");
+    let _ = writeln!(out, "| target | measured | met? |\n| --- | --- | --- |");
+    let norm_met = match (mean >= 0.95, min >= 0.85) {
+        (true, true) => "yes".to_string(),
+        (m, n) => [
+            (!m).then(|| format!("mean {:.3} short", 0.95 - mean)),
+            (!n).then(|| format!("min {:.3} short", 0.85 - min)),
+        ]
+        .into_iter()
+        .flatten()
+        .collect::<Vec<_>>()
+        .join(", "),
+    };
+    let norm_met = if norm_met == "yes" { norm_met } else { format!("no: {norm_met}") };
     let _ = writeln!(
         out,
-        "| paper cells: universal KAN-Mix's normalised score ≥ 0.95 on average, ≥ 0.85 on every cell | mean {mean:.3}, min {min:.3} over {} cell-profiles |",
+        "| paper cells: universal KAN-Mix's normalised score ≥ 0.95 on average, ≥ 0.85 on every cell | mean {mean:.3}, min {min:.3} over {} cell-profiles | {norm_met} |",
         normalised.len()
     );
-    let _ =
-        writeln!(out, "| paper cells: above GBNN and DARP on every cell | {paper_beat} of {paper_cells} |");
-    let _ =
-        writeln!(out, "| held-out: above GBNN and DARP on every (map, N) | {held_beat} of {} |", held.len());
+    let _ = writeln!(
+        out,
+        "| paper cells: above GBNN and DARP on every cell | {paper_beat} of {paper_cells} | {} |",
+        short(paper_beat, paper_cells)
+    );
+    let _ = writeln!(
+        out,
+        "| held-out: above GBNN and DARP on every (map, N) | {held_beat} of {} | {} |",
+        held.len(),
+        short(held_beat, held.len())
+    );
     let share = if held.is_empty() { f64::NAN } else { 100.0 * held_greedy as f64 / held.len() as f64 };
     let _ = writeln!(
         out,
-        "| held-out: above greedy on ≥ 80 % | {held_greedy} of {} ({share:.0} %) |",
-        held.len()
+        "| held-out: above greedy on ≥ 80 % | {held_greedy} of {} ({share:.0} %) | {} |",
+        held.len(),
+        short(held_greedy, (4 * held.len()).div_ceil(5))
     );
     let share = if all_cells == 0 { f64::NAN } else { 100.0 * kan_ge_qmix as f64 / all_cells as f64 };
     let _ = writeln!(
         out,
-        "| universal KAN-Mix ≥ universal QMIX on ≥ 2/3 of all cells | {kan_ge_qmix} of {all_cells} ({share:.0} %) |"
+        "| universal KAN-Mix ≥ universal QMIX on ≥ 2/3 of all cells | {kan_ge_qmix} of {all_cells} ({share:.0} %) | {} |",
+        short(kan_ge_qmix, (2 * all_cells).div_ceil(3))
     );
     let key = ("spec".to_string(), "map2".to_string(), 6usize);
     if let (Some(k), Some((_, _, decision))) =
         (index.get(&key, "kan-mix"), specialists.get("spec", "map2", 6))
     {
+        let ratio = k.decision_us / decision;
         let _ = writeln!(
             out,
-            "| team decision ≤ 1.5× the per-map policy's (map2 × 6, spec) | {:.1} µs against {decision:.1} µs ({:.2}×; each measured in its own evaluation) |",
+            "| team decision ≤ 1.5× the per-map policy's (map2 × 6, spec) | {:.1} µs against {decision:.1} µs ({ratio:.2}×; each measured in its own evaluation) | {} |",
             k.decision_us,
-            k.decision_us / decision
+            if ratio <= 1.5 { "yes" } else { "no" }
         );
     }
     if let Some(training) = training {
@@ -532,8 +559,9 @@ fn markdown(
         let most = minutes.iter().copied().fold(0.0, f64::max);
         let _ = writeln!(
             out,
-            "| one universal training run ≤ 2 h | longest {most:.1} min of {} runs (`training.csv`) |",
-            minutes.len()
+            "| one universal training run ≤ 2 h | longest {most:.1} min of {} runs (`training.csv`) | {} |",
+            minutes.len(),
+            if most <= 120.0 { "yes" } else { "no" }
         );
     }
     out.push('\n');
