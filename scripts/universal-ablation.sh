@@ -7,7 +7,10 @@
 # in the benchmark's summary.csv stand beside every variant.
 #
 #   scripts/universal-ablation.sh [--bench DIR] [--out DIR] [--steps S] [--episodes E] [--jobs J]
+#                                 [--variants A,B,..]
 #
+# --variants runs only the named ones (e.g. one variant at a larger --steps,
+# into its own --out; the two ablation.csv files concatenate, header once).
 # DIR (default runs/universal) is a `mvpm universal` directory whose maps and
 # env files exist (its trainings need not be done). Resumable: a finished
 # training (its DONE) or evaluation (its JSON) is never redone. Writes
@@ -16,7 +19,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bench=runs/universal out=runs/universal-ablation steps=100000 episodes=10 jobs=2
+bench=runs/universal out=runs/universal-ablation steps=100000 episodes=10 jobs=2 only=
 while [ $# -gt 0 ]; do
   case "$1" in
     --bench) bench=$2; shift 2 ;;
@@ -24,6 +27,7 @@ while [ $# -gt 0 ]; do
     --steps) steps=$2; shift 2 ;;
     --episodes) episodes=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
+    --variants) only=$2; shift 2 ;;
     *) echo "universal-ablation: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -48,7 +52,16 @@ variants=(
   "window-3|window radius 3 (7 x 7)|$pool|$teams|env.observation.window_radius=3"
   "window-7|window radius 7 (15 x 15)|$pool|$teams|env.observation.window_radius=7"
   "r-4|pooled maps R = 4|$pool|$teams|env.observation.resolution=4"
+  "small-maps-teams-2-12|small maps and team sizes 2..12 together|$pool,$small|2..12|"
 )
+if [ -n "$only" ]; then
+  chosen=()
+  for v in "${variants[@]}"; do
+    case ",$only," in *",${v%%|*},"*) chosen+=("$v") ;; esac
+  done
+  [ ${#chosen[@]} -gt 0 ] || { echo "universal-ablation: --variants $only names no variant" >&2; exit 2; }
+  variants=("${chosen[@]}")
+fi
 # The probe: every family at the three sizes where the benchmark's losses
 # and wins lie, with a team size trained on and one beyond training.
 probe_maps=()

@@ -113,17 +113,18 @@ pub(super) fn section(
     benchmark: &dyn Fn(&str, usize) -> Option<(Estimate, usize)>,
 ) -> String {
     let mut order: Vec<(&str, &str, u64)> = Vec::new();
-    let mut tallies: BTreeMap<&str, Tally> = BTreeMap::new();
+    // A variant at two budgets is two lines.
+    let mut tallies: BTreeMap<(&str, u64), Tally> = BTreeMap::new();
     let mut probe: Vec<(&str, usize)> = Vec::new();
     for r in rows {
         let Some(p) = planners(&r.map, r.n_agents) else { continue };
-        if !order.iter().any(|(v, _, _)| *v == r.variant) {
+        if !order.iter().any(|&(v, _, s)| v == r.variant && s == r.env_steps) {
             order.push((&r.variant, &r.change, r.env_steps));
         }
         if !probe.contains(&(r.map.as_str(), r.n_agents)) {
             probe.push((&r.map, r.n_agents));
         }
-        tallies.entry(&r.variant).or_default().add(&r.map, r.n_agents, &r.reward, &p);
+        tallies.entry((&r.variant, r.env_steps)).or_default().add(&r.map, r.n_agents, &r.reward, &p);
     }
     if order.is_empty() {
         return String::new();
@@ -154,7 +155,7 @@ pub(super) fn section(
     let _ = writeln!(out, "## What would close the gaps: an ablation\n");
     let _ = writeln!(
         out,
-        "The universal KAN-Mix (`spec`, seed 0) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at a reduced budget, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
+        "The universal KAN-Mix (`spec`, seed 0) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at the budget of its steps column, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
         probe.len(),
         {
             let mut ns: Vec<usize> = probe.iter().map(|&(_, n)| n).collect();
@@ -198,9 +199,35 @@ pub(super) fn section(
         );
     }
     for (variant, change, steps) in &order {
-        line(variant, change, steps.to_string(), &tallies[variant]);
+        line(variant, change, steps.to_string(), &tallies[&(*variant, *steps)]);
     }
     out.push('\n');
+    if let Some((&(_, base_steps), base)) = tallies.iter().find(|((v, _), _)| *v == "base") {
+        // Per column, the variant that gains most over `base` at the same budget.
+        let mean = |t: &Tally, g: &str| {
+            t.ratios.get(g).filter(|v| !v.is_empty()).map(|v| v.iter().sum::<f64>() / v.len() as f64)
+        };
+        let mut best = Vec::new();
+        for g in std::iter::once(&"all".to_string()).chain(&groups) {
+            let Some(b) = mean(base, g) else { continue };
+            let top = order
+                .iter()
+                .filter(|&&(v, _, steps)| v != "base" && steps == base_steps)
+                .filter_map(|&(v, _, steps)| Some((v, mean(&tallies[&(v, steps)], g)?)))
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+            if let Some((v, m)) = top {
+                let label = if g == "all" { "R / greedy" } else { g.as_str() };
+                best.push(format!("{label}: {v} ({:+.1} %)", 100.0 * (m / b - 1.0)));
+            }
+        }
+        if !best.is_empty() {
+            let _ = writeln!(
+                out,
+                "The variant that gains most over `base` (same budget), per column: {}.\n",
+                best.join("; ")
+            );
+        }
+    }
     out
 }
 
@@ -220,12 +247,12 @@ mod tests {
         std::fs::write(
             &path,
             format!(
-                "{COLUMNS}\nbase,the recipe,100000,maze-24x24-s2020,4,10,90.0,1.0\nbase,the recipe,100000,open-96x64-s2056,12,10,130.0,\nwide,window 7,100000,maze-24x24-s2020,4,10,120.0,1.0\n"
+                "{COLUMNS}\nbase,the recipe,100000,maze-24x24-s2020,4,10,90.0,1.0\nbase,the recipe,100000,open-96x64-s2056,12,10,130.0,\nwide,window 7,100000,maze-24x24-s2020,4,10,120.0,1.0\nwide,window 7,400000,maze-24x24-s2020,4,10,200.0,1.0\n"
             ),
         )
         .unwrap();
         let rows = read(&path).unwrap().unwrap();
-        assert_eq!(rows.len(), 3);
+        assert_eq!(rows.len(), 4);
         assert_eq!(rows[1].reward.ci95, None);
         let planners = |_: &str, _: usize| Some(Planners { greedy: e(100.0), gbnn: e(95.0), darp: e(80.0) });
         let benchmark = |_: &str, _: usize| Some((e(110.0), 3));
