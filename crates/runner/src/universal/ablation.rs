@@ -73,12 +73,12 @@ impl Tally {
     fn add(&mut self, map: &str, n_agents: usize, reward: &Estimate, planners: &Planners) {
         self.cells += 1;
         let greedy = &planners.greedy;
-        match super::report::outcome(reward, greedy) {
+        match super::outcome(reward, greedy) {
             "W" => self.above_greedy += 1,
             "L" => self.below_greedy += 1,
             _ => {}
         }
-        let beats = |p: &Estimate| super::report::outcome(reward, p) == "W";
+        let beats = |p: &Estimate| super::outcome(reward, p) == "W";
         self.above_both += usize::from(beats(&planners.gbnn) && beats(&planners.darp));
         let ratio = reward.mean / greedy.mean;
         let mut parts = map.split('-');

@@ -629,6 +629,15 @@ fn run_task(exe: &Path, task: &Task, children: &Children) -> Result<()> {
     }
 }
 
+/// "W", "L" or "=" of `a` against `b`: higher or lower with the intervals apart.
+fn outcome(a: &crate::layout::Estimate, b: &crate::layout::Estimate) -> &'static str {
+    match (a.apart(b), a.mean > b.mean) {
+        (true, true) => "W",
+        (true, false) => "L",
+        _ => "=",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

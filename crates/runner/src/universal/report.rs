@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 
-use super::{Cell, LEARNERS, PLANNERS, Spec, cells, eval_path};
+use super::{Cell, LEARNERS, PLANNERS, Spec, cells, eval_path, outcome};
 use crate::files::write_atomic;
 use crate::layout::{
     DONE_FILE, Estimate, EvalRecord, METRICS_FILE, MetricsRow, SUMMARY_CSV, SUMMARY_JSON, SummaryRow,
@@ -309,15 +309,6 @@ impl Specialists {
 
     fn get(&self, profile: &str, map: &str, n_agents: usize) -> Option<(f64, f64, f64)> {
         self.cells.get(&(profile.to_string(), map.to_string(), n_agents)).copied()
-    }
-}
-
-/// "W", "L" or "=" of `a` against `b`: higher or lower with the intervals apart.
-pub(super) fn outcome(a: &Estimate, b: &Estimate) -> &'static str {
-    match (a.apart(b), a.mean > b.mean) {
-        (true, true) => "W",
-        (true, false) => "L",
-        _ => "=",
     }
 }
 
