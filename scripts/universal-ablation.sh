@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # The ablation behind docs/GENERALISATION.md's "What would close the gaps":
-# the universal KAN-Mix (spec profile, seed 0) retrained at a reduced budget
+# the universal KAN-Mix (spec profile) retrained, at a budget of one's choice,
 # with one thing changed at a time (the training maps, the team sizes, the
 # window radius, the pooled resolution R), each evaluated on the same probe
 # cells, episodes and [env] files as the benchmark, so the planners' numbers
 # in the benchmark's summary.csv stand beside every variant.
 #
 #   scripts/universal-ablation.sh [--bench DIR] [--out DIR] [--steps S] [--episodes E] [--jobs J]
-#                                 [--variants A,B,..]
+#                                 [--variants A,B,..] [--seeds K]
 #
+# --seeds K trains each variant with seeds 0..K-1 (default 1) and pools their
+# episodes per cell, as the benchmark pools its runs.
 # --variants runs only the named ones (e.g. one variant at a larger --steps,
 # into its own --out; the two ablation.csv files concatenate, header once).
 # DIR (default runs/universal) is a `mvpm universal` directory whose maps and
@@ -19,7 +21,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bench=runs/universal out=runs/universal-ablation steps=100000 episodes=10 jobs=2 only=
+bench=runs/universal out=runs/universal-ablation steps=100000 episodes=10 jobs=2 only= seeds=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --bench) bench=$2; shift 2 ;;
@@ -28,6 +30,7 @@ while [ $# -gt 0 ]; do
     --episodes) episodes=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --variants) only=$2; shift 2 ;;
+    --seeds) seeds=$2; shift 2 ;;
     *) echo "universal-ablation: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -73,9 +76,13 @@ done
 probe_teams=(4 12)
 
 mkdir -p "$out"
+# Seed 0 is named by the variant alone, so a run of one seed needs no suffix.
+run_name() { if [ "$2" = 0 ]; then echo "$1"; else echo "$1-s$2"; fi; }
 train_one() {
   IFS='|' read -r name _ maps sizes extra <<<"$1"
-  local dir="$out/train/$name"
+  local seed=$2 run
+  run=$(run_name "$name" "$seed")
+  local dir="$out/train/$run"
   [ -f "$dir/DONE" ] && return 0
   local sets=(--set "train.env_steps=$steps" --set train.n_envs=8 --set train.buffer_transitions=100000
     --set train.epsilon_anneal_steps=20000 --set train.eval_interval=25000 --set train.eval_episodes=4
@@ -84,46 +91,57 @@ train_one() {
   [ -n "$extra" ] && sets+=(--set "$extra")
   mkdir -p "$out/train"
   RAYON_NUM_THREADS=1 nice -n 5 "$mvpm" train --algo kan-mix --map "$bench/maps/training-eval.txt" --agents 6 \
-    --config "$bench/spec/env/training.toml" --maps "$maps" --team-sizes "$sizes" --seed 0 \
-    --out "$dir" --resume --drop-final-replay "${sets[@]}" >>"$out/train/$name.log" 2>&1
-  echo "universal-ablation: trained $name"
+    --config "$bench/spec/env/training.toml" --maps "$maps" --team-sizes "$sizes" --seed "$seed" \
+    --out "$dir" --resume --drop-final-replay "${sets[@]}" >>"$out/train/$run.log" 2>&1
+  echo "universal-ablation: trained $run"
 }
 eval_one() {
-  local name=$1 map=$2 n=$3
-  local json="$out/eval/$name/$map-a$n.json"
+  local run=$1 map=$2 n=$3
+  local json="$out/eval/$run/$map-a$n.json"
   [ -f "$json" ] && return 0
-  mkdir -p "$out/eval/$name"
-  RAYON_NUM_THREADS=1 nice -n 5 "$mvpm" eval --algo kan-mix --checkpoint "$out/train/$name" \
+  mkdir -p "$out/eval/$run"
+  RAYON_NUM_THREADS=1 nice -n 5 "$mvpm" eval --algo kan-mix --checkpoint "$out/train/$run" \
     --map "$bench/maps/$map.txt" --agents "$n" --config "$bench/spec/env/$map.toml" \
-    --episodes "$episodes" --seed "$eval_seed" --json >"$json.part" 2>>"$out/eval/$name.log"
+    --episodes "$episodes" --seed "$eval_seed" --json >"$json.part" 2>>"$out/eval/$run.log"
   mv "$json.part" "$json"
 }
-export -f train_one eval_one
+export -f run_name train_one eval_one
 export out steps bench mvpm episodes eval_seed
 
-printf '%s\n' "${variants[@]}" | xargs -d '\n' -P "$jobs" -I{} bash -c 'train_one "$1"' _ {}
+# One line per (variant, seed): the seed after the last '|'.
 for v in "${variants[@]}"; do
-  name=${v%%|*}
-  for map in "${probe_maps[@]}"; do
-    for n in "${probe_teams[@]}"; do echo "$name $map $n"; done
+  for ((seed = 0; seed < seeds; seed++)); do echo "$v|$seed"; done
+done | xargs -d '\n' -P "$jobs" -I{} bash -c 'train_one "${1%|*}" "${1##*|}"' _ {}
+for v in "${variants[@]}"; do
+  for ((seed = 0; seed < seeds; seed++)); do
+    run=$(run_name "${v%%|*}" "$seed")
+    for map in "${probe_maps[@]}"; do
+      for n in "${probe_teams[@]}"; do echo "$run $map $n"; done
+    done
   done
 done | xargs -P "$jobs" -L1 bash -c 'eval_one "$1" "$2" "$3"' _
 
 {
-  echo "variant,change,env_steps,map,n_agents,episodes,mean,ci95"
+  echo "variant,change,env_steps,runs,map,n_agents,episodes,mean,ci95"
   for v in "${variants[@]}"; do
     IFS='|' read -r name change _ _ _ <<<"$v"
     for map in "${probe_maps[@]}"; do
       for n in "${probe_teams[@]}"; do
-        python3 - "$out/eval/$name/$map-a$n.json" "$name" "$change" "$steps" "$map" "$n" <<'EOF'
-import json, sys
-path, name, change, steps, cell, n = sys.argv[1:]
-d = json.load(open(path))
-r = d["total_reward"]
-ci = "" if r["ci95"] is None else f'{r["ci95"]:.4f}'
+        files=()
+        for ((seed = 0; seed < seeds; seed++)); do
+          files+=("$out/eval/$(run_name "$name" "$seed")/$map-a$n.json")
+        done
+        python3 - "$name" "$change" "$steps" "$map" "$n" "${files[@]}" <<'PY'
+import json, math, sys
+name, change, steps, cell, n, *paths = sys.argv[1:]
+# The runs' episodes pooled, the interval as the benchmark's (1.96 s / sqrt(n)).
+rewards = [e["total_reward"] for p in paths for e in json.load(open(p))["per_episode"]]
+k = len(rewards)
+mean = sum(rewards) / k
+ci = "" if k < 2 else f"{1.96 * math.sqrt(sum((r - mean) ** 2 for r in rewards) / (k - 1) / k):.4f}"
 assert "," not in change, change
-print(f'{name},{change},{steps},{cell},{n},{d["episodes"]},{r["mean"]:.4f},{ci}')
-EOF
+print(f"{name},{change},{steps},{len(paths)},{cell},{n},{k},{mean:.4f},{ci}")
+PY
       done
     done
   done

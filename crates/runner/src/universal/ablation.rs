@@ -13,7 +13,7 @@ use anyhow::{Result, bail};
 use crate::layout::Estimate;
 
 pub(super) const ABLATION: &str = "ablation.csv";
-const COLUMNS: &str = "variant,change,env_steps,map,n_agents,episodes,mean,ci95";
+const COLUMNS: &str = "variant,change,env_steps,runs,map,n_agents,episodes,mean,ci95";
 
 /// One variant on one probe cell.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,6 +21,8 @@ pub(super) struct AblationRow {
     pub variant: String,
     pub change: String,
     pub env_steps: u64,
+    /// Training seeds whose episodes are pooled.
+    pub runs: usize,
     pub map: String,
     pub n_agents: usize,
     pub reward: Estimate,
@@ -38,7 +40,7 @@ pub(super) fn read(path: &Path) -> Result<Option<Vec<AblationRow>>> {
         .map(|(i, line)| {
             let f: Vec<&str> = line.split(',').collect();
             let bad = || anyhow::anyhow!("{}: row {} is malformed", path.display(), i + 2);
-            if f.len() != 8 {
+            if f.len() != 9 {
                 return Err(bad());
             }
             let num = |s: &str| s.parse::<f64>().map_err(|_| bad());
@@ -46,11 +48,12 @@ pub(super) fn read(path: &Path) -> Result<Option<Vec<AblationRow>>> {
                 variant: f[0].into(),
                 change: f[1].into(),
                 env_steps: f[2].parse().map_err(|_| bad())?,
-                map: f[3].into(),
-                n_agents: f[4].parse().map_err(|_| bad())?,
+                runs: f[3].parse().map_err(|_| bad())?,
+                map: f[4].into(),
+                n_agents: f[5].parse().map_err(|_| bad())?,
                 reward: Estimate {
-                    mean: num(f[6])?,
-                    ci95: if f[7].is_empty() { None } else { Some(num(f[7])?) },
+                    mean: num(f[7])?,
+                    ci95: if f[8].is_empty() { None } else { Some(num(f[8])?) },
                 },
             })
         })
@@ -112,14 +115,14 @@ pub(super) fn section(
     planners: &dyn Fn(&str, usize) -> Option<Planners>,
     benchmark: &dyn Fn(&str, usize) -> Option<(Estimate, usize)>,
 ) -> String {
-    let mut order: Vec<(&str, &str, u64)> = Vec::new();
+    let mut order: Vec<(&str, &str, u64, usize)> = Vec::new();
     // A variant at two budgets is two lines.
     let mut tallies: BTreeMap<(&str, u64), Tally> = BTreeMap::new();
     let mut probe: Vec<(&str, usize)> = Vec::new();
     for r in rows {
         let Some(p) = planners(&r.map, r.n_agents) else { continue };
-        if !order.iter().any(|&(v, _, s)| v == r.variant && s == r.env_steps) {
-            order.push((&r.variant, &r.change, r.env_steps));
+        if !order.iter().any(|&(v, _, s, _)| v == r.variant && s == r.env_steps) {
+            order.push((&r.variant, &r.change, r.env_steps, r.runs));
         }
         if !probe.contains(&(r.map.as_str(), r.n_agents)) {
             probe.push((&r.map, r.n_agents));
@@ -164,20 +167,23 @@ pub(super) fn section(
             ns.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
         }
     );
-    let _ = write!(out, "| variant | change | steps | W / L vs greedy | W vs GBNN and DARP | R / greedy |");
+    let _ = write!(
+        out,
+        "| variant | change | steps | seeds | W / L vs greedy | W vs GBNN and DARP | R / greedy |"
+    );
     for g in &groups {
         let _ = write!(out, " {g} |");
     }
     out.push('\n');
-    let _ = write!(out, "| --- | --- | --- | --- | --- | --- |");
+    let _ = write!(out, "| --- | --- | --- | --- | --- | --- | --- |");
     for _ in &groups {
         out.push_str(" --- |");
     }
     out.push('\n');
-    let mut line = |name: &str, change: &str, steps: String, t: &Tally| {
+    let mut line = |name: &str, change: &str, steps: u64, runs: usize, t: &Tally| {
         let _ = write!(
             out,
-            "| {name} | {change} | {steps} | {} / {} of {} | {} of {} | {} |",
+            "| {name} | {change} | {steps} | {runs} | {} / {} of {} | {} of {} | {} |",
             t.above_greedy,
             t.below_greedy,
             t.cells,
@@ -191,15 +197,10 @@ pub(super) fn section(
         out.push('\n');
     };
     if bench.cells > 0 {
-        line(
-            "benchmark",
-            &format!("the KAN-Mix above ({bench_runs} seed(s) pooled)"),
-            benchmark_steps.to_string(),
-            &bench,
-        );
+        line("benchmark", "the KAN-Mix above", benchmark_steps, bench_runs, &bench);
     }
-    for (variant, change, steps) in &order {
-        line(variant, change, steps.to_string(), &tallies[&(*variant, *steps)]);
+    for &(variant, change, steps, runs) in &order {
+        line(variant, change, steps, runs, &tallies[&(variant, steps)]);
     }
     out.push('\n');
     if let Some((&(_, base_steps), base)) = tallies.iter().find(|((v, _), _)| *v == "base") {
@@ -212,8 +213,8 @@ pub(super) fn section(
             let Some(b) = mean(base, g) else { continue };
             let top = order
                 .iter()
-                .filter(|&&(v, _, steps)| v != "base" && steps == base_steps)
-                .filter_map(|&(v, _, steps)| Some((v, mean(&tallies[&(v, steps)], g)?)))
+                .filter(|&&(v, _, steps, _)| v != "base" && steps == base_steps)
+                .filter_map(|&(v, _, steps, _)| Some((v, mean(&tallies[&(v, steps)], g)?)))
                 .max_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((v, m)) = top {
                 let label = if g == "all" { "R / greedy" } else { g.as_str() };
@@ -247,23 +248,24 @@ mod tests {
         std::fs::write(
             &path,
             format!(
-                "{COLUMNS}\nbase,the recipe,100000,maze-24x24-s2020,4,10,90.0,1.0\nbase,the recipe,100000,open-96x64-s2056,12,10,130.0,\nwide,window 7,100000,maze-24x24-s2020,4,10,120.0,1.0\nwide,window 7,400000,maze-24x24-s2020,4,10,200.0,1.0\n"
+                "{COLUMNS}\nbase,the recipe,100000,1,maze-24x24-s2020,4,10,90.0,1.0\nbase,the recipe,100000,1,open-96x64-s2056,12,10,130.0,\nwide,window 7,100000,1,maze-24x24-s2020,4,10,120.0,1.0\nwide,window 7,400000,3,maze-24x24-s2020,4,30,200.0,1.0\n"
             ),
         )
         .unwrap();
         let rows = read(&path).unwrap().unwrap();
         assert_eq!(rows.len(), 4);
-        assert_eq!(rows[1].reward.ci95, None);
+        assert_eq!((rows[1].reward.ci95, rows[3].runs), (None, 3));
         let planners = |_: &str, _: usize| Some(Planners { greedy: e(100.0), gbnn: e(95.0), darp: e(80.0) });
         let benchmark = |_: &str, _: usize| Some((e(110.0), 3));
         let text = section(&rows, 400_000, &planners, &benchmark);
         // base: one loss (90 < 100) and one cell with no interval (=); wide: one win over all three.
-        assert!(text.contains("| base | the recipe | 100000 | 0 / 1 of 2 | 0 of 2 | 1.100 |"), "{text}");
-        assert!(text.contains("| wide | window 7 | 100000 | 1 / 0 of 1 | 1 of 1 | 1.200 |"), "{text}");
-        assert!(
-            text.contains("| benchmark | the KAN-Mix above (3 seed(s) pooled) | 400000 | 2 / 0 of 2 |"),
-            "{text}"
-        );
+        assert!(text.contains("| base | the recipe | 100000 | 1 | 0 / 1 of 2 | 0 of 2 | 1.100 |"), "{text}");
+        assert!(text.contains("| wide | window 7 | 100000 | 1 | 1 / 0 of 1 | 1 of 1 | 1.200 |"), "{text}");
+        // The same variant at another budget is a line of its own.
+        assert!(text.contains("| wide | window 7 | 400000 | 3 | 1 / 0 of 1 | 1 of 1 | 2.000 |"), "{text}");
+        assert!(text.contains("| benchmark | the KAN-Mix above | 400000 | 3 | 2 / 0 of 2 |"), "{text}");
+        // Gains are counted against base at base's budget (wide at 400K would give +81.8 %).
+        assert!(text.contains("per column: R / greedy: wide (+9.1 %); 24x24: wide (+33.3 %);"), "{text}");
         std::fs::write(&path, "variant,other\n").unwrap();
         assert!(read(&path).unwrap_err().to_string().contains("header"));
     }
