@@ -91,11 +91,12 @@ impl Tally {
         }
     }
 
+    fn mean_of(&self, group: &str) -> Option<f64> {
+        self.ratios.get(group).filter(|v| !v.is_empty()).map(|v| v.iter().sum::<f64>() / v.len() as f64)
+    }
+
     fn mean(&self, group: &str) -> String {
-        match self.ratios.get(group) {
-            Some(v) if !v.is_empty() => format!("{:.3}", v.iter().sum::<f64>() / v.len() as f64),
-            _ => "n/a".into(),
-        }
+        self.mean_of(group).map_or("n/a".into(), |m| format!("{m:.3}"))
     }
 }
 
@@ -203,22 +204,20 @@ pub(super) fn section(
         line(variant, change, steps, runs, &tallies[&(variant, steps)]);
     }
     out.push('\n');
+    let columns: Vec<&str> = std::iter::once("all").chain(groups.iter().map(String::as_str)).collect();
+    let label = |g: &str| if g == "all" { "R / greedy".to_string() } else { g.to_string() };
     if let Some((&(_, base_steps), base)) = tallies.iter().find(|((v, _), _)| *v == "base") {
         // Per column, the variant that gains most over `base` at the same budget.
-        let mean = |t: &Tally, g: &str| {
-            t.ratios.get(g).filter(|v| !v.is_empty()).map(|v| v.iter().sum::<f64>() / v.len() as f64)
-        };
         let mut best = Vec::new();
-        for g in std::iter::once(&"all".to_string()).chain(&groups) {
-            let Some(b) = mean(base, g) else { continue };
+        for &g in &columns {
+            let Some(b) = base.mean_of(g) else { continue };
             let top = order
                 .iter()
                 .filter(|&&(v, _, steps, _)| v != "base" && steps == base_steps)
-                .filter_map(|&(v, _, steps, _)| Some((v, mean(&tallies[&(v, steps)], g)?)))
+                .filter_map(|&(v, _, steps, _)| Some((v, tallies[&(v, steps)].mean_of(g)?)))
                 .max_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((v, m)) = top {
-                let label = if g == "all" { "R / greedy" } else { g.as_str() };
-                best.push(format!("{label}: {v} ({:+.1} %)", 100.0 * (m / b - 1.0)));
+                best.push(format!("{}: {v} ({:+.1} %)", label(g), 100.0 * (m / b - 1.0)));
             }
         }
         if !best.is_empty() {
@@ -226,6 +225,23 @@ pub(super) fn section(
                 out,
                 "The variant that gains most over `base` (same budget), per column: {}.\n",
                 best.join("; ")
+            );
+        }
+    }
+    // A variant trained as long as the benchmark, against the benchmark itself.
+    for &(variant, _, steps, runs) in order.iter().filter(|&&(_, _, steps, _)| steps == benchmark_steps) {
+        let t = &tallies[&(variant, steps)];
+        let gains: Vec<String> = columns
+            .iter()
+            .filter_map(|&g| {
+                Some(format!("{} {:+.1} %", label(g), 100.0 * (t.mean_of(g)? / bench.mean_of(g)? - 1.0)))
+            })
+            .collect();
+        if !gains.is_empty() {
+            let _ = writeln!(
+                out,
+                "`{variant}` at the benchmark's budget ({runs} seed(s)) against the benchmark's KAN-Mix ({bench_runs}), per column: {}.\n",
+                gains.join(", ")
             );
         }
     }
@@ -266,6 +282,8 @@ mod tests {
         assert!(text.contains("| benchmark | the KAN-Mix above | 400000 | 3 | 2 / 0 of 2 |"), "{text}");
         // Gains are counted against base at base's budget (wide at 400K would give +81.8 %).
         assert!(text.contains("per column: R / greedy: wide (+9.1 %); 24x24: wide (+33.3 %);"), "{text}");
+        // And the variant at the benchmark's budget against the benchmark (2.0 against 1.1).
+        assert!(text.contains("`wide` at the benchmark's budget (3 seed(s)) against the benchmark's KAN-Mix (3), per column: R / greedy +81.8 %"), "{text}");
         std::fs::write(&path, "variant,other\n").unwrap();
         assert!(read(&path).unwrap_err().to_string().contains("header"));
     }
