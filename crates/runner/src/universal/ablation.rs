@@ -100,6 +100,9 @@ impl Tally {
     }
 }
 
+/// A learner's pooled estimate on a cell and how many seeds it pools.
+pub(super) type Seeded = (Estimate, usize);
+
 /// The planners of one probe cell, from `summary.csv`.
 pub(super) struct Planners {
     pub greedy: Estimate,
@@ -114,7 +117,7 @@ pub(super) fn section(
     rows: &[AblationRow],
     benchmark_steps: u64,
     planners: &dyn Fn(&str, usize) -> Option<Planners>,
-    benchmark: &dyn Fn(&str, usize) -> Option<(Estimate, usize)>,
+    benchmark: &dyn Fn(&str, usize) -> Option<Seeded>,
 ) -> String {
     let mut order: Vec<(&str, &str, u64, usize)> = Vec::new();
     // A variant at two budgets is two lines.
