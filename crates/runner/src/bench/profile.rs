@@ -222,7 +222,6 @@ impl Profiled {
 
     fn finish(self, peak: f64) -> Result<ProfileRecord> {
         let Self { algo, threads, trainer, checkpoint_interval, steps0, updates0, batch_s } = self;
-        let wall: f64 = batch_s.iter().sum();
         let (env_steps, updates) = (trainer.env_steps() - steps0, trainer.updates() - updates0);
         let profile = trainer.profile().cloned().unwrap_or_default();
         // One checkpoint (replay included, as a run writes it), charged at
@@ -234,9 +233,7 @@ impl Profiled {
         let _ = std::fs::remove_dir_all(&dir);
         saved?;
         let charged = checkpoint_s * env_steps as f64 / checkpoint_interval.max(1) as f64;
-        let mut record = record(algo, &profile, peak, threads, wall, env_steps, updates, charged);
-        record.batch_s = batch_s;
-        Ok(record)
+        Ok(record(algo, &profile, peak, threads, batch_s, env_steps, updates, charged))
     }
 }
 
@@ -253,11 +250,12 @@ fn record(
     profile: &Profile,
     peak: f64,
     threads: usize,
-    wall: f64,
+    batch_s: Vec<f64>,
     env_steps: u64,
     updates: u64,
     checkpoint_s: f64,
 ) -> ProfileRecord {
+    let wall: f64 = batch_s.iter().sum();
     let per = updates.max(1) as f64;
     let total = wall + checkpoint_s;
     let mut phases: Vec<PhaseRecord> = profile
@@ -287,7 +285,7 @@ fn record(
         env_steps_per_s: env_steps as f64 / total,
         ms_per_update: update * 1e3 / per,
         phases,
-        batch_s: Vec::new(),
+        batch_s,
     }
 }
 

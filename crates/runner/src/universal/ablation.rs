@@ -84,8 +84,7 @@ impl Tally {
         let beats = |p: &Estimate| super::outcome(reward, p) == "W";
         self.above_both += usize::from(beats(&planners.gbnn) && beats(&planners.darp));
         let ratio = reward.mean / greedy.mean;
-        let mut parts = map.split('-');
-        let (family, size) = (parts.next().unwrap_or_default(), parts.next().unwrap_or_default());
+        let (family, size) = super::family_and_size(map);
         for group in ["all".to_string(), size.to_string(), format!("N = {n_agents}"), family.to_string()] {
             self.ratios.entry(group).or_default().push(ratio);
         }
@@ -146,7 +145,7 @@ pub(super) fn section(
     }
     let mut groups: Vec<String> = Vec::new();
     for (map, n) in &probe {
-        let size = map.split('-').nth(1).unwrap_or_default().to_string();
+        let size = super::family_and_size(map).1.to_string();
         if !groups.contains(&size) {
             groups.push(size);
         }
@@ -162,7 +161,7 @@ pub(super) fn section(
     let _ = writeln!(out, "## What would close the gaps: an ablation\n");
     let _ = writeln!(
         out,
-        "The universal KAN-Mix (`spec`, seed 0) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at the budget of its steps column, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
+        "The universal KAN-Mix (`spec`; a line pools the training seeds of its seeds column) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at the budget of its steps column, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
         probe.len(),
         {
             let mut ns: Vec<usize> = probe.iter().map(|&(_, n)| n).collect();

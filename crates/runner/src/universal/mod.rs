@@ -133,6 +133,13 @@ impl HeldOut {
     }
 }
 
+/// A held-out map's name read back ([`HeldOut::name`]): its family and its
+/// `WxH`, the groups the report and the ablation count by.
+fn family_and_size(name: &str) -> (&str, &str) {
+    let mut parts = name.split('-');
+    (parts.next().unwrap_or_default(), parts.next().unwrap_or_default())
+}
+
 fn family_name(family: MapFamily) -> &'static str {
     family.into()
 }

@@ -631,7 +631,7 @@ fn markdown(
         let _ = writeln!(out, "KAN-Mix above greedy (W of cells), by family and by team size:\n");
         let mut by: BTreeMap<String, (usize, usize)> = BTreeMap::new();
         for key in &held {
-            let family = key.1.split('-').next().unwrap_or_default().to_string();
+            let family = super::family_and_size(&key.1).0.to_string();
             let won = match (index.get(key, "kan-mix"), index.get(key, "greedy")) {
                 (Some(k), Some(g)) => usize::from(outcome(&k.reward, &g.reward) == "W"),
                 _ => 0,
