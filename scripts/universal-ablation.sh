@@ -7,7 +7,15 @@
 # in the benchmark's summary.csv stand beside every variant.
 #
 #   scripts/universal-ablation.sh [--bench DIR] [--out DIR] [--steps S] [--episodes E] [--jobs J]
-#                                 [--variants A,B,..] [--seeds K]
+#                                 [--variants A,B,..] [--seeds K] [--previous DIR]
+#
+# Every variant changes one thing of the recipe the ablation started from
+# (the 28-map pool, team sizes 2..8: the benchmark's until the winner here,
+# small-maps-teams-2-12, became the benchmark's own on 2026-12-24), but
+# move-gains, which adds the observation's move gains to that winner.
+# --previous DIR adds the line `previous`: the KAN-Mix (`spec`) evaluations
+# of a benchmark directory made with that recipe (every seed it trained),
+# on the same probe cells; nothing is trained for it.
 #
 # --seeds K trains each variant with seeds 0..K-1 (default 1) and pools their
 # episodes per cell, as the benchmark pools its runs.
@@ -21,7 +29,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bench=runs/universal out=runs/universal-ablation steps=100000 episodes=10 jobs=2 only= seeds=1
+bench=runs/universal out=runs/universal-ablation steps=100000 episodes=10 jobs=2 only= seeds=1 previous=
 while [ $# -gt 0 ]; do
   case "$1" in
     --bench) bench=$2; shift 2 ;;
@@ -31,6 +39,7 @@ while [ $# -gt 0 ]; do
     --jobs) jobs=$2; shift 2 ;;
     --variants) only=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
+    --previous) previous=$2; shift 2 ;;
     *) echo "universal-ablation: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -39,8 +48,8 @@ mvpm=${MVPM:-target/release/mvpm}
 for f in "$bench/universal.toml" "$bench/spec/env/training.toml" "$bench/maps/training-eval.txt"; do
   [ -f "$f" ] || { echo "universal-ablation: $f is missing (run mvpm universal --out $bench first)" >&2; exit 2; }
 done
-pool=$(sed -n 's/^pool = "\(.*\)"$/\1/p' "$bench/universal.toml")
-teams=$(sed -n 's/^team_sizes = "\(.*\)"$/\1/p' "$bench/universal.toml")
+pool="rooms:48x48*4,rooms:40x32*2,caves:48x48*4,caves:56x40*2,maze:49x49*2,maze:41x33*2,random:48x48*4,warehouse:48x48*2,warehouse:64x40*2,open:48x48*4"
+teams=2..8
 eval_seed=$(sed -n 's/^eval_seed = \([0-9]*\)$/\1/p' "$bench/universal.toml")
 # Small maps of every family at sizes no held-out map has (warehouse and
 # open ignore the seed, so each size appears once); appended, so the
@@ -49,13 +58,14 @@ small="rooms:28x28*2,rooms:32x24,caves:28x28*2,caves:32x24,maze:29x29*2,maze:33x
 
 # name | what changed | --maps | --team-sizes | extra --set
 variants=(
-  "base|the benchmark's recipe|$pool|$teams|"
-  "small-maps|+ 15 small maps (24-33 a side)|$pool,$small|$teams|"
+  "base|the recipe before this ablation|$pool|$teams|"
+  "small-maps|+ 16 small maps (24-33 a side)|$pool,$small|$teams|"
   "teams-2-12|team sizes 2..12|$pool|2..12|"
   "window-3|window radius 3 (7 x 7)|$pool|$teams|env.observation.window_radius=3"
   "window-7|window radius 7 (15 x 15)|$pool|$teams|env.observation.window_radius=7"
   "r-4|pooled maps R = 4|$pool|$teams|env.observation.resolution=4"
   "small-maps-teams-2-12|small maps and team sizes 2..12 together|$pool,$small|2..12|"
+  "move-gains|small-maps-teams-2-12 + each move's footprint gains (584 floats)|$pool,$small|2..12|env.observation.move_gains=true"
 )
 if [ -n "$only" ]; then
   chosen=()
@@ -121,17 +131,9 @@ for v in "${variants[@]}"; do
   done
 done | xargs -P "$jobs" -L1 bash -c 'eval_one "$1" "$2" "$3"' _
 
-{
-  echo "variant,change,env_steps,runs,map,n_agents,episodes,mean,ci95"
-  for v in "${variants[@]}"; do
-    IFS='|' read -r name change _ _ _ <<<"$v"
-    for map in "${probe_maps[@]}"; do
-      for n in "${probe_teams[@]}"; do
-        files=()
-        for ((seed = 0; seed < seeds; seed++)); do
-          files+=("$out/eval/$(run_name "$name" "$seed")/$map-a$n.json")
-        done
-        python3 - "$name" "$change" "$steps" "$map" "$n" "${files[@]}" <<'PY'
+# One CSV line: a variant's runs on one probe cell, their episodes pooled.
+pooled() {
+  python3 - "$@" <<'PY'
 import json, math, sys
 name, change, steps, cell, n, *paths = sys.argv[1:]
 # The runs' episodes pooled, the interval as the benchmark's (1.96 s / sqrt(n)).
@@ -142,6 +144,31 @@ ci = "" if k < 2 else f"{1.96 * math.sqrt(sum((r - mean) ** 2 for r in rewards) 
 assert "," not in change, change
 print(f"{name},{change},{steps},{len(paths)},{cell},{n},{k},{mean:.4f},{ci}")
 PY
+}
+{
+  echo "variant,change,env_steps,runs,map,n_agents,episodes,mean,ci95"
+  if [ -n "$previous" ]; then
+    prev_seeds=$(sed -n 's/^seeds = \([0-9]*\)$/\1/p' "$previous/universal.toml")
+    prev_steps=$(sed -n 's/^env_steps = \([0-9]*\)$/\1/p' "$previous/spec/train/kan-mix-s0/config.toml")
+    for map in "${probe_maps[@]}"; do
+      for n in "${probe_teams[@]}"; do
+        files=()
+        for ((seed = 0; seed < prev_seeds; seed++)); do
+          files+=("$previous/spec/eval/$map-a$n/kan-mix-s$seed.json")
+        done
+        pooled previous "the benchmark's KAN-Mix on that recipe" "$prev_steps" "$map" "$n" "${files[@]}"
+      done
+    done
+  fi
+  for v in "${variants[@]}"; do
+    IFS='|' read -r name change _ _ _ <<<"$v"
+    for map in "${probe_maps[@]}"; do
+      for n in "${probe_teams[@]}"; do
+        files=()
+        for ((seed = 0; seed < seeds; seed++)); do
+          files+=("$out/eval/$(run_name "$name" "$seed")/$map-a$n.json")
+        done
+        pooled "$name" "$change" "$steps" "$map" "$n" "${files[@]}"
       done
     done
   done

@@ -190,6 +190,12 @@ impl EnvConfig {
                 self.observation.resolution
             ));
         }
+        if self.observation.move_gains && !self.observation.is_universal() {
+            return fail(
+                "observation.move_gains needs observation.layout = \"universal\" (the paper's layout has no such part)"
+                    .into(),
+            );
+        }
         if !self.observation.any_part() {
             return fail(format!("the observation is empty: {} are all false", ObsConfig::PART_KEYS));
         }

@@ -603,6 +603,35 @@ impl Env {
             part.fill(0.0);
             part[agent_idx] = 1.0;
         }
+        if !layout.move_gains.is_empty() {
+            self.fill_move_gains(cell, &mut out[layout.move_gains.clone()]);
+        }
+    }
+
+    /// Per action, the entropy the footprint from its cell would see (over
+    /// e(λ_max) per footprint cell) and its never-seen share; 0 for an
+    /// unavailable action.
+    fn fill_move_gains(&self, cell: u32, out: &mut [f32]) {
+        out.fill(0.0);
+        let world = &*self.world;
+        let config = world.config();
+        let peak = config.entropy.max_on(config.lambda_max);
+        let side = f64::from(2 * config.sensor_radius + 1);
+        let per_cell = if peak > 0.0 { 1.0 / (peak * side * side) } else { 0.0 };
+        let kinds = self.info.kinds();
+        for (a, &action) in Action::ALL.iter().enumerate() {
+            let Some(to) = world.grid.apply(cell, action) else { continue };
+            let (mut entropy, mut unseen) = (0.0f64, 0u32);
+            for &c in world.footprint_indices(to) {
+                let c = c as usize;
+                if kinds[c] == CellKind::Free {
+                    entropy += config.entropy.value(self.info.lambda(c));
+                    unseen += u32::from(!self.info.is_covered(c));
+                }
+            }
+            out[a] = (entropy * per_cell) as f32;
+            out[N_ACTIONS + a] = (f64::from(unseen) / (side * side)) as f32;
+        }
     }
 
     /// Writes the global state for the mixer (layout in [`crate::observation`]).

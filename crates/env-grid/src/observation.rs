@@ -45,9 +45,16 @@
 //! | global team | R² | the share of the team (this agent included) in each block |
 //! | own position | 2 | row/H, col/W |
 //! | last action | 9 | as above |
+//! | move gains | 2 · 9 | per action (in `Action::ALL` order), only with `move_gains`: the entropy e(λ)/e(λ_max) of the free cells the footprint from the move's cell sees, over the footprint's (2r+1)² cells, then the share of those cells never seen; 0 for an unavailable action |
 //!
 //! With w = 5 and R = 8 that is 3·121 + 3·64 + 2 + 9 = 566 floats on every
-//! map and for every N. `global_map` and `window` switch the three global
+//! map and for every N (584 with `move_gains`). The move gains are the
+//! one-step values greedy ranks moves by (its claims by teammates, its
+//! frontier search and its bonuses left out): the window holds them too,
+//! but as λ, which the network would have to turn into entropy over the
+//! right 3 × 3 blocks itself. Measured (`docs/GENERALISATION.md`'s
+//! ablation): they speed learning up (+2.2 % of greedy's reward at 100K
+//! steps) but add nothing at the benchmark's 400K, so they are off unless set. `global_map` and `window` switch the three global
 //! and the three window parts; `other_positions` and `agent_id` do not
 //! apply (they are sized by N). The three global parts are the same for
 //! every agent of a step.
@@ -114,6 +121,15 @@ pub struct ObsConfig {
     pub last_action: bool,
     /// The agent's id (one-hot).
     pub agent_id: bool,
+    /// Universal layout: each move's footprint gain and never-seen share
+    /// (off unless set, and then not written, so configs written before
+    /// read back the same).
+    #[serde(skip_serializing_if = "is_false")]
+    pub move_gains: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 impl Default for ObsConfig {
@@ -129,6 +145,7 @@ impl Default for ObsConfig {
             other_positions: true,
             last_action: true,
             agent_id: true,
+            move_gains: false,
         }
     }
 }
@@ -167,6 +184,9 @@ pub struct ObsLayout {
     pub last_action: Range<usize>,
     /// Where the agent id lies.
     pub agent_id: Range<usize>,
+    /// Universal layout with `move_gains`: each action's footprint gain,
+    /// then its never-seen share.
+    pub move_gains: Range<usize>,
     /// Universal layout: where the window's teammate counts lie.
     pub window_teammates: Range<usize>,
     /// Universal layout: where the pooled global S_c map lies.
@@ -207,6 +227,7 @@ impl ObsLayout {
         let other_positions = part(!universal && config.other_positions, 2 * (n_agents - 1));
         let last_action = part(config.last_action, N_ACTIONS);
         let agent_id = part(!universal && config.agent_id, n_agents);
+        let move_gains = part(universal && config.move_gains, 2 * N_ACTIONS);
         ObsLayout {
             window_coverage,
             window_lambda,
@@ -215,6 +236,7 @@ impl ObsLayout {
             other_positions,
             last_action,
             agent_id,
+            move_gains,
             window_teammates,
             global_coverage,
             global_team,

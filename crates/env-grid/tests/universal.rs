@@ -91,3 +91,79 @@ fn the_papers_layout_writes_no_new_keys() {
     let back: EnvConfig = serde_json::from_str(&written).unwrap();
     assert_eq!(back, universal(8));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// The move gains against a count made here from the public API: per
+    /// action, the footprint of the cell it leads to, e(λ) of its free cells
+    /// and how many were never seen (a cell is never seen while S_c reads 0
+    /// and it is free).
+    #[test]
+    fn move_gains_are_each_moves_footprint_values(
+        grid in grid(), n in 1usize..6, seed in any::<u64>(), moves in prop::collection::vec(0u8..9, 12),
+    ) {
+        let n_agents = n.min(grid.n_free());
+        let mut config = universal(4);
+        config.observation.move_gains = true;
+        let world = Arc::new(World::new(grid, config.clone()).unwrap());
+        let mut env = Env::new(world.clone(), n_agents).unwrap();
+        let side = 2 * config.observation.window_radius as usize + 1;
+        prop_assert_eq!(env.obs_len(), 3 * side * side + 3 * 16 + 2 + 9 + 18);
+        env.reset(seed);
+        let layout = env.obs_layout().clone();
+        let len = env.obs_len();
+        let mut obs = vec![0f32; n_agents * len];
+        let peak = config.entropy.max_on(config.lambda_max);
+        for &m in &moves {
+            env.write_observations(&mut obs).unwrap();
+            let positions: Vec<(usize, usize)> = env.positions().collect();
+            for (agent, &(row, col)) in positions.iter().enumerate() {
+                let gains = &obs[agent * len + layout.move_gains.start..agent * len + layout.move_gains.end];
+                let mask = env.available_actions(agent).unwrap();
+                for (a, &action) in Action::ALL.iter().enumerate() {
+                    if !mask.contains(action) {
+                        prop_assert_eq!((gains[a], gains[9 + a]), (0.0, 0.0));
+                        continue;
+                    }
+                    let (dr, dc) = action.delta();
+                    let (r, c) = ((row as i64 + i64::from(dr)) as usize, (col as i64 + i64::from(dc)) as usize);
+                    let to = (r * world.grid().width() + c) as u32;
+                    let (mut entropy, mut unseen) = (0.0, 0);
+                    for &i in world.footprint_indices(to) {
+                        let (fr, fc) = world.map_position(i as usize);
+                        if world.grid().is_free(fr, fc) {
+                            entropy += config.entropy.value(env.lambda(fr, fc));
+                            unseen += usize::from(env.coverage_state(fr, fc) == 0.0);
+                        }
+                    }
+                    prop_assert!((f64::from(gains[a]) - entropy / (peak * 9.0)).abs() < 1e-6, "{} against {}", gains[a], entropy / (peak * 9.0));
+                    prop_assert_eq!(gains[9 + a], unseen as f32 / 9.0);
+                }
+                // The footprint the agent stands in was seen last step: staying sees nothing never seen.
+                prop_assert_eq!(Action::ALL[0], Action::Stay);
+                prop_assert_eq!(gains[9], 0.0);
+            }
+            let actions: Vec<Action> = (0..n_agents)
+                .map(|a| {
+                    let mask = env.available_actions(a).unwrap();
+                    mask.nth((u32::from(m) + a as u32) % mask.count()).unwrap_or(Action::Stay)
+                })
+                .collect();
+            env.step(&actions).unwrap();
+        }
+    }
+}
+
+#[test]
+fn move_gains_need_the_universal_layout() {
+    let mut config = EnvConfig::new(100);
+    config.observation.move_gains = true;
+    let err = config.validate().unwrap_err().to_string();
+    assert!(err.contains("observation.move_gains") && err.contains("universal"), "{err}");
+    let mut config = universal(8);
+    config.observation.move_gains = true;
+    config.validate().unwrap();
+    let text = serde_json::to_string(&universal(8)).unwrap();
+    assert!(!text.contains("move_gains"), "{text}");
+}

@@ -578,10 +578,28 @@ fn by_agent_count_at(
 
 /// Side-by-side bar panels, one per measure, one bar per model (Fig. 13).
 pub fn bars(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title: &str) -> Result<()> {
-    write_atomic_with(path, |tmp| bars_at(tmp, models, panels, title))
+    write_atomic_with(path, |tmp| bars_at(tmp, models, panels, title, None))
 }
 
-fn bars_at(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title: &str) -> Result<()> {
+/// [`bars`] with `x_desc` under every panel's labels, for labels that do
+/// not say what they are (`1×3`: a map and a team size).
+pub fn bars_described(
+    path: &Path,
+    labels: &[String],
+    panels: &[(String, Vec<f64>)],
+    title: &str,
+    x_desc: &str,
+) -> Result<()> {
+    write_atomic_with(path, |tmp| bars_at(tmp, labels, panels, title, Some(x_desc)))
+}
+
+fn bars_at(
+    path: &Path,
+    models: &[String],
+    panels: &[(String, Vec<f64>)],
+    title: &str,
+    x_desc: Option<&str>,
+) -> Result<()> {
     register_font();
     let width = 300 * panels.len().max(1) as u32;
     let root = BitMapBackend::new(path, (width, 420)).into_drawing_area();
@@ -594,19 +612,22 @@ fn bars_at(path: &Path, models: &[String], panels: &[(String, Vec<f64>)], title:
         let mut chart = ChartBuilder::on(area)
             .caption(measure, ("sans-serif", 15))
             .margin(12)
-            .x_label_area_size(30)
+            .x_label_area_size(if x_desc.is_some() { 48 } else { 30 })
             .y_label_area_size(60)
             .build_cartesian_2d(0f64..models.len() as f64, 0f64..max)
             .map_err(err)?;
         let names = models.to_vec();
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
+        let x_label = move |x: &f64| slot_label(&names, *x);
+        let y_label = |y: &f64| tick(*y, max);
+        let mut mesh = chart.configure_mesh();
+        mesh.disable_x_mesh()
             .x_labels(models.len() * 2 + 1)
-            .x_label_formatter(&move |x| slot_label(&names, *x))
-            .y_label_formatter(&|y| tick(*y, max))
-            .draw()
-            .map_err(err)?;
+            .x_label_formatter(&x_label)
+            .y_label_formatter(&y_label);
+        if let Some(desc) = x_desc {
+            mesh.x_desc(desc);
+        }
+        mesh.draw().map_err(err)?;
         chart
             .draw_series(values.iter().enumerate().map(|(i, &v)| {
                 Rectangle::new([(i as f64 + 0.2, 0.0), (i as f64 + 0.8, v)], color(i).filled())

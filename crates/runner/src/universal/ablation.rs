@@ -15,6 +15,10 @@ use crate::layout::Estimate;
 pub(super) const ABLATION: &str = "ablation.csv";
 const COLUMNS: &str = "variant,change,env_steps,runs,map,n_agents,episodes,mean,ci95";
 
+/// The line of the benchmark's KAN-Mix on the recipe the ablation started
+/// from (`scripts/universal-ablation.sh --previous`).
+const PREVIOUS: &str = "previous";
+
 /// One variant on one probe cell.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct AblationRow {
@@ -94,6 +98,18 @@ impl Tally {
         self.ratios.get(group).filter(|v| !v.is_empty()).map(|v| v.iter().sum::<f64>() / v.len() as f64)
     }
 
+    /// The same cells with the same rewards: the same runs (`ablation.csv`
+    /// keeps four decimals, `summary.csv` every digit).
+    fn same_as(&self, other: &Tally) -> bool {
+        let close = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-6 * y.abs())
+        };
+        (self.cells, self.above_greedy, self.below_greedy, self.above_both)
+            == (other.cells, other.above_greedy, other.below_greedy, other.above_both)
+            && self.ratios.len() == other.ratios.len()
+            && self.ratios.iter().zip(&other.ratios).all(|((g, a), (h, b))| g == h && close(a, b))
+    }
+
     fn mean(&self, group: &str) -> String {
         self.mean_of(group).map_or("n/a".into(), |m| format!("{m:.3}"))
     }
@@ -161,7 +177,7 @@ pub(super) fn section(
     let _ = writeln!(out, "## What would close the gaps: an ablation\n");
     let _ = writeln!(
         out,
-        "The universal KAN-Mix (`spec`; a line pools the training seeds of its seeds column) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at the budget of its steps column, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
+        "The universal KAN-Mix (`spec`; a line pools the training seeds of its seeds column) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at the budget of its steps column, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. Each variant changes one thing of `base`, or of the variant its change column names; `{PREVIOUS}`, where there is one, is the benchmark's KAN-Mix trained on `base`'s recipe at the benchmark's budget, evaluated once more on the probe (no training of the ablation's own). R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
         probe.len(),
         {
             let mut ns: Vec<usize> = probe.iter().map(|&(_, n)| n).collect();
@@ -230,19 +246,43 @@ pub(super) fn section(
             );
         }
     }
-    // A variant trained as long as the benchmark, against the benchmark itself.
-    for &(variant, _, steps, runs) in order.iter().filter(|&&(_, _, steps, _)| steps == benchmark_steps) {
-        let t = &tallies[&(variant, steps)];
-        let gains: Vec<String> = columns
+    let gains = |t: &Tally, against: &Tally| -> Vec<String> {
+        columns
             .iter()
             .filter_map(|&g| {
-                Some(format!("{} {:+.1} %", label(g), 100.0 * (t.mean_of(g)? / bench.mean_of(g)? - 1.0)))
+                Some(format!("{} {:+.1} %", label(g), 100.0 * (t.mean_of(g)? / against.mean_of(g)? - 1.0)))
             })
-            .collect();
+            .collect()
+    };
+    // A variant trained as long as the benchmark, against the benchmark
+    // itself, unless it is the benchmark's own runs (every cell the same).
+    let full = order.iter().filter(|&&(v, _, steps, _)| v != PREVIOUS && steps == benchmark_steps);
+    for &(variant, _, steps, runs) in full {
+        let t = &tallies[&(variant, steps)];
+        if bench.cells > 0 && t.same_as(&bench) {
+            let _ = writeln!(
+                out,
+                "`{variant}` at the benchmark's budget is the benchmark's KAN-Mix: the same runs, the same {} cells to the digit.\n",
+                t.cells
+            );
+            continue;
+        }
+        let gains = gains(t, &bench);
         if !gains.is_empty() {
             let _ = writeln!(
                 out,
                 "`{variant}` at the benchmark's budget ({runs} seed(s)) against the benchmark's KAN-Mix ({bench_runs}), per column: {}.\n",
+                gains.join(", ")
+            );
+        }
+    }
+    // The benchmark against the recipe the ablation started from.
+    if let Some(&(_, _, steps, runs)) = order.iter().find(|&&(v, ..)| v == PREVIOUS) {
+        let gains = gains(&bench, &tallies[&(PREVIOUS, steps)]);
+        if !gains.is_empty() {
+            let _ = writeln!(
+                out,
+                "The benchmark's KAN-Mix ({bench_runs} seed(s)) against `{PREVIOUS}` ({runs} seed(s), {steps} steps), per column: {}.\n",
                 gains.join(", ")
             );
         }
@@ -286,6 +326,31 @@ mod tests {
         assert!(text.contains("per column: R / greedy: wide (+9.1 %); 24x24: wide (+33.3 %);"), "{text}");
         // And the variant at the benchmark's budget against the benchmark (2.0 against 1.1).
         assert!(text.contains("`wide` at the benchmark's budget (3 seed(s)) against the benchmark's KAN-Mix (3), per column: R / greedy +81.8 %"), "{text}");
+        // The benchmark's own runs are named so, and `previous` is what the benchmark is measured against.
+        let row = |variant: &str, map: &str, n_agents, mean| AblationRow {
+            variant: variant.into(),
+            change: format!("{variant}'s change"),
+            env_steps: 400_000,
+            runs: 3,
+            map: map.into(),
+            n_agents,
+            reward: e(mean),
+        };
+        let mut with_previous = rows.clone();
+        with_previous.extend([
+            row("same", "maze-24x24-s2020", 4, 110.00001),
+            row("same", "open-96x64-s2056", 12, 110.0),
+            row(PREVIOUS, "maze-24x24-s2020", 4, 100.0),
+        ]);
+        let text = section(&with_previous, 400_000, &planners, &benchmark);
+        assert!(
+            text.contains(
+                "`same` at the benchmark's budget is the benchmark's KAN-Mix: the same runs, the same 2 cells"
+            ),
+            "{text}"
+        );
+        assert!(!text.contains("`previous` at the benchmark's budget"), "{text}");
+        assert!(text.contains("The benchmark's KAN-Mix (3 seed(s)) against `previous` (3 seed(s), 400000 steps), per column: R / greedy +10.0 %"), "{text}");
         std::fs::write(&path, "variant,other\n").unwrap();
         assert!(read(&path).unwrap_err().to_string().contains("header"));
     }

@@ -7,8 +7,8 @@
 //! - the nine paper cells (map1–3 × 3, 6, 9 agents) under every profile,
 //!   which no training ever plays (the pool is generated, odd seeds);
 //! - 30 held-out generated maps (every family, 24–128 a side, non-square
-//!   among them, even seeds) with 2, 4, 8 and 12 agents (9 and 12 are team
-//!   sizes training never draws), under `spec`.
+//!   among them, even seeds) with 2, 4, 8, 12 and 16 agents (16 is a team
+//!   size training never draws), under `spec`.
 //!
 //! A directory holds it all: `universal.toml` (the options, refused when a
 //! rerun gives others), `maps/`, `<profile>/train/<algo>-s<seed>/` (run
@@ -87,13 +87,15 @@ pub const LEARNERS: [LearnerAlgorithm; 3] =
 /// The planners beside them (no training).
 pub const PLANNERS: [&str; 4] = ["random", "greedy", "gbnn", "darp"];
 
-/// The team sizes training draws from, and the team of its evaluations.
-const TRAIN_TEAMS: &str = "2..8";
+/// The team sizes training draws from (2..12 over 2..8: +2 % R / greedy on
+/// the ablation's probe, `docs/GENERALISATION.md`), and the team of its
+/// evaluations.
+const TRAIN_TEAMS: &str = "2..12";
 const TRAIN_EVAL_AGENTS: usize = 6;
 
-/// Team sizes on the held-out maps (9 on the paper maps and 12 here are
-/// never drawn in training).
-pub const HELD_OUT_TEAMS: [usize; 4] = [2, 4, 8, 12];
+/// Team sizes on the held-out maps: the targets' 2 to 12, and 16, which
+/// training never draws.
+pub const HELD_OUT_TEAMS: [usize; 5] = [2, 4, 8, 12, 16];
 
 /// The options' file in a benchmark's directory.
 const SPEC_FILE: &str = "universal.toml";
@@ -168,12 +170,14 @@ fn held_out_maps(preset: Preset) -> Vec<HeldOut> {
 }
 
 /// The training pool: the six families, mostly 48 × 48 with non-square and
-/// smaller ones among them; `FAMILY:WxH*K` items give odd seeds.
+/// smaller ones among them, and 16 small maps (24-33 a side, at sizes no
+/// held-out map has; the ablation's winner together with team sizes
+/// 2..12); `FAMILY:WxH*K` items give odd seeds.
 fn pool(preset: Preset) -> &'static str {
     match preset {
         Preset::Smoke => "rooms:16x16,open:12x16",
         _ => {
-            "rooms:48x48*4,rooms:40x32*2,caves:48x48*4,caves:56x40*2,maze:49x49*2,maze:41x33*2,random:48x48*4,warehouse:48x48*2,warehouse:64x40*2,open:48x48*4"
+            "rooms:48x48*4,rooms:40x32*2,caves:48x48*4,caves:56x40*2,maze:49x49*2,maze:41x33*2,random:48x48*4,warehouse:48x48*2,warehouse:64x40*2,open:48x48*4,rooms:28x28*2,rooms:32x24,caves:28x28*2,caves:32x24,maze:29x29*2,maze:33x25,random:28x28*2,random:32x24,warehouse:32x24,warehouse:28x28,open:28x28,open:32x24"
         }
     }
 }

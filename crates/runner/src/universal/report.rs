@@ -328,6 +328,14 @@ impl<'a> Index<'a> {
     fn get(&self, key: &(String, String, usize), algo: &str) -> Option<&'a Row> {
         self.rows.get(key).and_then(|m| m.get(algo).copied())
     }
+
+    /// `algo` above every one of `planners` on a cell, the CIs apart
+    /// (false where a row is missing).
+    fn above(&self, key: &(String, String, usize), algo: &str, planners: &[&str]) -> bool {
+        self.get(key, algo).is_some_and(|a| {
+            planners.iter().all(|p| self.get(key, p).is_some_and(|b| outcome(&a.reward, &b.reward) == "W"))
+        })
+    }
 }
 
 /// Cells in the order the plan makes them.
@@ -377,11 +385,12 @@ fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Specialists) -> 
             continue;
         }
         let name = format!("paper_cells_{profile}.png");
-        crate::plots::bars(
+        crate::plots::bars_described(
             &dir.join(&name),
             &labels,
             &panels,
             &format!("universal teams on the paper cells, {profile}"),
+            "map × agents (2×6: map2, 6 agents)",
         )?;
         normalised.push((profile.clone(), PathBuf::from(name)));
     }
@@ -395,13 +404,7 @@ fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Specialists) -> 
             let values = LEARNERS
                 .iter()
                 .map(|algo| {
-                    let wins = keys
-                        .iter()
-                        .filter(|key| match (index.get(key, algo.name()), index.get(key, planner)) {
-                            (Some(a), Some(b)) => outcome(&a.reward, &b.reward) == "W",
-                            _ => false,
-                        })
-                        .count();
+                    let wins = keys.iter().filter(|key| index.above(key, algo.name(), &[planner])).count();
                     wins as f64 / keys.len() as f64
                 })
                 .collect();
@@ -413,6 +416,9 @@ fn figures(dir: &Path, rows: &[Row], spec: &Spec, specialists: &Specialists) -> 
     };
     Ok(Figures { normalised, held_out, curves: Vec::new() })
 }
+
+/// The largest team the held-out targets count (issue 41: N from 2 to 12).
+const TARGET_TEAMS: usize = 12;
 
 fn markdown(
     rows: &[Row],
@@ -454,24 +460,18 @@ fn markdown(
             if let (Some(k), Some((spec_r, random, _))) = (kan, specialists.get(profile, &key.1, key.2)) {
                 normalised.push((k.reward.mean - random) / (spec_r - random));
             }
-            if let (Some(k), Some(g), Some(d)) = (kan, index.get(&key, "gbnn"), index.get(&key, "darp")) {
-                paper_beat +=
-                    usize::from(outcome(&k.reward, &g.reward) == "W" && outcome(&k.reward, &d.reward) == "W");
-            }
+            paper_beat += usize::from(index.above(&key, "kan-mix", &["gbnn", "darp"]));
         }
     }
     let held = ordered(rows, "held-out", "spec");
-    let (mut held_beat, mut held_greedy) = (0, 0);
-    for key in &held {
-        let kan = index.get(key, "kan-mix");
-        if let (Some(k), Some(g), Some(d)) = (kan, index.get(key, "gbnn"), index.get(key, "darp")) {
-            held_beat +=
-                usize::from(outcome(&k.reward, &g.reward) == "W" && outcome(&k.reward, &d.reward) == "W");
-        }
-        if let (Some(k), Some(g)) = (kan, index.get(key, "greedy")) {
-            held_greedy += usize::from(outcome(&k.reward, &g.reward) == "W");
-        }
-    }
+    // The targets are set for N up to TARGET_TEAMS; larger teams (never
+    // drawn in training) are counted apart.
+    let (targeted, beyond): (Vec<_>, Vec<_>) = held.iter().cloned().partition(|k| k.2 <= TARGET_TEAMS);
+    let held_wins = |keys: &[(String, String, usize)]| {
+        let count = |planners: &[&str]| keys.iter().filter(|k| index.above(k, "kan-mix", planners)).count();
+        (count(&["gbnn", "darp"]), count(&["greedy"]))
+    };
+    let (held_beat, held_greedy) = held_wins(&targeted);
     for key in index.rows.keys() {
         if let (Some(k), Some(q)) = (index.get(key, "kan-mix"), index.get(key, "qmix")) {
             all_cells += 1;
@@ -515,17 +515,30 @@ fn markdown(
     );
     let _ = writeln!(
         out,
-        "| held-out: above GBNN and DARP on every (map, N) | {held_beat} of {} | {} |",
-        held.len(),
-        short(held_beat, held.len())
+        "| held-out, N ≤ {TARGET_TEAMS}: above GBNN and DARP on every (map, N) | {held_beat} of {} | {} |",
+        targeted.len(),
+        short(held_beat, targeted.len())
     );
-    let share = if held.is_empty() { f64::NAN } else { 100.0 * held_greedy as f64 / held.len() as f64 };
+    let share =
+        if targeted.is_empty() { f64::NAN } else { 100.0 * held_greedy as f64 / targeted.len() as f64 };
     let _ = writeln!(
         out,
-        "| held-out: above greedy on ≥ 80 % | {held_greedy} of {} ({share:.0} %) | {} |",
-        held.len(),
-        short(held_greedy, (4 * held.len()).div_ceil(5))
+        "| held-out, N ≤ {TARGET_TEAMS}: above greedy on ≥ 80 % | {held_greedy} of {} ({share:.0} %) | {} |",
+        targeted.len(),
+        short(held_greedy, (4 * targeted.len()).div_ceil(5))
     );
+    if !beyond.is_empty() {
+        let (beat, greedy) = held_wins(&beyond);
+        let mut teams: Vec<usize> = beyond.iter().map(|k| k.2).collect();
+        teams.sort_unstable();
+        teams.dedup();
+        let teams = teams.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ");
+        let _ = writeln!(
+            out,
+            "| held-out, N = {teams} (beyond the targets' teams): above GBNN and DARP; above greedy | {beat} of {n}; {greedy} of {n} | no target |",
+            n = beyond.len()
+        );
+    }
     let share = if all_cells == 0 { f64::NAN } else { 100.0 * kan_ge_qmix as f64 / all_cells as f64 };
     let _ = writeln!(
         out,
@@ -632,10 +645,7 @@ fn markdown(
         let mut by: BTreeMap<String, (usize, usize)> = BTreeMap::new();
         for key in &held {
             let family = super::family_and_size(&key.1).0.to_string();
-            let won = match (index.get(key, "kan-mix"), index.get(key, "greedy")) {
-                (Some(k), Some(g)) => usize::from(outcome(&k.reward, &g.reward) == "W"),
-                _ => 0,
-            };
+            let won = usize::from(index.above(key, "kan-mix", &["greedy"]));
             for group in [family, format!("N = {:>2}", key.2)] {
                 let e = by.entry(group).or_default();
                 e.0 += won;
