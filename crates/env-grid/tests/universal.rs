@@ -24,6 +24,17 @@ fn grid() -> impl Strategy<Value = Grid> {
         })
 }
 
+/// One step in which agent a takes its ((m + a) mod available)-th available action.
+fn step_by(env: &mut Env, m: u8) {
+    let actions: Vec<Action> = (0..env.n_agents())
+        .map(|a| {
+            let mask = env.available_actions(a).unwrap();
+            mask.nth((u32::from(m) + a as u32) % mask.count()).unwrap_or(Action::Stay)
+        })
+        .collect();
+    env.step(&actions).unwrap();
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
@@ -71,13 +82,7 @@ proptest! {
             for v in &obs {
                 prop_assert!(v.is_finite() && *v >= 0.0 && *v <= n_agents as f32, "{v} at step {step}");
             }
-            let actions: Vec<Action> = (0..n_agents)
-                .map(|a| {
-                    let mask = env.available_actions(a).unwrap();
-                    mask.nth((u32::from(m) + a as u32) % mask.count()).unwrap_or(Action::Stay)
-                })
-                .collect();
-            env.step(&actions).unwrap();
+            step_by(&mut env, m);
         }
     }
 }
@@ -144,13 +149,7 @@ proptest! {
                 prop_assert_eq!(Action::ALL[0], Action::Stay);
                 prop_assert_eq!(gains[9], 0.0);
             }
-            let actions: Vec<Action> = (0..n_agents)
-                .map(|a| {
-                    let mask = env.available_actions(a).unwrap();
-                    mask.nth((u32::from(m) + a as u32) % mask.count()).unwrap_or(Action::Stay)
-                })
-                .collect();
-            env.step(&actions).unwrap();
+            step_by(&mut env, m);
         }
     }
 }
