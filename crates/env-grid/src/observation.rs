@@ -54,10 +54,11 @@
 //! but as λ, which the network would have to turn into entropy over the
 //! right 3 × 3 blocks itself. Measured (`docs/GENERALISATION.md`'s
 //! ablation): they speed learning up (+2.2 % of greedy's reward at 100K
-//! steps) but add nothing at the benchmark's 400K, so they are off unless set. `global_map` and `window` switch the three global
-//! and the three window parts; `other_positions` and `agent_id` do not
-//! apply (they are sized by N). The three global parts are the same for
-//! every agent of a step.
+//! steps) but add nothing at the benchmark's 400K, so they are off unless
+//! set. `global_map` and `window` switch the three global and the three
+//! window parts; `other_positions` and `agent_id` do not apply (they are
+//! sized by N). The three global parts are the same for every agent of a
+//! step.
 //!
 //! The universal state is [global S_c (R²) | global λ (R²) | global team
 //! (R²)], 3·R² floats; `state.pool` does not apply.
