@@ -12,7 +12,7 @@
 # Every variant changes one thing of the recipe the ablation started from
 # (the 28-map pool, team sizes 2..8: the benchmark's until the winner here,
 # small-maps-teams-2-12, became the benchmark's own on 2026-12-24), but
-# move-gains, which adds the observation's move gains to that winner.
+# move-gains and kan-width-16, which each change one thing of that winner.
 # --previous DIR adds the line `previous`: the KAN-Mix (`spec`) evaluations
 # of a benchmark directory made with that recipe (every seed it trained),
 # on the same probe cells; nothing is trained for it.
@@ -66,6 +66,7 @@ variants=(
   "r-4|pooled maps R = 4|$pool|$teams|env.observation.resolution=4"
   "small-maps-teams-2-12|small maps and team sizes 2..12 together|$pool,$small|2..12|"
   "move-gains|small-maps-teams-2-12 + each move's footprint gains (584 floats)|$pool,$small|2..12|env.observation.move_gains=true"
+  "kan-width-16|small-maps-teams-2-12 with KAN layers 16 wide (7 matches the MLP's parameters)|$pool,$small|2..12|agent.kan_width=16"
 )
 if [ -n "$only" ]; then
   chosen=()

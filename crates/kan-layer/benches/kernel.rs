@@ -3,7 +3,8 @@
 //! continuous inputs, [133 → 7], at the update's 768 rows (128 transitions ×
 //! 6 agents). `forward`, `forward_pair` (a network and its target copy on
 //! the same inputs, as double Q does), and `backward` (the weight gradient,
-//! no input gradient: a first layer's).
+//! no input gradient: a first layer's). And a team decision's rows: 6
+//! (one per agent), and 1 (the part every agent of a transition shares).
 //!
 //! cargo bench -p kan-layer --bench kernel
 
@@ -37,6 +38,15 @@ fn kernel_133x7(c: &mut Criterion) {
     group.bench_function("backward", |b| {
         b.iter(|| kernel.backward(&x, &fused, &dy, &mut d_fused, None, &mut scratch))
     });
+    group.finish();
+    let mut group = c.benchmark_group("kernel_133x7_decision");
+    for rows in [1, 6] {
+        let x = &x[..rows * n_in];
+        let mut y = vec![0f32; rows * n_out];
+        group.bench_function(format!("forward_{rows}"), |b| {
+            b.iter(|| kernel.forward(x, &fused, &mut y, &mut scratch))
+        });
+    }
     group.finish();
 }
 

@@ -210,37 +210,50 @@ fn cubic_compact_cols<const DERIVS: bool>(
     } else {
         Default::default()
     };
+    // The activation (and its derivative) of every entry in one run over
+    // the block: it does not depend on the input's knots, and a run of a
+    // whole block keeps the exponential's vectors in flight, where a run
+    // per input (16 rows for a team decision) waits on each one's latency.
+    let (act, dact) = (&mut act[..len], if DERIVS { &mut dact[..len] } else { &mut [][..] });
+    match activation {
+        BaseActivation::Silu => {
+            for (e, (a, &x)) in act.iter_mut().zip(xt).enumerate() {
+                let sigma = 1.0 / (1.0 + exp_f32(-x));
+                *a = x * sigma;
+                if DERIVS {
+                    dact[e] = sigma * (1.0 + x * (1.0 - sigma));
+                }
+            }
+        }
+        BaseActivation::Relu => {
+            for (e, (a, &x)) in act.iter_mut().zip(xt).enumerate() {
+                *a = x.max(0.0);
+                if DERIVS {
+                    dact[e] = if x > 0.0 { 1.0 } else { 0.0 };
+                }
+            }
+        }
+        BaseActivation::Identity => {
+            act.copy_from_slice(xt);
+            dact.fill(1.0);
+        }
+    }
     for (input, x) in xt.chunks_exact(rows).enumerate() {
         let span = input * rows..(input + 1) * rows;
         let (origin, inv_h) = (uniform.origin[input], uniform.inv_h[input]);
         // Every slice exactly `rows` long, so the loop carries no bounds checks.
-        let (act, first) = (&mut act[span.clone()], &mut first[span.clone()]);
+        let first = &mut first[span.clone()];
         let (v0, v1, v2, v3) =
             (&mut v0[span.clone()], &mut v1[span.clone()], &mut v2[span.clone()], &mut v3[span.clone()]);
-        let (dact, d0, d1, d2, d3) = if DERIVS {
-            (
-                &mut dact[span.clone()],
-                &mut d0[span.clone()],
-                &mut d1[span.clone()],
-                &mut d2[span.clone()],
-                &mut d3[span.clone()],
-            )
+        let (d0, d1, d2, d3) = if DERIVS {
+            (&mut d0[span.clone()], &mut d1[span.clone()], &mut d2[span.clone()], &mut d3[span.clone()])
         } else {
             Default::default()
         };
-        // One pass per input: activation, span and the four bases (and
-        // their derivatives) of every row.
+        // One pass per input: span and the four bases (and their
+        // derivatives) of every row.
         for r in 0..rows {
             let x = x[r];
-            let (a, da) = match activation {
-                BaseActivation::Silu => {
-                    let sigma = 1.0 / (1.0 + exp_f32(-x));
-                    (x * sigma, sigma * (1.0 + x * (1.0 - sigma)))
-                }
-                BaseActivation::Relu => (x.max(0.0), if x > 0.0 { 1.0 } else { 0.0 }),
-                BaseActivation::Identity => (x, 1.0),
-            };
-            act[r] = a;
             let position = (x - origin) * inv_h;
             let inside = position >= 0.0 && position < last_position;
             let p = if inside { position } else { 0.0 };
@@ -254,7 +267,6 @@ fn cubic_compact_cols<const DERIVS: bool>(
             v2[r] = (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) * SIXTH;
             v3[r] = w * u * SIXTH;
             if DERIVS {
-                dact[r] = da;
                 d0[r] = -0.5 * v * v * inv_h;
                 d1[r] = (1.5 * w - 2.0 * u) * inv_h;
                 d2[r] = (-1.5 * w + u + 0.5) * inv_h;

@@ -673,6 +673,57 @@ mod tests {
         y.iter().chain(&d_fused).chain(&dx).map(|v| v.to_bits()).collect()
     }
 
+    /// The f32 features of uniform cubic knots (the activation taken in one
+    /// run over the block, the bases input by input) against the f64
+    /// recursion, for every base activation, with and without derivatives,
+    /// on a block whose rows are padded (5 rows of a 16-row strip), inputs
+    /// inside the grid and off either end.
+    #[test]
+    fn uniform_cubic_features_follow_the_recursion_for_every_activation() {
+        let (n_in, x_rows) = (9, 5);
+        for activation in [BaseActivation::Silu, BaseActivation::Relu, BaseActivation::Identity] {
+            let config = KanConfig::new().with_base_activation(activation);
+            let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+            let kernel = KanKernel::new(&config, n_in, 7, &grid).unwrap();
+            let x: Vec<f32> = (0..x_rows * n_in).map(|i| (i as f32 * 0.37).sin() * 1.6).collect();
+            let rows = kernel.padded_rows(x_rows);
+            assert!(rows > x_rows);
+            for derivs in [false, true] {
+                let (mut xt, mut c) = (Vec::new(), CompactFeatures::default());
+                kernel.prepare_into(&x, x_rows, rows, derivs, &mut xt, &mut c);
+                let (mut values, mut d) = ([0.0; MAX_NONZERO], [0.0; MAX_NONZERO]);
+                for i in 0..n_in {
+                    for r in 0..rows {
+                        let (e, xv) =
+                            (i * rows + r, if r < x_rows { f64::from(x[r * n_in + i]) } else { 0.0 });
+                        let near = |a: f32, b: f64| (f64::from(a) - b).abs() <= 1e-5 * (1.0 + b.abs());
+                        assert!(
+                            near(c.act[e], activation.value(xv)),
+                            "{activation:?} act at input {i}, row {r}"
+                        );
+                        if derivs {
+                            assert!(near(c.dact[e], activation.derivative(xv)), "{activation:?} dact");
+                        }
+                        let first = kernel.knots.eval(i, xv, &mut values, derivs.then_some(&mut d));
+                        assert_eq!(
+                            c.first[e],
+                            first.map_or(OFF_GRID, |f| f as i32),
+                            "span at input {i}, row {r}"
+                        );
+                        if first.is_some() {
+                            for m in 0..4 {
+                                assert!(near(c.values[m * c.len + e], values[m]), "basis {m}");
+                                if derivs {
+                                    assert!(near(c.derivs[m * c.len + e], d[m]), "basis {m}'");
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn every_instruction_set_gives_the_same_bits() {
         let isas = crate::simd::available_isas();

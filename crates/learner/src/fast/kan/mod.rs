@@ -114,6 +114,18 @@ pub(crate) struct KanBuffers {
     part_grads: [Vec<f32>; 5],
     /// Summed output gradients per discrete value and column (padded), and one row's.
     value_grads: [Vec<f32>; 2],
+    /// What the split first layer's shared and discrete parts use while
+    /// its own part's backward runs beside them.
+    rest: RestBuffers,
+}
+
+/// The kernel buffers and fused-weight gradients of the split first
+/// layer's shared and discrete parts.
+#[derive(Debug, Default)]
+struct RestBuffers {
+    kernel: KanScratch,
+    d_shared: Vec<f32>,
+    d_discrete: Vec<f32>,
 }
 
 impl KanNet {

@@ -10,7 +10,8 @@ use kan_layer::{KanFeatures, KanKernel, KanScratch};
 use crate::LearnerError;
 use crate::profile::count;
 
-use super::{KanBuffers, KanFused, KanNet, Layer, count_pass};
+use super::super::{PARALLEL_ROWS, par};
+use super::{KanBuffers, KanFused, KanNet, Layer, RestBuffers, count_pass};
 
 /// The values a discrete column may hold: a cell state (0 unseen, ½ seen
 /// free, 1 seen obstacle) or a one-hot code.
@@ -429,72 +430,105 @@ impl KanNet {
     ) {
         let (layer, order) = (&self.layers[0], self.config.spline_order);
         let n_out = layer.n_out;
-        let KanBuffers { kernel, dy, dx: dy_shared, d_fused, part_grads, value_grads, .. } = buffers;
-        if let Some(part) = &split.own {
-            d_fused.clear();
-            d_fused.resize(part.kernel.fused_len(), 0.0);
-            part.kernel.backward_kept(&inputs.own_features, &fused.layers[0], dy, d_fused, kernel);
-            count_pass(&part.kernel, rows, order, 1);
-            unfuse_part(layer, part, params, d_fused, part_grads, grads);
-        }
-        if let Some(part) = &split.shared {
-            dy_shared.clear();
-            if inputs.grouped {
-                for group in dy.chunks_exact(split.group * n_out) {
-                    let at = dy_shared.len();
-                    dy_shared.extend_from_slice(&group[..n_out]);
-                    for row in group.chunks_exact(n_out).skip(1) {
-                        for (d, v) in dy_shared[at..].iter_mut().zip(row) {
-                            *d += v;
-                        }
-                    }
-                }
-            } else {
-                dy_shared.extend_from_slice(&dy[..rows * n_out]);
-            }
-            d_fused.clear();
-            d_fused.resize(part.kernel.fused_len(), 0.0);
-            part.kernel.backward_kept(&inputs.shared_features, &fused.shared, dy_shared, d_fused, kernel);
-            count_pass(&part.kernel, dy_shared.len() / n_out.max(1), order, 1);
-            unfuse_part(layer, part, params, d_fused, part_grads, grads);
-        }
-        if let Some(part) = &split.discrete {
-            d_fused.clear();
-            d_fused.resize(part.kernel.fused_len(), 0.0);
-            if inputs.coded {
-                let (width, padded) = (part.width(), padded_outputs(n_out));
-                let [sums, row] = value_grads;
-                sums.clear();
-                sums.resize(DISCRETE_VALUES.len() * width * padded, 0.0);
-                row.clear();
-                row.resize(padded, 0.0);
-                for (dy_row, codes) in dy.chunks_exact(n_out).zip(inputs.codes.chunks_exact(width)) {
-                    row[..n_out].copy_from_slice(dy_row);
-                    // Whole vectors of 8 (`padded` is a multiple of 8), so
-                    // the adds compile to vector adds, not one lane at a time.
-                    let row: &[f32] = row;
-                    for (column, &code) in codes.iter().enumerate() {
-                        let at = (usize::from(code) * width + column) * padded;
-                        let (chunks, _) = sums[at..at + padded].as_chunks_mut::<8>();
-                        let (ds, _) = row.as_chunks::<8>();
-                        for (chunk, d) in chunks.iter_mut().zip(ds) {
-                            *chunk = std::array::from_fn(|k| chunk[k] + d[k]);
-                        }
-                    }
-                }
-                for (&value, sums) in DISCRETE_VALUES.iter().zip(sums.chunks_exact(width * padded)) {
-                    // edge_backward wants the sums unpadded; `row` holds them now.
-                    row.clear();
-                    for entry in sums.chunks_exact(padded) {
-                        row.extend_from_slice(&entry[..n_out]);
-                    }
-                    part.kernel.edge_backward(value, row, d_fused, kernel);
-                }
-            } else {
-                part.kernel.backward(&inputs.discrete, &fused.discrete, dy, d_fused, None, kernel);
+        let KanBuffers { kernel, dy, dx: dy_shared, d_fused, part_grads, value_grads, rest, .. } = buffers;
+        let dy: &[f32] = dy;
+        let RestBuffers { kernel: rest_kernel, d_shared, d_discrete } = rest;
+        // The three parts' fused-weight gradients read the same dy and write
+        // buffers of their own, so the own part (the row-wise one, itself
+        // split by inputs) runs beside the other two; each is the pass one
+        // thread makes, so the bits are too. Their unfusing adds into
+        // disjoint entries of `grads`, after.
+        let mut own_side = || {
+            if let Some(part) = &split.own {
+                d_fused.clear();
+                d_fused.resize(part.kernel.fused_len(), 0.0);
+                part.kernel.backward_kept(&inputs.own_features, &fused.layers[0], dy, d_fused, kernel);
                 count_pass(&part.kernel, rows, order, 1);
             }
-            unfuse_part(layer, part, params, d_fused, part_grads, grads);
+        };
+        let mut rest_side = || {
+            if let Some(part) = &split.shared {
+                dy_shared.clear();
+                if inputs.grouped {
+                    for group in dy.chunks_exact(split.group * n_out) {
+                        let at = dy_shared.len();
+                        dy_shared.extend_from_slice(&group[..n_out]);
+                        for row in group.chunks_exact(n_out).skip(1) {
+                            for (d, v) in dy_shared[at..].iter_mut().zip(row) {
+                                *d += v;
+                            }
+                        }
+                    }
+                } else {
+                    dy_shared.extend_from_slice(&dy[..rows * n_out]);
+                }
+                d_shared.clear();
+                d_shared.resize(part.kernel.fused_len(), 0.0);
+                part.kernel.backward_kept(
+                    &inputs.shared_features,
+                    &fused.shared,
+                    dy_shared,
+                    d_shared,
+                    rest_kernel,
+                );
+                count_pass(&part.kernel, dy_shared.len() / n_out.max(1), order, 1);
+            }
+            if let Some(part) = &split.discrete {
+                d_discrete.clear();
+                d_discrete.resize(part.kernel.fused_len(), 0.0);
+                if inputs.coded {
+                    let (width, padded) = (part.width(), padded_outputs(n_out));
+                    let [sums, row] = value_grads;
+                    sums.clear();
+                    sums.resize(DISCRETE_VALUES.len() * width * padded, 0.0);
+                    row.clear();
+                    row.resize(padded, 0.0);
+                    for (dy_row, codes) in dy.chunks_exact(n_out).zip(inputs.codes.chunks_exact(width)) {
+                        row[..n_out].copy_from_slice(dy_row);
+                        // Whole vectors of 8 (`padded` is a multiple of 8), so
+                        // the adds compile to vector adds, not one lane at a time.
+                        let row: &[f32] = row;
+                        for (column, &code) in codes.iter().enumerate() {
+                            let at = (usize::from(code) * width + column) * padded;
+                            let (chunks, _) = sums[at..at + padded].as_chunks_mut::<8>();
+                            let (ds, _) = row.as_chunks::<8>();
+                            for (chunk, d) in chunks.iter_mut().zip(ds) {
+                                *chunk = std::array::from_fn(|k| chunk[k] + d[k]);
+                            }
+                        }
+                    }
+                    for (&value, sums) in DISCRETE_VALUES.iter().zip(sums.chunks_exact(width * padded)) {
+                        // edge_backward wants the sums unpadded; `row` holds them now.
+                        row.clear();
+                        for entry in sums.chunks_exact(padded) {
+                            row.extend_from_slice(&entry[..n_out]);
+                        }
+                        part.kernel.edge_backward(value, row, d_discrete, rest_kernel);
+                    }
+                } else {
+                    part.kernel.backward(
+                        &inputs.discrete,
+                        &fused.discrete,
+                        dy,
+                        d_discrete,
+                        None,
+                        rest_kernel,
+                    );
+                    count_pass(&part.kernel, rows, order, 1);
+                }
+            }
+        };
+        if rows >= PARALLEL_ROWS && par::threads() > 1 {
+            rayon::join(own_side, rest_side);
+        } else {
+            own_side();
+            rest_side();
+        }
+        let parts = [(&split.own, &*d_fused), (&split.shared, &*d_shared), (&split.discrete, &*d_discrete)];
+        for (part, d_part) in parts {
+            if let Some(part) = part {
+                unfuse_part(layer, part, params, d_part, part_grads, grads);
+            }
         }
     }
 }
