@@ -224,14 +224,27 @@ pub(super) fn section(
     out.push('\n');
     let columns: Vec<&str> = std::iter::once("all").chain(groups.iter().map(String::as_str)).collect();
     let label = |g: &str| if g == "all" { "R / greedy".to_string() } else { g.to_string() };
+    // A variant whose change column starts with another variant's name
+    // changes that one; every other changes `base`.
+    let parent = |variant: &str, change: &str| -> &str {
+        let first = change.split_whitespace().next().unwrap_or("");
+        order
+            .iter()
+            .map(|&(v, ..)| v)
+            .find(|&v| v == first && v != variant && v != PREVIOUS)
+            .unwrap_or("base")
+    };
     if let Some((&(_, base_steps), base)) = tallies.iter().find(|((v, _), _)| *v == "base") {
-        // Per column, the variant that gains most over `base` at the same budget.
+        // Per column, the variant that gains most over `base` at the same
+        // budget, among those that change `base` itself.
         let mut best = Vec::new();
         for &g in &columns {
             let Some(b) = base.mean_of(g) else { continue };
             let top = order
                 .iter()
-                .filter(|&&(v, _, steps, _)| v != "base" && steps == base_steps)
+                .filter(|&&(v, change, steps, _)| {
+                    v != "base" && steps == base_steps && parent(v, change) == "base"
+                })
                 .filter_map(|&(v, _, steps, _)| Some((v, tallies[&(v, steps)].mean_of(g)?)))
                 .max_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((v, m)) = top {
@@ -254,6 +267,25 @@ pub(super) fn section(
             })
             .collect()
     };
+    // A variant of another variant, against that one at the same budget
+    // (at the benchmark's budget, the lines below compare it with the benchmark).
+    for &(variant, change, steps, runs) in &order {
+        let of = parent(variant, change);
+        if of == "base" || steps == benchmark_steps {
+            continue;
+        }
+        let Some(&(_, _, _, of_runs)) = order.iter().find(|&&(v, _, s, _)| v == of && s == steps) else {
+            continue;
+        };
+        let gains = gains(&tallies[&(variant, steps)], &tallies[&(of, steps)]);
+        if !gains.is_empty() {
+            let _ = writeln!(
+                out,
+                "`{variant}` ({runs} seed(s)) against `{of}` ({of_runs}), the variant it changes, at {steps} steps, per column: {}.\n",
+                gains.join(", ")
+            );
+        }
+    }
     // A variant trained as long as the benchmark, against the benchmark
     // itself, unless it is the benchmark's own runs (every cell the same).
     let full = order.iter().filter(|&&(v, _, steps, _)| v != PREVIOUS && steps == benchmark_steps);
@@ -306,12 +338,12 @@ mod tests {
         std::fs::write(
             &path,
             format!(
-                "{COLUMNS}\nbase,the recipe,100000,1,maze-24x24-s2020,4,10,90.0,1.0\nbase,the recipe,100000,1,open-96x64-s2056,12,10,130.0,\nwide,window 7,100000,1,maze-24x24-s2020,4,10,120.0,1.0\nwide,window 7,400000,3,maze-24x24-s2020,4,30,200.0,1.0\n"
+                "{COLUMNS}\nbase,the recipe,100000,1,maze-24x24-s2020,4,10,90.0,1.0\nbase,the recipe,100000,1,open-96x64-s2056,12,10,130.0,\nwide,window 7,100000,1,maze-24x24-s2020,4,10,120.0,1.0\nwide,window 7,400000,3,maze-24x24-s2020,4,30,200.0,1.0\nwider,wide with more,100000,1,maze-24x24-s2020,4,10,150.0,1.0\n"
             ),
         )
         .unwrap();
         let rows = read(&path).unwrap().unwrap();
-        assert_eq!(rows.len(), 4);
+        assert_eq!(rows.len(), 5);
         assert_eq!((rows[1].reward.ci95, rows[3].runs), (None, 3));
         let planners = |_: &str, _: usize| Some(Planners { greedy: e(100.0), gbnn: e(95.0), darp: e(80.0) });
         let benchmark = |_: &str, _: usize| Some((e(110.0), 3));
@@ -322,8 +354,12 @@ mod tests {
         // The same variant at another budget is a line of its own.
         assert!(text.contains("| wide | window 7 | 400000 | 3 | 1 / 0 of 1 | 1 of 1 | 2.000 |"), "{text}");
         assert!(text.contains("| benchmark | the KAN-Mix above | 400000 | 3 | 2 / 0 of 2 |"), "{text}");
-        // Gains are counted against base at base's budget (wide at 400K would give +81.8 %).
+        // Gains are counted against base at base's budget (wide at 400K would give +81.8 %),
+        // among the variants of base (wider, a variant of wide, would give +36.4 %).
         assert!(text.contains("per column: R / greedy: wide (+9.1 %); 24x24: wide (+33.3 %);"), "{text}");
+        // A variant of a variant is measured against it (1.5 against 1.2).
+        assert!(text.contains("`wider` (1 seed(s)) against `wide` (1), the variant it changes, at 100000 steps, per column: R / greedy +25.0 %"), "{text}");
+        assert!(!text.contains("`wide` (1 seed(s)) against"), "{text}");
         // And the variant at the benchmark's budget against the benchmark (2.0 against 1.1).
         assert!(text.contains("`wide` at the benchmark's budget (3 seed(s)) against the benchmark's KAN-Mix (3), per column: R / greedy +81.8 %"), "{text}");
         // The benchmark's own runs are named so, and `previous` is what the benchmark is measured against.
