@@ -125,12 +125,8 @@ pub struct ObsConfig {
     /// Universal layout: each move's footprint gain and never-seen share
     /// (off unless set, and then not written, so configs written before
     /// read back the same).
-    #[serde(skip_serializing_if = "is_false")]
+    #[serde(skip_serializing_if = "crate::config::is_default")]
     pub move_gains: bool,
-}
-
-fn is_false(b: &bool) -> bool {
-    !*b
 }
 
 impl Default for ObsConfig {

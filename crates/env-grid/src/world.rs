@@ -103,8 +103,7 @@ impl World {
         self.footprints.get(cell)
     }
 
-    /// The map (row, col) of an information-map index (a footprint's entry).
-    pub fn map_position(&self, info_index: usize) -> (usize, usize) {
+    fn map_position(&self, info_index: usize) -> (usize, usize) {
         (info_index / self.stride - self.pad, info_index % self.stride - self.pad)
     }
 

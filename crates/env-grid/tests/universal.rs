@@ -133,10 +133,8 @@ proptest! {
                     }
                     let (dr, dc) = action.delta();
                     let (r, c) = ((row as i64 + i64::from(dr)) as usize, (col as i64 + i64::from(dc)) as usize);
-                    let to = (r * world.grid().width() + c) as u32;
                     let (mut entropy, mut unseen) = (0.0, 0);
-                    for &i in world.footprint_indices(to) {
-                        let (fr, fc) = world.map_position(i as usize);
+                    for (fr, fc) in world.footprint(r, c) {
                         if world.grid().is_free(fr, fc) {
                             entropy += config.entropy.value(env.lambda(fr, fc));
                             unseen += usize::from(env.coverage_state(fr, fc) == 0.0);
