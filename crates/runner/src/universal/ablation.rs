@@ -19,6 +19,10 @@ const COLUMNS: &str = "variant,change,env_steps,runs,map,n_agents,episodes,mean,
 /// from (`scripts/universal-ablation.sh --previous`).
 const PREVIOUS: &str = "previous";
 
+/// The line of the recipe the ablation started from, which every variant
+/// changes unless its change column names another.
+const BASE: &str = "base";
+
 /// One variant on one probe cell.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct AblationRow {
@@ -228,13 +232,9 @@ pub(super) fn section(
     // changes that one; every other changes `base`.
     let parent = |variant: &str, change: &str| -> &str {
         let first = change.split_whitespace().next().unwrap_or("");
-        order
-            .iter()
-            .map(|&(v, ..)| v)
-            .find(|&v| v == first && v != variant && v != PREVIOUS)
-            .unwrap_or("base")
+        order.iter().map(|&(v, ..)| v).find(|&v| v == first && v != variant && v != PREVIOUS).unwrap_or(BASE)
     };
-    if let Some((&(_, base_steps), base)) = tallies.iter().find(|((v, _), _)| *v == "base") {
+    if let Some((&(_, base_steps), base)) = tallies.iter().find(|((v, _), _)| *v == BASE) {
         // Per column, the variant that gains most over `base` at the same
         // budget, among those that change `base` itself.
         let mut best = Vec::new();
@@ -243,7 +243,7 @@ pub(super) fn section(
             let top = order
                 .iter()
                 .filter(|&&(v, change, steps, _)| {
-                    v != "base" && steps == base_steps && parent(v, change) == "base"
+                    v != BASE && steps == base_steps && parent(v, change) == BASE
                 })
                 .filter_map(|&(v, _, steps, _)| Some((v, tallies[&(v, steps)].mean_of(g)?)))
                 .max_by(|a, b| a.1.total_cmp(&b.1));
@@ -271,7 +271,7 @@ pub(super) fn section(
     // (at the benchmark's budget, the lines below compare it with the benchmark).
     for &(variant, change, steps, runs) in &order {
         let of = parent(variant, change);
-        if of == "base" || steps == benchmark_steps {
+        if of == BASE || steps == benchmark_steps {
             continue;
         }
         let Some(&(_, _, _, of_runs)) = order.iter().find(|&&(v, _, s, _)| v == of && s == steps) else {
