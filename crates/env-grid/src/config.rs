@@ -83,7 +83,7 @@ fn is_one(n: &u32) -> bool {
     *n == 1
 }
 
-pub(crate) fn is_default<T: Default + PartialEq>(value: &T) -> bool {
+fn is_default<T: Default + PartialEq>(value: &T) -> bool {
     *value == T::default()
 }
 

@@ -125,8 +125,14 @@ pub struct ObsConfig {
     /// Universal layout: each move's footprint gain and never-seen share
     /// (off unless set, and then not written, so configs written before
     /// read back the same).
-    #[serde(skip_serializing_if = "crate::config::is_default")]
+    #[serde(skip_serializing_if = "is_false")]
     pub move_gains: bool,
+}
+
+// Not config's `is_default`: config imports this module, and no two
+// source files import each other (`scripts/module-cycles.py`).
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 impl Default for ObsConfig {
