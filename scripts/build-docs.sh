@@ -162,8 +162,8 @@ if [ -n "$archive" ]; then
 fi
 rm -f "$table"
 # docs/GENERALISATION.md (issue 41's benchmark, `mvpm universal`): rebuilt
-# from the committed docs/results/universal/summary.csv, training.csv and
-# ablation.csv
+# from the committed docs/results/universal/summary.csv, training.csv,
+# ablation.csv and decision.jsonl
 # (the figures beside them are redrawn, not compared).
 universal=""
 if [ -f "$src/universal/summary.csv" ]; then
@@ -171,7 +171,7 @@ if [ -f "$src/universal/summary.csv" ]; then
     universal=$scratch/docs/results/universal
     mkdir -p "$universal"
     cp "$src/universal/universal.toml" "$src/universal/summary.csv" "$universal/"
-    for extra in training.csv curves.csv ablation.csv; do
+    for extra in training.csv curves.csv ablation.csv decision.jsonl; do
       [ -f "$src/universal/$extra" ] && cp "$src/universal/$extra" "$universal/"
     done
     general=$scratch/docs/GENERALISATION.md

@@ -13,6 +13,7 @@ use crate::agent::{AgentNetwork, build_agent};
 use crate::checkpoint::{CheckpointTensors, Network, load_vars};
 use crate::config::LearnerConfig;
 use crate::fast::{AgentBuffers, FastAgent, Layout, fast_agent, var_getter};
+use crate::shapes::NetworkShapes;
 
 /// A trained agent acting greedily: each agent from its own observation.
 pub struct LearnedPolicy {
@@ -22,6 +23,9 @@ pub struct LearnedPolicy {
     /// The fast path's twin of `agent`, where training would take the fast
     /// path ([`takes_fast_path`](crate::takes_fast_path)); it acts when present.
     fast: Option<FastActor>,
+    /// Whether decisions split the first layer as training's own acting
+    /// does ([`set_split_decisions`](Self::set_split_decisions)).
+    split: bool,
     actor: GreedyActor,
 }
 
@@ -31,6 +35,46 @@ struct FastActor {
     agent: FastAgent,
     params: Vec<f32>,
     buffers: AgentBuffers,
+    /// The columns and team size the first layer is split for: decisions
+    /// compute what a team's agents observe alike once, as training's own
+    /// acting and evaluations do (a new map or team size re-splits).
+    split_for: Option<SplitKey>,
+}
+
+/// The shared and discrete columns and the team size of a split.
+type SplitKey = ((usize, usize), [(usize, usize); 4], usize);
+
+impl FastActor {
+    /// Splits the agent's first layer for `env`'s observations unless it
+    /// already is (`None`: leaves it whole); the fused weights are rebuilt
+    /// for the new parts.
+    /// Training's discrete columns, and the window's teammate counts
+    /// besides: mostly 0 or 1, looked up then, and a row with two teammates
+    /// on one cell goes through the kernel (training keeps them in the
+    /// kernel, whose backward would otherwise fall back for a whole batch).
+    fn split_for(&mut self, env: Option<&Env>) -> Result<(), LearnerError> {
+        let Some(env) = env else {
+            if self.split_for.take().is_some() {
+                // Fewer than two parts: the layer whole again.
+                self.agent.split_columns(0..0, &[], 1)?;
+                self.buffers = AgentBuffers::default();
+            }
+            return Ok(());
+        };
+        let n_agents = env.n_agents();
+        let layout = env.obs_layout();
+        let shapes = NetworkShapes::of(layout, env.obs_len(), env.state_len(), n_agents);
+        let teammates = (layout.window_teammates.start, layout.window_teammates.end);
+        let [a, b, c] = shapes.discrete_obs;
+        let key = (shapes.shared_obs, [a, b, c, teammates], n_agents);
+        if self.split_for != Some(key) {
+            let discrete = key.1.map(|(start, end)| start..end);
+            self.agent.split_columns(shapes.shared_obs.0..shapes.shared_obs.1, &discrete, n_agents)?;
+            self.buffers = AgentBuffers::default();
+            self.split_for = Some(key);
+        }
+        Ok(())
+    }
 }
 
 impl std::fmt::Debug for LearnedPolicy {
@@ -77,7 +121,8 @@ impl LearnedPolicy {
             let agent = fast_agent(config, obs_len, crate::checkpoint::AGENT, &mut layout, &get)?;
             let mut params = vec![0f32; layout.len()];
             layout.import(&get, &mut params)?;
-            policy.fast = Some(FastActor { agent, params, buffers: AgentBuffers::default() });
+            policy.fast =
+                Some(FastActor { agent, params, buffers: AgentBuffers::default(), split_for: None });
         }
         Ok(policy)
     }
@@ -85,7 +130,7 @@ impl LearnedPolicy {
     /// Acts with `agent`'s current weights (frozen now, when it has a faster frozen form).
     pub fn new(name: &'static str, agent: Box<dyn AgentNetwork>) -> Result<LearnedPolicy, LearnerError> {
         let frozen = agent.frozen()?;
-        Ok(LearnedPolicy { name, agent, frozen, fast: None, actor: GreedyActor::default() })
+        Ok(LearnedPolicy { name, agent, frozen, fast: None, split: false, actor: GreedyActor::default() })
     }
 
     /// The agent network that decides.
@@ -96,6 +141,19 @@ impl LearnedPolicy {
     /// Whether it acts on the fast path (exactly where training would).
     pub fn is_fast(&self) -> bool {
         self.fast.is_some()
+    }
+
+    /// With `on`, a KAN agent on the fast path decides as training's own
+    /// acting and evaluations do: the columns every agent of the team
+    /// observes alike (the pooled global maps) once per team, the discrete
+    /// ones (cell states, one-hot codes, the window's teammate counts)
+    /// looked up. Measured on map2 × 6 (`mvpm bench decision`, Zen 3): the
+    /// universal KAN-Mix decides in about half the time. The sums are
+    /// re-associated, so an action whose value ties another's within
+    /// rounding may differ from the default's, which keeps every committed
+    /// evaluation's bits. Nothing changes for an MLP agent.
+    pub fn set_split_decisions(&mut self, on: bool) {
+        self.split = on;
     }
 }
 
@@ -110,6 +168,9 @@ impl Policy for LearnedPolicy {
         let n = env.n_agents();
         if actions.len() != n {
             return Err(PolicyError::ActionSlots { expected: n, found: actions.len() });
+        }
+        if let Some(fast) = &mut self.fast {
+            fast.split_for(self.split.then_some(env)).map_err(|e| PolicyError::Failed(e.to_string()))?;
         }
         let (agent, frozen, fast) = (&self.agent, &self.frozen, &mut self.fast);
         self.actor

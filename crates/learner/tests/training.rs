@@ -605,3 +605,48 @@ fn a_set_of_team_sizes_trains_one_team_that_resumes_to_the_same_bits() {
     let error = Trainer::new(vdn, world(), 2, 9).unwrap_err();
     assert!(error.to_string().contains("universal"), "{error}");
 }
+
+/// Every action of `policy` over two episodes of `n` agents on `world`.
+fn actions_of(policy: &mut LearnedPolicy, world: &Arc<World>, n: usize) -> Vec<Action> {
+    let mut env = Env::new(world.clone(), n).unwrap();
+    let (mut actions, mut all) = (vec![Action::Stay; n], Vec::new());
+    for seed in [3, 4] {
+        env.reset(seed);
+        policy.reset(&env, seed);
+        while !env.is_done() {
+            policy.act(&env, &mut actions).unwrap();
+            all.extend_from_slice(&actions);
+            env.step(&actions).unwrap();
+        }
+    }
+    all
+}
+
+#[test]
+fn split_decisions_choose_what_exact_ones_choose_on_either_layout_and_any_team() {
+    // Trained a little, so the values are not the initial draw's.
+    let mut trainer =
+        Trainer::new(tiny_config(LearnerAlgorithm::KanMix, 400), universal_world(TINY, 50), 2, 8).unwrap();
+    while !trainer.is_done() {
+        trainer.train_batch().unwrap();
+    }
+    let open = format!("{}\n", vec![".".repeat(6); 4].join("\n"));
+    for (world, n) in [(universal_world(TINY, 50), 2), (universal_world(&open, 30), 12)] {
+        let exact = actions_of(&mut trainer.policy().unwrap(), &world, n);
+        let mut split = trainer.policy().unwrap();
+        split.set_split_decisions(true);
+        // Twelve agents on 4 × 6: windows hold two teammates on one cell,
+        // rows the table cannot code.
+        assert_eq!(actions_of(&mut split, &world, n), exact, "{n} agents");
+        split.set_split_decisions(false);
+        assert_eq!(actions_of(&mut split, &world, n), exact, "{n} agents, whole again");
+    }
+    let mut trainer = Trainer::new(tiny_config(LearnerAlgorithm::KanMix, 400), world(), 2, 8).unwrap();
+    while !trainer.is_done() {
+        trainer.train_batch().unwrap();
+    }
+    let exact = actions_of(&mut trainer.policy().unwrap(), &world(), 2);
+    let mut split = trainer.policy().unwrap();
+    split.set_split_decisions(true);
+    assert_eq!(actions_of(&mut split, &world(), 2), exact, "the paper's layout");
+}

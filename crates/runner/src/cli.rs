@@ -3,7 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
-use crate::bench::{BenchEnvArgs, BenchUpdateArgs};
+use crate::bench::{BenchDecisionArgs, BenchEnvArgs, BenchUpdateArgs};
 use crate::eval::EvalArgs;
 use crate::experiment::{ExperimentArgs, ReportArgs};
 use crate::maps::MapsCommand;
@@ -58,4 +58,8 @@ pub enum BenchCommand {
     /// Learner updates on the fast path against the candle reference path,
     /// interleaved in one process: time per update and their ratio.
     Update(BenchUpdateArgs),
+    /// Team decision time of trained checkpoints and fresh per-map learners
+    /// on one map and team, in alternating rounds: time per decision and the
+    /// ratio to the per-map learner of the same algorithm.
+    Decision(BenchDecisionArgs),
 }

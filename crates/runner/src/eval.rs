@@ -36,6 +36,13 @@ pub struct EvalArgs {
     /// the patrol after it).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub reward_window: Option<i64>,
+    /// A KAN learner decides with its first layer split as training's own
+    /// acting does (what a team's agents observe alike once, discrete
+    /// columns looked up): about half the decision time for the universal
+    /// KAN-Mix; an action tied with another within rounding may differ
+    /// from the default's, which reproduces every committed evaluation.
+    #[arg(long)]
+    pub split_decisions: bool,
 }
 
 /// What an evaluation records beside the metrics.
@@ -45,6 +52,8 @@ pub struct Extras {
     pub entropy_map: bool,
     /// The team reward per window of this many steps.
     pub reward_window: Option<u32>,
+    /// Decide with the split first layer (`--split-decisions`).
+    pub split_decisions: bool,
 }
 
 /// The seeds of evaluation episodes: the same for every algorithm given `seed`.
@@ -103,7 +112,8 @@ fn evaluate(
 pub fn run(args: &EvalArgs) -> Result<()> {
     crate::args::check_count("--episodes", u64::from(args.episodes), 1, crate::args::MAX_EPISODES)?;
     let reward_window = args.reward_window.map(window_steps).transpose()?;
-    let extras = Extras { entropy_map: args.entropy_map, reward_window };
+    let extras =
+        Extras { entropy_map: args.entropy_map, reward_window, split_decisions: args.split_decisions };
     let record = record(
         &args.env,
         args.policy.algo,
@@ -140,7 +150,7 @@ pub fn record(
     extras: Extras,
 ) -> Result<EvalRecord> {
     let map_crc32 = crc32fast::hash(&crate::env_source::MapSource::from_arg(&env_args.map)?.bytes()?);
-    let built = crate::policies::build(env_args, algorithm, checkpoint)?;
+    let built = crate::policies::build_with(env_args, algorithm, checkpoint, extras.split_decisions)?;
     let (mut env, mut policy) = (built.env, built.policy);
     let horizon = env.horizon();
     if let Some(k) = extras.reward_window.filter(|&k| k > horizon) {

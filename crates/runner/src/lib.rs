@@ -69,6 +69,7 @@ pub fn run(command: Command) -> anyhow::Result<()> {
         Command::Report(args) => experiment::report(&args),
         Command::Bench(BenchCommand::Env(args)) => bench::run_env(&args),
         Command::Bench(BenchCommand::Update(args)) => bench::run_update(&args),
+        Command::Bench(BenchCommand::Decision(args)) => bench::run_decision(&args),
         Command::Maps(command) => maps::run(&command),
     }
 }

@@ -41,6 +41,18 @@ impl std::fmt::Debug for Built {
 /// environment config (map and agents from the flags, `--reward` and
 /// `--intruders` still override).
 pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>) -> Result<Built> {
+    build_with(env_args, algorithm, checkpoint, false)
+}
+
+/// [`build`], a learned KAN agent deciding with its first layer split as
+/// training's acting does when `split_decisions` (faster; ties within
+/// rounding may break otherwise: [`LearnedPolicy::set_split_decisions`]).
+pub fn build_with(
+    env_args: &EnvArgs,
+    algorithm: Algorithm,
+    checkpoint: Option<&Path>,
+    split_decisions: bool,
+) -> Result<Built> {
     match algorithm {
         Algorithm::Classic(algorithm) => {
             if checkpoint.is_some() {
@@ -89,7 +101,7 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
                 .with_context(|| format!("--agents {} on {map}", env_args.agents))?;
             let tensors = load_tensors(&latest)?;
             let universal = run.env.observation.is_universal();
-            let policy =
+            let mut policy =
                 LearnedPolicy::from_checkpoint(&run.learner, env.obs_len(), &tensors).with_context(|| {
                     // Only the paper's layout is sized by the map and the team.
                     let hint = if universal {
@@ -105,6 +117,7 @@ pub fn build(env_args: &EnvArgs, algorithm: Algorithm, checkpoint: Option<&Path>
                         run.run.n_agents
                     )
                 })?;
+            policy.set_split_decisions(split_decisions);
             let mixer_params = tensors.mixer_params();
             let agent_params = policy.agent().n_params();
             let cost = ModelCost { agent_params, mixer_params, agent_bytes: agent_params * 4 };

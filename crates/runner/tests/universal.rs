@@ -30,6 +30,25 @@ fn the_smoke_benchmark_trains_evaluates_reports_and_resumes() {
     for algo in ["random", "greedy", "gbnn", "darp", "kan-mix", "qmix", "iql"] {
         assert!(summary.lines().any(|l| l.contains(&format!(",{algo},"))), "{algo}");
     }
+    // The team decisions, timed side by side once everything was evaluated:
+    // a fresh per-map learner of each algorithm and each universal learner,
+    // the KAN learners both ways; the universal KAN-Mix against the per-map one.
+    let decisions = fs::read_to_string(dir.path().join("u/decision.jsonl")).unwrap();
+    let records: Vec<serde_json::Value> =
+        decisions.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(records.len(), 8, "{decisions}");
+    let universal_kan = records
+        .iter()
+        .find(|r| {
+            r["algo"] == "kan-mix"
+                && r["mode"] == "split"
+                && r["policy"].as_str().unwrap().ends_with("kan-mix-s0")
+        })
+        .unwrap();
+    assert_eq!(universal_kan["against"], "per-map kan-mix (split)", "{universal_kan}");
+    assert!(universal_kan["ratio"].as_f64().unwrap() > 0.0);
+    assert!(doc.contains("## Team decision") && doc.contains("| universal kan-mix-s0 | split |"), "{doc}");
+
     // Every training drew both team sizes of its set.
     let config = fs::read_to_string(dir.path().join("u/spec/train/kan-mix-s0/config.toml")).unwrap();
     assert!(config.contains("team_sizes = [2, 3]") && config.contains("form = \"agents\""), "{config}");
@@ -53,6 +72,52 @@ fn the_smoke_benchmark_trains_evaluates_reports_and_resumes() {
     assert_eq!(fs::read_to_string(dir.path().join("u/GENERALISATION.md")).unwrap(), doc);
     let linked = fs::read_to_string(&doc_path).unwrap();
     assert!(linked.contains("](u/paper_cells_spec.png)"), "figures linked from the document's folder");
+}
+
+#[test]
+fn decisions_are_timed_side_by_side_and_a_ratio_can_be_required() {
+    let base = [
+        "bench",
+        "decision",
+        "--map",
+        "maps/map2.txt",
+        "--agents",
+        "4",
+        "--per-map",
+        "kan-mix,qmix",
+        "--checkpoints",
+        "models/universal/kan-mix",
+        "--decisions",
+        "20",
+        "--rounds",
+        "1",
+    ];
+    let out = stdout_of(&[&base[..], &["--json", "--require-ratio", "1000"]].concat());
+    let records: Vec<serde_json::Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let line = |policy: &str, mode: &str| {
+        records.iter().find(|r| r["policy"].as_str().unwrap().ends_with(policy) && r["mode"] == mode).unwrap()
+    };
+    // The MLP decides alike either way: one line.
+    assert_eq!(records.len(), 5, "{out}");
+    assert_eq!(line("per-map qmix", "exact")["against"], "per-map kan-mix (exact)");
+    assert_eq!(line("per-map kan-mix", "split")["against"], "per-map kan-mix (exact)");
+    assert_eq!(line("models/universal/kan-mix", "exact")["against"], "per-map kan-mix (exact)");
+    assert_eq!(line("models/universal/kan-mix", "split")["obs_len"], 566);
+    assert_eq!(line("per-map kan-mix", "exact")["obs_len"], 121 + 121 + 100 + 2 + 6 + 9 + 4);
+
+    // The table is printed before the verdict.
+    let slow = fails(&[&base[..], &["--require-ratio", "0.001"]].concat());
+    assert!(slow.contains("team decision above 0.001x the per-map learner's"), "{slow}");
+    let unmatched = fails_alone(
+        &[
+            &base[..6],
+            &["--per-map", "qmix", "--checkpoints", "models/universal/kan-mix", "--require-ratio", "2"],
+        ]
+        .concat(),
+    );
+    assert!(unmatched.contains("no per-map learner of its algorithm"), "{unmatched}");
+    let none = fails_alone(&base[..6]);
+    assert!(none.contains("name at least one policy"), "{none}");
 }
 
 #[test]

@@ -1,5 +1,6 @@
 //! `mvpm bench env`: environment throughput on one thread; `mvpm bench
-//! update`: the learners' fast path against the candle reference.
+//! update`: the learners' fast path against the candle reference; `mvpm
+//! bench decision`: team decision times side by side.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -15,7 +16,10 @@ use strum::VariantArray;
 
 use crate::args::{EnvArgs, named};
 
+mod decision;
 mod profile;
+
+pub use decision::{BenchDecisionArgs, DecisionRecord, Mode, run as run_decision};
 
 #[derive(Debug, Args)]
 pub struct BenchEnvArgs {

@@ -263,7 +263,7 @@ fn reevaluate(
         checkpoint.as_deref(),
         episodes,
         spec.eval_seed,
-        crate::eval::Extras { entropy_map: false, reward_window },
+        crate::eval::Extras { entropy_map: false, reward_window, split_decisions: false },
     )
     .with_context(|| format!("evaluating {} again", run.id()))
 }

@@ -20,6 +20,7 @@
 //! another shard runs, and a rerun picks them up).
 
 mod ablation;
+mod decisions;
 mod report;
 
 use std::fs;
@@ -327,7 +328,43 @@ pub fn run(args: &UniversalArgs) -> Result<()> {
         );
         return Ok(());
     }
+    // Last, alone on the machine: the evaluations' decision times share it
+    // with other jobs, so the target's ratio is timed apart.
+    execute("decision timing", select(decision_tasks(dir, &spec)?, shard), 1)?;
     write_report(dir, &spec, &args.specialists, args.doc.as_deref())
+}
+
+/// The team decision on map2 × 6 of every universal learner (seed 0, the
+/// `spec` profile's, or the first profile's) beside a fresh per-map learner
+/// of each algorithm, both modes, in one process: unless timed already.
+fn decision_tasks(dir: &Path, spec: &Spec) -> Result<Vec<Task>> {
+    let json = dir.join(decisions::DECISION);
+    let profiles = spec.profiles()?;
+    let Some(&profile) = profiles.iter().find(|&&p| p == Profile::Spec).or(profiles.first()) else {
+        return Ok(Vec::new());
+    };
+    if json.exists() {
+        return Ok(Vec::new());
+    }
+    let checkpoints: Vec<String> =
+        LEARNERS.iter().map(|&algo| path_arg(&train_dir(dir, profile, algo, 0))).collect();
+    let per_map: Vec<&str> = LEARNERS.iter().map(|algo| algo.name()).collect();
+    let args = vec![
+        "bench".into(),
+        "decision".into(),
+        "--map".into(),
+        "maps/map2.txt".into(),
+        "--agents".into(),
+        "6".into(),
+        // No --config: the per-map learners observe the paper's layout,
+        // each checkpoint its run's.
+        "--per-map".into(),
+        per_map.join(","),
+        "--checkpoints".into(),
+        checkpoints.join(","),
+        "--json".into(),
+    ];
+    Ok(vec![Task { id: "decision".into(), args, json: Some(json), log: None, threads: 1 }])
 }
 
 /// Creates the directory's maps and environment files, or checks that the

@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 
 use super::{Cell, LEARNERS, PLANNERS, Spec, cells, eval_path, outcome};
+use crate::bench::DecisionRecord;
 use crate::files::write_atomic;
 use crate::layout::{
     DONE_FILE, Estimate, EvalRecord, METRICS_FILE, MetricsRow, SUMMARY_CSV, SUMMARY_JSON, SummaryRow,
@@ -66,24 +67,32 @@ pub fn write_report(dir: &Path, spec: &Spec, specialists: &Path, doc: Option<&Pa
     }
     let training = fs::read_to_string(dir.join(TRAINING)).ok();
     let curves = fs::read_to_string(dir.join(CURVES)).ok();
+    let decisions = super::decisions::read(&dir.join(super::decisions::DECISION))?;
     let specialists = Specialists::load(specialists, &rows);
     let mut figures = figures(dir, &rows, spec, &specialists)?;
     if let Some(curves) = &curves {
         figures.curves = curve_figures(dir, spec, curves)?;
     }
     let ablation = ablation_section(dir, spec, &rows)?;
-    let own =
-        markdown(&rows, spec, &specialists, training.as_deref(), &figures, &PathBuf::new())? + &ablation;
+    let parts = Parts { training: training.as_deref(), decisions: &decisions, figures: &figures };
+    let own = markdown(&rows, spec, &specialists, &parts, &PathBuf::new())? + &ablation;
     write_atomic(&dir.join(DOC), own.as_bytes())?;
     if let Some(doc) = doc {
         // The figures stay in `dir`; the document links them from where it lies.
         let doc_dir = doc.parent().unwrap_or(Path::new("."));
         let base = dir.strip_prefix(doc_dir).map_or_else(|_| dir.to_path_buf(), Path::to_path_buf);
-        let text = markdown(&rows, spec, &specialists, training.as_deref(), &figures, &base)? + &ablation;
+        let text = markdown(&rows, spec, &specialists, &parts, &base)? + &ablation;
         write_atomic(doc, text.as_bytes())?;
     }
     crate::note!("universal: report in {}", dir.join(DOC).display());
     Ok(())
+}
+
+/// What the document is made of beside the summary's rows.
+struct Parts<'a> {
+    training: Option<&'a str>,
+    decisions: &'a [DecisionRecord],
+    figures: &'a Figures,
 }
 
 /// The ablation's section when `dir` holds its table, its planners and
@@ -424,10 +433,10 @@ fn markdown(
     rows: &[Row],
     spec: &Spec,
     specialists: &Specialists,
-    training: Option<&str>,
-    figures: &Figures,
+    parts: &Parts<'_>,
     base: &Path,
 ) -> Result<String> {
+    let Parts { training, decisions, figures } = *parts;
     let index = Index::of(rows);
     let pm = |r: Option<&Row>| {
         r.map_or("n/a".to_string(), |r| crate::layout::pm(Some(r.reward.mean), r.reward.ci95, 1))
@@ -546,13 +555,15 @@ fn markdown(
         short(kan_ge_qmix, (2 * all_cells).div_ceil(3))
     );
     let key = ("spec".to_string(), "map2".to_string(), 6usize);
-    if let (Some(k), Some((_, _, decision))) =
+    if let Some(row) = super::decisions::target_row(decisions) {
+        out.push_str(&row);
+    } else if let (Some(k), Some((_, _, decision))) =
         (index.get(&key, "kan-mix"), specialists.get("spec", "map2", 6))
     {
         let ratio = k.decision_us / decision;
         let _ = writeln!(
             out,
-            "| team decision ≤ 1.5× the per-map policy's (map2 × 6, spec) | {:.1} µs against {decision:.1} µs ({ratio:.2}×; each measured in its own evaluation) | {} |",
+            "| team decision ≤ 1.5× the per-map policy's (map2 × 6, spec) | {:.1} µs against {decision:.1} µs ({ratio:.2}×; each measured in its own evaluation, perhaps on another day: `mvpm bench decision` times them side by side) | {} |",
             k.decision_us,
             if ratio <= 1.5 { "yes" } else { "no" }
         );
@@ -655,6 +666,7 @@ fn markdown(
         let line: Vec<String> = by.iter().map(|(g, (w, n))| format!("{g}: {w}/{n}")).collect();
         let _ = writeln!(out, "{}\n", line.join(", "));
     }
+    out.push_str(&super::decisions::section(decisions));
     if let Some(training) = training {
         let _ = writeln!(out, "## Trainings\n");
         for (profile, path) in &figures.curves {

@@ -122,6 +122,10 @@ pub(super) struct SplitInputs {
     /// `discrete` as indices into [`DISCRETE_VALUES`], when every value is one.
     pub(super) codes: Vec<u8>,
     pub(super) coded: bool,
+    /// With `coded` false: the rows holding a value that is not coded, and
+    /// their discrete values (the kernel's input for them alone).
+    pub(super) uncoded_rows: Vec<usize>,
+    pub(super) uncoded_values: Vec<f32>,
     /// The own and shared parts' features, kept by a training forward for
     /// the backward on the same batch.
     pub(super) own_features: KanFeatures,
@@ -395,19 +399,53 @@ impl KanNet {
             add_part(part, &inputs.shared, part_rows, weights(|f| &f.shared), per_row, kept);
         }
         if let Some(part) = &split.discrete {
+            let width = part.width();
+            let uncoded = |codes: &[u8]| codes.iter().fold(false, |any, &code| any | (code == NOT_CODED));
+            inputs.uncoded_rows.clear();
             if !inputs.coded {
+                inputs.uncoded_rows.extend(
+                    inputs.codes.chunks_exact(width).enumerate().filter(|(_, c)| uncoded(c)).map(|(r, _)| r),
+                );
+            }
+            if inputs.uncoded_rows.len() == rows {
                 add_part(part, &inputs.discrete, rows, weights(|f| &f.discrete), 1, None);
                 return;
             }
-            let (width, padded) = (part.width(), padded_outputs(n_out));
+            // The rows holding a value not in the table (a decision's window
+            // with two teammates on one cell) go through the kernel, the
+            // others are looked up.
+            if !inputs.uncoded_rows.is_empty() {
+                let (some, k) = (inputs.uncoded_rows.len(), &inputs.uncoded_rows);
+                let gathered = &mut inputs.uncoded_values;
+                gathered.clear();
+                for &r in k {
+                    gathered.extend_from_slice(&inputs.discrete[r * width..(r + 1) * width]);
+                }
+                let [p0, p1] = &mut *part_out;
+                p0.resize(some * n_out, 0.0);
+                p1.resize(some * n_out, 0.0);
+                let mut views: [&mut [f32]; 2] = [&mut p0[..], &mut p1[..]];
+                part.kernel.forward_many(gathered, &weights(|f| &f.discrete)[..n], &mut views[..n], kernel);
+                count_pass(&part.kernel, some, order, n);
+                for (y, out) in ys.iter_mut().zip([&*p0, &*p1]) {
+                    for (&r, out_row) in k.iter().zip(out.chunks_exact(n_out)) {
+                        for (v, o) in y[r * n_out..(r + 1) * n_out].iter_mut().zip(out_row) {
+                            *v += o;
+                        }
+                    }
+                }
+            }
+            let padded = padded_outputs(n_out);
             let entry = |column: usize, code: u8| (usize::from(code) * width + column) * padded;
             for (y, fused) in ys.iter_mut().zip(fused) {
                 for (row, codes) in y.chunks_exact_mut(n_out).zip(inputs.codes.chunks_exact(width)) {
-                    add_entries(row, codes, padded, entry, &fused.table);
+                    if inputs.coded || !uncoded(codes) {
+                        add_entries(row, codes, padded, entry, &fused.table);
+                    }
                 }
             }
             // A table entry added per row and column: one operation per output.
-            count((n * rows * width * n_out) as u64);
+            count((n * (rows - inputs.uncoded_rows.len()) * width * n_out) as u64);
         }
     }
 
