@@ -81,12 +81,16 @@ class Policy:
         run_dir: Union[str, os.PathLike],
         map: Optional[Union[str, os.PathLike]] = None,
         n_agents: Optional[int] = None,
+        split_decisions: bool = False,
     ) -> "Policy":
         """Loads ``run_dir``; ``map`` and ``n_agents`` evaluate it on another
         map file and team size (any, for a run of the universal layout;
-        ``models/universal/`` holds pretrained ones)."""
+        ``models/universal/`` holds pretrained ones). ``split_decisions``
+        decides as training acts, as ``mvpm eval --split-decisions`` does:
+        faster for a KAN agent; a tie within rounding may break the other
+        way."""
         actor, map_path, n_agents, settings = _Actor.learned(
-            os.fspath(run_dir), None if map is None else os.fspath(map), n_agents
+            os.fspath(run_dir), None if map is None else os.fspath(map), n_agents, split_decisions
         )
         return cls(actor, os.fspath(run_dir), map_path, n_agents, settings)
 

@@ -46,14 +46,17 @@ impl PyActor {
     /// The latest checkpoint of a `mvpm train` run directory. Returns the
     /// actor, and the map, agent count and environment settings the run
     /// trained on (or `map` and `n_agents`, where given: a team of the
-    /// universal layout acts on any map with any team size).
+    /// universal layout acts on any map with any team size). With
+    /// `split_decisions`, a KAN agent decides as training acts
+    /// (`mvpm eval --split-decisions`).
     #[staticmethod]
-    #[pyo3(signature = (run_dir, map = None, n_agents = None))]
+    #[pyo3(signature = (run_dir, map = None, n_agents = None, split_decisions = false))]
     fn learned<'py>(
         py: Python<'py>,
         run_dir: PathBuf,
         map: Option<PathBuf>,
         n_agents: Option<usize>,
+        split_decisions: bool,
     ) -> PyResult<(PyActor, String, usize, Bound<'py, PyAny>)> {
         let run = runner::ResolvedRun::load(&run_dir).map_err(anyhow_error)?;
         // The map the run kept (the one it trained on, from any working
@@ -62,8 +65,13 @@ impl PyActor {
         let map = map.unwrap_or_else(|| if kept.exists() { kept } else { PathBuf::from(&run.run.map) });
         let n_agents = n_agents.unwrap_or(run.run.n_agents);
         let args = runner::EnvArgs::for_map(map.clone(), n_agents);
-        let built = runner::build_policy(&args, Algorithm::Learner(run.learner.algo), Some(&run_dir))
-            .map_err(anyhow_error)?;
+        let built = runner::build_policy_with(
+            &args,
+            Algorithm::Learner(run.learner.algo),
+            Some(&run_dir),
+            split_decisions,
+        )
+        .map_err(anyhow_error)?;
         let settings = serde_json::to_value(built.env.world().config())
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         Ok((

@@ -204,7 +204,10 @@ def test_a_pretrained_universal_team_acts_on_another_map_with_another_team(mvpm_
     )
     records = [json.loads(line) for line in traced.stdout.splitlines()][1:-1]
     assert len(records) == 50
+    split = mvpm.Policy.load(repo / "models" / "universal" / "kan-mix", map=held_out, n_agents=3, split_decisions=True)
     for record in records:
         actions = policy.act(env)
         assert actions.tolist() == record["actions"]
+        # Deciding as training acts: the same choices here (ties within rounding aside).
+        assert split.act(env).tolist() == record["actions"]
         env.step(actions)

@@ -48,6 +48,7 @@ impl FastActor {
     /// Splits the agent's first layer for `env`'s observations unless it
     /// already is (`None`: leaves it whole); the fused weights are rebuilt
     /// for the new parts.
+    ///
     /// Training's discrete columns, and the window's teammate counts
     /// besides: mostly 0 or 1, looked up then, and a row with two teammates
     /// on one cell goes through the kernel (training keeps them in the
@@ -148,7 +149,7 @@ impl LearnedPolicy {
     /// observes alike (the pooled global maps) once per team, the discrete
     /// ones (cell states, one-hot codes, the window's teammate counts)
     /// looked up. Measured on map2 × 6 (`mvpm bench decision`, Zen 3): the
-    /// universal KAN-Mix decides in about half the time. The sums are
+    /// universal KAN-Mix decides in 0.5–0.6 of the time. The sums are
     /// re-associated, so an action whose value ties another's within
     /// rounding may differ from the default's, which keeps every committed
     /// evaluation's bits. Nothing changes for an MLP agent.

@@ -51,7 +51,7 @@ pub use env_source::{EnvLayer, EnvSource, MapSource, PAPER_MAPS};
 pub use episode::{agent_colour, heat_table};
 pub use layout::MAP_FILE;
 pub use plots::{map_picture_size, trajectories_rgb};
-pub use policies::{Built, ModelCost, build as build_policy};
+pub use policies::{Built, ModelCost, build as build_policy, build_with as build_policy_with};
 pub use rollout::{live_intruders, spawned};
 pub use signals::Interrupted;
 pub use train::{ResolvedRun, RunInfo};
