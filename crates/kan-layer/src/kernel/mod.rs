@@ -95,6 +95,9 @@ const STRIP: usize = 32;
 /// Blocks of at most this many rows (single decisions) use strips of 16.
 const SHORT: usize = 16;
 
+/// Rows a row-wise forward's features are padded to: one AVX2 vector.
+const ROW_VECTOR: usize = 8;
+
 /// Lanes the fused rows are padded to.
 const LANES: usize = 16;
 
@@ -292,9 +295,14 @@ impl KanKernel {
             kept.blocks.resize_with(rows.div_ceil(BLOCK_ROWS), CompactFeatures::default);
             (kept.rows, kept.n_in) = (rows, n_in);
         }
+        // A forward whose features are not kept for a backward, on a
+        // narrow layer the row-wise kernel runs, computes the features of
+        // the real rows alone (to whole vectors): the same bits, and half
+        // the features of a team decision.
+        let by_rows = kept.is_none() && self.is_narrow() && simd::forward_by_rows(g);
         for (block, start) in (0..rows).step_by(BLOCK_ROWS).enumerate() {
             let r = (rows - start).min(BLOCK_ROWS);
-            let padded = self.padded_rows(r);
+            let padded = if by_rows { r.div_ceil(ROW_VECTOR) * ROW_VECTOR } else { self.padded_rows(r) };
             let x_block = &x[start * n_in..(start + r) * n_in];
             // Kept features are computed in place: each kept buffer only
             // ever holds its own block, so it stops growing.

@@ -134,9 +134,23 @@ fn takes_row_kernels(g: Geometry) -> bool {
     g.n_out <= 8 && g.width >= 16 && Isa::Avx2.is_supported()
 }
 
+/// Whether [`narrow_forward`] of a layer of geometry `g` runs row by row
+/// (`forward_rows`), which reads the features of a block's real rows only:
+/// such a block needs no whole strips, and padding computed for them would
+/// be thrown away (a team decision's 6 rows padded to 16).
+pub(crate) fn forward_by_rows(g: Geometry) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if matches!(isa(), Isa::Avx512 | Isa::Avx2) {
+        return takes_row_kernels(g);
+    }
+    let _ = g;
+    false
+}
+
 /// The narrow forward pass in AVX-512 or AVX2 intrinsics, where the
 /// process uses them: `true` when it ran, `false` when the caller runs the
-/// portable code (which gives the same bits).
+/// portable code (which gives the same bits). `rows` is a multiple of 16
+/// unless [`forward_by_rows`].
 #[allow(clippy::too_many_arguments)]
 #[must_use]
 pub(crate) fn narrow_forward(
@@ -159,7 +173,7 @@ pub(crate) fn narrow_forward(
             act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
         assert!(
             lengths_ok
-                && rows.is_multiple_of(16)
+                && (rows.is_multiple_of(16) || takes_row_kernels(g))
                 && out.len() >= rows * g.width
                 && fused.len() >= g.input(n_in)
         );
