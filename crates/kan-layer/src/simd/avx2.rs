@@ -495,20 +495,35 @@ unsafe fn backward_strips<const NO: usize, const V: usize, const K1: usize>(
 }
 
 /// [`transpose`](super::transpose) in 8 × 8 register blocks; the edges
-/// (rows or columns past a multiple of 8) through the portable tiles.
+/// (columns past a multiple of 8, rows past one where `xt` has no room for
+/// a whole block) through the portable tiles. A last block of fewer than 8
+/// rows (a team decision's 6) reads zeros past `x_rows`: `xt` holds zeros
+/// there.
 ///
 /// # Safety
 ///
 /// AVX2 must be present; `x` must hold `x_rows × n_in` and `xt` `n_in × rows` floats.
 #[target_feature(enable = "avx2")]
 pub(super) unsafe fn transpose(x: &[f32], x_rows: usize, n_in: usize, rows: usize, xt: &mut [f32]) {
-    let (r_full, i_full) = (x_rows - x_rows % LANES, n_in - n_in % LANES);
+    let i_full = n_in - n_in % LANES;
+    let r_full = if x_rows.next_multiple_of(LANES) <= rows {
+        x_rows.next_multiple_of(LANES)
+    } else {
+        x_rows - x_rows % LANES
+    };
     let (src, dst) = (x.as_ptr(), xt.as_mut_ptr());
-    // SAFETY: every block lies inside both matrices (r0 + 8 ≤ x_rows ≤ rows, i0 + 8 ≤ n_in).
+    // SAFETY: every block lies inside `xt` (r0 + 8 ≤ r_full ≤ rows, i0 + 8 ≤
+    // n_in), and only rows below `x_rows` are read from `x`.
     unsafe {
         for r0 in (0..r_full).step_by(LANES) {
             for i0 in (0..i_full).step_by(LANES) {
-                let row = |k: usize| _mm256_loadu_ps(src.add((r0 + k) * n_in + i0));
+                let row = |k: usize| {
+                    if r0 + k < x_rows {
+                        _mm256_loadu_ps(src.add((r0 + k) * n_in + i0))
+                    } else {
+                        _mm256_setzero_ps()
+                    }
+                };
                 let (a0, a1, a2, a3) = (row(0), row(1), row(2), row(3));
                 let (a4, a5, a6, a7) = (row(4), row(5), row(6), row(7));
                 let (t0, t1) = (_mm256_unpacklo_ps(a0, a1), _mm256_unpackhi_ps(a0, a1));
@@ -539,6 +554,7 @@ pub(super) unsafe fn transpose(x: &[f32], x_rows: usize, n_in: usize, rows: usiz
             }
         }
     }
-    super::transpose_tiles(x, 0, r_full, i_full, n_in, n_in, rows, xt);
-    super::transpose_tiles(x, r_full, x_rows, 0, n_in, n_in, rows, xt);
+    let r_done = r_full.min(x_rows);
+    super::transpose_tiles(x, 0, r_done, i_full, n_in, n_in, rows, xt);
+    super::transpose_tiles(x, r_done, x_rows, 0, n_in, n_in, rows, xt);
 }
