@@ -228,9 +228,75 @@ pub(super) unsafe fn forward_rows(
     // SAFETY: forwarded contract.
     unsafe {
         if k1 == 4 {
-            rows_of::<4>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out)
+            let mut few =
+                |f: unsafe fn(Geometry, usize, usize, &[f32], &[f32], &[i32], &[f32], &mut [f32])| {
+                    f(g, n_in, rows, fused, act, first, values, out)
+                };
+            match real_rows {
+                1 => few(few_rows::<1>),
+                2 => few(few_rows::<2>),
+                3 => few(few_rows::<3>),
+                4 => few(few_rows::<4>),
+                5 => few(few_rows::<5>),
+                6 => few(few_rows::<6>),
+                7 => few(few_rows::<7>),
+                8 => few(few_rows::<8>),
+                _ => rows_of::<4>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out),
+            }
         } else {
             rows_of::<0>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out)
+        }
+    }
+}
+
+/// [`forward_rows`] of cubic bases on `R` ≤ 8 rows (a team decision's),
+/// each row's sum in a register across the inputs, where [`rows_of`] keeps
+/// it in `out`: each input's first product of a row then waited on the
+/// store of the input before. The same products in the same order.
+///
+/// # Safety
+///
+/// As [`forward_rows`], with `values` the compact values (`len` = `n_in · rows`).
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn few_rows<const R: usize>(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: &mut [f32],
+) {
+    const K1: usize = 4;
+    let (w, len) = (g.width, n_in * rows);
+    let row_of_basis_0 = g.basis_row(0) as isize;
+    let (act, first, values, fused, out) =
+        (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr(), out.as_mut_ptr());
+    // SAFETY: every offset stays within the slices (the caller's checks).
+    unsafe {
+        let mut sums = [_mm256_setzero_ps(); R];
+        for i in 0..n_in {
+            let block = fused.add(g.input(i));
+            let w0 = _mm256_loadu_ps(block);
+            let e0 = i * rows;
+            for (r, sum) in sums.iter_mut().enumerate() {
+                let e = e0 + r;
+                let mut s = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), w0, *sum);
+                let f = *first.add(e);
+                if f != crate::layout::OFF_GRID {
+                    let weights = block.offset((row_of_basis_0 + f as isize) * w as isize);
+                    for m in 0..K1 {
+                        let value = _mm256_broadcast_ss(&*values.add(m * len + e));
+                        s = _mm256_fmadd_ps(value, _mm256_loadu_ps(weights.add(m * w)), s);
+                    }
+                }
+                *sum = s;
+            }
+        }
+        for (r, sum) in sums.iter().enumerate() {
+            _mm256_storeu_ps(out.add(r * w), *sum);
         }
     }
 }
