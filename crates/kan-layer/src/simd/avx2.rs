@@ -228,10 +228,7 @@ pub(super) unsafe fn forward_rows(
     // SAFETY: forwarded contract.
     unsafe {
         if k1 == 4 {
-            let mut few =
-                |f: unsafe fn(Geometry, usize, usize, &[f32], &[f32], &[i32], &[f32], &mut [f32])| {
-                    f(g, n_in, rows, fused, act, first, values, out)
-                };
+            let mut few = |f: FewRows| f(g, n_in, rows, fused, act, first, values, out);
             match real_rows {
                 1 => few(few_rows::<1>),
                 2 => few(few_rows::<2>),
@@ -248,6 +245,9 @@ pub(super) unsafe fn forward_rows(
         }
     }
 }
+
+/// [`few_rows`] at one row count.
+type FewRows = unsafe fn(Geometry, usize, usize, &[f32], &[f32], &[i32], &[f32], &mut [f32]);
 
 /// [`forward_rows`] of cubic bases on `R` ≤ 8 rows (a team decision's),
 /// each row's sum in a register across the inputs, where [`rows_of`] keeps
