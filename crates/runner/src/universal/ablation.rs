@@ -308,6 +308,23 @@ pub(super) fn section(
             );
         }
     }
+    // A variant trained past the benchmark's budget, against itself at that
+    // budget: what the longer training alone adds.
+    for &(variant, _, steps, runs) in order.iter().filter(|&&(_, _, s, _)| s > benchmark_steps) {
+        let Some(&(_, _, _, short_runs)) =
+            order.iter().find(|&&(v, _, s, _)| v == variant && s == benchmark_steps)
+        else {
+            continue;
+        };
+        let gains = gains(&tallies[&(variant, steps)], &tallies[&(variant, benchmark_steps)]);
+        if !gains.is_empty() {
+            let _ = writeln!(
+                out,
+                "`{variant}` at {steps} steps ({runs} seed(s)) against itself at the benchmark's {benchmark_steps} ({short_runs}), per column: {}.\n",
+                gains.join(", ")
+            );
+        }
+    }
     // The benchmark against the recipe the ablation started from.
     if let Some(&(_, _, steps, runs)) = order.iter().find(|&&(v, ..)| v == PREVIOUS) {
         let gains = gains(&bench, &tallies[&(PREVIOUS, steps)]);
@@ -387,6 +404,12 @@ mod tests {
         );
         assert!(!text.contains("`previous` at the benchmark's budget"), "{text}");
         assert!(text.contains("The benchmark's KAN-Mix (3 seed(s)) against `previous` (3 seed(s), 400000 steps), per column: R / greedy +10.0 %"), "{text}");
+        // Past the benchmark's budget, against itself at that budget (2.2 against 2.0); below it, not.
+        let mut longer = rows.clone();
+        longer.push(AblationRow { env_steps: 800_000, runs: 2, reward: e(220.0), ..rows[3].clone() });
+        let text = section(&longer, 400_000, &planners, &benchmark);
+        assert!(text.contains("`wide` at 800000 steps (2 seed(s)) against itself at the benchmark's 400000 (3), per column: R / greedy +10.0 %"), "{text}");
+        assert!(!text.contains("`wide` at 100000 steps"), "{text}");
         std::fs::write(&path, "variant,other\n").unwrap();
         assert!(read(&path).unwrap_err().to_string().contains("header"));
     }
