@@ -238,6 +238,36 @@ fn cubic_compact_cols<const DERIVS: bool>(
             dact.fill(1.0);
         }
     }
+    if rows == 1 {
+        // One row: the inputs are the entries, so the bases run flat over
+        // them (vectors of inputs), where the loop below would take each
+        // input's one row alone.
+        let n = len;
+        let (origin, inv_h) = (&uniform.origin[..n], &uniform.inv_h[..n]);
+        let (first, v0, v1, v2, v3) =
+            (&mut first[..n], &mut v0[..n], &mut v1[..n], &mut v2[..n], &mut v3[..n]);
+        for e in 0..n {
+            let (x, inv_h) = (xt[e], inv_h[e]);
+            let position = (x - origin[e]) * inv_h;
+            let inside = position >= 0.0 && position < last_position;
+            let p = if inside { position } else { 0.0 };
+            let whole = truncate_to_i32(p);
+            let u = p - whole as f32;
+            let (v, w) = (1.0 - u, u * u);
+            first[e] = if inside { whole - 3 } else { OFF_GRID };
+            v0[e] = v * v * v * SIXTH;
+            v1[e] = (3.0 * w * u - 6.0 * w + 4.0) * SIXTH;
+            v2[e] = (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) * SIXTH;
+            v3[e] = w * u * SIXTH;
+            if DERIVS {
+                d0[e] = -0.5 * v * v * inv_h;
+                d1[e] = (1.5 * w - 2.0 * u) * inv_h;
+                d2[e] = (-1.5 * w + u + 0.5) * inv_h;
+                d3[e] = 0.5 * w * inv_h;
+            }
+        }
+        return;
+    }
     for (input, x) in xt.chunks_exact(rows).enumerate() {
         let span = input * rows..(input + 1) * rows;
         let (origin, inv_h) = (uniform.origin[input], uniform.inv_h[input]);

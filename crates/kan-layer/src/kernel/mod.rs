@@ -302,7 +302,12 @@ impl KanKernel {
         let by_rows = kept.is_none() && self.is_narrow() && simd::forward_by_rows(g);
         for (block, start) in (0..rows).step_by(BLOCK_ROWS).enumerate() {
             let r = (rows - start).min(BLOCK_ROWS);
-            let padded = if by_rows { r.div_ceil(ROW_VECTOR) * ROW_VECTOR } else { self.padded_rows(r) };
+            let padded = match (by_rows, r) {
+                // One row (a team's shared columns): its features run flat over the inputs.
+                (true, 1) => 1,
+                (true, _) => r.div_ceil(ROW_VECTOR) * ROW_VECTOR,
+                (false, _) => self.padded_rows(r),
+            };
             let x_block = &x[start * n_in..(start + r) * n_in];
             // Kept features are computed in place: each kept buffer only
             // ever holds its own block, so it stops growing.
@@ -684,18 +689,26 @@ mod tests {
     /// The f32 features of uniform cubic knots (the activation taken in one
     /// run over the block, the bases input by input) against the f64
     /// recursion, for every base activation, with and without derivatives,
-    /// on a block whose rows are padded (5 rows of a 16-row strip), inputs
-    /// inside the grid and off either end.
+    /// on a block whose rows are padded (5 rows of a 16-row strip) and on
+    /// one row alone (computed flat over its inputs), inputs inside the grid
+    /// and off either end.
     #[test]
     fn uniform_cubic_features_follow_the_recursion_for_every_activation() {
-        let (n_in, x_rows) = (9, 5);
+        let n_in = 9;
+        // A padded block, and one row alone (the flat pass over its inputs).
+        for (x_rows, padded) in [(5, None), (1, Some(1))] {
+            uniform_cubic_features_on(n_in, x_rows, padded);
+        }
+    }
+
+    fn uniform_cubic_features_on(n_in: usize, x_rows: usize, padded: Option<usize>) {
         for activation in [BaseActivation::Silu, BaseActivation::Relu, BaseActivation::Identity] {
             let config = KanConfig::new().with_base_activation(activation);
             let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
             let kernel = KanKernel::new(&config, n_in, 7, &grid).unwrap();
             let x: Vec<f32> = (0..x_rows * n_in).map(|i| (i as f32 * 0.37).sin() * 1.6).collect();
-            let rows = kernel.padded_rows(x_rows);
-            assert!(rows > x_rows);
+            let rows = padded.unwrap_or_else(|| kernel.padded_rows(x_rows));
+            assert!(padded.is_some() || rows > x_rows);
             for derivs in [false, true] {
                 let (mut xt, mut c) = (Vec::new(), CompactFeatures::default());
                 kernel.prepare_into(&x, x_rows, rows, derivs, &mut xt, &mut c);
@@ -740,6 +753,8 @@ mod tests {
         let shapes = [
             (37, 7, 256, 3),
             (37, 7, 100, 3),
+            (37, 7, 1, 3),
+            (6, 33, 1, 3),
             (20, 9, 70, 3),
             (7, 7, 5, 3),
             (5, 16, 40, 3),
