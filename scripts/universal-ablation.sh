@@ -12,7 +12,9 @@
 # Every variant changes one thing of the recipe the ablation started from
 # (the 28-map pool, team sizes 2..8: the benchmark's until the winner here,
 # small-maps-teams-2-12, became the benchmark's own on 2026-12-24), but
-# move-gains and kan-width-16, which each change one thing of that winner.
+# move-gains, kan-width-16 and kan-grid-10, which each change one thing of
+# that winner (kan-grid-10's two keys keep the width at 7, which a larger
+# grid would otherwise shrink to match the MLP's parameters).
 # --previous DIR adds the line `previous`: the KAN-Mix (`spec`) evaluations
 # of a benchmark directory made with that recipe (every seed it trained),
 # on the same probe cells; nothing is trained for it.
@@ -67,6 +69,7 @@ variants=(
   "small-maps-teams-2-12|small maps and team sizes 2..12 together|$pool,$small|2..12|"
   "move-gains|small-maps-teams-2-12 + each move's footprint gains (584 floats)|$pool,$small|2..12|env.observation.move_gains=true"
   "kan-width-16|small-maps-teams-2-12 with KAN layers 16 wide (7 matches the MLP's parameters)|$pool,$small|2..12|agent.kan_width=16"
+  "kan-grid-10|small-maps-teams-2-12 with G = 10 grid intervals, 7 wide (a decision still adds 4 bases per input)|$pool,$small|2..12|agent.kan_grid_size=10 agent.kan_width=7"
 )
 if [ -n "$only" ]; then
   chosen=()
@@ -99,7 +102,8 @@ train_one() {
     --set train.epsilon_anneal_steps=20000 --set train.eval_interval=25000 --set train.eval_episodes=4
     --set train.checkpoint_interval=50000 --set train.lr_finish=0.0001 --set train.gamma=0.8
     --set mixer.form=agents)
-  [ -n "$extra" ] && sets+=(--set "$extra")
+  # Several keys apart by spaces (no value holds one).
+  for key in $extra; do sets+=(--set "$key"); done
   mkdir -p "$out/train"
   RAYON_NUM_THREADS=1 nice -n 5 "$mvpm" train --algo kan-mix --map "$bench/maps/training-eval.txt" --agents 6 \
     --config "$bench/spec/env/training.toml" --maps "$maps" --team-sizes "$sizes" --seed "$seed" \
