@@ -69,7 +69,7 @@ variants=(
   "small-maps-teams-2-12|small maps and team sizes 2..12 together|$pool,$small|2..12|"
   "move-gains|small-maps-teams-2-12 + each move's footprint gains (584 floats)|$pool,$small|2..12|env.observation.move_gains=true"
   "kan-width-16|small-maps-teams-2-12 with KAN layers 16 wide (7 matches the MLP's parameters)|$pool,$small|2..12|agent.kan_width=16"
-  "kan-grid-10|small-maps-teams-2-12 with G = 10 grid intervals, 7 wide (a decision still adds 4 bases per input)|$pool,$small|2..12|agent.kan_grid_size=10 agent.kan_width=7"
+  "kan-grid-10|small-maps-teams-2-12 with G = 10 grid intervals and width 7 (a decision still adds 4 bases per input)|$pool,$small|2..12|agent.kan_grid_size=10 agent.kan_width=7"
 )
 if [ -n "$only" ]; then
   chosen=()
