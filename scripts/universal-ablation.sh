@@ -12,7 +12,7 @@
 # Every variant changes one thing of the recipe the ablation started from
 # (the 28-map pool, team sizes 2..8: the benchmark's until the winner here,
 # small-maps-teams-2-12, became the benchmark's own on 2026-12-24), but
-# move-gains, kan-width-16 and kan-grid-10, which each change one thing of
+# move-gains, kan-width-16, kan-width-8 and kan-grid-10, which each change one thing of
 # that winner (kan-grid-10's two keys keep the width at 7, which a larger
 # grid would otherwise shrink to match the MLP's parameters).
 # --previous DIR adds the line `previous`: the KAN-Mix (`spec`) evaluations
@@ -69,6 +69,7 @@ variants=(
   "small-maps-teams-2-12|small maps and team sizes 2..12 together|$pool,$small|2..12|"
   "move-gains|small-maps-teams-2-12 + each move's footprint gains (584 floats)|$pool,$small|2..12|env.observation.move_gains=true"
   "kan-width-16|small-maps-teams-2-12 with KAN layers 16 wide (7 matches the MLP's parameters)|$pool,$small|2..12|agent.kan_width=16"
+  "kan-width-8|small-maps-teams-2-12 with KAN layers 8 wide (the widest the row-wise kernels take)|$pool,$small|2..12|agent.kan_width=8"
   "kan-grid-10|small-maps-teams-2-12 with G = 10 grid intervals and width 7 (a decision still adds 4 bases per input)|$pool,$small|2..12|agent.kan_grid_size=10 agent.kan_width=7"
 )
 if [ -n "$only" ]; then

@@ -191,3 +191,49 @@ impl Policy for LearnedPolicy {
             .map_err(|e| PolicyError::Failed(e.to_string()))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use env_grid::{Env, EnvConfig, Grid, ObsKind, World};
+    use mvpm_policy::Policy;
+
+    use crate::{LearnerAlgorithm, LearnerConfig, Trainer};
+
+    /// The first layer is whole unless split decisions are asked for (so a
+    /// default evaluation never rests on the split's rounding), split for
+    /// the environment acted in when they are, and whole again after.
+    #[test]
+    fn decisions_split_the_first_layer_only_when_asked() {
+        let mut config = EnvConfig::new(20);
+        config.observation.layout = ObsKind::Universal;
+        let grid = Grid::parse(&format!("{}\n", vec![".".repeat(8); 6].join("\n")), "open").unwrap();
+        let world = Arc::new(World::new(grid, config).unwrap());
+        let mut learner = LearnerConfig::new(LearnerAlgorithm::KanMix);
+        learner.train.n_envs = 1;
+        learner.train.buffer_transitions = 200;
+        let trainer = Trainer::new(learner, world.clone(), 3, 1).unwrap();
+        let mut policy = trainer.policy().unwrap();
+        if !policy.is_fast() {
+            // A CPU whose training takes the reference: nothing to split.
+            return;
+        }
+        let mut env = Env::new(world, 3).unwrap();
+        env.reset(2);
+        let mut actions = vec![env_grid::Action::Stay; 3];
+        let split = |p: &super::LearnedPolicy| p.fast.as_ref().unwrap().split_for;
+        policy.act(&env, &mut actions).unwrap();
+        assert_eq!(split(&policy), None, "whole by default");
+        policy.set_split_decisions(true);
+        policy.act(&env, &mut actions).unwrap();
+        let layout = env.obs_layout();
+        let key = split(&policy).expect("split when asked");
+        assert_eq!(key.0, (layout.shared().start, layout.shared().end));
+        assert_eq!(key.1[3], (layout.window_teammates.start, layout.window_teammates.end));
+        assert_eq!(key.2, 3);
+        policy.set_split_decisions(false);
+        policy.act(&env, &mut actions).unwrap();
+        assert_eq!(split(&policy), None, "whole again");
+    }
+}
