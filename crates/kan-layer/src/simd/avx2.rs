@@ -228,7 +228,7 @@ pub(super) unsafe fn forward_rows(
     // SAFETY: forwarded contract.
     unsafe {
         if k1 == 4 {
-            let mut few = |f: FewRows| f(g, n_in, rows, fused, act, first, values, out);
+            let mut few = |f: FewRows| f(g, n_in, rows, len, fused, act, first, values, out);
             match real_rows {
                 1 => few(few_rows::<1>),
                 2 => few(few_rows::<2>),
@@ -247,31 +247,30 @@ pub(super) unsafe fn forward_rows(
 }
 
 /// [`few_rows`] at one row count.
-type FewRows = unsafe fn(Geometry, usize, usize, &[f32], &[f32], &[i32], &[f32], &mut [f32]);
+type FewRows = unsafe fn(Geometry, usize, usize, usize, &[f32], &[f32], &[i32], &[f32], &mut [f32]);
 
 /// [`forward_rows`] of cubic bases on `R` ≤ 8 rows (a team decision's),
 /// each row's sum in a register across the inputs, where [`rows_of`] keeps
 /// it in `out`: each input's first product of a row then waited on the
-/// store of the input before. The same products in the same order.
+/// store of the input before. The same products in the same order
+/// ([`add_entry`]).
 ///
 /// # Safety
 ///
-/// As [`forward_rows`], with `values` the compact values (`len` = `n_in · rows`).
+/// As [`forward_rows`], with k + 1 = 4 bases per entry.
 #[target_feature(enable = "avx2,fma")]
 #[allow(clippy::too_many_arguments)]
 unsafe fn few_rows<const R: usize>(
     g: Geometry,
     n_in: usize,
     rows: usize,
+    len: usize,
     fused: &[f32],
     act: &[f32],
     first: &[i32],
     values: &[f32],
     out: &mut [f32],
 ) {
-    const K1: usize = 4;
-    let (w, len) = (g.width, n_in * rows);
-    let row_of_basis_0 = g.basis_row(0) as isize;
     let (act, first, values, fused, out) =
         (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr(), out.as_mut_ptr());
     // SAFETY: every offset stays within the slices (the caller's checks).
@@ -280,24 +279,54 @@ unsafe fn few_rows<const R: usize>(
         for i in 0..n_in {
             let block = fused.add(g.input(i));
             let w0 = _mm256_loadu_ps(block);
-            let e0 = i * rows;
             for (r, sum) in sums.iter_mut().enumerate() {
-                let e = e0 + r;
-                let mut s = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), w0, *sum);
-                let f = *first.add(e);
-                if f != crate::layout::OFF_GRID {
-                    let weights = block.offset((row_of_basis_0 + f as isize) * w as isize);
-                    for m in 0..K1 {
-                        let value = _mm256_broadcast_ss(&*values.add(m * len + e));
-                        s = _mm256_fmadd_ps(value, _mm256_loadu_ps(weights.add(m * w)), s);
-                    }
-                }
-                *sum = s;
+                *sum = add_entry(g, 4, len, block, w0, i * rows + r, act, first, values, *sum);
             }
         }
         for (r, sum) in sums.iter().enumerate() {
-            _mm256_storeu_ps(out.add(r * w), *sum);
+            _mm256_storeu_ps(out.add(r * g.width), *sum);
         }
+    }
+}
+
+/// `sum` plus entry `e`'s terms (one input of one row): its base
+/// activation times the input's base weight row `w0`, then its `k1`
+/// nonzero bases times their weight rows of the input's `block`, in that
+/// order; both row kernels add through it, so they give the same bits.
+///
+/// # Safety
+///
+/// Called from AVX2 and FMA code only; `e` and the weight rows it reaches
+/// lie within the slices `narrow_forward` checks.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn add_entry(
+    g: Geometry,
+    k1: usize,
+    len: usize,
+    block: *const f32,
+    w0: __m256,
+    e: usize,
+    act: *const f32,
+    first: *const i32,
+    values: *const f32,
+    sum: __m256,
+) -> __m256 {
+    // SAFETY: forwarded contract.
+    unsafe {
+        let mut sum = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), w0, sum);
+        let f = *first.add(e);
+        if f != crate::layout::OFF_GRID {
+            // The weight row of basis 0; `first` ≥ −k, so a row's first basis
+            // row is ≥ 1 and its last ≤ the pad rows' end.
+            let w = g.width;
+            let weights = block.offset((g.basis_row(0) as isize + f as isize) * w as isize);
+            for m in 0..k1 {
+                let value = _mm256_broadcast_ss(&*values.add(m * len + e));
+                sum = _mm256_fmadd_ps(value, _mm256_loadu_ps(weights.add(m * w)), sum);
+            }
+        }
+        sum
     }
 }
 
@@ -322,10 +351,6 @@ unsafe fn rows_of<const K1: usize>(
     out: &mut [f32],
 ) {
     let k1 = if K1 > 0 { K1 } else { k1 };
-    let w = g.width;
-    // The weight row of basis 0; `first` ≥ −k, so a row's first basis row
-    // is ≥ 1 and its last ≤ the pad rows' end.
-    let row_of_basis_0 = g.basis_row(0) as isize;
     let (act, first, values, fused, out) =
         (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr(), out.as_mut_ptr());
     // SAFETY: every offset stays within the slices (the caller's checks).
@@ -336,19 +361,10 @@ unsafe fn rows_of<const K1: usize>(
         for i in 0..n_in {
             let block = fused.add(g.input(i));
             let w0 = _mm256_loadu_ps(block);
-            let e0 = i * rows;
             for r in 0..real_rows {
-                let e = e0 + r;
-                let y = out.add(r * w);
-                let mut sum = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), w0, _mm256_loadu_ps(y));
-                let f = *first.add(e);
-                if f != crate::layout::OFF_GRID {
-                    let weights = block.offset((row_of_basis_0 + f as isize) * w as isize);
-                    for m in 0..k1 {
-                        let value = _mm256_broadcast_ss(&*values.add(m * len + e));
-                        sum = _mm256_fmadd_ps(value, _mm256_loadu_ps(weights.add(m * w)), sum);
-                    }
-                }
+                let y = out.add(r * g.width);
+                let sum =
+                    add_entry(g, k1, len, block, w0, i * rows + r, act, first, values, _mm256_loadu_ps(y));
                 _mm256_storeu_ps(y, sum);
             }
         }
