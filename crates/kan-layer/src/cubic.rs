@@ -37,7 +37,6 @@ impl CubicScratch {
         last_position: f32,
         activation: BaseActivation,
     ) {
-        const SIXTH: f32 = 1.0 / 6.0;
         let n = x.len();
         let (x, origin, inv_h) = (&x[..n], &origin[..n], &inv_h[..n]);
         let act = &mut self.activation[..n];
@@ -58,18 +57,10 @@ impl CubicScratch {
         let [v0, v1, v2, v3] = &mut self.values;
         let (v0, v1, v2, v3) = (&mut v0[..n], &mut v1[..n], &mut v2[..n], &mut v3[..n]);
         for i in 0..n {
-            let position = (x[i] - origin[i]) * inv_h[i];
-            let inside = position >= 0.0 && position < last_position;
+            let (first, v, _) = cubic_entry::<false>(x[i], origin[i], inv_h[i], last_position);
             // Outside the grid every basis is 0: span −1 marks it.
-            let p = if inside { position } else { 0.0 };
-            let whole = p as i32;
-            let u = p - whole as f32;
-            let (v, w) = (1.0 - u, u * u);
-            span[i] = if inside { whole } else { -1 };
-            v0[i] = v * v * v * SIXTH;
-            v1[i] = (3.0 * w * u - 6.0 * w + 4.0) * SIXTH;
-            v2[i] = (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) * SIXTH;
-            v3[i] = w * u * SIXTH;
+            span[i] = if first == OFF_GRID { -1 } else { first + 3 };
+            (v0[i], v1[i], v2[i], v3[i]) = (v[0], v[1], v[2], v[3]);
         }
     }
 
@@ -194,7 +185,6 @@ fn cubic_compact_cols<const DERIVS: bool>(
     activation: BaseActivation,
     out: &mut CompactFeatures,
 ) {
-    const SIXTH: f32 = 1.0 / 6.0;
     let len = out.len;
     let CompactFeatures { act, dact, first, values, derivs, .. } = out;
     let x_len = xt.len();
@@ -247,23 +237,10 @@ fn cubic_compact_cols<const DERIVS: bool>(
         let (first, v0, v1, v2, v3) =
             (&mut first[..n], &mut v0[..n], &mut v1[..n], &mut v2[..n], &mut v3[..n]);
         for e in 0..n {
-            let (x, inv_h) = (xt[e], inv_h[e]);
-            let position = (x - origin[e]) * inv_h;
-            let inside = position >= 0.0 && position < last_position;
-            let p = if inside { position } else { 0.0 };
-            let whole = truncate_to_i32(p);
-            let u = p - whole as f32;
-            let (v, w) = (1.0 - u, u * u);
-            first[e] = if inside { whole - 3 } else { OFF_GRID };
-            v0[e] = v * v * v * SIXTH;
-            v1[e] = (3.0 * w * u - 6.0 * w + 4.0) * SIXTH;
-            v2[e] = (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) * SIXTH;
-            v3[e] = w * u * SIXTH;
+            let (f, v, d) = cubic_entry::<DERIVS>(xt[e], origin[e], inv_h[e], last_position);
+            (first[e], v0[e], v1[e], v2[e], v3[e]) = (f, v[0], v[1], v[2], v[3]);
             if DERIVS {
-                d0[e] = -0.5 * v * v * inv_h;
-                d1[e] = (1.5 * w - 2.0 * u) * inv_h;
-                d2[e] = (-1.5 * w + u + 0.5) * inv_h;
-                d3[e] = 0.5 * w * inv_h;
+                (d0[e], d1[e], d2[e], d3[e]) = (d[0], d[1], d[2], d[3]);
             }
         }
         return;
@@ -283,25 +260,44 @@ fn cubic_compact_cols<const DERIVS: bool>(
         // One pass per input: span and the four bases (and their
         // derivatives) of every row.
         for r in 0..rows {
-            let x = x[r];
-            let position = (x - origin) * inv_h;
-            let inside = position >= 0.0 && position < last_position;
-            let p = if inside { position } else { 0.0 };
-            let whole = truncate_to_i32(p);
-            let u = p - whole as f32;
-            let (v, w) = (1.0 - u, u * u);
-            // Bases span − 3 ..= span are the nonzero ones.
-            first[r] = if inside { whole - 3 } else { OFF_GRID };
-            v0[r] = v * v * v * SIXTH;
-            v1[r] = (3.0 * w * u - 6.0 * w + 4.0) * SIXTH;
-            v2[r] = (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) * SIXTH;
-            v3[r] = w * u * SIXTH;
+            let (f, v, d) = cubic_entry::<DERIVS>(x[r], origin, inv_h, last_position);
+            (first[r], v0[r], v1[r], v2[r], v3[r]) = (f, v[0], v[1], v[2], v[3]);
             if DERIVS {
-                d0[r] = -0.5 * v * v * inv_h;
-                d1[r] = (1.5 * w - 2.0 * u) * inv_h;
-                d2[r] = (-1.5 * w + u + 0.5) * inv_h;
-                d3[r] = 0.5 * w * inv_h;
+                (d0[r], d1[r], d2[r], d3[r]) = (d[0], d[1], d[2], d[3]);
             }
         }
     }
+}
+
+/// One entry's span and four bases on uniform cubic knots (and, with
+/// `DERIVS`, their derivatives; zeros without): `first` is the first
+/// nonzero basis (span − 3), [`OFF_GRID`] off the grid. Both passes of
+/// [`cubic_compact_cols`] take it, so they give the same bits.
+#[inline(always)]
+fn cubic_entry<const DERIVS: bool>(
+    x: f32,
+    origin: f32,
+    inv_h: f32,
+    last_position: f32,
+) -> (i32, [f32; 4], [f32; 4]) {
+    const SIXTH: f32 = 1.0 / 6.0;
+    let position = (x - origin) * inv_h;
+    let inside = position >= 0.0 && position < last_position;
+    let p = if inside { position } else { 0.0 };
+    let whole = truncate_to_i32(p);
+    let u = p - whole as f32;
+    let (v, w) = (1.0 - u, u * u);
+    let first = if inside { whole - 3 } else { OFF_GRID };
+    let values = [
+        v * v * v * SIXTH,
+        (3.0 * w * u - 6.0 * w + 4.0) * SIXTH,
+        (-3.0 * w * u + 3.0 * w + 3.0 * u + 1.0) * SIXTH,
+        w * u * SIXTH,
+    ];
+    let derivs = if DERIVS {
+        [-0.5 * v * v * inv_h, (1.5 * w - 2.0 * u) * inv_h, (-1.5 * w + u + 0.5) * inv_h, 0.5 * w * inv_h]
+    } else {
+        [0.0; 4]
+    };
+    (first, values, derivs)
 }
