@@ -278,13 +278,13 @@ pub(super) fn section(
             continue;
         };
         let gains = gains(&tallies[&(variant, steps)], &tallies[&(of, steps)]);
-        if !gains.is_empty() {
-            let _ = writeln!(
-                out,
-                "`{variant}` ({runs} seed(s)) against `{of}` ({of_runs}), the variant it changes, at {steps} steps, per column: {}.\n",
-                gains.join(", ")
-            );
-        }
+        per_column(
+            &mut out,
+            &format!(
+                "`{variant}` ({runs} seed(s)) against `{of}` ({of_runs}), the variant it changes, at {steps} steps"
+            ),
+            &gains,
+        );
     }
     // A variant trained as long as the benchmark, against the benchmark
     // itself, unless it is the benchmark's own runs (every cell the same).
@@ -300,13 +300,13 @@ pub(super) fn section(
             continue;
         }
         let gains = gains(t, &bench);
-        if !gains.is_empty() {
-            let _ = writeln!(
-                out,
-                "`{variant}` at the benchmark's budget ({runs} seed(s)) against the benchmark's KAN-Mix ({bench_runs}), per column: {}.\n",
-                gains.join(", ")
-            );
-        }
+        per_column(
+            &mut out,
+            &format!(
+                "`{variant}` at the benchmark's budget ({runs} seed(s)) against the benchmark's KAN-Mix ({bench_runs})"
+            ),
+            &gains,
+        );
     }
     // A variant trained past the benchmark's budget, against itself at that
     // budget: what the longer training alone adds.
@@ -317,26 +317,33 @@ pub(super) fn section(
             continue;
         };
         let gains = gains(&tallies[&(variant, steps)], &tallies[&(variant, benchmark_steps)]);
-        if !gains.is_empty() {
-            let _ = writeln!(
-                out,
-                "`{variant}` at {steps} steps ({runs} seed(s)) against itself at the benchmark's {benchmark_steps} ({short_runs}), per column: {}.\n",
-                gains.join(", ")
-            );
-        }
+        per_column(
+            &mut out,
+            &format!(
+                "`{variant}` at {steps} steps ({runs} seed(s)) against itself at the benchmark's {benchmark_steps} ({short_runs})"
+            ),
+            &gains,
+        );
     }
     // The benchmark against the recipe the ablation started from.
     if let Some(&(_, _, steps, runs)) = order.iter().find(|&&(v, ..)| v == PREVIOUS) {
         let gains = gains(&bench, &tallies[&(PREVIOUS, steps)]);
-        if !gains.is_empty() {
-            let _ = writeln!(
-                out,
-                "The benchmark's KAN-Mix ({bench_runs} seed(s)) against `{PREVIOUS}` ({runs} seed(s), {steps} steps), per column: {}.\n",
-                gains.join(", ")
-            );
-        }
+        per_column(
+            &mut out,
+            &format!(
+                "The benchmark's KAN-Mix ({bench_runs} seed(s)) against `{PREVIOUS}` ({runs} seed(s), {steps} steps)"
+            ),
+            &gains,
+        );
     }
     out
+}
+
+/// A sentence of gains per column after `head`, unless there are none.
+fn per_column(out: &mut String, head: &str, gains: &[String]) {
+    if !gains.is_empty() {
+        let _ = writeln!(out, "{head}, per column: {}.\n", gains.join(", "));
+    }
 }
 
 #[cfg(test)]
