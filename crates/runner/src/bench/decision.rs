@@ -112,6 +112,20 @@ struct Contender {
 }
 
 impl Contender {
+    /// `policy` in `env`, its first episode's seed `seed`, nothing timed yet.
+    fn new(
+        name: String,
+        algo: LearnerAlgorithm,
+        mode: Mode,
+        per_map: bool,
+        env: Env,
+        policy: Box<dyn Policy>,
+        seed: u64,
+    ) -> Contender {
+        let actions = vec![Action::Stay; env.n_agents()];
+        Contender { name, algo, mode, per_map, env, policy, actions, episode: seed, rounds: Vec::new() }
+    }
+
     fn start(&mut self) {
         self.env.reset(self.episode);
         self.policy.reset(&self.env, self.episode);
@@ -176,17 +190,8 @@ pub fn run(args: &BenchDecisionArgs) -> Result<()> {
             let env = Env::new(world.clone(), args.env.agents)?;
             let mut policy = trainer.policy()?;
             policy.set_split_decisions(mode == Mode::Split);
-            contenders.push(Contender {
-                name: format!("{PER_MAP}{algo}"),
-                algo,
-                mode,
-                per_map: true,
-                actions: vec![Action::Stay; env.n_agents()],
-                env,
-                policy: Box::new(policy),
-                episode: args.seed,
-                rounds: Vec::new(),
-            });
+            let name = format!("{PER_MAP}{algo}");
+            contenders.push(Contender::new(name, algo, mode, true, env, Box::new(policy), args.seed));
         }
     }
     for dir in &args.checkpoints {
@@ -196,17 +201,8 @@ pub fn run(args: &BenchDecisionArgs) -> Result<()> {
         };
         for mode in modes_of(algo) {
             let built = crate::policies::build_with(&args.env, algorithm, Some(dir), mode == Mode::Split)?;
-            contenders.push(Contender {
-                name: dir.display().to_string(),
-                algo,
-                mode,
-                per_map: false,
-                actions: vec![Action::Stay; built.env.n_agents()],
-                env: built.env,
-                policy: built.policy,
-                episode: args.seed,
-                rounds: Vec::new(),
-            });
+            let name = dir.display().to_string();
+            contenders.push(Contender::new(name, algo, mode, false, built.env, built.policy, args.seed));
         }
     }
     for c in &mut contenders {
