@@ -111,6 +111,15 @@ pub(super) struct Split {
     pub(super) group: usize,
 }
 
+/// Which output rows a part's rows add into.
+#[derive(Clone, Copy)]
+enum AddTo<'a> {
+    /// Part row k into rows k·n ..< (k + 1)·n (the shared part: one row per group).
+    Groups(usize),
+    /// Part row k into row `at[k]`.
+    Rows(&'a [usize]),
+}
+
 /// The first layer's input cut into its parts.
 #[derive(Debug, Default)]
 pub(super) struct SplitInputs {
@@ -122,8 +131,8 @@ pub(super) struct SplitInputs {
     /// `discrete` as indices into [`DISCRETE_VALUES`], when every value is one.
     pub(super) codes: Vec<u8>,
     pub(super) coded: bool,
-    /// With `coded` false: the rows holding a value that is not coded, and
-    /// their discrete values (the kernel's input for them alone).
+    /// The rows holding a value that is not coded (none: `coded`), in
+    /// order, and their discrete values (the kernel's input for them alone).
     pub(super) uncoded_rows: Vec<usize>,
     pub(super) uncoded_values: Vec<f32>,
     /// The own and shared parts' features, kept by a training forward for
@@ -253,7 +262,13 @@ pub(super) fn split_inputs(split: &Split, n_in: usize, x: &[f32], rows: usize, i
         part.gather(x, n_in, 1, &mut inputs.discrete);
         inputs.codes.clear();
         inputs.codes.extend(inputs.discrete.iter().map(|&v| discrete_code(v)));
-        inputs.coded = inputs.codes.iter().fold(0u8, |any, &code| any | u8::from(code == NOT_CODED)) == 0;
+        inputs.uncoded_rows.clear();
+        let width = part.width();
+        let uncoded =
+            |codes: &[u8]| codes.iter().fold(0u8, |any, &code| any | u8::from(code == NOT_CODED)) != 0;
+        let rows_of = inputs.codes.chunks_exact(width).enumerate();
+        inputs.uncoded_rows.extend(rows_of.filter(|(_, codes)| uncoded(codes)).map(|(r, _)| r));
+        inputs.coded = inputs.uncoded_rows.is_empty();
     }
 }
 
@@ -365,7 +380,7 @@ impl KanNet {
                             x: &[f32],
                             part_rows: usize,
                             w: [&[f32]; 2],
-                            per_row: usize,
+                            into: AddTo<'_>,
                             kept: Option<&mut KanFeatures>| {
             let [p0, p1] = &mut *part_out;
             p0.resize(part_rows * n_out, 0.0);
@@ -376,13 +391,23 @@ impl KanNet {
                 None => part.kernel.forward_many(x, &w[..n], &mut views[..n], kernel),
             }
             count_pass(&part.kernel, part_rows, order, n);
+            let add = |row: &mut [f32], out_row: &[f32]| {
+                for (v, o) in row.iter_mut().zip(out_row) {
+                    *v += o;
+                }
+            };
             for (y, out) in ys.iter_mut().zip([&*p0, &*p1]) {
-                for (rows_of_group, out_row) in
-                    y.chunks_exact_mut(per_row * n_out).zip(out.chunks_exact(n_out))
-                {
-                    for row in rows_of_group.chunks_exact_mut(n_out) {
-                        for (v, o) in row.iter_mut().zip(out_row) {
-                            *v += o;
+                match into {
+                    AddTo::Groups(per_row) => {
+                        for (rows_of_group, out_row) in
+                            y.chunks_exact_mut(per_row * n_out).zip(out.chunks_exact(n_out))
+                        {
+                            rows_of_group.chunks_exact_mut(n_out).for_each(|row| add(row, out_row));
+                        }
+                    }
+                    AddTo::Rows(at) => {
+                        for (&r, out_row) in at.iter().zip(out.chunks_exact(n_out)) {
+                            add(&mut y[r * n_out..(r + 1) * n_out], out_row);
                         }
                     }
                 }
@@ -390,56 +415,40 @@ impl KanNet {
         };
         if let Some(part) = &split.own {
             let kept = keep.then_some(&mut inputs.own_features);
-            add_part(part, &inputs.own, rows, weights(|f| &f.layers[0]), 1, kept);
+            add_part(part, &inputs.own, rows, weights(|f| &f.layers[0]), AddTo::Groups(1), kept);
         }
         if let Some(part) = &split.shared {
             let (part_rows, per_row) =
                 if inputs.grouped { (rows / split.group, split.group) } else { (rows, 1) };
             let kept = keep.then_some(&mut inputs.shared_features);
-            add_part(part, &inputs.shared, part_rows, weights(|f| &f.shared), per_row, kept);
+            add_part(part, &inputs.shared, part_rows, weights(|f| &f.shared), AddTo::Groups(per_row), kept);
         }
         if let Some(part) = &split.discrete {
             let width = part.width();
-            let uncoded = |codes: &[u8]| codes.iter().fold(false, |any, &code| any | (code == NOT_CODED));
-            inputs.uncoded_rows.clear();
-            if !inputs.coded {
-                inputs.uncoded_rows.extend(
-                    inputs.codes.chunks_exact(width).enumerate().filter(|(_, c)| uncoded(c)).map(|(r, _)| r),
-                );
-            }
             if inputs.uncoded_rows.len() == rows {
-                add_part(part, &inputs.discrete, rows, weights(|f| &f.discrete), 1, None);
+                add_part(part, &inputs.discrete, rows, weights(|f| &f.discrete), AddTo::Groups(1), None);
                 return;
             }
             // The rows holding a value not in the table (a decision's window
             // with two teammates on one cell) go through the kernel, the
             // others are looked up.
             if !inputs.uncoded_rows.is_empty() {
-                let (some, k) = (inputs.uncoded_rows.len(), &inputs.uncoded_rows);
-                let gathered = &mut inputs.uncoded_values;
+                let (at, gathered) = (&inputs.uncoded_rows, &mut inputs.uncoded_values);
                 gathered.clear();
-                for &r in k {
+                for &r in at {
                     gathered.extend_from_slice(&inputs.discrete[r * width..(r + 1) * width]);
                 }
-                let [p0, p1] = &mut *part_out;
-                p0.resize(some * n_out, 0.0);
-                p1.resize(some * n_out, 0.0);
-                let mut views: [&mut [f32]; 2] = [&mut p0[..], &mut p1[..]];
-                part.kernel.forward_many(gathered, &weights(|f| &f.discrete)[..n], &mut views[..n], kernel);
-                count_pass(&part.kernel, some, order, n);
-                for (y, out) in ys.iter_mut().zip([&*p0, &*p1]) {
-                    for (&r, out_row) in k.iter().zip(out.chunks_exact(n_out)) {
-                        for (v, o) in y[r * n_out..(r + 1) * n_out].iter_mut().zip(out_row) {
-                            *v += o;
-                        }
-                    }
-                }
+                add_part(part, gathered, at.len(), weights(|f| &f.discrete), AddTo::Rows(at), None);
             }
             let padded = padded_outputs(n_out);
             let entry = |column: usize, code: u8| (usize::from(code) * width + column) * padded;
             for (y, fused) in ys.iter_mut().zip(fused) {
-                for (row, codes) in y.chunks_exact_mut(n_out).zip(inputs.codes.chunks_exact(width)) {
-                    if inputs.coded || !uncoded(codes) {
+                // `uncoded_rows` is in order: each is skipped as it comes.
+                let mut skip = inputs.uncoded_rows.iter().peekable();
+                for (r, (row, codes)) in
+                    y.chunks_exact_mut(n_out).zip(inputs.codes.chunks_exact(width)).enumerate()
+                {
+                    if skip.next_if_eq(&&r).is_none() {
                         add_entries(row, codes, padded, entry, &fused.table);
                     }
                 }
