@@ -3,7 +3,14 @@
 //! taken back apart, and the tables of an input's edge functions at a few
 //! values (which the learner's discrete columns look up).
 
+use rayon::prelude::*;
+
 use super::{KanKernel, KanScratch, SHORT, spline_rows};
+
+/// Fused weights from this many floats on are built and taken apart on
+/// rayon's threads (a [369 → 64] layer's 354K; a learner's 7-wide layers,
+/// under 100K, stay on the calling thread).
+const PARALLEL_WEIGHTS: usize = 1 << 17;
 
 impl KanKernel {
     /// Writes the fused weight of `base` and `spline` (scaled by `scaler`
@@ -21,9 +28,8 @@ impl KanKernel {
         if let Some(s) = scaler {
             assert_eq!(s.len(), n_out * n_in, "scaler length");
         }
-        fused.fill(0.0);
-        for i in 0..n_in {
-            let block = &mut fused[g.input(i)..g.input(i + 1)];
+        let fill = |(i, block): (usize, &mut [f32])| {
+            block.fill(0.0);
             for o in 0..n_out {
                 let edge = o * n_in + i;
                 block[o] = base[edge];
@@ -32,6 +38,17 @@ impl KanKernel {
                     block[g.basis_row(c) * g.width + o] = spline[edge * nb + c] * scale;
                 }
             }
+        };
+        // Each input's block is its own, so the inputs split over threads
+        // write what one pass writes.
+        let per_input = g.input(1);
+        if per_input == 0 {
+            return;
+        }
+        if fused.len() >= PARALLEL_WEIGHTS && rayon::current_num_threads() > 1 {
+            fused.par_chunks_mut(per_input).enumerate().for_each(fill);
+        } else {
+            fused.chunks_mut(per_input).enumerate().for_each(fill);
         }
     }
 
@@ -50,7 +67,7 @@ impl KanKernel {
         d_fused: &[f32],
         d_base: &mut [f32],
         d_spline: &mut [f32],
-        mut scaler: Option<(&[f32], &[f32], &mut [f32])>,
+        scaler: Option<(&[f32], &[f32], &mut [f32])>,
     ) {
         let (n_in, n_out, nb, g) = (self.n_in(), self.n_out, self.n_bases(), self.geometry());
         assert_eq!(d_fused.len(), self.fused_len(), "fused gradient length");
@@ -62,31 +79,71 @@ impl KanKernel {
                     && d_scale.len() == n_out * n_in
             );
         }
-        for i in 0..n_in {
-            let block = &d_fused[g.input(i)..g.input(i + 1)];
-            for o in 0..n_out {
-                let edge = o * n_in + i;
-                d_base[edge] += block[o];
-                let grads = (0..nb).map(|c| block[g.basis_row(c) * g.width + o]);
-                match scaler.as_mut() {
-                    None => {
-                        for (d, grad) in d_spline[edge * nb..(edge + 1) * nb].iter_mut().zip(grads) {
-                            *d += grad;
+        let (scaling, d_scale) = match scaler {
+            Some((spline, scale, d_scale)) => (Some((spline, scale)), Some(d_scale)),
+            None => (None, None),
+        };
+        // Outputs in groups of 16 (one cache line of each fused row), input
+        // by input within a group: `d_base`, `d_spline` and `d_scale` are
+        // output-major, so each group's gradients are slices of their own,
+        // and the groups split over threads add what one pass adds.
+        const GROUP: usize = 16;
+        let group = |at: usize, d_base: &mut [f32], d_spline: &mut [f32], mut d_scale: Option<&mut [f32]>| {
+            let outputs = at * GROUP..(n_out.min((at + 1) * GROUP));
+            for i in 0..n_in {
+                let block = &d_fused[g.input(i)..g.input(i + 1)];
+                for (k, o) in outputs.clone().enumerate() {
+                    let (edge, local) = (o * n_in + i, k * n_in + i);
+                    d_base[local] += block[o];
+                    let grads = (0..nb).map(|c| block[g.basis_row(c) * g.width + o]);
+                    let d_spline = &mut d_spline[local * nb..(local + 1) * nb];
+                    match (scaling, d_scale.as_deref_mut()) {
+                        (Some((spline, scale)), Some(d_scale)) => {
+                            let mut total = 0f32;
+                            let weights = &spline[edge * nb..(edge + 1) * nb];
+                            for ((d, grad), &w) in d_spline.iter_mut().zip(grads).zip(weights) {
+                                *d += grad * scale[edge];
+                                total += grad * w;
+                            }
+                            d_scale[local] += total;
                         }
-                    }
-                    Some((spline, scale, d_scale)) => {
-                        let mut total = 0f32;
-                        let weights = &spline[edge * nb..(edge + 1) * nb];
-                        for ((d, grad), &w) in
-                            d_spline[edge * nb..(edge + 1) * nb].iter_mut().zip(grads).zip(weights)
-                        {
-                            *d += grad * scale[edge];
-                            total += grad * w;
+                        _ => {
+                            for (d, grad) in d_spline.iter_mut().zip(grads) {
+                                *d += grad;
+                            }
                         }
-                        d_scale[edge] += total;
                     }
                 }
             }
+        };
+        if n_in == 0 {
+            return;
+        }
+        let (base_chunk, spline_chunk) = (GROUP * n_in, GROUP * n_in * nb);
+        let parallel = d_fused.len() >= PARALLEL_WEIGHTS && rayon::current_num_threads() > 1;
+        match (d_scale, parallel) {
+            (Some(d_scale), true) => d_base
+                .par_chunks_mut(base_chunk)
+                .zip(d_spline.par_chunks_mut(spline_chunk))
+                .zip(d_scale.par_chunks_mut(base_chunk))
+                .enumerate()
+                .for_each(|(at, ((b, s), d))| group(at, b, s, Some(d))),
+            (None, true) => d_base
+                .par_chunks_mut(base_chunk)
+                .zip(d_spline.par_chunks_mut(spline_chunk))
+                .enumerate()
+                .for_each(|(at, (b, s))| group(at, b, s, None)),
+            (Some(d_scale), false) => d_base
+                .chunks_mut(base_chunk)
+                .zip(d_spline.chunks_mut(spline_chunk))
+                .zip(d_scale.chunks_mut(base_chunk))
+                .enumerate()
+                .for_each(|(at, ((b, s), d))| group(at, b, s, Some(d))),
+            (None, false) => d_base
+                .chunks_mut(base_chunk)
+                .zip(d_spline.chunks_mut(spline_chunk))
+                .enumerate()
+                .for_each(|(at, (b, s))| group(at, b, s, None)),
         }
     }
 
@@ -143,6 +200,85 @@ impl KanKernel {
                     }
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::KanConfig;
+
+    fn value(i: usize, salt: usize) -> f32 {
+        (((i * 31 + salt) % 23) as f32 - 11.0) / 8.0
+    }
+
+    /// What `fuse` and `unfuse_grad` compute, edge by edge, the plain way.
+    #[test]
+    fn weights_fuse_and_unfuse_as_edge_by_edge_on_any_thread_count() {
+        // 40 outputs: two whole groups of 16 and a short one; 300 × 15 × 48
+        // fused floats, past the size from which they split over threads.
+        let (n_in, n_out) = (300, 40);
+        let config = KanConfig::new();
+        let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+        let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
+        let (nb, g) = (kernel.n_bases(), kernel.geometry());
+        assert!(kernel.fused_len() >= PARALLEL_WEIGHTS);
+        let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 1)).collect();
+        let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 2)).collect();
+        let scaler: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
+        let d_fused: Vec<f32> = (0..kernel.fused_len()).map(|i| value(i, 4)).collect();
+        let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+        for threads in [1, 3] {
+            pool(threads).install(|| {
+                let mut fused = vec![f32::NAN; kernel.fused_len()];
+                kernel.fuse(&base, &spline, Some(&scaler), &mut fused);
+                let (mut d_base, mut d_spline, mut d_scaler) =
+                    (vec![0.5f32; base.len()], vec![0.25f32; spline.len()], vec![0.125f32; scaler.len()]);
+                kernel.unfuse_grad(
+                    &d_fused,
+                    &mut d_base,
+                    &mut d_spline,
+                    Some((&spline, &scaler, &mut d_scaler)),
+                );
+                let mut d_plain = vec![0.25f32; spline.len()];
+                let mut d_base_plain = vec![0.5f32; base.len()];
+                kernel.unfuse_grad(&d_fused, &mut d_base_plain, &mut d_plain, None);
+                for i in 0..n_in {
+                    let (block, d_block) =
+                        (&fused[g.input(i)..g.input(i + 1)], &d_fused[g.input(i)..g.input(i + 1)]);
+                    for (at, &w) in block.iter().enumerate() {
+                        let (row, o) = (at / g.width, at % g.width);
+                        let spline_row = (g.basis_row(0)..g.basis_row(nb)).contains(&row);
+                        if o >= n_out || !(row == 0 || spline_row) {
+                            assert_eq!(w, 0.0, "padding of input {i} at row {row}, lane {o}");
+                        }
+                    }
+                    for o in 0..n_out {
+                        let edge = o * n_in + i;
+                        assert_eq!(block[o].to_bits(), base[edge].to_bits());
+                        assert_eq!(d_base[edge].to_bits(), (0.5 + d_block[o]).to_bits(), "{threads} threads");
+                        assert_eq!(d_base_plain[edge].to_bits(), d_base[edge].to_bits());
+                        let mut total = 0f32;
+                        for c in 0..nb {
+                            let (w, grad) = (spline[edge * nb + c], d_block[g.basis_row(c) * g.width + o]);
+                            assert_eq!(
+                                block[g.basis_row(c) * g.width + o].to_bits(),
+                                (w * scaler[edge]).to_bits()
+                            );
+                            let d = d_spline[edge * nb + c];
+                            assert_eq!(
+                                d.to_bits(),
+                                (0.25 + grad * scaler[edge]).to_bits(),
+                                "{threads} threads"
+                            );
+                            assert_eq!(d_plain[edge * nb + c].to_bits(), (0.25 + grad).to_bits());
+                            total += grad * w;
+                        }
+                        assert_eq!(d_scaler[edge].to_bits(), (0.125 + total).to_bits(), "{threads} threads");
+                    }
+                }
+            });
         }
     }
 }
