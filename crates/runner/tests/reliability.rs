@@ -80,6 +80,33 @@ fn killing_the_experiment_alone_stops_its_children() {
     }
 }
 
+/// `mvpm universal` waits on its children in worker threads; a signal to it
+/// alone (a scheduler's `kill`) must reach the training running now, not
+/// wait for it to finish.
+#[test]
+fn killing_the_universal_benchmark_alone_stops_its_training_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("universal");
+    let marker = out.to_str().unwrap().to_string();
+    let mut parent = mvpm()
+        .args(["universal", "--preset", "quick", "--seeds", "1", "--profiles", "spec", "--jobs", "1"])
+        .args(["--out", &marker])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let log = out.join("spec/train/kan-mix-s0.log");
+    wait_for("a training child in its loop", Duration::from_secs(60), || {
+        processes_with(&marker).len() > 1 && fs::read_to_string(&log).is_ok_and(|t| t.contains(" steps "))
+    });
+    signal(parent.id(), libc::SIGTERM);
+    let status = wait_child(&mut parent, Duration::from_secs(30));
+    assert!(!status.success(), "the benchmark reports that it was stopped");
+    wait_for("the children to end", Duration::from_secs(30), || processes_with(&marker).is_empty());
+    let text = fs::read_to_string(&log).unwrap();
+    assert!(text.contains("stopped by SIGTERM"), "the training was stopped, not left to finish:\n{text}");
+}
+
 #[test]
 fn a_truncated_metrics_file_is_refused_and_a_longer_one_cut_exactly() {
     let dir = tempfile::tempdir().unwrap();

@@ -17,7 +17,8 @@
 //! (`report.rs`). Everything resumes: a finished training or evaluation is
 //! never redone, and `--shard K/M` takes every M-th task for a cluster
 //! (trainings first; a shard's learner evaluations wait for trainings
-//! another shard runs, and a rerun picks them up).
+//! another shard runs, and a rerun picks them up). A signal to the benchmark
+//! reaches its running children at once, as an experiment's does.
 
 mod ablation;
 mod decisions;
@@ -591,11 +592,24 @@ fn execute(what: &str, tasks: Vec<Task>, jobs: usize) -> Result<()> {
     let children = Children::default();
     let failures = Mutex::new(Vec::new());
     let done = std::sync::atomic::AtomicUsize::new(0);
+    let finished = std::sync::atomic::AtomicBool::new(false);
     std::thread::scope(|scope| {
+        // A signal to this process alone reaches the running children at
+        // once (a training checkpoints and stops), not when each finishes.
+        scope.spawn(|| {
+            while !finished.load(std::sync::atomic::Ordering::SeqCst) {
+                if signals::received().is_some() {
+                    children.terminate_all();
+                    return;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+        });
+        let mut workers = Vec::new();
         for _ in 0..jobs.min(total) {
             let (queue, exe, children, failures, done) =
                 (Arc::clone(&queue), &exe, &children, &failures, &done);
-            scope.spawn(move || {
+            workers.push(scope.spawn(move || {
                 loop {
                     if signals::received().is_some() {
                         children.terminate_all();
@@ -620,7 +634,13 @@ fn execute(what: &str, tasks: Vec<Task>, jobs: usize) -> Result<()> {
                         }
                     }
                 }
-            });
+            }));
+        }
+        let joined: Vec<_> = workers.into_iter().map(|worker| worker.join()).collect();
+        finished.store(true, std::sync::atomic::Ordering::SeqCst);
+        // A worker's panic resurfaces once the watcher can end.
+        if let Some(Err(panic)) = joined.into_iter().find(Result::is_err) {
+            std::panic::resume_unwind(panic);
         }
     });
     if let Some(signal) = signals::received() {
