@@ -11,7 +11,7 @@ use crate::config::check_build;
 use crate::features::{KanFeatures, fused_features, reference_features};
 use crate::fit::{curve_to_coeff, dense_bases, kaiming_uniform};
 use crate::kernel::KanKernel;
-use crate::product::{KanProduct, with_scratch};
+use crate::product::{KanProduct, forward_split, with_scratch};
 use crate::{KanConfig, KanError};
 
 /// One Kolmogorov–Arnold layer with efficient-kan's parameterisation:
@@ -474,10 +474,15 @@ impl Module for KanLinearSnapshot {
         }
         let rows = dims[..dims.len() - 1].iter().product::<usize>();
         let x = x.reshape((rows, self.n_in))?.contiguous()?.detach();
-        if x.dtype() == DType::F32 && self.fused_f32.is_some() {
+        if x.dtype() == DType::F32
+            && let Some(fused) = &self.fused_f32
+        {
             let xs = x.flatten_all()?.to_vec1::<f32>()?;
             let mut y = vec![0f32; rows * self.n_out];
-            self.forward_slice(&xs, &mut y)?;
+            // Rows split over rayon's threads, as the training forward's are
+            // (`forward_slice` stays on the caller's).
+            let kernel = KanKernel::from_knots(self.knots.clone(), self.config.base_activation, self.n_out);
+            forward_split(&kernel, &xs, fused, &mut y);
             let mut out_dims = dims[..dims.len() - 1].to_vec();
             out_dims.push(self.n_out);
             return Tensor::from_vec(y, out_dims, x.device());

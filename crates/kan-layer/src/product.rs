@@ -35,6 +35,22 @@ fn rows_per_task(rows: usize) -> usize {
     rows.div_ceil(threads).div_ceil(BLOCK_ROWS).max(1) * BLOCK_ROWS
 }
 
+/// y = the layer at x with fused weight `fused`, the rows split over
+/// rayon's threads in whole feature blocks (a row's output is its own, so
+/// the bits are those of one pass).
+pub(crate) fn forward_split(kernel: &KanKernel, x: &[f32], fused: &[f32], y: &mut [f32]) {
+    let (n_in, n_out) = (kernel.n_in(), kernel.n_out());
+    let rows = x.len() / n_in;
+    let chunk = rows_per_task(rows);
+    if chunk >= rows {
+        with_scratch(|s| kernel.forward(x, fused, y, s));
+    } else {
+        y.par_chunks_mut(chunk * n_out)
+            .zip(x.par_chunks(chunk * n_in))
+            .for_each(|(y, x)| with_scratch(|s| kernel.forward(x, fused, y, s)));
+    }
+}
+
 #[derive(Debug, Clone)]
 pub(crate) struct KanProduct {
     pub(crate) kernel: KanKernel,
@@ -94,17 +110,8 @@ impl KanProduct {
     }
 
     fn forward(&self, x: &[f32], fused: &[f32]) -> Vec<f32> {
-        let (n_in, n_out) = (self.kernel.n_in(), self.kernel.n_out());
-        let rows = x.len() / n_in;
-        let mut y = vec![0f32; rows * n_out];
-        let chunk = rows_per_task(rows);
-        if chunk >= rows {
-            with_scratch(|s| self.kernel.forward(x, fused, &mut y, s));
-        } else {
-            y.par_chunks_mut(chunk * n_out)
-                .zip(x.par_chunks(chunk * n_in))
-                .for_each(|(y, x)| with_scratch(|s| self.kernel.forward(x, fused, y, s)));
-        }
+        let mut y = vec![0f32; x.len() / self.kernel.n_in() * self.kernel.n_out()];
+        forward_split(&self.kernel, x, fused, &mut y);
         y
     }
 

@@ -52,3 +52,22 @@ fn many_tasks_share_the_threads_and_each_gets_the_bits_it_gets_alone() {
         }
     });
 }
+
+/// A snapshot splits a batch's rows over the threads; each row's output is
+/// the one the caller's thread computes alone.
+#[test]
+fn a_snapshot_on_several_threads_gives_the_bits_of_one() {
+    let varmap = VarMap::new();
+    let vb = VarBuilder::from_varmap(&varmap, DType::F32, &Device::Cpu);
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let layer = KanLinear::init(&KanConfig::new(), 50, 24, vb.pp("layer"), &mut rng).unwrap();
+    let snapshot = layer.snapshot().unwrap();
+    let x = Tensor::rand(-1f32, 1f32, (700, 50), &Device::Cpu).unwrap();
+    let mut alone = vec![0f32; 700 * 24];
+    snapshot.forward_slice(&x.flatten_all().unwrap().to_vec1::<f32>().unwrap(), &mut alone).unwrap();
+    let three = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
+    let split: Vec<f32> =
+        three.install(|| snapshot.forward(&x).unwrap().flatten_all().unwrap().to_vec1().unwrap());
+    let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert!(bits(&split) == bits(&alone));
+}
