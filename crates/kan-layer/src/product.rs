@@ -61,8 +61,11 @@ pub(crate) struct KanProduct {
 /// fault in page by page on every step.
 static PARTS: Mutex<Vec<Vec<f32>>> = Mutex::new(Vec::new());
 
-/// Buffers [`PARTS`] keeps at most (a few layers' worth of tasks).
+/// Buffers [`PARTS`] keeps at most (a few layers' worth of tasks), and
+/// floats in all (64 MB: a layer much larger than [369 → 64] gains little,
+/// its work growing with its weight as the faults do).
 const KEPT_PARTS: usize = 16;
+const KEPT_FLOATS: usize = 1 << 24;
 
 /// `n` gradient buffers from [`PARTS`] for a layer whose fused weight has
 /// `len` floats: those already that large first (the layers of a network
@@ -78,14 +81,19 @@ fn take_parts(n: usize, len: usize) -> Vec<Vec<f32>> {
     parts
 }
 
-/// Returns gradient buffers to [`PARTS`], the largest kept where there are too many.
+/// Returns gradient buffers to [`PARTS`], within its bounds (the largest
+/// that fit kept first).
 fn give_back(buffers: impl IntoIterator<Item = Vec<f32>>) {
     let mut pool = PARTS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     pool.extend(buffers);
-    if pool.len() > KEPT_PARTS {
-        pool.sort_by_key(|b| std::cmp::Reverse(b.capacity()));
-        pool.truncate(KEPT_PARTS);
-    }
+    pool.sort_by_key(|b| std::cmp::Reverse(b.capacity()));
+    let mut floats = 0;
+    pool.retain(|b| {
+        let keep = floats + b.capacity() <= KEPT_FLOATS;
+        floats += if keep { b.capacity() } else { 0 };
+        keep
+    });
+    pool.truncate(KEPT_PARTS);
 }
 
 /// Gradient sums from this many floats on run on rayon's threads.
