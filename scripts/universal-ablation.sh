@@ -12,9 +12,11 @@
 # Every variant changes one thing of the recipe the ablation started from
 # (the 28-map pool, team sizes 2..8: the benchmark's until the winner here,
 # small-maps-teams-2-12, became the benchmark's own on 2026-12-24), but
-# move-gains, kan-width-16, kan-width-8 and kan-grid-10, which each change one thing of
-# that winner (kan-grid-10's two keys keep the width at 7, which a larger
-# grid would otherwise shrink to match the MLP's parameters).
+# move-gains, kan-width-16, kan-width-8, kan-grid-10 and the gamma-* lines,
+# which each change one thing of that winner (kan-grid-10's two keys keep
+# the width at 7, which a larger grid would otherwise shrink to match the
+# MLP's parameters; a variant's key replaces the recipe's own, as gamma-*'s
+# train.gamma does).
 # --previous DIR adds the line `previous`: the KAN-Mix (`spec`) evaluations
 # of a benchmark directory made with that recipe (every seed it trained),
 # on the same probe cells; nothing is trained for it.
@@ -71,6 +73,9 @@ variants=(
   "kan-width-16|small-maps-teams-2-12 with KAN layers 16 wide (7 matches the MLP's parameters)|$pool,$small|2..12|agent.kan_width=16"
   "kan-width-8|small-maps-teams-2-12 with KAN layers 8 wide (the widest the row-wise kernels take)|$pool,$small|2..12|agent.kan_width=8"
   "kan-grid-10|small-maps-teams-2-12 with G = 10 grid intervals and width 7 (a decision still adds 4 bases per input)|$pool,$small|2..12|agent.kan_grid_size=10 agent.kan_width=7"
+  "gamma-0.9|small-maps-teams-2-12 with the discount γ = 0.9 (the recipe's 0.8: a longer horizon for the larger maps)|$pool,$small|2..12|train.gamma=0.9"
+  "gamma-0.7|small-maps-teams-2-12 with the discount γ = 0.7 (the recipe's 0.8: a shorter horizon)|$pool,$small|2..12|train.gamma=0.7"
+  "gamma-0.6|small-maps-teams-2-12 with the discount γ = 0.6 (the recipe's 0.8: a shorter horizon still)|$pool,$small|2..12|train.gamma=0.6"
 )
 if [ -n "$only" ]; then
   chosen=()
@@ -103,8 +108,15 @@ train_one() {
     --set train.epsilon_anneal_steps=20000 --set train.eval_interval=25000 --set train.eval_episodes=4
     --set train.checkpoint_interval=50000 --set train.lr_finish=0.0001 --set train.gamma=0.8
     --set mixer.form=agents)
-  # Several keys apart by spaces (no value holds one).
-  for key in $extra; do sets+=(--set "$key"); done
+  # Several keys apart by spaces (no value holds one); a key the recipe
+  # sets above (the discount, say) takes the variant's value instead.
+  for key in $extra; do
+    local kept=() i
+    for ((i = 0; i < ${#sets[@]}; i += 2)); do
+      [ "${sets[i + 1]%%=*}" = "${key%%=*}" ] || kept+=("${sets[i]}" "${sets[i + 1]}")
+    done
+    sets=("${kept[@]}" --set "$key")
+  done
   mkdir -p "$out/train"
   RAYON_NUM_THREADS=1 nice -n 5 "$mvpm" train --algo kan-mix --map "$bench/maps/training-eval.txt" --agents 6 \
     --config "$bench/spec/env/training.toml" --maps "$maps" --team-sizes "$sizes" --seed "$seed" \
