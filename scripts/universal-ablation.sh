@@ -76,6 +76,7 @@ variants=(
   "gamma-0.9|small-maps-teams-2-12 with the discount γ = 0.9 (the recipe's 0.8: a longer horizon for the larger maps)|$pool,$small|2..12|train.gamma=0.9"
   "gamma-0.7|small-maps-teams-2-12 with the discount γ = 0.7 (the recipe's 0.8: a shorter horizon)|$pool,$small|2..12|train.gamma=0.7"
   "gamma-0.6|small-maps-teams-2-12 with the discount γ = 0.6 (the recipe's 0.8: a shorter horizon still)|$pool,$small|2..12|train.gamma=0.6"
+  "gamma-0.5|small-maps-teams-2-12 with the discount γ = 0.5 (the recipe's 0.8)|$pool,$small|2..12|train.gamma=0.5"
 )
 if [ -n "$only" ]; then
   chosen=()
