@@ -12,7 +12,7 @@
 use std::collections::{BTreeMap, VecDeque};
 use std::fs;
 use std::path::Path;
-use std::process::{Child, Command, Stdio};
+use std::process::{Child, Command, ExitStatus, Output, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, mpsc};
 use std::time::{Duration, Instant};
@@ -68,6 +68,24 @@ impl Children {
             pids.push(child.id());
         }
         Ok(child)
+    }
+
+    /// Runs `cmd` as a child ([`spawn`](Self::spawn)) to its end, then
+    /// forgets it; `what` names it should waiting fail.
+    pub(crate) fn status(&self, cmd: &mut Command, what: &str) -> Result<ExitStatus> {
+        let mut child = self.spawn(cmd)?;
+        let status = child.wait();
+        self.forget(child.id());
+        status.with_context(|| format!("cannot wait for {what}"))
+    }
+
+    /// [`status`](Self::status) with the child's stdout and stderr captured.
+    pub(crate) fn output(&self, cmd: &mut Command, what: &str) -> Result<Output> {
+        let child = self.spawn(cmd.stdout(Stdio::piped()).stderr(Stdio::piped()))?;
+        let pid = child.id();
+        let output = child.wait_with_output();
+        self.forget(pid);
+        output.with_context(|| format!("cannot wait for {what}"))
     }
 
     pub(crate) fn forget(&self, pid: u32) {
@@ -285,9 +303,7 @@ fn run_one(
         if reward != RewardKind::default() {
             cmd.arg("--set").arg(format!("env.reward={reward}"));
         }
-        let mut child = children.spawn(cmd.stdout(Stdio::null()).stderr(log))?;
-        let status = child.wait().context("cannot wait for mvpm train")?;
-        children.forget(child.id());
+        let status = children.status(cmd.stdout(Stdio::null()).stderr(log), "mvpm train")?;
         if !status.success() {
             let last = fs::read_to_string(&log_path).ok().and_then(|t| t.lines().last().map(str::to_string));
             bail!(
@@ -309,10 +325,7 @@ fn run_one(
         Some(_) => cmd.arg("--checkpoint").arg(run.train_dir(dir)),
         None => cmd.arg("--config").arg(&env_toml),
     };
-    let child = children.spawn(cmd.stdout(Stdio::piped()).stderr(Stdio::piped()))?;
-    let pid = child.id();
-    let output = child.wait_with_output().context("cannot wait for mvpm eval")?;
-    children.forget(pid);
+    let output = children.output(&mut cmd, "mvpm eval")?;
     if !output.status.success() {
         bail!("mvpm eval failed: {}", failure_reason(&output.stderr, output.status));
     }

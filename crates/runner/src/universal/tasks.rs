@@ -133,9 +133,7 @@ fn run_task(exe: &Path, task: &Task, children: &Children) -> Result<()> {
                 .append(true)
                 .open(log)
                 .with_context(|| format!("cannot open {}", log.display()))?;
-            let mut child = children.spawn(cmd.stdout(Stdio::null()).stderr(file))?;
-            let status = child.wait().context("cannot wait for mvpm")?;
-            children.forget(child.id());
+            let status = children.status(cmd.stdout(Stdio::null()).stderr(file), "mvpm")?;
             if !status.success() {
                 let last = fs::read_to_string(log).ok().and_then(|t| t.lines().last().map(str::to_string));
                 bail!("see {}: {}", log.display(), last.unwrap_or_else(|| status.to_string()));
@@ -143,10 +141,7 @@ fn run_task(exe: &Path, task: &Task, children: &Children) -> Result<()> {
             Ok(())
         }
         None => {
-            let child = children.spawn(cmd.stdout(Stdio::piped()).stderr(Stdio::piped()))?;
-            let pid = child.id();
-            let output = child.wait_with_output().context("cannot wait for mvpm")?;
-            children.forget(pid);
+            let output = children.output(&mut cmd, "mvpm")?;
             if !output.status.success() {
                 bail!("{}", failure_reason(&output.stderr, output.status));
             }
