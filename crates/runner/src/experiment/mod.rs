@@ -53,7 +53,7 @@ use crate::signals::{self, Interrupted};
 use grid::{Run, Shard};
 pub(crate) use pool::{Children, failure_reason};
 use preset::Budget;
-pub(crate) use preset::{Preset, Profile};
+pub(crate) use preset::{Preset, Profile, RecipeKey};
 pub use report::{ReportArgs, report};
 
 #[derive(Debug, Args)]

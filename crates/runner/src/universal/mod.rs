@@ -36,7 +36,7 @@ use serde::{Deserialize, Serialize};
 use strum::VariantArray;
 
 use crate::args::named;
-use crate::experiment::{Preset, Profile};
+use crate::experiment::{Preset, Profile, RecipeKey};
 use crate::files::write_atomic;
 use crate::signals;
 use tasks::{Task, execute, parse_shard, select};
@@ -99,6 +99,13 @@ const TRAIN_EVAL_AGENTS: usize = 6;
 /// training never draws.
 pub const HELD_OUT_TEAMS: [usize; 5] = [2, 4, 8, 12, 16];
 
+/// What the universal trainings change of the preset's recipe: a discount
+/// of 0.5 for the `standard` recipe's 0.8. On the ablation's 36 probe cells
+/// (400K steps, 2 seeds, `docs/GENERALISATION.md`) it lost to greedy on 2
+/// cells where 0.8 lost on 12, and beat GBNN and DARP on 28 where 0.8 did
+/// on 22 (0.9, 0.7 and 0.6 fell between, in order).
+const UNIVERSAL_RECIPE: &[&str] = &["train.gamma=0.5"];
+
 /// The options' file in a benchmark's directory.
 const SPEC_FILE: &str = "universal.toml";
 
@@ -121,6 +128,11 @@ pub struct Spec {
     /// The held-out maps: `family WxH seed`.
     pub held_out: Vec<String>,
     pub held_out_teams: Vec<usize>,
+    /// Keys every training sets after the preset's recipe, each replacing
+    /// the recipe's key of that name ([`UNIVERSAL_RECIPE`]). Absent in a
+    /// directory made before it: those trained on the preset's recipe alone.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub recipe: Vec<RecipeKey>,
 }
 
 /// One held-out map.
@@ -214,6 +226,10 @@ impl Spec {
                 })
                 .collect(),
             held_out_teams: if preset == Preset::Smoke { vec![2] } else { HELD_OUT_TEAMS.to_vec() },
+            recipe: UNIVERSAL_RECIPE
+                .iter()
+                .map(|s| RecipeKey::try_from(s.to_string()).expect("a recipe key"))
+                .collect(),
         }
     }
 
@@ -436,7 +452,8 @@ fn write_env(path: &Path, profile: Profile, map: &Path, horizon: Option<u32>) ->
 
 fn training_tasks(dir: &Path, spec: &Spec, threads: usize) -> Result<Vec<Task>> {
     let preset = spec.preset()?;
-    let budget = preset.plan(1000).budget;
+    let mut budget = preset.plan(1000).budget;
+    budget.recipe.extend(spec.recipe.iter().cloned());
     let mut tasks = Vec::new();
     for profile in spec.profiles()? {
         for algo in LEARNERS {
@@ -577,6 +594,45 @@ mod tests {
         let mut all: Vec<String> = tasks().into_iter().map(|t| t.id).collect();
         all.sort();
         assert_eq!(seen, all, "every task in exactly one shard");
+    }
+
+    #[test]
+    fn trainings_set_the_universal_recipe_in_place_of_the_presets_key() {
+        let args = UniversalArgs {
+            out: PathBuf::from("unused"),
+            preset: Preset::Standard,
+            seeds: 1,
+            profiles: vec![Profile::Spec],
+            paper_episodes: None,
+            held_out_episodes: None,
+            shard: None,
+            jobs: None,
+            report_only: false,
+            doc: None,
+            specialists: PathBuf::from("unused"),
+        };
+        let gammas = |spec: &Spec| -> Vec<Vec<String>> {
+            let tasks = training_tasks(Path::new("/nonexistent"), spec, 1).unwrap();
+            assert_eq!(tasks.len(), LEARNERS.len());
+            tasks
+                .iter()
+                .map(|t| t.args.iter().filter(|a| a.starts_with("train.gamma=")).cloned().collect())
+                .collect()
+        };
+        let spec = Spec::of(&args);
+        for sets in gammas(&spec) {
+            assert_eq!(sets, ["train.gamma=0.5"], "once, and not the preset's 0.8 beside it");
+        }
+        // A directory made before the recipe reads back with none: its
+        // trainings are the preset's, as they were.
+        let mut text = toml::to_string(&spec).unwrap();
+        text = text.lines().filter(|l| !l.starts_with("recipe")).collect::<Vec<_>>().join("\n");
+        let old: Spec = toml::from_str(&text).unwrap();
+        assert!(old.recipe.is_empty());
+        for sets in gammas(&old) {
+            assert_eq!(sets, ["train.gamma=0.8"]);
+        }
+        assert_ne!(old, spec, "a rerun with the recipe is another benchmark, refused in that directory");
     }
 
     #[test]
