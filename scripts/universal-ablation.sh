@@ -11,9 +11,10 @@
 #
 # Every variant changes one thing of the recipe the ablation started from
 # (the 28-map pool, team sizes 2..8: the benchmark's until the winner here,
-# small-maps-teams-2-12, became the benchmark's own on 2026-12-24), but
-# move-gains, kan-width-16, kan-width-8, kan-grid-10 and the gamma-* lines,
-# which each change one thing of that winner (kan-grid-10's two keys keep
+# small-maps-teams-2-12, became the benchmark's own on 2026-12-24, and then
+# gamma-0.5 did), but move-gains, kan-width-16, kan-width-8, kan-grid-10 and
+# the gamma-* lines, which each change one thing of small-maps-teams-2-12
+# (gamma-0.5-kan-width-16 changes gamma-0.5's width; kan-grid-10's two keys keep
 # the width at 7, which a larger grid would otherwise shrink to match the
 # MLP's parameters; a variant's key replaces the recipe's own, as gamma-*'s
 # train.gamma does).
@@ -77,6 +78,8 @@ variants=(
   "gamma-0.7|small-maps-teams-2-12 with the discount γ = 0.7 (the recipe's 0.8: a shorter horizon)|$pool,$small|2..12|train.gamma=0.7"
   "gamma-0.6|small-maps-teams-2-12 with the discount γ = 0.6 (the recipe's 0.8: a shorter horizon still)|$pool,$small|2..12|train.gamma=0.6"
   "gamma-0.5|small-maps-teams-2-12 with the discount γ = 0.5 (the recipe's 0.8)|$pool,$small|2..12|train.gamma=0.5"
+  "gamma-0.4|small-maps-teams-2-12 with the discount γ = 0.4 (the recipe's 0.8; the benchmark's 0.5 since 2026-12-24)|$pool,$small|2..12|train.gamma=0.4"
+  "gamma-0.5-kan-width-16|gamma-0.5 with KAN layers 16 wide (the two best levers together)|$pool,$small|2..12|train.gamma=0.5 agent.kan_width=16"
 )
 if [ -n "$only" ]; then
   chosen=()

@@ -233,6 +233,17 @@ impl Spec {
         }
     }
 
+    /// The recipe keys the trainings set beyond the preset's, as the
+    /// report's training sentence names them (nothing for a benchmark made
+    /// before them).
+    fn recipe_text(&self) -> String {
+        if self.recipe.is_empty() {
+            return String::new();
+        }
+        let keys: Vec<String> = self.recipe.iter().map(|k| format!("`{k}`")).collect();
+        format!("the `{}` recipe with {} in place of its own, ", self.preset, keys.join(", "))
+    }
+
     fn preset(&self) -> Result<Preset> {
         self.preset.parse().map_err(|_| anyhow::anyhow!("universal.toml: unknown preset {}", self.preset))
     }

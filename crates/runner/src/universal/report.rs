@@ -451,7 +451,7 @@ fn markdown(
     let _ = writeln!(
         out,
         "Training: the universal observation layout, QMIX's mixer in its agents form (`mixer.form = \"agents\"`; IQL has none), {}team sizes {} drawn per batch, on the pool `{}` (generated, odd seeds; no paper map, no held-out map). The held-out maps: {} generated maps (even seeds) with {:?} agents, under `spec`. The normalised score is (R − R_random) / (R_specialist − R_random), the specialist being the committed `standard` KAN-Mix trained on that very cell (`{}`). W / L: above / below with the 95 % CIs apart; =: the CIs overlap.\n",
-        recipe_text(spec),
+        spec.recipe_text(),
         spec.team_sizes,
         spec.pool,
         spec.held_out.len(),
@@ -686,16 +686,6 @@ fn markdown(
 }
 
 /// KAN-Mix's W / L / = against greedy, GBNN and DARP on one cell.
-/// The recipe keys the trainings set beyond the preset's, as the report's
-/// training sentence names them (nothing for a benchmark made before them).
-fn recipe_text(spec: &Spec) -> String {
-    if spec.recipe.is_empty() {
-        return String::new();
-    }
-    let keys: Vec<String> = spec.recipe.iter().map(|k| format!("`{k}`")).collect();
-    format!("the `{}` recipe with {} in place of its own, ", spec.preset, keys.join(", "))
-}
-
 fn versus(index: &Index<'_>, key: &(String, String, usize)) -> String {
     let Some(k) = index.get(key, "kan-mix") else { return "n/a".into() };
     ["greedy", "gbnn", "darp"]
