@@ -1,7 +1,8 @@
 //! `mvpm universal` (issue 41's benchmark) end to end at the smoke preset:
 //! trainings on generated maps with a set of team sizes, every cell
 //! evaluated, the report written; a rerun redoes nothing, other options are
-//! refused, and the report rebuilds from `summary.csv` alone to the byte.
+//! refused, an evaluation of other episodes is refused, and the report
+//! rebuilds from `summary.csv` alone to the byte.
 //! And `train --team-sizes`: one team trained on several sizes acts with
 //! another, and what cannot take a set is refused in one line.
 
@@ -60,6 +61,19 @@ fn the_smoke_benchmark_trains_evaluates_reports_and_resumes() {
     assert!(!said.contains("task(s)"), "nothing to run: {said}");
     assert_eq!(fs::metadata(&json).unwrap().modified().unwrap(), before);
     assert_eq!(fs::read_to_string(dir.path().join("u/GENERALISATION.md")).unwrap(), doc);
+
+    // An evaluation of other episodes (copied in from another benchmark)
+    // is refused, not pooled beside the others.
+    let planner = dir.path().join("u/spec/eval/map2-a6/greedy.json");
+    let kept = fs::read_to_string(&planner).unwrap();
+    let mut record: serde_json::Value = serde_json::from_str(&kept).unwrap();
+    let episode = record["per_episode"][0].clone();
+    record["per_episode"].as_array_mut().unwrap().push(episode);
+    record["episodes"] = 2.into();
+    fs::write(&planner, record.to_string()).unwrap();
+    let line = fails_alone(&args);
+    assert!(line.contains("greedy.json: 2 episodes") && line.contains("play 1"), "{line}");
+    fs::write(&planner, kept).unwrap();
 
     // Other options are another benchmark.
     let line = fails_alone(&[&args[..], &["--held-out-episodes", "3"]].concat());

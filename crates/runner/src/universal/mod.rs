@@ -571,6 +571,24 @@ fn evaluation_tasks(dir: &Path, spec: &Spec) -> Result<(Vec<Task>, usize)> {
     Ok((tasks, waiting))
 }
 
+/// Refuses an evaluation that did not play the cell's episodes (another
+/// count or seed: a JSON left from another benchmark, or copied in), since
+/// every algorithm of a cell is compared on the same episodes.
+fn check_episodes(spec: &Spec, cell: &Cell, record: &crate::layout::EvalRecord, path: &Path) -> Result<()> {
+    let want = if cell.set == "paper" { spec.paper_episodes } else { spec.held_out_episodes };
+    if record.episodes != want || record.per_episode.len() != want as usize || record.seed != spec.eval_seed {
+        bail!(
+            "{}: {} episodes from seed {}, where this benchmark's {} cells play {want} from seed {}; remove it and rerun to evaluate it again",
+            path.display(),
+            record.per_episode.len(),
+            record.seed,
+            cell.set,
+            spec.eval_seed
+        );
+    }
+    Ok(())
+}
+
 fn path_arg(path: &Path) -> String {
     path.display().to_string()
 }

@@ -128,6 +128,9 @@ fn collect(dir: &Path, spec: &Spec, cells: &[Cell]) -> Result<Option<Vec<Row>>> 
                 return Ok(None);
             }
             let records = paths.iter().map(|p| EvalRecord::read(p)).collect::<Result<Vec<_>>>()?;
+            for (record, path) in records.iter().zip(&paths) {
+                super::check_episodes(spec, cell, record, path)?;
+            }
             let episodes: Vec<_> = records.iter().flat_map(|r| r.per_episode.iter()).collect();
             let rewards: Vec<f64> = episodes.iter().map(|e| e.total_reward).collect();
             let mean =
