@@ -103,7 +103,8 @@ pub const HELD_OUT_TEAMS: [usize; 5] = [2, 4, 8, 12, 16];
 /// of 0.5 for the `standard` recipe's 0.8. On the ablation's 36 probe cells
 /// (400K steps, 2 seeds, `docs/GENERALISATION.md`) it lost to greedy on 2
 /// cells where 0.8 lost on 12, and beat GBNN and DARP on 28 where 0.8 did
-/// on 22 (0.9, 0.7 and 0.6 fell between, in order).
+/// on 22 (0.9 did worse than 0.8; 0.7 and 0.6 fell between; 0.4, measured
+/// after, gave 0.5's reward).
 const UNIVERSAL_RECIPE: &[&str] = &["train.gamma=0.5"];
 
 /// The options' file in a benchmark's directory.
