@@ -51,7 +51,7 @@ use crate::files::{DirLock, create_or_read, sweep_temps};
 use crate::layout::{ENV_FILE, EVAL_DIR, EXPERIMENT_FILE, MAP_FILE, Provenance, TRAIN_DIR};
 use crate::signals::{self, Interrupted};
 use grid::{Run, Shard};
-pub(crate) use pool::{Children, failure_reason};
+pub(crate) use pool::{Children, failure_reason, logged_failure};
 use preset::Budget;
 pub(crate) use preset::{Preset, Profile, RecipeKey};
 pub use report::{ReportArgs, report};

@@ -305,12 +305,7 @@ fn run_one(
         }
         let status = children.status(cmd.stdout(Stdio::null()).stderr(log), "mvpm train")?;
         if !status.success() {
-            let last = fs::read_to_string(&log_path).ok().and_then(|t| t.lines().last().map(str::to_string));
-            bail!(
-                "mvpm train failed (see {}): {}",
-                log_path.display(),
-                last.unwrap_or_else(|| status.to_string())
-            );
+            bail!("mvpm train failed (see {}): {}", log_path.display(), logged_failure(&log_path, status));
         }
     }
     let mut cmd = Command::new(exe);
@@ -337,6 +332,13 @@ fn run_one(
 pub(crate) fn failure_reason(stderr: &[u8], status: std::process::ExitStatus) -> String {
     let said = String::from_utf8_lossy(stderr).trim().to_string();
     if said.is_empty() { status.to_string() } else { said }
+}
+
+/// [`failure_reason`] of a child whose stderr went to the file `log`: its
+/// last line, or the exit status where the log is empty or unreadable.
+pub(crate) fn logged_failure(log: &Path, status: ExitStatus) -> String {
+    let last = fs::read_to_string(log).ok().and_then(|t| t.lines().last().map(str::to_string));
+    last.unwrap_or_else(|| status.to_string())
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use std::sync::{Arc, Mutex};
 
 use anyhow::{Context, Result, bail};
 
-use crate::experiment::{Children, failure_reason};
+use crate::experiment::{Children, failure_reason, logged_failure};
 use crate::files::write_atomic;
 use crate::signals;
 
@@ -135,8 +135,7 @@ fn run_task(exe: &Path, task: &Task, children: &Children) -> Result<()> {
                 .with_context(|| format!("cannot open {}", log.display()))?;
             let status = children.status(cmd.stdout(Stdio::null()).stderr(file), "mvpm")?;
             if !status.success() {
-                let last = fs::read_to_string(log).ok().and_then(|t| t.lines().last().map(str::to_string));
-                bail!("see {}: {}", log.display(), last.unwrap_or_else(|| status.to_string()));
+                bail!("see {}: {}", log.display(), logged_failure(log, status));
             }
             Ok(())
         }
