@@ -59,14 +59,17 @@ pub(crate) struct Children {
 impl Children {
     /// Spawns `cmd` as a child that dies with us; refuses once stopping.
     pub(crate) fn spawn(&self, cmd: &mut Command) -> Result<Child> {
+        // The check, the start and the record under one lock, which
+        // `terminate_all` takes after setting `stopping`: a child started
+        // between a check and its record would miss the signal and run on
+        // (a whole training) after everything else stopped.
+        let mut pids = self.pids.lock().map_err(|_| anyhow::anyhow!("the list of children is poisoned"))?;
         if self.stopping.load(Ordering::SeqCst) {
             bail!("stopping");
         }
         die_with_parent(cmd);
         let child = cmd.spawn().context("cannot start mvpm")?;
-        if let Ok(mut pids) = self.pids.lock() {
-            pids.push(child.id());
-        }
+        pids.push(child.id());
         Ok(child)
     }
 
@@ -346,6 +349,51 @@ mod tests {
     use std::os::unix::process::ExitStatusExt;
 
     use super::*;
+
+    #[test]
+    fn no_child_outlives_terminate_all_however_close_it_started() {
+        // Workers starting children back to back, as a pool's do: one is
+        // nearly always between `spawn`'s check and its record when the
+        // signal is passed on, so a child started there would run out its
+        // 30 s unterminated. Each worker waits for its own children, as a
+        // pool's does (a child also gets SIGTERM when the thread that
+        // started it ends).
+        let children = Children::default();
+        let outcomes: Vec<(usize, Vec<String>)> = std::thread::scope(|scope| {
+            let workers: Vec<_> = (0..3)
+                .map(|_| {
+                    scope.spawn(|| {
+                        let mut started = Vec::new();
+                        while let Ok(child) = children.spawn(Command::new("sleep").arg("30")) {
+                            started.push(child);
+                        }
+                        let deadline = Instant::now() + Duration::from_secs(5);
+                        let mut missed = Vec::new();
+                        for child in &mut started {
+                            let status = loop {
+                                match child.try_wait() {
+                                    Ok(Some(status)) => break Some(status),
+                                    _ if Instant::now() > deadline => break None,
+                                    _ => std::thread::sleep(Duration::from_millis(5)),
+                                }
+                            };
+                            if status.and_then(|s| s.signal()) != Some(libc::SIGTERM) {
+                                let _ = child.kill();
+                                missed.push(format!("child {} ({status:?})", child.id()));
+                            }
+                        }
+                        (started.len(), missed)
+                    })
+                })
+                .collect();
+            std::thread::sleep(Duration::from_millis(60));
+            children.terminate_all();
+            workers.into_iter().map(|w| w.join().unwrap()).collect()
+        });
+        assert!(outcomes.iter().map(|(n, _)| n).sum::<usize>() > 0, "no child started before the signal");
+        let missed: Vec<_> = outcomes.into_iter().flat_map(|(_, missed)| missed).collect();
+        assert!(missed.is_empty(), "running on after terminate_all: {missed:?}");
+    }
 
     #[test]
     fn a_silent_child_is_named_by_its_status() {
