@@ -1,4 +1,5 @@
-//! C = β·C + A·B for the skinny shapes of small networks, without packing.
+//! C = β·C + A·B for the skinny shapes of small networks: A never packed, B's
+//! column panels packed on AVX2 once a product has enough rows to reuse them.
 
 use crate::isa::{Isa, isa};
 
@@ -277,6 +278,20 @@ mod avx512 {
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use std::arch::x86_64::*;
+    use std::cell::RefCell;
+
+    /// Rows of C from which B's panels are packed: eight strips of 6 share
+    /// each panel, so the copy (`k × n` floats) is a small part of the product.
+    const PACK_MIN_ROWS: usize = 48;
+
+    /// Rows of C whose strips take every panel in turn: 96 rows of a
+    /// 369-wide A are 142 KiB, which stay in L2 across the panels.
+    const ROW_CHUNK: usize = 96;
+
+    thread_local! {
+        /// B's packed panels, kept between products so a warm update allocates nothing.
+        static PANELS: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+    }
 
     /// Lanes `0..width` of a vector of 8 set (all bits), the rest clear: the
     /// mask of `_mm256_maskload_ps` and `_mm256_maskstore_ps`.
@@ -298,7 +313,13 @@ mod avx2 {
     /// rows of C in the outer loop, so a tile's rows of A stay in L1 while
     /// B (a weight matrix, at most a few hundred KiB) is read from L2: a
     /// 768 × 369 A read once per 16 columns would come from L3 on CPUs with
-    /// half a MiB of L2.
+    /// half a MiB of L2. From [`PACK_MIN_ROWS`] rows on, B's whole 16-wide
+    /// panels are first copied into one contiguous run each (a tile's B is
+    /// then one sequential stream instead of `k` lines a row of B apart),
+    /// and the rows are walked in chunks of [`ROW_CHUNK`], every panel over
+    /// a chunk's strips, so a panel is reused from L1 and the chunk's A
+    /// from L2. Each element of C is still one chain of fused multiply-adds
+    /// in the order of p: the same bits either way.
     ///
     /// # Safety
     ///
@@ -322,13 +343,83 @@ mod avx2 {
         // Columns in blocks of 16; the last block, if 8 wide or less, is a
         // one-vector block.
         let wide_end = if !n.is_multiple_of(16) && n % 16 <= 8 { n - n % 16 } else { n };
+        let panels = wide_end / 16;
+        if m >= PACK_MIN_ROWS && panels > 0 {
+            // The buffer is taken out of its thread-local slot, so no
+            // closure (compiled without AVX2) holds the tiles.
+            let mut packed = PANELS.with_borrow_mut(std::mem::take);
+            packed.resize(packed.len().max(panels * k * 16), 0.0);
+            // SAFETY: rows 0..k and columns 0..16·panels of B lie inside it
+            // (the contract), and the buffer holds `panels · k · 16`.
+            unsafe {
+                for panel in 0..panels {
+                    let dst = packed.as_mut_ptr().add(panel * k * 16);
+                    for p in 0..k {
+                        std::ptr::copy_nonoverlapping(b.add(p * ldb + panel * 16), dst.add(p * 16), 16);
+                    }
+                }
+            }
+            let mut c0 = 0;
+            while c0 < m {
+                let c1 = (c0 + ROW_CHUNK).min(m);
+                for panel in 0..panels {
+                    let (j0, pb) = (panel * 16, packed[panel * k * 16..].as_ptr());
+                    let mut i0 = c0;
+                    while i0 < c1 {
+                        let rows = (c1 - i0).min(6);
+                        // SAFETY: rows i0.. of A and C and the panel's 16
+                        // columns lie inside them (the contract; the panel
+                        // is `k` rows of 16 in the buffer).
+                        unsafe {
+                            let (ta, tc) = (a.add(i0 * ars), c.add(i0 * ldc + j0));
+                            rows_of::<2, true>(rows, k, ta, ars, acs, pb, 16, beta, tc, ldc, 16);
+                        }
+                        i0 += 6;
+                    }
+                }
+                c0 = c1;
+            }
+            PANELS.with_borrow_mut(|slot| *slot = packed);
+            // SAFETY: the columns past the whole panels, as below.
+            unsafe { columns_from(16 * panels, m, n, k, a, ars, acs, b, ldb, beta, c, ldc, wide_end) };
+            return;
+        }
+        // SAFETY: every tile below covers rows and columns inside the
+        // matrices (the contract), its edges through masks.
+        unsafe { columns_from(0, m, n, k, a, ars, acs, b, ldb, beta, c, ldc, wide_end) };
+    }
+
+    /// The tiles of columns `first..n` of C, B read where it lies: blocks
+    /// of 16 up to `wide_end` (the last one maybe narrower), then one-vector
+    /// blocks of 12 rows.
+    ///
+    /// # Safety
+    ///
+    /// As [`gemm`].
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn columns_from(
+        first: usize,
+        m: usize,
+        n: usize,
+        k: usize,
+        a: *const f32,
+        ars: usize,
+        acs: usize,
+        b: *const f32,
+        ldb: usize,
+        beta: f32,
+        c: *mut f32,
+        ldc: usize,
+        wide_end: usize,
+    ) {
         // SAFETY: every tile below covers rows and columns inside the
         // matrices (the contract), its edges through masks.
         unsafe {
             let mut i0 = 0;
-            while i0 < m {
+            while i0 < m && first < wide_end {
                 let rows = (m - i0).min(6);
-                let mut j0 = 0;
+                let mut j0 = first;
                 while j0 < wide_end {
                     let w = (wide_end - j0).min(16);
                     let (ta, tb, tc) = (a.add(i0 * ars), b.add(j0), c.add(i0 * ldc + j0));
@@ -556,6 +647,13 @@ mod tests {
             (25, 24, 5),
             (7, 8, 3),
             (6, 16, 2),
+            // From 48 rows on, AVX2 packs B's whole 16-wide panels: exactly
+            // there, a chunk and a strip cut short, a partial wide block
+            // after the panels, a one-vector tail after them.
+            (48, 64, 9),
+            (197, 30, 11),
+            (203, 70, 37),
+            (96, 16, 5),
         ];
         for &(m, n, k) in &shapes {
             for transposed in [false, true] {
@@ -569,7 +667,7 @@ mod tests {
     proptest! {
         #[test]
         fn any_shape_matches_the_naive_product(
-            m in 1usize..40, n in 1usize..70, k in 0usize..40,
+            m in 1usize..120, n in 1usize..70, k in 0usize..40,
             transposed: bool, accumulate: bool, ldc_pad in 0usize..3, seed: u64,
         ) {
             check(m, n, k, transposed, if accumulate { 1.0 } else { 0.0 }, ldc_pad, seed);

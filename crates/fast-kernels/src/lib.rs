@@ -7,12 +7,17 @@
 //! The shapes of a small network's training step are skinny (768 × 369 × 64,
 //! 3321 × 768 × 7 and the like): one operand is narrow, so a general GEMM's
 //! packing of both operands into cache blocks costs as much as it saves.
-//! This crate packs nothing: a register tile of C accumulates rank-1
+//! This crate never packs A: a register tile of C accumulates rank-1
 //! updates, one broadcast of A against vector loads of B per step of the
 //! inner dimension, which keeps both FMA units busy. AVX-512 uses 12 × 32
 //! tiles, AVX2 6 × 16 (or 12 × 8 where at most 8 columns remain), both in
 //! intrinsics with masked loads and stores for the last columns and shorter
-//! tiles for the last rows, so any shape runs without padding; other CPUs
+//! tiles for the last rows, so any shape runs without padding. From 48 rows
+//! of C on, the AVX2 path copies B's whole 16-wide column panels into one
+//! contiguous run each (`k × 16`: a weight matrix or a gradient, reused by
+//! every 6-row strip) and walks the rows in chunks of 96, so a tile's B is
+//! one sequential stream from L1 rather than `k` lines a row of B apart
+//! (up to a quarter faster on Zen 3 for the update's 768-row products). Other CPUs
 //! get plain Rust over 4 × 8 tiles. Rates per CPU are in the workspace's
 //! docs/BENCHMARKS.md (`cargo bench -p fast-kernels --bench gemm` times
 //! every path the CPU has, side by side).
