@@ -80,6 +80,12 @@ pub struct UniversalArgs {
     /// Where the specialists' cells are (the committed `standard` grid).
     #[arg(long, value_name = "DIR", default_value = "docs/results/standard")]
     pub specialists: PathBuf,
+    /// The trainings' maps as `mvpm train --maps` takes them (`FAMILY:WxH*K`,
+    /// files, directories, globs; comma-separated), in place of the
+    /// benchmark's pool: another benchmark, in another --out. No map of it
+    /// may be a held-out or a paper map.
+    #[arg(long, value_name = "LIST")]
+    pub pool: Option<String>,
 }
 
 /// The learners the benchmark trains.
@@ -209,7 +215,7 @@ impl Spec {
             preset: preset.name().into(),
             seeds: args.seeds,
             profiles: args.profiles.iter().map(|p| p.name().to_string()).collect(),
-            pool: pool(preset).into(),
+            pool: args.pool.clone().unwrap_or_else(|| pool(preset).into()),
             team_sizes: if preset == Preset::Smoke { "2..3".into() } else { TRAIN_TEAMS.into() },
             paper_episodes: args.paper_episodes.unwrap_or(paper_episodes).max(1),
             held_out_episodes: args.held_out_episodes.unwrap_or(held_out_episodes).max(1),
@@ -385,6 +391,24 @@ fn decision_tasks(dir: &Path, spec: &Spec) -> Result<Vec<Task>> {
     Ok(vec![Task { id: "decision".into(), args, json: Some(json), log: None, threads: 1 }])
 }
 
+/// Refuses a pool holding a map the benchmark evaluates on: a held-out map
+/// (a warehouse or open map of a held-out size is one whatever its seed:
+/// those families draw nothing) or, through the pool's loader, a paper map.
+fn check_pool(spec: &Spec) -> Result<()> {
+    let pool = crate::train::pool::load(&spec.pool).context("the benchmark's pool")?;
+    for map in held_out_maps(spec.preset()?) {
+        let text = map.spec.generate().with_context(|| map.name())?.to_text();
+        if let Some(p) = pool.iter().find(|p| p.text == text.as_bytes()) {
+            bail!(
+                "--pool: {} is the held-out map {}; the benchmark's trainings never play a map it evaluates on",
+                p.label,
+                map.name()
+            );
+        }
+    }
+    Ok(())
+}
+
 /// Creates the directory's maps and environment files, or checks that the
 /// directory was made with the same options; returns them.
 fn prepare(dir: &Path, spec: &Spec) -> Result<Spec> {
@@ -404,6 +428,7 @@ fn prepare(dir: &Path, spec: &Spec) -> Result<Spec> {
             );
         }
     }
+    check_pool(spec)?;
     write_if_changed(&path, &text)?;
     let maps = dir.join("maps");
     crate::files::create_dir(&maps)?;
@@ -627,8 +652,29 @@ mod tests {
     }
 
     #[test]
-    fn trainings_set_the_universal_recipe_in_place_of_the_presets_key() {
-        let args = UniversalArgs {
+    fn a_pool_is_handed_to_the_trainings_and_refused_when_it_holds_an_evaluation_map() {
+        let spec = |pool: &str| Spec::of(&UniversalArgs { pool: Some(pool.into()), ..args() });
+        let custom = spec("rooms:30x30*2,warehouse:36x36");
+        check_pool(&custom).unwrap();
+        for task in training_tasks(Path::new("/nonexistent"), &custom, 1).unwrap() {
+            let at = task.args.iter().position(|a| a == "--maps").expect("--maps");
+            assert_eq!(task.args[at + 1], "rooms:30x30*2,warehouse:36x36", "{}", task.id);
+        }
+        // A warehouse draws nothing from its seed: its size is the held-out map.
+        let error = |pool: &str| format!("{:#}", check_pool(&spec(pool)).unwrap_err());
+        let held_out = error("rooms:30x30,warehouse:40x28");
+        assert!(held_out.contains("warehouse-40x28-s2042"), "{held_out}");
+        let paper = error(concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/map3.txt"));
+        assert!(paper.contains("paper's map3"), "{paper}");
+        check_pool(&Spec::of(&args())).expect("the benchmark's own pool");
+        // Refused before the directory is made a benchmark of that pool.
+        let dir = tempfile::tempdir().unwrap();
+        assert!(prepare(dir.path(), &spec("warehouse:40x28")).is_err());
+        assert!(!dir.path().join(SPEC_FILE).exists(), "nothing written for a refused pool");
+    }
+
+    fn args() -> UniversalArgs {
+        UniversalArgs {
             out: PathBuf::from("unused"),
             preset: Preset::Standard,
             seeds: 1,
@@ -640,7 +686,13 @@ mod tests {
             report_only: false,
             doc: None,
             specialists: PathBuf::from("unused"),
-        };
+            pool: None,
+        }
+    }
+
+    #[test]
+    fn trainings_set_the_universal_recipe_in_place_of_the_presets_key() {
+        let args = args();
         let gammas = |spec: &Spec| -> Vec<Vec<String>> {
             let tasks = training_tasks(Path::new("/nonexistent"), spec, 1).unwrap();
             assert_eq!(tasks.len(), LEARNERS.len());
