@@ -15,7 +15,7 @@
 # gamma-0.5 did), but move-gains, kan-width-16, kan-width-8, kan-grid-10 and
 # the gamma-* lines, which each change one thing of small-maps-teams-2-12
 # (gamma-0.5-kan-width-16 changes gamma-0.5's width, gamma-0.5-warehouses its
-# map mix; kan-grid-10's two keys keep
+# map mix, gamma-0.5-warehouses-mazes-caves that mix; kan-grid-10's two keys keep
 # the width at 7, which a larger grid would otherwise shrink to match the
 # MLP's parameters; a variant's key replaces the recipe's own, as gamma-*'s
 # train.gamma does).
@@ -63,6 +63,9 @@ eval_seed=$(sed -n 's/^eval_seed = \([0-9]*\)$/\1/p' "$bench/universal.toml")
 # Warehouses of eight more sizes (the family ignores the seed, so a size is
 # a map), none a held-out map's or another training map's.
 warehouses="warehouse:36x36,warehouse:44x32,warehouse:56x56,warehouse:30x42,warehouse:52x36,warehouse:72x48,warehouse:26x30,warehouse:40x60"
+# Small mazes and caves (24-45 a side; seeded families, so odd seeds keep
+# them apart from the held-out maps of the same size).
+mazes_caves="maze:25x25,maze:31x31,maze:37x29,maze:45x45,caves:26x26,caves:30x36,caves:40x40,caves:36x28"
 small="rooms:28x28*2,rooms:32x24,caves:28x28*2,caves:32x24,maze:29x29*2,maze:33x25,random:28x28*2,random:32x24,warehouse:32x24,warehouse:28x28,open:28x28,open:32x24"
 
 # name | what changed | --maps | --team-sizes | extra --set
@@ -85,6 +88,7 @@ variants=(
   "gamma-0.4|small-maps-teams-2-12 with the discount γ = 0.4 (the recipe's 0.8; the benchmark's 0.5 since 2026-12-24)|$pool,$small|2..12|train.gamma=0.4"
   "gamma-0.5-kan-width-16|gamma-0.5 with KAN layers 16 wide (the two best levers together)|$pool,$small|2..12|train.gamma=0.5 agent.kan_width=16"
   "gamma-0.5-warehouses|gamma-0.5 with 8 more warehouses (14 of 52 maps; where GBNN wins)|$pool,$small,$warehouses|2..12|train.gamma=0.5"
+  "gamma-0.5-warehouses-mazes-caves|gamma-0.5-warehouses with 8 more small mazes and caves (60 maps; where greedy wins)|$pool,$small,$warehouses,$mazes_caves|2..12|train.gamma=0.5"
 )
 if [ -n "$only" ]; then
   chosen=()
