@@ -352,6 +352,26 @@ mod tests {
 
     #[test]
     fn no_child_outlives_terminate_all_however_close_it_started() {
+        // In a process of its own: a storm of forks holds every descriptor
+        // of this one, the other tests' file locks among them, for as long
+        // as each child takes to reach its exec, and a lock test here then
+        // finds its own released lock still held.
+        const INNER: &str = "MVPM_TEST_SPAWN_STORM";
+        if std::env::var_os(INNER).is_none() {
+            let name = "experiment::pool::tests::no_child_outlives_terminate_all_however_close_it_started";
+            let out = Command::new(std::env::current_exe().unwrap())
+                .args([name, "--exact", "--nocapture", "--test-threads=1"])
+                .env(INNER, "1")
+                .output()
+                .unwrap();
+            let stdout = String::from_utf8_lossy(&out.stdout);
+            assert!(
+                out.status.success() && stdout.contains("1 passed"),
+                "{stdout}{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            return;
+        }
         // Workers starting children back to back, as a pool's do: one is
         // nearly always between `spawn`'s check and its record when the
         // signal is passed on, so a child started there would run out its
