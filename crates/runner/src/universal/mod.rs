@@ -666,7 +666,6 @@ mod tests {
         assert!(held_out.contains("warehouse-40x28-s2042"), "{held_out}");
         let paper = error(concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/map3.txt"));
         assert!(paper.contains("paper's map3"), "{paper}");
-        check_pool(&Spec::of(&args())).expect("the benchmark's own pool");
         // Refused before the directory is made a benchmark of that pool.
         let dir = tempfile::tempdir().unwrap();
         assert!(prepare(dir.path(), &spec("warehouse:40x28")).is_err());
@@ -728,12 +727,11 @@ mod tests {
         for family in MapFamily::VARIANTS {
             assert!(maps.iter().any(|m| m.spec.family == *family), "{family:?}");
         }
-        // Never drawn in training: no held-out map is a map of the pool.
-        let pool = crate::train::pool::load(pool(Preset::Standard)).unwrap();
         for map in &maps {
-            let text = map.spec.generate().unwrap_or_else(|e| panic!("{}: {e}", map.name())).to_text();
-            assert!(pool.iter().all(|p| p.text != text.as_bytes()), "{} is in the training pool", map.name());
+            map.spec.generate().unwrap_or_else(|e| panic!("{}: {e}", map.name()));
         }
-        assert!(pool.iter().all(|p| crate::env_source::paper_map_of(crc32fast::hash(&p.text)).is_none()));
+        // Never drawn in training: no held-out or paper map is a map of the
+        // pool (the check `prepare` makes of any pool).
+        check_pool(&Spec::of(&args())).unwrap();
     }
 }
