@@ -162,7 +162,21 @@ unsafe fn generic<const MR: usize, const NR: usize>(
 mod avx512 {
     use std::arch::x86_64::*;
 
-    /// 12 × 32 tiles, the last columns through masked loads and stores.
+    /// Lanes `0..width` of a vector of 16 kept.
+    #[inline(always)]
+    fn lane_mask(width: usize) -> __mmask16 {
+        if width >= 16 { 0xFFFF } else { ((1u32 << width) - 1) as u16 }
+    }
+
+    /// Tiles of 12 × 32 (24 accumulators of the 32 registers), or of 24 × 16
+    /// where at most 16 columns remain (the heads' 9 and the narrow KAN
+    /// products, whose 32-wide tile was more than half padding: 1.2–1.7×
+    /// their rate on Zen 5); the last columns through masked loads and
+    /// stores, each element one chain of fused multiply-adds in the order
+    /// of p, as on every other path. B is read where it lies: packing its
+    /// 32-wide panels as AVX2 does (rows walked in chunks, every panel over
+    /// a chunk) was measured level on Zen 5 (about 210 GFLOP/s either way,
+    /// 90 % of the peak), so it was not kept.
     ///
     /// # Safety
     ///
@@ -183,55 +197,38 @@ mod avx512 {
         c: *mut f32,
         ldc: usize,
     ) {
-        let mut j0 = 0;
-        while j0 < n {
-            let w = (n - j0).min(32);
-            let mask = |width: usize| -> __mmask16 {
-                if width >= 16 { 0xFFFF } else { ((1u32 << width) - 1) as u16 }
-            };
-            let (m0, m1) = (mask(w), mask(w.saturating_sub(16)));
-            let tile_args = |i0: usize| {
-                // SAFETY: offsets of rows i0.. of A and C and columns j0.. of B and C.
-                unsafe { (a.add(i0 * ars), b.add(j0), c.add(i0 * ldc + j0)) }
-            };
-            let mut i0 = 0;
-            while i0 + 12 <= m {
-                let (ta, tb, tc) = tile_args(i0);
-                // SAFETY: 12 rows from i0 lie inside the matrices.
-                unsafe { tile::<12>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1) };
-                i0 += 12;
-            }
-            let (ta, tb, tc) = tile_args(i0);
-            // SAFETY: the remaining rows (fewer than 12) lie inside the matrices.
-            unsafe {
-                match m - i0 {
-                    0 => {}
-                    1 => tile::<1>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    2 => tile::<2>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    3 => tile::<3>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    4 => tile::<4>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    5 => tile::<5>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    6 => tile::<6>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    7 => tile::<7>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    8 => tile::<8>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    9 => tile::<9>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    10 => tile::<10>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
-                    _ => tile::<11>(k, ta, ars, acs, tb, ldb, beta, tc, ldc, m0, m1),
+        // SAFETY: every tile below covers rows and columns inside the
+        // matrices (the contract), its edges through masks.
+        unsafe {
+            let mut j0 = 0;
+            while j0 < n {
+                let w = (n - j0).min(32);
+                let (tb, tall) = (b.add(j0), if w > 16 { 12 } else { 24 });
+                let mut i0 = 0;
+                while i0 < m {
+                    let (rows, ta, tc) = ((m - i0).min(tall), a.add(i0 * ars), c.add(i0 * ldc + j0));
+                    if w > 16 {
+                        rows_of::<2>(rows, k, ta, ars, acs, tb, ldb, beta, tc, ldc, w);
+                    } else {
+                        rows_of::<1>(rows, k, ta, ars, acs, tb, ldb, beta, tc, ldc, w);
+                    }
+                    i0 += tall;
                 }
+                j0 += 32;
             }
-            j0 += 32;
         }
     }
 
-    /// One `R × 32` tile of C: `R` broadcasts of A against two (masked)
-    /// vector loads of B per step of k.
+    /// One tile of `rows` rows (1 to 12) and two vectors of columns, or
+    /// (`NV` = 1) of 1 to 24 rows and one vector, `width` columns kept.
     ///
     /// # Safety
     ///
-    /// As [`gemm`], for the tile's `R` rows and the columns the masks keep.
+    /// As [`gemm`], for the tile's rows and kept columns.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn tile<const R: usize>(
+    unsafe fn rows_of<const NV: usize>(
+        rows: usize,
         k: usize,
         a: *const f32,
         ars: usize,
@@ -241,35 +238,75 @@ mod avx512 {
         beta: f32,
         c: *mut f32,
         ldc: usize,
-        m0: __mmask16,
-        m1: __mmask16,
+        width: usize,
     ) {
+        macro_rules! go {
+            ($nv:literal: $($r:literal)* ; $last:literal) => {
+                // SAFETY (every arm): forwarded contract.
+                match rows {
+                    $($r => unsafe { tile::<$r, $nv>(k, a, ars, acs, b, ldb, beta, c, ldc, width) },)*
+                    _ => unsafe { tile::<$last, $nv>(k, a, ars, acs, b, ldb, beta, c, ldc, width) },
+                }
+            };
+        }
+        if NV == 2 {
+            go!(2: 1 2 3 4 5 6 7 8 9 10 11; 12)
+        } else {
+            go!(1: 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23; 24)
+        }
+    }
+
+    /// One `R × 16·NV` tile of C: `R` broadcasts of A against `NV` (masked)
+    /// vector loads of B per step of k, each element one chain of fused
+    /// multiply-adds in the order of p.
+    ///
+    /// # Safety
+    ///
+    /// As [`gemm`], for the tile's `R` rows and its first `width` columns.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn tile<const R: usize, const NV: usize>(
+        k: usize,
+        a: *const f32,
+        ars: usize,
+        acs: usize,
+        b: *const f32,
+        ldb: usize,
+        beta: f32,
+        c: *mut f32,
+        ldc: usize,
+        width: usize,
+    ) {
+        const { assert!(R * NV <= 24, "more accumulators than registers") };
+        let masks: [__mmask16; NV] = std::array::from_fn(|v| lane_mask(width.saturating_sub(16 * v)));
         // SAFETY: every pointer offset below stays inside the tile's rows of
-        // A, its rows of B and the columns the masks allow (the contract).
+        // A, its rows of B and the columns the masks keep (the contract).
         unsafe {
-            let mut acc0 = [_mm512_setzero_ps(); R];
-            let mut acc1 = [_mm512_setzero_ps(); R];
+            let mut acc = [[_mm512_setzero_ps(); NV]; R];
             let (mut pa, mut pb) = (a, b);
             for _ in 0..k {
-                let b0 = _mm512_maskz_loadu_ps(m0, pb);
-                let b1 = _mm512_maskz_loadu_ps(m1, pb.add(16));
-                for i in 0..R {
+                let mut bv = [_mm512_setzero_ps(); NV];
+                for v in 0..NV {
+                    bv[v] = _mm512_maskz_loadu_ps(masks[v], pb.add(16 * v));
+                }
+                for (i, row) in acc.iter_mut().enumerate() {
                     let ai = _mm512_set1_ps(*pa.add(i * ars));
-                    acc0[i] = _mm512_fmadd_ps(ai, b0, acc0[i]);
-                    acc1[i] = _mm512_fmadd_ps(ai, b1, acc1[i]);
+                    for v in 0..NV {
+                        row[v] = _mm512_fmadd_ps(ai, bv[v], row[v]);
+                    }
                 }
                 pa = pa.add(acs);
                 pb = pb.add(ldb);
             }
-            for i in 0..R {
-                let row = c.add(i * ldc);
-                let (mut r0, mut r1) = (acc0[i], acc1[i]);
-                if beta != 0.0 {
-                    r0 = _mm512_add_ps(_mm512_maskz_loadu_ps(m0, row), r0);
-                    r1 = _mm512_add_ps(_mm512_maskz_loadu_ps(m1, row.add(16)), r1);
+            for (i, row) in acc.iter().enumerate() {
+                let out = c.add(i * ldc);
+                for v in 0..NV {
+                    let (mut r, dst) = (row[v], out.add(16 * v));
+                    if beta != 0.0 {
+                        r = _mm512_add_ps(_mm512_maskz_loadu_ps(masks[v], dst), r);
+                    }
+                    _mm512_mask_storeu_ps(dst, masks[v], r);
                 }
-                _mm512_mask_storeu_ps(row, m0, r0);
-                _mm512_mask_storeu_ps(row.add(16), m1, r1);
             }
         }
     }
@@ -654,6 +691,9 @@ mod tests {
             (197, 30, 11),
             (203, 70, 37),
             (96, 16, 5),
+            // AVX-512 takes a last block of at most 16 columns in tiles of
+            // 24 rows: two whole and one cut short.
+            (50, 41, 6),
         ];
         for &(m, n, k) in &shapes {
             for transposed in [false, true] {

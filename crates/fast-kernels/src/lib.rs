@@ -10,7 +10,8 @@
 //! This crate never packs A: a register tile of C accumulates rank-1
 //! updates, one broadcast of A against vector loads of B per step of the
 //! inner dimension, which keeps both FMA units busy. AVX-512 uses 12 × 32
-//! tiles, AVX2 6 × 16 (or 12 × 8 where at most 8 columns remain), both in
+//! tiles (or 24 × 16 where at most 16 columns remain), AVX2 6 × 16 (or
+//! 12 × 8 where at most 8 columns remain), both in
 //! intrinsics with masked loads and stores for the last columns and shorter
 //! tiles for the last rows, so any shape runs without padding. From 48 rows
 //! of C on, the AVX2 path copies B's whole 16-wide column panels into one
@@ -43,6 +44,9 @@
 //!
 //! The Adam step is element-wise and multiversioned the same way: compiled
 //! for AVX-512, for AVX2 and for the baseline, picked by [`isa`].
+//! [`widen_f16`] reads half-precision values back as f32 (a replay
+//! buffer's observations), 16 or 8 a conversion instruction; it is exact,
+//! so the paths differ only in speed.
 //!
 //! ```
 //! use fast_kernels::{Mat, gemm};
@@ -68,8 +72,10 @@ mod adam;
 mod gemm;
 mod isa;
 mod peak;
+mod widen;
 
 pub use adam::{AdamStep, adam_step, sum_of_squares};
 pub use gemm::{Mat, gemm, gemm_with};
 pub use isa::{ISA_VARIABLE, Isa, IsaError, isa, try_isa};
 pub use peak::fma_peak_gflops;
+pub use widen::widen_f16;

@@ -28,6 +28,7 @@
 use std::io::{Read, Write};
 
 use env_grid::N_ACTIONS;
+use fast_kernels::widen_f16;
 use half::f16;
 use half::slice::HalfFloatSliceExt;
 use rand::Rng;
@@ -453,9 +454,10 @@ impl ReplayBuffer {
     }
 
     /// The drawn transitions' observations and states (the bulk of a
-    /// sample: f16 widened to f32), transitions split over two threads
-    /// where there are two; each value is converted alone, so the split
-    /// changes no bit.
+    /// sample: f16 widened to f32 by `fast_kernels`, 16 values an
+    /// instruction on AVX-512), transitions split over two threads where
+    /// there are two; each value is converted alone and exactly, so neither
+    /// the split nor the path changes a bit.
     fn gather(&self, out: &mut Sample) {
         let s = self.shape;
         let obs_len = s.n_agents * s.obs_len;
@@ -465,15 +467,13 @@ impl ReplayBuffer {
                     next_obs: &mut [f32],
                     state: &mut [f32],
                     next_state: &mut [f32]| {
+            let (stored_obs, stored_state) = (self.obs.reinterpret_cast(), self.state.reinterpret_cast());
+            let sl = s.state_len;
             for (b, &(at, next)) in steps.iter().enumerate() {
-                self.obs[at * obs_len..(at + 1) * obs_len]
-                    .convert_to_f32_slice(&mut obs[b * obs_len..(b + 1) * obs_len]);
-                self.obs[next * obs_len..(next + 1) * obs_len]
-                    .convert_to_f32_slice(&mut next_obs[b * obs_len..(b + 1) * obs_len]);
-                self.state[at * s.state_len..(at + 1) * s.state_len]
-                    .convert_to_f32_slice(&mut state[b * s.state_len..(b + 1) * s.state_len]);
-                self.state[next * s.state_len..(next + 1) * s.state_len]
-                    .convert_to_f32_slice(&mut next_state[b * s.state_len..(b + 1) * s.state_len]);
+                widen_f16(&stored_obs[at * obs_len..][..obs_len], &mut obs[b * obs_len..][..obs_len]);
+                widen_f16(&stored_obs[next * obs_len..][..obs_len], &mut next_obs[b * obs_len..][..obs_len]);
+                widen_f16(&stored_state[at * sl..][..sl], &mut state[b * sl..][..sl]);
+                widen_f16(&stored_state[next * sl..][..sl], &mut next_state[b * sl..][..sl]);
             }
         };
         let batch = steps.len();
