@@ -39,48 +39,55 @@ pub(super) fn forward_panel<const W: usize>(
     let w = g.width;
     for i in 0..n_in {
         let block = &fused[g.input(i)..g.input(i + 1)];
-        let w0 = lanes::<W>(block, column);
+        let w0 = *lanes::<W>(block, column);
         let entries = i * rows..(i + 1) * rows;
         let (act, first) = (&act[entries.clone()], &first[entries.clone()]);
-        for r in 0..rows {
-            let e = i * rows + r;
-            let y = lanes_mut::<W>(out, r * w + column);
-            let a = act[r];
-            match spline_rows(g, first[r]) {
+        // The input's features and the block's outputs sliced once, each
+        // entry's weight rows as one slice: the loop's index checks then
+        // fold away, which halved the forward's time on Zen 5 (the same
+        // sums in the same order).
+        let planes: [&[f32]; 4] = std::array::from_fn(|m| plane(values, m, k1, len, entries.clone()));
+        let out = &mut out[..rows * w];
+        for (r, (&a, &f)) in act.iter().zip(first).enumerate() {
+            let mut acc = *lanes::<W>(out, r * w + column);
+            match spline_rows(g, f) {
                 Some(row) if k1 == 4 => {
-                    let at = row * w + column;
+                    // One slice of the four weight rows, so each row's
+                    // panel is a fixed offset into it.
+                    let rows4 = &block[row * w + column..][..3 * w + W];
                     let (w1, w2, w3, w4) = (
-                        lanes::<W>(block, at),
-                        lanes::<W>(block, at + w),
-                        lanes::<W>(block, at + 2 * w),
-                        lanes::<W>(block, at + 3 * w),
+                        lanes::<W>(rows4, 0),
+                        lanes::<W>(rows4, w),
+                        lanes::<W>(rows4, 2 * w),
+                        lanes::<W>(rows4, 3 * w),
                     );
-                    let (v0, v1, v2, v3) =
-                        (values[e], values[len + e], values[2 * len + e], values[3 * len + e]);
+                    let (v0, v1, v2, v3) = (planes[0][r], planes[1][r], planes[2][r], planes[3][r]);
                     for l in 0..W {
-                        y[l] = v3.mul_add(
+                        acc[l] = v3.mul_add(
                             w4[l],
-                            v2.mul_add(w3[l], v1.mul_add(w2[l], v0.mul_add(w1[l], a.mul_add(w0[l], y[l])))),
+                            v2.mul_add(w3[l], v1.mul_add(w2[l], v0.mul_add(w1[l], a.mul_add(w0[l], acc[l])))),
                         );
                     }
                 }
                 Some(row) => {
                     for l in 0..W {
-                        y[l] = a.mul_add(w0[l], y[l]);
+                        acc[l] = a.mul_add(w0[l], acc[l]);
                     }
                     for m in 0..k1 {
-                        let (v, wm) = (values[m * len + e], lanes::<W>(block, (row + m) * w + column));
+                        let (v, wm) =
+                            (values[m * len + i * rows + r], lanes::<W>(block, (row + m) * w + column));
                         for l in 0..W {
-                            y[l] = v.mul_add(wm[l], y[l]);
+                            acc[l] = v.mul_add(wm[l], acc[l]);
                         }
                     }
                 }
                 None => {
                     for l in 0..W {
-                        y[l] = a.mul_add(w0[l], y[l]);
+                        acc[l] = a.mul_add(w0[l], acc[l]);
                     }
                 }
             }
+            *lanes_mut::<W>(out, r * w + column) = acc;
         }
     }
 }
@@ -152,24 +159,35 @@ pub(super) fn backward_panel<const W: usize>(
     column: usize,
 ) {
     let w = g.width;
+    assert!(k1 <= MAX_NONZERO, "more nonzero bases than a spline order allows");
+    let dy = &dy[..rows * w];
     for i in 0..n_in {
         let block = &fused[g.input(i)..g.input(i + 1)];
-        let d_block = &mut d_fused[g.input(i)..g.input(i + 1)];
-        for r in 0..rows {
-            let e = i * rows + r;
+        let w0 = *lanes::<W>(block, column);
+        // The base weights' row apart from the spline rows (which start at
+        // row 1), so each entry's spline rows are one slice of it.
+        let (d_base, d_splines) = d_fused[g.input(i)..g.input(i + 1)].split_at_mut(w);
+        let entries = i * rows..(i + 1) * rows;
+        let (act, first) = (&act[entries.clone()], &first[entries.clone()]);
+        // The activation's derivative and the bases' are there only where
+        // an input gradient is wanted.
+        let dact = if want_dx { &dact[entries.clone()] } else { &[][..] };
+        let planes: [&[f32]; MAX_NONZERO] =
+            std::array::from_fn(|m| plane(values, m, k1, len, entries.clone()));
+        let dplanes: [&[f32]; MAX_NONZERO] =
+            std::array::from_fn(|m| if want_dx { plane(derivs, m, k1, len, entries.clone()) } else { &[] });
+        let dxt = if want_dx { &mut dxt[entries.clone()] } else { &mut [][..] };
+        let d0 = lanes_mut::<W>(d_base, column);
+        for (r, (&a, &f)) in act.iter().zip(first).enumerate() {
             let g0 = lanes::<W>(dy, r * w + column);
-            let a = act[e];
-            let row = spline_rows(g, first[e]);
-            {
-                let d0 = lanes_mut::<W>(d_block, column);
-                for l in 0..W {
-                    d0[l] = a.mul_add(g0[l], d0[l]);
-                }
+            let row = spline_rows(g, f);
+            for l in 0..W {
+                d0[l] = a.mul_add(g0[l], d0[l]);
             }
             if let Some(row) = row {
-                for m in 0..k1 {
-                    let v = values[m * len + e];
-                    let dm = lanes_mut::<W>(d_block, (row + m) * w + column);
+                let d_rows = &mut d_splines[(row - 1) * w + column..][..(k1 - 1) * w + W];
+                for (m, v) in planes.iter().take(k1).map(|p| p[r]).enumerate() {
+                    let dm = lanes_mut::<W>(d_rows, m * w);
                     for l in 0..W {
                         dm[l] = v.mul_add(g0[l], dm[l]);
                     }
@@ -177,15 +195,14 @@ pub(super) fn backward_panel<const W: usize>(
             }
             if want_dx {
                 // Σ_o dy_o·(act'·w₀ₒ + Σₘ B'ₘ·wₘₒ), lanes summed in a fixed order.
-                let w0 = lanes::<W>(block, column);
-                let da = dact[e];
-                let mut t = [0f32; W];
+                let (da, mut t) = (dact[r], [0f32; W]);
                 for l in 0..W {
                     t[l] = da * w0[l];
                 }
                 if let Some(row) = row {
-                    for m in 0..k1 {
-                        let (dm, wm) = (derivs[m * len + e], lanes::<W>(block, (row + m) * w + column));
+                    let w_rows = &block[row * w + column..][..(k1 - 1) * w + W];
+                    for (m, dm) in dplanes.iter().take(k1).map(|p| p[r]).enumerate() {
+                        let wm = lanes::<W>(w_rows, m * w);
                         for l in 0..W {
                             t[l] = dm.mul_add(wm[l], t[l]);
                         }
@@ -197,8 +214,14 @@ pub(super) fn backward_panel<const W: usize>(
                         sums[l] = g0[l].mul_add(t[l], sums[l]);
                     }
                 }
-                dxt[e] += sums.iter().sum::<f32>();
+                dxt[r] += sums.iter().sum::<f32>();
             }
         }
     }
+}
+
+/// Plane `m` of a block's features (`len` apart) at `entries`, or nothing past the `k1` planes.
+#[inline(always)]
+fn plane(of: &[f32], m: usize, k1: usize, len: usize, entries: std::ops::Range<usize>) -> &[f32] {
+    if m < k1 { &of[m * len + entries.start..m * len + entries.end] } else { &[] }
 }
