@@ -158,6 +158,22 @@ unsafe fn generic<const MR: usize, const NR: usize>(
     }
 }
 
+/// `$tile::<R, $generics..>($args..)` with the const `R` equal to the
+/// runtime row count `$rows` (listed), any other count taking `$last`: how
+/// a tile loop reaches the register tile of its last, shorter strip.
+#[cfg(target_arch = "x86_64")]
+macro_rules! with_rows {
+    (@call $tile:ident, $r:literal, [$($g:tt)*], ($($arg:expr),*)) => {
+        $tile::<$r, $($g)*>($($arg),*)
+    };
+    ($rows:expr, [$($r:literal)*], $last:literal, $tile:ident, $generics:tt, $args:tt) => {
+        match $rows {
+            $($r => with_rows!(@call $tile, $r, $generics, $args),)*
+            _ => with_rows!(@call $tile, $last, $generics, $args),
+        }
+    };
+}
+
 #[cfg(target_arch = "x86_64")]
 mod avx512 {
     use std::arch::x86_64::*;
@@ -170,7 +186,7 @@ mod avx512 {
 
     /// Tiles of 12 × 32 (24 accumulators of the 32 registers), or of 24 × 16
     /// where at most 16 columns remain (the heads' 9 and the narrow KAN
-    /// products, whose 32-wide tile was more than half padding: 1.2–1.7×
+    /// products, whose 32-wide tile was more than half padding: 1.08–1.8×
     /// their rate on Zen 5); the last columns through masked loads and
     /// stores, each element one chain of fused multiply-adds in the order
     /// of p, as on every other path. B is read where it lies: packing its
@@ -240,19 +256,20 @@ mod avx512 {
         ldc: usize,
         width: usize,
     ) {
-        macro_rules! go {
-            ($nv:literal: $($r:literal)* ; $last:literal) => {
-                // SAFETY (every arm): forwarded contract.
-                match rows {
-                    $($r => unsafe { tile::<$r, $nv>(k, a, ars, acs, b, ldb, beta, c, ldc, width) },)*
-                    _ => unsafe { tile::<$last, $nv>(k, a, ars, acs, b, ldb, beta, c, ldc, width) },
-                }
-            };
-        }
-        if NV == 2 {
-            go!(2: 1 2 3 4 5 6 7 8 9 10 11; 12)
-        } else {
-            go!(1: 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23; 24)
+        // SAFETY: forwarded contract.
+        unsafe {
+            if NV == 2 {
+                with_rows!(rows, [1 2 3 4 5 6 7 8 9 10 11], 12, tile, [2], (k, a, ars, acs, b, ldb, beta, c, ldc, width))
+            } else {
+                with_rows!(
+                    rows,
+                    [1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23],
+                    24,
+                    tile,
+                    [1],
+                    (k, a, ars, acs, b, ldb, beta, c, ldc, width)
+                )
+            }
         }
     }
 
@@ -507,31 +524,20 @@ mod avx2 {
         ldc: usize,
         width: usize,
     ) {
-        macro_rules! go {
-            ($r:literal, $nv:literal) => {
-                // SAFETY: forwarded contract.
-                unsafe { tile::<$r, $nv, FULL>(k, a, ars, acs, b, ldb, beta, c, ldc, width) }
-            };
-        }
-        match (NV, rows) {
-            (2, 1) => go!(1, 2),
-            (2, 2) => go!(2, 2),
-            (2, 3) => go!(3, 2),
-            (2, 4) => go!(4, 2),
-            (2, 5) => go!(5, 2),
-            (2, _) => go!(6, 2),
-            (_, 1) => go!(1, 1),
-            (_, 2) => go!(2, 1),
-            (_, 3) => go!(3, 1),
-            (_, 4) => go!(4, 1),
-            (_, 5) => go!(5, 1),
-            (_, 6) => go!(6, 1),
-            (_, 7) => go!(7, 1),
-            (_, 8) => go!(8, 1),
-            (_, 9) => go!(9, 1),
-            (_, 10) => go!(10, 1),
-            (_, 11) => go!(11, 1),
-            _ => go!(12, 1),
+        // SAFETY: forwarded contract.
+        unsafe {
+            if NV == 2 {
+                with_rows!(rows, [1 2 3 4 5], 6, tile, [2, FULL], (k, a, ars, acs, b, ldb, beta, c, ldc, width))
+            } else {
+                with_rows!(
+                    rows,
+                    [1 2 3 4 5 6 7 8 9 10 11],
+                    12,
+                    tile,
+                    [1, FULL],
+                    (k, a, ars, acs, b, ldb, beta, c, ldc, width)
+                )
+            }
         }
     }
 
