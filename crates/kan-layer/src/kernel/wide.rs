@@ -37,6 +37,7 @@ pub(super) fn forward_panel<const W: usize>(
     column: usize,
 ) {
     let w = g.width;
+    assert!(k1 <= MAX_NONZERO, "more nonzero bases than a spline order allows");
     for i in 0..n_in {
         let block = &fused[g.input(i)..g.input(i + 1)];
         let w0 = *lanes::<W>(block, column);
@@ -46,7 +47,8 @@ pub(super) fn forward_panel<const W: usize>(
         // entry's weight rows as one slice: the loop's index checks then
         // fold away, which halved the forward's time on Zen 5 (the same
         // sums in the same order).
-        let planes: [&[f32]; 4] = std::array::from_fn(|m| plane(values, m, k1, len, entries.clone()));
+        let planes: [&[f32]; MAX_NONZERO] =
+            std::array::from_fn(|m| plane(values, m, k1, len, entries.clone()));
         let out = &mut out[..rows * w];
         for (r, (&a, &f)) in act.iter().zip(first).enumerate() {
             let mut acc = *lanes::<W>(out, r * w + column);
@@ -73,9 +75,8 @@ pub(super) fn forward_panel<const W: usize>(
                     for l in 0..W {
                         acc[l] = a.mul_add(w0[l], acc[l]);
                     }
-                    for m in 0..k1 {
-                        let (v, wm) =
-                            (values[m * len + i * rows + r], lanes::<W>(block, (row + m) * w + column));
+                    for (m, v) in planes.iter().take(k1).map(|p| p[r]).enumerate() {
+                        let wm = lanes::<W>(block, (row + m) * w + column);
                         for l in 0..W {
                             acc[l] = v.mul_add(wm[l], acc[l]);
                         }
