@@ -39,7 +39,8 @@ impl<'a> Mat<'a> {
 }
 
 /// C (`a.rows × b.cols`, row-major, rows `ldc` apart) = β·C + A·B, where B
-/// is row-major (`b.col_stride == 1`). β is 0 (overwrite) or 1 (accumulate).
+/// is row-major (`b.col_stride == 1`). β is 0 (overwrite) or 1 (accumulate:
+/// the product's sums, each from zero, added to C).
 ///
 /// # Panics
 ///
@@ -47,7 +48,7 @@ impl<'a> Mat<'a> {
 /// 1, or a matrix does not fit its slice (these are programming errors, not
 /// data errors).
 pub fn gemm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
-    gemm_on(isa(), a, b, beta, c, ldc)
+    gemm_on(isa(), a, b, Start::of(beta), c, ldc)
 }
 
 /// [`gemm`] on the path of `isa` rather than the process's: for comparing
@@ -58,22 +59,53 @@ pub fn gemm(a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
 /// As [`gemm`], and when the CPU cannot run `isa`.
 pub fn gemm_with(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
     assert!(isa.is_supported(), "this CPU has no {isa}");
-    gemm_on(isa, a, b, beta, c, ldc)
+    gemm_on(isa, a, b, Start::of(beta), c, ldc)
+}
+
+/// C += A·B with each element's chain of fused multiply-adds starting from
+/// C's value, not from zero: the bits of a loop that adds `a[i][p]·b[p][j]`
+/// into `c[i][j]` directly, p in order. A product cut along k into calls
+/// (k = 0..64, then 64..128, ...) gives the bits of one call over all of k,
+/// which [`gemm`]'s β = 1 does not. `isa`: as [`gemm_with`].
+///
+/// # Panics
+///
+/// As [`gemm_with`].
+pub fn gemm_chain_with(isa: Isa, a: Mat<'_>, b: Mat<'_>, c: &mut [f32], ldc: usize) {
+    assert!(isa.is_supported(), "this CPU has no {isa}");
+    gemm_on(isa, a, b, Start::Chain, c, ldc)
+}
+
+/// Where each element's sum starts, and what becomes of C's old value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Start {
+    /// From zero; C overwritten (β = 0).
+    Zero,
+    /// From zero; added to C at the end (β = 1).
+    Add,
+    /// From C's value, which the sum replaces.
+    Chain,
+}
+
+impl Start {
+    fn of(beta: f32) -> Start {
+        assert!(beta == 0.0 || beta == 1.0, "β must be 0 or 1, not {beta}");
+        if beta == 0.0 { Start::Zero } else { Start::Add }
+    }
 }
 
 /// [`gemm`] on `isa`, which the CPU has (the process's, or one checked by
 /// [`gemm_with`]), so that the products of an update ask the CPU nothing.
-fn gemm_on(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: f32, c: &mut [f32], ldc: usize) {
+fn gemm_on(isa: Isa, a: Mat<'_>, b: Mat<'_>, beta: Start, c: &mut [f32], ldc: usize) {
     let (m, k, n) = (a.rows, a.cols, b.cols);
     assert_eq!(b.rows, k, "inner dimensions differ");
     assert_eq!(b.col_stride, 1, "B must be row-major");
-    assert!(beta == 0.0 || beta == 1.0);
     if m == 0 || n == 0 {
         return;
     }
     if k == 0 {
         for i in 0..m {
-            if beta == 0.0 {
+            if beta == Start::Zero {
                 c[i * ldc..i * ldc + n].fill(0.0);
             }
         }
@@ -118,7 +150,7 @@ unsafe fn generic<const MR: usize, const NR: usize>(
     acs: usize,
     b: *const f32,
     ldb: usize,
-    beta: f32,
+    beta: Start,
     c: *mut f32,
     ldc: usize,
 ) {
@@ -129,6 +161,14 @@ unsafe fn generic<const MR: usize, const NR: usize>(
         while j0 < n {
             let cols = (n - j0).min(NR);
             let mut acc = [[0f32; NR]; MR];
+            if beta == Start::Chain {
+                for (i, row) in acc.iter_mut().enumerate().take(rows) {
+                    for (j, slot) in row.iter_mut().enumerate().take(cols) {
+                        // SAFETY: (i0 + i, j0 + j) is inside C.
+                        *slot = unsafe { *c.add((i0 + i) * ldc + j0 + j) };
+                    }
+                }
+            }
             for p in 0..k {
                 let mut bv = [0f32; NR];
                 for (j, slot) in bv.iter_mut().enumerate().take(cols) {
@@ -148,7 +188,7 @@ unsafe fn generic<const MR: usize, const NR: usize>(
                     // SAFETY: (i0 + i, j0 + j) is inside C.
                     unsafe {
                         let out = c.add((i0 + i) * ldc + j0 + j);
-                        *out = if beta == 0.0 { v } else { *out + v };
+                        *out = if beta == Start::Add { *out + v } else { v };
                     }
                 }
             }
@@ -177,6 +217,8 @@ macro_rules! with_rows {
 #[cfg(target_arch = "x86_64")]
 mod avx512 {
     use std::arch::x86_64::*;
+
+    use super::Start;
 
     /// Lanes `0..width` of a vector of 16 kept.
     #[inline(always)]
@@ -209,7 +251,7 @@ mod avx512 {
         acs: usize,
         b: *const f32,
         ldb: usize,
-        beta: f32,
+        beta: Start,
         c: *mut f32,
         ldc: usize,
     ) {
@@ -251,7 +293,7 @@ mod avx512 {
         acs: usize,
         b: *const f32,
         ldb: usize,
-        beta: f32,
+        beta: Start,
         c: *mut f32,
         ldc: usize,
         width: usize,
@@ -289,7 +331,7 @@ mod avx512 {
         acs: usize,
         b: *const f32,
         ldb: usize,
-        beta: f32,
+        beta: Start,
         c: *mut f32,
         ldc: usize,
         width: usize,
@@ -300,6 +342,13 @@ mod avx512 {
         // A, its rows of B and the columns the masks keep (the contract).
         unsafe {
             let mut acc = [[_mm512_setzero_ps(); NV]; R];
+            if beta == Start::Chain {
+                for (i, row) in acc.iter_mut().enumerate() {
+                    for v in 0..NV {
+                        row[v] = _mm512_maskz_loadu_ps(masks[v], c.add(i * ldc + 16 * v));
+                    }
+                }
+            }
             let (mut pa, mut pb) = (a, b);
             for _ in 0..k {
                 let mut bv = [_mm512_setzero_ps(); NV];
@@ -319,7 +368,7 @@ mod avx512 {
                 let out = c.add(i * ldc);
                 for v in 0..NV {
                     let (mut r, dst) = (row[v], out.add(16 * v));
-                    if beta != 0.0 {
+                    if beta == Start::Add {
                         r = _mm512_add_ps(_mm512_maskz_loadu_ps(masks[v], dst), r);
                     }
                     _mm512_mask_storeu_ps(dst, masks[v], r);
@@ -332,6 +381,8 @@ mod avx512 {
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use std::arch::x86_64::*;
+
+    use super::Start;
     use std::cell::RefCell;
 
     /// Rows of C from which B's panels are packed: eight strips of 6 share
@@ -390,7 +441,7 @@ mod avx2 {
         acs: usize,
         b: *const f32,
         ldb: usize,
-        beta: f32,
+        beta: Start,
         c: *mut f32,
         ldc: usize,
     ) {
@@ -462,7 +513,7 @@ mod avx2 {
         acs: usize,
         b: *const f32,
         ldb: usize,
-        beta: f32,
+        beta: Start,
         c: *mut f32,
         ldc: usize,
         wide_end: usize,
@@ -519,7 +570,7 @@ mod avx2 {
         acs: usize,
         b: *const f32,
         ldb: usize,
-        beta: f32,
+        beta: Start,
         c: *mut f32,
         ldc: usize,
         width: usize,
@@ -558,7 +609,7 @@ mod avx2 {
         acs: usize,
         b: *const f32,
         ldb: usize,
-        beta: f32,
+        beta: Start,
         c: *mut f32,
         ldc: usize,
         width: usize,
@@ -569,6 +620,14 @@ mod avx2 {
         // A, its rows of B and the columns the masks keep (the contract).
         unsafe {
             let mut acc = [[_mm256_setzero_ps(); NV]; R];
+            if beta == Start::Chain {
+                for (i, row) in acc.iter_mut().enumerate() {
+                    for v in 0..NV {
+                        let src = c.add(i * ldc + 8 * v);
+                        row[v] = if FULL { _mm256_loadu_ps(src) } else { _mm256_maskload_ps(src, masks[v]) };
+                    }
+                }
+            }
             let (mut pa, mut pb) = (a, b);
             for _ in 0..k {
                 let mut bv = [_mm256_setzero_ps(); NV];
@@ -594,12 +653,12 @@ mod avx2 {
                     let mut r = row[v];
                     let dst = out.add(8 * v);
                     if FULL {
-                        if beta != 0.0 {
+                        if beta == Start::Add {
                             r = _mm256_add_ps(_mm256_loadu_ps(dst), r);
                         }
                         _mm256_storeu_ps(dst, r);
                     } else {
-                        if beta != 0.0 {
+                        if beta == Start::Add {
                             r = _mm256_add_ps(_mm256_maskload_ps(dst, masks[v]), r);
                         }
                         _mm256_maskstore_ps(dst, masks[v], r);
@@ -707,6 +766,58 @@ mod tests {
                     check(m, n, k, transposed, beta, 0, 1);
                 }
             }
+        }
+    }
+
+    /// `gemm_chain_with` over k cut in two at `cut` against `c[i][j] =
+    /// a·b + c[i][j]` looped in the order of p: the same bits on every path.
+    fn check_chain(m: usize, n: usize, k: usize, cut: usize, ldc_pad: usize, seed: u64) {
+        let value = |i: u64, salt: u64| {
+            (((i ^ salt).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) % 2001) as f32 / 1000.0 - 1.0
+        };
+        let data: Vec<f32> = (0..(m * k) as u64).map(|i| value(i, seed)).collect();
+        let bdata: Vec<f32> = (0..(k * n) as u64).map(|i| value(i, seed ^ 0xABCD)).collect();
+        let ldc = n + ldc_pad;
+        let start: Vec<f32> = (0..(m * ldc) as u64).map(|i| value(i, seed ^ 0x5EED) * 3.0).collect();
+        let mut want = start.clone();
+        for i in 0..m {
+            for p in 0..k {
+                for j in 0..n {
+                    want[i * ldc + j] = data[i * k + p].mul_add(bdata[p * n + j], want[i * ldc + j]);
+                }
+            }
+        }
+        for kernel in kernels() {
+            let mut c = start.clone();
+            for (lo, hi) in [(0, cut.min(k)), (cut.min(k), k)] {
+                // Columns lo..hi of A (row-major, rows k apart), rows lo..hi of B.
+                let a = Mat {
+                    data: &data[lo.min(data.len())..],
+                    rows: m,
+                    cols: hi - lo,
+                    row_stride: k,
+                    col_stride: 1,
+                };
+                let b = Mat::rows(&bdata[lo * n..], hi - lo, n, n);
+                gemm_chain_with(kernel, a, b, &mut c, ldc);
+            }
+            let differ = c.iter().zip(&want).position(|(x, y)| x.to_bits() != y.to_bits());
+            assert!(differ.is_none(), "{} chain {m}x{n}x{k} cut at {cut}: element {differ:?}", kernel.name());
+        }
+    }
+
+    #[test]
+    fn a_chain_cut_along_k_gives_the_bits_of_one_loop_into_c() {
+        for &(m, n, k, cut) in &[
+            (9, 64, 128, 60),
+            (1, 64, 17, 5),
+            (48, 64, 9, 4),
+            (13, 33, 7, 7),
+            (50, 41, 6, 0),
+            (203, 70, 37, 20),
+        ] {
+            check_chain(m, n, k, cut, 0, 3);
+            check_chain(m, n, k, cut, 2, 4);
         }
     }
 

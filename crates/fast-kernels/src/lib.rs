@@ -75,7 +75,7 @@ mod peak;
 mod widen;
 
 pub use adam::{AdamStep, adam_step, sum_of_squares};
-pub use gemm::{Mat, gemm, gemm_with};
+pub use gemm::{Mat, gemm, gemm_chain_with, gemm_with};
 pub use isa::{ISA_VARIABLE, Isa, IsaError, isa, try_isa};
 pub use peak::fma_peak_gflops;
 pub use widen::widen_f16;
