@@ -9,7 +9,12 @@
 //! features costs as much again. The kernels work on the nonzero features
 //! only: input by input, each row adds `act·w₀ + Σₘ Bₘ·w_{first+m}` to its
 //! output, where the input's k + 2 weight rows (a few KiB) stay in the L1
-//! cache while every row of a 32-row block passes over them. The fused
+//! cache while every row of a 32-row block passes over them. The one
+//! exception is a wide layer's weight gradient: added row by row it loads
+//! and stores k + 2 gradient rows per row, so there an input's features
+//! over the bases its block touches (all G + k where a block's rows spread
+//! over the grid) are laid out densely and multiplied with dy at the
+//! product's rate. The fused
 //! weight pads each input's spline rows with k zero rows on both sides (so
 //! the bases that fall off the ends of the grid need no test) and each row
 //! to a multiple of 16 outputs (so the inner loops run over whole vectors).
@@ -57,7 +62,7 @@ kernel_call! {
     BackwardBlock {
         g: Geometry, n_in: usize, rows: usize, k1: usize, len: usize,
         fused: &'a [f32], act: &'a [f32], dact: &'a [f32], first: &'a [i32], values: &'a [f32],
-        derivs: &'a [f32], dy: &'a [f32], d_fused: &'a mut [f32], dxt: &'a mut [f32],
+        derivs: &'a [f32], dy: &'a [f32], d_fused: &'a mut [f32], dxt: &'a mut [f32], dense: &'a mut [f32],
     } => backward_block_impl
 }
 
@@ -150,6 +155,8 @@ pub struct KanScratch {
     compact: CompactFeatures,
     /// A block of outputs or output gradients, rows padded to whole vectors.
     out: Vec<f32>,
+    /// One input's dense features and gradient rows (the wide backward).
+    dense: Vec<f32>,
 }
 
 /// The compact features of one input batch, kept by
@@ -311,7 +318,7 @@ impl KanKernel {
             let x_block = &x[start * n_in..(start + r) * n_in];
             // Kept features are computed in place: each kept buffer only
             // ever holds its own block, so it stops growing.
-            let KanScratch { compact, out, xt } = scratch;
+            let KanScratch { compact, out, xt, .. } = scratch;
             let c = match kept.as_deref_mut() {
                 Some(kept) => {
                     self.prepare_into(x_block, r, padded, false, xt, &mut kept.blocks[block]);
@@ -440,7 +447,7 @@ impl KanKernel {
             if let FeaturesOf::Input(x) = features {
                 self.prepare(&x[start * n_in..(start + r) * n_in], r, padded, dx.is_some(), scratch);
             }
-            let KanScratch { compact, out, xt } = scratch;
+            let KanScratch { compact, out, xt, dense } = scratch;
             let c = match features {
                 FeaturesOf::Input(_) => &*compact,
                 FeaturesOf::Kept(kept) => &kept.blocks[block],
@@ -502,6 +509,11 @@ impl KanKernel {
                 let dxt: &mut [f32] = if dx.is_some() { xt } else { &mut [] };
                 let (len, act, dact, first) = (c.len, &c.act[..], &c.dact[..], &c.first[..]);
                 let (values, derivs, dy) = (&c.values[..], &c.derivs[..], &out[..]);
+                let need = wide::dense_len(g, r);
+                if dense.len() < need {
+                    dense.resize(need, 0.0);
+                }
+                let dense = &mut dense[..];
                 multiversion(BackwardBlock {
                     g,
                     n_in,
@@ -517,6 +529,7 @@ impl KanKernel {
                     dy,
                     d_fused,
                     dxt,
+                    dense,
                 });
             }
             if let Some(dx) = dx.as_deref_mut() {
@@ -811,6 +824,56 @@ mod tests {
         let mut fused = vec![f32::NAN; kernel.fused_len()];
         kernel.fuse(&base, &spline, None, &mut fused);
         (kernel, base, spline, fused)
+    }
+
+    /// A wide layer's weight gradient, a product over dense features since
+    /// 2026-12-24, against the row-by-row sums it replaced: each gradient
+    /// element one `mul_add` chain from its old value over the rows in
+    /// order, only the nonzero features added. The same bits on every path.
+    #[test]
+    fn the_wide_weight_gradient_is_the_row_by_row_sum() {
+        for (n_in, n_out, rows, order) in [(37, 48, 300, 3), (20, 20, 77, 2), (9, 100, 140, 4), (6, 17, 3, 1)]
+        {
+            let (kernel, _, _, fused) = layer(n_in, n_out, order);
+            assert!(!kernel.is_narrow());
+            let (g, k1) = (kernel.geometry(), order + 1);
+            // Inputs past the grid's ends on both sides, off it entirely at ±9.
+            let x: Vec<f32> = (0..rows * n_in)
+                .map(|i| if i % 23 == 0 { 9.0 * small_value(i, 1).signum() } else { 1.3 * small_value(i, 7) })
+                .collect();
+            let dy: Vec<f32> = (0..rows * n_out).map(|i| small_value(i, 11)).collect();
+            let start: Vec<f32> = (0..kernel.fused_len()).map(|i| small_value(i, 17)).collect();
+            let mut want = start.clone();
+            let mut scratch = KanScratch::default();
+            for start_row in (0..rows).step_by(BLOCK_ROWS) {
+                let r = (rows - start_row).min(BLOCK_ROWS);
+                kernel.prepare(&x[start_row * n_in..(start_row + r) * n_in], r, r, false, &mut scratch);
+                let c = &scratch.compact;
+                for i in 0..n_in {
+                    for row in 0..r {
+                        let (e, dy) = (i * r + row, &dy[(start_row + row) * n_out..][..n_out]);
+                        for (o, &d) in dy.iter().enumerate() {
+                            let at = g.input(i) + o;
+                            want[at] = c.act[e].mul_add(d, want[at]);
+                            if let Some(first) = spline_rows(g, c.first[e]) {
+                                for m in 0..k1 {
+                                    let at = at + (first + m) * g.width;
+                                    want[at] = c.values[m * c.len + e].mul_add(d, want[at]);
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            for isa in simd::available_isas() {
+                let mut got = start.clone();
+                simd::with_isa(isa, || {
+                    kernel.backward(&x, &fused, &dy, &mut got, None, &mut KanScratch::default())
+                });
+                let differ = got.iter().zip(&want).position(|(a, b)| a.to_bits() != b.to_bits());
+                assert!(differ.is_none(), "[{n_in}, {n_out}] order {order} on {isa}: element {differ:?}");
+            }
+        }
     }
 
     #[test]

@@ -217,23 +217,55 @@ pub(super) fn narrow_dx_impl(
     dxt: &mut [f32],
 ) {
     let w = g.width;
+    assert!(k1 <= MAX_NONZERO && n_out <= LANES && w == LANES, "a narrow layer's entries");
     for i in 0..n_in {
         let block = &fused[g.input(i)..g.input(i + 1)];
-        for r in 0..rows {
-            let e = i * padded + r;
-            let dy = &dy[r * n_out..(r + 1) * n_out];
-            let mut total = 0f32;
-            let row = spline_rows(g, first[e]);
-            for (o, &g0) in dy.iter().enumerate() {
-                let mut t = dact[e] * block[o];
-                if let Some(row) = row {
-                    for m in 0..k1 {
-                        t = derivs[m * len + e].mul_add(block[(row + m) * w + o], t);
+        let w0 = lanes::<LANES>(block, 0);
+        let entries = i * padded..i * padded + rows;
+        let (dact, first) = (&dact[entries.clone()], &first[entries.clone()]);
+        let dplanes: [&[f32]; MAX_NONZERO] = std::array::from_fn(|m| {
+            if m < k1 { &derivs[m * len + entries.start..m * len + entries.end] } else { &[] }
+        });
+        let dxt = &mut dxt[entries.clone()];
+        for (r, (&da, &f)) in dact.iter().zip(first).enumerate() {
+            // Every output's act'·w₀ₒ + Σₘ B'ₘ·wₘₒ at once, one vector over
+            // the row's 16 padded outputs: the same operations in the same
+            // order as output by output, where the scalar chains took 3x
+            // the time ([64, 9] at batch 768 on Zen 5).
+            let mut t = [0f32; LANES];
+            for l in 0..LANES {
+                t[l] = da * w0[l];
+            }
+            match spline_rows(g, f) {
+                Some(row) if k1 == 4 => {
+                    let rows4 = &block[row * w..][..4 * w];
+                    let (w1, w2, w3, w4) = (
+                        lanes::<LANES>(rows4, 0),
+                        lanes::<LANES>(rows4, w),
+                        lanes::<LANES>(rows4, 2 * w),
+                        lanes::<LANES>(rows4, 3 * w),
+                    );
+                    let (d0, d1, d2, d3) = (dplanes[0][r], dplanes[1][r], dplanes[2][r], dplanes[3][r]);
+                    for l in 0..LANES {
+                        t[l] =
+                            d3.mul_add(w4[l], d2.mul_add(w3[l], d1.mul_add(w2[l], d0.mul_add(w1[l], t[l]))));
                     }
                 }
+                Some(row) => {
+                    for (m, dm) in dplanes.iter().take(k1).map(|p| p[r]).enumerate() {
+                        let wm = lanes::<LANES>(block, (row + m) * w);
+                        for l in 0..LANES {
+                            t[l] = dm.mul_add(wm[l], t[l]);
+                        }
+                    }
+                }
+                None => {}
+            }
+            let mut total = 0f32;
+            for (&g0, &t) in dy[r * n_out..(r + 1) * n_out].iter().zip(&t) {
                 total = g0.mul_add(t, total);
             }
-            dxt[e] = total;
+            dxt[r] = total;
         }
     }
 }

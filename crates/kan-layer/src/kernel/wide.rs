@@ -1,7 +1,10 @@
 //! The wide path: a block of rows against 16-, 32- or 64-output panels of
 //! the fused weight, input by input (layers with many outputs).
 
+use fast_kernels::{Mat, gemm_chain_with};
+
 use super::*;
+use crate::layout::first_span;
 
 /// `out` (`rows × width`) += the layer's outputs of a block, input by input.
 #[inline(always)]
@@ -94,7 +97,9 @@ pub(super) fn forward_panel<const W: usize>(
 }
 
 /// The backward pass of a block: `d_fused` += features ⊗ dy, and with
-/// `dxt`, dL/dx input-major into it (`n_in × rows`).
+/// `dxt`, dL/dx input-major into it (`n_in × rows`). `dense` holds one
+/// input's dense features and its gradient rows (at least
+/// [`dense_len`] floats).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn backward_block_impl(
@@ -112,95 +117,136 @@ pub(super) fn backward_block_impl(
     dy: &[f32],
     d_fused: &mut [f32],
     dxt: &mut [f32],
+    dense: &mut [f32],
 ) {
+    assert!(k1 <= MAX_NONZERO, "more nonzero bases than a spline order allows");
+    weight_gradient(g, n_in, rows, k1, len, act, first, values, dy, d_fused, dense);
     // An empty `dxt`: no input gradient wanted.
-    let want_dx = !dxt.is_empty();
-    if want_dx {
+    if !dxt.is_empty() {
         dxt[..n_in * rows].fill(0.0);
+        by_panels!(g.width, dx_panel, g, n_in, rows, k1, len, fused, dact, first, derivs, dy, dxt);
     }
-    by_panels!(
-        g.width,
-        backward_panel,
-        g,
-        n_in,
-        rows,
-        k1,
-        len,
-        fused,
-        act,
-        dact,
-        first,
-        values,
-        derivs,
-        dy,
-        d_fused,
-        dxt,
-        want_dx
-    );
 }
 
+/// Floats of [`backward_block_impl`]'s `dense` for blocks of at most
+/// `rows` rows.
+pub(super) fn dense_len(g: Geometry, rows: usize) -> usize {
+    g.rows_per_input * (rows + g.width)
+}
+
+/// `d_fused` += features ⊗ dy, input by input, as a product: the input's
+/// base activation and the bases its rows touch (`first_span`'s rows, a
+/// few more than the k + 1 each row has) are laid out densely, zero where a
+/// row's bases are not, and multiplied with dy by [`gemm_chain_with`], each
+/// gradient element's chain starting from its value in `d_fused`. A zero
+/// feature adds an exact zero, so the chains are those of adding each
+/// row's nonzero features into the rows they touch, row by row, as the
+/// kernel did before: the same bits, at the product's rate (the row-by-row
+/// form loaded and stored k + 2 gradient rows for every row of the block:
+/// 16–18 ms of a [369, 64, 64, 9] backward at batch 768 on Zen 5).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn backward_panel<const W: usize>(
+fn weight_gradient(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    dy: &[f32],
+    d_fused: &mut [f32],
+    dense: &mut [f32],
+) {
+    let (w, isa) = (g.width, simd::isa());
+    let dy = Mat::rows(&dy[..rows * w], rows, w, w);
+    assert!(dense.len() >= dense_len(g, rows), "a dense buffer too short for the block");
+    let (features, grads) = dense.split_at_mut(g.rows_per_input * rows);
+    for i in 0..n_in {
+        let entries = i * rows..(i + 1) * rows;
+        let (act, first) = (&act[entries.clone()], &first[entries.clone()]);
+        let d_input = &mut d_fused[g.input(i)..g.input(i + 1)];
+        // Row 0 the base activation, then the spline rows `row0..` the
+        // block touches (none where every row is off the grid).
+        let (row0, spline) = match first_span(first) {
+            Some((lo, hi)) => (spline_rows(g, lo).expect("on the grid"), (hi - lo) as usize + k1),
+            None => (1, 0),
+        };
+        let n = 1 + spline;
+        let features = &mut features[..n * rows];
+        features[..rows].copy_from_slice(act);
+        features[rows..].fill(0.0);
+        for (m, plane) in (0..k1).map(|m| plane(values, m, k1, len, entries.clone())).enumerate() {
+            for (r, (&f, &v)) in first.iter().zip(plane).enumerate() {
+                if let Some(row) = spline_rows(g, f) {
+                    features[(1 + row - row0 + m) * rows + r] = v;
+                }
+            }
+        }
+        // The gradient rows side by side, so one product covers them.
+        let grads = &mut grads[..n * w];
+        grads[..w].copy_from_slice(&d_input[..w]);
+        grads[w..].copy_from_slice(&d_input[row0 * w..(row0 + spline) * w]);
+        gemm_chain_with(isa, Mat::rows(features, n, rows, rows), dy, grads, w);
+        d_input[..w].copy_from_slice(&grads[..w]);
+        d_input[row0 * w..(row0 + spline) * w].copy_from_slice(&grads[w..]);
+    }
+}
+
+/// dL/dx of a block's panel of outputs, added into `dxt`:
+/// Σ_o dy_o·(act'·w₀ₒ + Σₘ B'ₘ·wₘₒ), each row's lanes summed in a fixed order.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn dx_panel<const W: usize>(
     g: Geometry,
     n_in: usize,
     rows: usize,
     k1: usize,
     len: usize,
     fused: &[f32],
-    act: &[f32],
     dact: &[f32],
     first: &[i32],
-    values: &[f32],
     derivs: &[f32],
     dy: &[f32],
-    d_fused: &mut [f32],
     dxt: &mut [f32],
-    want_dx: bool,
     column: usize,
 ) {
     let w = g.width;
-    assert!(k1 <= MAX_NONZERO, "more nonzero bases than a spline order allows");
     let dy = &dy[..rows * w];
     for i in 0..n_in {
         let block = &fused[g.input(i)..g.input(i + 1)];
         let w0 = *lanes::<W>(block, column);
-        // The base weights' row apart from the spline rows (which start at
-        // row 1), so each entry's spline rows are one slice of it.
-        let (d_base, d_splines) = d_fused[g.input(i)..g.input(i + 1)].split_at_mut(w);
         let entries = i * rows..(i + 1) * rows;
-        let (act, first) = (&act[entries.clone()], &first[entries.clone()]);
-        // The activation's derivative and the bases' are there only where
-        // an input gradient is wanted.
-        let dact = if want_dx { &dact[entries.clone()] } else { &[][..] };
-        let planes: [&[f32]; MAX_NONZERO] =
-            std::array::from_fn(|m| plane(values, m, k1, len, entries.clone()));
+        let (dact, first) = (&dact[entries.clone()], &first[entries.clone()]);
         let dplanes: [&[f32]; MAX_NONZERO] =
-            std::array::from_fn(|m| if want_dx { plane(derivs, m, k1, len, entries.clone()) } else { &[] });
-        let dxt = if want_dx { &mut dxt[entries.clone()] } else { &mut [][..] };
-        let d0 = lanes_mut::<W>(d_base, column);
-        for (r, (&a, &f)) in act.iter().zip(first).enumerate() {
+            std::array::from_fn(|m| plane(derivs, m, k1, len, entries.clone()));
+        let dxt = &mut dxt[entries.clone()];
+        for (r, (&da, &f)) in dact.iter().zip(first).enumerate() {
             let g0 = lanes::<W>(dy, r * w + column);
-            let row = spline_rows(g, f);
+            let mut t = [0f32; W];
             for l in 0..W {
-                d0[l] = a.mul_add(g0[l], d0[l]);
+                t[l] = da * w0[l];
             }
-            if let Some(row) = row {
-                let d_rows = &mut d_splines[(row - 1) * w + column..][..(k1 - 1) * w + W];
-                for (m, v) in planes.iter().take(k1).map(|p| p[r]).enumerate() {
-                    let dm = lanes_mut::<W>(d_rows, m * w);
+            // The cubic case spelled out, as in the forward: with the
+            // bases' count known the sums stay in registers (looped over
+            // the planes, `t` went through the stack for every basis).
+            match spline_rows(g, f) {
+                Some(row) if k1 == 4 => {
+                    let rows4 = &block[row * w + column..][..3 * w + W];
+                    let (w1, w2, w3, w4) = (
+                        lanes::<W>(rows4, 0),
+                        lanes::<W>(rows4, w),
+                        lanes::<W>(rows4, 2 * w),
+                        lanes::<W>(rows4, 3 * w),
+                    );
+                    let (d0, d1, d2, d3) = (dplanes[0][r], dplanes[1][r], dplanes[2][r], dplanes[3][r]);
                     for l in 0..W {
-                        dm[l] = v.mul_add(g0[l], dm[l]);
+                        t[l] =
+                            d3.mul_add(w4[l], d2.mul_add(w3[l], d1.mul_add(w2[l], d0.mul_add(w1[l], t[l]))));
                     }
                 }
-            }
-            if want_dx {
-                // Σ_o dy_o·(act'·w₀ₒ + Σₘ B'ₘ·wₘₒ), lanes summed in a fixed order.
-                let (da, mut t) = (dact[r], [0f32; W]);
-                for l in 0..W {
-                    t[l] = da * w0[l];
-                }
-                if let Some(row) = row {
+                Some(row) => {
                     let w_rows = &block[row * w + column..][..(k1 - 1) * w + W];
                     for (m, dm) in dplanes.iter().take(k1).map(|p| p[r]).enumerate() {
                         let wm = lanes::<W>(w_rows, m * w);
@@ -209,14 +255,25 @@ pub(super) fn backward_panel<const W: usize>(
                         }
                     }
                 }
-                let mut sums = [0f32; LANES];
-                for (t, g0) in t.chunks_exact(LANES).zip(g0.chunks_exact(LANES)) {
-                    for l in 0..LANES {
-                        sums[l] = g0[l].mul_add(t[l], sums[l]);
-                    }
-                }
-                dxt[r] += sums.iter().sum::<f32>();
+                None => {}
             }
+            // Lane l of `sums` adds lane l of each 16-wide chunk, chunks in
+            // order; written chunk by chunk so that it is one vector FMA
+            // per chunk (as a zip of chunks it was 16 scalar chains).
+            let mut sums = [0f32; LANES];
+            for c in 0..W / LANES {
+                let (gc, tc) = (lanes::<LANES>(g0, c * LANES), lanes::<LANES>(&t, c * LANES));
+                for l in 0..LANES {
+                    sums[l] = gc[l].mul_add(tc[l], sums[l]);
+                }
+            }
+            // Without the barrier LLVM folds the lane sums into the sum of
+            // the lanes below as 16 scalar chains a row (a zip of chunks,
+            // or the sums through a buffer and a loop of their own, came
+            // out the same way); kept as vectors, the input gradient of a
+            // [369, 64] layer at batch 768 took 0.5-0.7x the time on Zen 5.
+            let sums = std::hint::black_box(sums);
+            dxt[r] += sums.iter().sum::<f32>();
         }
     }
 }
