@@ -236,30 +236,8 @@ pub(super) fn narrow_dx_impl(
             for l in 0..LANES {
                 t[l] = da * w0[l];
             }
-            match spline_rows(g, f) {
-                Some(row) if k1 == 4 => {
-                    let rows4 = &block[row * w..][..4 * w];
-                    let (w1, w2, w3, w4) = (
-                        lanes::<LANES>(rows4, 0),
-                        lanes::<LANES>(rows4, w),
-                        lanes::<LANES>(rows4, 2 * w),
-                        lanes::<LANES>(rows4, 3 * w),
-                    );
-                    let (d0, d1, d2, d3) = (dplanes[0][r], dplanes[1][r], dplanes[2][r], dplanes[3][r]);
-                    for l in 0..LANES {
-                        t[l] =
-                            d3.mul_add(w4[l], d2.mul_add(w3[l], d1.mul_add(w2[l], d0.mul_add(w1[l], t[l]))));
-                    }
-                }
-                Some(row) => {
-                    for (m, dm) in dplanes.iter().take(k1).map(|p| p[r]).enumerate() {
-                        let wm = lanes::<LANES>(block, (row + m) * w);
-                        for l in 0..LANES {
-                            t[l] = dm.mul_add(wm[l], t[l]);
-                        }
-                    }
-                }
-                None => {}
+            if let Some(row) = spline_rows(g, f) {
+                add_spline_rows(&mut t, block, row, w, 0, &dplanes, r, k1);
             }
             let mut total = 0f32;
             for (&g0, &t) in dy[r * n_out..(r + 1) * n_out].iter().zip(&t) {

@@ -55,41 +55,11 @@ pub(super) fn forward_panel<const W: usize>(
         let out = &mut out[..rows * w];
         for (r, (&a, &f)) in act.iter().zip(first).enumerate() {
             let mut acc = *lanes::<W>(out, r * w + column);
-            match spline_rows(g, f) {
-                Some(row) if k1 == 4 => {
-                    // One slice of the four weight rows, so each row's
-                    // panel is a fixed offset into it.
-                    let rows4 = &block[row * w + column..][..3 * w + W];
-                    let (w1, w2, w3, w4) = (
-                        lanes::<W>(rows4, 0),
-                        lanes::<W>(rows4, w),
-                        lanes::<W>(rows4, 2 * w),
-                        lanes::<W>(rows4, 3 * w),
-                    );
-                    let (v0, v1, v2, v3) = (planes[0][r], planes[1][r], planes[2][r], planes[3][r]);
-                    for l in 0..W {
-                        acc[l] = v3.mul_add(
-                            w4[l],
-                            v2.mul_add(w3[l], v1.mul_add(w2[l], v0.mul_add(w1[l], a.mul_add(w0[l], acc[l])))),
-                        );
-                    }
-                }
-                Some(row) => {
-                    for l in 0..W {
-                        acc[l] = a.mul_add(w0[l], acc[l]);
-                    }
-                    for (m, v) in planes.iter().take(k1).map(|p| p[r]).enumerate() {
-                        let wm = lanes::<W>(block, (row + m) * w + column);
-                        for l in 0..W {
-                            acc[l] = v.mul_add(wm[l], acc[l]);
-                        }
-                    }
-                }
-                None => {
-                    for l in 0..W {
-                        acc[l] = a.mul_add(w0[l], acc[l]);
-                    }
-                }
+            for l in 0..W {
+                acc[l] = a.mul_add(w0[l], acc[l]);
+            }
+            if let Some(row) = spline_rows(g, f) {
+                add_spline_rows(&mut acc, block, row, w, column, &planes, r, k1);
             }
             *lanes_mut::<W>(out, r * w + column) = acc;
         }
@@ -228,38 +198,10 @@ fn dx_panel<const W: usize>(
             for l in 0..W {
                 t[l] = da * w0[l];
             }
-            // The cubic case spelled out, as in the forward: with the
-            // bases' count known the sums stay in registers (looped over
-            // the planes, `t` went through the stack for every basis).
-            match spline_rows(g, f) {
-                Some(row) if k1 == 4 => {
-                    let rows4 = &block[row * w + column..][..3 * w + W];
-                    let (w1, w2, w3, w4) = (
-                        lanes::<W>(rows4, 0),
-                        lanes::<W>(rows4, w),
-                        lanes::<W>(rows4, 2 * w),
-                        lanes::<W>(rows4, 3 * w),
-                    );
-                    let (d0, d1, d2, d3) = (dplanes[0][r], dplanes[1][r], dplanes[2][r], dplanes[3][r]);
-                    for l in 0..W {
-                        t[l] =
-                            d3.mul_add(w4[l], d2.mul_add(w3[l], d1.mul_add(w2[l], d0.mul_add(w1[l], t[l]))));
-                    }
-                }
-                Some(row) => {
-                    let w_rows = &block[row * w + column..][..(k1 - 1) * w + W];
-                    for (m, dm) in dplanes.iter().take(k1).map(|p| p[r]).enumerate() {
-                        let wm = lanes::<W>(w_rows, m * w);
-                        for l in 0..W {
-                            t[l] = dm.mul_add(wm[l], t[l]);
-                        }
-                    }
-                }
-                None => {}
+            if let Some(row) = spline_rows(g, f) {
+                add_spline_rows(&mut t, block, row, w, column, &dplanes, r, k1);
             }
-            // Lane l of `sums` adds lane l of each 16-wide chunk, chunks in
-            // order; written chunk by chunk so that it is one vector FMA
-            // per chunk (as a zip of chunks it was 16 scalar chains).
+            // Lane l of `sums` adds lane l of each 16-wide chunk, chunks in order.
             let mut sums = [0f32; LANES];
             for c in 0..W / LANES {
                 let (gc, tc) = (lanes::<LANES>(g0, c * LANES), lanes::<LANES>(&t, c * LANES));
