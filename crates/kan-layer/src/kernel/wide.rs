@@ -109,8 +109,9 @@ pub(super) fn dense_len(g: Geometry, rows: usize) -> usize {
 /// few more than the k + 1 each row has) are laid out densely, zero where a
 /// row's bases are not, and multiplied with dy by [`gemm_chain_with`], each
 /// gradient element's chain starting from its value in `d_fused`. A zero
-/// feature adds an exact zero, so the chains are those of adding each
-/// row's nonzero features into the rows they touch, row by row, as the
+/// feature adds an exact zero (for a finite dy, and a `d_fused` without
+/// −0.0, which a zero may make +0.0), so the chains are those of adding
+/// each row's nonzero features into the rows they touch, row by row, as the
 /// kernel did before: the same bits, at the product's rate (the row-by-row
 /// form loaded and stored k + 2 gradient rows for every row of the block:
 /// 16–18 ms of a [369, 64, 64, 9] backward at batch 768 on Zen 5).
