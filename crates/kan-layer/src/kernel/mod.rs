@@ -573,7 +573,12 @@ impl KanKernel {
         compact: &mut CompactFeatures,
     ) {
         let n_in = self.n_in();
-        xt.clear();
+        // The transpose writes every entry of the rows `x` holds, so only
+        // padding rows need the zeros (a training's blocks have none; they
+        // took a memset of the whole block before every transpose).
+        if x_rows < rows {
+            xt.clear();
+        }
         xt.resize(rows * n_in, 0.0);
         simd::transpose(x, x_rows, n_in, rows, xt);
         let order = self.knots.order;

@@ -454,8 +454,19 @@ pub(super) unsafe fn backward_rows(
     let (w, n_out, per_input) = (g.width, g.n_out, g.rows_per_input);
     let strip = strip_rows(n_out, rows);
     // One partial sum per lane and weight row, the pad rows included: a
-    // basis off either end of the grid lands there and is never read.
-    let mut partial = [_mm256_setzero_ps(); 32 * MAX_ROWS_PER_INPUT];
+    // basis off either end of the grid lands there and is never read. Only
+    // the strip's lanes are used, so only they are zeroed, once: a sum is
+    // zeroed again as it is read out, so each input's rows start from +0
+    // without clearing its span lane by lane (LLVM made each clearing a
+    // call to memset, 1.5 % of a KAN-Mix update on Zen 3).
+    let mut storage = [const { std::mem::MaybeUninit::<__m256>::uninit() }; 32 * MAX_ROWS_PER_INPUT];
+    let used = &mut storage[..strip * per_input];
+    for slot in used.iter_mut() {
+        slot.write(_mm256_setzero_ps());
+    }
+    // SAFETY: every slot of `used` was just written.
+    let partial: &mut [__m256] =
+        unsafe { &mut *(used as *mut [std::mem::MaybeUninit<__m256>] as *mut [__m256]) };
     let row_of_basis_0 = g.basis_row(0) as isize;
     let (act, first, values, dy) = (act.as_ptr(), first.as_ptr(), values.as_ptr(), dy.as_ptr());
     // SAFETY: every offset stays within the slices and `partial` (the
@@ -468,18 +479,11 @@ pub(super) unsafe fn backward_rows(
             // The weight rows this input's rows touch: the base row and the
             // bases from the lowest first to the highest's last. The others
             // would sum exact zeros (+0 from +0 starts, never −0) into the
-            // gradient, which changes no bit: they are neither cleared nor
-            // summed.
+            // gradient, which changes no bit: they are not summed. Every
+            // sum read out below is zero again after it, and the pad rows
+            // (written, never read) may hold anything.
             let span = crate::layout::first_span(std::slice::from_raw_parts(first.add(e0), real_rows));
             let bases = crate::layout::span_bases(span, k1, nb);
-            // Pad rows included: a basis off either end writes there.
-            let (lo, hi) = span.map_or((0, 0), |(lo, hi)| (lo as isize, (hi + k1 as i32) as isize));
-            for lane in 0..strip {
-                let at = lane * per_input;
-                partial[at] = _mm256_setzero_ps();
-                partial[at + (row_of_basis_0 + lo) as usize..at + (row_of_basis_0 + hi) as usize]
-                    .fill(_mm256_setzero_ps());
-            }
             for r in 0..real_rows {
                 let e = e0 + r;
                 let d = _mm256_maskload_ps(dy.add(r * n_out), mask);
@@ -496,9 +500,10 @@ pub(super) unsafe fn backward_rows(
             }
             let d_block = d_fused.as_mut_ptr().add(g.input(i));
             for row in std::iter::once(0).chain(bases.map(|j| g.basis_row(j))) {
-                let mut sum = partial[row];
+                let mut sum = std::mem::replace(&mut partial[row], _mm256_setzero_ps());
                 for lane in 1..strip {
-                    sum = _mm256_add_ps(sum, partial[lane * per_input + row]);
+                    let next = std::mem::replace(&mut partial[lane * per_input + row], _mm256_setzero_ps());
+                    sum = _mm256_add_ps(sum, next);
                 }
                 let at = d_block.add(row * w);
                 _mm256_storeu_ps(at, _mm256_add_ps(_mm256_loadu_ps(at), sum));

@@ -103,6 +103,11 @@ pub(crate) struct KanActs {
 #[derive(Debug, Default)]
 pub(crate) struct KanBuffers {
     kernel: KanScratch,
+    /// The layers after the first run on a scratch of their own: sharing
+    /// one with the first layer (hundreds of inputs against a few) shrank
+    /// its feature buffers and zero-filled them again as they regrew, on
+    /// every pass.
+    hidden_kernel: KanScratch,
     pair: [Vec<f32>; 2],
     hidden: [Vec<f32>; 2],
     dy: Vec<f32>,
@@ -243,7 +248,7 @@ impl KanNet {
         q: &mut Vec<f32>,
     ) {
         let last = self.layers.len() - 1;
-        let KanBuffers { kernel, hidden, .. } = buffers;
+        let KanBuffers { hidden_kernel: kernel, hidden, .. } = buffers;
         let [even, odd] = hidden;
         for (l, layer) in self.layers.iter().enumerate().skip(from) {
             // Layer l writes the buffer of its parity (the last one `q`) and reads l − 1's.
@@ -304,7 +309,7 @@ impl KanNet {
     ) {
         let n = self.layers.len();
         acts.outputs.resize_with(n, Vec::new);
-        let KanBuffers { kernel, part_out, .. } = buffers;
+        let KanBuffers { kernel, hidden_kernel, part_out, .. } = buffers;
         self.first_layer(
             &[fused],
             x,
@@ -319,7 +324,7 @@ impl KanNet {
             let (before, after) = acts.outputs.split_at_mut(l);
             let out = &mut after[0];
             out.resize(rows * layer.n_out, 0.0);
-            layer.kernel.forward(&before[l - 1], &fused.layers[l], out, kernel);
+            layer.kernel.forward(&before[l - 1], &fused.layers[l], out, hidden_kernel);
             count_pass(&layer.kernel, rows, self.config.spline_order, 1);
         }
     }
@@ -357,7 +362,8 @@ impl KanNet {
                 self.split_backward(split, params, fused, rows, &acts.split, grads, buffers);
                 break;
             }
-            let KanBuffers { kernel, dy, dx, d_fused, .. } = buffers;
+            let KanBuffers { kernel, hidden_kernel, dy, dx, d_fused, .. } = buffers;
+            let kernel = if l == 0 { kernel } else { hidden_kernel };
             let input: &[f32] = if l == 0 { x } else { &acts.outputs[l - 1] };
             d_fused.clear();
             d_fused.resize(layer.kernel.fused_len(), 0.0);
