@@ -134,12 +134,13 @@ pub struct BenchUpdateArgs {
     #[arg(long)]
     pub profile: bool,
     /// With `--profile`: training batches timed per learner (one episode of
-    /// every environment each), after one untimed batch; with several
-    /// `--threads`, the counts' batches run interleaved.
+    /// every environment each), after one untimed batch; every learner's
+    /// and thread count's batches run interleaved (their trainers all alive
+    /// at once, about half a gigabyte each on map2 × 6).
     #[arg(long, value_name = "B", allow_negative_numbers = true, default_value_t = 3)]
     pub batches: u64,
-    /// With `--profile`: the thread counts to profile each learner at, in
-    /// turn (default: the process's, `RAYON_NUM_THREADS`).
+    /// With `--profile`: the thread counts to profile each learner at
+    /// (default: the process's, `RAYON_NUM_THREADS`).
     #[arg(long, value_name = "N,M,..", value_delimiter = ',')]
     pub threads: Vec<usize>,
     /// With `--profile` and two thread counts: exit non-zero when a learner's
@@ -148,7 +149,8 @@ pub struct BenchUpdateArgs {
     #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
     pub require_thread_speedup: Option<f64>,
     /// With `--profile`: exit non-zero when KAN-Mix's update takes more than
-    /// this many times QMIX's (both profiled, at the fewest threads).
+    /// this many times QMIX's (both profiled, at the fewest threads; the
+    /// median over the batches timed side by side).
     #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
     pub require_kan_ratio: Option<f64>,
 }

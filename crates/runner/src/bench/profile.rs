@@ -49,6 +49,8 @@ struct ProfileRecord {
     phases: Vec<PhaseRecord>,
     /// Each timed batch's wall seconds, in the order they ran.
     batch_s: Vec<f64>,
+    /// Each timed batch's seconds in the update's phases.
+    update_s: Vec<f64>,
 }
 
 pub(super) fn run(args: &BenchUpdateArgs) -> Result<()> {
@@ -79,34 +81,36 @@ pub(super) fn run(args: &BenchUpdateArgs) -> Result<()> {
                 .with_context(|| format!("cannot start {threads} threads"))
         })
         .collect::<Result<Vec<_>>>()?;
-    let mut records = Vec::new();
+    // One trainer per learner and thread count, their timed batches
+    // interleaved (ABBA: each batch in order, the next in reverse), so that
+    // a machine that slows down for a while slows every learner and count
+    // alike, and the guards' ratios compare batches that ran side by side;
+    // the trainers of one learner follow the same bits.
+    let mut runs = Vec::new();
     for &algo in &args.algos {
-        // One trainer per thread count, their timed batches interleaved
-        // (ABBA: 1, 2, 2, 1, ...), so that a machine that slows down for a
-        // while slows every count alike; the trainers follow the same bits.
-        let mut runs = counts
-            .iter()
-            .zip(&pools)
-            .map(|(&threads, pool)| pool.install(|| Profiled::start(args, algo, threads)))
-            .collect::<Result<Vec<_>>>()?;
-        for batch in 0..args.batches {
-            let order: Vec<usize> = match batch % 2 {
-                0 => (0..runs.len()).collect(),
-                _ => (0..runs.len()).rev().collect(),
-            };
-            for i in order {
-                pools[i].install(|| runs[i].batch())?;
-            }
+        for (&threads, pool) in counts.iter().zip(&pools) {
+            runs.push((pool, pool.install(|| Profiled::start(args, algo, threads))?));
         }
-        for (run, pool) in runs.into_iter().zip(&pools) {
-            let record = pool.install(|| run.finish(peak))?;
-            if args.json {
-                println!("{}", serde_json::to_string(&record)?);
-            } else {
-                print_table(&record);
-            }
-            records.push(record);
+    }
+    for batch in 0..args.batches {
+        let order: Vec<usize> = match batch % 2 {
+            0 => (0..runs.len()).collect(),
+            _ => (0..runs.len()).rev().collect(),
+        };
+        for i in order {
+            let (pool, run) = &mut runs[i];
+            pool.install(|| run.batch())?;
         }
+    }
+    let mut records = Vec::new();
+    for (pool, run) in runs {
+        let record = pool.install(|| run.finish(peak))?;
+        if args.json {
+            println!("{}", serde_json::to_string(&record)?);
+        } else {
+            print_table(&record);
+        }
+        records.push(record);
     }
     check(args, &records, &counts)
 }
@@ -145,10 +149,18 @@ fn check(args: &BenchUpdateArgs, records: &[ProfileRecord], counts: &[usize]) ->
         let (Some(kan), Some(qmix)) = (find("kan-mix", fewest), find("qmix", fewest)) else {
             bail!("--require-kan-ratio needs both kan-mix and qmix in --algos");
         };
-        let ratio = kan.ms_per_update / qmix.ms_per_update;
+        // Batch b of each learner ran next to the other's (the same
+        // environment steps and updates): the median of their update times'
+        // ratios, which a clock that drifts between the learners moves
+        // least (a run of each after the other read 1.22x to 1.85x on one
+        // Zen 3 host within an hour).
+        let ratio = median_ratio(&kan.update_s, &qmix.update_s);
+        let overall = kan.ms_per_update / qmix.ms_per_update;
         println!(
-            "kan-mix's update takes {ratio:.2}x qmix's ({fewest} thread{})",
-            if fewest == 1 { "" } else { "s" }
+            "kan-mix's update takes {ratio:.2}x qmix's ({fewest} thread{}; median of {} side-by-side \
+             batches; {overall:.2}x over all)",
+            if fewest == 1 { "" } else { "s" },
+            kan.update_s.len()
         );
         if ratio > allowed {
             bail!("kan-mix's update takes {ratio:.2}x qmix's, above {allowed}x");
@@ -178,6 +190,14 @@ struct Profiled {
     steps0: u64,
     updates0: u64,
     batch_s: Vec<f64>,
+    /// Each timed batch's seconds in the update's phases.
+    update_s: Vec<f64>,
+}
+
+/// The seconds a profile has charged to the update's phases so far.
+fn update_seconds(trainer: &Trainer) -> f64 {
+    let Some(profile) = trainer.profile() else { return 0.0 };
+    profile.phases().filter(|(p, _)| p.in_update()).map(|(_, t)| t.seconds).sum()
 }
 
 impl Profiled {
@@ -210,18 +230,20 @@ impl Profiled {
         trainer.train_batch().with_context(|| format!("{algo}: the untimed batch"))?;
         trainer.set_profiling(true);
         let (steps0, updates0) = (trainer.env_steps(), trainer.updates());
-        Ok(Self { algo, threads, trainer, checkpoint_interval, steps0, updates0, batch_s: Vec::new() })
+        let (batch_s, update_s) = (Vec::new(), Vec::new());
+        Ok(Self { algo, threads, trainer, checkpoint_interval, steps0, updates0, batch_s, update_s })
     }
 
     fn batch(&mut self) -> Result<()> {
-        let start = Instant::now();
+        let (start, update0) = (Instant::now(), update_seconds(&self.trainer));
         self.trainer.train_batch().with_context(|| format!("{}: a profiled batch", self.algo))?;
         self.batch_s.push(start.elapsed().as_secs_f64());
+        self.update_s.push(update_seconds(&self.trainer) - update0);
         Ok(())
     }
 
     fn finish(self, peak: f64) -> Result<ProfileRecord> {
-        let Self { algo, threads, trainer, checkpoint_interval, steps0, updates0, batch_s } = self;
+        let Self { algo, threads, trainer, checkpoint_interval, steps0, updates0, batch_s, update_s } = self;
         let (env_steps, updates) = (trainer.env_steps() - steps0, trainer.updates() - updates0);
         let profile = trainer.profile().cloned().unwrap_or_default();
         // One checkpoint (replay included, as a run writes it), charged at
@@ -233,7 +255,7 @@ impl Profiled {
         let _ = std::fs::remove_dir_all(&dir);
         saved?;
         let charged = checkpoint_s * env_steps as f64 / checkpoint_interval.max(1) as f64;
-        Ok(record(algo, &profile, peak, threads, batch_s, env_steps, updates, charged))
+        Ok(record(algo, &profile, peak, threads, (batch_s, update_s), env_steps, updates, charged))
     }
 }
 
@@ -250,7 +272,7 @@ fn record(
     profile: &Profile,
     peak: f64,
     threads: usize,
-    batch_s: Vec<f64>,
+    (batch_s, update_s): (Vec<f64>, Vec<f64>),
     env_steps: u64,
     updates: u64,
     checkpoint_s: f64,
@@ -286,6 +308,7 @@ fn record(
         ms_per_update: update * 1e3 / per,
         phases,
         batch_s,
+        update_s,
     }
 }
 
