@@ -46,7 +46,10 @@
 //! for AVX-512, for AVX2 and for the baseline, picked by [`isa`].
 //! [`widen_f16`] reads half-precision values back as f32 (a replay
 //! buffer's observations), 16 or 8 a conversion instruction; it is exact,
-//! so the paths differ only in speed.
+//! so the paths differ only in speed. [`add_coded_rows`] and
+//! [`add_coded_gradients`] add table entries picked by small codes per row,
+//! and sum each entry's gradient over the rows that picked it (a KAN's
+//! looked-up columns), one chain of adds per row or entry on every path.
 //!
 //! ```
 //! use fast_kernels::{Mat, gemm};
@@ -69,12 +72,14 @@
 #![deny(missing_docs)]
 
 mod adam;
+mod coded;
 mod gemm;
 mod isa;
 mod peak;
 mod widen;
 
 pub use adam::{AdamStep, adam_step, sum_of_squares};
+pub use coded::{add_coded_gradients, add_coded_rows};
 pub use gemm::{Mat, gemm, gemm_chain_with, gemm_with};
 pub use isa::{ISA_VARIABLE, Isa, IsaError, isa, try_isa};
 pub use peak::fma_peak_gflops;

@@ -117,7 +117,8 @@ pub(crate) struct KanBuffers {
     part_out: [Vec<f32>; 2],
     /// Gradients of one part's base, spline and scaler, and its gathered spline and scaler.
     part_grads: [Vec<f32>; 5],
-    /// Summed output gradients per discrete value and column (padded), and one row's.
+    /// Summed output gradients per discrete value and column (padded), and
+    /// one value's of them unpadded.
     value_grads: [Vec<f32>; 2],
     /// What the split first layer's shared and discrete parts use while
     /// its own part's backward runs beside them.

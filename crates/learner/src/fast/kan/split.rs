@@ -23,32 +23,6 @@ pub(super) fn padded_outputs(n_out: usize) -> usize {
     n_out.div_ceil(8) * 8
 }
 
-/// Adds into `out` (`n_out` values) the table entries `entry(column, code)`
-/// of a row's discrete columns, 8 outputs at a time in registers.
-#[inline(always)]
-pub(super) fn add_entries(
-    out: &mut [f32],
-    codes: &[u8],
-    padded: usize,
-    entry: impl Fn(usize, u8) -> usize,
-    table: &[f32],
-) {
-    for chunk in 0..padded / 8 {
-        let mut acc = [0f32; 8];
-        for (column, &code) in codes.iter().enumerate() {
-            let at = entry(column, code) + chunk * 8;
-            let values: &[f32; 8] = table[at..at + 8].try_into().unwrap_or(&[0.0; 8]);
-            for k in 0..8 {
-                acc[k] += values[k];
-            }
-        }
-        let lanes = out.len().saturating_sub(chunk * 8).min(8);
-        for (v, a) in out[chunk * 8..chunk * 8 + lanes].iter_mut().zip(acc) {
-            *v += a;
-        }
-    }
-}
-
 /// The index of `x` in [`DISCRETE_VALUES`] (by bits: −0 is not coded), or
 /// [`NOT_CODED`].
 #[inline(always)]
@@ -440,18 +414,10 @@ impl KanNet {
                 }
                 add_part(part, gathered, at.len(), weights(|f| &f.discrete), AddTo::Rows(at), None);
             }
-            let padded = padded_outputs(n_out);
-            let entry = |column: usize, code: u8| (usize::from(code) * width + column) * padded;
+            // `uncoded_rows` is in order, as the kernel wants its skipped rows.
+            let (padded, skip) = (padded_outputs(n_out), &inputs.uncoded_rows);
             for (y, fused) in ys.iter_mut().zip(fused) {
-                // `uncoded_rows` is in order: each is skipped as it comes.
-                let mut skip = inputs.uncoded_rows.iter().peekable();
-                for (r, (row, codes)) in
-                    y.chunks_exact_mut(n_out).zip(inputs.codes.chunks_exact(width)).enumerate()
-                {
-                    if skip.next_if_eq(&&r).is_none() {
-                        add_entries(row, codes, padded, entry, &fused.table);
-                    }
-                }
+                fast_kernels::add_coded_rows(&fused.table, width, padded, &inputs.codes, skip, y, n_out);
             }
             // A table entry added per row and column: one operation per output.
             count((n * (rows - inputs.uncoded_rows.len()) * width * n_out) as u64);
@@ -528,22 +494,7 @@ impl KanNet {
                     let [sums, row] = value_grads;
                     sums.clear();
                     sums.resize(DISCRETE_VALUES.len() * width * padded, 0.0);
-                    row.clear();
-                    row.resize(padded, 0.0);
-                    for (dy_row, codes) in dy.chunks_exact(n_out).zip(inputs.codes.chunks_exact(width)) {
-                        row[..n_out].copy_from_slice(dy_row);
-                        // Whole vectors of 8 (`padded` is a multiple of 8), so
-                        // the adds compile to vector adds, not one lane at a time.
-                        let row: &[f32] = row;
-                        for (column, &code) in codes.iter().enumerate() {
-                            let at = (usize::from(code) * width + column) * padded;
-                            let (chunks, _) = sums[at..at + padded].as_chunks_mut::<8>();
-                            let (ds, _) = row.as_chunks::<8>();
-                            for (chunk, d) in chunks.iter_mut().zip(ds) {
-                                *chunk = std::array::from_fn(|k| chunk[k] + d[k]);
-                            }
-                        }
-                    }
+                    fast_kernels::add_coded_gradients(sums, width, padded, &inputs.codes, dy, n_out);
                     for (&value, sums) in DISCRETE_VALUES.iter().zip(sums.chunks_exact(width * padded)) {
                         // edge_backward wants the sums unpadded; `row` holds them now.
                         row.clear();
