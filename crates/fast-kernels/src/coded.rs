@@ -103,13 +103,31 @@ fn max_code(codes: &[u8]) -> usize {
     usize::from(codes.iter().copied().max().unwrap_or(0))
 }
 
-/// Calls `row(r)` for every row below `rows` that `skip` does not name.
+/// The lanes of an 8-float chunk that hold one of `n_out` outputs.
+fn chunk_lanes(n_out: usize, chunk: usize) -> usize {
+    n_out.saturating_sub(chunk * 8).min(8)
+}
+
+/// Calls `row(r, its codes)` for every row of `codes` (`width` a row) that
+/// `skip` does not name, after checking that each of its codes is below
+/// `values`: both paths look rows up through here, so the vector path's
+/// unchecked loads rest on this one check.
 #[inline(always)]
-fn for_looked_up_rows(rows: usize, skip: &[usize], mut row: impl FnMut(usize)) {
+fn for_looked_up_rows(
+    codes: &[u8],
+    width: usize,
+    skip: &[usize],
+    values: usize,
+    mut row: impl FnMut(usize, &[u8]),
+) {
     let mut skip = skip.iter().peekable();
-    for r in 0..rows {
+    for (r, codes) in codes.chunks_exact(width).enumerate() {
         if skip.next_if_eq(&&r).is_none() {
-            row(r);
+            assert!(
+                max_code(codes) < values,
+                "add_coded_rows: a code of row {r} picks no entry of the table"
+            );
+            row(r, codes);
         }
     }
 }
@@ -125,9 +143,7 @@ fn add_rows_portable(
     n_out: usize,
     values: usize,
 ) {
-    for_looked_up_rows(codes.len() / width, skip, |r| {
-        let codes = &codes[r * width..(r + 1) * width];
-        assert!(max_code(codes) < values, "add_coded_rows: a code of row {r} picks no entry of the table");
+    for_looked_up_rows(codes, width, skip, values, |r, codes| {
         let out = &mut out[r * n_out..(r + 1) * n_out];
         for chunk in 0..padded / 8 {
             let mut acc = [0f32; 8];
@@ -137,7 +153,7 @@ fn add_rows_portable(
                     *a += v;
                 }
             }
-            let lanes = n_out.saturating_sub(chunk * 8).min(8);
+            let lanes = chunk_lanes(n_out, chunk);
             for (v, a) in out[chunk * 8..chunk * 8 + lanes].iter_mut().zip(acc) {
                 *v += a;
             }
@@ -157,7 +173,7 @@ fn add_gradients_portable(
         for chunk in 0..padded / 8 {
             // The row's gradient in this chunk's lanes, zero past `n_out`.
             let mut d = [0f32; 8];
-            let lanes = n_out.saturating_sub(chunk * 8).min(8);
+            let lanes = chunk_lanes(n_out, chunk);
             d[..lanes].copy_from_slice(&dy[r * n_out + chunk * 8..][..lanes]);
             for (column, &code) in codes.iter().enumerate() {
                 let at = (usize::from(code) * width + column) * padded + chunk * 8;
@@ -173,13 +189,13 @@ fn add_gradients_portable(
 mod avx2 {
     use std::arch::x86_64::*;
 
-    use super::{for_looked_up_rows, max_code};
+    use super::{chunk_lanes, for_looked_up_rows};
 
-    /// The lanes of an 8-float chunk that hold one of `n_out` outputs.
+    /// The mask of [`chunk_lanes`]: the lanes that hold one of `n_out` outputs.
     #[target_feature(enable = "avx2")]
     #[inline]
     fn lanes_of(n_out: usize, chunk: usize) -> __m256i {
-        let lanes = n_out.saturating_sub(chunk * 8).min(8) as i32;
+        let lanes = chunk_lanes(n_out, chunk) as i32;
         _mm256_cmpgt_epi32(_mm256_set1_epi32(lanes), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7))
     }
 
@@ -204,9 +220,7 @@ mod avx2 {
     ) {
         let (mut group, mut filled) = ([0usize; SIDE_BY_SIDE], 0);
         let (pt, pc, po) = (table.as_ptr(), codes.as_ptr(), out.as_mut_ptr());
-        for_looked_up_rows(codes.len() / width, skip, |r| {
-            let row = &codes[r * width..(r + 1) * width];
-            assert!(max_code(row) < values, "add_coded_rows: a code of row {r} picks no entry of the table");
+        for_looked_up_rows(codes, width, skip, values, |r, _| {
             group[filled] = r;
             filled += 1;
             if filled == SIDE_BY_SIDE {

@@ -195,9 +195,13 @@ struct Profiled {
 }
 
 /// The seconds a profile has charged to the update's phases so far.
-fn update_seconds(trainer: &Trainer) -> f64 {
-    let Some(profile) = trainer.profile() else { return 0.0 };
+fn update_seconds(profile: &Profile) -> f64 {
     profile.phases().filter(|(p, _)| p.in_update()).map(|(_, t)| t.seconds).sum()
+}
+
+/// [`update_seconds`] of a trainer's profile (none yet: 0).
+fn trainer_update_seconds(trainer: &Trainer) -> f64 {
+    trainer.profile().map_or(0.0, update_seconds)
 }
 
 impl Profiled {
@@ -235,10 +239,10 @@ impl Profiled {
     }
 
     fn batch(&mut self) -> Result<()> {
-        let (start, update0) = (Instant::now(), update_seconds(&self.trainer));
+        let (start, update0) = (Instant::now(), trainer_update_seconds(&self.trainer));
         self.trainer.train_batch().with_context(|| format!("{}: a profiled batch", self.algo))?;
         self.batch_s.push(start.elapsed().as_secs_f64());
-        self.update_s.push(update_seconds(&self.trainer) - update0);
+        self.update_s.push(trainer_update_seconds(&self.trainer) - update0);
         Ok(())
     }
 
@@ -295,7 +299,7 @@ fn record(
         total,
         peak,
     ));
-    let update: f64 = profile.phases().filter(|(p, _)| p.in_update()).map(|(_, t)| t.seconds).sum();
+    let update = update_seconds(profile);
     ProfileRecord {
         algo: algo.to_string(),
         isa: fast_kernels::isa().to_string(),
