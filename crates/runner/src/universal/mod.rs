@@ -193,12 +193,14 @@ fn held_out_maps(preset: Preset) -> Vec<HeldOut> {
 /// The training pool: the six families, mostly 48 × 48 with non-square and
 /// smaller ones among them, and 16 small maps (24-33 a side, at sizes no
 /// held-out map has; the ablation's winner together with team sizes
-/// 2..12); `FAMILY:WxH*K` items give odd seeds.
+/// 2..12), and 8 more warehouses (26-72 a side, none a held-out size: the
+/// family where GBNN beat the team, the ablation's `gamma-0.5-warehouses`);
+/// `FAMILY:WxH*K` items give odd seeds.
 fn pool(preset: Preset) -> &'static str {
     match preset {
         Preset::Smoke => "rooms:16x16,open:12x16",
         _ => {
-            "rooms:48x48*4,rooms:40x32*2,caves:48x48*4,caves:56x40*2,maze:49x49*2,maze:41x33*2,random:48x48*4,warehouse:48x48*2,warehouse:64x40*2,open:48x48*4,rooms:28x28*2,rooms:32x24,caves:28x28*2,caves:32x24,maze:29x29*2,maze:33x25,random:28x28*2,random:32x24,warehouse:32x24,warehouse:28x28,open:28x28,open:32x24"
+            "rooms:48x48*4,rooms:40x32*2,caves:48x48*4,caves:56x40*2,maze:49x49*2,maze:41x33*2,random:48x48*4,warehouse:48x48*2,warehouse:64x40*2,open:48x48*4,rooms:28x28*2,rooms:32x24,caves:28x28*2,caves:32x24,maze:29x29*2,maze:33x25,random:28x28*2,random:32x24,warehouse:32x24,warehouse:28x28,open:28x28,open:32x24,warehouse:36x36,warehouse:44x32,warehouse:56x56,warehouse:30x42,warehouse:52x36,warehouse:72x48,warehouse:26x30,warehouse:40x60"
         }
     }
 }
