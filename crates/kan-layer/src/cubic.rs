@@ -245,26 +245,47 @@ fn cubic_compact_cols<const DERIVS: bool>(
         }
         return;
     }
-    for (input, x) in xt.chunks_exact(rows).enumerate() {
+    for input in 0..x_len / rows {
         let span = input * rows..(input + 1) * rows;
-        let (origin, inv_h) = (uniform.origin[input], uniform.inv_h[input]);
-        // Every slice exactly `rows` long, so the loop carries no bounds checks.
-        let first = &mut first[span.clone()];
-        let (v0, v1, v2, v3) =
-            (&mut v0[span.clone()], &mut v1[span.clone()], &mut v2[span.clone()], &mut v3[span.clone()]);
-        let (d0, d1, d2, d3) = if DERIVS {
-            (&mut d0[span.clone()], &mut d1[span.clone()], &mut d2[span.clone()], &mut d3[span.clone()])
+        let d: [&mut [f32]; 4] = if DERIVS {
+            [&mut d0[span.clone()], &mut d1[span.clone()], &mut d2[span.clone()], &mut d3[span.clone()]]
         } else {
             Default::default()
         };
-        // One pass per input: span and the four bases (and their
-        // derivatives) of every row.
-        for r in 0..rows {
-            let (f, v, d) = cubic_entry::<DERIVS>(x[r], origin, inv_h, last_position);
-            (first[r], v0[r], v1[r], v2[r], v3[r]) = (f, v[0], v[1], v[2], v[3]);
-            if DERIVS {
-                (d0[r], d1[r], d2[r], d3[r]) = (d[0], d[1], d[2], d[3]);
-            }
+        let v = [&mut v0[span.clone()], &mut v1[span.clone()], &mut v2[span.clone()], &mut v3[span.clone()]];
+        let (origin, inv_h) = (uniform.origin[input], uniform.inv_h[input]);
+        cubic_column::<DERIVS>(&xt[span.clone()], origin, inv_h, last_position, &mut first[span], v, d);
+    }
+}
+
+/// One input's column of [`cubic_compact_cols`]: span and the four bases
+/// (and their derivatives) of every row. Taken as arguments, the slices are
+/// known not to overlap; split from one buffer inside the loop over inputs,
+/// they cost a run-time overlap check per input, which took about as long
+/// as the work on a team decision's one vector of rows.
+#[inline(always)]
+fn cubic_column<const DERIVS: bool>(
+    x: &[f32],
+    origin: f32,
+    inv_h: f32,
+    last_position: f32,
+    first: &mut [i32],
+    [v0, v1, v2, v3]: [&mut [f32]; 4],
+    [d0, d1, d2, d3]: [&mut [f32]; 4],
+) {
+    let rows = x.len();
+    let (first, v0, v1, v2, v3) =
+        (&mut first[..rows], &mut v0[..rows], &mut v1[..rows], &mut v2[..rows], &mut v3[..rows]);
+    let (d0, d1, d2, d3) = if DERIVS {
+        (&mut d0[..rows], &mut d1[..rows], &mut d2[..rows], &mut d3[..rows])
+    } else {
+        Default::default()
+    };
+    for r in 0..rows {
+        let (f, v, d) = cubic_entry::<DERIVS>(x[r], origin, inv_h, last_position);
+        (first[r], v0[r], v1[r], v2[r], v3[r]) = (f, v[0], v[1], v[2], v[3]);
+        if DERIVS {
+            (d0[r], d1[r], d2[r], d3[r]) = (d[0], d[1], d[2], d[3]);
         }
     }
 }
