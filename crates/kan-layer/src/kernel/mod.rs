@@ -329,6 +329,43 @@ impl KanKernel {
                     &*compact
                 }
             };
+            // Each output's rows, from a block of rows padded to the width.
+            let copy_rows = |y: &mut [f32], out: &[f32]| {
+                for (y_row, out_row) in y[start * n_out..(start + r) * n_out]
+                    .chunks_exact_mut(n_out)
+                    .zip(out.chunks_exact(g.width))
+                {
+                    y_row.copy_from_slice(&out_row[..n_out]);
+                }
+            };
+            // Two weights (the online and the target network at the next
+            // observations) in one pass where the row kernel runs: it loads
+            // each entry's features once for both.
+            if let ([f0, f1], [y0, y1]) = (fused, &mut *ys)
+                && self.is_narrow()
+            {
+                out.clear();
+                out.resize(2 * padded * g.width, 0.0);
+                let (o0, o1) = out.split_at_mut(padded * g.width);
+                let (len, act, first, values) = (c.len, &c.act, &c.first, &c.values);
+                if simd::narrow_forward_pair(
+                    g,
+                    n_in,
+                    padded,
+                    r,
+                    k1,
+                    len,
+                    [f0, f1],
+                    act,
+                    first,
+                    values,
+                    [o0, o1],
+                ) {
+                    copy_rows(y0, o0);
+                    copy_rows(y1, o1);
+                    continue;
+                }
+            }
             for (fused, y) in fused.iter().zip(ys.iter_mut()) {
                 out.clear();
                 out.resize(padded * g.width, 0.0);
@@ -355,12 +392,7 @@ impl KanKernel {
                     let (len, act, first, values) = (c.len, &c.act[..], &c.first[..], &c.values[..]);
                     multiversion(ForwardBlock { g, n_in, rows: r, k1, len, fused, act, first, values, out });
                 }
-                for (y_row, out_row) in y[start * n_out..(start + r) * n_out]
-                    .chunks_exact_mut(n_out)
-                    .zip(out.chunks_exact(g.width))
-                {
-                    y_row.copy_from_slice(&out_row[..n_out]);
-                }
+                copy_rows(y, out);
             }
         }
     }
@@ -718,19 +750,29 @@ mod tests {
         y
     }
 
+    /// A value in −1.4..1.46 hashed from `i` and `salt`.
+    fn value(i: usize, salt: usize) -> f32 {
+        (((i as u64 ^ salt as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) % 2001) as f32 / 700.0 - 1.4
+    }
+
+    /// A fused weight of `kernel` from base and spline weights hashed from
+    /// `salt` and `salt + 2`.
+    fn fused_weight(kernel: &KanKernel, nb: usize, salt: usize) -> Vec<f32> {
+        let (n_in, n_out) = (kernel.n_in(), kernel.n_out());
+        let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, salt)).collect();
+        let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, salt + 2)).collect();
+        let mut fused = vec![0f32; kernel.fused_len()];
+        kernel.fuse(&base, &spline, None, &mut fused);
+        fused
+    }
+
     /// Forward outputs, weight gradients and input gradients of a layer, as bits.
     fn pass_bits(n_in: usize, n_out: usize, rows: usize, order: usize) -> Vec<u32> {
         let config = KanConfig::new().with_spline_order(order);
         let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
         let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
         let nb = config.n_bases();
-        let value = |i: usize, salt: usize| {
-            (((i as u64 ^ salt as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) % 2001) as f32 / 700.0 - 1.4
-        };
-        let base: Vec<f32> = (0..n_out * n_in).map(|i| value(i, 3)).collect();
-        let spline: Vec<f32> = (0..n_out * n_in * nb).map(|i| value(i, 5)).collect();
-        let mut fused = vec![0f32; kernel.fused_len()];
-        kernel.fuse(&base, &spline, None, &mut fused);
+        let fused = fused_weight(&kernel, nb, 3);
         let x: Vec<f32> = (0..rows * n_in).map(|i| value(i, 7)).collect();
         let dy: Vec<f32> = (0..rows * n_out).map(|i| value(i, 11)).collect();
         let mut scratch = KanScratch::default();
@@ -828,6 +870,41 @@ mod tests {
                     "{isa} differs from {} on [{n_in}, {n_out}] x {rows} rows, order {order}",
                     isas[0]
                 );
+            }
+        }
+    }
+
+    /// Two weights in one forward (the online and the target network at the
+    /// next observations, whose row kernel shares each entry's feature loads
+    /// between them) give each weight the bits of a forward with it alone,
+    /// on every instruction set: narrow layers on whole and short blocks, a
+    /// team decision's rows, and a wide layer.
+    #[test]
+    fn two_weights_at_once_give_each_its_own_bits() {
+        for (n_in, n_out, rows) in [(37, 7, 256), (37, 7, 100), (37, 7, 6), (20, 9, 70), (6, 33, 5)] {
+            let config = KanConfig::new();
+            let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
+            let kernel = KanKernel::new(&config, n_in, n_out, &grid).unwrap();
+            let weights =
+                [fused_weight(&kernel, config.n_bases(), 3), fused_weight(&kernel, config.n_bases(), 9)];
+            let x: Vec<f32> = (0..rows * n_in).map(|i| (i as f32 * 0.37).sin() * 1.6).collect();
+            for isa in crate::simd::available_isas() {
+                crate::simd::with_isa(isa, || {
+                    let mut scratch = KanScratch::default();
+                    let (mut y0, mut y1) = (vec![0f32; rows * n_out], vec![0f32; rows * n_out]);
+                    kernel.forward_many(
+                        &x,
+                        &[&weights[0], &weights[1]],
+                        &mut [&mut y0, &mut y1],
+                        &mut scratch,
+                    );
+                    for (w, both) in weights.iter().zip([&y0, &y1]) {
+                        let mut alone = vec![0f32; rows * n_out];
+                        kernel.forward(&x, w, &mut alone, &mut scratch);
+                        let bits = |y: &[f32]| y.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                        assert_eq!(bits(both), bits(&alone), "{isa}, [{n_in}, {n_out}] x {rows} rows");
+                    }
+                });
             }
         }
     }

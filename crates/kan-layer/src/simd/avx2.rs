@@ -16,6 +16,11 @@ use crate::layout::{Geometry, strip_rows};
 /// Rows a vector holds.
 const LANES: usize = 8;
 
+/// The padded width of a layer the row kernels take: at most 8 outputs,
+/// padded to the portable code's 16 (`forward_rows` and `backward_rows`
+/// assert it).
+const ROW_WIDTH: usize = 16;
+
 /// [`basis_range`](crate::layout::basis_range) of the `strip` (16 or 32) entries from `first`,
 /// in vector registers: the least and greatest `first` of the rows on the
 /// grid.
@@ -196,64 +201,75 @@ unsafe fn sub_strip<const NO: usize, const K1: usize>(
 }
 
 /// The forward pass of a layer of at most 8 outputs with each row's outputs
-/// in one vector: row by row, an input adds its base activation's and its
-/// k + 1 nonzero bases' weight rows, and nothing else. Eight outputs fill a
+/// in one vector, under each of `N` weights into the output of the same
+/// index: row by row, an input adds its base activation's and its k + 1
+/// nonzero bases' weight rows, and nothing else. Eight outputs fill a
 /// vector exactly, where the strips (rows in the lanes) would add every
 /// basis the strip touches, zeros included, after blending each from the
 /// compact values; on AVX2 that is about three times the work. The sums are
 /// the strips' own chains: the terms the strips add that are missing here
 /// are products with a zero feature (or with a pad row's zero weight), which
-/// leave a sum unchanged, so the bits are the same.
+/// leave a sum unchanged, so the bits are the same. Two weights (the online
+/// and target networks at the next observations) share each entry's
+/// feature loads, which bound this loop, and keep each weight's own bits.
 ///
 /// # Safety
 ///
 /// AVX2 and FMA must be present; the slices must hold what
-/// `narrow_forward` checks, `g.n_out ≤ 8`, `real_rows ≤ rows`, and `out`
-/// must be zero (only its first `real_rows` rows are written).
+/// `narrow_forward` checks, `g.n_out ≤ 8`, `real_rows ≤ rows`, and every
+/// `out` must be zero (only its first `real_rows` rows are written).
 #[target_feature(enable = "avx2,fma")]
 #[allow(clippy::too_many_arguments)]
-pub(super) unsafe fn forward_rows(
+pub(super) unsafe fn forward_rows<const N: usize>(
     g: Geometry,
     n_in: usize,
     rows: usize,
     real_rows: usize,
     k1: usize,
     len: usize,
-    fused: &[f32],
+    fused: [&[f32]; N],
     act: &[f32],
     first: &[i32],
     values: &[f32],
-    out: &mut [f32],
+    out: [&mut [f32]; N],
 ) {
+    // The weight rows' stride is `ROW_WIDTH` in `add_entries`.
+    assert_eq!(g.width, ROW_WIDTH, "a row kernel's layer has at most 8 outputs");
+    let (act, first, values) = (act.as_ptr(), first.as_ptr(), values.as_ptr());
+    let (fused, out) = (fused.map(<[f32]>::as_ptr), out.map(<[f32]>::as_mut_ptr));
     // SAFETY: forwarded contract.
     unsafe {
         if k1 == 4 {
-            let mut few = |f: FewRows| f(g, n_in, rows, len, fused, act, first, values, out);
-            match real_rows {
-                1 => few(few_rows::<1>),
-                2 => few(few_rows::<2>),
-                3 => few(few_rows::<3>),
-                4 => few(few_rows::<4>),
-                5 => few(few_rows::<5>),
-                6 => few(few_rows::<6>),
-                7 => few(few_rows::<7>),
-                8 => few(few_rows::<8>),
-                _ => rows_of::<4>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out),
+            if N == 1 {
+                let few = |f: FewRows| f(g, n_in, rows, len, fused[0], act, first, values, out[0]);
+                match real_rows {
+                    1 => return few(few_rows::<1>),
+                    2 => return few(few_rows::<2>),
+                    3 => return few(few_rows::<3>),
+                    4 => return few(few_rows::<4>),
+                    5 => return few(few_rows::<5>),
+                    6 => return few(few_rows::<6>),
+                    7 => return few(few_rows::<7>),
+                    8 => return few(few_rows::<8>),
+                    _ => {}
+                }
             }
+            rows_of::<4, N>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out)
         } else {
-            rows_of::<0>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out)
+            rows_of::<0, N>(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out)
         }
     }
 }
 
 /// [`few_rows`] at one row count.
-type FewRows = unsafe fn(Geometry, usize, usize, usize, &[f32], &[f32], &[i32], &[f32], &mut [f32]);
+type FewRows =
+    unsafe fn(Geometry, usize, usize, usize, *const f32, *const f32, *const i32, *const f32, *mut f32);
 
-/// [`forward_rows`] of cubic bases on `R` ≤ 8 rows (a team decision's),
-/// each row's sum in a register across the inputs, where [`rows_of`] keeps
-/// it in `out`: each input's first product of a row then waited on the
-/// store of the input before. The same products in the same order
-/// ([`add_entry`]).
+/// [`forward_rows`] of cubic bases under one weight on `R` ≤ 8 rows (a team
+/// decision's), each row's sum in a register across the inputs, where
+/// [`rows_of`] keeps it in `out`: each input's first product of a row then
+/// waited on the store of the input before. The same products in the same
+/// order ([`add_entries`]).
 ///
 /// # Safety
 ///
@@ -265,14 +281,12 @@ unsafe fn few_rows<const R: usize>(
     n_in: usize,
     rows: usize,
     len: usize,
-    fused: &[f32],
-    act: &[f32],
-    first: &[i32],
-    values: &[f32],
-    out: &mut [f32],
+    fused: *const f32,
+    act: *const f32,
+    first: *const i32,
+    values: *const f32,
+    out: *mut f32,
 ) {
-    let (act, first, values, fused, out) =
-        (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr(), out.as_mut_ptr());
     // SAFETY: every offset stays within the slices (the caller's checks).
     unsafe {
         let mut sums = [_mm256_setzero_ps(); R];
@@ -280,19 +294,21 @@ unsafe fn few_rows<const R: usize>(
             let block = fused.add(g.input(i));
             let w0 = _mm256_loadu_ps(block);
             for (r, sum) in sums.iter_mut().enumerate() {
-                *sum = add_entry(g, 4, len, block, w0, i * rows + r, act, first, values, *sum);
+                [*sum] = add_entries(g, 4, len, [block], [w0], i * rows + r, act, first, values, [*sum]);
             }
         }
         for (r, sum) in sums.iter().enumerate() {
-            _mm256_storeu_ps(out.add(r * g.width), *sum);
+            _mm256_storeu_ps(out.add(r * ROW_WIDTH), *sum);
         }
     }
 }
 
-/// `sum` plus entry `e`'s terms (one input of one row): its base
-/// activation times the input's base weight row `w0`, then its `k1`
-/// nonzero bases times their weight rows of the input's `block`, in that
-/// order; both row kernels add through it, so they give the same bits.
+/// `sums` plus entry `e`'s terms (one input of one row) under each of `N`
+/// weights: its base activation times the input's base weight row `w0[n]`
+/// of weight `n`, then its `k1` nonzero bases times their weight rows of
+/// the input's `blocks[n]`, in that order; every row kernel adds through
+/// it, so each weight's sums have the bits of one pass with it alone (two
+/// weights share the entry's feature loads, not an add).
 ///
 /// # Safety
 ///
@@ -300,33 +316,40 @@ unsafe fn few_rows<const R: usize>(
 /// lie within the slices `narrow_forward` checks.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn add_entry(
+unsafe fn add_entries<const N: usize>(
     g: Geometry,
     k1: usize,
     len: usize,
-    block: *const f32,
-    w0: __m256,
+    blocks: [*const f32; N],
+    w0: [__m256; N],
     e: usize,
     act: *const f32,
     first: *const i32,
     values: *const f32,
-    sum: __m256,
-) -> __m256 {
+    mut sums: [__m256; N],
+) -> [__m256; N] {
     // SAFETY: forwarded contract.
     unsafe {
-        let mut sum = _mm256_fmadd_ps(_mm256_broadcast_ss(&*act.add(e)), w0, sum);
+        let a = _mm256_broadcast_ss(&*act.add(e));
+        for n in 0..N {
+            sums[n] = _mm256_fmadd_ps(a, w0[n], sums[n]);
+        }
         let f = *first.add(e);
         if f != crate::layout::OFF_GRID {
             // The weight row of basis 0; `first` ≥ −k, so a row's first basis
-            // row is ≥ 1 and its last ≤ the pad rows' end.
-            let w = g.width;
-            let weights = block.offset((g.basis_row(0) as isize + f as isize) * w as isize);
+            // row is ≥ 1 and its last ≤ the pad rows' end. The rows' stride
+            // is a constant, so each basis row's offset folds into its load
+            // (a runtime width cost a multiply per basis and entry).
+            let row = (g.basis_row(0) as isize + f as isize) * ROW_WIDTH as isize;
             for m in 0..k1 {
                 let value = _mm256_broadcast_ss(&*values.add(m * len + e));
-                sum = _mm256_fmadd_ps(value, _mm256_loadu_ps(weights.add(m * w)), sum);
+                for n in 0..N {
+                    let weights = blocks[n].offset(row).add(m * ROW_WIDTH);
+                    sums[n] = _mm256_fmadd_ps(value, _mm256_loadu_ps(weights), sums[n]);
+                }
             }
         }
-        sum
+        sums
     }
 }
 
@@ -337,35 +360,42 @@ unsafe fn add_entry(
 /// As [`forward_rows`].
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn rows_of<const K1: usize>(
+unsafe fn rows_of<const K1: usize, const N: usize>(
     g: Geometry,
     n_in: usize,
     rows: usize,
     real_rows: usize,
     k1: usize,
     len: usize,
-    fused: &[f32],
-    act: &[f32],
-    first: &[i32],
-    values: &[f32],
-    out: &mut [f32],
+    fused: [*const f32; N],
+    act: *const f32,
+    first: *const i32,
+    values: *const f32,
+    out: [*mut f32; N],
 ) {
     let k1 = if K1 > 0 { K1 } else { k1 };
-    let (act, first, values, fused, out) =
-        (act.as_ptr(), first.as_ptr(), values.as_ptr(), fused.as_ptr(), out.as_mut_ptr());
     // SAFETY: every offset stays within the slices (the caller's checks).
     unsafe {
         // Input by input, so that its weight rows (a few hundred bytes)
         // stay in L1 and the compact features are read in order; each
         // row's sum waits in `out` (zero on entry) between inputs.
+        // (Loops over the weights, not closures: a closure would not take
+        // this function's target features.)
         for i in 0..n_in {
-            let block = fused.add(g.input(i));
-            let w0 = _mm256_loadu_ps(block);
+            let (mut blocks, mut w0) = ([std::ptr::null(); N], [_mm256_setzero_ps(); N]);
+            for n in 0..N {
+                blocks[n] = fused[n].add(g.input(i));
+                w0[n] = _mm256_loadu_ps(blocks[n]);
+            }
             for r in 0..real_rows {
-                let y = out.add(r * g.width);
-                let sum =
-                    add_entry(g, k1, len, block, w0, i * rows + r, act, first, values, _mm256_loadu_ps(y));
-                _mm256_storeu_ps(y, sum);
+                let mut sums = [_mm256_setzero_ps(); N];
+                for n in 0..N {
+                    sums[n] = _mm256_loadu_ps(out[n].add(r * ROW_WIDTH));
+                }
+                let sums = add_entries(g, k1, len, blocks, w0, i * rows + r, act, first, values, sums);
+                for n in 0..N {
+                    _mm256_storeu_ps(out[n].add(r * ROW_WIDTH), sums[n]);
+                }
             }
         }
     }
@@ -451,7 +481,8 @@ pub(super) unsafe fn backward_rows(
     dy: &[f32],
     d_fused: &mut [f32],
 ) {
-    let (w, n_out, per_input) = (g.width, g.n_out, g.rows_per_input);
+    assert_eq!(g.width, ROW_WIDTH, "a row kernel's layer has at most 8 outputs");
+    let (w, n_out, per_input) = (ROW_WIDTH, g.n_out, g.rows_per_input);
     let strip = strip_rows(n_out, rows);
     // One partial sum per lane and weight row, the pad rows included: a
     // basis off either end of the grid lands there and is never read. Only

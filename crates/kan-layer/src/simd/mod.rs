@@ -187,7 +187,9 @@ pub(crate) fn narrow_forward(
             // SAFETY: AVX2 and FMA are present and there are at most 8
             // outputs (checked by `takes_row_kernels`); the lengths were
             // checked just above.
-            unsafe { avx2::forward_rows(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out) };
+            unsafe {
+                avx2::forward_rows(g, n_in, rows, real_rows, k1, len, [fused], act, first, values, [out])
+            };
             return true;
         }
         if process_isa == Isa::Avx512 {
@@ -202,6 +204,44 @@ pub(crate) fn narrow_forward(
         return true;
     }
     let _ = (g, n_in, rows, real_rows, k1, nb, len, fused, act, first, values, out);
+    false
+}
+
+/// [`narrow_forward`] of two weights at once, each into the output of the
+/// same index, where the row-wise kernel runs (it shares each entry's
+/// feature loads between them): `true` when it ran, `false` when the caller
+/// runs [`narrow_forward`] once per weight, which gives the same bits.
+#[allow(clippy::too_many_arguments)]
+#[must_use]
+pub(crate) fn narrow_forward_pair(
+    g: Geometry,
+    n_in: usize,
+    rows: usize,
+    real_rows: usize,
+    k1: usize,
+    len: usize,
+    fused: [&[f32]; 2],
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+    out: [&mut [f32]; 2],
+) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if matches!(isa(), Isa::Avx512 | Isa::Avx2) && takes_row_kernels(g) {
+        let lengths_ok =
+            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        assert!(
+            lengths_ok
+                && real_rows <= rows
+                && fused.iter().all(|f| f.len() >= g.input(n_in))
+                && out.iter().all(|o| o.len() >= rows * g.width)
+        );
+        // SAFETY: AVX2 and FMA are present and there are at most 8 outputs
+        // (checked by `takes_row_kernels`); the lengths were checked just above.
+        unsafe { avx2::forward_rows(g, n_in, rows, real_rows, k1, len, fused, act, first, values, out) };
+        return true;
+    }
+    let _ = (g, n_in, rows, real_rows, k1, len, fused, act, first, values, out);
     false
 }
 
