@@ -3,7 +3,7 @@
 # QMIX and IQL as issue 41's benchmark trains them (`mvpm universal`,
 # docs/GENERALISATION.md): the universal observation layout, QMIX's mixer
 # in its agents form, team sizes 2..12 drawn per batch, the `standard`
-# recipe and budget (400K steps), on a pool of 44 generated maps (odd
+# recipe and budget (400K steps), on a pool of 52 generated maps (odd
 # seeds; no paper map, no held-out map) under `spec`. The benchmark's seed-0
 # runs are copied, each cut to its latest checkpoint (replay dropped) with
 # its config.toml, metrics.csv and provenance.json (command, commit, CPU,

@@ -87,7 +87,7 @@ variants=(
   "gamma-0.5|small-maps-teams-2-12 with the discount γ = 0.5 (the recipe's 0.8)|$pool,$small|2..12|train.gamma=0.5"
   "gamma-0.4|small-maps-teams-2-12 with the discount γ = 0.4 (the recipe's 0.8; the benchmark's 0.5 since 2026-12-24)|$pool,$small|2..12|train.gamma=0.4"
   "gamma-0.5-kan-width-16|gamma-0.5 with KAN layers 16 wide (the two best levers together)|$pool,$small|2..12|train.gamma=0.5 agent.kan_width=16"
-  "gamma-0.5-warehouses|gamma-0.5 with 8 more warehouses (14 of 52 maps; where GBNN wins)|$pool,$small,$warehouses|2..12|train.gamma=0.5"
+  "gamma-0.5-warehouses|gamma-0.5 with 8 more warehouses (14 of 52 maps; where GBNN wins; the benchmark's mix since 2026-12-25)|$pool,$small,$warehouses|2..12|train.gamma=0.5"
   "gamma-0.5-warehouses-mazes-caves|gamma-0.5-warehouses with 8 more small mazes and caves (60 maps; where greedy wins)|$pool,$small,$warehouses,$mazes_caves|2..12|train.gamma=0.5"
 )
 if [ -n "$only" ]; then
