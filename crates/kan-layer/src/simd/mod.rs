@@ -147,6 +147,21 @@ pub(crate) fn forward_by_rows(g: Geometry) -> bool {
     false
 }
 
+/// Whether a block's compact features (`len` entries, k + 1 values each)
+/// cover its `n_in × rows` entries: what every narrow kernel reads.
+#[cfg(target_arch = "x86_64")]
+fn features_fit(
+    n_in: usize,
+    rows: usize,
+    k1: usize,
+    len: usize,
+    act: &[f32],
+    first: &[i32],
+    values: &[f32],
+) -> bool {
+    act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows
+}
+
 /// The narrow forward pass in AVX-512 or AVX2 intrinsics, where the
 /// process uses them: `true` when it ran, `false` when the caller runs the
 /// portable code (which gives the same bits). `rows` is a multiple of 16
@@ -169,8 +184,7 @@ pub(crate) fn narrow_forward(
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
     if let process_isa @ (Isa::Avx512 | Isa::Avx2) = isa() {
-        let lengths_ok =
-            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        let lengths_ok = features_fit(n_in, rows, k1, len, act, first, values);
         assert!(
             lengths_ok
                 && (rows.is_multiple_of(16) || takes_row_kernels(g))
@@ -228,8 +242,7 @@ pub(crate) fn narrow_forward_pair(
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
     if matches!(isa(), Isa::Avx512 | Isa::Avx2) && takes_row_kernels(g) {
-        let lengths_ok =
-            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        let lengths_ok = features_fit(n_in, rows, k1, len, act, first, values);
         assert!(
             lengths_ok
                 && real_rows <= rows
@@ -267,8 +280,7 @@ pub(crate) fn narrow_backward(
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
     if let process_isa @ (Isa::Avx512 | Isa::Avx2) = isa() {
-        let lengths_ok =
-            act.len() >= len && first.len() >= len && values.len() >= k1 * len && len >= n_in * rows;
+        let lengths_ok = features_fit(n_in, rows, k1, len, act, first, values);
         assert!(
             lengths_ok
                 && rows.is_multiple_of(16)
