@@ -340,9 +340,12 @@ impl KanKernel {
             };
             // Two weights (the online and the target network at the next
             // observations) in one pass where the row kernel runs: it loads
-            // each entry's features once for both.
+            // each entry's features once for both. (Asked first, so that the
+            // portable path does not size a buffer for two outputs it never
+            // writes.)
             if let ([f0, f1], [y0, y1]) = (fused, &mut *ys)
                 && self.is_narrow()
+                && simd::forward_by_rows(g)
             {
                 out.clear();
                 out.resize(2 * padded * g.width, 0.0);
