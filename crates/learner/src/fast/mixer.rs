@@ -12,7 +12,7 @@
 use fast_kernels::Mat;
 
 use super::layout::Layout;
-use super::mlp::{relu_passes, relu_value};
+use super::mlp::{relu_backward, relu_value, transpose};
 use super::par::gemm;
 use qmix_mixer::{MixerForm, MixerKind};
 
@@ -252,11 +252,7 @@ fn add_bias(out: &mut [f32], width: usize, stride: usize, rows: usize, bias: &[f
 /// (`n_out × n_in`): the weight a layer's input gradient is taken through.
 fn transpose_back(stored: &[f32], n_in: usize, n_out: usize, out: &mut Vec<f32>) {
     out.resize(n_out * n_in, 0.0);
-    for p in 0..n_in {
-        for o in 0..n_out {
-            out[o * n_in + p] = stored[p * n_out + o];
-        }
-    }
+    transpose(stored, n_in, n_out, out);
 }
 
 /// Σ over rows of a `rows × width` block (rows `stride` apart), added to `out`.
@@ -508,11 +504,8 @@ impl Qmix {
             );
             // Through the ReLU (its output is `first`).
             for b in 0..batch {
-                for c in column..column + n_in {
-                    if !relu_passes(first[b * f + c]) {
-                        d_first[b * f + c] = 0.0;
-                    }
-                }
+                let at = b * f + column..b * f + column + n_in;
+                relu_backward(&mut d_first[at.clone()], &first[at]);
             }
         }
         // The fused first layer.
@@ -559,11 +552,7 @@ impl Qmix {
         transpose_back(&params[self.w1_w..self.w1_w + he * e], he, e, transposed);
         d_agent_hidden.resize(rows * he, 0.0);
         gemm(Mat::rows(d_pre_w1, rows, e, e), Mat::rows(transposed, e, he, he), 0.0, d_agent_hidden, he);
-        for (d, &h) in d_agent_hidden.iter_mut().zip(hidden) {
-            if !relu_passes(h) {
-                *d = 0.0;
-            }
-        }
+        relu_backward(d_agent_hidden, hidden);
         let mut w_row = part.w;
         for &(start, end) in &part.own {
             let len = end - start;

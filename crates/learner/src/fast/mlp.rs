@@ -190,29 +190,35 @@ impl Mlp {
         let input: &[f32] = if n == 1 { x } else { &acts.outputs[n - 2] };
         delta.clear();
         delta.resize(rows * n_in, 0.0);
+        // The head's weight and its gradient are stored input-major, so an
+        // action's column is strided: both are worked on action-major here
+        // (a row's products become contiguous vectors) and the gradient is
+        // written back. Each element still adds the rows' products in row
+        // order onto its old value: the same bits.
+        let (grad_t, weight_col) = (&mut *weight_t, &mut *next_delta);
+        grad_t.resize(n_in * n_out, 0.0);
+        weight_col.resize(n_in * n_out, 0.0);
+        transpose(&grads[w..w + n_in * n_out], n_in, n_out, grad_t);
+        transpose(&params[w..w + n_in * n_out], n_in, n_out, weight_col);
         for r in 0..rows {
             let (a, d) = (actions[r] as usize, dq_taken[r]);
             grads[b + a] += d;
             let h = &input[r * n_in..(r + 1) * n_in];
-            for (p, &hp) in h.iter().enumerate() {
-                grads[w + p * n_out + a] += hp * d;
+            for (g, &hp) in grad_t[a * n_in..(a + 1) * n_in].iter_mut().zip(h) {
+                *g += hp * d;
             }
             if n > 1 {
                 let out = &mut delta[r * n_in..(r + 1) * n_in];
-                for (p, slot) in out.iter_mut().enumerate() {
-                    *slot = params[w + p * n_out + a] * d;
+                for (slot, &wp) in out.iter_mut().zip(&weight_col[a * n_in..(a + 1) * n_in]) {
+                    *slot = wp * d;
                 }
             }
         }
+        transpose(grad_t, n_out, n_in, &mut grads[w..w + n_in * n_out]);
         // Hidden layers, last to first: delta is dL/d(output of layer l).
         for l in (0..n - 1).rev() {
             let ((w, n_in, n_out), b) = self.layer(l);
-            // Through the ReLU.
-            for (d, &h) in delta.iter_mut().zip(&acts.outputs[l]) {
-                if !relu_passes(h) {
-                    *d = 0.0;
-                }
-            }
+            relu_backward(delta, &acts.outputs[l]);
             let input: &[f32] = if l == 0 { x } else { &acts.outputs[l - 1] };
             // dWᵀ (in × out) += inputᵀ · delta; db += Σ_rows delta.
             gemm(
@@ -230,11 +236,7 @@ impl Mlp {
             if l > 0 {
                 // d(input) = delta · W, with W = (Wᵀ)ᵀ laid out row-major for the product.
                 weight_t.resize(n_out * n_in, 0.0);
-                for p in 0..n_in {
-                    for j in 0..n_out {
-                        weight_t[j * n_in + p] = params[w + p * n_out + j];
-                    }
-                }
+                transpose(&params[w..w + n_in * n_out], n_in, n_out, weight_t);
                 next_delta.resize(rows * n_in, 0.0);
                 gemm(
                     Mat::rows(delta, rows, n_out, n_out),
@@ -302,17 +304,31 @@ pub(crate) fn relu_value(v: f32) -> f32 {
     if v < 0.0 { -0.0 } else { v }
 }
 
-/// Whether a ReLU whose output is `h` passes the gradient on: its input
-/// was not negative (see [`relu`]).
-pub(crate) fn relu_passes(h: f32) -> bool {
-    !h.is_sign_negative()
+/// Each gradient `d` through the ReLU whose output is the matching `h`:
+/// kept where the ReLU's input was not negative (`h`'s sign bit clear, see
+/// [`relu`]), else +0.0. By a mask of the sign bit, not a branch, so it
+/// vectorises (a branch per element cost more than the layer's products).
+pub(crate) fn relu_backward(d: &mut [f32], h: &[f32]) {
+    for (d, &h) in d.iter_mut().zip(h) {
+        let cut = ((h.to_bits() as i32) >> 31) as u32;
+        *d = f32::from_bits(d.to_bits() & !cut);
+    }
+}
+
+/// `out` (`cols × rows`) = `m` (`rows × cols`) transposed.
+pub(crate) fn transpose(m: &[f32], rows: usize, cols: usize, out: &mut [f32]) {
+    for (r, row) in m.chunks_exact(cols).take(rows).enumerate() {
+        for (c, &v) in row.iter().enumerate() {
+            out[c * rows + r] = v;
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use candle_core::{Device, Tensor, Var};
 
-    use super::{relu, relu_passes};
+    use super::{relu, relu_backward};
 
     #[test]
     fn relu_passes_the_gradient_where_candle_does_at_the_kink_too() {
@@ -322,8 +338,9 @@ mod tests {
         let candle: Vec<f32> = grads.get(x.as_tensor()).unwrap().to_vec1().unwrap();
         let mut outputs = inputs;
         relu(&mut outputs);
-        let ours: Vec<f32> = outputs.iter().map(|&h| if relu_passes(h) { 1.0 } else { 0.0 }).collect();
-        assert_eq!(ours, candle, "derivative 1 at an input of exactly 0");
+        let mut ours = [1.0f32; 5];
+        relu_backward(&mut ours, &outputs);
+        assert_eq!(ours.to_vec(), candle, "derivative 1 at an input of exactly 0");
         assert_eq!(outputs.map(f32::abs), [0.0, 0.0, 0.0, 1e-30, 3.0], "the values are ReLU's");
     }
 }
