@@ -12,7 +12,7 @@
 use fast_kernels::Mat;
 
 use super::layout::Layout;
-use super::mlp::{relu_backward, relu_value, transpose};
+use super::mlp::{relu, relu_backward, relu_value, transpose};
 use super::par::gemm;
 use qmix_mixer::{MixerForm, MixerKind};
 
@@ -304,13 +304,11 @@ impl Qmix {
         add_bias(first, f, f, batch, &params[self.first_b..self.first_b + f]);
         // The agents form's W_w1 block stays before its ReLU: each agent adds its own half first.
         let relu_from = if self.agents.is_some() { he } else { 0 };
+        // ReLU on the hidden layers of the three two-layer hypernetworks
+        // (every column but the b1 block's), slice by slice so it vectorises.
         for row in first.chunks_exact_mut(f) {
-            for (i, v) in row.iter_mut().enumerate().skip(relu_from) {
-                // ReLU on the hidden layers of the three two-layer hypernetworks.
-                if !(b1_at..wf_at).contains(&i) {
-                    *v = relu_value(*v);
-                }
-            }
+            relu(&mut row[relu_from.min(b1_at)..b1_at]);
+            relu(&mut row[wf_at..]);
         }
         pre_w1.resize(batch * n * e, 0.0);
         match &self.agents {
