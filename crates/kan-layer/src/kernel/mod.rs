@@ -723,7 +723,8 @@ mod tests {
         fused
     }
 
-    /// Forward outputs, weight gradients and input gradients of a layer, as bits.
+    /// Forward outputs, weight gradients, input gradients and edge tables of
+    /// a layer, as bits.
     fn pass_bits(n_in: usize, n_out: usize, rows: usize, order: usize) -> Vec<u32> {
         let config = KanConfig::new().with_spline_order(order);
         let grid: Vec<f32> = (0..n_in).flat_map(|_| config.uniform_knots()).map(|t| t as f32).collect();
@@ -738,7 +739,14 @@ mod tests {
         let mut d_fused = vec![0f32; kernel.fused_len()];
         let mut dx = vec![0f32; rows * n_in];
         kernel.backward(&x, &fused, &dy, &mut d_fused, Some(&mut dx), &mut scratch);
-        y.iter().chain(&d_fused).chain(&dx).map(|v| v.to_bits()).collect()
+        let mut bits: Vec<u32> = y.iter().chain(&d_fused).chain(&dx).map(|v| v.to_bits()).collect();
+        // The edge tables of a learner's discrete columns, at their values.
+        let mut edges = vec![0f32; n_in * n_out];
+        for at in [0.0f32, 0.5, 1.0] {
+            kernel.edge_values(at, &fused, &mut edges, &mut scratch);
+            bits.extend(edges.iter().map(|v| v.to_bits()));
+        }
+        bits
     }
 
     /// The f32 features of uniform cubic knots (the activation taken in one

@@ -6,6 +6,8 @@
 use rayon::prelude::*;
 
 use super::{KanKernel, KanScratch, SHORT, spline_rows};
+use crate::layout::Geometry;
+use crate::simd::{Kernel, multiversion};
 
 /// Fused weights from this many floats on are built and taken apart on
 /// rayon's threads (a [369 → 64] layer's 354K; a learner's 7-wide layers,
@@ -161,18 +163,8 @@ impl KanKernel {
         assert!(fused.len() == self.fused_len() && values.len() == n_in * n_out);
         let (len, k1) = self.prepare_constant(x, scratch);
         let c = &scratch.compact;
-        for (i, out) in values.chunks_exact_mut(n_out).enumerate() {
-            let (e, block) = (i * SHORT, &fused[g.input(i)..g.input(i + 1)]);
-            for (o, v) in out.iter_mut().enumerate() {
-                let mut sum = c.act[e] * block[o];
-                if let Some(row) = spline_rows(g, c.first[e]) {
-                    for m in 0..k1 {
-                        sum = c.values[m * len + e].mul_add(block[(row + m) * g.width + o], sum);
-                    }
-                }
-                *v = sum;
-            }
-        }
+        let (act, first, bases) = (&c.act[..], &c.first[..], &c.values[..]);
+        multiversion(EdgeValues { g, k1, len, fused, act, first, bases, values });
     }
 
     /// The backward pass of [`edge_values`](Self::edge_values): **adds**
@@ -198,6 +190,49 @@ impl KanKernel {
                     for m in 0..k1 {
                         block[(row + m) * g.width + o] += c.values[m * len + e] * d;
                     }
+                }
+            }
+        }
+    }
+}
+
+kernel_call! {
+    /// [`edge_values_impl`]'s call.
+    EdgeValues {
+        g: Geometry, k1: usize, len: usize,
+        fused: &'a [f32], act: &'a [f32], first: &'a [i32], bases: &'a [f32], values: &'a mut [f32],
+    } => edge_values_impl
+}
+
+/// [`KanKernel::edge_values`]'s loops with the outputs innermost, so that
+/// an input's outputs take each basis as one vector loop: per output the
+/// same product and chain of `mul_add`s in the same order as one output
+/// at a time, so the same bits on every path (the portable one calls the
+/// library's `fmaf` per term, which the loop of the fuse's table lookups
+/// had done on every path, about half of a learner's fuse).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn edge_values_impl(
+    g: Geometry,
+    k1: usize,
+    len: usize,
+    fused: &[f32],
+    act: &[f32],
+    first: &[i32],
+    bases: &[f32],
+    values: &mut [f32],
+) {
+    let n_out = g.n_out;
+    for (i, out) in values.chunks_exact_mut(n_out).enumerate() {
+        let (e, block) = (i * SHORT, &fused[g.input(i)..g.input(i + 1)]);
+        for (v, &w) in out.iter_mut().zip(&block[..n_out]) {
+            *v = act[e] * w;
+        }
+        if let Some(row) = spline_rows(g, first[e]) {
+            for m in 0..k1 {
+                let (b, at) = (bases[m * len + e], (row + m) * g.width);
+                for (v, &w) in out.iter_mut().zip(&block[at..at + n_out]) {
+                    *v = b.mul_add(w, *v);
                 }
             }
         }
