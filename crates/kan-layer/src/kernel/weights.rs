@@ -181,14 +181,18 @@ impl KanKernel {
         assert!(d_fused.len() == self.fused_len() && dy.len() == n_in * n_out);
         let (len, k1) = self.prepare_constant(x, scratch);
         let c = &scratch.compact;
+        // Each entry takes one product: the loops may run outputs innermost,
+        // as contiguous vectors.
         for (i, dy) in dy.chunks_exact(n_out).enumerate() {
             let (e, block) = (i * SHORT, &mut d_fused[g.input(i)..g.input(i + 1)]);
-            let row = spline_rows(g, c.first[e]);
-            for (o, &d) in dy.iter().enumerate() {
-                block[o] += c.act[e] * d;
-                if let Some(row) = row {
-                    for m in 0..k1 {
-                        block[(row + m) * g.width + o] += c.values[m * len + e] * d;
+            for (slot, &d) in block[..n_out].iter_mut().zip(dy) {
+                *slot += c.act[e] * d;
+            }
+            if let Some(row) = spline_rows(g, c.first[e]) {
+                for m in 0..k1 {
+                    let (b, at) = (c.values[m * len + e], (row + m) * g.width);
+                    for (slot, &d) in block[at..at + n_out].iter_mut().zip(dy) {
+                        *slot += b * d;
                     }
                 }
             }
