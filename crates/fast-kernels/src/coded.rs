@@ -12,7 +12,9 @@
 //! and add with no index check and runs four rows' chains side by side,
 //! where the learner's code before these kernels (the portable path here)
 //! took two 4-wide halves and a bounds check a column, one row at a time:
-//! 10.7 % of a KAN-Mix update's samples on Zen 3 then, 5.5 % now.
+//! 10.7 % of a KAN-Mix update's samples on Zen 3 then, 5.5 % after. From
+//! 16 rows on, the lookups read a copy of the table laid out column by
+//! column, eight rows side by side (see `avx2::add_rows_relaid`).
 
 use crate::isa::{Isa, isa};
 
@@ -189,6 +191,8 @@ fn add_gradients_portable(
 mod avx2 {
     use std::arch::x86_64::*;
 
+    use std::cell::RefCell;
+
     use super::{chunk_lanes, for_looked_up_rows};
 
     /// The mask of [`chunk_lanes`]: the lanes that hold one of `n_out` outputs.
@@ -202,6 +206,19 @@ mod avx2 {
     /// Rows looked up side by side: a row's sum is one chain of adds, so
     /// one row at a time waits on each add's latency.
     const SIDE_BY_SIDE: usize = 4;
+
+    /// Rows from which the table is first laid out again for the lookups
+    /// (below); a team decision's few rows read it where it lies.
+    const RELAID_MIN_ROWS: usize = 16;
+
+    /// Rows looked up side by side in the relaid table: eight chains fill
+    /// both add ports through the adds' latency.
+    const RELAID_SIDE_BY_SIDE: usize = 8;
+
+    thread_local! {
+        /// The table relaid, kept between calls so a warm update allocates nothing.
+        static RELAID: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+    }
 
     /// # Safety
     ///
@@ -218,6 +235,10 @@ mod avx2 {
         n_out: usize,
         values: usize,
     ) {
+        if codes.len() / width >= RELAID_MIN_ROWS + skip.len() {
+            // SAFETY: the caller's contract.
+            return unsafe { add_rows_relaid(table, width, padded, codes, skip, out, n_out, values) };
+        }
         let (mut group, mut filled) = ([0usize; SIDE_BY_SIDE], 0);
         let (pt, pc, po) = (table.as_ptr(), codes.as_ptr(), out.as_mut_ptr());
         for_looked_up_rows(codes, width, skip, values, |r, _| {
@@ -232,6 +253,105 @@ mod avx2 {
         for &r in &group[..filled] {
             // SAFETY: as above.
             unsafe { add_group(pt, width, padded, pc, [r], po, n_out) };
+        }
+    }
+
+    /// [`add_rows`] through the table laid out chunk by chunk, column by
+    /// column, value by value (entry `((chunk · width + column) · values +
+    /// code) · 8`): a lookup's address is then the column's pointer plus
+    /// the code times 32 bytes, a shift, where the table's own layout costs
+    /// two multiplies by run-time strides a lookup, and the multiplier
+    /// bounded the loop. The relaying copies the table once (a few thousand
+    /// floats against the rows' lookups); each row's chain of adds is the
+    /// same, so are the bits.
+    ///
+    /// # Safety
+    ///
+    /// As [`add_rows`].
+    #[target_feature(enable = "avx2")]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn add_rows_relaid(
+        table: &[f32],
+        width: usize,
+        padded: usize,
+        codes: &[u8],
+        skip: &[usize],
+        out: &mut [f32],
+        n_out: usize,
+        values: usize,
+    ) {
+        let chunks = padded / 8;
+        // Taken out of its slot, so no closure (compiled without AVX2) holds the loops.
+        let mut relaid = RELAID.with_borrow_mut(std::mem::take);
+        relaid.clear();
+        relaid.resize(table.len(), 0.0);
+        for chunk in 0..chunks {
+            for column in 0..width {
+                for code in 0..values {
+                    let from = (code * width + column) * padded + chunk * 8;
+                    let to = ((chunk * width + column) * values + code) * 8;
+                    relaid[to..to + 8].copy_from_slice(&table[from..from + 8]);
+                }
+            }
+        }
+        let (mut group, mut filled) = ([0usize; RELAID_SIDE_BY_SIDE], 0);
+        let (pt, pc, po) = (relaid.as_ptr(), codes.as_ptr(), out.as_mut_ptr());
+        for_looked_up_rows(codes, width, skip, values, |r, _| {
+            group[filled] = r;
+            filled += 1;
+            if filled == RELAID_SIDE_BY_SIDE {
+                // SAFETY: the rows' codes were checked as they came.
+                unsafe { add_relaid_group(pt, width, values, chunks, pc, group, po, n_out) };
+                filled = 0;
+            }
+        });
+        for &r in &group[..filled] {
+            // SAFETY: as above.
+            unsafe { add_relaid_group(pt, width, values, chunks, pc, [r], po, n_out) };
+        }
+        RELAID.with_borrow_mut(|slot| *slot = relaid);
+    }
+
+    /// Rows `rows` of [`add_rows_relaid`], their chains side by side.
+    ///
+    /// # Safety
+    ///
+    /// Called from AVX2 code only; every code of the rows is below `values`,
+    /// `pt` holds the relaid table of `chunks · width · values` entries, and
+    /// `out` holds the rows.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn add_relaid_group<const R: usize>(
+        pt: *const f32,
+        width: usize,
+        values: usize,
+        chunks: usize,
+        pc: *const u8,
+        rows: [usize; R],
+        po: *mut f32,
+        n_out: usize,
+    ) {
+        // SAFETY: the caller's contract; each column's entries are `values`
+        // runs of 8 from its pointer, and the masked lanes of `out` are each
+        // row's first `n_out`.
+        unsafe {
+            let row_codes = rows.map(|r| pc.add(r * width));
+            for chunk in 0..chunks {
+                let mut acc = [_mm256_setzero_ps(); R];
+                let mut column_at = pt.add(chunk * width * values * 8);
+                for column in 0..width {
+                    for (acc, codes) in acc.iter_mut().zip(&row_codes) {
+                        let code = usize::from(*codes.add(column));
+                        *acc = _mm256_add_ps(*acc, _mm256_loadu_ps(column_at.add(code * 8)));
+                    }
+                    column_at = column_at.add(values * 8);
+                }
+                let mask = lanes_of(n_out, chunk);
+                for (acc, &r) in acc.iter().zip(&rows) {
+                    let at = po.add(r * n_out + chunk * 8);
+                    _mm256_maskstore_ps(at, mask, _mm256_add_ps(_mm256_maskload_ps(at, mask), *acc));
+                }
+            }
         }
     }
 
@@ -287,6 +407,10 @@ mod avx2 {
         dy: &[f32],
         n_out: usize,
     ) {
+        if codes.len() / width >= RELAID_MIN_ROWS {
+            // SAFETY: the caller's contract.
+            return unsafe { add_gradients_relaid(sums, width, padded, codes, dy, n_out) };
+        }
         let (ps, pd) = (sums.as_mut_ptr(), dy.as_ptr());
         for (r, codes) in codes.chunks_exact(width).enumerate() {
             for chunk in 0..padded / 8 {
@@ -301,6 +425,67 @@ mod avx2 {
                 }
             }
         }
+    }
+
+    /// [`add_gradients`] into a copy of `sums` laid out as
+    /// [`add_rows_relaid`]'s table, copied back at the end: every entry still
+    /// adds the rows' gradients in row order, one chain, so the same bits,
+    /// with a shift where two multiplies bounded each entry's address.
+    ///
+    /// # Safety
+    ///
+    /// As [`add_gradients`].
+    #[target_feature(enable = "avx2")]
+    unsafe fn add_gradients_relaid(
+        sums: &mut [f32],
+        width: usize,
+        padded: usize,
+        codes: &[u8],
+        dy: &[f32],
+        n_out: usize,
+    ) {
+        let (chunks, values) = (padded / 8, sums.len() / (width * padded));
+        let relaid_at =
+            |chunk: usize, column: usize, code: usize| ((chunk * width + column) * values + code) * 8;
+        let table_at =
+            |chunk: usize, column: usize, code: usize| (code * width + column) * padded + chunk * 8;
+        let mut relaid = RELAID.with_borrow_mut(std::mem::take);
+        relaid.clear();
+        relaid.resize(sums.len(), 0.0);
+        for chunk in 0..chunks {
+            for column in 0..width {
+                for code in 0..values {
+                    let (to, from) = (relaid_at(chunk, column, code), table_at(chunk, column, code));
+                    relaid[to..to + 8].copy_from_slice(&sums[from..from + 8]);
+                }
+            }
+        }
+        let (ps, pd) = (relaid.as_mut_ptr(), dy.as_ptr());
+        for (r, codes) in codes.chunks_exact(width).enumerate() {
+            for chunk in 0..chunks {
+                // SAFETY: the masked lanes of `dy` are row r's first
+                // `n_out`, and every code is below `values` (checked), so
+                // each entry lies in the relaid copy.
+                unsafe {
+                    let d = _mm256_maskload_ps(pd.add(r * n_out + chunk * 8), lanes_of(n_out, chunk));
+                    let mut column_at = ps.add(chunk * width * values * 8);
+                    for &code in codes {
+                        let at = column_at.add(usize::from(code) * 8);
+                        _mm256_storeu_ps(at, _mm256_add_ps(_mm256_loadu_ps(at), d));
+                        column_at = column_at.add(values * 8);
+                    }
+                }
+            }
+        }
+        for chunk in 0..chunks {
+            for column in 0..width {
+                for code in 0..values {
+                    let (from, to) = (relaid_at(chunk, column, code), table_at(chunk, column, code));
+                    sums[to..to + 8].copy_from_slice(&relaid[from..from + 8]);
+                }
+            }
+        }
+        RELAID.with_borrow_mut(|slot| *slot = relaid);
     }
 }
 
@@ -324,9 +509,16 @@ mod tests {
         if Isa::Avx2.is_supported() {
             paths.push(Isa::Avx2);
         }
-        for (width, n_out, rows) in
-            [(1usize, 7usize, 1usize), (5, 8, 6), (136, 7, 33), (9, 9, 17), (4, 16, 2), (3, 1, 0)]
-        {
+        for (width, n_out, rows) in [
+            (1usize, 7usize, 1usize),
+            (5, 8, 6),
+            (136, 7, 33),
+            (136, 7, 70),
+            (9, 9, 17),
+            (9, 17, 40),
+            (4, 16, 2),
+            (3, 1, 0),
+        ] {
             let padded = n_out.div_ceil(8) * 8;
             let table: Vec<f32> = (0..3 * width * padded).map(|i| value(i, 1)).collect();
             let skip: Vec<usize> = (0..rows).filter(|r| r % 5 == 3).collect();
