@@ -53,10 +53,6 @@ pub(super) struct Part {
 }
 
 impl Part {
-    pub(super) fn columns(&self) -> impl Iterator<Item = usize> + Clone + '_ {
-        self.runs.iter().flat_map(|run| run.clone())
-    }
-
     pub(super) fn width(&self) -> usize {
         self.runs.iter().map(|run| run.len()).sum()
     }
@@ -127,50 +123,53 @@ pub(super) fn fuse_part(
 ) {
     let (n_out, n_in, nb) = (layer.n_out, layer.n_in, layer.n_bases);
     let [g_base, g_spline, g_scaler] = gather;
-    gather_columns(base, n_out, n_in, 1, part.columns(), g_base);
-    gather_columns(spline, n_out, n_in, nb, part.columns(), g_spline);
+    gather_columns(base, n_out, n_in, 1, &part.runs, g_base);
+    gather_columns(spline, n_out, n_in, nb, &part.runs, g_spline);
     if let Some(scaler) = scaler {
-        gather_columns(scaler, n_out, n_in, 1, part.columns(), g_scaler);
+        gather_columns(scaler, n_out, n_in, 1, &part.runs, g_scaler);
     }
     out.resize(part.kernel.fused_len(), 0.0);
     part.kernel.fuse(g_base, g_spline, scaler.map(|_| &g_scaler[..]), out);
 }
 
-/// Appends columns `columns` of `src` (`[n_out, n_in, per]` row-major) to `dst`, as `[n_out, |columns|, per]`.
+/// Appends the columns of `runs` of `src` (`[n_out, n_in, per]` row-major)
+/// to `dst`, as `[n_out, |columns|, per]`: one copy a run and output (a
+/// copy a column had cost a call to `memcpy` per 8 floats).
 pub(super) fn gather_columns(
     src: &[f32],
     n_out: usize,
     n_in: usize,
     per: usize,
-    columns: impl Iterator<Item = usize> + Clone,
+    runs: &[Range<usize>],
     dst: &mut Vec<f32>,
 ) {
     dst.clear();
     for o in 0..n_out {
-        for c in columns.clone() {
-            let at = (o * n_in + c) * per;
-            dst.extend_from_slice(&src[at..at + per]);
+        for run in runs {
+            dst.extend_from_slice(&src[(o * n_in + run.start) * per..(o * n_in + run.end) * per]);
         }
     }
 }
 
-/// Adds `part` (`[n_out, |columns|, per]`) into columns `columns` of `dst` (`[n_out, n_in, per]`).
+/// Adds `part` (`[n_out, |columns|, per]`) into the columns of `runs` of
+/// `dst` (`[n_out, n_in, per]`), a run and output at a time.
 pub(super) fn scatter_add_columns(
     part: &[f32],
     n_out: usize,
     n_in: usize,
     per: usize,
-    columns: impl Iterator<Item = usize> + Clone,
+    runs: &[Range<usize>],
     dst: &mut [f32],
 ) {
-    let mut from = part.chunks_exact(per);
+    let mut from = 0;
     for o in 0..n_out {
-        for c in columns.clone() {
-            let at = (o * n_in + c) * per;
-            let values = from.next().unwrap_or_default();
-            for (d, v) in dst[at..at + per].iter_mut().zip(values) {
+        for run in runs {
+            let len = run.len() * per;
+            let to = &mut dst[(o * n_in + run.start) * per..][..len];
+            for (d, v) in to.iter_mut().zip(&part[from..from + len]) {
                 *d += v;
             }
+            from += len;
         }
     }
 }
@@ -195,8 +194,8 @@ pub(super) fn unfuse_part(
         buffer.resize(len, 0.0);
     }
     if layer.scaled {
-        gather_columns(&params[layer.spline()..layer.scaler()], n_out, n_in, nb, part.columns(), spline);
-        gather_columns(&params[layer.scaler()..layer.end()], n_out, n_in, 1, part.columns(), scaler);
+        gather_columns(&params[layer.spline()..layer.scaler()], n_out, n_in, nb, &part.runs, spline);
+        gather_columns(&params[layer.scaler()..layer.end()], n_out, n_in, 1, &part.runs, scaler);
         part.kernel.unfuse_grad(
             d_fused,
             d_base,
@@ -207,10 +206,10 @@ pub(super) fn unfuse_part(
         part.kernel.unfuse_grad(d_fused, d_base, d_spline, None);
     }
     let (base_at, spline_at, scaler_at, end) = (layer.base, layer.spline(), layer.scaler(), layer.end());
-    scatter_add_columns(d_base, n_out, n_in, 1, part.columns(), &mut grads[base_at..spline_at]);
-    scatter_add_columns(d_spline, n_out, n_in, nb, part.columns(), &mut grads[spline_at..scaler_at]);
+    scatter_add_columns(d_base, n_out, n_in, 1, &part.runs, &mut grads[base_at..spline_at]);
+    scatter_add_columns(d_spline, n_out, n_in, nb, &part.runs, &mut grads[spline_at..scaler_at]);
     if layer.scaled {
-        scatter_add_columns(d_scaler, n_out, n_in, 1, part.columns(), &mut grads[scaler_at..end]);
+        scatter_add_columns(d_scaler, n_out, n_in, 1, &part.runs, &mut grads[scaler_at..end]);
     }
 }
 
