@@ -239,21 +239,57 @@ mod avx2 {
             // SAFETY: the caller's contract.
             return unsafe { add_rows_relaid(table, width, padded, codes, skip, out, n_out, values) };
         }
-        let (mut group, mut filled) = ([0usize; SIDE_BY_SIDE], 0);
         let (pt, pc, po) = (table.as_ptr(), codes.as_ptr(), out.as_mut_ptr());
+        in_groups::<SIDE_BY_SIDE>(
+            codes,
+            width,
+            skip,
+            values,
+            // SAFETY (both): the rows' codes were checked as they came.
+            |group| unsafe { add_group(pt, width, padded, pc, group, po, n_out) },
+            |r| unsafe { add_group(pt, width, padded, pc, [r], po, n_out) },
+        );
+    }
+
+    /// Calls `group` with the looked-up rows of `codes` (see
+    /// [`for_looked_up_rows`]) `R` at a time, in order, and `one` with each
+    /// row left over.
+    #[inline(always)]
+    fn in_groups<const R: usize>(
+        codes: &[u8],
+        width: usize,
+        skip: &[usize],
+        values: usize,
+        mut group: impl FnMut([usize; R]),
+        mut one: impl FnMut(usize),
+    ) {
+        let (mut rows, mut filled) = ([0usize; R], 0);
         for_looked_up_rows(codes, width, skip, values, |r, _| {
-            group[filled] = r;
+            rows[filled] = r;
             filled += 1;
-            if filled == SIDE_BY_SIDE {
-                // SAFETY: the rows' codes were checked as they came.
-                unsafe { add_group(pt, width, padded, pc, group, po, n_out) };
+            if filled == R {
+                group(rows);
                 filled = 0;
             }
         });
-        for &r in &group[..filled] {
-            // SAFETY: as above.
-            unsafe { add_group(pt, width, padded, pc, [r], po, n_out) };
-        }
+        rows[..filled].iter().for_each(|&r| one(r));
+    }
+
+    /// The pairs (index in the table, index in its relaid copy) of every
+    /// 8-float piece of a table of `values × width` entries of `padded`
+    /// floats: the copy holds entry piece `((chunk · width + column) ·
+    /// values + code) · 8`.
+    fn relaid_pieces(width: usize, padded: usize, values: usize) -> impl Iterator<Item = (usize, usize)> {
+        (0..padded / 8).flat_map(move |chunk| {
+            (0..width).flat_map(move |column| {
+                (0..values).map(move |code| {
+                    (
+                        (code * width + column) * padded + chunk * 8,
+                        ((chunk * width + column) * values + code) * 8,
+                    )
+                })
+            })
+        })
     }
 
     /// [`add_rows`] through the table laid out chunk by chunk, column by
@@ -285,30 +321,19 @@ mod avx2 {
         let mut relaid = RELAID.with_borrow_mut(std::mem::take);
         relaid.clear();
         relaid.resize(table.len(), 0.0);
-        for chunk in 0..chunks {
-            for column in 0..width {
-                for code in 0..values {
-                    let from = (code * width + column) * padded + chunk * 8;
-                    let to = ((chunk * width + column) * values + code) * 8;
-                    relaid[to..to + 8].copy_from_slice(&table[from..from + 8]);
-                }
-            }
+        for (from, to) in relaid_pieces(width, padded, values) {
+            relaid[to..to + 8].copy_from_slice(&table[from..from + 8]);
         }
-        let (mut group, mut filled) = ([0usize; RELAID_SIDE_BY_SIDE], 0);
         let (pt, pc, po) = (relaid.as_ptr(), codes.as_ptr(), out.as_mut_ptr());
-        for_looked_up_rows(codes, width, skip, values, |r, _| {
-            group[filled] = r;
-            filled += 1;
-            if filled == RELAID_SIDE_BY_SIDE {
-                // SAFETY: the rows' codes were checked as they came.
-                unsafe { add_relaid_group(pt, width, values, chunks, pc, group, po, n_out) };
-                filled = 0;
-            }
-        });
-        for &r in &group[..filled] {
-            // SAFETY: as above.
-            unsafe { add_relaid_group(pt, width, values, chunks, pc, [r], po, n_out) };
-        }
+        in_groups::<RELAID_SIDE_BY_SIDE>(
+            codes,
+            width,
+            skip,
+            values,
+            // SAFETY (both): the rows' codes were checked as they came.
+            |group| unsafe { add_relaid_group(pt, width, values, chunks, pc, group, po, n_out) },
+            |r| unsafe { add_relaid_group(pt, width, values, chunks, pc, [r], po, n_out) },
+        );
         RELAID.with_borrow_mut(|slot| *slot = relaid);
     }
 
@@ -445,20 +470,11 @@ mod avx2 {
         n_out: usize,
     ) {
         let (chunks, values) = (padded / 8, sums.len() / (width * padded));
-        let relaid_at =
-            |chunk: usize, column: usize, code: usize| ((chunk * width + column) * values + code) * 8;
-        let table_at =
-            |chunk: usize, column: usize, code: usize| (code * width + column) * padded + chunk * 8;
         let mut relaid = RELAID.with_borrow_mut(std::mem::take);
         relaid.clear();
         relaid.resize(sums.len(), 0.0);
-        for chunk in 0..chunks {
-            for column in 0..width {
-                for code in 0..values {
-                    let (to, from) = (relaid_at(chunk, column, code), table_at(chunk, column, code));
-                    relaid[to..to + 8].copy_from_slice(&sums[from..from + 8]);
-                }
-            }
+        for (from, to) in relaid_pieces(width, padded, values) {
+            relaid[to..to + 8].copy_from_slice(&sums[from..from + 8]);
         }
         let (ps, pd) = (relaid.as_mut_ptr(), dy.as_ptr());
         for (r, codes) in codes.chunks_exact(width).enumerate() {
@@ -477,13 +493,8 @@ mod avx2 {
                 }
             }
         }
-        for chunk in 0..chunks {
-            for column in 0..width {
-                for code in 0..values {
-                    let (from, to) = (relaid_at(chunk, column, code), table_at(chunk, column, code));
-                    sums[to..to + 8].copy_from_slice(&relaid[from..from + 8]);
-                }
-            }
+        for (to, from) in relaid_pieces(width, padded, values) {
+            sums[to..to + 8].copy_from_slice(&relaid[from..from + 8]);
         }
         RELAID.with_borrow_mut(|slot| *slot = relaid);
     }
