@@ -240,14 +240,15 @@ mod avx2 {
             return unsafe { add_rows_relaid(table, width, padded, codes, skip, out, n_out, values) };
         }
         let (pt, pc, po) = (table.as_ptr(), codes.as_ptr(), out.as_mut_ptr());
+        let entry = |chunk: usize, column: usize, code: usize| (code * width + column) * padded + chunk * 8;
         in_groups::<SIDE_BY_SIDE>(
             codes,
             width,
             skip,
             values,
             // SAFETY (both): the rows' codes were checked as they came.
-            |group| unsafe { add_group(pt, width, padded, pc, group, po, n_out) },
-            |r| unsafe { add_group(pt, width, padded, pc, [r], po, n_out) },
+            |group| unsafe { add_chains(pt, entry, padded / 8, width, pc, group, po, n_out) },
+            |r| unsafe { add_chains(pt, entry, padded / 8, width, pc, [r], po, n_out) },
         );
     }
 
@@ -325,89 +326,50 @@ mod avx2 {
             relaid[to..to + 8].copy_from_slice(&table[from..from + 8]);
         }
         let (pt, pc, po) = (relaid.as_ptr(), codes.as_ptr(), out.as_mut_ptr());
+        let entry =
+            |chunk: usize, column: usize, code: usize| (chunk * width + column) * values * 8 + code * 8;
         in_groups::<RELAID_SIDE_BY_SIDE>(
             codes,
             width,
             skip,
             values,
             // SAFETY (both): the rows' codes were checked as they came.
-            |group| unsafe { add_relaid_group(pt, width, values, chunks, pc, group, po, n_out) },
-            |r| unsafe { add_relaid_group(pt, width, values, chunks, pc, [r], po, n_out) },
+            |group| unsafe { add_chains(pt, entry, chunks, width, pc, group, po, n_out) },
+            |r| unsafe { add_chains(pt, entry, chunks, width, pc, [r], po, n_out) },
         );
         RELAID.with_borrow_mut(|slot| *slot = relaid);
     }
 
-    /// Rows `rows` of [`add_rows_relaid`], their chains side by side.
+    /// Rows `rows` of either lookup path, their chains side by side:
+    /// `entry(chunk, column, code)` is the offset of the table's piece from
+    /// `pt`, the one thing the two layouts do differently.
     ///
     /// # Safety
     ///
-    /// Called from AVX2 code only; every code of the rows is below `values`,
-    /// `pt` holds the relaid table of `chunks · width · values` entries, and
-    /// `out` holds the rows.
+    /// Called from AVX2 code only; for every code of the rows, each piece
+    /// `entry` gives lies inside the table at `pt`, and `out` holds the rows.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn add_relaid_group<const R: usize>(
+    unsafe fn add_chains<const R: usize>(
         pt: *const f32,
-        width: usize,
-        values: usize,
+        entry: impl Fn(usize, usize, usize) -> usize,
         chunks: usize,
+        width: usize,
         pc: *const u8,
         rows: [usize; R],
         po: *mut f32,
         n_out: usize,
     ) {
-        // SAFETY: the caller's contract; each column's entries are `values`
-        // runs of 8 from its pointer, and the masked lanes of `out` are each
+        // SAFETY: the caller's contract; the masked lanes of `out` are each
         // row's first `n_out`.
         unsafe {
             let row_codes = rows.map(|r| pc.add(r * width));
             for chunk in 0..chunks {
                 let mut acc = [_mm256_setzero_ps(); R];
-                let mut column_at = pt.add(chunk * width * values * 8);
                 for column in 0..width {
                     for (acc, codes) in acc.iter_mut().zip(&row_codes) {
                         let code = usize::from(*codes.add(column));
-                        *acc = _mm256_add_ps(*acc, _mm256_loadu_ps(column_at.add(code * 8)));
-                    }
-                    column_at = column_at.add(values * 8);
-                }
-                let mask = lanes_of(n_out, chunk);
-                for (acc, &r) in acc.iter().zip(&rows) {
-                    let at = po.add(r * n_out + chunk * 8);
-                    _mm256_maskstore_ps(at, mask, _mm256_add_ps(_mm256_maskload_ps(at, mask), *acc));
-                }
-            }
-        }
-    }
-
-    /// Rows `rows` of [`add_rows`], their chains side by side.
-    ///
-    /// # Safety
-    ///
-    /// Called from AVX2 code only; every code of the rows picks an entry of
-    /// the table at `pt`, and `out` holds the rows.
-    #[inline(always)]
-    unsafe fn add_group<const R: usize>(
-        pt: *const f32,
-        width: usize,
-        padded: usize,
-        pc: *const u8,
-        rows: [usize; R],
-        po: *mut f32,
-        n_out: usize,
-    ) {
-        // SAFETY: the caller's contract; `chunk · 8 + 8 ≤ padded`, and the
-        // masked lanes of `out` are each row's first `n_out`.
-        unsafe {
-            for chunk in 0..padded / 8 {
-                let mut acc = [_mm256_setzero_ps(); R];
-                for column in 0..width {
-                    for (acc, &r) in acc.iter_mut().zip(&rows) {
-                        let code = usize::from(*pc.add(r * width + column));
-                        *acc = _mm256_add_ps(
-                            *acc,
-                            _mm256_loadu_ps(pt.add((code * width + column) * padded + chunk * 8)),
-                        );
+                        *acc = _mm256_add_ps(*acc, _mm256_loadu_ps(pt.add(entry(chunk, column, code))));
                     }
                 }
                 let mask = lanes_of(n_out, chunk);
