@@ -18,7 +18,11 @@
 //! contiguous run each (`k × 16`: a weight matrix or a gradient, reused by
 //! every 6-row strip) and walks the rows in chunks of 96, so a tile's B is
 //! one sequential stream from L1 rather than `k` lines a row of B apart
-//! (up to a quarter faster on Zen 3 for the update's 768-row products). Other CPUs
+//! (up to a quarter faster on Zen 3 for the update's 768-row products); a
+//! last block of 9 to 15 columns (the heads' 9) is packed too, zeros past
+//! its width, and a product reading A transposed (a weight gradient) walks
+//! k in blocks of 128, so a block of the panel stays in L1 over a chunk.
+//! Other CPUs
 //! get plain Rust over 4 × 8 tiles. Rates per CPU are in the workspace's
 //! docs/BENCHMARKS.md (`cargo bench -p fast-kernels --bench gemm` times
 //! every path the CPU has, side by side).
@@ -46,7 +50,9 @@
 //! for AVX-512, for AVX2 and for the baseline, picked by [`isa`].
 //! [`widen_f16`] reads half-precision values back as f32 (a replay
 //! buffer's observations), 16 or 8 a conversion instruction; it is exact,
-//! so the paths differ only in speed. [`add_coded_rows`] and
+//! so the paths differ only in speed. [`advise_huge_pages`] asks Linux to
+//! back such a buffer with 2 MiB pages (the crate's one call into the
+//! system, `madvise`, through `libc`). [`add_coded_rows`] and
 //! [`add_coded_gradients`] add table entries picked by small codes per row,
 //! and sum each entry's gradient over the rows that picked it (a KAN's
 //! looked-up columns), one chain of adds per row or entry on every path.
@@ -83,4 +89,4 @@ pub use coded::{add_coded_gradients, add_coded_rows};
 pub use gemm::{Mat, gemm, gemm_chain_with, gemm_with};
 pub use isa::{ISA_VARIABLE, Isa, IsaError, isa, try_isa};
 pub use peak::fma_peak_gflops;
-pub use widen::widen_f16;
+pub use widen::{advise_huge_pages, widen_f16};

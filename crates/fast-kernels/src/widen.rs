@@ -117,3 +117,49 @@ mod tests {
         }
     }
 }
+
+/// Asks the kernel to back `values` with 2 MiB pages where it can (Linux's
+/// transparent huge pages; most systems grant them on request only, the
+/// `madvise` mode). A replay buffer of hundreds of MiB is read a few KiB at
+/// each of hundreds of random places per batch, and with 4 KiB pages nearly
+/// every place missed the TLB. Call it on a fresh allocation, before it is
+/// first written. The advice changes where the values lie in physical
+/// memory, never what they are; elsewhere, and where the kernel declines,
+/// it does nothing.
+pub fn advise_huge_pages<T>(values: &[T]) {
+    #[cfg(target_os = "linux")]
+    {
+        const HUGE: usize = 2 << 20;
+        let (start, len) = (values.as_ptr() as usize, std::mem::size_of_val(values));
+        let (first, end) = (start.next_multiple_of(HUGE), (start + len) / HUGE * HUGE);
+        if end > first {
+            // SAFETY: [first, end) lies inside the slice's allocation, and
+            // MADV_HUGEPAGE only advises: no byte of it changes. A refusal
+            // (an old kernel, huge pages off) leaves the pages as they were.
+            unsafe { libc::madvise(first as *mut libc::c_void, end - first, libc::MADV_HUGEPAGE) };
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = values;
+}
+
+#[cfg(test)]
+mod advice_tests {
+    use super::advise_huge_pages;
+
+    #[test]
+    fn advice_changes_no_value_of_any_length() {
+        // Shorter than a huge page, none whole inside, and several whole.
+        for len in [0usize, 1, 3 << 20, 9 << 20] {
+            let mut values: Vec<u16> = (0..len).map(|i| (i % 65_521) as u16).collect();
+            advise_huge_pages(&values);
+            assert!(
+                values.iter().enumerate().all(|(i, &v)| v == (i % 65_521) as u16),
+                "{len} values changed"
+            );
+            // Written after the advice, as a replay buffer is.
+            values.iter_mut().for_each(|v| *v = v.wrapping_add(1));
+            assert!(values.iter().enumerate().all(|(i, &v)| v == (i % 65_521) as u16 + 1));
+        }
+    }
+}

@@ -28,7 +28,7 @@
 use std::io::{Read, Write};
 
 use env_grid::N_ACTIONS;
-use fast_kernels::widen_f16;
+use fast_kernels::{advise_huge_pages, widen_f16};
 use half::f16;
 use half::slice::HalfFloatSliceExt;
 use rand::Rng;
@@ -218,11 +218,16 @@ impl ReplayBuffer {
     pub fn new(shape: ReplayShape, capacity: usize, min_slots: usize) -> ReplayBuffer {
         let n_slots = Self::slots_for(capacity, shape.horizon, min_slots);
         let steps = shape.horizon + 1;
+        let obs = vec![f16::ZERO; n_slots * steps * shape.n_agents * shape.obs_len];
+        let state = vec![f16::ZERO; n_slots * steps * shape.state_len];
+        // A sample reads these a few KiB at a time at random places.
+        advise_huge_pages(&obs);
+        advise_huge_pages(&state);
         ReplayBuffer {
             shape,
             n_slots,
-            obs: vec![f16::ZERO; n_slots * steps * shape.n_agents * shape.obs_len],
-            state: vec![f16::ZERO; n_slots * steps * shape.state_len],
+            obs,
+            state,
             avail: vec![0; n_slots * steps * shape.n_agents * N_ACTIONS],
             actions: vec![0; n_slots * shape.horizon * shape.n_agents],
             rewards: vec![0.0; n_slots * shape.horizon * shape.reward_width],
