@@ -433,13 +433,22 @@ impl Qmix {
             let w1 = &pre_w1[b * n * e..(b + 1) * n * e];
             for agent in 0..n {
                 let qa = qs[b * n + agent];
-                let mut d_q = 0f32;
                 for j in 0..e {
                     let w = w1[agent * e + j];
-                    d_q += d_b1[j] * w.abs();
                     d_pre_w1[b * n * e + agent * e + j] = qa * d_b1[j] * sign(w);
                 }
-                d_qs[b * n + agent] = d_q;
+            }
+            // Each agent's sum over j, in order of j, four agents' chains
+            // side by side: one chain alone waited on each add's latency.
+            let d_q = &mut d_qs[b * n..(b + 1) * n];
+            for (group, d_q) in d_q.chunks_mut(4).enumerate() {
+                let mut sums = [0f32; 4];
+                for (j, &d) in d_b1.iter().enumerate() {
+                    for (k, sum) in sums.iter_mut().enumerate().take(d_q.len()) {
+                        *sum += d * w1[(4 * group + k) * e + j].abs();
+                    }
+                }
+                d_q.copy_from_slice(&sums[..d_q.len()]);
             }
         }
     }
