@@ -113,12 +113,11 @@ pub(super) unsafe fn gemm(
         let kc = if ars == 1 && acs >= 16 && k >= 2 * K_BLOCK { K_BLOCK } else { k };
         // β = 1 adds each element's whole sum to C's old value, so a cut
         // product sums into a scratch block first, then adds it.
-        let scratch = (kc < k && beta == Start::Add).then(|| {
+        let mut scratch = (kc < k && beta == Start::Add).then(|| {
             let mut buf = SUMS.with_borrow_mut(std::mem::take);
             buf.resize(buf.len().max(m * wide_end), 0.0);
             buf
         });
-        let mut scratch = scratch;
         let (target, ldt) = match scratch.as_mut() {
             Some(buf) => (buf.as_mut_ptr(), wide_end),
             None => (c, ldc),
@@ -163,11 +162,10 @@ pub(super) unsafe fn gemm(
             k0 += kb;
         }
         if let Some(buf) = scratch {
-            let width = wide_end;
-            for i in 0..m {
-                // SAFETY: row i's first `width` columns lie inside C.
-                let row = unsafe { std::slice::from_raw_parts_mut(c.add(i * ldc), width) };
-                for (out, &sum) in row.iter_mut().zip(&buf[i * width..(i + 1) * width]) {
+            for (i, sums) in buf[..m * wide_end].chunks_exact(wide_end).enumerate() {
+                // SAFETY: row i's first `wide_end` columns lie inside C.
+                let row = unsafe { std::slice::from_raw_parts_mut(c.add(i * ldc), wide_end) };
+                for (out, &sum) in row.iter_mut().zip(sums) {
                     *out += sum;
                 }
             }
