@@ -15,7 +15,8 @@
 # gamma-0.5 did), but move-gains, kan-width-16, kan-width-8, kan-grid-10 and
 # the gamma-* lines, which each change one thing of small-maps-teams-2-12
 # (gamma-0.5-kan-width-16 changes gamma-0.5's width, gamma-0.5-warehouses its
-# map mix, gamma-0.5-warehouses-mazes-caves that mix; kan-grid-10's two keys keep
+# map mix, gamma-0.5-warehouses-mazes-caves and -large-rooms that mix,
+# gamma-0.4-warehouses its discount; kan-grid-10's two keys keep
 # the width at 7, which a larger grid would otherwise shrink to match the
 # MLP's parameters; a variant's key replaces the recipe's own, as gamma-*'s
 # train.gamma does).
@@ -66,6 +67,10 @@ warehouses="warehouse:36x36,warehouse:44x32,warehouse:56x56,warehouse:30x42,ware
 # Small mazes and caves (24-45 a side; seeded families, so odd seeds keep
 # them apart from the held-out maps of the same size).
 mazes_caves="maze:25x25,maze:31x31,maze:37x29,maze:45x45,caves:26x26,caves:30x36,caves:40x40,caves:36x28"
+# Large rooms maps (80-120 a side, none a held-out size): the family and
+# sizes where greedy's frontier search beats the team by 16-25 % with 2-8
+# agents (rooms 96 x 64 and 128 x 128), while the pool stops at 72 a side.
+large_rooms="rooms:112x112,rooms:100x80,rooms:88x88,rooms:120x96"
 small="rooms:28x28*2,rooms:32x24,caves:28x28*2,caves:32x24,maze:29x29*2,maze:33x25,random:28x28*2,random:32x24,warehouse:32x24,warehouse:28x28,open:28x28,open:32x24"
 
 # name | what changed | --maps | --team-sizes | extra --set
@@ -89,6 +94,8 @@ variants=(
   "gamma-0.5-kan-width-16|gamma-0.5 with KAN layers 16 wide (the two best levers together)|$pool,$small|2..12|train.gamma=0.5 agent.kan_width=16"
   "gamma-0.5-warehouses|gamma-0.5 with 8 more warehouses (14 of 52 maps; where GBNN wins; the benchmark's mix since 2026-12-25)|$pool,$small,$warehouses|2..12|train.gamma=0.5"
   "gamma-0.5-warehouses-mazes-caves|gamma-0.5-warehouses with 8 more small mazes and caves (60 maps; where greedy wins)|$pool,$small,$warehouses,$mazes_caves|2..12|train.gamma=0.5"
+  "gamma-0.4-warehouses|gamma-0.5-warehouses with the discount γ = 0.4 (gamma-0.4 had the fewest losses to greedy before the warehouses)|$pool,$small,$warehouses|2..12|train.gamma=0.4"
+  "gamma-0.5-warehouses-large-rooms|gamma-0.5-warehouses with 4 large rooms maps (80-120 a side; 56 maps; where greedy wins with few agents)|$pool,$small,$warehouses,$large_rooms|2..12|train.gamma=0.5"
 )
 if [ -n "$only" ]; then
   chosen=()
@@ -162,13 +169,15 @@ for v in "${variants[@]}"; do
   done
 done | xargs -P "$jobs" -L1 bash -c 'eval_one "$1" "$2" "$3"' _
 
-# One CSV line: a variant's runs on one probe cell, their episodes pooled.
+# One CSV line: a variant's runs on one probe cell, their episodes pooled
+# (with FIRST set, each run's first FIRST episodes only).
 pooled() {
-  python3 - "$@" <<'PY'
-import json, math, sys
+  FIRST=${FIRST:-0} python3 - "$@" <<'PY'
+import json, math, os, sys
 name, change, steps, cell, n, *paths = sys.argv[1:]
+first = int(os.environ["FIRST"]) or None
 # The runs' episodes pooled, the interval as the benchmark's (1.96 s / sqrt(n)).
-rewards = [e["total_reward"] for p in paths for e in json.load(open(p))["per_episode"]]
+rewards = [e["total_reward"] for p in paths for e in json.load(open(p))["per_episode"][:first]]
 k = len(rewards)
 mean = sum(rewards) / k
 ci = "" if k < 2 else f"{1.96 * math.sqrt(sum((r - mean) ** 2 for r in rewards) / (k - 1) / k):.4f}"
@@ -203,6 +212,27 @@ PY
       done
     done
   done
+  # Variants that play fewer episodes than the benchmark's held-out cells
+  # are counted against the planners and the benchmark's KAN-Mix over the
+  # same (first) episodes: the yardstick rows the report reads in place of
+  # summary.csv's, so that no line wins or loses by its number of episodes.
+  bench_episodes=$(sed -n 's/^held_out_episodes = \([0-9]*\)$/\1/p' "$bench/universal.toml")
+  bench_seeds=$(sed -n 's/^seeds = \([0-9]*\)$/\1/p' "$bench/universal.toml")
+  if [ "$episodes" -lt "$bench_episodes" ]; then
+    bench_steps=$(sed -n 's/^env_steps = \([0-9]*\)$/\1/p' "$bench/spec/train/kan-mix-s0/config.toml")
+    for map in "${probe_maps[@]}"; do
+      for n in "${probe_teams[@]}"; do
+        for planner in greedy gbnn darp; do
+          FIRST=$episodes pooled "$planner" "" 0 "$map" "$n" "$bench/spec/eval/$map-a$n/$planner.json"
+        done
+        files=()
+        for ((seed = 0; seed < bench_seeds; seed++)); do
+          files+=("$bench/spec/eval/$map-a$n/kan-mix-s$seed.json")
+        done
+        FIRST=$episodes pooled benchmark "" "$bench_steps" "$map" "$n" "${files[@]}"
+      done
+    done
+  fi
 } >"$out/ablation.csv.part"
 mv "$out/ablation.csv.part" "$out/ablation.csv"
 echo "universal-ablation: wrote $out/ablation.csv ($(($(wc -l <"$out/ablation.csv") - 1)) rows)"

@@ -33,6 +33,8 @@ pub(super) struct AblationRow {
     pub runs: usize,
     pub map: String,
     pub n_agents: usize,
+    /// Episodes pooled over the runs.
+    pub episodes: usize,
     pub reward: Estimate,
 }
 
@@ -59,6 +61,7 @@ pub(super) fn read(path: &Path) -> Result<Option<Vec<AblationRow>>> {
                 runs: f[3].parse().map_err(|_| bad())?,
                 map: f[4].into(),
                 n_agents: f[5].parse().map_err(|_| bad())?,
+                episodes: f[6].parse().map_err(|_| bad())?,
                 reward: Estimate {
                     mean: num(f[7])?,
                     ci95: if f[8].is_empty() { None } else { Some(num(f[8])?) },
@@ -129,20 +132,68 @@ pub(super) struct Planners {
     pub darp: Estimate,
 }
 
+/// The variant names of the yardstick rows `scripts/universal-ablation.sh`
+/// writes when its variants play fewer episodes than the benchmark: the
+/// planners and the benchmark's KAN-Mix over the variants' episodes.
+const YARDSTICKS: [&str; 4] = ["greedy", "gbnn", "darp", "benchmark"];
+
+/// Which episodes the variants played beside the planners. An evaluation
+/// draws its episodes in order from one seed, so a variant that played
+/// fewer than the benchmark played the benchmark's first ones.
+fn episodes_text(rows: &[&AblationRow], benchmark_episodes: u32, yardsticks: bool) -> String {
+    let mut per_run: Vec<usize> = rows.iter().map(|r| r.episodes / r.runs.max(1)).collect();
+    per_run.sort_unstable();
+    per_run.dedup();
+    let bench = benchmark_episodes as usize;
+    if per_run == [bench] {
+        return "with the benchmark's episodes, so greedy, GBNN and DARP are the rows above".into();
+    }
+    let played: Vec<String> = per_run.iter().map(ToString::to_string).collect();
+    let against = if yardsticks {
+        "and greedy, GBNN, DARP and the `benchmark` line over those same episodes (the script's yardstick rows in `ablation.csv`), so that every line is counted with the same power"
+    } else {
+        "against greedy, GBNN and DARP as the rows above give them, over all of them"
+    };
+    format!(
+        "with the first {} of the benchmark's {bench} episodes per cell and run (an evaluation draws its episodes in order from one seed: the same episodes), {against}",
+        played.join(" or ")
+    )
+}
+
 /// The section: one line per variant, the benchmark's KAN-Mix (trained
-/// `benchmark_steps`) first;
+/// `benchmark_steps`, `benchmark_episodes` per held-out cell and run) first;
 /// `planners` and `benchmark` look a cell up by (map, N).
 pub(super) fn section(
     rows: &[AblationRow],
     benchmark_steps: u64,
+    benchmark_episodes: u32,
     planners: &dyn Fn(&str, usize) -> Option<Planners>,
     benchmark: &dyn Fn(&str, usize) -> Option<Seeded>,
 ) -> String {
+    // The yardstick rows of a cell, where the table holds them, stand in
+    // for `planners` and `benchmark` (the first of a repeated row: the
+    // tables of several runs of the script concatenate).
+    let (yard, rows): (Vec<&AblationRow>, Vec<&AblationRow>) =
+        rows.iter().partition(|r| YARDSTICKS.contains(&r.variant.as_str()));
+    let yardstick = |name: &str, map: &str, n: usize| {
+        yard.iter().find(|r| r.variant == name && r.map == map && r.n_agents == n).map(|r| (r.reward, r.runs))
+    };
+    let planners = |map: &str, n: usize| match (
+        yardstick("greedy", map, n),
+        yardstick("gbnn", map, n),
+        yardstick("darp", map, n),
+    ) {
+        (Some(greedy), Some(gbnn), Some(darp)) => {
+            Some(Planners { greedy: greedy.0, gbnn: gbnn.0, darp: darp.0 })
+        }
+        _ => planners(map, n),
+    };
+    let benchmark = |map: &str, n: usize| yardstick("benchmark", map, n).or_else(|| benchmark(map, n));
     let mut order: Vec<(&str, &str, u64, usize)> = Vec::new();
     // A variant at two budgets is two lines.
     let mut tallies: BTreeMap<(&str, u64), Tally> = BTreeMap::new();
     let mut probe: Vec<(&str, usize)> = Vec::new();
-    for r in rows {
+    for &r in &rows {
         let Some(p) = planners(&r.map, r.n_agents) else { continue };
         if !order.iter().any(|&(v, _, s, _)| v == r.variant && s == r.env_steps) {
             order.push((&r.variant, &r.change, r.env_steps, r.runs));
@@ -181,14 +232,15 @@ pub(super) fn section(
     let _ = writeln!(out, "## What would close the gaps: an ablation\n");
     let _ = writeln!(
         out,
-        "The universal KAN-Mix (`spec`; a line pools the training seeds of its seeds column) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at the budget of its steps column, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) with the benchmark's episodes, so greedy, GBNN and DARP are the rows above. Each variant changes one thing of `base`, or of the variant its change column names; `{PREVIOUS}`, where there is one, is the benchmark's KAN-Mix trained on `base`'s recipe at the benchmark's budget, evaluated once more on the probe (no training of the ablation's own). R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
+        "The universal KAN-Mix (`spec`; a line pools the training seeds of its seeds column) retrained with one thing changed at a time (`scripts/universal-ablation.sh`, read from `{ABLATION}`), at the budget of its steps column, each on {} probe cells (every family at the sizes below, N ∈ {{{}}}) {}. Each variant changes one thing of `base`, or of the variant its change column names; `{PREVIOUS}`, where there is one, is the benchmark's KAN-Mix trained on `base`'s recipe at the benchmark's budget, evaluated once more on the probe (no training of the ablation's own). R / greedy: the mean of the cells' reward over greedy's (1 = greedy's). W / L: above / below greedy with the CIs apart. The mixer form is not a variant: QMIX's slots form has one column per agent and cannot train on several team sizes.\n",
         probe.len(),
         {
             let mut ns: Vec<usize> = probe.iter().map(|&(_, n)| n).collect();
             ns.sort_unstable();
             ns.dedup();
             ns.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
-        }
+        },
+        episodes_text(&rows, benchmark_episodes, !yard.is_empty())
     );
     let _ = write!(
         out,
@@ -371,7 +423,35 @@ mod tests {
         assert_eq!((rows[1].reward.ci95, rows[3].runs), (None, 3));
         let planners = |_: &str, _: usize| Some(Planners { greedy: e(100.0), gbnn: e(95.0), darp: e(80.0) });
         let benchmark = |_: &str, _: usize| Some((e(110.0), 3));
-        let text = section(&rows, 400_000, &planners, &benchmark);
+        let text = section(&rows, 400_000, 10, &planners, &benchmark);
+        assert!(text.contains("N ∈ {4, 12}) with the benchmark's episodes, so greedy"), "{text}");
+        // A benchmark that played more episodes than the variants: they played its first ones.
+        let more = section(&rows, 400_000, 30, &planners, &benchmark);
+        assert!(more.contains("with the first 10 of the benchmark's 30 episodes per cell and run"), "{more}");
+        assert!(more.contains("against greedy, GBNN and DARP as the rows above give them"), "{more}");
+        // Yardstick rows over the variants' episodes stand in for the
+        // summary's planners and benchmark: greedy at 85 turns base's loss
+        // on the first cell into a win, and the benchmark (here 80) a loss.
+        let mut yard = rows.clone();
+        for (name, mean, runs) in
+            [("greedy", 85.0, 1), ("gbnn", 70.0, 1), ("darp", 60.0, 1), ("benchmark", 80.0, 3)]
+        {
+            let r = AblationRow {
+                variant: name.into(),
+                change: String::new(),
+                runs,
+                reward: e(mean),
+                ..rows[0].clone()
+            };
+            yard.push(r.clone());
+            // A repeated row (two tables concatenated) counts once.
+            yard.push(AblationRow { reward: e(mean + 1000.0), ..r });
+        }
+        let yarded = section(&yard, 400_000, 30, &planners, &benchmark);
+        assert!(yarded.contains("| base | the recipe | 100000 | 1 | 1 / 0 of 2 | 1 of 2 |"), "{yarded}");
+        assert!(yarded.contains("| benchmark | the KAN-Mix above | 400000 | 3 | 1 / 1 of 2 |"), "{yarded}");
+        assert!(yarded.contains("the `benchmark` line over those same episodes"), "{yarded}");
+        assert!(!yarded.contains("| greedy |"), "a yardstick is no variant: {yarded}");
         // base: one loss (90 < 100) and one cell with no interval (=); wide: one win over all three.
         assert!(text.contains("| base | the recipe | 100000 | 1 | 0 / 1 of 2 | 0 of 2 | 1.100 |"), "{text}");
         assert!(text.contains("| wide | window 7 | 100000 | 1 | 1 / 0 of 1 | 1 of 1 | 1.200 |"), "{text}");
@@ -394,6 +474,7 @@ mod tests {
             runs: 3,
             map: map.into(),
             n_agents,
+            episodes: 30,
             reward: e(mean),
         };
         let mut with_previous = rows.clone();
@@ -402,7 +483,7 @@ mod tests {
             row("same", "open-96x64-s2056", 12, 110.0),
             row(PREVIOUS, "maze-24x24-s2020", 4, 100.0),
         ]);
-        let text = section(&with_previous, 400_000, &planners, &benchmark);
+        let text = section(&with_previous, 400_000, 10, &planners, &benchmark);
         assert!(
             text.contains(
                 "`same` at the benchmark's budget is the benchmark's KAN-Mix: the same runs, the same 2 cells"
@@ -414,7 +495,7 @@ mod tests {
         // Past the benchmark's budget, against itself at that budget (2.2 against 2.0); below it, not.
         let mut longer = rows.clone();
         longer.push(AblationRow { env_steps: 800_000, runs: 2, reward: e(220.0), ..rows[3].clone() });
-        let text = section(&longer, 400_000, &planners, &benchmark);
+        let text = section(&longer, 400_000, 10, &planners, &benchmark);
         assert!(text.contains("`wide` at 800000 steps (2 seed(s)) against itself at the benchmark's 400000 (3), per column: R / greedy +10.0 %"), "{text}");
         assert!(!text.contains("`wide` at 100000 steps"), "{text}");
         std::fs::write(&path, "variant,other\n").unwrap();

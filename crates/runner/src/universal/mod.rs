@@ -61,7 +61,7 @@ pub struct UniversalArgs {
     /// Episodes per paper cell and run (default: the preset's, 100 at `standard`).
     #[arg(long, value_name = "E")]
     pub paper_episodes: Option<u32>,
-    /// Episodes per held-out cell and run (default: the preset's, 20 at `standard`).
+    /// Episodes per held-out cell and run (default: the preset's, 30 at `standard`, the committed benchmark's).
     #[arg(long, value_name = "E")]
     pub held_out_episodes: Option<u32>,
     /// Run only every M-th task from the K-th (1-based), e.g. `2/4`.
@@ -211,7 +211,7 @@ impl Spec {
         let (paper_episodes, held_out_episodes) = match preset {
             Preset::Smoke => (1, 1),
             Preset::Quick => (20, 10),
-            _ => (100, 20),
+            _ => (100, 30),
         };
         Spec {
             preset: preset.name().into(),
@@ -396,10 +396,9 @@ fn decision_tasks(dir: &Path, spec: &Spec) -> Result<Vec<Task>> {
 /// Refuses a pool holding a map the benchmark evaluates on: a held-out map
 /// (a warehouse or open map of a held-out size is one whatever its seed:
 /// those families draw nothing) or, through the pool's loader, a paper map.
-fn check_pool(spec: &Spec) -> Result<()> {
+fn check_pool(spec: &Spec, held_out: &[(HeldOut, String)]) -> Result<()> {
     let pool = crate::train::pool::load(&spec.pool).context("the benchmark's pool")?;
-    for map in held_out_maps(spec.preset()?) {
-        let text = map.spec.generate().with_context(|| map.name())?.to_text();
+    for (map, text) in held_out {
         if let Some(p) = pool.iter().find(|p| p.text == text.as_bytes()) {
             bail!(
                 "--pool: {} is the held-out map {}; the benchmark's trainings never play a map it evaluates on",
@@ -409,6 +408,18 @@ fn check_pool(spec: &Spec) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The held-out maps of `preset` with their texts, generated once for both
+/// the pool's check and the files.
+fn held_out_texts(preset: Preset) -> Result<Vec<(HeldOut, String)>> {
+    held_out_maps(preset)
+        .into_iter()
+        .map(|map| {
+            let text = map.spec.generate().with_context(|| format!("generating {}", map.name()))?.to_text();
+            Ok((map, text))
+        })
+        .collect()
 }
 
 /// Creates the directory's maps and environment files, or checks that the
@@ -430,11 +441,12 @@ fn prepare(dir: &Path, spec: &Spec) -> Result<Spec> {
             );
         }
     }
-    check_pool(spec)?;
+    let preset = spec.preset()?;
+    let held_out = held_out_texts(preset)?;
+    check_pool(spec, &held_out)?;
     write_if_changed(&path, &text)?;
     let maps = dir.join("maps");
     crate::files::create_dir(&maps)?;
-    let preset = spec.preset()?;
     // Evaluations during training play a generated map of their own (an even seed).
     let training_eval =
         MapSpec { family: MapFamily::Rooms, width: 48, height: 48, seed: 2, density: None, corridor: None };
@@ -444,8 +456,8 @@ fn prepare(dir: &Path, spec: &Spec) -> Result<Spec> {
         training_eval
     };
     write_map(&maps.join("training-eval.txt"), &training_eval)?;
-    for map in held_out_maps(preset) {
-        write_map(&maps.join(format!("{}.txt", map.name())), &map.spec)?;
+    for (map, text) in &held_out {
+        write_if_changed(&maps.join(format!("{}.txt", map.name())), text)?;
     }
     let horizon = preset.plan(1000).horizon;
     for profile in spec.profiles()? {
@@ -656,14 +668,15 @@ mod tests {
     #[test]
     fn a_pool_is_handed_to_the_trainings_and_refused_when_it_holds_an_evaluation_map() {
         let spec = |pool: &str| Spec::of(&UniversalArgs { pool: Some(pool.into()), ..args() });
+        let held_out = held_out_texts(Preset::Standard).unwrap();
         let custom = spec("rooms:30x30*2,warehouse:36x36");
-        check_pool(&custom).unwrap();
+        check_pool(&custom, &held_out).unwrap();
         for task in training_tasks(Path::new("/nonexistent"), &custom, 1).unwrap() {
             let at = task.args.iter().position(|a| a == "--maps").expect("--maps");
             assert_eq!(task.args[at + 1], "rooms:30x30*2,warehouse:36x36", "{}", task.id);
         }
         // A warehouse draws nothing from its seed: its size is the held-out map.
-        let error = |pool: &str| format!("{:#}", check_pool(&spec(pool)).unwrap_err());
+        let error = |pool: &str| format!("{:#}", check_pool(&spec(pool), &held_out).unwrap_err());
         let held_out = error("rooms:30x30,warehouse:40x28");
         assert!(held_out.contains("warehouse-40x28-s2042"), "{held_out}");
         let paper = error(concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/map3.txt"));
@@ -729,11 +742,9 @@ mod tests {
         for family in MapFamily::VARIANTS {
             assert!(maps.iter().any(|m| m.spec.family == *family), "{family:?}");
         }
-        for map in &maps {
-            map.spec.generate().unwrap_or_else(|e| panic!("{}: {e}", map.name()));
-        }
+        let held_out = held_out_texts(Preset::Standard).unwrap();
         // Never drawn in training: no held-out or paper map is a map of the
         // pool (the check `prepare` makes of any pool).
-        check_pool(&Spec::of(&args())).unwrap();
+        check_pool(&Spec::of(&args()), &held_out).unwrap();
     }
 }

@@ -110,7 +110,7 @@ fn ablation_section(dir: &Path, spec: &Spec, rows: &[Row]) -> Result<String> {
     };
     let benchmark = |map: &str, n: usize| index.get(&key(map, n), "kan-mix").map(|r| (r.reward, r.runs));
     let steps = spec.preset()?.plan(1000).budget.env_steps;
-    Ok(super::ablation::section(&ablation, steps, &planners, &benchmark))
+    Ok(super::ablation::section(&ablation, steps, spec.held_out_episodes, &planners, &benchmark))
 }
 
 /// Every cell's rows, or `None` while an evaluation is missing.
