@@ -16,7 +16,7 @@
 # the gamma-* lines, which each change one thing of small-maps-teams-2-12
 # (gamma-0.5-kan-width-16 changes gamma-0.5's width, gamma-0.5-warehouses its
 # map mix, gamma-0.5-warehouses-mazes-caves and -large-rooms that mix,
-# gamma-0.4-warehouses its discount; kan-grid-10's two keys keep
+# gamma-0.4-warehouses its discount, gamma-0.5-warehouses-r-12 its R; kan-grid-10's two keys keep
 # the width at 7, which a larger grid would otherwise shrink to match the
 # MLP's parameters; a variant's key replaces the recipe's own, as gamma-*'s
 # train.gamma does).
@@ -95,6 +95,7 @@ variants=(
   "gamma-0.5-warehouses|gamma-0.5 with 8 more warehouses (14 of 52 maps; where GBNN wins; the benchmark's mix since 2026-12-25)|$pool,$small,$warehouses|2..12|train.gamma=0.5"
   "gamma-0.5-warehouses-mazes-caves|gamma-0.5-warehouses with 8 more small mazes and caves (60 maps; where greedy wins)|$pool,$small,$warehouses,$mazes_caves|2..12|train.gamma=0.5"
   "gamma-0.4-warehouses|gamma-0.5-warehouses with the discount γ = 0.4 (gamma-0.4 had the fewest losses to greedy before the warehouses)|$pool,$small,$warehouses|2..12|train.gamma=0.4"
+  "gamma-0.5-warehouses-r-12|gamma-0.5-warehouses with pooled maps R = 12 (blocks 10-11 cells a side on a 128 x 128 map; 806 floats)|$pool,$small,$warehouses|2..12|train.gamma=0.5 env.observation.resolution=12"
   "gamma-0.5-warehouses-large-rooms|gamma-0.5-warehouses with 4 large rooms maps (80-120 a side; 56 maps; where greedy wins with few agents)|$pool,$small,$warehouses,$large_rooms|2..12|train.gamma=0.5"
 )
 if [ -n "$only" ]; then
