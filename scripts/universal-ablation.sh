@@ -186,18 +186,23 @@ assert "," not in change, change
 print(f"{name},{change},{steps},{len(paths)},{cell},{n},{k},{mean:.4f},{ci}")
 PY
 }
+# One CSV line: the KAN-Mix (`spec`) of the benchmark directory DIR, every
+# seed it trained and at its budget, on one probe cell (FIRST as pooled's).
+benchmark_line() {
+  local name=$1 change=$2 dir=$3 map=$4 n=$5 seeds steps seed files=()
+  seeds=$(sed -n 's/^seeds = \([0-9]*\)$/\1/p' "$dir/universal.toml")
+  steps=$(sed -n 's/^env_steps = \([0-9]*\)$/\1/p' "$dir/spec/train/kan-mix-s0/config.toml")
+  for ((seed = 0; seed < seeds; seed++)); do
+    files+=("$dir/spec/eval/$map-a$n/kan-mix-s$seed.json")
+  done
+  pooled "$name" "$change" "$steps" "$map" "$n" "${files[@]}"
+}
 {
   echo "variant,change,env_steps,runs,map,n_agents,episodes,mean,ci95"
   if [ -n "$previous" ]; then
-    prev_seeds=$(sed -n 's/^seeds = \([0-9]*\)$/\1/p' "$previous/universal.toml")
-    prev_steps=$(sed -n 's/^env_steps = \([0-9]*\)$/\1/p' "$previous/spec/train/kan-mix-s0/config.toml")
     for map in "${probe_maps[@]}"; do
       for n in "${probe_teams[@]}"; do
-        files=()
-        for ((seed = 0; seed < prev_seeds; seed++)); do
-          files+=("$previous/spec/eval/$map-a$n/kan-mix-s$seed.json")
-        done
-        pooled previous "the benchmark's KAN-Mix on that recipe" "$prev_steps" "$map" "$n" "${files[@]}"
+        benchmark_line previous "the benchmark's KAN-Mix on that recipe" "$previous" "$map" "$n"
       done
     done
   fi
@@ -218,19 +223,13 @@ PY
   # same (first) episodes: the yardstick rows the report reads in place of
   # summary.csv's, so that no line wins or loses by its number of episodes.
   bench_episodes=$(sed -n 's/^held_out_episodes = \([0-9]*\)$/\1/p' "$bench/universal.toml")
-  bench_seeds=$(sed -n 's/^seeds = \([0-9]*\)$/\1/p' "$bench/universal.toml")
   if [ "$episodes" -lt "$bench_episodes" ]; then
-    bench_steps=$(sed -n 's/^env_steps = \([0-9]*\)$/\1/p' "$bench/spec/train/kan-mix-s0/config.toml")
     for map in "${probe_maps[@]}"; do
       for n in "${probe_teams[@]}"; do
         for planner in greedy gbnn darp; do
           FIRST=$episodes pooled "$planner" "" 0 "$map" "$n" "$bench/spec/eval/$map-a$n/$planner.json"
         done
-        files=()
-        for ((seed = 0; seed < bench_seeds; seed++)); do
-          files+=("$bench/spec/eval/$map-a$n/kan-mix-s$seed.json")
-        done
-        FIRST=$episodes pooled benchmark "" "$bench_steps" "$map" "$n" "${files[@]}"
+        FIRST=$episodes benchmark_line benchmark "" "$bench" "$map" "$n"
       done
     done
   fi
